@@ -1,0 +1,24 @@
+# The pqmesh command line program (DESIGN.md's contract).
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_executable(pqmesh
+  main.cxx
+  Commands.h
+  CommandSupport.cxx
+  CommandSupport.h
+  InfoCommand.cxx
+  RunCommand.cxx)
+target_link_libraries(pqmesh PRIVATE
+  PQMesh::Filters
+  PQMesh::Rendering
+  PQMesh::Core
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonExecutionModel
+  CLI11::CLI11
+  nlohmann_json::nlohmann_json)
+target_compile_options(pqmesh PRIVATE ${PQMESH_WARNINGS})
+target_compile_definitions(pqmesh PRIVATE PQMESH_VERSION="${PROJECT_VERSION}")
+vtk_module_autoinit(TARGETS pqmesh MODULES PQMesh::Filters PQMesh::Rendering)
+install(TARGETS pqmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,200 @@
+#include "CommandSupport.h"
+
+#include "vtkPQErrorCode.h"
+#include "vtkPQMeshReader.h"
+#include "vtkPQMeshWriter.h"
+#include "vtkPQMessageCollector.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCommand.h>
+#include <vtkErrorCode.h>
+#include <vtkExecutive.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
+#include <vtkPolyData.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <unistd.h>
+
+namespace pqmesh
+{
+namespace cli
+{
+
+namespace
+{
+
+class BriefOutputWindow : public vtkOutputWindow
+{
+public:
+  static BriefOutputWindow* New();
+  vtkTypeMacro(BriefOutputWindow, vtkOutputWindow);
+  void DisplayText(const char* text) override
+  {
+    if (!Quiet)
+    {
+      std::cerr << vtkPQMessageCollector::StripDecoration(text) << "\n";
+    }
+  }
+  void DisplayErrorText(const char* text) override
+  {
+    std::cerr << "pqmesh: error: " << vtkPQMessageCollector::StripDecoration(text) << "\n";
+  }
+  void DisplayWarningText(const char* text) override
+  {
+    if (!Quiet)
+    {
+      std::cerr << "pqmesh: warning: " << vtkPQMessageCollector::StripDecoration(text) << "\n";
+    }
+  }
+  void DisplayGenericWarningText(const char* text) override { DisplayWarningText(text); }
+  void DisplayDebugText(const char*) override {}
+  bool Quiet = false;
+};
+vtkStandardNewMacro(BriefOutputWindow);
+
+class ProgressBar : public vtkCommand
+{
+public:
+  static ProgressBar* New() { return new ProgressBar; }
+  void Execute(vtkObject*, unsigned long event, void* callData) override
+  {
+    const auto now = std::chrono::steady_clock::now();
+    if (event == vtkCommand::StartEvent)
+    {
+      Start = now;
+      Shown = false;
+      return;
+    }
+    if (event == vtkCommand::EndEvent)
+    {
+      if (Shown)
+      {
+        std::fprintf(stderr, "\r%-30s [%s] done\n", Label.c_str(), std::string(30, '#').c_str());
+      }
+      return;
+    }
+    if (std::chrono::duration<double>(now - Start).count() < 1.0)
+    {
+      return;
+    }
+    const double fraction = callData ? *static_cast<double*>(callData) : 0.0;
+    const int filled = static_cast<int>(30 * std::min(1.0, std::max(0.0, fraction)));
+    std::fprintf(stderr, "\r%-30s [%s%s] %3d%%", Label.c_str(), std::string(filled, '#').c_str(),
+      std::string(30 - filled, ' ').c_str(), static_cast<int>(100 * fraction));
+    std::fflush(stderr);
+    Shown = true;
+  }
+  std::string Label;
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+  bool Shown = false;
+};
+
+} // namespace
+
+void InstallMessageHandler(const GlobalOptions& global)
+{
+  auto window = vtkSmartPointer<BriefOutputWindow>::New();
+  window->Quiet = global.Quiet;
+  vtkOutputWindow::SetInstance(window);
+}
+
+void UpdateOrThrow(vtkAlgorithm* algorithm, const std::string& subject, const GlobalOptions& global)
+{
+  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
+  messages->Watch(algorithm);
+  algorithm->Update();
+  algorithm->RemoveObserver(messages);
+  algorithm->GetExecutive()->RemoveObserver(messages);
+  if (!global.Quiet)
+  {
+    for (int i = 0; i < messages->GetNumberOfWarnings(); ++i)
+    {
+      std::cerr << "pqmesh: warning: " << subject << ": " << messages->GetWarning(i) << "\n";
+    }
+  }
+  const unsigned long code = algorithm->GetErrorCode();
+  if (messages->GetNumberOfErrors() > 0 || code != vtkErrorCode::NoError)
+  {
+    std::string text = messages->GetNumberOfErrors() > 0 ? messages->GetErrorText() : "failed";
+    // Readers name the file themselves.
+    if (text.compare(0, subject.size() + 2, subject + ": ") == 0)
+    {
+      text.erase(0, subject.size() + 2);
+    }
+    const int exit = code == vtkPQErrorCode::NumericalError
+                       ? kNumerical
+                       : (code == vtkPQErrorCode::CancelledError ? kFailure : kBadInput);
+    throw CommandError(exit, subject + ": " + text);
+  }
+}
+
+ReadResult ReadMesh(const std::string& path, const GlobalOptions& global)
+{
+  auto reader = vtkSmartPointer<vtkPQMeshReader>::New();
+  reader->SetFileName(path.c_str());
+  AttachProgressBar(reader, "reading " + std::filesystem::path(path).filename().string(), global);
+  UpdateOrThrow(reader, path, global);
+  ReadResult result;
+  result.Mesh = vtkSmartPointer<vtkPolyData>::New();
+  result.Mesh->ShallowCopy(reader->GetOutput());
+  result.Format = reader->GetFormat();
+  result.MergedPoints = reader->GetNumberOfMergedPoints();
+  return result;
+}
+
+void RefuseToOverwrite(const std::string& output, const std::vector<std::string>& inputs)
+{
+  std::error_code error;
+  for (const std::string& input : inputs)
+  {
+    if (!input.empty() && std::filesystem::exists(output, error) &&
+        std::filesystem::equivalent(input, output, error))
+    {
+      throw CommandError(kUsage, output + ": refusing to overwrite the input file");
+    }
+  }
+}
+
+void WriteMesh(vtkPolyData* mesh, const std::string& path, const std::vector<std::string>& inputs)
+{
+  RefuseToOverwrite(path, inputs);
+  if (vtkPQMeshWriter::GetFormatForFileName(path).empty())
+  {
+    throw CommandError(kUsage, path + ": unknown output type (pqmesh writes .vtp .vtk .obj .ply)");
+  }
+  auto writer = vtkSmartPointer<vtkPQMeshWriter>::New();
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(mesh);
+  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
+  messages->Watch(writer);
+  if (!writer->Write())
+  {
+    std::string text = messages->GetErrorText();
+    if (text.compare(0, path.size() + 2, path + ": ") == 0)
+    {
+      text.erase(0, path.size() + 2);
+    }
+    throw CommandError(kFailure, path + ": " + (text.empty() ? "cannot write the file" : text));
+  }
+}
+
+void AttachProgressBar(
+  vtkAlgorithm* algorithm, const std::string& label, const GlobalOptions& global)
+{
+  if (global.Quiet || !::isatty(STDERR_FILENO))
+  {
+    return;
+  }
+  auto bar = vtkSmartPointer<ProgressBar>::New();
+  bar->Label = label;
+  algorithm->AddObserver(vtkCommand::StartEvent, bar);
+  algorithm->AddObserver(vtkCommand::ProgressEvent, bar);
+  algorithm->AddObserver(vtkCommand::EndEvent, bar);
+}
+
+} // namespace cli
+} // namespace pqmesh

@@ -1,0 +1,76 @@
+// What every pqmesh command shares: exit codes, errors, reading and writing meshes, progress.
+#pragma once
+
+#include <vtkSmartPointer.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkPolyData;
+
+namespace pqmesh
+{
+namespace cli
+{
+
+/// DESIGN.md's exit codes.
+enum ExitCode : int
+{
+  kSuccess = 0,
+  kFailure = 1, ///< an environment or internal failure (no display to render, disk full)
+  kUsage = 2,
+  kBadInput = 3,
+  kNumerical = 4,
+};
+
+/// A failure a command reports: a message that names the file and the defect, and the exit code.
+class CommandError : public std::runtime_error
+{
+public:
+  CommandError(int code, const std::string& message)
+    : std::runtime_error(message)
+    , Code(code)
+  {
+  }
+  int Code;
+};
+
+/// Options every command has.
+struct GlobalOptions
+{
+  bool Quiet = false;
+};
+
+/// Routes VTK's messages that no observer took to stderr as "pqmesh: warning: ..." lines
+/// instead of VTK's multi-line reports (nothing when quiet).
+void InstallMessageHandler(const GlobalOptions& global);
+
+/// Runs `algorithm->Update()`. Its errors become a CommandError naming `subject` (exit code from
+/// the algorithm's error code: bad input 3, numerical failure 4); its warnings are printed.
+void UpdateOrThrow(
+  vtkAlgorithm* algorithm, const std::string& subject, const GlobalOptions& global);
+
+struct ReadResult
+{
+  vtkSmartPointer<vtkPolyData> Mesh;
+  std::string Format;
+  long long MergedPoints = 0;
+};
+
+/// Reads a mesh (format by extension); a file that cannot be read is a CommandError(kBadInput).
+ReadResult ReadMesh(const std::string& path, const GlobalOptions& global);
+
+/// Throws CommandError(kUsage) if `output` is the same file as one of `inputs`.
+void RefuseToOverwrite(const std::string& output, const std::vector<std::string>& inputs);
+
+/// Writes `mesh` to `path` atomically, in the format its extension names.
+void WriteMesh(vtkPolyData* mesh, const std::string& path, const std::vector<std::string>& inputs);
+
+/// Shows a progress bar on stderr (when it is a terminal) for work that lasts over a second.
+void AttachProgressBar(
+  vtkAlgorithm* algorithm, const std::string& label, const GlobalOptions& global);
+
+} // namespace cli
+} // namespace pqmesh

@@ -1,0 +1,220 @@
+// pqmesh run [INPUT] [-o DIR]: the whole pipeline, on the embedded default surface when no
+// input is given. Grows with the stages: each writes its file and picture into DIR as soon as it
+// is implemented, and summary.json (written last) records every stage's time and figures.
+#include "Commands.h"
+
+#include "AtomicFile.h"
+#include "Error.h"
+
+#include "vtkPQDefaultSurfaceSource.h"
+#include "vtkPQMeshValidator.h"
+#include "vtkPQMessageCollector.h"
+#include "vtkPQScene.h"
+
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+
+namespace pqmesh
+{
+namespace cli
+{
+
+namespace
+{
+
+struct RunOptions
+{
+  std::string Input;
+  std::string OutputFolder = "pqmesh-out";
+  double EdgeLength = 0.2;
+  unsigned Seed = 20261214;
+  bool RepairOrientation = false;
+  std::vector<int> ImageSize{ 1200, 900 };
+  bool Dark = false;
+};
+
+class Stopwatch
+{
+public:
+  double Seconds() const
+  {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - Start).count();
+  }
+
+private:
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+};
+
+double FieldValue(vtkPolyData* mesh, const char* name)
+{
+  vtkDataArray* array = mesh->GetFieldData()->GetArray(name);
+  return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : 0.0;
+}
+
+void WritePicture(vtkPQScene* scene, const RunOptions& options, const std::string& path)
+{
+  scene->SetImageSize(options.ImageSize[0], options.ImageSize[1]);
+  if (options.Dark)
+  {
+    scene->SetBackgroundToDark();
+  }
+  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
+  scene->AddObserver(vtkCommand::ErrorEvent, messages);
+  if (!scene->WritePNG(path.c_str()))
+  {
+    throw CommandError(kFailure, messages->GetErrorText());
+  }
+}
+
+int RunPipeline(const RunOptions& options, const GlobalOptions& global)
+{
+  namespace fs = std::filesystem;
+  const Stopwatch total;
+  const fs::path folder = options.OutputFolder;
+  std::error_code error;
+  if (fs::exists(folder, error) && !fs::is_directory(folder, error))
+  {
+    throw CommandError(kUsage, folder.string() + ": exists and is not a folder");
+  }
+  if (options.ImageSize.size() != 2 || options.ImageSize[0] < 16 || options.ImageSize[1] < 16 ||
+      options.ImageSize[0] > 8192 || options.ImageSize[1] > 8192)
+  {
+    throw CommandError(kUsage, "--image-size takes two sizes between 16 and 8192 pixels");
+  }
+  const std::vector<std::string> inputs = { options.Input };
+  auto output = [&folder, &inputs](const char* name)
+  {
+    const std::string path = (folder / name).string();
+    RefuseToOverwrite(path, inputs);
+    return path;
+  };
+
+  nlohmann::ordered_json summary;
+  summary["pqmesh"] = PQMESH_VERSION;
+  summary["input"] = options.Input.empty() ? "embedded default surface" : options.Input;
+  nlohmann::ordered_json stages = nlohmann::ordered_json::array();
+
+  // Stage: the surface (read or generated, validated, with normals).
+  const Stopwatch surfaceTime;
+  vtkSmartPointer<vtkPolyData> input;
+  if (options.Input.empty())
+  {
+    auto source = vtkSmartPointer<vtkPQDefaultSurfaceSource>::New();
+    source->SetEdgeLength(options.EdgeLength);
+    source->SetSeed(options.Seed);
+    UpdateOrThrow(source, "default surface", global);
+    input = source->GetOutput();
+  }
+  else
+  {
+    input = ReadMesh(options.Input, global).Mesh;
+  }
+  auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
+  validator->SetInputData(input);
+  validator->SetRepairOrientation(options.RepairOrientation);
+  UpdateOrThrow(validator, options.Input.empty() ? "default surface" : options.Input, global);
+  vtkPolyData* surface = validator->GetOutput();
+
+  fs::create_directories(folder, error);
+  if (error)
+  {
+    throw CommandError(
+      kFailure, folder.string() + ": cannot create the folder: " + error.message());
+  }
+  const std::string surfacePath = output("surface.vtp");
+  WriteMesh(surface, surfacePath, inputs);
+  const double surfaceSeconds = surfaceTime.Seconds();
+
+  std::vector<std::string> files = { "surface.vtp" };
+  {
+    auto scene = vtkSmartPointer<vtkPQScene>::New();
+    const std::string title = "surface: " + std::to_string(surface->GetNumberOfPolys()) +
+                              " triangles, " + std::to_string(surface->GetNumberOfPoints()) +
+                              " points";
+    scene->AddView(title.c_str());
+    scene->AddSurface(surface, nullptr, true);
+    WritePicture(scene, options, output("surface.png"));
+    files.push_back("surface.png");
+  }
+  stages.push_back({ { "stage", "surface" }, { "seconds", surfaceSeconds },
+    { "points", surface->GetNumberOfPoints() }, { "triangles", surface->GetNumberOfPolys() },
+    { "components", static_cast<int>(FieldValue(surface, "NumberOfComponents")) },
+    { "boundaryLoops", static_cast<int>(FieldValue(surface, "NumberOfBoundaryLoops")) },
+    { "eulerCharacteristic", static_cast<int>(FieldValue(surface, "EulerCharacteristic")) },
+    { "meanEdgeLength", FieldValue(surface, "MeanEdgeLength") }, { "file", "surface.vtp" } });
+
+  // The overview: every stage's result side by side.
+  {
+    auto scene = vtkSmartPointer<vtkPQScene>::New();
+    scene->AddView("surface");
+    scene->AddSurface(surface, nullptr, true);
+    scene->AddView("surface, from above");
+    scene->SetViewCamera(1, vtkPQScene::CAMERA_TOP);
+    scene->AddSurface(surface, nullptr, true);
+    WritePicture(scene, options, output("overview.png"));
+    files.push_back("overview.png");
+  }
+
+  summary["stages"] = stages;
+  files.push_back("summary.json");
+  summary["files"] = files;
+  summary["seconds"] = total.Seconds();
+  try
+  {
+    WriteFileAtomically(output("summary.json"), summary.dump(2) + "\n");
+  }
+  catch (const FileError& failure)
+  {
+    throw CommandError(kFailure, failure.what());
+  }
+  if (!global.Quiet)
+  {
+    std::cout << "pqmesh run: wrote";
+    for (const std::string& file : files)
+    {
+      std::cout << " " << file;
+    }
+    std::cout << " to " << folder.string() << "/ in " << std::fixed << std::setprecision(2)
+              << total.Seconds() << " s\n";
+  }
+  return kSuccess;
+}
+
+} // namespace
+
+Command AddRunCommand(CLI::App& app, const GlobalOptions& global)
+{
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* sub = app.add_subcommand("run",
+    "Run the whole pipeline on INPUT (the embedded default surface without one) and write "
+    "every stage's result, pictures and summary.json into a folder");
+  sub->add_option("INPUT", options->Input, "Input surface (.vtp .vtk .obj .ply .stl .off)");
+  sub->add_option("-o,--output", options->OutputFolder, "Output folder")->capture_default_str();
+  sub
+    ->add_option("--edge-length", options->EdgeLength,
+      "Edge length of the default surface's triangulation, in metres")
+    ->capture_default_str()
+    ->check(CLI::Range(0.02, 10.0));
+  sub->add_option("--seed", options->Seed, "Seed of the default surface's triangulation")
+    ->capture_default_str();
+  sub->add_flag("--repair-orientation", options->RepairOrientation,
+    "Re-orient faces that disagree with their neighbours instead of rejecting the input");
+  sub->add_option("--image-size", options->ImageSize, "Width and height of the pictures in pixels")
+    ->expected(2)
+    ->capture_default_str();
+  sub->add_flag("--dark", options->Dark, "Dark background in the pictures");
+  return { sub, [options, &global] { return RunPipeline(*options, global); } };
+}
+
+} // namespace cli
+} // namespace pqmesh

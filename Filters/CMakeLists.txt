@@ -1,0 +1,15 @@
+# PQMesh::Filters: the pqmesh stages as VTK filters (thin wrappers over PQMesh::Core), and I/O.
+set(classes
+  vtkPQDefaultSurfaceSource
+  vtkPQMeshReader
+  vtkPQMeshValidator
+  vtkPQMeshWriter
+  vtkPQMessageCollector
+  vtkPQOFFReader)
+vtk_module_add_module(PQMesh::Filters
+  CLASSES ${classes}
+  SOURCES vtkPQErrorCode.cxx vtkPQCoreConversion.cxx
+  HEADERS vtkPQErrorCode.h
+  PRIVATE_HEADERS vtkPQCoreConversion.h)
+vtk_module_link(PQMesh::Filters PRIVATE PQMesh::Core PQMesh::Data)
+vtk_module_compile_options(PQMesh::Filters PRIVATE ${PQMESH_WARNINGS})

@@ -1,0 +1,37 @@
+# PQMesh::Core: the algorithms, plain C++17 on Eigen and nanoflann, no VTK.
+set(headers
+  AtomicFile.h
+  Error.h
+  MeshValidation.h
+  OffReader.h
+  PointIndex.h
+  PolygonMesh.h
+  Progress.h
+  TriangleMesh.h
+  Types.h
+  VertexNormals.h)
+set(sources
+  AtomicFile.cxx
+  MeshValidation.cxx
+  OffReader.cxx
+  PointIndex.cxx
+  PolygonMesh.cxx
+  TriangleMesh.cxx
+  VertexNormals.cxx)
+
+add_library(PQMeshCore STATIC ${sources} ${headers})
+add_library(PQMesh::Core ALIAS PQMeshCore)
+set_target_properties(PQMeshCore PROPERTIES EXPORT_NAME Core)
+target_compile_features(PQMeshCore PUBLIC cxx_std_17)
+target_include_directories(PQMeshCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pqmesh/Core>")
+target_link_libraries(PQMeshCore
+  PUBLIC Eigen3::Eigen
+  PRIVATE nanoflann::nanoflann)
+target_compile_options(PQMeshCore PRIVATE ${PQMESH_WARNINGS})
+
+install(TARGETS PQMeshCore EXPORT PQMesh
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/pqmesh/Core")
+install(FILES ${headers} DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/pqmesh/Core")

@@ -1,0 +1,258 @@
+#include "OffReader.h"
+
+#include "MeshValidation.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+namespace pqmesh
+{
+
+namespace
+{
+
+// Whitespace-separated tokens across lines, skipping comments and blank lines, with each
+// token's line number for messages. OFF is free-format (some files split a face over several
+// lines), but optional values (colours, normals) follow on the same line, so readers skip the
+// rest of the line after the values they need.
+class TokenStream
+{
+public:
+  TokenStream(std::istream& in, const std::string& name)
+    : In(in)
+    , Name(name)
+  {
+  }
+
+  bool Next(std::string& token)
+  {
+    while (Position >= Tokens.size())
+    {
+      if (!ReadLine())
+      {
+        return false;
+      }
+    }
+    token = Tokens[Position++];
+    return true;
+  }
+
+  /// Whether the current line has more tokens.
+  bool MoreOnLine() const { return Position < Tokens.size(); }
+  void SkipRestOfLine() { Position = Tokens.size(); }
+
+  [[noreturn]] void Fail(const std::string& defect) const
+  {
+    throw FileError(Name, "line " + std::to_string(LineNumber) + ": " + defect);
+  }
+
+  std::size_t Line() const { return LineNumber; }
+
+private:
+  bool ReadLine()
+  {
+    std::string line;
+    if (!std::getline(In, line))
+    {
+      return false;
+    }
+    ++LineNumber;
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos)
+    {
+      line.erase(hash);
+    }
+    Tokens.clear();
+    Position = 0;
+    std::istringstream words(line);
+    for (std::string word; words >> word;)
+    {
+      Tokens.push_back(word);
+    }
+    return true;
+  }
+
+  std::istream& In;
+  const std::string& Name;
+  std::vector<std::string> Tokens;
+  std::size_t Position = 0;
+  std::size_t LineNumber = 0;
+};
+
+bool ParseDouble(const std::string& token, double& value)
+{
+  // strtod accepts "nan" and "inf", which validation then reports as non-finite coordinates.
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(begin, &end);
+  return end == begin + token.size() && errno != ERANGE;
+}
+
+template<class Integer>
+bool ParseInteger(const std::string& token, Integer& value)
+{
+  const char* end = token.data() + token.size();
+  const auto [ptr, error] = std::from_chars(token.data(), end, value);
+  return error == std::errc() && ptr == end;
+}
+
+} // namespace
+
+PolygonMesh ReadOff(std::istream& in, const std::string& name)
+{
+  TokenStream tokens(in, name);
+  std::string keyword;
+  if (!tokens.Next(keyword))
+  {
+    throw FileError(name, "the file is empty");
+  }
+
+  // Header keyword: [ST][C][N][4][n]OFF, optionally followed by the counts.
+  if (keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0)
+  {
+    tokens.Fail("not an OFF file (it must start with the keyword OFF, found '" +
+                keyword.substr(0, 40) + "')");
+  }
+  const std::string prefix = keyword.substr(0, keyword.size() - 3);
+  if (prefix.find('4') != std::string::npos || prefix.find('n') != std::string::npos)
+  {
+    tokens.Fail("only three-dimensional OFF is supported (header '" + keyword + "')");
+  }
+  if (prefix.find_first_not_of("STCN") != std::string::npos)
+  {
+    tokens.Fail("unknown OFF header keyword '" + keyword + "'");
+  }
+  std::string token;
+  if (tokens.MoreOnLine())
+  {
+    tokens.Next(token);
+    if (token == "BINARY")
+    {
+      tokens.Fail("binary OFF is not supported; convert the file to ASCII OFF");
+    }
+  }
+  else if (!tokens.Next(token))
+  {
+    tokens.Fail("the file ends before the vertex and face counts");
+  }
+  long long numVertices = -1;
+  long long numFaces = -1;
+  std::string second;
+  if (!ParseInteger(token, numVertices) || !tokens.Next(second) ||
+      !ParseInteger(second, numFaces) || numVertices < 0 || numFaces < 0)
+  {
+    tokens.Fail("expected the counts 'vertices faces [edges]'");
+  }
+  tokens.SkipRestOfLine(); // the edge count, unused
+  constexpr long long kMaxCount = std::numeric_limits<Index>::max() / 4;
+  if (numVertices > kMaxCount || numFaces > kMaxCount)
+  {
+    tokens.Fail("the counts are too large for pqmesh (at most " + std::to_string(kMaxCount) + ")");
+  }
+
+  PolygonMesh mesh;
+  // Do not trust the counts for memory: a corrupt header must not allocate gigabytes up front.
+  constexpr long long kReserveLimit = 1 << 20;
+  std::vector<double> coordinates;
+  coordinates.reserve(3 * static_cast<std::size_t>(std::min(numVertices, kReserveLimit)));
+  for (long long v = 0; v < numVertices; ++v)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (!tokens.Next(token))
+      {
+        tokens.Fail("the file ends after " + std::to_string(v) + " of " +
+                    std::to_string(numVertices) + " vertices");
+      }
+      double value = 0;
+      if (!ParseDouble(token, value))
+      {
+        tokens.Fail(
+          "vertex " + std::to_string(v) + ": '" + token.substr(0, 40) + "' is not a number");
+      }
+      coordinates.push_back(value);
+    }
+    tokens.SkipRestOfLine(); // colours, normals, texture coordinates
+  }
+  mesh.Coordinates =
+    Eigen::Map<const Points>(coordinates.data(), 3, static_cast<Eigen::Index>(numVertices));
+
+  CompressedRows& polygons = mesh.Polygons;
+  polygons.Offsets.reserve(static_cast<std::size_t>(std::min(numFaces, kReserveLimit)) + 1);
+  std::vector<std::size_t> faceLines;
+  for (long long f = 0; f < numFaces; ++f)
+  {
+    if (!tokens.Next(token))
+    {
+      tokens.Fail(
+        "the file ends after " + std::to_string(f) + " of " + std::to_string(numFaces) + " faces");
+    }
+    faceLines.push_back(tokens.Line());
+    long long size = 0;
+    if (!ParseInteger(token, size))
+    {
+      tokens.Fail(
+        "face " + std::to_string(f) + ": '" + token.substr(0, 40) + "' is not a vertex count");
+    }
+    if (size < 3)
+    {
+      tokens.Fail("face " + std::to_string(f) + " has " + std::to_string(size) +
+                  " vertices; a face needs at least 3");
+    }
+    for (long long k = 0; k < size; ++k)
+    {
+      if (!tokens.Next(token))
+      {
+        tokens.Fail("the file ends inside face " + std::to_string(f));
+      }
+      long long id = 0;
+      if (!ParseInteger(token, id))
+      {
+        tokens.Fail(
+          "face " + std::to_string(f) + ": '" + token.substr(0, 40) + "' is not a vertex index");
+      }
+      // Out-of-range values are kept (clamped to Index) and reported below as a mesh defect.
+      polygons.Values.push_back(static_cast<Index>(
+        std::max<long long>(-1, std::min<long long>(id, std::numeric_limits<Index>::max()))));
+    }
+    polygons.Offsets.push_back(static_cast<Index>(polygons.Values.size()));
+    tokens.SkipRestOfLine(); // an optional colour
+  }
+
+  MeshIssue range = CheckIndexRange(static_cast<std::size_t>(numVertices), polygons);
+  if (range.Count > 0)
+  {
+    range.Message =
+      "line " + std::to_string(faceLines[range.Elements.front()]) + ": " + range.Message;
+    throw MeshDefectError(std::move(range), 0);
+  }
+  return mesh;
+}
+
+PolygonMesh ReadOff(const std::string& path)
+{
+  std::error_code error;
+  if (!std::filesystem::exists(path, error))
+  {
+    throw FileError(path, "no such file");
+  }
+  if (std::filesystem::is_directory(path, error))
+  {
+    throw FileError(path, "is a directory, not a file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    throw FileError(path, "cannot open the file");
+  }
+  return ReadOff(in, path);
+}
+
+} // namespace pqmesh

@@ -1,0 +1,145 @@
+#include "vtkPQCoreConversion.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkPoints.h>
+
+#include <limits>
+
+namespace pqmesh
+{
+namespace convert
+{
+
+Points ToPoints(vtkPoints* points)
+{
+  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+  Points out(3, n);
+  if (n == 0)
+  {
+    return out;
+  }
+  if (auto* doubles = vtkDoubleArray::FastDownCast(points->GetData()))
+  {
+    std::copy(doubles->GetPointer(0), doubles->GetPointer(0) + 3 * n, out.data());
+    return out;
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->GetPoint(i, out.col(i).data());
+  }
+  return out;
+}
+
+vtkSmartPointer<vtkPoints> ToVTKPoints(const Points& points)
+{
+  auto out = vtkSmartPointer<vtkPoints>::New();
+  out->SetDataTypeToDouble();
+  out->SetNumberOfPoints(points.cols());
+  auto* data = vtkDoubleArray::FastDownCast(out->GetData());
+  std::copy(points.data(), points.data() + points.size(), data->GetPointer(0));
+  return out;
+}
+
+CompressedRows ToRows(vtkCellArray* cells)
+{
+  CompressedRows rows;
+  if (!cells)
+  {
+    return rows;
+  }
+  rows.Offsets.reserve(cells->GetNumberOfCells() + 1);
+  rows.Values.reserve(cells->GetNumberOfConnectivityIds());
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(size, ids);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      // Ids beyond the Index range become -1 so that the range check reports them.
+      const vtkIdType id = ids[k];
+      rows.Values.push_back(
+        id < 0 || id > std::numeric_limits<Index>::max() ? kInvalidIndex : static_cast<Index>(id));
+    }
+    rows.Offsets.push_back(static_cast<Index>(rows.Values.size()));
+  }
+  return rows;
+}
+
+std::vector<Face> ToFaces(vtkCellArray* cells)
+{
+  std::vector<Face> faces;
+  if (!cells)
+  {
+    return faces;
+  }
+  faces.reserve(cells->GetNumberOfCells());
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(size, ids);
+    faces.push_back(
+      { static_cast<Index>(ids[0]), static_cast<Index>(ids[1]), static_cast<Index>(ids[2]) });
+  }
+  return faces;
+}
+
+vtkSmartPointer<vtkCellArray> ToVTKCells(const std::vector<Face>& faces)
+{
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(faces.size()) + 1);
+  connectivity->SetNumberOfValues(3 * static_cast<vtkIdType>(faces.size()));
+  for (std::size_t f = 0; f <= faces.size(); ++f)
+  {
+    offsets->SetValue(static_cast<vtkIdType>(f), 3 * static_cast<vtkIdType>(f));
+  }
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      connectivity->SetValue(3 * static_cast<vtkIdType>(f) + k, faces[f][k]);
+    }
+  }
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, connectivity);
+  return cells;
+}
+
+vtkSmartPointer<vtkCellArray> ToVTKCells(const CompressedRows& polygons)
+{
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(polygons.Offsets.size()));
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(polygons.Values.size()));
+  for (std::size_t i = 0; i < polygons.Offsets.size(); ++i)
+  {
+    offsets->SetValue(static_cast<vtkIdType>(i), polygons.Offsets[i]);
+  }
+  for (std::size_t i = 0; i < polygons.Values.size(); ++i)
+  {
+    connectivity->SetValue(static_cast<vtkIdType>(i), polygons.Values[i]);
+  }
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, connectivity);
+  return cells;
+}
+
+vtkSmartPointer<vtkDataArray> ToVTKArray(const Points& vectors, const char* name)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(vectors.cols());
+  std::copy(vectors.data(), vectors.data() + vectors.size(), array->GetPointer(0));
+  return array;
+}
+
+} // namespace convert
+} // namespace pqmesh

@@ -1,0 +1,304 @@
+#include "vtkPQMeshReader.h"
+
+#include "vtkPQCoreConversion.h"
+#include "vtkPQErrorCode.h"
+#include "vtkPQMessageCollector.h"
+#include "vtkPQOFFReader.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkErrorCode.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkOBJReader.h>
+#include <vtkObjectFactory.h>
+#include <vtkPLYReader.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataReader.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <vector>
+
+vtkStandardNewMacro(vtkPQMeshReader);
+
+namespace
+{
+
+// The cells of `cells` with every point id replaced by map[id].
+vtkSmartPointer<vtkCellArray> RemapCells(vtkCellArray* cells, const std::vector<vtkIdType>& map)
+{
+  auto out = vtkSmartPointer<vtkCellArray>::New();
+  out->AllocateExact(cells->GetNumberOfCells(), cells->GetNumberOfConnectivityIds());
+  std::vector<vtkIdType> mapped;
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(size, ids);
+    mapped.resize(size);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      // Out-of-range ids are kept as they are, for the validator to report.
+      mapped[k] = ids[k] >= 0 && ids[k] < static_cast<vtkIdType>(map.size()) ? map[ids[k]] : ids[k];
+    }
+    out->InsertNextCell(size, mapped.data());
+  }
+  return out;
+}
+
+// Merges points at exactly the same position, keeping the first of each (and its point data).
+// Sorting makes it O(N log N) and independent of any spatial tolerance.
+vtkSmartPointer<vtkPolyData> MergeExactlyCoincident(vtkPolyData* input, vtkIdType& merged)
+{
+  merged = 0;
+  const vtkIdType n = input->GetNumberOfPoints();
+  const pqmesh::Points p = pqmesh::convert::ToPoints(input->GetPoints());
+  if (n == 0 || !p.allFinite())
+  {
+    return input;
+  }
+  std::vector<vtkIdType> order(n);
+  std::iota(order.begin(), order.end(), vtkIdType(0));
+  auto less = [&](vtkIdType a, vtkIdType b)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (p(k, a) != p(k, b))
+      {
+        return p(k, a) < p(k, b);
+      }
+    }
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  // The representative of each point: the smallest index at its position.
+  std::vector<vtkIdType> representative(n);
+  for (vtkIdType i = 0; i < n;)
+  {
+    vtkIdType j = i + 1;
+    while (j < n && p.col(order[j]) == p.col(order[i]))
+    {
+      ++j;
+    }
+    for (vtkIdType k = i; k < j; ++k)
+    {
+      representative[order[k]] = order[i];
+    }
+    i = j;
+  }
+  std::vector<vtkIdType> map(n, -1);
+  vtkIdType kept = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (representative[i] == i)
+    {
+      map[i] = kept++;
+    }
+  }
+  merged = n - kept;
+  if (merged == 0)
+  {
+    return input;
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    map[i] = map[representative[i]];
+  }
+
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataType(input->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(kept);
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->GetPointData()->CopyAllocate(input->GetPointData(), kept);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (representative[i] == i)
+    {
+      points->SetPoint(map[i], input->GetPoint(i));
+      output->GetPointData()->CopyData(input->GetPointData(), i, map[i]);
+    }
+  }
+  output->SetPoints(points);
+  output->SetVerts(RemapCells(input->GetVerts(), map));
+  output->SetLines(RemapCells(input->GetLines(), map));
+  output->SetPolys(RemapCells(input->GetPolys(), map));
+  output->SetStrips(RemapCells(input->GetStrips(), map));
+  output->GetCellData()->ShallowCopy(input->GetCellData());
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  return output;
+}
+
+} // namespace
+
+vtkPQMeshReader::vtkPQMeshReader()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkPQMeshReader::~vtkPQMeshReader()
+{
+  this->SetFileName(nullptr);
+}
+
+std::string vtkPQMeshReader::GetFormatForFileName(const std::string& fileName)
+{
+  std::string extension = std::filesystem::path(fileName).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* format : { "vtp", "vtk", "obj", "ply", "stl", "off" })
+  {
+    if (extension == std::string(".") + format)
+    {
+      return format;
+    }
+  }
+  return "";
+}
+
+int vtkPQMeshReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->SetErrorCode(vtkErrorCode::NoError);
+  this->NumberOfMergedPoints = 0;
+  this->Format.clear();
+  auto fail = [this](unsigned long code, const std::string& defect)
+  {
+    vtkErrorMacro(<< this->FileName << ": " << defect);
+    this->SetErrorCode(code);
+    return 0;
+  };
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro(<< "No file name was set.");
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return 0;
+  }
+  const std::string name = this->FileName;
+  std::error_code error;
+  if (!std::filesystem::exists(name, error))
+  {
+    return fail(vtkErrorCode::FileNotFoundError, "no such file");
+  }
+  if (std::filesystem::is_directory(name, error))
+  {
+    return fail(vtkErrorCode::CannotOpenFileError, "is a directory, not a file");
+  }
+  if (!std::ifstream(name, std::ios::binary))
+  {
+    return fail(vtkErrorCode::CannotOpenFileError, "cannot open the file (permissions?)");
+  }
+  if (std::filesystem::file_size(name, error) == 0)
+  {
+    return fail(vtkErrorCode::PrematureEndOfFileError, "the file is empty");
+  }
+  const std::string format = GetFormatForFileName(name);
+  if (format.empty())
+  {
+    return fail(vtkErrorCode::UnrecognizedFileTypeError,
+      "unknown file type '" + std::filesystem::path(name).extension().string() +
+        "' (pqmesh reads .vtp .vtk .obj .ply .stl .off)");
+  }
+
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (format == "vtp")
+  {
+    auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    if (!xml->CanReadFile(name.c_str()))
+    {
+      return fail(vtkErrorCode::FileFormatError, "not a VTK XML PolyData (.vtp) file");
+    }
+    xml->SetFileName(name.c_str());
+    reader = xml;
+  }
+  else if (format == "vtk")
+  {
+    auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
+    legacy->SetFileName(name.c_str());
+    if (!legacy->IsFilePolyData())
+    {
+      return fail(vtkErrorCode::FileFormatError,
+        "not a legacy VTK file of POLYDATA (pqmesh reads surface meshes)");
+    }
+    reader = legacy;
+  }
+  else if (format == "obj")
+  {
+    auto obj = vtkSmartPointer<vtkOBJReader>::New();
+    obj->SetFileName(name.c_str());
+    reader = obj;
+  }
+  else if (format == "ply")
+  {
+    if (!vtkPLYReader::CanReadFile(name.c_str()))
+    {
+      return fail(vtkErrorCode::FileFormatError, "not a PLY file (no valid PLY header)");
+    }
+    auto ply = vtkSmartPointer<vtkPLYReader>::New();
+    ply->SetFileName(name.c_str());
+    reader = ply;
+  }
+  else if (format == "stl")
+  {
+    auto stl = vtkSmartPointer<vtkSTLReader>::New();
+    stl->SetFileName(name.c_str());
+    reader = stl;
+  }
+  else
+  {
+    auto off = vtkSmartPointer<vtkPQOFFReader>::New();
+    off->SetFileName(name.c_str());
+    reader = off;
+  }
+
+  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
+  messages->Watch(reader);
+  reader->Update();
+  if (messages->GetNumberOfErrors() > 0 || reader->GetErrorCode() != vtkErrorCode::NoError)
+  {
+    std::string text =
+      messages->GetNumberOfErrors() == 0 ? "the file could not be read" : messages->GetErrorText();
+    // vtkPQOFFReader names the file itself.
+    if (text.compare(0, name.size() + 2, name + ": ") == 0)
+    {
+      text.erase(0, name.size() + 2);
+    }
+    const unsigned long code = reader->GetErrorCode() != vtkErrorCode::NoError
+                                 ? reader->GetErrorCode()
+                                 : static_cast<unsigned long>(vtkErrorCode::FileFormatError);
+    return fail(code, text);
+  }
+  vtkPolyData* read = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!read)
+  {
+    return fail(vtkErrorCode::FileFormatError, "the file holds no polygonal data");
+  }
+  vtkSmartPointer<vtkPolyData> result = read;
+  if (this->MergeCoincidentPoints && (format == "obj" || format == "stl"))
+  {
+    result = MergeExactlyCoincident(read, this->NumberOfMergedPoints);
+  }
+  output->ShallowCopy(result);
+  this->Format = format;
+  return 1;
+}
+
+void vtkPQMeshReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "MergeCoincidentPoints: " << this->MergeCoincidentPoints << "\n";
+  os << indent << "NumberOfMergedPoints: " << this->NumberOfMergedPoints << "\n";
+}

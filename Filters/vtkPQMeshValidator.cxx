@@ -1,0 +1,311 @@
+#include "vtkPQMeshValidator.h"
+
+#include "vtkPQCoreConversion.h"
+#include "vtkPQErrorCode.h"
+
+#include "TriangleMesh.h"
+#include "VertexNormals.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkTriangleFilter.h>
+
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkPQMeshValidator);
+
+struct vtkPQMeshValidator::Issues
+{
+  struct Entry
+  {
+    std::string Name;
+    bool IsError = false;
+    vtkIdType Count = 0;
+    std::string Message;
+  };
+  std::vector<Entry> Entries;
+  std::vector<std::string> Repairs;
+
+  void Add(const pqmesh::MeshIssue& issue)
+  {
+    Entries.push_back({ pqmesh::ToString(issue.Defect), issue.Level == pqmesh::Severity::Error,
+      static_cast<vtkIdType>(issue.Count), issue.Message });
+  }
+  void Warn(const char* name, vtkIdType count, const std::string& message)
+  {
+    Entries.push_back({ name, false, count, message });
+  }
+};
+
+namespace
+{
+
+void AddIntArray(vtkFieldData* fd, const char* name, const std::vector<int>& values)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    array->SetValue(static_cast<vtkIdType>(i), values[i]);
+  }
+  fd->AddArray(array);
+}
+
+std::string Count(vtkIdType n, const char* one, const char* many)
+{
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+} // namespace
+
+vtkPQMeshValidator::vtkPQMeshValidator()
+  : Found(new Issues)
+{
+}
+
+vtkPQMeshValidator::~vtkPQMeshValidator() = default;
+
+int vtkPQMeshValidator::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  *this->Found = Issues{};
+  this->SetErrorCode(vtkErrorCode::NoError);
+  auto reject = [this](const pqmesh::MeshIssue& issue)
+  {
+    this->Found->Add(issue);
+    vtkErrorMacro(<< pqmesh::ToString(issue.Defect) << ": " << issue.Message);
+    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    return 0;
+  };
+  this->UpdateProgress(0.0);
+
+  // Nothing may read a point through a cell before the ids are known to be valid.
+  const pqmesh::Points coordinates = pqmesh::convert::ToPoints(input->GetPoints());
+  const vtkIdType numPoints = coordinates.cols();
+  vtkIdType bigPolygons = 0;
+  vtkIdType smallPolygons = 0;
+  const pqmesh::CompressedRows polygons = pqmesh::convert::ToRows(input->GetPolys());
+  {
+    pqmesh::MeshIssue range = pqmesh::CheckIndexRange(numPoints, polygons);
+    for (vtkCellArray* other : { input->GetStrips(), input->GetLines(), input->GetVerts() })
+    {
+      if (range.Count == 0)
+      {
+        range = pqmesh::CheckIndexRange(numPoints, pqmesh::convert::ToRows(other));
+      }
+    }
+    if (range.Count > 0)
+    {
+      return reject(range);
+    }
+    for (std::size_t p = 0; p < polygons.NumRows(); ++p)
+    {
+      const std::size_t size = polygons.Row(static_cast<pqmesh::Index>(p)).size();
+      bigPolygons += size > 3 ? 1 : 0;
+      smallPolygons += size < 3 ? 1 : 0;
+    }
+  }
+  if (smallPolygons > 0)
+  {
+    pqmesh::MeshIssue issue;
+    issue.Defect = pqmesh::MeshDefect::DegenerateFace;
+    issue.Count = static_cast<std::size_t>(smallPolygons);
+    issue.Message =
+      Count(smallPolygons, "polygon has", "polygons have") + " fewer than three points";
+    return reject(issue);
+  }
+  const vtkIdType strips = input->GetNumberOfStrips();
+  const vtkIdType lines = input->GetNumberOfLines();
+  const vtkIdType verts = input->GetNumberOfVerts();
+
+  // Triangulate polygons and strips, drop lines and vertices. vtkTriangleFilter handles cell
+  // data too; it is skipped when the input is already triangles only.
+  vtkSmartPointer<vtkPolyData> surface = input;
+  if (bigPolygons > 0 || strips > 0 || lines > 0 || verts > 0)
+  {
+    const pqmesh::MeshIssue coordinatesIssue = pqmesh::CheckCoordinates(coordinates);
+    if (coordinatesIssue.Count > 0)
+    {
+      return reject(coordinatesIssue); // triangulating through NaN points is meaningless
+    }
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->ShallowCopy(input);
+    auto triangulate = vtkSmartPointer<vtkTriangleFilter>::New();
+    triangulate->SetInputData(copy);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    surface = triangulate->GetOutput();
+    if (bigPolygons > 0)
+    {
+      this->Found->Warn("polygons-triangulated", bigPolygons,
+        Count(bigPolygons, "polygon", "polygons") + " with more than three points triangulated");
+    }
+    if (strips > 0)
+    {
+      this->Found->Warn("strips-triangulated", strips,
+        Count(strips, "triangle strip", "triangle strips") + " triangulated");
+    }
+    if (lines > 0)
+    {
+      this->Found->Warn("lines-ignored", lines, Count(lines, "line", "lines") + " ignored");
+    }
+    if (verts > 0)
+    {
+      this->Found->Warn(
+        "vertices-ignored", verts, Count(verts, "vertex cell", "vertex cells") + " ignored");
+    }
+    for (const auto& entry : this->Found->Entries)
+    {
+      vtkWarningMacro(<< entry.Name << ": " << entry.Message);
+    }
+  }
+  this->UpdateProgress(0.2);
+  if (this->GetAbortExecute())
+  {
+    this->SetErrorCode(vtkPQErrorCode::CancelledError);
+    return 0;
+  }
+
+  pqmesh::MeshOptions options;
+  options.RepairOrientation = this->RepairOrientation;
+  options.OrientClosedOutward = this->OrientClosedOutward;
+  pqmesh::ValidationReport report;
+  std::unique_ptr<pqmesh::TriangleMesh> mesh;
+  try
+  {
+    mesh = std::make_unique<pqmesh::TriangleMesh>(
+      coordinates, pqmesh::convert::ToFaces(surface->GetPolys()), options, &report);
+  }
+  catch (const pqmesh::MeshDefectError& error)
+  {
+    for (const pqmesh::MeshIssue& issue : report.Issues)
+    {
+      this->Found->Add(issue);
+    }
+    vtkErrorMacro(<< error.what());
+    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    return 0;
+  }
+  for (const pqmesh::MeshIssue& issue : report.Issues)
+  {
+    this->Found->Add(issue);
+    vtkWarningMacro(<< pqmesh::ToString(issue.Defect) << ": " << issue.Message);
+  }
+  this->Found->Repairs = report.Repairs;
+  this->UpdateProgress(0.6);
+
+  output->SetPoints(pqmesh::convert::ToVTKPoints(mesh->GetPoints()));
+  output->SetPolys(pqmesh::convert::ToVTKCells(mesh->GetFaces()));
+  output->GetPointData()->PassData(surface->GetPointData());
+  output->GetCellData()->PassData(surface->GetCellData());
+  output->GetFieldData()->PassData(input->GetFieldData());
+
+  const pqmesh::Points normals = pqmesh::ComputeVertexNormals(
+    *mesh, this->NormalWeighting == AREA_WEIGHTED ? pqmesh::NormalWeighting::Area
+                                                  : pqmesh::NormalWeighting::Angle);
+  output->GetPointData()->SetNormals(pqmesh::convert::ToVTKArray(normals, "Normals"));
+
+  vtkFieldData* fd = output->GetFieldData();
+  int boundaryEdges = 0;
+  for (const auto& loop : mesh->BoundaryLoops())
+  {
+    boundaryEdges += static_cast<int>(loop.size());
+  }
+  std::vector<int> genus, loops, chi;
+  for (pqmesh::Index c = 0; c < mesh->NumComponents(); ++c)
+  {
+    genus.push_back(mesh->Component(c).Genus());
+    loops.push_back(mesh->Component(c).NumBoundaryLoops);
+    chi.push_back(mesh->Component(c).EulerCharacteristic);
+  }
+  // Edges and their mean length are those of the input's polygons (not of the triangulation
+  // made for validation), unless strips had to be triangulated.
+  const bool polygonEdges = strips == 0;
+  AddIntArray(fd, "NumberOfEdges",
+    { polygonEdges ? static_cast<int>(pqmesh::UniqueEdges(polygons).size()) : mesh->NumEdges() });
+  AddIntArray(fd, "NumberOfComponents", { mesh->NumComponents() });
+  AddIntArray(fd, "NumberOfBoundaryLoops", { static_cast<int>(mesh->BoundaryLoops().size()) });
+  AddIntArray(fd, "NumberOfBoundaryEdges", { boundaryEdges });
+  AddIntArray(fd, "EulerCharacteristic", { mesh->EulerCharacteristic() });
+  AddIntArray(fd, "ComponentGenus", genus);
+  AddIntArray(fd, "ComponentBoundaryLoops", loops);
+  AddIntArray(fd, "ComponentEulerCharacteristic", chi);
+  auto meanEdge = vtkSmartPointer<vtkDoubleArray>::New();
+  meanEdge->SetName("MeanEdgeLength");
+  meanEdge->InsertNextValue(
+    polygonEdges ? pqmesh::MeanEdgeLength(mesh->GetPoints(), polygons) : mesh->MeanEdgeLength());
+  fd->AddArray(meanEdge);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+int vtkPQMeshValidator::GetNumberOfIssues() const
+{
+  return static_cast<int>(this->Found->Entries.size());
+}
+
+std::string vtkPQMeshValidator::GetIssueName(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfIssues() ? this->Found->Entries[i].Name : "";
+}
+
+bool vtkPQMeshValidator::GetIssueIsError(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfIssues() && this->Found->Entries[i].IsError;
+}
+
+vtkIdType vtkPQMeshValidator::GetIssueCount(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfIssues() ? this->Found->Entries[i].Count : 0;
+}
+
+std::string vtkPQMeshValidator::GetIssueMessage(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfIssues() ? this->Found->Entries[i].Message : "";
+}
+
+int vtkPQMeshValidator::GetNumberOfRepairs() const
+{
+  return static_cast<int>(this->Found->Repairs.size());
+}
+
+std::string vtkPQMeshValidator::GetRepair(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfRepairs() ? this->Found->Repairs[i] : "";
+}
+
+bool vtkPQMeshValidator::HasErrors() const
+{
+  for (const auto& entry : this->Found->Entries)
+  {
+    if (entry.IsError)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+void vtkPQMeshValidator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RepairOrientation: " << this->RepairOrientation << "\n";
+  os << indent << "OrientClosedOutward: " << this->OrientClosedOutward << "\n";
+  os << indent << "NormalWeighting: "
+     << (this->NormalWeighting == AREA_WEIGHTED ? "AREA_WEIGHTED" : "ANGLE_WEIGHTED") << "\n";
+  os << indent << "Issues: " << this->GetNumberOfIssues() << "\n";
+}

@@ -1,0 +1,323 @@
+#include "vtkPQScene.h"
+
+#include "AtomicFile.h"
+#include "Error.h"
+
+#include <Eigen/Geometry>
+
+#include <vtkActor.h>
+#include <vtkAutoInit.h>
+#include <vtkCamera.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkDataArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+// The factories of the OpenGL render window and of text rendering, so that the scene works in
+// any program or Python session that loads this library.
+VTK_MODULE_INIT(vtkRenderingOpenGL2);
+VTK_MODULE_INIT(vtkRenderingFreeType);
+VTK_MODULE_INIT(vtkInteractionStyle);
+
+vtkStandardNewMacro(vtkPQScene);
+
+namespace
+{
+
+// A perceptually ordered map (viridis stops) for scalar colouring.
+vtkSmartPointer<vtkColorTransferFunction> MakeColorMap(double lo, double hi)
+{
+  static const double stops[][3] = { { 0.267, 0.005, 0.329 }, { 0.230, 0.322, 0.546 },
+    { 0.128, 0.567, 0.551 }, { 0.369, 0.789, 0.383 }, { 0.993, 0.906, 0.144 } };
+  auto map = vtkSmartPointer<vtkColorTransferFunction>::New();
+  if (!(hi > lo))
+  {
+    hi = lo + 1.0;
+  }
+  for (int i = 0; i < 5; ++i)
+  {
+    map->AddRGBPoint(lo + (hi - lo) * i / 4.0, stops[i][0], stops[i][1], stops[i][2]);
+  }
+  return map;
+}
+
+// Parallel projection (axonometric views, as in architectural drawings), fitted to the
+// projected bounding box of the view's props with a margin, for any viewport aspect ratio.
+void FitParallelCamera(vtkRenderer* renderer,
+  const std::vector<vtkSmartPointer<vtkPolyData>>& surfaces, int preset, double aspect)
+{
+  Eigen::Vector3d direction; // from the camera towards the scene
+  Eigen::Vector3d up;
+  switch (preset)
+  {
+    case vtkPQScene::CAMERA_TOP:
+      direction = { 0, 0, -1 };
+      up = { 0, 1, 0 };
+      break;
+    case vtkPQScene::CAMERA_FRONT:
+      direction = { 0, 1, 0 };
+      up = { 0, 0, 1 };
+      break;
+    default:
+      direction = Eigen::Vector3d(-1, 1.6, -1.1).normalized();
+      up = { 0, 0, 1 };
+      break;
+  }
+  up = (up - up.dot(direction) * direction).normalized();
+  const Eigen::Vector3d right = direction.cross(up);
+  // The extent of the surfaces' points themselves: a bounding box's corners would stick out.
+  Eigen::AlignedBox3d box;
+  for (const auto& surface : surfaces)
+  {
+    for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+    {
+      box.extend(Eigen::Vector3d(surface->GetPoint(i)));
+    }
+  }
+  if (box.isEmpty() || !box.sizes().allFinite())
+  {
+    box = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(1));
+  }
+  const Eigen::Vector3d center = box.center();
+  Eigen::AlignedBox2d projected(Eigen::Vector2d::Zero());
+  for (const auto& surface : surfaces)
+  {
+    for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+    {
+      const Eigen::Vector3d p(surface->GetPoint(i));
+      projected.extend(Eigen::Vector2d(right.dot(p - center), up.dot(p - center)));
+    }
+  }
+  const Eigen::Vector2d middle = projected.center();
+  const Eigen::Vector2d extent = projected.sizes().cwiseMax(1e-12);
+  const double diagonal = box.diagonal().norm();
+  const Eigen::Vector3d focal = center + middle.x() * right + middle.y() * up;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetFocalPoint(focal.data());
+  const Eigen::Vector3d position = focal - 2.0 * std::max(diagonal, 1e-12) * direction;
+  camera->SetPosition(position.data());
+  camera->SetViewUp(up.data());
+  camera->SetParallelScale(0.5 * 1.12 * std::max(extent.y(), extent.x() / aspect));
+  renderer->ResetCameraClippingRange();
+}
+
+} // namespace
+
+struct vtkPQScene::Internals
+{
+  struct View
+  {
+    vtkSmartPointer<vtkRenderer> Renderer;
+    vtkSmartPointer<vtkTextActor> Title;
+    std::vector<vtkSmartPointer<vtkPolyData>> Surfaces;
+    int Camera = CAMERA_ISOMETRIC;
+  };
+  vtkSmartPointer<vtkRenderWindow> Window;
+  std::vector<View> Views;
+};
+
+vtkPQScene::vtkPQScene()
+  : Scene(new Internals)
+{
+}
+
+vtkPQScene::~vtkPQScene() = default;
+
+int vtkPQScene::AddView(const char* title)
+{
+  Internals::View view;
+  view.Renderer = vtkSmartPointer<vtkRenderer>::New();
+  view.Title = vtkSmartPointer<vtkTextActor>::New();
+  view.Title->SetInput(title ? title : "");
+  view.Title->GetTextProperty()->SetFontSize(20);
+  view.Title->GetTextProperty()->SetFontFamilyToArial();
+  view.Title->SetPosition(12, 12);
+  view.Renderer->AddViewProp(view.Title);
+  this->Scene->Views.push_back(view);
+  this->Modified();
+  return static_cast<int>(this->Scene->Views.size()) - 1;
+}
+
+int vtkPQScene::GetNumberOfViews() const
+{
+  return static_cast<int>(this->Scene->Views.size());
+}
+
+void vtkPQScene::SetViewCamera(int view, int preset)
+{
+  if (view < 0 || view >= this->GetNumberOfViews())
+  {
+    vtkErrorMacro(<< "SetViewCamera: no view " << view);
+    return;
+  }
+  this->Scene->Views[view].Camera = preset;
+  this->Modified();
+}
+
+void vtkPQScene::AddSurface(vtkPolyData* surface, const char* colorArray, bool showEdges)
+{
+  if (!surface)
+  {
+    vtkErrorMacro(<< "AddSurface: no surface");
+    return;
+  }
+  if (this->Scene->Views.empty())
+  {
+    this->AddView("");
+  }
+  vtkRenderer* renderer = this->Scene->Views.back().Renderer;
+  this->Scene->Views.back().Surfaces.emplace_back(surface);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(surface);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  vtkDataArray* scalars = colorArray ? surface->GetPointData()->GetArray(colorArray) : nullptr;
+  if (scalars)
+  {
+    double range[2];
+    scalars->GetRange(range, scalars->GetNumberOfComponents() == 1 ? 0 : -1);
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray(colorArray);
+    mapper->SetColorModeToMapScalars();
+    mapper->SetLookupTable(MakeColorMap(range[0], range[1]));
+    mapper->SetScalarRange(range);
+    mapper->ScalarVisibilityOn();
+    auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+    bar->SetLookupTable(mapper->GetLookupTable());
+    bar->SetTitle(colorArray);
+    bar->SetNumberOfLabels(5);
+    bar->SetWidth(0.08);
+    bar->SetHeight(0.5);
+    bar->SetPosition(0.9, 0.25);
+    bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
+    bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
+    renderer->AddViewProp(bar);
+  }
+  else
+  {
+    mapper->ScalarVisibilityOff();
+    actor->GetProperty()->SetColor(0.92, 0.88, 0.80);
+  }
+  actor->GetProperty()->SetEdgeVisibility(showEdges);
+  actor->GetProperty()->SetEdgeColor(0.45, 0.43, 0.40);
+  actor->GetProperty()->SetLineWidth(1.0);
+  // VTK's headlight with some ambient light: every view direction is lit the same way.
+  actor->GetProperty()->SetAmbient(0.15);
+  actor->GetProperty()->SetDiffuse(0.85);
+  actor->GetProperty()->SetSpecular(0.1);
+  renderer->AddActor(actor);
+  this->Modified();
+}
+
+vtkRenderWindow* vtkPQScene::GetRenderWindow()
+{
+  if (!this->Scene->Window)
+  {
+    this->Scene->Window = vtkSmartPointer<vtkRenderWindow>::New();
+    this->Scene->Window->SetOffScreenRendering(1);
+    this->Scene->Window->SetMultiSamples(0);
+  }
+  vtkRenderWindow* window = this->Scene->Window;
+  window->SetSize(this->ImageSize[0], this->ImageSize[1]);
+  const int n = std::max(1, this->GetNumberOfViews());
+  const int columns = this->Columns > 0 ? std::min(this->Columns, n) : n;
+  const int rows = (n + columns - 1) / columns;
+  const bool dark = this->Background == DARK_BACKGROUND;
+  for (int i = 0; i < this->GetNumberOfViews(); ++i)
+  {
+    Internals::View& view = this->Scene->Views[i];
+    const int column = i % columns;
+    const int row = rows - 1 - i / columns; // first row on top
+    view.Renderer->SetViewport(static_cast<double>(column) / columns,
+      static_cast<double>(row) / rows, static_cast<double>(column + 1) / columns,
+      static_cast<double>(row + 1) / rows);
+    if (dark)
+    {
+      view.Renderer->SetBackground(0.12, 0.12, 0.14);
+      view.Title->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
+    }
+    else
+    {
+      view.Renderer->SetBackground(1.0, 1.0, 1.0);
+      view.Title->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+    }
+    const double width = this->ImageSize[0] / static_cast<double>(columns);
+    const double height = this->ImageSize[1] / static_cast<double>(rows);
+    FitParallelCamera(view.Renderer, view.Surfaces, view.Camera, width / height);
+    if (!window->HasRenderer(view.Renderer))
+    {
+      window->AddRenderer(view.Renderer);
+    }
+  }
+  return window;
+}
+
+int vtkPQScene::WritePNG(const char* fileName)
+{
+  if (!fileName || !*fileName)
+  {
+    vtkErrorMacro(<< "WritePNG: no file name");
+    return 0;
+  }
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    vtkErrorMacro(<< fileName << ": cannot render: no X display (VTK renders through X; run "
+                  << "under xvfb-run -a -s \"-screen 0 1280x1024x24\")");
+    return 0;
+  }
+  try
+  {
+    pqmesh::AtomicFile file(fileName);
+    vtkRenderWindow* window = this->GetRenderWindow();
+    window->Render();
+    auto capture = vtkSmartPointer<vtkWindowToImageFilter>::New();
+    capture->SetInput(window);
+    capture->SetInputBufferTypeToRGB();
+    capture->ReadFrontBufferOff();
+    capture->Update();
+    auto png = vtkSmartPointer<vtkPNGWriter>::New();
+    png->SetInputConnection(capture->GetOutputPort());
+    png->SetFileName(file.TemporaryPath().c_str());
+    png->Write();
+    if (png->GetErrorCode() != 0)
+    {
+      vtkErrorMacro(<< fileName << ": cannot write the image");
+      return 0;
+    }
+    file.Commit();
+  }
+  catch (const pqmesh::FileError& error)
+  {
+    vtkErrorMacro(<< error.what());
+    return 0;
+  }
+  return 1;
+}
+
+void vtkPQScene::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
+  os << indent << "Background: " << (this->Background == DARK_BACKGROUND ? "dark" : "white")
+     << "\n";
+  os << indent << "Columns: " << this->Columns << "\n";
+  os << indent << "Views: " << this->GetNumberOfViews() << "\n";
+}

@@ -1,0 +1,113 @@
+/**
+ * @class   vtkPQScene
+ * @brief   an offscreen scene of one or more views, written to PNG
+ *
+ * Pictures of pqmesh results for reports and regression tests: one image of fixed size holding
+ * one view or several side by side (comparisons), each with its own title, camera preset and
+ * surfaces. Rendering is offscreen, with multisampling off so that images are reproducible.
+ *
+ * @code
+ * vtkNew<vtkPQScene> scene;
+ * scene->AddView("isometric");
+ * scene->AddSurface(surface, nullptr, true);
+ * scene->AddView("top");
+ * scene->SetViewCamera(1, vtkPQScene::CAMERA_TOP);
+ * scene->AddSurface(surface, nullptr, true);
+ * scene->WritePNG("overview.png");
+ * @endcode
+ *
+ * Debian's VTK renders through X only: without a display (run under
+ * `xvfb-run -a -s "-screen 0 1280x1024x24"`) WritePNG() reports an error instead of rendering.
+ */
+#ifndef vtkPQScene_h
+#define vtkPQScene_h
+
+#include "PQMeshRenderingModule.h" // For export macro
+#include "vtkObject.h"
+
+#include <memory> // For std::unique_ptr
+
+class vtkPolyData;
+class vtkRenderWindow;
+class vtkRenderer;
+
+class PQMESHRENDERING_EXPORT vtkPQScene : public vtkObject
+{
+public:
+  static vtkPQScene* New();
+  vtkTypeMacro(vtkPQScene, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Size of the whole image in pixels. Default: 1200 x 900.
+  vtkSetVector2Macro(ImageSize, int);
+  vtkGetVector2Macro(ImageSize, int);
+  ///@}
+
+  enum BackgroundColors
+  {
+    WHITE_BACKGROUND = 0,
+    DARK_BACKGROUND = 1,
+  };
+
+  ///@{
+  /// Background of every view. Default: WHITE_BACKGROUND.
+  vtkSetClampMacro(Background, int, WHITE_BACKGROUND, DARK_BACKGROUND);
+  vtkGetMacro(Background, int);
+  void SetBackgroundToWhite() { this->SetBackground(WHITE_BACKGROUND); }
+  void SetBackgroundToDark() { this->SetBackground(DARK_BACKGROUND); }
+  ///@}
+
+  ///@{
+  /// Views per row; more views continue on the next row. Default: 0 (all views in one row).
+  vtkSetClampMacro(Columns, int, 0, 64);
+  vtkGetMacro(Columns, int);
+  ///@}
+
+  /// Cameras use parallel projection (axonometric views) and fit the view's surfaces.
+  enum CameraPresets
+  {
+    /// From above at an angle (from +x −y +z), z up. The default.
+    CAMERA_ISOMETRIC = 0,
+    /// Straight down the −z axis, y up.
+    CAMERA_TOP = 1,
+    /// Along +y (from −y), z up.
+    CAMERA_FRONT = 2,
+  };
+
+  /// Starts a new view with a title (may be empty) and returns its index.
+  int AddView(const char* title);
+  int GetNumberOfViews() const;
+
+  /// Camera preset of a view. Default: CAMERA_ISOMETRIC. The camera fits the view's surfaces.
+  void SetViewCamera(int view, int preset);
+
+  /// Adds a surface to the last view: shaded, coloured by the point array `colorArray` (with a
+  /// scalar bar) or in a plain colour when it is null or missing, with the mesh edges drawn
+  /// when `showEdges` is true. The surface is kept by reference. Starts a view if there is none.
+  void AddSurface(vtkPolyData* surface, const char* colorArray, bool showEdges);
+
+  /// The render window holding the scene, laid out at ImageSize (for regression tests).
+  vtkRenderWindow* GetRenderWindow();
+
+  /// Renders and writes a PNG atomically (no partial file on failure). 1 on success; on failure
+  /// 0 with an error naming the file.
+  int WritePNG(const char* fileName);
+
+protected:
+  vtkPQScene();
+  ~vtkPQScene() override;
+
+  int ImageSize[2] = { 1200, 900 };
+  int Background = WHITE_BACKGROUND;
+  int Columns = 0;
+
+private:
+  vtkPQScene(const vtkPQScene&) = delete;
+  void operator=(const vtkPQScene&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Scene;
+};
+
+#endif

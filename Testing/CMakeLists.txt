@@ -1,0 +1,41 @@
+# The test suite: GoogleTest programs registered with CTest, one per module folder, plus
+# command-line, Python, install and contract tests.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+if (EXISTS "${PQMESH_SHARED_DIR}/data/SOURCES.md")
+  set(PQMESH_HAVE_SHARED ON)
+else ()
+  set(PQMESH_HAVE_SHARED OFF)
+  message(WARNING "No shared data at PQMESH_SHARED_DIR='${PQMESH_SHARED_DIR}': the tests on "
+    "../shared/data and the contract check are not registered")
+endif ()
+
+# pqmesh_add_gtest(<name> SOURCES ... LIBRARIES ... [LABELS ...]): a GoogleTest program whose
+# tests are registered one by one with CTest.
+function (pqmesh_add_gtest name)
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${arg_LIBRARIES})
+  target_compile_options(${name} PRIVATE ${PQMESH_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    PQMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PQMESH_SHARED_DIR="${PQMESH_SHARED_DIR}"
+    PQMESH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${arg_LABELS}")
+endfunction ()
+
+add_subdirectory(Support)
+add_subdirectory(Core)
+if (PQMESH_USE_VTK)
+  add_subdirectory(Filters)
+  add_subdirectory(Rendering)
+  add_subdirectory(Apps)
+  if (PQMESH_WRAP_PYTHON AND NOT PQMESH_SANITIZE)
+    add_subdirectory(Python)
+  endif ()
+  add_subdirectory(Install)
+endif ()
+if (PQMESH_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif ()

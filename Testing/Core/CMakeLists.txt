@@ -1,0 +1,12 @@
+pqmesh_add_gtest(PQMeshCoreTests
+  SOURCES
+    TestAnalyticSurfaces.cxx
+    TestAtomicFile.cxx
+    TestDefaultSurface.cxx
+    TestMeshValidation.cxx
+    TestOffReader.cxx
+    TestPointIndex.cxx
+    TestTriangleMesh.cxx
+    TestVertexNormals.cxx
+  LIBRARIES PQMeshTestSupport
+  LABELS core)

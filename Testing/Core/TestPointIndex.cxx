@@ -1,0 +1,105 @@
+// The k-d tree against brute force.
+#include "PointIndex.h"
+#include "Random.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace pqmesh
+{
+namespace
+{
+
+Points RandomPoints(int n, std::uint64_t seed)
+{
+  Random random(seed);
+  Points points(3, n);
+  for (int i = 0; i < n; ++i)
+  {
+    points.col(i) =
+      Eigen::Vector3d(random.Uniform(-1, 1), random.Uniform(-1, 1), random.Uniform(-0.2, 0.2));
+  }
+  return points;
+}
+
+std::vector<Neighbor> BruteForce(const Points& points, const Eigen::Vector3d& q)
+{
+  std::vector<Neighbor> all;
+  for (Index i = 0; i < points.cols(); ++i)
+  {
+    all.push_back({ i, (points.col(i) - q).norm() });
+  }
+  std::sort(all.begin(), all.end(),
+    [](const Neighbor& a, const Neighbor& b)
+    { return a.Distance < b.Distance || (a.Distance == b.Distance && a.Id < b.Id); });
+  return all;
+}
+
+TEST(PointIndex, RadiusAndNearestMatchBruteForce)
+{
+  const Points points = RandomPoints(3000, 5);
+  const PointIndex index(points);
+  EXPECT_EQ(index.NumPoints(), 3000);
+  Random random(6);
+  for (int query = 0; query < 60; ++query)
+  {
+    const Eigen::Vector3d q(
+      random.Uniform(-1.2, 1.2), random.Uniform(-1.2, 1.2), random.Uniform(-0.3, 0.3));
+    const std::vector<Neighbor> all = BruteForce(points, q);
+    const double radius = random.Uniform(0.0, 0.3);
+    const std::vector<Neighbor> found = index.WithinRadius(q, radius);
+    std::vector<Neighbor> expected;
+    for (const Neighbor& n : all)
+    {
+      if (n.Distance <= radius)
+      {
+        expected.push_back(n);
+      }
+    }
+    ASSERT_EQ(found.size(), expected.size());
+    for (std::size_t i = 0; i < found.size(); ++i)
+    {
+      EXPECT_EQ(found[i].Id, expected[i].Id);
+      EXPECT_NEAR(found[i].Distance, expected[i].Distance, 1e-12);
+    }
+    const std::vector<Neighbor> nearest = index.Nearest(q, 7);
+    ASSERT_EQ(nearest.size(), 7u);
+    for (std::size_t i = 0; i < nearest.size(); ++i)
+    {
+      EXPECT_NEAR(nearest[i].Distance, all[i].Distance, 1e-12);
+    }
+    EXPECT_EQ(index.Nearest(q).Id, all[0].Id);
+  }
+}
+
+TEST(PointIndex, TiesAreOrderedByIndex)
+{
+  Points points(3, 4);
+  points.col(0) = Eigen::Vector3d(1, 0, 0);
+  points.col(1) = Eigen::Vector3d(0, 0, 0);
+  points.col(2) = Eigen::Vector3d(1, 0, 0);
+  points.col(3) = Eigen::Vector3d(-1, 0, 0);
+  const PointIndex index(points);
+  const std::vector<Neighbor> found = index.WithinRadius(Eigen::Vector3d::Zero(), 1.0);
+  ASSERT_EQ(found.size(), 4u);
+  EXPECT_EQ(found[0].Id, 1);
+  EXPECT_EQ(found[1].Id, 0);
+  EXPECT_EQ(found[2].Id, 2);
+  EXPECT_EQ(found[3].Id, 3);
+  EXPECT_EQ(index.WithinRadius(Eigen::Vector3d(1, 0, 0), 0.0).size(), 2u);
+}
+
+TEST(PointIndex, EmptyAndSmall)
+{
+  const PointIndex empty{ Points(3, 0) };
+  EXPECT_TRUE(empty.WithinRadius(Eigen::Vector3d::Zero(), 10).empty());
+  EXPECT_TRUE(empty.Nearest(Eigen::Vector3d::Zero(), 3).empty());
+  EXPECT_EQ(empty.Nearest(Eigen::Vector3d::Zero()).Id, kInvalidIndex);
+  const PointIndex two{ RandomPoints(2, 1) };
+  EXPECT_EQ(two.Nearest(Eigen::Vector3d::Zero(), 5).size(), 2u);
+  EXPECT_TRUE(two.WithinRadius(Eigen::Vector3d::Zero(), -1).empty());
+}
+
+} // namespace
+} // namespace pqmesh

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# pqmesh's set-up, build and test driver for a fresh Debian 12 machine (run as root).
+#
+#   ./build.sh run    install what is missing, build (release), run `pqmesh run` on the
+#                     embedded default surface into ./pqmesh-out (surface, pictures, summary)
+#   ./build.sh test   install what is missing, build (release), run the whole test suite under
+#                     xvfb-run, then build Filters/Core alone (VTK off) and run its tests
+#   ./build.sh asan   the same suite built with AddressSanitizer + UBSan (preset "asan")
+#
+# Idempotent: a second run installs nothing and rebuilds only what changed. The Debian packages
+# are listed in debian-packages.txt, the only place they are named.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+XVFB=(xvfb-run -a -s "-screen 0 1280x1024x24")
+
+install_packages() {
+  local missing=()
+  while read -r package; do
+    package="${package%%#*}"
+    package="${package//[[:space:]]/}"
+    [ -z "$package" ] && continue
+    if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "ok installed"; then
+      missing+=("$package")
+    fi
+  done < debian-packages.txt
+  if [ ${#missing[@]} -eq 0 ]; then
+    return
+  fi
+  echo "build.sh: installing ${missing[*]}"
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    sudo=(sudo)
+  fi
+  "${sudo[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+build() { # preset
+  if [ ! -f "build/$1/CMakeCache.txt" ]; then
+    cmake --preset "$1"
+  fi
+  cmake --build --preset "$1"
+}
+
+case "${1:-}" in
+  run)
+    install_packages
+    build release
+    "${XVFB[@]}" build/release/bin/pqmesh run -o pqmesh-out
+    ;;
+  test)
+    install_packages
+    build release
+    "${XVFB[@]}" ctest --preset release
+    build core
+    ctest --preset core
+    ;;
+  asan)
+    install_packages
+    build asan
+    "${XVFB[@]}" ctest --preset asan
+    ;;
+  *)
+    echo "usage: ./build.sh run|test|asan" >&2
+    exit 2
+    ;;
+esac
