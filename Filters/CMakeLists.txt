@@ -4,8 +4,7 @@ set(classes
   vtkPQMeshReader
   vtkPQMeshValidator
   vtkPQMeshWriter
-  vtkPQMessageCollector
-  vtkPQOFFReader)
+  vtkPQMessageCollector)
 vtk_module_add_module(PQMesh::Filters
   CLASSES ${classes}
   SOURCES vtkPQErrorCode.cxx vtkPQCoreConversion.cxx

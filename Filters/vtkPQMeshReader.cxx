@@ -3,7 +3,9 @@
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 #include "vtkPQMessageCollector.h"
-#include "vtkPQOFFReader.h"
+
+#include "OffReader.h"
+#include "PlyReader.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -13,7 +15,6 @@
 #include <vtkInformationVector.h>
 #include <vtkOBJReader.h>
 #include <vtkObjectFactory.h>
-#include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -23,6 +24,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -140,6 +142,35 @@ vtkSmartPointer<vtkPolyData> MergeExactlyCoincident(vtkPolyData* input, vtkIdTyp
   return output;
 }
 
+// vtkSTLReader reads a truncated binary STL as far as it goes without complaint. A binary STL
+// is an 80-byte header, a triangle count N and 50 bytes per triangle: check the size. Files that
+// start with "solid" and do not have that size are ASCII STL.
+std::string CheckBinaryStlSize(const std::string& name)
+{
+  std::ifstream in(name, std::ios::binary);
+  char header[84] = {};
+  in.read(header, sizeof(header));
+  const std::uintmax_t size = std::filesystem::file_size(name);
+  const bool solid = std::string(header, 5) == "solid";
+  if (in.gcount() < 84)
+  {
+    return solid ? "" : "too short for a binary STL file (" + std::to_string(size) + " bytes)";
+  }
+  std::uint32_t count = 0;
+  for (int i = 3; i >= 0; --i)
+  {
+    count = (count << 8) | static_cast<unsigned char>(header[80 + i]); // little endian
+  }
+  const std::uintmax_t expected = 84 + 50 * static_cast<std::uintmax_t>(count);
+  if (size == expected || (solid && size != expected))
+  {
+    return "";
+  }
+  return "binary STL file of the wrong size: its header announces " + std::to_string(count) +
+    " triangles (" + std::to_string(expected) + " bytes), the file has " + std::to_string(size) +
+    " bytes" + (size < expected ? " (truncated?)" : "");
+}
+
 } // namespace
 
 vtkPQMeshReader::vtkPQMeshReader()
@@ -212,7 +243,39 @@ int vtkPQMeshReader::RequestData(
         "' (pqmesh reads .vtp .vtk .obj .ply .stl .off)");
   }
 
+  // OFF (VTK 9.1 has no reader) and PLY (vtkPLYReader crashes on truncated binary files) are
+  // read by pqmesh's own readers, which check everything.
+  if (format == "off" || format == "ply")
+  {
+    try
+    {
+      const pqmesh::PolygonMesh mesh =
+        format == "off" ? pqmesh::ReadOff(name) : pqmesh::ReadPly(name);
+      auto read = vtkSmartPointer<vtkPolyData>::New();
+      read->SetPoints(pqmesh::convert::ToVTKPoints(mesh.Coordinates));
+      read->SetPolys(pqmesh::convert::ToVTKCells(mesh.Polygons));
+      output->ShallowCopy(read);
+    }
+    catch (const pqmesh::MeshDefectError& error)
+    {
+      return fail(vtkPQErrorCode::BadInputError, error.what());
+    }
+    catch (const pqmesh::FileError& error)
+    {
+      vtkErrorMacro(<< error.what()); // names the file
+      this->SetErrorCode(vtkErrorCode::FileFormatError);
+      return 0;
+    }
+    catch (const std::bad_alloc&)
+    {
+      return fail(vtkErrorCode::UnknownError, "not enough memory to read the file");
+    }
+    this->Format = format;
+    return 1;
+  }
+
   vtkSmartPointer<vtkAlgorithm> reader;
+  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
   if (format == "vtp")
   {
     auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
@@ -227,6 +290,7 @@ int vtkPQMeshReader::RequestData(
   {
     auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
     legacy->SetFileName(name.c_str());
+    messages->Watch(legacy); // IsFilePolyData reports garbage headers as errors
     if (!legacy->IsFilePolyData())
     {
       return fail(vtkErrorCode::FileFormatError,
@@ -240,41 +304,23 @@ int vtkPQMeshReader::RequestData(
     obj->SetFileName(name.c_str());
     reader = obj;
   }
-  else if (format == "ply")
+  else // stl
   {
-    if (!vtkPLYReader::CanReadFile(name.c_str()))
+    const std::string defect = CheckBinaryStlSize(name);
+    if (!defect.empty())
     {
-      return fail(vtkErrorCode::FileFormatError, "not a PLY file (no valid PLY header)");
+      return fail(vtkErrorCode::PrematureEndOfFileError, defect);
     }
-    auto ply = vtkSmartPointer<vtkPLYReader>::New();
-    ply->SetFileName(name.c_str());
-    reader = ply;
-  }
-  else if (format == "stl")
-  {
     auto stl = vtkSmartPointer<vtkSTLReader>::New();
     stl->SetFileName(name.c_str());
     reader = stl;
   }
-  else
-  {
-    auto off = vtkSmartPointer<vtkPQOFFReader>::New();
-    off->SetFileName(name.c_str());
-    reader = off;
-  }
-
-  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
   messages->Watch(reader);
   reader->Update();
   if (messages->GetNumberOfErrors() > 0 || reader->GetErrorCode() != vtkErrorCode::NoError)
   {
     std::string text =
       messages->GetNumberOfErrors() == 0 ? "the file could not be read" : messages->GetErrorText();
-    // vtkPQOFFReader names the file itself.
-    if (text.compare(0, name.size() + 2, name + ": ") == 0)
-    {
-      text.erase(0, name.size() + 2);
-    }
     const unsigned long code = reader->GetErrorCode() != vtkErrorCode::NoError
                                  ? reader->GetErrorCode()
                                  : static_cast<unsigned long>(vtkErrorCode::FileFormatError);

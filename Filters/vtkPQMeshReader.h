@@ -2,8 +2,10 @@
  * @class   vtkPQMeshReader
  * @brief   reads a surface mesh from any format pqmesh supports, chosen by extension
  *
- * Reads .vtp (VTK XML), .vtk (legacy VTK polydata), .obj, .ply, .stl and .off (by
- * vtkPQOFFReader). The extension is matched without regard to case.
+ * Reads .vtp (VTK XML), .vtk (legacy VTK polydata), .obj and .stl through VTK's readers, and
+ * .off and .ply through pqmesh's own (pqmesh::ReadOff, pqmesh::ReadPly: VTK 9.1 has no OFF reader
+ * and its PLY reader crashes on truncated binary files). From PLY and OFF only the points and
+ * faces are read (no colours or normals). The extension is matched without regard to case.
  *
  * OBJ and STL store corners rather than shared vertices: vtkOBJReader gives every corner with
  * its own normal or texture index a point of its own, and STL has no vertex table at all. With

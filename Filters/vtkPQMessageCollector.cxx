@@ -12,12 +12,19 @@ void vtkPQMessageCollector::Watch(vtkObject* object)
   {
     return;
   }
-  object->AddObserver(vtkCommand::ErrorEvent, this);
-  object->AddObserver(vtkCommand::WarningEvent, this);
+  auto observe = [this](vtkObject* watched) {
+    for (unsigned long event : { vtkCommand::ErrorEvent, vtkCommand::WarningEvent })
+    {
+      if (!watched->HasObserver(event, this)) // watching twice would collect twice
+      {
+        watched->AddObserver(event, this);
+      }
+    }
+  };
+  observe(object);
   if (auto* algorithm = vtkAlgorithm::SafeDownCast(object))
   {
-    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this);
-    algorithm->GetExecutive()->AddObserver(vtkCommand::WarningEvent, this);
+    observe(algorithm->GetExecutive());
   }
 }
 

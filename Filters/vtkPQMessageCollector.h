@@ -32,6 +32,7 @@ public:
   vtkTypeMacro(vtkPQMessageCollector, vtkCommand);
 
   /// Observes the errors and warnings of `object` and, for an algorithm, of its executive.
+  /// Watching an object again changes nothing.
   void Watch(vtkObject* object);
 
   int GetNumberOfErrors() const { return static_cast<int>(this->Errors.size()); }

@@ -26,10 +26,11 @@ AtomicFile::AtomicFile(std::string target)
   {
     throw FileError(Target, "cannot write: it is a folder");
   }
-  // Unique per process and per call, so concurrent writers never share a temporary file.
+  // Unique per process and per call, so concurrent writers never share a temporary file. It ends
+  // in the target's extension: some writers (vtkPLYWriter) append theirs otherwise.
   static std::atomic<unsigned> counter{ 0 };
   Temporary = (folder / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) +
-                          "-" + std::to_string(counter++)))
+                          "-" + std::to_string(counter++) + path.extension().string()))
                 .string();
 }
 

@@ -5,8 +5,10 @@ set(headers
   MeshValidation.h
   OffReader.h
   PointIndex.h
+  PlyReader.h
   PolygonMesh.h
   Progress.h
+  TokenStream.h
   TriangleMesh.h
   Types.h
   VertexNormals.h)
@@ -15,6 +17,7 @@ set(sources
   MeshValidation.cxx
   OffReader.cxx
   PointIndex.cxx
+  PlyReader.cxx
   PolygonMesh.cxx
   TriangleMesh.cxx
   VertexNormals.cxx)

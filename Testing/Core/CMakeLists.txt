@@ -5,6 +5,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestDefaultSurface.cxx
     TestMeshValidation.cxx
     TestOffReader.cxx
+    TestPlyReader.cxx
     TestPointIndex.cxx
     TestTriangleMesh.cxx
     TestVertexNormals.cxx

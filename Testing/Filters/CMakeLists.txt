@@ -1,1 +1,13 @@
-
+set(sources
+  TestMeshReaderWriter.cxx
+  TestMeshValidator.cxx
+  TestSources.cxx)
+if (PQMESH_HAVE_SHARED)
+  list(APPEND sources TestSharedData.cxx)
+endif ()
+pqmesh_add_gtest(PQMeshFiltersTests
+  SOURCES ${sources}
+  LIBRARIES PQMeshTestSupportVTK PQMesh::Filters
+    VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources
+    VTK::IOGeometry VTK::IOPLY VTK::IOXML VTK::IOLegacy
+  LABELS filters)

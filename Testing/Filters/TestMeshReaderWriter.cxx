@@ -1,0 +1,244 @@
+// vtkPQMeshReader and vtkPQMeshWriter: every format both ways, point merging for OBJ and STL,
+// and a clear error, never a crash, for missing, empty, garbage and truncated files.
+#include "BadMeshes.h"
+#include "FilterTestSupport.h"
+
+#include "vtkPQDefaultSurfaceSource.h"
+#include "vtkPQErrorCode.h"
+#include "vtkPQMeshWriter.h"
+
+#include <vtkErrorCode.h>
+#include <vtkFieldData.h>
+#include <vtkPLYWriter.h>
+#include <vtkPointData.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkSTLWriter.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+namespace pqmesh
+{
+namespace
+{
+
+namespace fs = std::filesystem;
+using testing::ReadAndValidate;
+
+vtkSmartPointer<vtkPolyData> CoarseRoof()
+{
+  vtkNew<vtkPQDefaultSurfaceSource> source;
+  source->SetEdgeLength(1.0);
+  vtkNew<vtkPQMeshValidator> validator;
+  validator->SetInputConnection(source->GetOutputPort());
+  validator->Update();
+  return validator->GetOutput();
+}
+
+bool Write(vtkPolyData* mesh, const std::string& path, std::string* error = nullptr)
+{
+  vtkNew<vtkPQMeshWriter> writer;
+  vtkNew<vtkPQMessageCollector> messages;
+  messages->Watch(writer);
+  writer->SetInputData(mesh);
+  writer->SetFileName(path.c_str());
+  const int ok = writer->Write();
+  if (error)
+  {
+    *error = messages->GetErrorText();
+  }
+  return ok == 1;
+}
+
+std::size_t FilesIn(const std::string& folder)
+{
+  return static_cast<std::size_t>(
+    std::distance(fs::directory_iterator(folder), fs::directory_iterator()));
+}
+
+TEST(MeshReaderWriter, RoundTripsEveryFormat)
+{
+  const testing::TemporaryFolder folder;
+  const vtkSmartPointer<vtkPolyData> roof = CoarseRoof();
+  ASSERT_GT(roof->GetNumberOfPolys(), 1000);
+  for (const char* extension : { "vtp", "vtk", "obj", "ply", "OBJ" })
+  {
+    SCOPED_TRACE(extension);
+    const std::string path = folder.File(std::string("roof.") + extension);
+    ASSERT_TRUE(Write(roof, path));
+    const testing::Outcome back = ReadAndValidate(path);
+    ASSERT_TRUE(back.Valid) << back.Error;
+    EXPECT_EQ(back.Surface->GetNumberOfPoints(), roof->GetNumberOfPoints());
+    EXPECT_EQ(back.Surface->GetNumberOfPolys(), roof->GetNumberOfPolys());
+    double worst = 0;
+    for (vtkIdType i = 0; i < roof->GetNumberOfPoints(); ++i)
+    {
+      worst = std::max(worst,
+        (Eigen::Vector3d(roof->GetPoint(i)) - Eigen::Vector3d(back.Surface->GetPoint(i))).norm());
+    }
+    EXPECT_LT(worst, 1e-5) << "coordinates survive (PLY stores floats)";
+  }
+  // VTP keeps every array, including field data.
+  const testing::Outcome vtp = ReadAndValidate(folder.File("roof.vtp"));
+  EXPECT_NE(vtp.Mesh->GetPointData()->GetArray("Normals"), nullptr);
+  EXPECT_NE(vtp.Mesh->GetFieldData()->GetArray("EulerCharacteristic"), nullptr);
+  EXPECT_EQ(FilesIn(folder.Path()), 5u) << "no temporary files left behind";
+}
+
+TEST(MeshReaderWriter, MergesTheCornersOfObjFiles)
+{
+  // A tetrahedron written the way spot.obj is: every corner with the face's own normal index.
+  const testing::TemporaryFolder folder;
+  const std::string path = folder.File("tetra.obj");
+  testing::WriteBytes(path,
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+    "vn 0 0 -1\nvn 0 -1 0\nvn -1 0 0\nvn 1 1 1\n"
+    "f 1//1 3//1 2//1\nf 1//2 2//2 4//2\nf 1//3 4//3 3//3\nf 2//4 3//4 4//4\n");
+  const testing::Outcome merged = ReadAndValidate(path);
+  ASSERT_TRUE(merged.Valid) << merged.Error;
+  EXPECT_EQ(merged.Surface->GetNumberOfPoints(), 4);
+  vtkNew<vtkPQMeshReader> raw;
+  raw->SetFileName(path.c_str());
+  raw->MergeCoincidentPointsOff();
+  raw->Update();
+  EXPECT_EQ(raw->GetOutput()->GetNumberOfPoints(), 12) << "vtkOBJReader splits every corner";
+  vtkNew<vtkPQMeshReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  EXPECT_EQ(reader->GetNumberOfMergedPoints(), 8);
+  EXPECT_STREQ(reader->GetFormat(), "obj");
+  const int closed = static_cast<int>(
+    merged.Surface->GetFieldData()->GetArray("NumberOfBoundaryLoops")->GetTuple1(0));
+  EXPECT_EQ(closed, 0);
+}
+
+TEST(MeshReaderWriter, ClearErrorsForFilesThatCannotBeRead)
+{
+  const testing::TemporaryFolder folder;
+  const testing::Outcome missing = ReadAndValidate(folder.File("missing.vtp"));
+  EXPECT_FALSE(missing.Read);
+  EXPECT_EQ(missing.Code, vtkErrorCode::FileNotFoundError);
+  EXPECT_NE(missing.Error.find("missing.vtp: no such file"), std::string::npos) << missing.Error;
+
+  const testing::Outcome directory = ReadAndValidate(folder.Path());
+  EXPECT_FALSE(directory.Read);
+  EXPECT_NE(directory.Error.find("is a directory"), std::string::npos) << directory.Error;
+
+  testing::WriteBytes(folder.File("mesh.xyz"), "1 2 3\n");
+  const testing::Outcome unknown = ReadAndValidate(folder.File("mesh.xyz"));
+  EXPECT_EQ(unknown.Code, vtkErrorCode::UnrecognizedFileTypeError);
+  EXPECT_NE(unknown.Error.find("unknown file type '.xyz'"), std::string::npos) << unknown.Error;
+}
+
+// Empty files, garbage and truncated files of every format: an error naming the file, never a
+// crash and never a mesh accepted as valid.
+TEST(MeshReaderWriter, EmptyGarbageAndTruncatedFiles)
+{
+  const testing::TemporaryFolder folder;
+  std::vector<std::string> files;
+  std::mt19937_64 bytes(7);
+  for (const char* extension : { "vtp", "vtk", "obj", "ply", "stl", "off" })
+  {
+    const std::string empty = folder.File(std::string("empty.") + extension);
+    testing::WriteBytes(empty, "");
+    const testing::Outcome outcome = ReadAndValidate(empty);
+    EXPECT_FALSE(outcome.Read) << empty;
+    EXPECT_NE(outcome.Error.find("the file is empty"), std::string::npos) << outcome.Error;
+
+    std::string garbage(4096, '\0');
+    for (char& c : garbage)
+    {
+      c = static_cast<char>(bytes() & 0xff);
+    }
+    const std::string path = folder.File(std::string("garbage.") + extension);
+    testing::WriteBytes(path, garbage);
+    files.push_back(path);
+  }
+
+  // Truncated binary files: a valid file cut in the middle.
+  const vtkSmartPointer<vtkPolyData> roof = CoarseRoof();
+  auto truncate = [&](const std::string& path) {
+    const std::string full = testing::ReadBytes(path);
+    ASSERT_GT(full.size(), 1000u);
+    const std::string cut = path.substr(0, path.size() - 4) + "-truncated" + path.substr(path.size() - 4);
+    testing::WriteBytes(cut, full.substr(0, full.size() / 2));
+    files.push_back(cut);
+  };
+  {
+    vtkNew<vtkSTLWriter> stl;
+    stl->SetInputData(roof);
+    stl->SetFileTypeToBinary();
+    stl->SetFileName(folder.File("roof.stl").c_str());
+    stl->Write();
+    truncate(folder.File("roof.stl"));
+    stl->SetFileTypeToASCII();
+    stl->SetFileName(folder.File("ascii.stl").c_str());
+    stl->Write();
+    truncate(folder.File("ascii.stl"));
+  }
+  {
+    vtkNew<vtkPLYWriter> ply;
+    ply->SetInputData(roof);
+    ply->SetFileTypeToBinary();
+    ply->SetFileName(folder.File("roof.ply").c_str());
+    ply->Write();
+    truncate(folder.File("roof.ply"));
+  }
+  {
+    vtkNew<vtkXMLPolyDataWriter> vtp;
+    vtp->SetInputData(roof);
+    vtp->SetFileName(folder.File("roof.vtp").c_str());
+    vtp->Write();
+    truncate(folder.File("roof.vtp"));
+  }
+  {
+    vtkNew<vtkPolyDataWriter> legacy;
+    legacy->SetInputData(roof);
+    legacy->SetFileTypeToBinary();
+    legacy->SetFileName(folder.File("roof.vtk").c_str());
+    legacy->Write();
+    truncate(folder.File("roof.vtk"));
+  }
+  testing::WriteOff(folder.File("roof.off"), testing::MakeGrid(20));
+  truncate(folder.File("roof.off"));
+
+  for (const std::string& path : files)
+  {
+    SCOPED_TRACE(path);
+    const testing::Outcome outcome = ReadAndValidate(path);
+    EXPECT_FALSE(outcome.Valid && outcome.Surface->GetNumberOfPolys() > 0)
+      << "accepted " << outcome.Surface->GetNumberOfPolys() << " faces";
+    EXPECT_NE(outcome.Code, 0u);
+    EXPECT_FALSE(outcome.Error.empty());
+    if (!outcome.Read)
+    {
+      EXPECT_NE(outcome.Error.find(path), std::string::npos) << outcome.Error;
+    }
+  }
+}
+
+TEST(MeshReaderWriter, WriterFailsCleanly)
+{
+  const testing::TemporaryFolder folder;
+  const vtkSmartPointer<vtkPolyData> roof = CoarseRoof();
+  std::string error;
+  EXPECT_FALSE(Write(roof, folder.File("roof.xyz"), &error));
+  EXPECT_NE(error.find("unknown file type '.xyz'"), std::string::npos) << error;
+  EXPECT_FALSE(Write(roof, folder.File("no/such/folder/roof.vtp"), &error));
+  EXPECT_NE(error.find("does not exist"), std::string::npos) << error;
+  EXPECT_FALSE(Write(roof, folder.Path(), &error));
+  EXPECT_EQ(FilesIn(folder.Path()), 0u);
+
+  // An existing file is replaced only by a complete new one.
+  const std::string target = folder.File("keep.vtp");
+  testing::WriteBytes(target, "old");
+  EXPECT_TRUE(Write(roof, target));
+  EXPECT_GT(testing::ReadBytes(target).size(), 1000u);
+  EXPECT_EQ(FilesIn(folder.Path()), 1u);
+}
+
+} // namespace
+} // namespace pqmesh
