@@ -81,8 +81,9 @@ if (PQMESH_USE_VTK)
       message(FATAL_ERROR "${Python3_EXECUTABLE} cannot import vtkmodules: configure with "
         "-DPython3_EXECUTABLE=/usr/bin/python3 (Debian's VTK bindings)")
     endif ()
-    set(PQMESH_PYTHON_DESTINATION
-      "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+    # Debian's layout (/usr/lib/python3/dist-packages); other prefixes need PYTHONPATH.
+    set(PQMESH_PYTHON_DESTINATION "lib/python3/dist-packages" CACHE STRING
+      "Where the Python package 'pqmesh' goes, relative to the prefix")
     vtk_module_wrap_python(
       MODULES ${pqmesh_modules}
       TARGET PQMesh::Python
@@ -103,6 +104,8 @@ if (PQMESH_USE_VTK)
     set(PQMESH_PYTHONPATH "${CMAKE_BINARY_DIR}/${PQMESH_PYTHON_DESTINATION}")
   endif ()
 
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3.10 REQUIRED)
   add_subdirectory(Apps)
 endif ()
 

@@ -5,18 +5,14 @@
 #include "vtkPQMessageCollector.h"
 
 #include "OffReader.h"
+#include "ObjReader.h"
 #include "PlyReader.h"
 
 #include <vtkCellArray.h>
-#include <vtkCellArrayIterator.h>
-#include <vtkCellData.h>
 #include <vtkErrorCode.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
-#include <vtkOBJReader.h>
 #include <vtkObjectFactory.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSTLReader.h>
@@ -26,121 +22,13 @@
 #include <algorithm>
 #include <cstdint>
 #include <cctype>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numeric>
-#include <vector>
 
 vtkStandardNewMacro(vtkPQMeshReader);
 
 namespace
 {
-
-// The cells of `cells` with every point id replaced by map[id].
-vtkSmartPointer<vtkCellArray> RemapCells(vtkCellArray* cells, const std::vector<vtkIdType>& map)
-{
-  auto out = vtkSmartPointer<vtkCellArray>::New();
-  out->AllocateExact(cells->GetNumberOfCells(), cells->GetNumberOfConnectivityIds());
-  std::vector<vtkIdType> mapped;
-  auto it = vtk::TakeSmartPointer(cells->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType size = 0;
-    const vtkIdType* ids = nullptr;
-    it->GetCurrentCell(size, ids);
-    mapped.resize(size);
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      // Out-of-range ids are kept as they are, for the validator to report.
-      mapped[k] = ids[k] >= 0 && ids[k] < static_cast<vtkIdType>(map.size()) ? map[ids[k]] : ids[k];
-    }
-    out->InsertNextCell(size, mapped.data());
-  }
-  return out;
-}
-
-// Merges points at exactly the same position, keeping the first of each (and its point data).
-// Sorting makes it O(N log N) and independent of any spatial tolerance.
-vtkSmartPointer<vtkPolyData> MergeExactlyCoincident(vtkPolyData* input, vtkIdType& merged)
-{
-  merged = 0;
-  const vtkIdType n = input->GetNumberOfPoints();
-  const pqmesh::Points p = pqmesh::convert::ToPoints(input->GetPoints());
-  if (n == 0 || !p.allFinite())
-  {
-    return input;
-  }
-  std::vector<vtkIdType> order(n);
-  std::iota(order.begin(), order.end(), vtkIdType(0));
-  auto less = [&](vtkIdType a, vtkIdType b)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      if (p(k, a) != p(k, b))
-      {
-        return p(k, a) < p(k, b);
-      }
-    }
-    return a < b;
-  };
-  std::sort(order.begin(), order.end(), less);
-  // The representative of each point: the smallest index at its position.
-  std::vector<vtkIdType> representative(n);
-  for (vtkIdType i = 0; i < n;)
-  {
-    vtkIdType j = i + 1;
-    while (j < n && p.col(order[j]) == p.col(order[i]))
-    {
-      ++j;
-    }
-    for (vtkIdType k = i; k < j; ++k)
-    {
-      representative[order[k]] = order[i];
-    }
-    i = j;
-  }
-  std::vector<vtkIdType> map(n, -1);
-  vtkIdType kept = 0;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    if (representative[i] == i)
-    {
-      map[i] = kept++;
-    }
-  }
-  merged = n - kept;
-  if (merged == 0)
-  {
-    return input;
-  }
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    map[i] = map[representative[i]];
-  }
-
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataType(input->GetPoints()->GetDataType());
-  points->SetNumberOfPoints(kept);
-  auto output = vtkSmartPointer<vtkPolyData>::New();
-  output->GetPointData()->CopyAllocate(input->GetPointData(), kept);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    if (representative[i] == i)
-    {
-      points->SetPoint(map[i], input->GetPoint(i));
-      output->GetPointData()->CopyData(input->GetPointData(), i, map[i]);
-    }
-  }
-  output->SetPoints(points);
-  output->SetVerts(RemapCells(input->GetVerts(), map));
-  output->SetLines(RemapCells(input->GetLines(), map));
-  output->SetPolys(RemapCells(input->GetPolys(), map));
-  output->SetStrips(RemapCells(input->GetStrips(), map));
-  output->GetCellData()->ShallowCopy(input->GetCellData());
-  output->GetFieldData()->ShallowCopy(input->GetFieldData());
-  return output;
-}
 
 // vtkSTLReader reads a truncated binary STL as far as it goes without complaint. A binary STL
 // is an 80-byte header, a triangle count N and 50 bytes per triangle: check the size. Files that
@@ -243,14 +131,16 @@ int vtkPQMeshReader::RequestData(
         "' (pqmesh reads .vtp .vtk .obj .ply .stl .off)");
   }
 
-  // OFF (VTK 9.1 has no reader) and PLY (vtkPLYReader crashes on truncated binary files) are
-  // read by pqmesh's own readers, which check everything.
-  if (format == "off" || format == "ply")
+  // OFF (VTK 9.1 has no reader), PLY (vtkPLYReader crashes on truncated binary files) and OBJ
+  // (vtkOBJReader reads "nan" as 0 and splits corners with their own normals) are read by
+  // pqmesh's own readers, which check everything.
+  if (format == "off" || format == "ply" || format == "obj")
   {
     try
     {
-      const pqmesh::PolygonMesh mesh =
-        format == "off" ? pqmesh::ReadOff(name) : pqmesh::ReadPly(name);
+      const pqmesh::PolygonMesh mesh = format == "off"
+        ? pqmesh::ReadOff(name)
+        : (format == "ply" ? pqmesh::ReadPly(name) : pqmesh::ReadObj(name));
       auto read = vtkSmartPointer<vtkPolyData>::New();
       read->SetPoints(pqmesh::convert::ToVTKPoints(mesh.Coordinates));
       read->SetPolys(pqmesh::convert::ToVTKCells(mesh.Polygons));
@@ -298,12 +188,6 @@ int vtkPQMeshReader::RequestData(
     }
     reader = legacy;
   }
-  else if (format == "obj")
-  {
-    auto obj = vtkSmartPointer<vtkOBJReader>::New();
-    obj->SetFileName(name.c_str());
-    reader = obj;
-  }
   else // stl
   {
     const std::string defect = CheckBinaryStlSize(name);
@@ -313,6 +197,7 @@ int vtkPQMeshReader::RequestData(
     }
     auto stl = vtkSmartPointer<vtkSTLReader>::New();
     stl->SetFileName(name.c_str());
+    stl->SetMerging(this->MergeCoincidentPoints);
     reader = stl;
   }
   messages->Watch(reader);
@@ -331,12 +216,12 @@ int vtkPQMeshReader::RequestData(
   {
     return fail(vtkErrorCode::FileFormatError, "the file holds no polygonal data");
   }
-  vtkSmartPointer<vtkPolyData> result = read;
-  if (this->MergeCoincidentPoints && (format == "obj" || format == "stl"))
+  output->ShallowCopy(read);
+  if (format == "stl" && this->MergeCoincidentPoints)
   {
-    result = MergeExactlyCoincident(read, this->NumberOfMergedPoints);
+    // STL stores three corners per triangle.
+    this->NumberOfMergedPoints = 3 * read->GetNumberOfPolys() - read->GetNumberOfPoints();
   }
-  output->ShallowCopy(result);
   this->Format = format;
   return 1;
 }

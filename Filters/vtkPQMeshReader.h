@@ -2,17 +2,16 @@
  * @class   vtkPQMeshReader
  * @brief   reads a surface mesh from any format pqmesh supports, chosen by extension
  *
- * Reads .vtp (VTK XML), .vtk (legacy VTK polydata), .obj and .stl through VTK's readers, and
- * .off and .ply through pqmesh's own (pqmesh::ReadOff, pqmesh::ReadPly: VTK 9.1 has no OFF reader
- * and its PLY reader crashes on truncated binary files). From PLY and OFF only the points and
- * faces are read (no colours or normals). The extension is matched without regard to case.
+ * Reads .vtp (VTK XML), .vtk (legacy VTK polydata) and .stl through VTK's readers, and .obj,
+ * .off and .ply through pqmesh's own (pqmesh::ReadObj, ReadOff, ReadPly), which check every
+ * value: VTK 9.1 has no OFF reader, its PLY reader crashes on truncated binary files, and its
+ * OBJ reader reads "nan" as 0 and gives every corner with its own normal index a point of its
+ * own. From OBJ, OFF and PLY only the points and faces are read (no colours, normals or texture
+ * coordinates). The extension is matched without regard to case.
  *
- * OBJ and STL store corners rather than shared vertices: vtkOBJReader gives every corner with
- * its own normal or texture index a point of its own, and STL has no vertex table at all. With
- * MergeCoincidentPoints on (the default) points at exactly the same position are merged after
- * reading those two formats, so that the mesh is connected; the number merged is
- * GetNumberOfMergedPoints(). Other formats are returned as stored. Merging is skipped when a
- * point has a NaN or infinite coordinate (vtkPQMeshValidator then reports it).
+ * STL stores corners, not shared vertices: with MergeCoincidentPoints on (the default)
+ * vtkSTLReader merges corners at exactly the same position so that the mesh is connected;
+ * GetNumberOfMergedPoints() says how many it removed.
  *
  * On failure the reader reports an error that names the file and the defect, sets the error
  * code (vtkErrorCode::FileNotFoundError, UnrecognizedFileTypeError, FileFormatError, or
@@ -43,7 +42,7 @@ public:
   ///@}
 
   ///@{
-  /// Merge exactly coincident points of OBJ and STL files. Default: on.
+  /// Merge the coincident corners of STL files. Default: on.
   vtkSetMacro(MergeCoincidentPoints, bool);
   vtkGetMacro(MergeCoincidentPoints, bool);
   vtkBooleanMacro(MergeCoincidentPoints, bool);

@@ -1,7 +1,4 @@
 # The pqmesh command line program (DESIGN.md's contract).
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3.10 REQUIRED)
-
 add_executable(pqmesh
   main.cxx
   Commands.h

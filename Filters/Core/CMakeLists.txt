@@ -3,6 +3,7 @@ set(headers
   AtomicFile.h
   Error.h
   MeshValidation.h
+  ObjReader.h
   OffReader.h
   PointIndex.h
   PlyReader.h
@@ -15,6 +16,7 @@ set(headers
 set(sources
   AtomicFile.cxx
   MeshValidation.cxx
+  ObjReader.cxx
   OffReader.cxx
   PointIndex.cxx
   PlyReader.cxx

@@ -250,27 +250,51 @@ private:
 
   void CheckDuplicateFaces()
   {
+    // Faces bucketed by their smallest vertex (a counting sort, O(F)); duplicates share a bucket.
     const Index numFaces = Mesh.NumFaces();
-    std::vector<std::pair<Face, Index>> sorted;
-    sorted.reserve(numFaces);
+    std::vector<Index> offsets(Mesh.NumVertices() + 1, 0);
+    std::vector<Face> sorted(numFaces);
+    for (Index f = 0; f < numFaces; ++f)
+    {
+      sorted[f] = Mesh.FaceList[f];
+      std::sort(sorted[f].begin(), sorted[f].end());
+      if (!Skip[f])
+      {
+        ++offsets[sorted[f][0] + 1];
+      }
+    }
+    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+    std::vector<Index> bucket(offsets.back());
+    std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
     for (Index f = 0; f < numFaces; ++f)
     {
       if (!Skip[f])
       {
-        Face key = Mesh.FaceList[f];
-        std::sort(key.begin(), key.end());
-        sorted.emplace_back(key, f);
+        bucket[fill[sorted[f][0]]++] = f;
       }
     }
-    std::sort(sorted.begin(), sorted.end());
     IssueCollector bad(MeshDefect::DuplicateFace, Severity::Error);
-    for (std::size_t i = 1; i < sorted.size(); ++i)
+    std::vector<Index> duplicates;
+    for (Index v = 0; v < Mesh.NumVertices(); ++v)
     {
-      if (sorted[i].first == sorted[i - 1].first)
+      const auto begin = bucket.begin() + offsets[v];
+      const auto end = bucket.begin() + offsets[v + 1];
+      std::sort(begin, end, [&sorted](Index a, Index b) {
+        return sorted[a] < sorted[b] || (sorted[a] == sorted[b] && a < b);
+      });
+      for (auto it = begin; it != end && it + 1 != end; ++it)
       {
-        Skip[sorted[i].second] = 1;
-        bad.Add(sorted[i].second);
+        if (sorted[*it] == sorted[*(it + 1)])
+        {
+          duplicates.push_back(*(it + 1)); // the later face is the duplicate
+        }
       }
+    }
+    std::sort(duplicates.begin(), duplicates.end());
+    for (Index f : duplicates)
+    {
+      Skip[f] = 1;
+      bad.Add(f);
     }
     bad.Finish(Report,
       Plural(bad.Count(), "face has the same vertices as an earlier face",
@@ -278,12 +302,28 @@ private:
       false, "face", "faces");
   }
 
-  // Sorts the half-edges by their undirected vertex pair: each run is one edge.
+  // Half-edges bucketed by their smaller vertex (a counting sort, O(F)), then by the larger one
+  // within each bucket: each run of equal pairs is one edge. Edges come out ordered by
+  // (smaller, larger) vertex.
   void GroupEdges()
   {
     const Index numFaces = Mesh.NumFaces();
-    std::vector<std::pair<std::uint64_t, Index>> keys;
-    keys.reserve(3 * static_cast<std::size_t>(numFaces));
+    const Index numVertices = Mesh.NumVertices();
+    std::vector<Index> offsets(numVertices + 1, 0);
+    for (Index f = 0; f < numFaces; ++f)
+    {
+      if (Skip[f])
+      {
+        continue;
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        ++offsets[std::min(Mesh.FaceList[f][i], Mesh.FaceList[f][(i + 1) % 3]) + 1];
+      }
+    }
+    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+    std::vector<std::pair<Index, Index>> entries(offsets.back()); // (larger vertex, half-edge)
+    std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
     for (Index f = 0; f < numFaces; ++f)
     {
       if (Skip[f])
@@ -294,50 +334,48 @@ private:
       {
         const Index a = Mesh.FaceList[f][i];
         const Index b = Mesh.FaceList[f][(i + 1) % 3];
-        const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-        const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-        keys.emplace_back((lo << 32) | hi, 3 * f + i);
+        entries[fill[std::min(a, b)]++] = { std::max(a, b), 3 * f + i };
       }
     }
-    std::sort(keys.begin(), keys.end());
 
     Mesh.FaceEdgeList.assign(3 * static_cast<std::size_t>(numFaces), kInvalidIndex);
     Mesh.Edges.clear();
+    Mesh.Edges.reserve(entries.size() / 2 + 1);
     IssueCollector nonManifold(MeshDefect::NonManifoldEdge, Severity::Error);
-    for (std::size_t begin = 0; begin < keys.size();)
+    for (Index lo = 0; lo < numVertices; ++lo)
     {
-      std::size_t end = begin + 1;
-      while (end < keys.size() && keys[end].first == keys[begin].first)
+      const auto first = entries.begin() + offsets[lo];
+      const auto last = entries.begin() + offsets[lo + 1];
+      std::sort(first, last);
+      for (auto begin = first; begin != last;)
       {
-        ++end;
-      }
-      if (end - begin > 2)
-      {
-        nonManifold.AddPair(
-          static_cast<Index>(keys[begin].first >> 32), static_cast<Index>(keys[begin].first));
-      }
-      else
-      {
-        EdgeRecord edge;
-        const Index e = static_cast<Index>(Mesh.Edges.size());
-        for (std::size_t k = begin; k < end; ++k)
+        auto end = begin + 1;
+        while (end != last && end->first == begin->first)
         {
-          edge.Faces[k - begin] = keys[k].second / 3;
-          Mesh.FaceEdgeList[keys[k].second] = e;
+          ++end;
         }
-        if (end - begin == 2)
+        if (end - begin > 2)
         {
+          nonManifold.AddPair(lo, begin->first);
+        }
+        else
+        {
+          EdgeRecord edge;
+          const Index e = static_cast<Index>(Mesh.Edges.size());
+          for (auto k = begin; k != end; ++k)
+          {
+            edge.Faces[k - begin] = k->second / 3;
+            Mesh.FaceEdgeList[k->second] = e;
+          }
           // Consistent neighbours run through the edge in opposite directions.
-          const Index h0 = keys[begin].second;
-          const Index h1 = keys[begin + 1].second;
-          if (HalfEdgeStart(h0) == HalfEdgeStart(h1))
+          if (end - begin == 2 && HalfEdgeStart(begin->second) == HalfEdgeStart((begin + 1)->second))
           {
             SameDirection.push_back(e);
           }
+          Mesh.Edges.push_back(edge);
         }
-        Mesh.Edges.push_back(edge);
+        begin = end;
       }
-      begin = end;
     }
     HasNonManifoldEdges = !nonManifold.Empty();
     nonManifold.Finish(Report,

@@ -1,1 +1,17 @@
+set(sources TestPqmeshCommand.cxx)
+if (PQMESH_HAVE_SHARED)
+  list(APPEND sources TestPqmeshSharedData.cxx)
+endif ()
+pqmesh_add_gtest(PQMeshAppsTests
+  SOURCES ${sources}
+  LIBRARIES PQMeshTestSupportVTK PQMesh::Filters nlohmann_json::nlohmann_json
+  LABELS apps)
+target_compile_definitions(PQMeshAppsTests PRIVATE PQMESH_EXECUTABLE="$<TARGET_FILE:pqmesh>")
+add_dependencies(PQMeshAppsTests pqmesh)
 
+if (PQMESH_HAVE_SHARED)
+  # DESIGN.md's command-line and array contract, checked by the shared script.
+  add_test(NAME contract
+    COMMAND "${Python3_EXECUTABLE}" "${PQMESH_SHARED_DIR}/checks/contract.py" "$<TARGET_FILE:pqmesh>")
+  set_tests_properties(contract PROPERTIES LABELS apps TIMEOUT 600)
+endif ()

@@ -4,6 +4,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestAtomicFile.cxx
     TestDefaultSurface.cxx
     TestMeshValidation.cxx
+    TestObjReader.cxx
     TestOffReader.cxx
     TestPlyReader.cxx
     TestPointIndex.cxx

@@ -12,6 +12,7 @@
 #include <vtkPLYWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyDataWriter.h>
+#include <vtkSTLReader.h>
 #include <vtkSTLWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -88,31 +89,41 @@ TEST(MeshReaderWriter, RoundTripsEveryFormat)
   EXPECT_EQ(FilesIn(folder.Path()), 5u) << "no temporary files left behind";
 }
 
-TEST(MeshReaderWriter, MergesTheCornersOfObjFiles)
+TEST(MeshReaderWriter, ObjCornersWithTheirOwnNormalsKeepTheirVertices)
 {
   // A tetrahedron written the way spot.obj is: every corner with the face's own normal index.
   const testing::TemporaryFolder folder;
   const std::string path = folder.File("tetra.obj");
   testing::WriteBytes(path,
-    "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
-    "vn 0 0 -1\nvn 0 -1 0\nvn -1 0 0\nvn 1 1 1\n"
-    "f 1//1 3//1 2//1\nf 1//2 2//2 4//2\nf 1//3 4//3 3//3\nf 2//4 3//4 4//4\n");
-  const testing::Outcome merged = ReadAndValidate(path);
-  ASSERT_TRUE(merged.Valid) << merged.Error;
-  EXPECT_EQ(merged.Surface->GetNumberOfPoints(), 4);
-  vtkNew<vtkPQMeshReader> raw;
-  raw->SetFileName(path.c_str());
-  raw->MergeCoincidentPointsOff();
-  raw->Update();
-  EXPECT_EQ(raw->GetOutput()->GetNumberOfPoints(), 12) << "vtkOBJReader splits every corner";
+    "# comment\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+    "vn 0 0 -1\nvn 0 -1 0\nvn -1 0 0\nvn 1 1 1\nvt 0 0\ng part\nusemtl x\n"
+    "f 1//1 3//1 2//1\nf 1/1/2 2/1/2 4/1/2\nf -4 -1 -2\nf 2 3 \\\n 4\nl 1 2\n");
+  const testing::Outcome outcome = ReadAndValidate(path);
+  ASSERT_TRUE(outcome.Valid) << outcome.Error;
+  EXPECT_EQ(outcome.Surface->GetNumberOfPoints(), 4);
+  EXPECT_EQ(outcome.Surface->GetNumberOfPolys(), 4);
+  EXPECT_EQ(outcome.Surface->GetFieldData()->GetArray("NumberOfBoundaryLoops")->GetTuple1(0), 0);
+  EXPECT_EQ(outcome.Surface->GetFieldData()->GetArray("EulerCharacteristic")->GetTuple1(0), 2);
+}
+
+TEST(MeshReaderWriter, StlCornersAreMerged)
+{
+  const testing::TemporaryFolder folder;
+  const vtkSmartPointer<vtkPolyData> roof = CoarseRoof();
+  vtkNew<vtkSTLWriter> stl;
+  stl->SetInputData(roof);
+  stl->SetFileName(folder.File("roof.stl").c_str());
+  stl->Write();
   vtkNew<vtkPQMeshReader> reader;
-  reader->SetFileName(path.c_str());
+  reader->SetFileName(folder.File("roof.stl").c_str());
   reader->Update();
-  EXPECT_EQ(reader->GetNumberOfMergedPoints(), 8);
-  EXPECT_STREQ(reader->GetFormat(), "obj");
-  const int closed = static_cast<int>(
-    merged.Surface->GetFieldData()->GetArray("NumberOfBoundaryLoops")->GetTuple1(0));
-  EXPECT_EQ(closed, 0);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), roof->GetNumberOfPoints());
+  EXPECT_EQ(reader->GetNumberOfMergedPoints(), 3 * roof->GetNumberOfPolys() - roof->GetNumberOfPoints());
+  EXPECT_STREQ(reader->GetFormat(), "stl");
+  reader->MergeCoincidentPointsOff();
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 3 * roof->GetNumberOfPolys());
+  EXPECT_EQ(reader->GetNumberOfMergedPoints(), 0);
 }
 
 TEST(MeshReaderWriter, ClearErrorsForFilesThatCannotBeRead)

@@ -1,0 +1,131 @@
+#include "ObjReader.h"
+
+#include "MeshValidation.h"
+#include "TokenStream.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+namespace pqmesh
+{
+
+PolygonMesh ReadObj(std::istream& in, const std::string& name)
+{
+  std::vector<double> xyz;
+  PolygonMesh mesh;
+  std::vector<std::size_t> faceLines;
+  std::string line;
+  std::size_t lineNumber = 0;
+  auto fail = [&](const std::string& defect) {
+    throw FileError(name, "line " + std::to_string(lineNumber) + ": " + defect);
+  };
+  while (std::getline(in, line))
+  {
+    ++lineNumber;
+    // A trailing backslash joins the next line.
+    while (!line.empty() && (line.back() == '\\' || line.back() == '\r'))
+    {
+      const bool continued = line.back() == '\\';
+      line.pop_back();
+      std::string next;
+      if (continued && std::getline(in, next))
+      {
+        ++lineNumber;
+        line += " " + next;
+      }
+    }
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos)
+    {
+      line.erase(hash);
+    }
+    std::istringstream words(line);
+    std::string keyword;
+    if (!(words >> keyword))
+    {
+      continue;
+    }
+    if (keyword == "v")
+    {
+      std::string token;
+      for (int k = 0; k < 3; ++k)
+      {
+        double value = 0;
+        if (!(words >> token))
+        {
+          fail("a vertex needs three coordinates");
+        }
+        if (!ParseDouble(token, value))
+        {
+          fail("'" + token.substr(0, 40) + "' is not a number");
+        }
+        xyz.push_back(value);
+      }
+    }
+    else if (keyword == "f")
+    {
+      const long long numVertices = static_cast<long long>(xyz.size() / 3);
+      std::size_t corners = 0;
+      for (std::string token; words >> token; ++corners)
+      {
+        // The vertex index is what comes before the first '/'.
+        const std::string vertex = token.substr(0, token.find('/'));
+        long long id = 0;
+        if (!ParseInteger(vertex, id))
+        {
+          fail("'" + token.substr(0, 40) + "' is not a vertex index");
+        }
+        if (id == 0)
+        {
+          fail("vertex index 0 (OBJ indices start at 1)");
+        }
+        // Negative indices count back from the last vertex read so far.
+        id = id > 0 ? id - 1 : numVertices + id;
+        mesh.Polygons.Values.push_back(static_cast<Index>(
+          std::clamp<long long>(id, -1, std::numeric_limits<Index>::max())));
+      }
+      if (corners < 3)
+      {
+        fail("a face with " + std::to_string(corners) + " vertices; a face needs at least 3");
+      }
+      mesh.Polygons.Offsets.push_back(static_cast<Index>(mesh.Polygons.Values.size()));
+      faceLines.push_back(lineNumber);
+    }
+  }
+  if (lineNumber == 0)
+  {
+    throw FileError(name, "the file is empty");
+  }
+  mesh.Coordinates =
+    Eigen::Map<const Points>(xyz.data(), 3, static_cast<Eigen::Index>(xyz.size() / 3));
+  MeshIssue range = CheckIndexRange(static_cast<std::size_t>(mesh.Coordinates.cols()), mesh.Polygons);
+  if (range.Count > 0)
+  {
+    range.Message = "line " + std::to_string(faceLines[range.Elements.front()]) + ": " + range.Message;
+    throw MeshDefectError(std::move(range), 0);
+  }
+  return mesh;
+}
+
+PolygonMesh ReadObj(const std::string& path)
+{
+  std::error_code error;
+  if (!std::filesystem::exists(path, error))
+  {
+    throw FileError(path, "no such file");
+  }
+  if (std::filesystem::is_directory(path, error))
+  {
+    throw FileError(path, "is a directory, not a file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    throw FileError(path, "cannot open the file");
+  }
+  return ReadObj(in, path);
+}
+
+} // namespace pqmesh

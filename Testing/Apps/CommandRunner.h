@@ -1,0 +1,40 @@
+// Runs the pqmesh program and captures its exit code, standard output and standard error.
+#pragma once
+
+#include "BadMeshes.h"
+
+#include <cstdlib>
+#include <string>
+#include <sys/wait.h>
+
+namespace pqmesh
+{
+namespace testing
+{
+
+struct CommandResult
+{
+  int Code = -1;
+  std::string Out;
+  std::string Err;
+};
+
+/// `arguments` is appended to the pqmesh path as shell words (quote paths with spaces);
+/// `environment` is put before the command, e.g. "env -u DISPLAY".
+inline CommandResult RunPqmesh(const std::string& arguments, const std::string& environment = "")
+{
+  const TemporaryFolder folder("pqmesh-run");
+  const std::string out = folder.File("out.txt");
+  const std::string err = folder.File("err.txt");
+  const std::string command = environment + " '" + PQMESH_EXECUTABLE + "' " + arguments + " >'" +
+    out + "' 2>'" + err + "'";
+  const int status = std::system(command.c_str());
+  CommandResult result;
+  result.Code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.Out = ReadBytes(out);
+  result.Err = ReadBytes(err);
+  return result;
+}
+
+} // namespace testing
+} // namespace pqmesh

@@ -1,0 +1,95 @@
+"""pqmesh's VTK classes from Python, in pipelines mixed with Debian's vtkmodules."""
+import math
+import os
+import tempfile
+import unittest
+
+import numpy as np
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonTransforms import vtkTransform
+from vtkmodules.vtkFiltersCore import vtkElevationFilter, vtkPolyDataNormals
+from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+
+import pqmesh
+from pqmesh import (vtkPQDefaultSurfaceSource, vtkPQErrorCode, vtkPQMeshReader,
+                    vtkPQMeshValidator, vtkPQMeshWriter, vtkPQMessageCollector, vtkPQScene)
+
+
+def ellipsoid(a, b, c):
+    sphere = vtkSphereSource()
+    sphere.SetThetaResolution(60)
+    sphere.SetPhiResolution(30)
+    transform = vtkTransform()
+    transform.Scale(a, b, c)
+    scaled = vtkTransformPolyDataFilter()
+    scaled.SetInputConnection(sphere.GetOutputPort())
+    scaled.SetTransform(transform)
+    scaled.Update()
+    return scaled.GetOutput()  # the data: the filters go out of scope with this function
+
+
+class PipelineTest(unittest.TestCase):
+    def test_validator_in_a_vtkmodules_pipeline(self):
+        a, b, c = 3.0, 2.0, 1.0
+        validator = vtkPQMeshValidator()
+        validator.SetInputData(ellipsoid(a, b, c))
+        elevation = vtkElevationFilter()  # a vtkmodules filter downstream of ours
+        elevation.SetInputConnection(validator.GetOutputPort())
+        elevation.Update()
+        out = elevation.GetOutput()
+        points = numpy_support.vtk_to_numpy(out.GetPoints().GetData())
+        normals = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("Normals"))
+        exact = points / np.array([a * a, b * b, c * c])
+        exact /= np.linalg.norm(exact, axis=1)[:, None]
+        angle = np.degrees(np.arccos(np.clip((normals * exact).sum(1), -1, 1)))
+        self.assertLess(np.median(angle), 2.0)
+        self.assertTrue(np.all((normals * points).sum(1) > 0), "outward normals")
+        self.assertIsNotNone(out.GetPointData().GetArray("Elevation"))
+        fd = out.GetFieldData()
+        self.assertEqual(fd.GetArray("EulerCharacteristic").GetValue(0), 2)
+        self.assertEqual(validator.GetNumberOfIssues(), 0)
+
+    def test_default_surface_write_and_read_back(self):
+        source = vtkPQDefaultSurfaceSource()
+        source.SetEdgeLength(0.8)
+        validator = vtkPQMeshValidator()
+        validator.SetInputConnection(source.GetOutputPort())
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "roof.vtp")
+            writer = vtkPQMeshWriter()
+            writer.SetInputConnection(validator.GetOutputPort())
+            writer.SetFileName(path)
+            self.assertEqual(writer.Write(), 1)
+            reader = vtkPQMeshReader()
+            reader.SetFileName(path)
+            smooth = vtkPolyDataNormals()  # vtkmodules again, fed by our reader
+            smooth.SetInputConnection(reader.GetOutputPort())
+            smooth.Update()
+            self.assertEqual(reader.GetFormat(), "vtp")
+            self.assertEqual(smooth.GetOutput().GetNumberOfPolys(),
+                             validator.GetOutput().GetNumberOfPolys())
+
+    def test_errors_are_observed_not_printed(self):
+        reader = vtkPQMeshReader()
+        messages = vtkPQMessageCollector()
+        messages.Watch(reader)
+        reader.SetFileName("/no/such/mesh.off")
+        reader.Update()
+        self.assertEqual(messages.GetNumberOfErrors(), 1)
+        self.assertIn("no such file", messages.GetError(0))
+        self.assertEqual(reader.GetOutput().GetNumberOfPoints(), 0)
+        self.assertTrue(vtkPQErrorCode.IsBadInput(reader.GetErrorCode()))
+
+    def test_package_exposes_the_classes(self):
+        for name in ("vtkPQMeshReader", "vtkPQMeshWriter", "vtkPQMeshValidator",
+                     "vtkPQDefaultSurfaceSource", "vtkPQMessageCollector", "vtkPQScene"):
+            self.assertTrue(hasattr(pqmesh, name), name)
+        scene = vtkPQScene()
+        scene.SetImageSize(320, 200)
+        self.assertEqual(scene.GetImageSize(), (320, 200))
+        self.assertEqual(scene.AddView("view"), 0)
+
+
+if __name__ == "__main__":
+    unittest.main()
