@@ -1,9 +1,9 @@
 // The embedded default surface of `pqmesh run`: a freeform roof.
 //
-// A height field over a rounded, irregular outline about 32 m x 22 m: a round hill whose top
+// A height field over a rounded, irregular outline about 32 m x 23 m: a round hill whose top
 // is nearly umbilic, an elongated hill, the saddle between them, a dip near the front edge, and
 // a sag towards the curved boundary. Generated deterministically (same points and faces on every
-// machine) and irregularly triangulated, about 33,000 triangles at the default edge length.
+// machine) and irregularly triangulated, about 35,000 triangles at the default edge length.
 #pragma once
 
 #include "HeightField.h"

@@ -96,16 +96,17 @@ vtkSmartPointer<vtkCellArray> ToVTKCells(const std::vector<Face>& faces)
   auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
   offsets->SetNumberOfValues(static_cast<vtkIdType>(faces.size()) + 1);
   connectivity->SetNumberOfValues(3 * static_cast<vtkIdType>(faces.size()));
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkIdType* id = connectivity->GetPointer(0);
   for (std::size_t f = 0; f <= faces.size(); ++f)
   {
-    offsets->SetValue(static_cast<vtkIdType>(f), 3 * static_cast<vtkIdType>(f));
+    offset[f] = 3 * static_cast<vtkIdType>(f);
   }
-  for (std::size_t f = 0; f < faces.size(); ++f)
+  for (const Face& face : faces)
   {
-    for (int k = 0; k < 3; ++k)
-    {
-      connectivity->SetValue(3 * static_cast<vtkIdType>(f) + k, faces[f][k]);
-    }
+    *id++ = face[0];
+    *id++ = face[1];
+    *id++ = face[2];
   }
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   cells->SetData(offsets, connectivity);
@@ -118,14 +119,8 @@ vtkSmartPointer<vtkCellArray> ToVTKCells(const CompressedRows& polygons)
   auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
   offsets->SetNumberOfValues(static_cast<vtkIdType>(polygons.Offsets.size()));
   connectivity->SetNumberOfValues(static_cast<vtkIdType>(polygons.Values.size()));
-  for (std::size_t i = 0; i < polygons.Offsets.size(); ++i)
-  {
-    offsets->SetValue(static_cast<vtkIdType>(i), polygons.Offsets[i]);
-  }
-  for (std::size_t i = 0; i < polygons.Values.size(); ++i)
-  {
-    connectivity->SetValue(static_cast<vtkIdType>(i), polygons.Values[i]);
-  }
+  std::copy(polygons.Offsets.begin(), polygons.Offsets.end(), offsets->GetPointer(0));
+  std::copy(polygons.Values.begin(), polygons.Values.end(), connectivity->GetPointer(0));
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   cells->SetData(offsets, connectivity);
   return cells;

@@ -2,10 +2,10 @@
  * @class   vtkPQDefaultSurfaceSource
  * @brief   the embedded default surface of `pqmesh run`: a freeform roof
  *
- * A smooth open height field over a rounded, irregular outline about 32 m x 22 m, with a round
+ * A smooth open height field over a rounded, irregular outline about 32 m x 23 m, with a round
  * hill whose top is nearly umbilic, an elongated hill, the saddle between them, a dip near the
  * front edge and a sag towards the curved boundary (see Data/DefaultSurface.h for the formula).
- * Irregularly triangulated (valences 4 to 8, Delaunay), about 33,000 triangles at the default
+ * Irregularly triangulated (valences 4 to 8, Delaunay), about 35,000 triangles at the default
  * EdgeLength; the same points and faces on every machine for the same EdgeLength and Seed.
  * Faces point up (+z). The output has no arrays: pass it through vtkPQMeshValidator for normals.
  */
@@ -23,7 +23,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Target edge length in model units (metres). Default: 0.2 (about 33,000 triangles).
+  /// Target edge length in model units (metres). Default: 0.2 (about 35,000 triangles).
   /// Clamped to [0.02, 10].
   vtkSetClampMacro(EdgeLength, double, 0.02, 10.0);
   vtkGetMacro(EdgeLength, double);

@@ -4,15 +4,17 @@
 #include "vtkPQErrorCode.h"
 #include "vtkPQMessageCollector.h"
 
-#include "OffReader.h"
 #include "ObjReader.h"
+#include "OffReader.h"
 #include "PlyReader.h"
 
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkErrorCode.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSTLReader.h>
@@ -20,8 +22,8 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 
@@ -55,9 +57,52 @@ std::string CheckBinaryStlSize(const std::string& name)
     return "";
   }
   return "binary STL file of the wrong size: its header announces " + std::to_string(count) +
-    " triangles (" + std::to_string(expected) + " bytes), the file has " + std::to_string(size) +
-    " bytes" + (size < expected ? " (truncated?)" : "");
+         " triangles (" + std::to_string(expected) + " bytes), the file has " +
+         std::to_string(size) + " bytes" + (size < expected ? " (truncated?)" : "");
 }
+
+// VTK's legacy reader reports a truncated file with vtkGenericWarningMacro, which no observer
+// sees: while it reads, the output window itself is redirected into the collector.
+class CollectingOutputWindow : public vtkOutputWindow
+{
+public:
+  static CollectingOutputWindow* New();
+  vtkTypeMacro(CollectingOutputWindow, vtkOutputWindow);
+  void DisplayText(const char* text) override { Forward(vtkCommand::WarningEvent, text); }
+  void DisplayErrorText(const char* text) override { Forward(vtkCommand::ErrorEvent, text); }
+  void DisplayWarningText(const char* text) override { Forward(vtkCommand::WarningEvent, text); }
+  void DisplayGenericWarningText(const char* text) override
+  {
+    Forward(vtkCommand::WarningEvent, text);
+  }
+  void DisplayDebugText(const char*) override {}
+  vtkPQMessageCollector* Collector = nullptr;
+
+private:
+  void Forward(unsigned long event, const char* text)
+  {
+    Collector->Execute(nullptr, event, const_cast<char*>(text));
+  }
+};
+vtkStandardNewMacro(CollectingOutputWindow);
+
+class ScopedOutputCapture
+{
+public:
+  explicit ScopedOutputCapture(vtkPQMessageCollector* collector)
+    : Previous(vtkOutputWindow::GetInstance())
+  {
+    auto window = vtkSmartPointer<CollectingOutputWindow>::New();
+    window->Collector = collector;
+    vtkOutputWindow::SetInstance(window);
+  }
+  ~ScopedOutputCapture() { vtkOutputWindow::SetInstance(Previous); }
+  ScopedOutputCapture(const ScopedOutputCapture&) = delete;
+  ScopedOutputCapture& operator=(const ScopedOutputCapture&) = delete;
+
+private:
+  vtkSmartPointer<vtkOutputWindow> Previous;
+};
 
 } // namespace
 
@@ -138,9 +183,9 @@ int vtkPQMeshReader::RequestData(
   {
     try
     {
-      const pqmesh::PolygonMesh mesh = format == "off"
-        ? pqmesh::ReadOff(name)
-        : (format == "ply" ? pqmesh::ReadPly(name) : pqmesh::ReadObj(name));
+      const pqmesh::PolygonMesh mesh =
+        format == "off" ? pqmesh::ReadOff(name)
+                        : (format == "ply" ? pqmesh::ReadPly(name) : pqmesh::ReadObj(name));
       auto read = vtkSmartPointer<vtkPolyData>::New();
       read->SetPoints(pqmesh::convert::ToVTKPoints(mesh.Coordinates));
       read->SetPolys(pqmesh::convert::ToVTKCells(mesh.Polygons));
@@ -201,7 +246,10 @@ int vtkPQMeshReader::RequestData(
     reader = stl;
   }
   messages->Watch(reader);
-  reader->Update();
+  {
+    const ScopedOutputCapture capture(messages);
+    reader->Update();
+  }
   if (messages->GetNumberOfErrors() > 0 || reader->GetErrorCode() != vtkErrorCode::NoError)
   {
     std::string text =
@@ -210,6 +258,13 @@ int vtkPQMeshReader::RequestData(
                                  ? reader->GetErrorCode()
                                  : static_cast<unsigned long>(vtkErrorCode::FileFormatError);
     return fail(code, text);
+  }
+  // VTK's readers warn about truncated or corrupt data and return what they read: not a mesh
+  // anyone should trust.
+  if (messages->GetNumberOfWarnings() > 0)
+  {
+    return fail(vtkErrorCode::FileFormatError,
+      "the file is truncated or corrupt (" + messages->GetWarning(0) + ")");
   }
   vtkPolyData* read = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!read)

@@ -13,6 +13,10 @@
  * vtkSTLReader merges corners at exactly the same position so that the mesh is connected;
  * GetNumberOfMergedPoints() says how many it removed.
  *
+ * A VTK reader that warns (truncated binary data, for one) is taken to have failed: what it
+ * returns then is not a mesh to trust. Its warnings and errors, also those VTK sends to the
+ * output window rather than to an observer, are gathered into this reader's one error.
+ *
  * On failure the reader reports an error that names the file and the defect, sets the error
  * code (vtkErrorCode::FileNotFoundError, UnrecognizedFileTypeError, FileFormatError, or
  * vtkPQErrorCode::BadInputError) and produces an empty output. Errors of the underlying VTK

@@ -232,11 +232,17 @@ int vtkPQMeshValidator::RequestData(
     loops.push_back(mesh->Component(c).NumBoundaryLoops);
     chi.push_back(mesh->Component(c).EulerCharacteristic);
   }
-  // Edges and their mean length are those of the input's polygons (not of the triangulation
-  // made for validation), unless strips had to be triangulated.
-  const bool polygonEdges = strips == 0;
-  AddIntArray(fd, "NumberOfEdges",
-    { polygonEdges ? static_cast<int>(pqmesh::UniqueEdges(polygons).size()) : mesh->NumEdges() });
+  // Edges and their mean length are those of the input's polygons, not of the triangulation
+  // made for validation (the same when the input is triangles).
+  int numEdges = mesh->NumEdges();
+  double meanEdge = mesh->MeanEdgeLength();
+  if (bigPolygons > 0 && strips == 0)
+  {
+    const auto edges = pqmesh::UniqueEdges(polygons);
+    numEdges = static_cast<int>(edges.size());
+    meanEdge = pqmesh::MeanEdgeLength(mesh->GetPoints(), edges);
+  }
+  AddIntArray(fd, "NumberOfEdges", { numEdges });
   AddIntArray(fd, "NumberOfComponents", { mesh->NumComponents() });
   AddIntArray(fd, "NumberOfBoundaryLoops", { static_cast<int>(mesh->BoundaryLoops().size()) });
   AddIntArray(fd, "NumberOfBoundaryEdges", { boundaryEdges });
@@ -244,11 +250,10 @@ int vtkPQMeshValidator::RequestData(
   AddIntArray(fd, "ComponentGenus", genus);
   AddIntArray(fd, "ComponentBoundaryLoops", loops);
   AddIntArray(fd, "ComponentEulerCharacteristic", chi);
-  auto meanEdge = vtkSmartPointer<vtkDoubleArray>::New();
-  meanEdge->SetName("MeanEdgeLength");
-  meanEdge->InsertNextValue(
-    polygonEdges ? pqmesh::MeanEdgeLength(mesh->GetPoints(), polygons) : mesh->MeanEdgeLength());
-  fd->AddArray(meanEdge);
+  auto meanEdgeArray = vtkSmartPointer<vtkDoubleArray>::New();
+  meanEdgeArray->SetName("MeanEdgeLength");
+  meanEdgeArray->InsertNextValue(meanEdge);
+  fd->AddArray(meanEdgeArray);
   this->UpdateProgress(1.0);
   return 1;
 }

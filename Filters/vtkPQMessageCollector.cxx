@@ -12,7 +12,8 @@ void vtkPQMessageCollector::Watch(vtkObject* object)
   {
     return;
   }
-  auto observe = [this](vtkObject* watched) {
+  auto observe = [this](vtkObject* watched)
+  {
     for (unsigned long event : { vtkCommand::ErrorEvent, vtkCommand::WarningEvent })
     {
       if (!watched->HasObserver(event, this)) // watching twice would collect twice

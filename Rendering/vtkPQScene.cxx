@@ -2,6 +2,7 @@
 
 #include "AtomicFile.h"
 #include "Error.h"
+#include "LeakCheckExemption.h"
 
 #include <Eigen/Geometry>
 
@@ -287,6 +288,8 @@ int vtkPQScene::WritePNG(const char* fileName)
   {
     pqmesh::AtomicFile file(fileName);
     vtkRenderWindow* window = this->GetRenderWindow();
+    [[maybe_unused]] const pqmesh::IgnoreLeaksInScope
+      driverLeaks; // Mesa's, see LeakCheckExemption.h
     window->Render();
     auto capture = vtkSmartPointer<vtkWindowToImageFilter>::New();
     capture->SetInput(window);

@@ -9,6 +9,7 @@
 #include <vtkCommand.h>
 #include <vtkErrorCode.h>
 #include <vtkExecutive.h>
+#include <vtkLogger.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkPolyData.h>
@@ -100,6 +101,8 @@ void InstallMessageHandler(const GlobalOptions& global)
   auto window = vtkSmartPointer<BriefOutputWindow>::New();
   window->Quiet = global.Quiet;
   vtkOutputWindow::SetInstance(window);
+  // VTK 9.1 also logs every message through vtkLogger to stderr: once is enough.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
 }
 
 void UpdateOrThrow(vtkAlgorithm* algorithm, const std::string& subject, const GlobalOptions& global)

@@ -2,6 +2,8 @@
 set(headers
   AtomicFile.h
   Error.h
+  InputFile.h
+  LeakCheckExemption.h
   MeshValidation.h
   ObjReader.h
   OffReader.h
@@ -15,6 +17,7 @@ set(headers
   VertexNormals.h)
 set(sources
   AtomicFile.cxx
+  InputFile.cxx
   MeshValidation.cxx
   ObjReader.cxx
   OffReader.cxx

@@ -1,10 +1,10 @@
 #include "ObjReader.h"
 
+#include "InputFile.h"
 #include "MeshValidation.h"
 #include "TokenStream.h"
 
 #include <algorithm>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 
@@ -18,9 +18,8 @@ PolygonMesh ReadObj(std::istream& in, const std::string& name)
   std::vector<std::size_t> faceLines;
   std::string line;
   std::size_t lineNumber = 0;
-  auto fail = [&](const std::string& defect) {
-    throw FileError(name, "line " + std::to_string(lineNumber) + ": " + defect);
-  };
+  auto fail = [&](const std::string& defect)
+  { throw FileError(name, "line " + std::to_string(lineNumber) + ": " + defect); };
   while (std::getline(in, line))
   {
     ++lineNumber;
@@ -83,8 +82,8 @@ PolygonMesh ReadObj(std::istream& in, const std::string& name)
         }
         // Negative indices count back from the last vertex read so far.
         id = id > 0 ? id - 1 : numVertices + id;
-        mesh.Polygons.Values.push_back(static_cast<Index>(
-          std::clamp<long long>(id, -1, std::numeric_limits<Index>::max())));
+        mesh.Polygons.Values.push_back(
+          static_cast<Index>(std::clamp<long long>(id, -1, std::numeric_limits<Index>::max())));
       }
       if (corners < 3)
       {
@@ -100,31 +99,13 @@ PolygonMesh ReadObj(std::istream& in, const std::string& name)
   }
   mesh.Coordinates =
     Eigen::Map<const Points>(xyz.data(), 3, static_cast<Eigen::Index>(xyz.size() / 3));
-  MeshIssue range = CheckIndexRange(static_cast<std::size_t>(mesh.Coordinates.cols()), mesh.Polygons);
-  if (range.Count > 0)
-  {
-    range.Message = "line " + std::to_string(faceLines[range.Elements.front()]) + ": " + range.Message;
-    throw MeshDefectError(std::move(range), 0);
-  }
+  CheckPolygonIndices(static_cast<std::size_t>(mesh.Coordinates.cols()), mesh.Polygons, faceLines);
   return mesh;
 }
 
 PolygonMesh ReadObj(const std::string& path)
 {
-  std::error_code error;
-  if (!std::filesystem::exists(path, error))
-  {
-    throw FileError(path, "no such file");
-  }
-  if (std::filesystem::is_directory(path, error))
-  {
-    throw FileError(path, "is a directory, not a file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    throw FileError(path, "cannot open the file");
-  }
+  std::ifstream in = OpenInputFile(path);
   return ReadObj(in, path);
 }
 

@@ -1,12 +1,9 @@
 #include "OffReader.h"
 
+#include "InputFile.h"
 #include "MeshValidation.h"
 #include "TokenStream.h"
 
-#include <cerrno>
-#include <charconv>
-#include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -136,32 +133,13 @@ PolygonMesh ReadOff(std::istream& in, const std::string& name)
     tokens.SkipRestOfLine(); // an optional colour
   }
 
-  MeshIssue range = CheckIndexRange(static_cast<std::size_t>(numVertices), polygons);
-  if (range.Count > 0)
-  {
-    range.Message =
-      "line " + std::to_string(faceLines[range.Elements.front()]) + ": " + range.Message;
-    throw MeshDefectError(std::move(range), 0);
-  }
+  CheckPolygonIndices(static_cast<std::size_t>(numVertices), polygons, faceLines);
   return mesh;
 }
 
 PolygonMesh ReadOff(const std::string& path)
 {
-  std::error_code error;
-  if (!std::filesystem::exists(path, error))
-  {
-    throw FileError(path, "no such file");
-  }
-  if (std::filesystem::is_directory(path, error))
-  {
-    throw FileError(path, "is a directory, not a file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    throw FileError(path, "cannot open the file");
-  }
+  std::ifstream in = OpenInputFile(path);
   return ReadOff(in, path);
 }
 

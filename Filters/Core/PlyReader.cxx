@@ -1,5 +1,6 @@
 #include "PlyReader.h"
 
+#include "InputFile.h"
 #include "MeshValidation.h"
 #include "TokenStream.h"
 
@@ -196,12 +197,12 @@ std::vector<std::string> Words(const std::string& line)
 
 PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
 {
-  auto fail = [&name](std::size_t line, const std::string& defect) {
-    throw FileError(name, "line " + std::to_string(line) + ": " + defect);
-  };
+  auto fail = [&name](std::size_t line, const std::string& defect)
+  { throw FileError(name, "line " + std::to_string(line) + ": " + defect); };
   std::string line;
   std::size_t lineNumber = 0;
-  auto nextLine = [&]() {
+  auto nextLine = [&]()
+  {
     if (!std::getline(in, line))
     {
       fail(lineNumber, "the file ends before 'end_header'");
@@ -277,7 +278,7 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
       {
         property.IsList = true;
         if (!ParseType(words[2], property.CountType) || !ParseType(words[3], property.ValueType) ||
-          property.CountType == Type::Float32 || property.CountType == Type::Float64)
+            property.CountType == Type::Float32 || property.CountType == Type::Float64)
         {
           fail(lineNumber, "unknown or unusable types in '" + line.substr(0, 80) + "'");
         }
@@ -293,7 +294,8 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
       }
       else
       {
-        fail(lineNumber, "expected 'property <type> <name>' or 'property list <type> <type> <name>'");
+        fail(
+          lineNumber, "expected 'property <type> <name>' or 'property list <type> <type> <name>'");
       }
       elements.back().Properties.push_back(property);
     }
@@ -320,7 +322,7 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
         for (int k = 0; k < 3; ++k)
         {
           if (element.Properties[p].Name == std::string(1, static_cast<char>('x' + k)) &&
-            !element.Properties[p].IsList)
+              !element.Properties[p].IsList)
           {
             coordinate[k] = static_cast<int>(p);
           }
@@ -340,14 +342,17 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
     std::size_t smallest = 0;
     for (const Property& property : element.Properties)
     {
-      smallest += format == Format::Ascii ? 2 : SizeOf(property.IsList ? property.CountType : property.ValueType);
+      smallest += format == Format::Ascii
+                    ? 2
+                    : SizeOf(property.IsList ? property.CountType : property.ValueType);
     }
     if (element.Count > kMaxCount ||
-      (size > 0 && smallest > 0 && static_cast<double>(element.Count) * smallest > static_cast<double>(size)))
+        (size > 0 && smallest > 0 &&
+          static_cast<double>(element.Count) * smallest > static_cast<double>(size)))
     {
-      fail(lineNumber,
-        "the header announces " + std::to_string(element.Count) + " '" + element.Name +
-          "' elements, more than the file can hold (truncated or corrupt)");
+      fail(lineNumber, "the header announces " + std::to_string(element.Count) + " '" +
+                         element.Name +
+                         "' elements, more than the file can hold (truncated or corrupt)");
     }
   }
 
@@ -389,8 +394,9 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
           isFace && (property.Name == "vertex_indices" || property.Name == "vertex_index");
         if (indices && count < 3)
         {
-          values.Fail("face " + std::to_string(i) + " has " + std::to_string(static_cast<int>(count)) +
-            " vertices; a face needs at least 3");
+          values.Fail("face " + std::to_string(i) + " has " +
+                      std::to_string(static_cast<int>(count)) +
+                      " vertices; a face needs at least 3");
         }
         for (int k = 0; k < static_cast<int>(count); ++k)
         {
@@ -402,8 +408,8 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
               values.Fail(where + ": vertex index " + std::to_string(value) + " is not an integer");
             }
             // Out-of-range values are kept (clamped to Index) and reported as a mesh defect.
-            polygons.Values.push_back(static_cast<Index>(std::clamp(
-              value, -1.0, static_cast<double>(std::numeric_limits<Index>::max()))));
+            polygons.Values.push_back(static_cast<Index>(
+              std::clamp(value, -1.0, static_cast<double>(std::numeric_limits<Index>::max()))));
           }
         }
         if (indices)
@@ -419,30 +425,14 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
   }
   mesh.Coordinates =
     Eigen::Map<const Points>(xyz.data(), 3, static_cast<Eigen::Index>(xyz.size() / 3));
-  MeshIssue range = CheckIndexRange(static_cast<std::size_t>(mesh.Coordinates.cols()), polygons);
-  if (range.Count > 0)
-  {
-    throw MeshDefectError(std::move(range), 0);
-  }
+  CheckPolygonIndices(static_cast<std::size_t>(mesh.Coordinates.cols()), polygons);
   return mesh;
 }
 
 PolygonMesh ReadPly(const std::string& path)
 {
+  std::ifstream in = OpenInputFile(path);
   std::error_code error;
-  if (!std::filesystem::exists(path, error))
-  {
-    throw FileError(path, "no such file");
-  }
-  if (std::filesystem::is_directory(path, error))
-  {
-    throw FileError(path, "is a directory, not a file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    throw FileError(path, "cannot open the file");
-  }
   return ReadPly(in, path, static_cast<std::size_t>(std::filesystem::file_size(path, error)));
 }
 

@@ -27,9 +27,8 @@ std::vector<std::array<Index, 2>> UniqueEdges(const CompressedRows& polygons)
   return edges;
 }
 
-double MeanEdgeLength(const Points& points, const CompressedRows& polygons)
+double MeanEdgeLength(const Points& points, const std::vector<std::array<Index, 2>>& edges)
 {
-  const auto edges = UniqueEdges(polygons);
   double sum = 0.0;
   for (const auto& e : edges)
   {

@@ -24,7 +24,7 @@ struct PolygonMesh
 /// vertex pairs in increasing order. Indices must be valid.
 std::vector<std::array<Index, 2>> UniqueEdges(const CompressedRows& polygons);
 
-/// Mean length of the unique edges of `polygons`; 0 without edges.
-double MeanEdgeLength(const Points& points, const CompressedRows& polygons);
+/// Mean length of `edges` (e.g. from UniqueEdges); 0 without edges.
+double MeanEdgeLength(const Points& points, const std::vector<std::array<Index, 2>>& edges);
 
 } // namespace pqmesh

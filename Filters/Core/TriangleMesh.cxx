@@ -279,9 +279,9 @@ private:
     {
       const auto begin = bucket.begin() + offsets[v];
       const auto end = bucket.begin() + offsets[v + 1];
-      std::sort(begin, end, [&sorted](Index a, Index b) {
-        return sorted[a] < sorted[b] || (sorted[a] == sorted[b] && a < b);
-      });
+      std::sort(begin, end,
+        [&sorted](Index a, Index b)
+        { return sorted[a] < sorted[b] || (sorted[a] == sorted[b] && a < b); });
       for (auto it = begin; it != end && it + 1 != end; ++it)
       {
         if (sorted[*it] == sorted[*(it + 1)])
@@ -368,7 +368,8 @@ private:
             Mesh.FaceEdgeList[k->second] = e;
           }
           // Consistent neighbours run through the edge in opposite directions.
-          if (end - begin == 2 && HalfEdgeStart(begin->second) == HalfEdgeStart((begin + 1)->second))
+          if (end - begin == 2 &&
+              HalfEdgeStart(begin->second) == HalfEdgeStart((begin + 1)->second))
           {
             SameDirection.push_back(e);
           }

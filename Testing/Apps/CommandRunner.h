@@ -26,8 +26,8 @@ inline CommandResult RunPqmesh(const std::string& arguments, const std::string& 
   const TemporaryFolder folder("pqmesh-run");
   const std::string out = folder.File("out.txt");
   const std::string err = folder.File("err.txt");
-  const std::string command = environment + " '" + PQMESH_EXECUTABLE + "' " + arguments + " >'" +
-    out + "' 2>'" + err + "'";
+  const std::string command =
+    environment + " '" + PQMESH_EXECUTABLE + "' " + arguments + " >'" + out + "' 2>'" + err + "'";
   const int status = std::system(command.c_str());
   CommandResult result;
   result.Code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -3,8 +3,8 @@
 
 #include "vtkPQMeshReader.h"
 
-#include <vtkPolyData.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -91,7 +91,8 @@ TEST(PqmeshCommand, InfoOnFilesThatCannotBeRead)
   for (const char* name : { "empty.vtp", "empty.ply", "garbage.stl", "garbage.off", "garbage.ply" })
   {
     const std::string path = folder.File(name);
-    testing::WriteBytes(path, std::string(name).rfind("empty", 0) == 0 ? "" : std::string(300, '\x07'));
+    testing::WriteBytes(
+      path, std::string(name).rfind("empty", 0) == 0 ? "" : std::string(300, '\x07'));
     result = RunPqmesh("info " + Quote(path));
     EXPECT_EQ(result.Code, 3) << name;
     EXPECT_NE(result.Err.find(path), std::string::npos) << result.Err;
@@ -148,7 +149,8 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   for (const auto& entry : fs::directory_iterator(out))
   {
     ++files;
-    EXPECT_NE(std::find(summary["files"].begin(), summary["files"].end(), entry.path().filename().string()),
+    EXPECT_NE(
+      std::find(summary["files"].begin(), summary["files"].end(), entry.path().filename().string()),
       summary["files"].end())
       << entry.path();
   }

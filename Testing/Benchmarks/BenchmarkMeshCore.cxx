@@ -45,7 +45,12 @@ void BM_TriangleMesh(benchmark::State& state)
   }
   SetSize(state, mesh.Faces.size());
 }
-BENCHMARK(BM_TriangleMesh)->Arg(5000)->Arg(20000)->Arg(80000)->Arg(320000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TriangleMesh)
+  ->Arg(5000)
+  ->Arg(20000)
+  ->Arg(80000)
+  ->Arg(320000)
+  ->Unit(benchmark::kMillisecond);
 
 void BM_VertexNormals(benchmark::State& state)
 {
@@ -112,7 +117,8 @@ void BM_ReadOff(benchmark::State& state)
   {
     benchmark::DoNotOptimize(ReadOff(path).NumPolygons());
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * std::filesystem::file_size(path)));
+  state.SetBytesProcessed(
+    static_cast<std::int64_t>(state.iterations() * std::filesystem::file_size(path)));
 }
 BENCHMARK(BM_ReadOff)->Unit(benchmark::kMillisecond);
 

@@ -33,14 +33,14 @@ std::string ErrorOf(const std::string& text)
 
 TEST(ObjReader, IndexFormsAndIgnoredStatements)
 {
-  const PolygonMesh mesh = Read("mtllib a.mtl\no thing\nv 0 0 0\nv 1 0 0 1.0\nv 1 1 0\r\nv 0 1 0\n"
-                                "vt 0 0\nvn 0 0 1\ns 1\nf 1/1/1 2/1/1 3/1/1 4/1/1\nf 1//1 3//1 4//1\n"
-                                "f -4 -3 -2\nf 1 \\\n 2 3\nl 1 2\np 1\n");
+  const PolygonMesh mesh =
+    Read("mtllib a.mtl\no thing\nv 0 0 0\nv 1 0 0 1.0\nv 1 1 0\r\nv 0 1 0\n"
+         "vt 0 0\nvn 0 0 1\ns 1\nf 1/1/1 2/1/1 3/1/1 4/1/1\nf 1//1 3//1 4//1\n"
+         "f -4 -3 -2\nf 1 \\\n 2 3\nl 1 2\np 1\n");
   EXPECT_EQ(mesh.NumPoints(), 4);
   ASSERT_EQ(mesh.NumPolygons(), 4);
   EXPECT_EQ(mesh.Polygons.Row(0).size(), 4u);
-  EXPECT_EQ(mesh.Polygons.Values,
-    (std::vector<Index>{ 0, 1, 2, 3, 0, 2, 3, 0, 1, 2, 0, 1, 2 }));
+  EXPECT_EQ(mesh.Polygons.Values, (std::vector<Index>{ 0, 1, 2, 3, 0, 2, 3, 0, 1, 2, 0, 1, 2 }));
   EXPECT_EQ(mesh.Coordinates.col(2), Eigen::Vector3d(1, 1, 0));
   const PolygonMesh special = Read("v nan 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n");
   EXPECT_TRUE(std::isnan(special.Coordinates(0, 0)));

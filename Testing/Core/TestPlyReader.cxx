@@ -32,18 +32,20 @@ std::string ErrorOf(const std::string& bytes)
   return "";
 }
 
-const char* kAsciiHeader = "ply\nformat ascii 1.0\ncomment made by hand\n"
-                           "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-                           "property uchar red\n"
-                           "element face 2\nproperty list uchar int vertex_indices\n"
-                           "property float quality\n"
-                           "element edge 1\nproperty int vertex1\nproperty int vertex2\n"
-                           "end_header\n";
+const char* kAsciiHeader =
+  "ply\nformat ascii 1.0\ncomment made by hand\n"
+  "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+  "property uchar red\n"
+  "element face 2\nproperty list uchar int vertex_indices\n"
+  "property float quality\n"
+  "element edge 1\nproperty int vertex1\nproperty int vertex2\n"
+  "end_header\n";
 
 TEST(PlyReader, Ascii)
 {
-  const PolygonMesh mesh = Read(std::string(kAsciiHeader) +
-    "0 0 0 255\n1 0 0 0\n1 1 0.5 0\n0 1 0 7\n3 0 1 2 0.5\n3 0 2 3 0.25\n0 1\n");
+  const PolygonMesh mesh =
+    Read(std::string(kAsciiHeader) +
+         "0 0 0 255\n1 0 0 0\n1 1 0.5 0\n0 1 0 7\n3 0 1 2 0.5\n3 0 2 3 0.25\n0 1\n");
   EXPECT_EQ(mesh.NumPoints(), 4);
   EXPECT_EQ(mesh.NumPolygons(), 2);
   EXPECT_EQ(mesh.Coordinates.col(2), Eigen::Vector3d(1, 1, 0.5));
@@ -53,12 +55,13 @@ TEST(PlyReader, Ascii)
 // A binary file: float x y z plus a double property, faces as uchar-counted int lists.
 std::string Binary(bool little, int faceCount, bool truncate = false, int badIndex = -1)
 {
-  std::string bytes = std::string("ply\nformat ") +
-    (little ? "binary_little_endian" : "binary_big_endian") +
+  std::string bytes =
+    std::string("ply\nformat ") + (little ? "binary_little_endian" : "binary_big_endian") +
     " 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
     "property double confidence\nelement face " +
     std::to_string(faceCount) + "\nproperty list uchar int vertex_index\nend_header\n";
-  auto append = [&](const void* data, std::size_t size) {
+  auto append = [&](const void* data, std::size_t size)
+  {
     const char* p = static_cast<const char*>(data);
     std::string word(p, p + size);
     if (!little)
@@ -122,15 +125,19 @@ TEST(PlyReader, NamesTheDefect)
     { "OFF\n3 1 0\n", "line 1: not a PLY file" },
     { "ply\nelement vertex 1\nproperty float x\nend_header\n", "no 'format' line" },
     { "ply\nformat binary_middle_endian 1.0\n", "unknown PLY format" },
-    { "ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\n", "unknown property type 'quad'" },
+    { "ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\n",
+      "unknown property type 'quad'" },
     { "ply\nformat ascii 1.0\nproperty float x\n", "a property before any element" },
     { "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", "ends before 'end_header'" },
-    { "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n1 2\n",
+    { "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n1 "
+      "2\n",
       "no 'vertex' element with properties x, y and z" },
-    { "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+    { "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float "
+      "z\n"
       "end_header\n0 0 0\n1 1\n",
       "the file ends in 'vertex' 1" },
-    { "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+    { "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float "
+      "z\n"
       "end_header\n0 zero 0\n",
       "line 8: 'vertex' 0: 'zero' is not a number" },
     { Binary(true, 1, true), "the file ends in 'face' 0" },
@@ -146,7 +153,8 @@ TEST(PlyReader, NamesTheDefect)
     EXPECT_EQ(message.rfind("test.ply: ", 0), 0u) << message;
   }
   // Faces with fewer than three vertices.
-  std::string two = std::string(kAsciiHeader) + "0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n2 0 1 0\n3 0 1 2 0\n0 1\n";
+  std::string two =
+    std::string(kAsciiHeader) + "0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n2 0 1 0\n3 0 1 2 0\n0 1\n";
   EXPECT_NE(ErrorOf(two).find("face 0 has 2 vertices"), std::string::npos) << ErrorOf(two);
 }
 

@@ -1,6 +1,7 @@
 set(sources
   TestMeshReaderWriter.cxx
   TestMeshValidator.cxx
+  TestNormalsPeer.cxx
   TestSources.cxx)
 if (PQMESH_HAVE_SHARED)
   list(APPEND sources TestSharedData.cxx)

@@ -19,13 +19,13 @@ namespace testing
 /// What happened when a file went through vtkPQMeshReader and vtkPQMeshValidator.
 struct Outcome
 {
-  bool Read = false;      ///< the reader succeeded
-  bool Valid = false;     ///< the validator succeeded
-  unsigned long Code = 0; ///< the failing filter's error code
-  std::string Error;      ///< the failing filter's error text
-  vtkSmartPointer<vtkPolyData> Mesh; ///< the read mesh (when Read)
+  bool Read = false;                    ///< the reader succeeded
+  bool Valid = false;                   ///< the validator succeeded
+  unsigned long Code = 0;               ///< the failing filter's error code
+  std::string Error;                    ///< the failing filter's error text
+  vtkSmartPointer<vtkPolyData> Mesh;    ///< the read mesh (when Read)
   vtkSmartPointer<vtkPolyData> Surface; ///< the validated surface (when Valid)
-  std::string FirstIssue; ///< the validator's first issue name
+  std::string FirstIssue;               ///< the validator's first issue name
 };
 
 inline Outcome ReadAndValidate(const std::string& path)

@@ -118,7 +118,8 @@ TEST(MeshReaderWriter, StlCornersAreMerged)
   reader->SetFileName(folder.File("roof.stl").c_str());
   reader->Update();
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), roof->GetNumberOfPoints());
-  EXPECT_EQ(reader->GetNumberOfMergedPoints(), 3 * roof->GetNumberOfPolys() - roof->GetNumberOfPoints());
+  EXPECT_EQ(
+    reader->GetNumberOfMergedPoints(), 3 * roof->GetNumberOfPolys() - roof->GetNumberOfPoints());
   EXPECT_STREQ(reader->GetFormat(), "stl");
   reader->MergeCoincidentPointsOff();
   reader->Update();
@@ -171,10 +172,12 @@ TEST(MeshReaderWriter, EmptyGarbageAndTruncatedFiles)
 
   // Truncated binary files: a valid file cut in the middle.
   const vtkSmartPointer<vtkPolyData> roof = CoarseRoof();
-  auto truncate = [&](const std::string& path) {
+  auto truncate = [&](const std::string& path)
+  {
     const std::string full = testing::ReadBytes(path);
     ASSERT_GT(full.size(), 1000u);
-    const std::string cut = path.substr(0, path.size() - 4) + "-truncated" + path.substr(path.size() - 4);
+    const std::string cut =
+      path.substr(0, path.size() - 4) + "-truncated" + path.substr(path.size() - 4);
     testing::WriteBytes(cut, full.substr(0, full.size() / 2));
     files.push_back(cut);
   };
@@ -224,6 +227,10 @@ TEST(MeshReaderWriter, EmptyGarbageAndTruncatedFiles)
       << "accepted " << outcome.Surface->GetNumberOfPolys() << " faces";
     EXPECT_NE(outcome.Code, 0u);
     EXPECT_FALSE(outcome.Error.empty());
+    if (path.find("-truncated") != std::string::npos)
+    {
+      EXPECT_FALSE(outcome.Read) << "a truncated file is the reader's error, not a bad mesh";
+    }
     if (!outcome.Read)
     {
       EXPECT_NE(outcome.Error.find(path), std::string::npos) << outcome.Error;

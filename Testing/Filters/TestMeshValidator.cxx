@@ -34,7 +34,8 @@ struct Validated
 
 Validated Validate(vtkPolyData* input, bool repair = false)
 {
-  Validated v{ vtkSmartPointer<vtkPQMeshValidator>::New(), vtkSmartPointer<vtkPQMessageCollector>::New() };
+  Validated v{ vtkSmartPointer<vtkPQMeshValidator>::New(),
+    vtkSmartPointer<vtkPQMessageCollector>::New() };
   v.Messages->Watch(v.Validator);
   v.Validator->SetInputData(input);
   v.Validator->SetRepairOrientation(repair);
@@ -63,7 +64,8 @@ TEST_P(ValidatorFixtureTest, ReportsTheDefect)
   if (bad.IsError)
   {
     EXPECT_TRUE(v.Validator->HasErrors());
-    EXPECT_EQ(v.Validator->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
+    EXPECT_EQ(
+      v.Validator->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
     ASSERT_EQ(v.Messages->GetNumberOfErrors(), 1) << v.Messages->GetErrorText();
     EXPECT_EQ(v.Messages->GetError(0).rfind(name + ": ", 0), 0u) << v.Messages->GetError(0);
     EXPECT_EQ(v.Output()->GetNumberOfPoints(), 0) << "no output on failure";
@@ -78,7 +80,9 @@ TEST_P(ValidatorFixtureTest, ReportsTheDefect)
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, ValidatorFixtureTest,
-  ::testing::ValuesIn(testing::MakeBadMeshes()), [](const auto& info) {
+  ::testing::ValuesIn(testing::MakeBadMeshes()),
+  [](const auto& info)
+  {
     std::string name = info.param.Name;
     std::replace(name.begin(), name.end(), '-', '_');
     return name;

@@ -4,9 +4,9 @@
 #include "vtkPQDefaultSurfaceSource.h"
 #include "vtkPQErrorCode.h"
 
+#include <vtkDataArray.h>
 #include <vtkErrorCode.h>
 #include <vtkFieldData.h>
-#include <vtkDataArray.h>
 
 #include <gtest/gtest.h>
 
@@ -41,7 +41,8 @@ TEST(MessageCollector, StripsVTKDecoration)
   EXPECT_EQ(vtkPQMessageCollector::StripDecoration(
               "ERROR: In /x/vtkThing.cxx, line 12\nvtkThing (0x55d0): it broke\n\n"),
     "it broke");
-  EXPECT_EQ(vtkPQMessageCollector::StripDecoration("Warning: In a.cxx, line 1\nvtkA (0x1): careful"),
+  EXPECT_EQ(
+    vtkPQMessageCollector::StripDecoration("Warning: In a.cxx, line 1\nvtkA (0x1): careful"),
     "careful");
   EXPECT_EQ(vtkPQMessageCollector::StripDecoration("plain text"), "plain text");
   EXPECT_EQ(vtkPQMessageCollector::StripDecoration(nullptr), "");
@@ -60,8 +61,10 @@ TEST(MessageCollector, StripsVTKDecoration)
 
 TEST(ErrorCode, NamesAndKinds)
 {
-  EXPECT_STREQ(vtkPQErrorCode::GetStringFromErrorCode(vtkPQErrorCode::BadInputError), "BadInputError");
-  EXPECT_STREQ(vtkPQErrorCode::GetStringFromErrorCode(vtkPQErrorCode::NumericalError), "NumericalError");
+  EXPECT_STREQ(
+    vtkPQErrorCode::GetStringFromErrorCode(vtkPQErrorCode::BadInputError), "BadInputError");
+  EXPECT_STREQ(
+    vtkPQErrorCode::GetStringFromErrorCode(vtkPQErrorCode::NumericalError), "NumericalError");
   EXPECT_STREQ(vtkPQErrorCode::GetStringFromErrorCode(vtkErrorCode::FileNotFoundError),
     vtkErrorCode::GetStringFromErrorCode(vtkErrorCode::FileNotFoundError));
   EXPECT_TRUE(vtkPQErrorCode::IsBadInput(vtkPQErrorCode::BadInputError));

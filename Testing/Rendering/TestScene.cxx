@@ -7,9 +7,9 @@
 #include "vtkPQMessageCollector.h"
 #include "vtkPQScene.h"
 
-#include <vtkPNGReader.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPNGReader.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 
@@ -66,8 +66,8 @@ TEST(Scene, MatchesTheBaseline)
   ASSERT_TRUE(HaveDisplay()) << "rendering needs an X display: run the tests under xvfb-run";
   const vtkSmartPointer<vtkPolyData> roof = CoarseRoof();
   const vtkSmartPointer<vtkPQScene> scene = TwoViews(roof);
-  const testing::ImageComparison result =
-    testing::CompareWithBaseline(scene->GetRenderWindow(), Baseline("scene-roof-two-views.png"), NewImages());
+  const testing::ImageComparison result = testing::CompareWithBaseline(
+    scene->GetRenderWindow(), Baseline("scene-roof-two-views.png"), NewImages());
   EXPECT_TRUE(result.Passed) << result.Report << "\nnew image: " << result.NewImage
                              << " (review it, then copy it to Testing/Baselines)";
 }
@@ -88,14 +88,16 @@ TEST(Scene, WritesPNGsAtomically)
   EXPECT_EQ(dimensions[0], 640);
   EXPECT_EQ(dimensions[1], 320);
   // A dark background in the corner.
-  EXPECT_LT(png->GetOutput()->GetScalarComponentAsDouble(dimensions[0] - 2, dimensions[1] - 2, 0, 0), 60);
+  EXPECT_LT(
+    png->GetOutput()->GetScalarComponentAsDouble(dimensions[0] - 2, dimensions[1] - 2, 0, 0), 60);
   // A folder that does not exist: an error naming the file, nothing written.
   vtkNew<vtkPQMessageCollector> messages;
   scene->AddObserver(vtkCommand::ErrorEvent, messages);
   const std::string nowhere = folder.File("no/such/folder/scene.png");
   EXPECT_EQ(scene->WritePNG(nowhere.c_str()), 0);
   ASSERT_EQ(messages->GetNumberOfErrors(), 1);
-  EXPECT_NE(messages->GetError(0).find("does not exist"), std::string::npos) << messages->GetError(0);
+  EXPECT_NE(messages->GetError(0).find("does not exist"), std::string::npos)
+    << messages->GetError(0);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder.Path()),
               std::filesystem::directory_iterator()),
     1);

@@ -3,7 +3,8 @@ add_library(PQMeshTestSupport STATIC
   AnalyticSurfaces.cxx
   AnalyticSurfaces.h
   BadMeshes.cxx
-  BadMeshes.h)
+  BadMeshes.h
+  SharedData.h)
 target_include_directories(PQMeshTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(PQMeshTestSupport PUBLIC PQMesh::Core PQMesh::Data)
 target_compile_options(PQMeshTestSupport PRIVATE ${PQMESH_WARNINGS})

@@ -1,5 +1,7 @@
 #include "ImageRegression.h"
 
+#include "LeakCheckExemption.h"
+
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
 #include <vtkTesting.h>
@@ -22,6 +24,7 @@ ImageComparison CompareWithBaseline(
   testing->AddArgument("-T");
   testing->AddArgument(outputFolder.c_str());
   testing->SetRenderWindow(window);
+  [[maybe_unused]] const IgnoreLeaksInScope driverLeaks; // Mesa's, see LeakCheckExemption.h
   window->Render();
   std::ostringstream report;
   ImageComparison result;
