@@ -4,8 +4,9 @@
 #   ./build.sh run    install what is missing, build (release), run `pqmesh run` on the
 #                     embedded default surface into ./pqmesh-out (surface, pictures, summary)
 #   ./build.sh test   install what is missing, build (release), run the whole test suite under
-#                     xvfb-run, then build Filters/Core alone (VTK off) and run its tests
-#   ./build.sh asan   the same suite built with AddressSanitizer + UBSan (preset "asan")
+#                     xvfb-run, then build Filters/Core alone with VTK off and with
+#                     AddressSanitizer + UBSan (preset "core-asan") and run its tests
+#   ./build.sh asan   the whole suite built with AddressSanitizer + UBSan (preset "asan")
 #
 # Idempotent: a second run installs nothing and rebuilds only what changed. The Debian packages
 # are listed in debian-packages.txt, the only place they are named.
@@ -53,8 +54,8 @@ case "${1:-}" in
     install_packages
     build release
     "${XVFB[@]}" ctest --preset release
-    build core
-    ctest --preset core
+    build core-asan
+    ctest --preset core-asan
     ;;
   asan)
     install_packages

@@ -38,6 +38,6 @@ if (PQMESH_USE_VTK)
     add_subdirectory(Install)
   endif ()
 endif ()
-if (PQMESH_BUILD_BENCHMARKS)
+if (PQMESH_BUILD_BENCHMARKS AND NOT PQMESH_SANITIZE) # timings under sanitizers mean nothing
   add_subdirectory(Benchmarks)
 endif ()
