@@ -17,5 +17,15 @@ const char* vtkPQErrorCode::GetStringFromErrorCode(unsigned long code)
 
 bool vtkPQErrorCode::IsBadInput(unsigned long code)
 {
-  return code != vtkErrorCode::NoError && code != NumericalError && code != CancelledError;
+  switch (code)
+  {
+    case vtkErrorCode::NoError:
+    case vtkErrorCode::UnknownError:        // out of memory, for one
+    case vtkErrorCode::OutOfDiskSpaceError: // the machine, not the input
+    case NumericalError:
+    case CancelledError:
+      return false;
+    default:
+      return true;
+  }
 }

@@ -27,7 +27,8 @@ public:
 
   /// A name for vtkErrorCode's codes and ours.
   static const char* GetStringFromErrorCode(unsigned long code);
-  /// Whether the code means the input cannot be used (as opposed to a numerical failure).
+  /// Whether the code means the input cannot be used: not for success, numerical failure,
+  /// cancellation, or failures of the machine (vtkErrorCode::UnknownError, OutOfDiskSpaceError).
   static bool IsBadInput(unsigned long code);
 };
 

@@ -9,12 +9,16 @@
 #include "PlyReader.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkErrorCode.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSTLReader.h>
@@ -26,33 +30,150 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
+#include <vector>
 
 vtkStandardNewMacro(vtkPQMeshReader);
 
 namespace
 {
 
+// The cells of `cells` with every point id replaced by map[id].
+vtkSmartPointer<vtkCellArray> RemapCells(vtkCellArray* cells, const std::vector<vtkIdType>& map)
+{
+  auto out = vtkSmartPointer<vtkCellArray>::New();
+  out->AllocateExact(cells->GetNumberOfCells(), cells->GetNumberOfConnectivityIds());
+  std::vector<vtkIdType> mapped;
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(size, ids);
+    mapped.resize(size);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      // Out-of-range ids are kept as they are, for the validator to report.
+      mapped[k] = ids[k] >= 0 && ids[k] < static_cast<vtkIdType>(map.size()) ? map[ids[k]] : ids[k];
+    }
+    out->InsertNextCell(size, mapped.data());
+  }
+  return out;
+}
+
+// Merges points at exactly the same position, keeping the first of each (and its point data).
+// Sorting makes it O(N log N) and independent of any spatial tolerance.
+vtkSmartPointer<vtkPolyData> MergeExactlyCoincident(vtkPolyData* input, vtkIdType& merged)
+{
+  merged = 0;
+  const vtkIdType n = input->GetNumberOfPoints();
+  const pqmesh::Points p = pqmesh::convert::ToPoints(input->GetPoints());
+  if (n == 0 || !p.allFinite())
+  {
+    return input;
+  }
+  std::vector<vtkIdType> order(n);
+  std::iota(order.begin(), order.end(), vtkIdType(0));
+  auto less = [&](vtkIdType a, vtkIdType b)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (p(k, a) != p(k, b))
+      {
+        return p(k, a) < p(k, b);
+      }
+    }
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  // The representative of each point: the smallest index at its position.
+  std::vector<vtkIdType> representative(n);
+  for (vtkIdType i = 0; i < n;)
+  {
+    vtkIdType j = i + 1;
+    while (j < n && p.col(order[j]) == p.col(order[i]))
+    {
+      ++j;
+    }
+    for (vtkIdType k = i; k < j; ++k)
+    {
+      representative[order[k]] = order[i];
+    }
+    i = j;
+  }
+  std::vector<vtkIdType> map(n, -1);
+  vtkIdType kept = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (representative[i] == i)
+    {
+      map[i] = kept++;
+    }
+  }
+  merged = n - kept;
+  if (merged == 0)
+  {
+    return input;
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    map[i] = map[representative[i]];
+  }
+
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataType(input->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(kept);
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->GetPointData()->CopyAllocate(input->GetPointData(), kept);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (representative[i] == i)
+    {
+      points->SetPoint(map[i], input->GetPoint(i));
+      output->GetPointData()->CopyData(input->GetPointData(), i, map[i]);
+    }
+  }
+  output->SetPoints(points);
+  output->SetVerts(RemapCells(input->GetVerts(), map));
+  output->SetLines(RemapCells(input->GetLines(), map));
+  output->SetPolys(RemapCells(input->GetPolys(), map));
+  output->SetStrips(RemapCells(input->GetStrips(), map));
+  output->GetCellData()->ShallowCopy(input->GetCellData());
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  return output;
+}
+
 // vtkSTLReader reads a truncated binary STL as far as it goes without complaint. A binary STL
-// is an 80-byte header, a triangle count N and 50 bytes per triangle: check the size. Files that
-// start with "solid" and do not have that size are ASCII STL.
+// is an 80-byte header, a triangle count N and 50 bytes per triangle: check the size. An ASCII
+// STL starts with "solid" and has "facet" soon after, in text; binary files may start with
+// "solid" too (many exporters write it into the header), so the header alone does not decide.
 std::string CheckBinaryStlSize(const std::string& name)
 {
   std::ifstream in(name, std::ios::binary);
-  char header[84] = {};
-  in.read(header, sizeof(header));
-  const std::uintmax_t size = std::filesystem::file_size(name);
-  const bool solid = std::string(header, 5) == "solid";
-  if (in.gcount() < 84)
+  char start[512] = {};
+  in.read(start, sizeof(start));
+  const std::size_t read = static_cast<std::size_t>(in.gcount());
+  const std::string head(start, read);
+  const bool text =
+    head.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos &&
+    std::all_of(head.begin(), head.end(),
+      [](char c) { return c == '\n' || c == '\r' || c == '\t' || (c >= 32 && c < 127); });
+  if (text)
   {
-    return solid ? "" : "too short for a binary STL file (" + std::to_string(size) + " bytes)";
+    return "";
+  }
+  const std::uintmax_t size = std::filesystem::file_size(name);
+  if (read < 84)
+  {
+    return "too short for a binary STL file (" + std::to_string(size) + " bytes)";
   }
   std::uint32_t count = 0;
   for (int i = 3; i >= 0; --i)
   {
-    count = (count << 8) | static_cast<unsigned char>(header[80 + i]); // little endian
+    count = (count << 8) | static_cast<unsigned char>(start[80 + i]); // little endian
   }
   const std::uintmax_t expected = 84 + 50 * static_cast<std::uintmax_t>(count);
-  if (size == expected || (solid && size != expected))
+  if (size == expected)
   {
     return "";
   }
@@ -242,7 +363,7 @@ int vtkPQMeshReader::RequestData(
     }
     auto stl = vtkSmartPointer<vtkSTLReader>::New();
     stl->SetFileName(name.c_str());
-    stl->SetMerging(this->MergeCoincidentPoints);
+    stl->SetMerging(false); // vtkSTLReader's merging drops triangles that collapse: merge below
     reader = stl;
   }
   messages->Watch(reader);
@@ -271,12 +392,12 @@ int vtkPQMeshReader::RequestData(
   {
     return fail(vtkErrorCode::FileFormatError, "the file holds no polygonal data");
   }
-  output->ShallowCopy(read);
+  vtkSmartPointer<vtkPolyData> result = read;
   if (format == "stl" && this->MergeCoincidentPoints)
   {
-    // STL stores three corners per triangle.
-    this->NumberOfMergedPoints = 3 * read->GetNumberOfPolys() - read->GetNumberOfPoints();
+    result = MergeExactlyCoincident(read, this->NumberOfMergedPoints);
   }
+  output->ShallowCopy(result);
   this->Format = format;
   return 1;
 }

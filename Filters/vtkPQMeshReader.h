@@ -9,9 +9,11 @@
  * own. From OBJ, OFF and PLY only the points and faces are read (no colours, normals or texture
  * coordinates). The extension is matched without regard to case.
  *
- * STL stores corners, not shared vertices: with MergeCoincidentPoints on (the default)
- * vtkSTLReader merges corners at exactly the same position so that the mesh is connected;
- * GetNumberOfMergedPoints() says how many it removed.
+ * STL stores corners, not shared vertices: with MergeCoincidentPoints on (the default) corners
+ * at exactly the same position are merged (by sorting; no tolerance) so that the mesh is
+ * connected, and GetNumberOfMergedPoints() says how many were removed. Triangles that collapse
+ * are kept, for vtkPQMeshValidator to report (vtkSTLReader's own merging drops them). A binary
+ * STL whose size does not match its triangle count is rejected.
  *
  * A VTK reader that warns (truncated binary data, for one) is taken to have failed: what it
  * returns then is not a mesh to trust. Its warnings and errors, also those VTK sends to the

@@ -19,6 +19,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 
+#include <algorithm>
 #include <sstream>
 #include <vector>
 
@@ -45,6 +46,10 @@ struct vtkPQMeshValidator::Issues
   {
     Entries.push_back({ name, false, count, message });
   }
+  void Append(const Issues& other)
+  {
+    Entries.insert(Entries.end(), other.Entries.begin(), other.Entries.end());
+  }
 };
 
 namespace
@@ -65,6 +70,41 @@ void AddIntArray(vtkFieldData* fd, const char* name, const std::vector<int>& val
 std::string Count(vtkIdType n, const char* one, const char* many)
 {
   return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+// The first elements of an issue, listed as the core lists them.
+struct ElementList
+{
+  pqmesh::MeshIssue Issue;
+  void Add(pqmesh::Index id)
+  {
+    if (Issue.Elements.size() < pqmesh::MeshIssue::kMaxListedElements)
+    {
+      Issue.Elements.push_back(id);
+    }
+    ++Issue.Count;
+  }
+  std::string List() const
+  {
+    std::string text = Issue.Count > 1 ? "faces" : "face";
+    for (std::size_t i = 0; i < Issue.Elements.size(); ++i)
+    {
+      text += (i ? ", " : " ") + std::to_string(Issue.Elements[i]);
+    }
+    return text + (Issue.Count > Issue.Elements.size() ? ", ..." : "");
+  }
+};
+
+// The number of points of each triangle strip.
+std::vector<pqmesh::Index> StripSizes(vtkPolyData* input)
+{
+  std::vector<pqmesh::Index> sizes;
+  vtkCellArray* strips = input->GetStrips();
+  for (vtkIdType c = 0; c < strips->GetNumberOfCells(); ++c)
+  {
+    sizes.push_back(static_cast<pqmesh::Index>(strips->GetCellSize(c)));
+  }
+  return sizes;
 }
 
 } // namespace
@@ -93,10 +133,22 @@ int vtkPQMeshValidator::RequestData(
   this->UpdateProgress(0.0);
 
   // Nothing may read a point through a cell before the ids are known to be valid.
+  if (static_cast<std::size_t>(input->GetNumberOfPoints()) > pqmesh::kMaxElements ||
+      static_cast<std::size_t>(input->GetPolys()->GetNumberOfConnectivityIds() +
+                               input->GetStrips()->GetNumberOfConnectivityIds()) >
+        pqmesh::kMaxElements)
+  {
+    vtkErrorMacro(<< "the mesh is too large for pqmesh (at most " << pqmesh::kMaxElements
+                  << " points and face indices)");
+    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    return 0;
+  }
   const pqmesh::Points coordinates = pqmesh::convert::ToPoints(input->GetPoints());
   const vtkIdType numPoints = coordinates.cols();
   vtkIdType bigPolygons = 0;
-  vtkIdType smallPolygons = 0;
+  vtkIdType expectedTriangles = 0;
+  ElementList degenerate;
+  degenerate.Issue.Defect = pqmesh::MeshDefect::DegenerateFace;
   const pqmesh::CompressedRows polygons = pqmesh::convert::ToRows(input->GetPolys());
   {
     pqmesh::MeshIssue range = pqmesh::CheckIndexRange(numPoints, polygons);
@@ -111,21 +163,32 @@ int vtkPQMeshValidator::RequestData(
     {
       return reject(range);
     }
+    std::vector<pqmesh::Index> sorted;
     for (std::size_t p = 0; p < polygons.NumRows(); ++p)
     {
-      const std::size_t size = polygons.Row(static_cast<pqmesh::Index>(p)).size();
-      bigPolygons += size > 3 ? 1 : 0;
-      smallPolygons += size < 3 ? 1 : 0;
+      const pqmesh::Span<pqmesh::Index> polygon = polygons.Row(static_cast<pqmesh::Index>(p));
+      expectedTriangles += polygon.size() >= 3 ? static_cast<vtkIdType>(polygon.size()) - 2 : 0;
+      if (polygon.size() == 3)
+      {
+        continue; // a triangle that repeats a vertex is the core's to report
+      }
+      // Fewer than three points, or more than three with one repeated (VTK cannot triangulate
+      // those and would drop them).
+      bigPolygons += polygon.size() > 3 ? 1 : 0;
+      sorted.assign(polygon.begin(), polygon.end());
+      std::sort(sorted.begin(), sorted.end());
+      if (polygon.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      {
+        degenerate.Add(static_cast<pqmesh::Index>(p));
+      }
     }
   }
-  if (smallPolygons > 0)
+  if (degenerate.Issue.Count > 0)
   {
-    pqmesh::MeshIssue issue;
-    issue.Defect = pqmesh::MeshDefect::DegenerateFace;
-    issue.Count = static_cast<std::size_t>(smallPolygons);
-    issue.Message =
-      Count(smallPolygons, "polygon has", "polygons have") + " fewer than three points";
-    return reject(issue);
+    degenerate.Issue.Message =
+      Count(static_cast<vtkIdType>(degenerate.Issue.Count), "polygon has", "polygons have") +
+      " fewer than three distinct points: " + degenerate.List();
+    return reject(degenerate.Issue);
   }
   const vtkIdType strips = input->GetNumberOfStrips();
   const vtkIdType lines = input->GetNumberOfLines();
@@ -134,6 +197,7 @@ int vtkPQMeshValidator::RequestData(
   // Triangulate polygons and strips, drop lines and vertices. vtkTriangleFilter handles cell
   // data too; it is skipped when the input is already triangles only.
   vtkSmartPointer<vtkPolyData> surface = input;
+  Issues layerWarnings; // reported after the core's issues: errors first
   if (bigPolygons > 0 || strips > 0 || lines > 0 || verts > 0)
   {
     const pqmesh::MeshIssue coordinatesIssue = pqmesh::CheckCoordinates(coordinates);
@@ -149,26 +213,42 @@ int vtkPQMeshValidator::RequestData(
     triangulate->PassLinesOff();
     triangulate->Update();
     surface = triangulate->GetOutput();
+    for (const pqmesh::Index size : StripSizes(input))
+    {
+      expectedTriangles += size - 2;
+    }
+    // vtkTriangleFilter drops polygons it cannot triangulate (self-intersecting ones): a mesh
+    // with a hole where a face was is not the input.
+    if (surface->GetNumberOfPolys() != expectedTriangles)
+    {
+      pqmesh::MeshIssue issue;
+      issue.Defect = pqmesh::MeshDefect::DegenerateFace;
+      issue.Count = 1;
+      issue.Message = "polygons could not be triangulated (self-intersecting or degenerate): " +
+                      std::to_string(expectedTriangles - surface->GetNumberOfPolys()) + " of " +
+                      std::to_string(expectedTriangles) + " triangles missing";
+      return reject(issue);
+    }
     if (bigPolygons > 0)
     {
-      this->Found->Warn("polygons-triangulated", bigPolygons,
+      layerWarnings.Warn("polygons-triangulated", bigPolygons,
         Count(bigPolygons, "polygon", "polygons") + " with more than three points triangulated");
     }
     if (strips > 0)
     {
-      this->Found->Warn("strips-triangulated", strips,
+      layerWarnings.Warn("strips-triangulated", strips,
         Count(strips, "triangle strip", "triangle strips") + " triangulated");
     }
     if (lines > 0)
     {
-      this->Found->Warn("lines-ignored", lines, Count(lines, "line", "lines") + " ignored");
+      layerWarnings.Warn("lines-ignored", lines, Count(lines, "line", "lines") + " ignored");
     }
     if (verts > 0)
     {
-      this->Found->Warn(
+      layerWarnings.Warn(
         "vertices-ignored", verts, Count(verts, "vertex cell", "vertex cells") + " ignored");
     }
-    for (const auto& entry : this->Found->Entries)
+    for (const auto& entry : layerWarnings.Entries)
     {
       vtkWarningMacro(<< entry.Name << ": " << entry.Message);
     }
@@ -196,6 +276,7 @@ int vtkPQMeshValidator::RequestData(
     {
       this->Found->Add(issue);
     }
+    this->Found->Append(layerWarnings);
     vtkErrorMacro(<< error.what());
     this->SetErrorCode(vtkPQErrorCode::BadInputError);
     return 0;
@@ -205,6 +286,7 @@ int vtkPQMeshValidator::RequestData(
     this->Found->Add(issue);
     vtkWarningMacro(<< pqmesh::ToString(issue.Defect) << ": " << issue.Message);
   }
+  this->Found->Append(layerWarnings);
   this->Found->Repairs = report.Repairs;
   this->UpdateProgress(0.6);
 

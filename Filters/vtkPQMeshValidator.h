@@ -6,7 +6,9 @@
  * triangle mesh (closed parts oriented outward) with the point array `Normals`, or nothing:
  *
  * - Polygons with more than three points and triangle strips are triangulated
- *   (vtkTriangleFilter), with a warning. Vertices and lines are dropped, with a warning.
+ *   (vtkTriangleFilter), with a warning. Vertices and lines are dropped, with a warning. A
+ *   polygon with fewer than three distinct points, or one that cannot be triangulated
+ *   (self-intersecting), is a `degenerate-face` error: it is never dropped silently.
  * - The triangles are validated (pqmesh::TriangleMesh, see MeshValidation.h): empty mesh,
  *   NaN/Inf coordinates, point ids out of range, degenerate faces, duplicate faces, non-manifold
  *   edges and vertices, non-orientable or inconsistently oriented faces are errors; unreferenced

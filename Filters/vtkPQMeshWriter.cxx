@@ -55,8 +55,9 @@ std::string vtkPQMeshWriter::GetFormatForFileName(const std::string& fileName)
 int vtkPQMeshWriter::Write()
 {
   this->SetErrorCode(vtkErrorCode::NoError);
-  this->Superclass::Write();
-  return this->GetErrorCode() == vtkErrorCode::NoError ? 1 : 0;
+  // vtkWriter::Write() returns 0 without an input, and sets no error code then.
+  const int written = this->Superclass::Write();
+  return written && this->GetErrorCode() == vtkErrorCode::NoError ? 1 : 0;
 }
 
 void vtkPQMeshWriter::WriteData()

@@ -132,6 +132,9 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
       kFailure, folder.string() + ": cannot create the folder: " + error.message());
   }
   const std::string surfacePath = output("surface.vtp");
+  // From here files change: a summary left by an earlier run would present this run's partial
+  // output as complete.
+  fs::remove(folder / "summary.json", error);
   WriteMesh(surface, surfacePath, inputs);
   const double surfaceSeconds = surfaceTime.Seconds();
 

@@ -100,7 +100,8 @@ private:
 };
 
 /// Checks `points` and `faces` and lists every defect found (see MeshDefect for the checks and
-/// their order). Never throws for a bad mesh: inspect the report.
+/// their order). Does not throw for a bad mesh (inspect the report), only InputError for one of
+/// more than kMaxElements points or faces.
 ValidationReport ValidateMesh(
   const Points& points, const std::vector<Face>& faces, const MeshOptions& options = {});
 

@@ -23,22 +23,37 @@ PolygonMesh ReadObj(std::istream& in, const std::string& name)
   while (std::getline(in, line))
   {
     ++lineNumber;
-    // A trailing backslash joins the next line.
-    while (!line.empty() && (line.back() == '\\' || line.back() == '\r'))
+    if (lineNumber == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0)
     {
-      const bool continued = line.back() == '\\';
+      line.erase(0, 3); // a UTF-8 byte order mark
+    }
+    // Comments end at the line's end: cut them before looking for a continuation, so that a
+    // comment ending in '\' (a Windows path) does not swallow the next line.
+    auto stripComment = [](std::string& text)
+    {
+      const std::size_t hash = text.find('#');
+      if (hash != std::string::npos)
+      {
+        text.erase(hash);
+      }
+      while (!text.empty() && (text.back() == '\r' || text.back() == ' ' || text.back() == '\t'))
+      {
+        text.pop_back();
+      }
+    };
+    stripComment(line);
+    // A trailing backslash joins the next line.
+    while (!line.empty() && line.back() == '\\')
+    {
       line.pop_back();
       std::string next;
-      if (continued && std::getline(in, next))
+      if (!std::getline(in, next))
       {
-        ++lineNumber;
-        line += " " + next;
+        break;
       }
-    }
-    const std::size_t hash = line.find('#');
-    if (hash != std::string::npos)
-    {
-      line.erase(hash);
+      ++lineNumber;
+      stripComment(next);
+      line += " " + next;
     }
     std::istringstream words(line);
     std::string keyword;
@@ -48,6 +63,10 @@ PolygonMesh ReadObj(std::istream& in, const std::string& name)
     }
     if (keyword == "v")
     {
+      if (xyz.size() / 3 >= kMaxElements)
+      {
+        fail("more vertices than pqmesh handles (" + std::to_string(kMaxElements) + ")");
+      }
       std::string token;
       for (int k = 0; k < 3; ++k)
       {
@@ -79,6 +98,10 @@ PolygonMesh ReadObj(std::istream& in, const std::string& name)
         if (id == 0)
         {
           fail("vertex index 0 (OBJ indices start at 1)");
+        }
+        if (mesh.Polygons.Values.size() >= kMaxElements)
+        {
+          fail("more face indices than pqmesh handles (" + std::to_string(kMaxElements) + ")");
         }
         // Negative indices count back from the last vertex read so far.
         id = id > 0 ? id - 1 : numVertices + id;

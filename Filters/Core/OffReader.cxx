@@ -58,10 +58,11 @@ PolygonMesh ReadOff(std::istream& in, const std::string& name)
     tokens.Fail("expected the counts 'vertices faces [edges]'");
   }
   tokens.SkipRestOfLine(); // the edge count, unused
-  constexpr long long kMaxCount = std::numeric_limits<Index>::max() / 4;
-  if (numVertices > kMaxCount || numFaces > kMaxCount)
+  if (numVertices > static_cast<long long>(kMaxElements) ||
+      numFaces > static_cast<long long>(kMaxElements))
   {
-    tokens.Fail("the counts are too large for pqmesh (at most " + std::to_string(kMaxCount) + ")");
+    tokens.Fail(
+      "the counts are too large for pqmesh (at most " + std::to_string(kMaxElements) + ")");
   }
 
   PolygonMesh mesh;
@@ -124,6 +125,10 @@ PolygonMesh ReadOff(std::istream& in, const std::string& name)
       {
         tokens.Fail(
           "face " + std::to_string(f) + ": '" + token.substr(0, 40) + "' is not a vertex index");
+      }
+      if (polygons.Values.size() >= kMaxElements)
+      {
+        tokens.Fail("more face indices than pqmesh handles (" + std::to_string(kMaxElements) + ")");
       }
       // Out-of-range values are kept (clamped to Index) and reported below as a mesh defect.
       polygons.Values.push_back(static_cast<Index>(

@@ -104,20 +104,20 @@ public:
   {
   }
 
-  // Reads one value of `type`; `where` names it for the error when the file ends.
-  double Read(Type type, const std::string& where)
+  // Reads one value of `type` in instance `index` of `element` (named in errors only).
+  double Read(Type type, const std::string& element, long long index)
   {
     if (Mode == Format::Ascii)
     {
       std::string token;
       if (!Tokens.Next(token))
       {
-        Fail("the file ends in " + where);
+        Fail("the file ends in " + Where(element, index));
       }
       double value = 0;
       if (!ParseDouble(token, value))
       {
-        Fail(where + ": '" + token.substr(0, 40) + "' is not a number");
+        Fail(Where(element, index) + ": '" + token.substr(0, 40) + "' is not a number");
       }
       return value;
     }
@@ -126,7 +126,7 @@ public:
     In.read(reinterpret_cast<char*>(bytes), static_cast<std::streamsize>(size));
     if (static_cast<std::size_t>(In.gcount()) != size)
     {
-      Fail("the file ends in " + where);
+      Fail("the file ends in " + Where(element, index));
     }
     const bool little = Mode == Format::BinaryLittleEndian;
     std::uint64_t bits = 0;
@@ -163,6 +163,11 @@ public:
       }
     }
     return 0;
+  }
+
+  static std::string Where(const std::string& element, long long index)
+  {
+    return "'" + element + "' " + std::to_string(index);
   }
 
   [[noreturn]] void Fail(const std::string& defect) const
@@ -336,7 +341,7 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
   }
 
   // A header must not announce more than the file can hold: that would allocate for nothing.
-  constexpr long long kMaxCount = std::numeric_limits<Index>::max() / 4;
+  const auto kMaxCount = static_cast<long long>(kMaxElements);
   for (const Element& element : elements)
   {
     std::size_t smallest = 0;
@@ -366,16 +371,19 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
   {
     const bool isVertex = &element == vertices;
     const bool isFace = element.Name == "face";
+    if (element.Properties.empty())
+    {
+      continue; // nothing to read, however many there are
+    }
     for (long long i = 0; i < element.Count; ++i)
     {
-      const std::string where = "'" + element.Name + "' " + std::to_string(i);
       double point[3] = { 0, 0, 0 };
       for (std::size_t p = 0; p < element.Properties.size(); ++p)
       {
         const Property& property = element.Properties[p];
         if (!property.IsList)
         {
-          const double value = values.Read(property.ValueType, where);
+          const double value = values.Read(property.ValueType, element.Name, i);
           for (int k = 0; k < 3; ++k)
           {
             if (isVertex && coordinate[k] == static_cast<int>(p))
@@ -385,10 +393,11 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
           }
           continue;
         }
-        const double count = values.Read(property.CountType, where);
+        const double count = values.Read(property.CountType, element.Name, i);
         if (!(count >= 0 && count <= kMaxPolygonSize) || count != std::floor(count))
         {
-          values.Fail(where + ": a list of " + std::to_string(count) + " values");
+          values.Fail(ValueReader::Where(element.Name, i) + ": a list of " + std::to_string(count) +
+                      " values");
         }
         const bool indices =
           isFace && (property.Name == "vertex_indices" || property.Name == "vertex_index");
@@ -400,12 +409,18 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
         }
         for (int k = 0; k < static_cast<int>(count); ++k)
         {
-          const double value = values.Read(property.ValueType, where);
+          const double value = values.Read(property.ValueType, element.Name, i);
           if (indices)
           {
             if (value != std::floor(value))
             {
-              values.Fail(where + ": vertex index " + std::to_string(value) + " is not an integer");
+              values.Fail(ValueReader::Where(element.Name, i) + ": vertex index " +
+                          std::to_string(value) + " is not an integer");
+            }
+            if (polygons.Values.size() >= kMaxElements)
+            {
+              values.Fail(
+                "more face indices than pqmesh handles (" + std::to_string(kMaxElements) + ")");
             }
             // Out-of-range values are kept (clamped to Index) and reported as a mesh defect.
             polygons.Values.push_back(static_cast<Index>(

@@ -150,6 +150,12 @@ public:
   // Returns false when the report has errors; the mesh is then incomplete.
   bool Run()
   {
+    if (static_cast<std::size_t>(Mesh.Coordinates.cols()) > kMaxElements ||
+        Mesh.FaceList.size() > kMaxElements)
+    {
+      throw InputError("the mesh is too large for pqmesh (at most " + std::to_string(kMaxElements) +
+                       " points and faces)");
+    }
     const Index numFaces = Mesh.NumFaces();
     if (Mesh.NumVertices() == 0 || numFaces == 0)
     {
@@ -341,6 +347,7 @@ private:
     Mesh.FaceEdgeList.assign(3 * static_cast<std::size_t>(numFaces), kInvalidIndex);
     Mesh.Edges.clear();
     Mesh.Edges.reserve(entries.size() / 2 + 1);
+    OnNonManifoldEdge.assign(numVertices, 0);
     IssueCollector nonManifold(MeshDefect::NonManifoldEdge, Severity::Error);
     for (Index lo = 0; lo < numVertices; ++lo)
     {
@@ -357,6 +364,7 @@ private:
         if (end - begin > 2)
         {
           nonManifold.AddPair(lo, begin->first);
+          OnNonManifoldEdge[lo] = OnNonManifoldEdge[begin->first] = 1;
         }
         else
         {
@@ -378,7 +386,6 @@ private:
         begin = end;
       }
     }
-    HasNonManifoldEdges = !nonManifold.Empty();
     nonManifold.Finish(Report,
       Plural(nonManifold.Count(), "edge is shared by more than two faces",
         "edges are shared by more than two faces"),
@@ -427,21 +434,18 @@ private:
         {
           fanOf[v] = fan;
         }
-        else if (fanOf[v] != fan && !reported[v])
+        else if (fanOf[v] != fan && !reported[v] && !OnNonManifoldEdge[v])
         {
           reported[v] = 1;
           bad.Add(v);
         }
       }
     }
-    // A vertex on a non-manifold edge is reported through the edge.
-    if (!HasNonManifoldEdges)
-    {
-      bad.Finish(Report,
-        Plural(bad.Count(), "vertex joins faces that form more than one fan (a bow-tie)",
-          "vertices join faces that form more than one fan (bow-ties)"),
-        false, "vertex", "vertices");
-    }
+    // A vertex on a non-manifold edge is reported through the edge, not again here.
+    bad.Finish(Report,
+      Plural(bad.Count(), "vertex joins faces that form more than one fan (a bow-tie)",
+        "vertices join faces that form more than one fan (bow-ties)"),
+      false, "vertex", "vertices");
   }
 
   // Labels components and orients each by breadth-first search: a neighbour across an edge run
@@ -830,9 +834,9 @@ private:
   TriangleMesh& Mesh;
   const MeshOptions& Options;
   ValidationReport& Report;
-  std::vector<char> Skip;           // faces left out of the topology checks
-  std::vector<Index> SameDirection; // interior edges whose faces disagree on orientation
-  bool HasNonManifoldEdges = false;
+  std::vector<char> Skip;              // faces left out of the topology checks
+  std::vector<Index> SameDirection;    // interior edges whose faces disagree on orientation
+  std::vector<char> OnNonManifoldEdge; // vertices of edges with more than two faces
   Index NumComponents = 0;
 };
 

@@ -181,19 +181,20 @@ TEST(PqmeshCommand, RunOnAnInputFileAndItsFailures)
 
   // Bad input: exit 3 and nothing written.
   const std::string bad = folder.File("bad.off");
-  testing::WriteOff(bad, testing::MakeBadMeshes()[6].Mesh);
+  testing::WriteOff(bad, testing::FindBadMesh("non-manifold-edge").Mesh);
   const std::string badOut = folder.File("bad-out");
   result = RunPqmesh("run " + Quote(bad) + " -o " + Quote(badOut));
   EXPECT_EQ(result.Code, 3);
   EXPECT_NE(result.Err.find(bad), std::string::npos);
   EXPECT_FALSE(fs::exists(badOut));
 
-  // No display: a clear failure (exit 1), and no summary presenting it as done.
-  const std::string headless = folder.File("headless");
-  result = RunPqmesh("run " + Quote(input) + " -o " + Quote(headless), "env -u DISPLAY");
+  // No display: a clear failure (exit 1), and no summary presenting it as done, also where
+  // an earlier run left one.
+  ASSERT_TRUE(fs::exists(out + "/summary.json"));
+  result = RunPqmesh("run " + Quote(input) + " -o " + Quote(out), "env -u DISPLAY");
   EXPECT_EQ(result.Code, 1);
   EXPECT_NE(result.Err.find("xvfb-run"), std::string::npos) << result.Err;
-  EXPECT_FALSE(fs::exists(headless + "/summary.json"));
+  EXPECT_FALSE(fs::exists(out + "/summary.json"));
 }
 
 } // namespace

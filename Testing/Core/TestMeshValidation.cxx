@@ -59,15 +59,7 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, BadMeshTest, ::testing::ValuesIn(testing::Mak
 
 const testing::BadMesh& Fixture(const std::string& name)
 {
-  static const std::vector<testing::BadMesh> fixtures = testing::MakeBadMeshes();
-  for (const auto& fixture : fixtures)
-  {
-    if (fixture.Name == name)
-    {
-      return fixture;
-    }
-  }
-  throw std::runtime_error("no fixture " + name);
+  return testing::FindBadMesh(name);
 }
 
 MeshIssue FirstError(const std::string& fixture)
@@ -123,6 +115,26 @@ TEST(MeshValidation, ReportsEveryKindOfDefect)
     EXPECT_NE(std::string(error.what()).find("and 1 other kind of defect"), std::string::npos)
       << error.what();
   }
+}
+
+TEST(MeshValidation, ABadEdgeDoesNotHideABowTieElsewhere)
+{
+  // The fin of one fixture and the bow-tie of another, in one mesh.
+  GeneratedMesh mesh = Fixture("non-manifold-edge").Mesh;
+  const Index base = static_cast<Index>(mesh.Coordinates.cols());
+  const GeneratedMesh& bowTie = Fixture("non-manifold-vertex").Mesh;
+  mesh.Coordinates.conservativeResize(3, base + bowTie.Coordinates.cols());
+  mesh.Coordinates.rightCols(bowTie.Coordinates.cols()) =
+    bowTie.Coordinates.colwise() + Eigen::Vector3d(20, 0, 0);
+  for (const Face& t : bowTie.Faces)
+  {
+    mesh.Faces.push_back({ t[0] + base, t[1] + base, t[2] + base });
+  }
+  const ValidationReport report = ValidateMesh(mesh.Coordinates, mesh.Faces);
+  ASSERT_NE(report.Find(MeshDefect::NonManifoldEdge), nullptr);
+  const MeshIssue* vertex = report.Find(MeshDefect::NonManifoldVertex);
+  ASSERT_NE(vertex, nullptr);
+  EXPECT_EQ(vertex->Elements, std::vector<Index>{ base + 24 });
 }
 
 TEST(MeshValidation, ListsAtMostSixteenElements)

@@ -47,6 +47,21 @@ TEST(ObjReader, IndexFormsAndIgnoredStatements)
   EXPECT_TRUE(std::isinf(special.Coordinates(1, 1)));
 }
 
+TEST(ObjReader, CommentsByteOrderMarksAndSigns)
+{
+  // A comment ending in a backslash (a Windows path) does not swallow the next line.
+  const PolygonMesh mesh =
+    Read("\xEF\xBB\xBFv 0 0 0\n# exported from C:\\models\\\nv 1 0 0\nv 0 1 0\n"
+         "v +1e-320 -0 1e-400\nf +1 2 3\n");
+  ASSERT_EQ(mesh.NumPoints(), 4);
+  EXPECT_EQ(mesh.Coordinates.col(1), Eigen::Vector3d(1, 0, 0));
+  EXPECT_GT(mesh.Coordinates(0, 3), 0.0); // subnormal, not an error
+  EXPECT_EQ(mesh.Coordinates(2, 3), 0.0); // underflow reads as 0
+  EXPECT_EQ(mesh.Polygons.Values, (std::vector<Index>{ 0, 1, 2 }));
+  const PolygonMesh huge = Read("v 1e999 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_TRUE(std::isinf(huge.Coordinates(0, 0))) << "overflow reads as infinity, for validation";
+}
+
 TEST(ObjReader, NamesTheLineAndTheDefect)
 {
   const std::pair<std::string, std::string> cases[] = {

@@ -144,6 +144,7 @@ TEST(PlyReader, NamesTheDefect)
     { Binary(false, 2, true), "the file ends in 'face' 1" },
     { Announcing(Binary(true, 1), "element face 1\n", "element face 100000\n"),
       "more than the file can hold" },
+
   };
   for (const Case& c : cases)
   {
@@ -156,6 +157,14 @@ TEST(PlyReader, NamesTheDefect)
   std::string two =
     std::string(kAsciiHeader) + "0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n2 0 1 0\n3 0 1 2 0\n0 1\n";
   EXPECT_NE(ErrorOf(two).find("face 0 has 2 vertices"), std::string::npos) << ErrorOf(two);
+}
+
+TEST(PlyReader, ElementsWithoutPropertiesCostNothing)
+{
+  // Half a billion elements of no bytes each: read past at once (this used to loop for minutes).
+  const PolygonMesh mesh =
+    Read(Announcing(Binary(true, 1), "end_header", "element junk 500000000\nend_header"));
+  EXPECT_EQ(mesh.NumPolygons(), 1);
 }
 
 TEST(PlyReader, OutOfRangeIndicesAreAMeshDefect)

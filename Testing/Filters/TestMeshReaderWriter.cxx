@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <random>
 
@@ -125,6 +126,59 @@ TEST(MeshReaderWriter, StlCornersAreMerged)
   reader->Update();
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 3 * roof->GetNumberOfPolys());
   EXPECT_EQ(reader->GetNumberOfMergedPoints(), 0);
+}
+
+// Binary STL written by hand: an 80-byte header (here starting with "solid", as many exporters
+// write), a count and 50 bytes per triangle.
+std::string BinaryStl(
+  const std::vector<std::array<Eigen::Vector3f, 3>>& triangles, std::uint32_t count)
+{
+  std::string bytes = "solid exported by a CAD tool";
+  bytes.resize(80, ' ');
+  bytes.append(reinterpret_cast<const char*>(&count), 4);
+  for (const auto& t : triangles)
+  {
+    const float normal[3] = { 0, 0, 1 };
+    bytes.append(reinterpret_cast<const char*>(normal), 12);
+    for (const Eigen::Vector3f& p : t)
+    {
+      bytes.append(reinterpret_cast<const char*>(p.data()), 12);
+    }
+    bytes.append(2, '\0');
+  }
+  return bytes;
+}
+
+TEST(MeshReaderWriter, BinaryStlWithASolidHeader)
+{
+  const testing::TemporaryFolder folder;
+  const std::vector<std::array<Eigen::Vector3f, 3>> tetra = {
+    { { { 0, 0, 0 }, { 0, 1, 0 }, { 1, 0, 0 } } }, { { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 0, 1 } } },
+    { { { 0, 0, 0 }, { 0, 0, 1 }, { 0, 1, 0 } } }, { { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } }
+  };
+  const std::string whole = folder.File("tetra.stl");
+  testing::WriteBytes(whole, BinaryStl(tetra, 4));
+  const testing::Outcome good = ReadAndValidate(whole);
+  ASSERT_TRUE(good.Valid) << good.Error;
+  EXPECT_EQ(good.Surface->GetNumberOfPoints(), 4);
+  EXPECT_EQ(good.Surface->GetFieldData()->GetArray("EulerCharacteristic")->GetTuple1(0), 2);
+
+  // Cut by one triangle: the reader's error, although the header starts with "solid".
+  const std::string cut = folder.File("cut.stl");
+  testing::WriteBytes(cut, BinaryStl({ tetra[0], tetra[1], tetra[2] }, 4));
+  const testing::Outcome truncated = ReadAndValidate(cut);
+  EXPECT_FALSE(truncated.Read);
+  EXPECT_NE(truncated.Error.find("truncated"), std::string::npos) << truncated.Error;
+
+  // A triangle that collapses when corners merge is reported, not dropped.
+  std::vector<std::array<Eigen::Vector3f, 3>> collapsed = tetra;
+  collapsed.push_back({ { { 0, 0, 0 }, { 0, 0, 0 }, { 1, 0, 0 } } });
+  const std::string degenerate = folder.File("degenerate.stl");
+  testing::WriteBytes(degenerate, BinaryStl(collapsed, 5));
+  const testing::Outcome bad = ReadAndValidate(degenerate);
+  EXPECT_TRUE(bad.Read);
+  EXPECT_FALSE(bad.Valid);
+  EXPECT_EQ(bad.FirstIssue, "degenerate-face");
 }
 
 TEST(MeshReaderWriter, ClearErrorsForFilesThatCannotBeRead)
@@ -249,6 +303,18 @@ TEST(MeshReaderWriter, WriterFailsCleanly)
   EXPECT_NE(error.find("does not exist"), std::string::npos) << error;
   EXPECT_FALSE(Write(roof, folder.Path(), &error));
   EXPECT_EQ(FilesIn(folder.Path()), 0u);
+
+  // Without an input: a failure, not a silent success.
+  vtkNew<vtkPQMeshWriter> nothing;
+  nothing->SetFileName(folder.File("nothing.vtp").c_str());
+  EXPECT_EQ(nothing->Write(), 0);
+  EXPECT_FALSE(fs::exists(folder.File("nothing.vtp")));
+
+  // A failed write leaves an existing file as it was.
+  testing::WriteBytes(folder.File("keep.xyz"), "mine");
+  EXPECT_FALSE(Write(roof, folder.File("keep.xyz")));
+  EXPECT_EQ(testing::ReadBytes(folder.File("keep.xyz")), "mine");
+  fs::remove(folder.File("keep.xyz"));
 
   // An existing file is replaced only by a complete new one.
   const std::string target = folder.File("keep.vtp");

@@ -12,6 +12,7 @@
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
+#include <vtkReverseSense.h>
 #include <vtkSphereSource.h>
 #include <vtkStripper.h>
 #include <vtkTriangleFilter.h>
@@ -171,6 +172,77 @@ TEST(MeshValidator, StripsLinesAndVertices)
   EXPECT_EQ(v.Output()->GetNumberOfVerts(), 0);
   EXPECT_EQ(v.Output()->GetNumberOfStrips(), 0);
   EXPECT_EQ(Field(v.Output(), "EulerCharacteristic"), 2);
+}
+
+TEST(MeshValidator, PolygonsThatCannotBeTriangulatedAreNeverDropped)
+{
+  // A quad whose corners are listed out of order crosses itself (a bow-tie); another repeats a
+  // corner. vtkTriangleFilter would drop both and leave holes.
+  for (const bool bowTie : { true, false })
+  {
+    vtkSmartPointer<vtkPolyData> quads = testing::MakeQuadGrid(3);
+    vtkNew<vtkCellArray> polys;
+    for (vtkIdType c = 0; c < quads->GetNumberOfPolys(); ++c)
+    {
+      vtkIdType size = 0;
+      const vtkIdType* ids = nullptr;
+      quads->GetPolys()->GetCellAtId(c, size, ids);
+      vtkIdType corners[4] = { ids[0], ids[1], ids[2], ids[3] };
+      if (c == 4)
+      {
+        if (bowTie)
+        {
+          std::swap(corners[2], corners[3]);
+        }
+        else
+        {
+          corners[2] = corners[1];
+        }
+      }
+      polys->InsertNextCell(4, corners);
+    }
+    quads->SetPolys(polys);
+    const Validated v = Validate(quads);
+    SCOPED_TRACE(bowTie ? "bow-tie" : "repeated corner");
+    EXPECT_TRUE(v.Validator->HasErrors());
+    EXPECT_EQ(v.Validator->GetIssueName(0), "degenerate-face");
+    EXPECT_EQ(v.Output()->GetNumberOfPolys(), 0);
+  }
+}
+
+TEST(MeshValidator, InwardClosedMeshesAreReversed)
+{
+  vtkNew<vtkSphereSource> sphere;
+  vtkNew<vtkReverseSense> inward;
+  inward->SetInputConnection(sphere->GetOutputPort());
+  inward->ReverseCellsOn();
+  inward->Update();
+  const Validated v = Validate(inward->GetOutput());
+  ASSERT_FALSE(v.Validator->HasErrors());
+  ASSERT_EQ(v.Validator->GetNumberOfRepairs(), 1);
+  EXPECT_NE(v.Validator->GetRepair(0).find("reversed to face outward"), std::string::npos);
+  vtkDataArray* normals = v.Output()->GetPointData()->GetNormals();
+  for (vtkIdType i = 0; i < v.Output()->GetNumberOfPoints(); ++i)
+  {
+    EXPECT_GT(
+      Eigen::Vector3d(normals->GetTuple3(i)).dot(Eigen::Vector3d(v.Output()->GetPoint(i))), 0);
+  }
+}
+
+TEST(MeshValidator, ErrorsComeBeforeWarnings)
+{
+  // Quads (a warning) with a duplicated quad (an error).
+  vtkSmartPointer<vtkPolyData> quads = testing::MakeQuadGrid(3);
+  vtkIdType size = 0;
+  const vtkIdType* ids = nullptr;
+  quads->GetPolys()->GetCellAtId(0, size, ids);
+  const std::vector<vtkIdType> copy(ids, ids + size);
+  quads->GetPolys()->InsertNextCell(size, copy.data());
+  const Validated v = Validate(quads);
+  ASSERT_TRUE(v.Validator->HasErrors());
+  EXPECT_TRUE(v.Validator->GetIssueIsError(0));
+  EXPECT_EQ(
+    v.Validator->GetIssueName(v.Validator->GetNumberOfIssues() - 1), "polygons-triangulated");
 }
 
 TEST(MeshValidator, PolygonsWithFewerThanThreePointsAreDegenerate)

@@ -148,6 +148,19 @@ std::vector<BadMesh> MakeBadMeshes()
   return fixtures;
 }
 
+const BadMesh& FindBadMesh(const std::string& name)
+{
+  static const std::vector<BadMesh> fixtures = MakeBadMeshes();
+  for (const BadMesh& fixture : fixtures)
+  {
+    if (fixture.Name == name)
+    {
+      return fixture;
+    }
+  }
+  throw std::out_of_range("no bad-mesh fixture named " + name);
+}
+
 namespace
 {
 void WriteCoordinate(std::ostream& out, double value)

@@ -34,6 +34,9 @@ inline void PrintTo(const BadMesh& mesh, std::ostream* out)
 /// area), each otherwise a small valid open mesh.
 std::vector<BadMesh> MakeBadMeshes();
 
+/// The fixture of that name (throws std::out_of_range if there is none).
+const BadMesh& FindBadMesh(const std::string& name);
+
 /// A small valid mesh: a 4 x 4 grid of quads split into triangles, in the plane z = 0.
 GeneratedMesh MakeGrid(int n = 4);
 
