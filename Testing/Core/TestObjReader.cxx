@@ -2,6 +2,8 @@
 #include "MeshValidation.h"
 #include "ObjReader.h"
 
+#include "ReaderTestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,23 +14,17 @@ namespace pqmesh
 namespace
 {
 
+const auto kReader = [](std::istream& in, const std::string& n, std::size_t)
+{ return ReadObj(in, n); };
+
 PolygonMesh Read(const std::string& text)
 {
-  std::istringstream in(text);
-  return ReadObj(in, "test.obj");
+  return testing::ReadText(kReader, text, "test.obj");
 }
 
 std::string ErrorOf(const std::string& text)
 {
-  try
-  {
-    Read(text);
-  }
-  catch (const FileError& error)
-  {
-    return error.what();
-  }
-  return "";
+  return testing::FileErrorOf(kReader, text, "test.obj");
 }
 
 TEST(ObjReader, IndexFormsAndIgnoredStatements)

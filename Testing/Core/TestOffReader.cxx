@@ -2,6 +2,8 @@
 #include "BadMeshes.h"
 #include "OffReader.h"
 
+#include "ReaderTestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,24 +15,17 @@ namespace pqmesh
 namespace
 {
 
+const auto kReader = [](std::istream& in, const std::string& n, std::size_t)
+{ return ReadOff(in, n); };
+
 PolygonMesh Read(const std::string& text)
 {
-  std::istringstream in(text);
-  return ReadOff(in, "test.off");
+  return testing::ReadText(kReader, text, "test.off");
 }
 
-// The FileError message for `text`, or "" if it reads.
 std::string ErrorOf(const std::string& text)
 {
-  try
-  {
-    Read(text);
-  }
-  catch (const FileError& error)
-  {
-    return error.what();
-  }
-  return "";
+  return testing::FileErrorOf(kReader, text, "test.off");
 }
 
 TEST(OffReader, ReadsTheCommonVariants)

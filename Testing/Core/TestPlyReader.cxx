@@ -3,6 +3,8 @@
 #include "MeshValidation.h"
 #include "PlyReader.h"
 
+#include "ReaderTestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -13,23 +15,17 @@ namespace pqmesh
 namespace
 {
 
+const auto kReader = [](std::istream& in, const std::string& n, std::size_t size)
+{ return ReadPly(in, n, size); };
+
 PolygonMesh Read(const std::string& bytes)
 {
-  std::istringstream in(bytes);
-  return ReadPly(in, "test.ply", bytes.size());
+  return testing::ReadText(kReader, bytes, "test.ply");
 }
 
 std::string ErrorOf(const std::string& bytes)
 {
-  try
-  {
-    Read(bytes);
-  }
-  catch (const FileError& error)
-  {
-    return error.what();
-  }
-  return "";
+  return testing::FileErrorOf(kReader, bytes, "test.ply");
 }
 
 const char* kAsciiHeader =

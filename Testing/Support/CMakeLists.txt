@@ -4,6 +4,7 @@ add_library(PQMeshTestSupport STATIC
   AnalyticSurfaces.h
   BadMeshes.cxx
   BadMeshes.h
+  ReaderTestSupport.h
   SharedData.h)
 target_include_directories(PQMeshTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(PQMeshTestSupport PUBLIC PQMesh::Core PQMesh::Data)
