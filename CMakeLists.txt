@@ -39,6 +39,7 @@ endif ()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
+find_package(TBB REQUIRED)
 
 set(PQMESH_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/pqmesh")
 

@@ -1,12 +1,19 @@
 # PQMesh::Core: the algorithms, plain C++17 on Eigen and nanoflann, no VTK.
 set(headers
   AtomicFile.h
+  CurvatureEstimation.h
+  CurvatureField.h
+  CurvatureSmoothing.h
   Error.h
+  FaceTensorCurvature.h
   InputFile.h
+  IntegralInvariantCurvature.h
+  JetFitCurvature.h
   LeakCheckExemption.h
   MeshValidation.h
   ObjReader.h
   OffReader.h
+  Parallel.h
   PointIndex.h
   PlyReader.h
   PolygonMesh.h
@@ -17,10 +24,17 @@ set(headers
   VertexNormals.h)
 set(sources
   AtomicFile.cxx
+  CurvatureEstimation.cxx
+  CurvatureField.cxx
+  CurvatureSmoothing.cxx
+  FaceTensorCurvature.cxx
   InputFile.cxx
+  IntegralInvariantCurvature.cxx
+  JetFitCurvature.cxx
   MeshValidation.cxx
   ObjReader.cxx
   OffReader.cxx
+  Parallel.cxx
   PointIndex.cxx
   PlyReader.cxx
   PolygonMesh.cxx
@@ -36,7 +50,7 @@ target_include_directories(PQMeshCore PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pqmesh/Core>")
 target_link_libraries(PQMeshCore
   PUBLIC Eigen3::Eigen
-  PRIVATE nanoflann::nanoflann)
+  PRIVATE nanoflann::nanoflann TBB::tbb)
 target_compile_options(PQMeshCore PRIVATE ${PQMESH_WARNINGS})
 
 install(TARGETS PQMeshCore EXPORT PQMesh

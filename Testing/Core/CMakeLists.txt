@@ -2,6 +2,7 @@ pqmesh_add_gtest(PQMeshCoreTests
   SOURCES
     TestAnalyticSurfaces.cxx
     TestAtomicFile.cxx
+    TestCurvature.cxx
     TestDefaultSurface.cxx
     TestMeshValidation.cxx
     TestObjReader.cxx
@@ -12,3 +13,8 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestVertexNormals.cxx
   LIBRARIES PQMeshTestSupport
   LABELS core)
+
+pqmesh_add_gtest(PQMeshAccuracyTests
+  SOURCES TestCurvatureAccuracy.cxx
+  LIBRARIES PQMeshTestSupport
+  LABELS accuracy)

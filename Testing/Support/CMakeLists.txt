@@ -3,6 +3,8 @@ add_library(PQMeshTestSupport STATIC
   AnalyticSurfaces.cxx
   AnalyticSurfaces.h
   BadMeshes.cxx
+  CurvatureErrors.cxx
+  CurvatureErrors.h
   BadMeshes.h
   ReaderTestSupport.h
   SharedData.h)

@@ -15,7 +15,8 @@ namespace testing
 /// Points and triangles of `mesh` as vtkPolyData, ids as they are (even out of range).
 vtkSmartPointer<vtkPolyData> ToPolyData(const GeneratedMesh& mesh);
 
-/// An n x n grid of quads in the plane z = 0 (polygons with four points).
+/// An n x n grid of unit quads (polygons with four points) on the hyperbolic paraboloid
+/// z = 0.1 x y / n, so that they are not planar.
 vtkSmartPointer<vtkPolyData> MakeQuadGrid(int n);
 
 } // namespace testing

@@ -1,0 +1,821 @@
+#include "IntegralInvariantCurvature.h"
+
+#include "JetFitCurvature.h"
+#include "Parallel.h"
+
+#include <Eigen/Eigenvalues>
+#include <tbb/enumerable_thread_specific.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pqmesh
+{
+
+namespace
+{
+
+constexpr double kPi = M_PI;
+
+// Area, first and second moments of a planar region, in the plane's 2D coordinates.
+struct PlaneMoments
+{
+  double Area = 0;
+  Eigen::Vector2d First = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d Second = Eigen::Matrix2d::Zero();
+};
+
+// Signed moments of the triangle (0, a, b).
+void AddFanTriangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, PlaneMoments& m)
+{
+  const double cross = a.x() * b.y() - a.y() * b.x();
+  m.Area += cross / 2;
+  m.First += cross / 6 * (a + b);
+  m.Second +=
+    cross / 24 *
+    (2 * a * a.transpose() + 2 * b * b.transpose() + a * b.transpose() + b * a.transpose());
+}
+
+// Signed moments of the circular sector of radius rho from angle t0 over dt.
+void AddSector(double rho, double t0, double dt, PlaneMoments& m)
+{
+  const double t1 = t0 + dt;
+  const double r2 = rho * rho;
+  m.Area += r2 * dt / 2;
+  m.First +=
+    r2 * rho / 3 * Eigen::Vector2d(std::sin(t1) - std::sin(t0), std::cos(t0) - std::cos(t1));
+  const double s2 = (std::sin(2 * t1) - std::sin(2 * t0)) / 4;
+  const double cs = (std::sin(t1) * std::sin(t1) - std::sin(t0) * std::sin(t0)) / 2;
+  Eigen::Matrix2d second;
+  second << dt / 2 + s2, cs, cs, dt / 2 - s2;
+  m.Second += r2 * r2 / 4 * second;
+}
+
+double SignedAngle(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+{
+  return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+}
+
+// Parameters t in (0, 1) where the segment q0 + t (q1 - q0) meets the sphere |x| = r, ascending.
+int SphereCrossings(const Eigen::Vector3d& q0, const Eigen::Vector3d& q1, double r, double t[2])
+{
+  const Eigen::Vector3d d = q1 - q0;
+  const double a = d.squaredNorm();
+  const double b = 2 * q0.dot(d);
+  const double c = q0.squaredNorm() - r * r;
+  const double disc = b * b - 4 * a * c;
+  if (!(a > 0) || !(disc > 0))
+  {
+    return 0;
+  }
+  // Numerically stable roots.
+  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+  double roots[2] = { q / a, c / q };
+  if (roots[0] > roots[1])
+  {
+    std::swap(roots[0], roots[1]);
+  }
+  int count = 0;
+  for (double root : roots)
+  {
+    if (root > 0 && root < 1)
+    {
+      t[count++] = root;
+    }
+  }
+  return count;
+}
+
+// Squared distance from the origin to the triangle (a, b, c) (Ericson, Real-Time Collision
+// Detection, 5.1.5).
+double SquaredDistanceToTriangle(
+  const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+{
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = -a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0)
+  {
+    return a.squaredNorm();
+  }
+  const Eigen::Vector3d bp = -b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3)
+  {
+    return b.squaredNorm();
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+  {
+    return (a + d1 / (d1 - d3) * ab).squaredNorm();
+  }
+  const Eigen::Vector3d cp = -c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6)
+  {
+    return c.squaredNorm();
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0)
+  {
+    return (a + d2 / (d2 - d6) * ac).squaredNorm();
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+  {
+    return (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b)).squaredNorm();
+  }
+  const double denominator = 1 / (va + vb + vc);
+  return (a + ab * (vb * denominator) + ac * (vc * denominator)).squaredNorm();
+}
+
+double SquaredDistanceToSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const Eigen::Vector3d d = b - a;
+  const double t = std::clamp(-a.dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+  return (a + t * d).squaredNorm();
+}
+
+// Accumulates the cap's boundary integrals (arcs of small circles on the unit sphere, each run
+// counter-clockwise around its circle's centre n, with the cap on its right).
+struct CapBoundary
+{
+  double CurvatureTerm = 0;                           // sum of c * dphi
+  double Turning = 0;                                 // sum of the forward turning angles
+  Eigen::Vector3d Conormal = Eigen::Vector3d::Zero(); // sum of the integrals of nu ds
+  Eigen::Matrix3d Mixed = Eigen::Matrix3d::Zero(); // sum of the integrals of (nu w^T + w nu^T) ds
+
+  // The arc of the circle {w : w.n = c} (radius s = sqrt(1 - c^2)), w(phi) = c n + s u(phi),
+  // u(phi) = cos(phi) eu + sin(phi) ev, from phi0 over dphi.
+  void AddArc(const Eigen::Vector3d& n, const Eigen::Vector3d& eu, const Eigen::Vector3d& ev,
+    double c, double s, double phi0, double dphi)
+  {
+    const double phi1 = phi0 + dphi;
+    const Eigen::Vector3d u1 =
+      (std::sin(phi1) - std::sin(phi0)) * eu - (std::cos(phi1) - std::cos(phi0)) * ev;
+    const double s2 = (std::sin(2 * phi1) - std::sin(2 * phi0)) / 4;
+    const double cs = (std::sin(phi1) * std::sin(phi1) - std::sin(phi0) * std::sin(phi0)) / 2;
+    const Eigen::Matrix3d u2 = (dphi / 2 + s2) * eu * eu.transpose() +
+                               cs * (eu * ev.transpose() + ev * eu.transpose()) +
+                               (dphi / 2 - s2) * ev * ev.transpose();
+    CurvatureTerm += c * dphi;
+    // The cap's outward conormal points to the circle's centre: nu = s n - c u, ds = s dphi.
+    Conormal += s * (s * n * dphi - c * u1);
+    Mixed += s * (2 * s * c * n * n.transpose() * dphi +
+                   (s * s - c * c) * (n * u1.transpose() + u1 * n.transpose()) - 2 * c * s * u2);
+  }
+};
+
+struct PatchScratch
+{
+  std::vector<Index> Faces;
+  std::vector<std::uint8_t> Visited;
+};
+
+// A face of the patch clipped against the ball: in its plane (foot point d n, in-plane basis
+// (eu, ev) with eu x ev = n) the region face ∩ disk is the signed sum of the fan triangles
+// (0, a, b) and sectors the boundary walk produces; the crossings of the circle are recorded in
+// boundary order.
+struct ClippedFace
+{
+  bool AllInside = false;
+  double D = 0;
+  double Rho = 0;
+  Eigen::Vector3d Normal, Foot, Eu, Ev;
+  int NumTriangles = 0;
+  Eigen::Vector2d Triangles[9][2];
+  int NumSectors = 0;
+  double Sectors[9][2]; // start angle, signed angle
+  struct Event
+  {
+    bool Exit; // inside -> outside
+    Eigen::Vector2d Point;
+    Eigen::Vector3d Point3;
+    int Slot; // the face's edge
+  };
+  int NumEvents = 0;
+  Event Events[6];
+
+  Eigen::Vector3d Lift(const Eigen::Vector2d& s) const { return Foot + s.x() * Eu + s.y() * Ev; }
+};
+
+// Clips one face (corners relative to the ball centre). Returns false when the crossings are
+// inconsistent (a corner on the sphere up to rounding) or the face misses the ball.
+bool ClipFace(const Eigen::Vector3d corners[3], bool incident, const Eigen::Vector3d& normal,
+  double r, ClippedFace& clip)
+{
+  bool inside[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    inside[i] = corners[i].squaredNorm() < r * r;
+  }
+  clip.Normal = normal;
+  clip.D = incident ? 0.0 : normal.dot(corners[0]);
+  clip.AllInside = inside[0] && inside[1] && inside[2];
+  clip.NumTriangles = clip.NumSectors = clip.NumEvents = 0;
+  if (clip.AllInside)
+  {
+    return true;
+  }
+  const double rho2 = r * r - clip.D * clip.D;
+  if (!(rho2 > 0))
+  {
+    return false;
+  }
+  clip.Rho = std::sqrt(rho2);
+  clip.Foot = clip.D * normal;
+  clip.Eu = (corners[1] - corners[0]).normalized();
+  clip.Ev = normal.cross(clip.Eu);
+  auto planar = [&clip](const Eigen::Vector3d& x)
+  { return Eigen::Vector2d((x - clip.Foot).dot(clip.Eu), (x - clip.Foot).dot(clip.Ev)); };
+  for (int i = 0; i < 3; ++i)
+  {
+    const Eigen::Vector3d& q0 = corners[i];
+    const Eigen::Vector3d& q1 = corners[(i + 1) % 3];
+    double t[2];
+    const int count = SphereCrossings(q0, q1, r, t);
+    if ((count % 2 == 1) != (inside[i] != inside[(i + 1) % 3]))
+    {
+      return false;
+    }
+    double bounds[4] = { 0, 0, 0, 1 };
+    int numBounds = 1;
+    for (int k = 0; k < count; ++k)
+    {
+      bounds[numBounds++] = t[k];
+    }
+    bounds[numBounds++] = 1;
+    bool state = inside[i];
+    for (int k = 0; k + 1 < numBounds; ++k)
+    {
+      const Eigen::Vector3d a3 = q0 + bounds[k] * (q1 - q0);
+      const Eigen::Vector2d a = planar(a3);
+      const Eigen::Vector2d b = planar(q0 + bounds[k + 1] * (q1 - q0));
+      if (k > 0)
+      {
+        clip.Events[clip.NumEvents++] = { state, a, a3, i };
+        state = !state;
+      }
+      if (state)
+      {
+        clip.Triangles[clip.NumTriangles][0] = a;
+        clip.Triangles[clip.NumTriangles++][1] = b;
+      }
+      else
+      {
+        clip.Sectors[clip.NumSectors][0] = std::atan2(a.y(), a.x());
+        clip.Sectors[clip.NumSectors++][1] = SignedAngle(a, b);
+      }
+    }
+  }
+  return clip.NumEvents % 2 == 0;
+}
+
+// Adds the face's share of the ball moments (the d-weighted patch integrals of the divergence
+// theorem) and its arcs of the cap's boundary.
+void AddBallFace(const Eigen::Vector3d corners[3], const ClippedFace& clip,
+  const TriangleMesh& mesh, Index f, double r, BallMoments& moments, CapBoundary& cap, bool& closed)
+{
+  const double d = clip.D;
+  if (clip.AllInside)
+  {
+    if (d != 0)
+    {
+      const double area = 0.5 * (corners[1] - corners[0]).cross(corners[2] - corners[0]).norm();
+      const Eigen::Vector3d sum = corners[0] + corners[1] + corners[2];
+      Eigen::Matrix3d second = sum * sum.transpose();
+      for (int i = 0; i < 3; ++i)
+      {
+        second += corners[i] * corners[i].transpose();
+      }
+      moments.Volume += d / 3 * area;
+      moments.First += d / 4 * area / 3 * sum;
+      moments.Second += d / 5 * area / 12 * second;
+    }
+    return;
+  }
+  if (d != 0)
+  {
+    PlaneMoments region;
+    for (int k = 0; k < clip.NumTriangles; ++k)
+    {
+      AddFanTriangle(clip.Triangles[k][0], clip.Triangles[k][1], region);
+    }
+    for (int k = 0; k < clip.NumSectors; ++k)
+    {
+      AddSector(clip.Rho, clip.Sectors[k][0], clip.Sectors[k][1], region);
+    }
+    Eigen::Matrix<double, 3, 2> E;
+    E << clip.Eu, clip.Ev;
+    const Eigen::Vector3d inPlane = E * region.First;
+    const Eigen::Vector3d first = region.Area * clip.Foot + inPlane;
+    const Eigen::Matrix3d second =
+      region.Area * clip.Foot * clip.Foot.transpose() + clip.Foot * inPlane.transpose() +
+      inPlane * clip.Foot.transpose() + E * region.Second * E.transpose();
+    moments.Volume += d / 3 * region.Area;
+    moments.First += d / 4 * first;
+    moments.Second += d / 5 * second;
+  }
+
+  // The arcs of the region's boundary on the circle: from each exit to the next entry.
+  const double c = d / r;
+  const double s = clip.Rho / r;
+  if (clip.NumEvents == 0)
+  {
+    // No crossing: the whole circle bounds the region if the disk lies inside the triangle.
+    bool disk = true;
+    for (int i = 0; i < 3 && disk; ++i)
+    {
+      const Eigen::Vector3d p0 = corners[i] - clip.Foot;
+      const Eigen::Vector3d e = corners[(i + 1) % 3] - corners[i];
+      // Distance of the centre from the edge's line, positive inside (counter-clockwise face).
+      disk = e.cross(-p0).dot(clip.Normal) / e.norm() >= clip.Rho;
+    }
+    if (disk)
+    {
+      cap.AddArc(clip.Normal, clip.Eu, clip.Ev, c, s, 0.0, 2 * kPi);
+    }
+    return;
+  }
+  for (int k = 0; k < clip.NumEvents; ++k)
+  {
+    const ClippedFace::Event& exit = clip.Events[k];
+    const ClippedFace::Event& entry = clip.Events[(k + 1) % clip.NumEvents];
+    if (!exit.Exit || entry.Exit)
+    {
+      continue;
+    }
+    const double phi0 = std::atan2(exit.Point.y(), exit.Point.x());
+    double dphi = std::atan2(entry.Point.y(), entry.Point.x()) - phi0;
+    while (dphi <= 0)
+    {
+      dphi += 2 * kPi;
+    }
+    cap.AddArc(clip.Normal, clip.Eu, clip.Ev, c, s, phi0, dphi);
+    // Where the arc ends, the cap's boundary turns into the neighbouring face's circle.
+    const Index neighbor = mesh.FaceNeighbor(f, entry.Slot);
+    if (neighbor == kInvalidIndex)
+    {
+      closed = false;
+      return;
+    }
+    const Eigen::Vector3d w = entry.Point3.normalized();
+    const Eigen::Vector3d incoming = clip.Normal.cross(w).normalized();
+    const Eigen::Vector3d outgoing = mesh.FaceNormal(neighbor).cross(w).normalized();
+    cap.Turning += std::atan2(incoming.cross(outgoing).dot(w), incoming.dot(outgoing));
+  }
+}
+
+// Whether a corner of the patch lies on the sphere up to rounding, where crossings are ill-defined.
+bool CornerOnSphere(const TriangleMesh& mesh, Index v, double r, const PatchScratch& scratch)
+{
+  const Eigen::Vector3d p = mesh.Point(v);
+  for (Index f : scratch.Faces)
+  {
+    for (Index w : mesh.GetFace(f))
+    {
+      if (std::abs((mesh.Point(w) - p).norm() - r) <= 1e-9 * r)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+BallMoments ComputeBallMomentsAt(
+  const TriangleMesh& mesh, Index v, double r, PatchScratch& scratch);
+
+// Nudges r when a corner lies on the sphere, then computes the moments.
+BallMoments ComputeBallMomentsWith(
+  const TriangleMesh& mesh, Index v, double r, PatchScratch& scratch)
+{
+  BallMoments moments = ComputeBallMomentsAt(mesh, v, r, scratch);
+  for (int attempt = 0; attempt < 4 && moments.Closed && CornerOnSphere(mesh, v, r, scratch);
+       ++attempt)
+  {
+    r *= 1 + 1e-6;
+    moments = ComputeBallMomentsAt(mesh, v, r, scratch);
+  }
+  return moments;
+}
+
+// Collects the patch into scratch.Faces; returns whether the ball stays clear of the boundary.
+bool CollectPatch(const TriangleMesh& mesh, Index v, double r, PatchScratch& scratch)
+{
+  const Eigen::Vector3d p = mesh.Point(v);
+  // The patch: faces meeting the ball, connected to the vertex through faces meeting it.
+  scratch.Faces.clear();
+  for (Index f : mesh.VertexFaces(v))
+  {
+    scratch.Faces.push_back(f);
+    scratch.Visited[f] = 1;
+  }
+  bool closed = !mesh.IsBoundaryVertex(v);
+  for (std::size_t head = 0; head < scratch.Faces.size(); ++head)
+  {
+    const Index f = scratch.Faces[head];
+    const Face& t = mesh.GetFace(f);
+    for (int i = 0; i < 3; ++i)
+    {
+      const Index g = mesh.FaceNeighbor(f, i);
+      if (g == kInvalidIndex)
+      {
+        if (SquaredDistanceToSegment(mesh.Point(t[i]) - p, mesh.Point(t[(i + 1) % 3]) - p) < r * r)
+        {
+          closed = false; // the ball reaches the boundary
+        }
+        continue;
+      }
+      if (scratch.Visited[g])
+      {
+        continue;
+      }
+      const Face& u = mesh.GetFace(g);
+      if (SquaredDistanceToTriangle(
+            mesh.Point(u[0]) - p, mesh.Point(u[1]) - p, mesh.Point(u[2]) - p) < r * r)
+      {
+        scratch.Visited[g] = 1;
+        scratch.Faces.push_back(g);
+      }
+    }
+  }
+  for (Index f : scratch.Faces)
+  {
+    scratch.Visited[f] = 0;
+  }
+  return closed;
+}
+
+BallMoments ComputeBallMomentsAt(const TriangleMesh& mesh, Index v, double r, PatchScratch& scratch)
+{
+  BallMoments moments;
+  const Eigen::Vector3d p = mesh.Point(v);
+  bool closed = CollectPatch(mesh, v, r, scratch);
+  moments.NumFaces = static_cast<Index>(scratch.Faces.size());
+  CapBoundary cap;
+  ClippedFace clip;
+  for (std::size_t i = 0; i < scratch.Faces.size() && closed; ++i)
+  {
+    const Index f = scratch.Faces[i];
+    const Face& t = mesh.GetFace(f);
+    const Eigen::Vector3d corners[3] = { mesh.Point(t[0]) - p, mesh.Point(t[1]) - p,
+      mesh.Point(t[2]) - p };
+    const bool incident = t[0] == v || t[1] == v || t[2] == v;
+    if (!ClipFace(corners, incident, mesh.FaceNormal(f), r, clip))
+    {
+      closed = false;
+      break;
+    }
+    AddBallFace(corners, clip, mesh, f, r, moments, cap, closed);
+  }
+  moments.Closed = closed;
+  if (!closed)
+  {
+    return moments;
+  }
+  // The cap (on the unit sphere): area by Gauss–Bonnet, moments from its boundary (Stokes).
+  const double area = 2 * kPi + cap.CurvatureTerm + cap.Turning;
+  const Eigen::Vector3d first = -0.5 * cap.Conormal;
+  const Eigen::Matrix3d second = area / 3 * Eigen::Matrix3d::Identity() - cap.Mixed / 6;
+  const double r3 = r * r * r;
+  moments.Volume += r3 / 3 * area;
+  moments.First += r3 * r / 4 * first;
+  moments.Second += r3 * r * r / 5 * second;
+  return moments;
+}
+
+// Area-weighted moments of the patch in a frame (t1, t2, n) at the vertex, in units of r:
+// Plane[i][j] = ∫ u^i v^j dA (i + j <= 6) and Height[i][j] = ∫ h u^i v^j dA (i + j <= 3) — what
+// an area-weighted least-squares cubic h = q(u, v) needs.
+struct PatchMoments
+{
+  double Plane[7][7] = {};
+  double Height[4][4] = {};
+  Eigen::Vector3d T1, T2, N;
+  double Scale = 1;
+
+  void Add(const Eigen::Vector3d& x, double weight)
+  {
+    const double u = x.dot(T1) * Scale, v = x.dot(T2) * Scale, h = x.dot(N) * Scale;
+    double up[7], vp[7];
+    up[0] = vp[0] = weight;
+    for (int k = 1; k <= 6; ++k)
+    {
+      up[k] = up[k - 1] * u;
+      vp[k] = vp[k - 1] * v;
+    }
+    vp[0] = 1;
+    for (int k = 1; k <= 6; ++k)
+    {
+      vp[k] = vp[k - 1] * v;
+    }
+    for (int i = 0; i <= 6; ++i)
+    {
+      for (int j = 0; i + j <= 6; ++j)
+      {
+        Plane[i][j] += up[i] * vp[j];
+      }
+    }
+    for (int i = 0; i <= 3; ++i)
+    {
+      for (int j = 0; i + j <= 3; ++j)
+      {
+        Height[i][j] += h * up[i] * vp[j];
+      }
+    }
+  }
+
+  // Dunavant's 12-point rule, exact to degree 6, over the triangle (a, b, c) of signed area.
+  void AddTriangle(
+    const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, double area)
+  {
+    static const double kSymmetric[2][2] = { { 0.249286745170910, 0.116786275726379 },
+      { 0.063089014491502, 0.050844906370207 } };
+    for (const auto& rule : kSymmetric)
+    {
+      const double x = rule[0], y = 1 - 2 * rule[0];
+      Add(x * a + x * b + y * c, rule[1] * area);
+      Add(x * a + y * b + x * c, rule[1] * area);
+      Add(y * a + x * b + x * c, rule[1] * area);
+    }
+    const double x = 0.053145049844817, y = 0.310352451033784, z = 1 - x - y;
+    const double w = 0.082851075618374 * area;
+    Add(x * a + y * b + z * c, w);
+    Add(x * a + z * b + y * c, w);
+    Add(y * a + x * b + z * c, w);
+    Add(y * a + z * b + x * c, w);
+    Add(z * a + x * b + y * c, w);
+    Add(z * a + y * b + x * c, w);
+  }
+
+  // The sector of radius rho around `centre` in the plane (eu, ev), from angle t0 over dt > 0:
+  // Gauss–Legendre, 6 points in angle per piece of at most pi/8 (the integrand is a
+  // trigonometric polynomial of degree 6), 4 in radius (exact: degree 7 in s).
+  void AddSector(const Eigen::Vector3d& centre, const Eigen::Vector3d& eu,
+    const Eigen::Vector3d& ev, double rho, double t0, double dt)
+  {
+    static const double kAngle[6][2] = { { -0.9324695142031521, 0.1713244923791704 },
+      { -0.6612093864662645, 0.3607615730481386 }, { -0.2386191860831969, 0.4679139345726910 },
+      { 0.2386191860831969, 0.4679139345726910 }, { 0.6612093864662645, 0.3607615730481386 },
+      { 0.9324695142031521, 0.1713244923791704 } };
+    static const double kRadius[4][2] = { { -0.8611363115940526, 0.3478548451374538 },
+      { -0.3399810435848563, 0.6521451548625461 }, { 0.3399810435848563, 0.6521451548625461 },
+      { 0.8611363115940526, 0.3478548451374538 } };
+    const int pieces = std::max(1, static_cast<int>(std::ceil(dt / (kPi / 8))));
+    const double step = dt / pieces;
+    for (int piece = 0; piece < pieces; ++piece)
+    {
+      for (const auto& angle : kAngle)
+      {
+        const double theta = t0 + step * (piece + 0.5 * (angle[0] + 1));
+        const Eigen::Vector3d direction = std::cos(theta) * eu + std::sin(theta) * ev;
+        for (const auto& radius : kRadius)
+        {
+          const double s = 0.5 * rho * (radius[0] + 1);
+          Add(centre + s * direction, 0.5 * step * angle[1] * 0.5 * rho * radius[1] * s);
+        }
+      }
+    }
+  }
+};
+
+// Adds face ∩ ball to the moments: the polygon of its inside corners and circle crossings
+// (triangulated), plus a circular segment on each chord from an exit to the next entry.
+void AddPatchFace(const Eigen::Vector3d corners[3], const ClippedFace& clip, PatchMoments& moments)
+{
+  if (clip.AllInside)
+  {
+    moments.AddTriangle(corners[0], corners[1], corners[2],
+      0.5 * (corners[1] - corners[0]).cross(corners[2] - corners[0]).norm());
+    return;
+  }
+  const double r2 = clip.D * clip.D + clip.Rho * clip.Rho;
+  auto signedArea = [&clip](
+                      const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+  { return 0.5 * (b - a).cross(c - a).dot(clip.Normal); };
+  if (clip.NumEvents == 0)
+  {
+    // No crossing: the disk is inside the face (all corners outside and the region nonempty).
+    bool disk = true;
+    for (int i = 0; i < 3 && disk; ++i)
+    {
+      const Eigen::Vector3d e = corners[(i + 1) % 3] - corners[i];
+      disk = e.cross(clip.Foot - corners[i]).dot(clip.Normal) / e.norm() >= clip.Rho;
+    }
+    if (disk)
+    {
+      moments.AddSector(clip.Foot, clip.Eu, clip.Ev, clip.Rho, 0.0, 2 * kPi);
+    }
+    return;
+  }
+  // The polygon: inside corners and crossings in boundary order.
+  Eigen::Vector3d polygon[6];
+  int size = 0;
+  int event = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    if (corners[i].squaredNorm() < r2)
+    {
+      polygon[size++] = corners[i];
+    }
+    while (event < clip.NumEvents && clip.Events[event].Slot == i)
+    {
+      polygon[size++] = clip.Events[event++].Point3;
+    }
+  }
+  for (int k = 1; k + 1 < size; ++k)
+  {
+    moments.AddTriangle(
+      polygon[0], polygon[k], polygon[k + 1], signedArea(polygon[0], polygon[k], polygon[k + 1]));
+  }
+  for (int k = 0; k < clip.NumEvents; ++k)
+  {
+    const ClippedFace::Event& exit = clip.Events[k];
+    const ClippedFace::Event& entry = clip.Events[(k + 1) % clip.NumEvents];
+    if (!exit.Exit || entry.Exit)
+    {
+      continue;
+    }
+    const double phi0 = std::atan2(exit.Point.y(), exit.Point.x());
+    double dphi = std::atan2(entry.Point.y(), entry.Point.x()) - phi0;
+    while (dphi <= 0)
+    {
+      dphi += 2 * kPi;
+    }
+    // Segment = sector - triangle (centre, exit, entry), signed.
+    moments.AddSector(clip.Foot, clip.Eu, clip.Ev, clip.Rho, phi0, dphi);
+    moments.AddTriangle(
+      clip.Foot, exit.Point3, entry.Point3, -signedArea(clip.Foot, exit.Point3, entry.Point3));
+  }
+}
+
+// The surface-patch estimate: an area-weighted least-squares quadric h = q(u, v) over the exactly
+// clipped patch, in the frame of the vertex normal (the fit's linear terms tilt it to the
+// surface's). Returns false for a degenerate patch.
+bool EstimateFromPatch(const TriangleMesh& mesh, Index v, const Eigen::Vector3d& vertexNormal,
+  double r, int degree, const PatchScratch& scratch, CurvatureField& field)
+{
+  const Eigen::Vector3d p = mesh.Point(v);
+  PatchMoments moments;
+  moments.N = vertexNormal;
+  TangentFrame(vertexNormal, moments.T1, moments.T2);
+  moments.Scale = 1 / r;
+  ClippedFace clip;
+  for (Index f : scratch.Faces)
+  {
+    const Face& t = mesh.GetFace(f);
+    const Eigen::Vector3d corners[3] = { mesh.Point(t[0]) - p, mesh.Point(t[1]) - p,
+      mesh.Point(t[2]) - p };
+    const bool incident = t[0] == v || t[1] == v || t[2] == v;
+    if (!ClipFace(corners, incident, mesh.FaceNormal(f), r, clip))
+    {
+      return false;
+    }
+    AddPatchFace(corners, clip, moments);
+  }
+  // Monomials 1, u, v, u^2, uv, v^2, u^3, u^2 v, u v^2, v^3 as exponents (i, j).
+  static const int kExponents[10][2] = { { 0, 0 }, { 1, 0 }, { 0, 1 }, { 2, 0 }, { 1, 1 }, { 0, 2 },
+    { 3, 0 }, { 2, 1 }, { 1, 2 }, { 0, 3 } };
+  const int n = degree >= 3 ? 10 : 6;
+  Eigen::MatrixXd gram(n, n);
+  Eigen::VectorXd rhs(n);
+  for (int a = 0; a < n; ++a)
+  {
+    for (int b = 0; b < n; ++b)
+    {
+      gram(a, b) =
+        moments.Plane[kExponents[a][0] + kExponents[b][0]][kExponents[a][1] + kExponents[b][1]];
+    }
+    rhs(a) = moments.Height[kExponents[a][0]][kExponents[a][1]];
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(gram, Eigen::EigenvaluesOnly);
+  const double smallest = spectrum.eigenvalues()(0);
+  if (!(smallest > 0) || !(spectrum.eigenvalues()(n - 1) / smallest < 1e12))
+  {
+    return false;
+  }
+  const Eigen::VectorXd c = gram.ldlt().solve(rhs);
+  SetFromGraphDerivatives(
+    field, v, moments.T1, moments.T2, moments.N, c(1), c(2), 2 * c(3) / r, c(4) / r, 2 * c(5) / r);
+  return field.Valid[v] != 0;
+}
+
+} // namespace
+
+BallMoments ComputeBallMoments(const TriangleMesh& mesh, Index v, double r)
+{
+  PatchScratch scratch;
+  scratch.Visited.assign(mesh.NumFaces(), 0);
+  return ComputeBallMomentsWith(mesh, v, r, scratch);
+}
+
+CurvatureField EstimateCurvatureByIntegralInvariants(
+  const TriangleMesh& mesh, const Points& vertexNormals, const IntegralInvariantOptions& options)
+{
+  const double r =
+    options.Radius > 0 ? options.Radius : options.RadiusFactor * mesh.MeanEdgeLength();
+  if (!(r > 0) || !std::isfinite(r))
+  {
+    throw InputError("the integral-invariant radius must be positive and finite");
+  }
+  const Index n = mesh.NumVertices();
+  CurvatureField field(n);
+  struct Scratch
+  {
+    PatchScratch Patch;
+  };
+  const Index numFaces = mesh.NumFaces();
+  tbb::enumerable_thread_specific<Scratch> scratch(
+    [numFaces]
+    {
+      Scratch s;
+      s.Patch.Visited.assign(numFaces, 0);
+      return s;
+    });
+  ParallelProgress progress(options.Progress, static_cast<std::size_t>(n));
+  const double radius = r;
+
+  ParallelFor(n,
+    [&](Index begin, Index end)
+    {
+      Scratch& s = scratch.local();
+      for (Index v = begin; v < end && !progress.Cancelled(); ++v)
+      {
+        const Eigen::Vector3d normal = vertexNormals.col(v);
+        if (!mesh.IsReferenced(v) || !(normal.squaredNorm() > 0.5))
+        {
+          field.SetInvalid(v, normal);
+          continue;
+        }
+        const double r = radius;
+        const double r6 = std::pow(r, 6);
+        BallMoments moments;
+        if (options.Domain == IntegralInvariantDomain::Ball)
+        {
+          moments = ComputeBallMomentsWith(mesh, v, r, s.Patch);
+        }
+        else
+        {
+          moments.Closed = CollectPatch(mesh, v, r, s.Patch);
+          moments.NumFaces = static_cast<Index>(s.Patch.Faces.size());
+        }
+        const std::uint8_t flags = static_cast<std::uint8_t>(
+          (mesh.IsBoundaryVertex(v) ? kBoundaryVertex : 0) | (moments.Closed ? 0 : kNearBoundary));
+        if (options.Domain == IntegralInvariantDomain::Patch || !moments.Closed)
+        {
+          if (!EstimateFromPatch(mesh, v, normal, r, options.PatchDegree, s.Patch, field))
+          {
+            field.SetInvalid(v, normal);
+          }
+          field.Flags[v] = static_cast<std::uint8_t>(
+            flags |
+            (options.Domain == IntegralInvariantDomain::Ball && field.Valid[v] ? kFallback : 0));
+          field.Diagnostic[v] = field.Valid[v] ? static_cast<double>(moments.NumFaces) : 0.0;
+          continue;
+        }
+        field.Flags[v] = flags;
+        if (!(moments.Volume > 0))
+        {
+          field.SetInvalid(v, normal);
+          continue;
+        }
+        const Eigen::Vector3d centroid = moments.First / moments.Volume;
+        const Eigen::Matrix3d covariance =
+          moments.Second - moments.Volume * centroid * centroid.transpose();
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+        // The normal has the smallest eigenvalue (19π/480 r^5 against 2π/15 r^5).
+        Eigen::Vector3d pcaNormal = eigen.eigenvectors().col(0);
+        if (pcaNormal.dot(normal) < 0)
+        {
+          pcaNormal = -pcaNormal;
+        }
+        if (!(pcaNormal.dot(normal) > 0.5) || !covariance.allFinite())
+        {
+          field.SetInvalid(v, normal);
+          continue;
+        }
+        const double la = eigen.eigenvalues()(1); // the smaller tangential eigenvalue: along e1
+        const double lb = eigen.eigenvalues()(2);
+        const double k1 = 6 * (lb - 3 * la) / (kPi * r6) + 8 / (5 * r);
+        const double k2 = 6 * (la - 3 * lb) / (kPi * r6) + 8 / (5 * r);
+        const Eigen::Vector3d ea = eigen.eigenvectors().col(1);
+        const Eigen::Vector3d eb = eigen.eigenvectors().col(2);
+        field.SetFromShapeOperator(
+          v, pcaNormal, k1 * ea * ea.transpose() + k2 * eb * eb.transpose());
+        field.Diagnostic[v] = static_cast<double>(moments.NumFaces);
+      }
+      progress.Advance(static_cast<std::size_t>(end - begin));
+    });
+  progress.Finish();
+  for (Index v = 0; v < n; ++v)
+  {
+    if (field.Valid[v] &&
+        r * std::max(std::abs(field.Curvatures(0, v)), std::abs(field.Curvatures(1, v))) > 1)
+    {
+      field.Flags[v] |= kScaleTooLarge;
+    }
+  }
+  return field;
+}
+
+} // namespace pqmesh

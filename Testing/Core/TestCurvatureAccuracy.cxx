@@ -1,0 +1,154 @@
+// The accuracy bars of Documentation/curvature.md on irregular meshes of analytic surfaces:
+// clean meshes of about 25,000 vertices and their 4x refinements, and noisy ones.
+#include "AnalyticSurfaces.h"
+#include "CurvatureErrors.h"
+#include "CurvatureEstimation.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <map>
+
+namespace pqmesh
+{
+namespace
+{
+
+struct Surface
+{
+  std::string Name;
+  std::shared_ptr<testing::AnalyticSurface> Shape;
+  double MedianBar; // e_k medians of the default estimator
+  double P95Bar;
+};
+
+std::vector<Surface> Surfaces()
+{
+  StarDomain domain;
+  domain.RadiusX = 1.5;
+  domain.RadiusY = 1.2;
+  return {
+    { "ellipsoid", testing::MakeEllipsoid(3, 2, 1), 0.01, 0.03 },
+    { "torus", testing::MakeTorus(2.0, 0.75), 0.015, 0.03 },
+    { "saddle", testing::MakeSaddle(1.0, 1.0), 0.01, 0.03 },
+    { "height-field",
+      testing::MakeHeightField(
+        "bumps",
+        [](double x, double y)
+        {
+          HeightSample h = GaussianBump(x, y, 0.6, -0.4, 0.1, 0.5, 0.6);
+          h += GaussianBump(x, y, -0.4, 0.5, -0.3, 0.4, 0.45);
+          return h;
+        },
+        domain),
+      0.015, 0.05 },
+  };
+}
+
+// Meshes are costly to make: one per surface and size for the whole program.
+const TriangleMesh& MeshOf(const Surface& surface, bool fine, double noise = 0)
+{
+  static std::map<std::string, std::unique_ptr<TriangleMesh>> cache;
+  const std::string key = surface.Name + (fine ? "-fine" : "") + std::to_string(noise);
+  auto it = cache.find(key);
+  if (it == cache.end())
+  {
+    GeneratedMesh generated = surface.Shape->Mesh(25000, 7);
+    if (fine)
+    {
+      generated = surface.Shape->MeshWithEdgeLength(0.5 * testing::MeanEdgeLength(generated), 7);
+    }
+    if (noise > 0)
+    {
+      testing::AddNormalNoise(generated, *surface.Shape, noise, 3);
+    }
+    it = cache.emplace(key, std::make_unique<TriangleMesh>(generated.Coordinates, generated.Faces))
+           .first;
+  }
+  return *it->second;
+}
+
+testing::CurvatureErrorReport Measure(
+  const Surface& surface, const TriangleMesh& mesh, const CurvatureOptions& options)
+{
+  const CurvatureField field = EstimateCurvature(mesh, options);
+  const testing::CurvatureErrorReport report =
+    testing::MeasureCurvatureErrors(mesh, field, *surface.Shape);
+  std::cout << surface.Name << " (" << mesh.NumVertices() << " vertices, "
+            << ToString(options.Method) << "): interior " << report.Interior << "\n";
+  if (report.Boundary.Count > 0)
+  {
+    std::cout << "    boundary " << report.Boundary << "\n";
+  }
+  return report;
+}
+
+class AccuracyTest : public ::testing::TestWithParam<Surface>
+{
+};
+
+TEST_P(AccuracyTest, DefaultEstimatorMeetsTheBarsAndConverges)
+{
+  const Surface& surface = GetParam();
+  const testing::CurvatureErrorReport coarse = Measure(surface, MeshOf(surface, false), {});
+  EXPECT_LE(coarse.Interior.MedianK, surface.MedianBar);
+  EXPECT_LE(coarse.Interior.P95K, surface.P95Bar);
+  EXPECT_LE(coarse.Interior.MedianAngle, 0.3);
+  EXPECT_EQ(coarse.Interior.Invalid + coarse.Boundary.Invalid, 0u);
+  const testing::CurvatureErrorReport fine = Measure(surface, MeshOf(surface, true), {});
+  EXPECT_LT(fine.Interior.MedianK, coarse.Interior.MedianK) << "refinement must help";
+  EXPECT_LT(fine.Interior.P95K, coarse.Interior.P95K);
+}
+
+TEST_P(AccuracyTest, OtherEstimatorsOnCleanMeshes)
+{
+  const Surface& surface = GetParam();
+  const TriangleMesh& mesh = MeshOf(surface, false);
+  CurvatureOptions face;
+  face.Method = CurvatureMethod::FaceTensors;
+  const testing::CurvatureErrorReport faceReport = Measure(surface, mesh, face);
+  EXPECT_LE(faceReport.Interior.MedianK, 0.04);
+  EXPECT_LE(faceReport.Interior.MedianAngle, 1.0);
+  CurvatureOptions integral;
+  integral.Method = CurvatureMethod::IntegralInvariants;
+  integral.Integral.RadiusFactor = 3;
+  const testing::CurvatureErrorReport integralReport = Measure(surface, mesh, integral);
+  EXPECT_LE(integralReport.Interior.MedianK, surface.MedianBar);
+  EXPECT_LE(integralReport.Interior.MedianAngle, 0.3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Surfaces, AccuracyTest, ::testing::ValuesIn(Surfaces()),
+  [](const auto& info)
+  {
+    std::string name = info.param.Name;
+    std::replace(name.begin(), name.end(), '-', '_');
+    return name;
+  });
+
+// Noise along the normal of 0.1 and 0.3 mean edge lengths on the ellipsoid: the integral
+// invariants at a radius suited to the noise stay accurate where a small fit breaks down.
+TEST(CurvatureNoise, IntegralInvariantsAverageNoiseOut)
+{
+  const Surface ellipsoid = Surfaces()[0];
+  struct Level
+  {
+    double Sigma, Radius, MedianBar, AngleBar;
+  };
+  for (const Level& level : { Level{ 0.1, 8, 0.07, 1.5 }, Level{ 0.3, 10, 0.12, 4.0 } })
+  {
+    SCOPED_TRACE(level.Sigma);
+    const TriangleMesh& mesh = MeshOf(ellipsoid, false, level.Sigma);
+    CurvatureOptions integral;
+    integral.Method = CurvatureMethod::IntegralInvariants;
+    integral.Integral.RadiusFactor = level.Radius;
+    const testing::CurvatureErrorReport report = Measure(ellipsoid, mesh, integral);
+    EXPECT_LE(report.Interior.MedianK, level.MedianBar);
+    EXPECT_LE(report.Interior.MedianAngle, level.AngleBar);
+    const testing::CurvatureErrorReport local = Measure(ellipsoid, mesh, {});
+    EXPECT_GT(local.Interior.MedianK, 3 * report.Interior.MedianK)
+      << "the 2-ring jet is not made for noise";
+  }
+}
+
+} // namespace
+} // namespace pqmesh
