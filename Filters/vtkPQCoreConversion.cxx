@@ -4,7 +4,9 @@
 #include <vtkCellArrayIterator.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
 #include <vtkPoints.h>
+#include <vtkPolyData.h>
 
 #include <limits>
 
@@ -126,14 +128,33 @@ vtkSmartPointer<vtkCellArray> ToVTKCells(const CompressedRows& polygons)
   return cells;
 }
 
-vtkSmartPointer<vtkDataArray> ToVTKArray(const Points& vectors, const char* name)
+vtkSmartPointer<vtkDataArray> ToVTKArray(const Eigen::MatrixXd& values, const char* name)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
   array->SetName(name);
-  array->SetNumberOfComponents(3);
-  array->SetNumberOfTuples(vectors.cols());
-  std::copy(vectors.data(), vectors.data() + vectors.size(), array->GetPointer(0));
+  array->SetNumberOfComponents(static_cast<int>(values.rows()));
+  array->SetNumberOfTuples(values.cols());
+  // Eigen is column-major: each column is one tuple, contiguous.
+  std::copy(values.data(), values.data() + values.size(), array->GetPointer(0));
   return array;
+}
+
+vtkSmartPointer<vtkDataArray> ToVTKIntArray(
+  const std::vector<std::uint8_t>& values, const char* name)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    array->SetValue(static_cast<vtkIdType>(i), values[i]);
+  }
+  return array;
+}
+
+TriangleMesh ToTriangleMesh(vtkPolyData* surface, const MeshOptions& options)
+{
+  return TriangleMesh(ToPoints(surface->GetPoints()), ToFaces(surface->GetPolys()), options);
 }
 
 } // namespace convert

@@ -8,6 +8,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,8 +37,16 @@ std::vector<Face> ToFaces(vtkCellArray* cells);
 vtkSmartPointer<vtkCellArray> ToVTKCells(const std::vector<Face>& faces);
 vtkSmartPointer<vtkCellArray> ToVTKCells(const CompressedRows& polygons);
 
-/// A named 3-component double array of the columns of `vectors`.
-vtkSmartPointer<vtkDataArray> ToVTKArray(const Points& vectors, const char* name);
+/// A named double array with one tuple per column of `values` (any number of rows).
+vtkSmartPointer<vtkDataArray> ToVTKArray(const Eigen::MatrixXd& values, const char* name);
+
+/// A named int array of `values`.
+vtkSmartPointer<vtkDataArray> ToVTKIntArray(
+  const std::vector<std::uint8_t>& values, const char* name);
+
+/// The TriangleMesh of a polydata whose polygons are all triangles (e.g. vtkPQMeshValidator's
+/// output). Throws MeshDefectError for an invalid mesh.
+TriangleMesh ToTriangleMesh(vtkPolyData* surface, const MeshOptions& options = {});
 
 } // namespace convert
 } // namespace pqmesh

@@ -41,9 +41,22 @@ vtkStandardNewMacro(vtkPQScene);
 namespace
 {
 
-// A perceptually ordered map (viridis stops) for scalar colouring.
-vtkSmartPointer<vtkColorTransferFunction> MakeColorMap(double lo, double hi)
+// A diverging map (Moreland's cool to warm) symmetric about 0 for signed values, a
+// perceptually ordered one (viridis stops) otherwise.
+vtkSmartPointer<vtkColorTransferFunction> MakeColorMap(double& lo, double& hi)
 {
+  if (lo < 0 && hi > 0)
+  {
+    const double m = std::max(-lo, hi);
+    lo = -m;
+    hi = m;
+    auto map = vtkSmartPointer<vtkColorTransferFunction>::New();
+    map->SetColorSpaceToDiverging();
+    map->AddRGBPoint(-m, 0.230, 0.299, 0.754);
+    map->AddRGBPoint(0.0, 0.865, 0.865, 0.865);
+    map->AddRGBPoint(m, 0.706, 0.016, 0.150);
+    return map;
+  }
   static const double stops[][3] = { { 0.267, 0.005, 0.329 }, { 0.230, 0.322, 0.546 },
     { 0.128, 0.567, 0.551 }, { 0.369, 0.789, 0.383 }, { 0.993, 0.906, 0.144 } };
   auto map = vtkSmartPointer<vtkColorTransferFunction>::New();
@@ -59,9 +72,11 @@ vtkSmartPointer<vtkColorTransferFunction> MakeColorMap(double lo, double hi)
 }
 
 // Parallel projection (axonometric views, as in architectural drawings), fitted to the
-// projected bounding box of the view's props with a margin, for any viewport aspect ratio.
+// projected extent of the view's surfaces with a margin, for any viewport aspect ratio (and
+// clear of the scalar bar, if any).
 void FitParallelCamera(vtkRenderer* renderer,
-  const std::vector<vtkSmartPointer<vtkPolyData>>& surfaces, int preset, double aspect)
+  const std::vector<vtkSmartPointer<vtkPolyData>>& surfaces, int preset, double aspect,
+  bool scalarBar)
 {
   Eigen::Vector3d direction; // from the camera towards the scene
   Eigen::Vector3d up;
@@ -108,14 +123,18 @@ void FitParallelCamera(vtkRenderer* renderer,
   const Eigen::Vector2d middle = projected.center();
   const Eigen::Vector2d extent = projected.sizes().cwiseMax(1e-12);
   const double diagonal = box.diagonal().norm();
-  const Eigen::Vector3d focal = center + middle.x() * right + middle.y() * up;
+  // A scalar bar takes the right fifth of the view: fit the surfaces into the rest.
+  const double usable = scalarBar ? 0.8 : 1.0;
+  const double scale = 0.5 * 1.12 * std::max(extent.y(), extent.x() / (aspect * usable));
+  const double shift = scalarBar ? (1 - usable) * scale * aspect : 0.0;
+  const Eigen::Vector3d focal = center + (middle.x() + shift) * right + middle.y() * up;
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->ParallelProjectionOn();
   camera->SetFocalPoint(focal.data());
   const Eigen::Vector3d position = focal - 2.0 * std::max(diagonal, 1e-12) * direction;
   camera->SetPosition(position.data());
   camera->SetViewUp(up.data());
-  camera->SetParallelScale(0.5 * 1.12 * std::max(extent.y(), extent.x() / aspect));
+  camera->SetParallelScale(scale);
   renderer->ResetCameraClippingRange();
 }
 
@@ -129,6 +148,7 @@ struct vtkPQScene::Internals
     vtkSmartPointer<vtkTextActor> Title;
     std::vector<vtkSmartPointer<vtkPolyData>> Surfaces;
     int Camera = CAMERA_ISOMETRIC;
+    bool ScalarBar = false;
   };
   vtkSmartPointer<vtkRenderWindow> Window;
   std::vector<View> Views;
@@ -172,7 +192,8 @@ void vtkPQScene::SetViewCamera(int view, int preset)
   this->Modified();
 }
 
-void vtkPQScene::AddSurface(vtkPolyData* surface, const char* colorArray, bool showEdges)
+void vtkPQScene::AddSurface(
+  vtkPolyData* surface, const char* colorArray, bool showEdges, int component)
 {
   if (!surface)
   {
@@ -192,21 +213,44 @@ void vtkPQScene::AddSurface(vtkPolyData* surface, const char* colorArray, bool s
   vtkDataArray* scalars = colorArray ? surface->GetPointData()->GetArray(colorArray) : nullptr;
   if (scalars)
   {
+    if (component >= scalars->GetNumberOfComponents())
+    {
+      component = -1;
+    }
+    const int used = scalars->GetNumberOfComponents() == 1 ? 0 : component;
     double range[2];
-    scalars->GetRange(range, scalars->GetNumberOfComponents() == 1 ? 0 : -1);
+    scalars->GetRange(range, used);
     mapper->SetScalarModeToUsePointFieldData();
     mapper->SelectColorArray(colorArray);
     mapper->SetColorModeToMapScalars();
-    mapper->SetLookupTable(MakeColorMap(range[0], range[1]));
+    auto map = MakeColorMap(range[0], range[1]);
+    if (used >= 0)
+    {
+      map->SetVectorModeToComponent();
+      map->SetVectorComponent(used);
+    }
+    else
+    {
+      map->SetVectorModeToMagnitude();
+    }
+    mapper->SetLookupTable(map);
     mapper->SetScalarRange(range);
     mapper->ScalarVisibilityOn();
     auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
     bar->SetLookupTable(mapper->GetLookupTable());
-    bar->SetTitle(colorArray);
+    // One component of a vector: the view's title says which; the array's name alone would mislead.
+    bar->SetTitle(scalars->GetNumberOfComponents() == 1 ? colorArray : "");
     bar->SetNumberOfLabels(5);
-    bar->SetWidth(0.08);
-    bar->SetHeight(0.5);
-    bar->SetPosition(0.9, 0.25);
+    bar->UnconstrainedFontSizeOn();
+    bar->GetTitleTextProperty()->SetFontSize(16);
+    bar->GetLabelTextProperty()->SetFontSize(14);
+    bar->GetTitleTextProperty()->ItalicOff();
+    bar->GetLabelTextProperty()->ItalicOff();
+    bar->GetTitleTextProperty()->BoldOff();
+    bar->SetWidth(0.09);
+    bar->SetHeight(0.55);
+    bar->SetPosition(0.86, 0.22);
+    this->Scene->Views.back().ScalarBar = true;
     bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
     bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
     renderer->AddViewProp(bar);
@@ -261,7 +305,7 @@ vtkRenderWindow* vtkPQScene::GetRenderWindow()
     }
     const double width = this->ImageSize[0] / static_cast<double>(columns);
     const double height = this->ImageSize[1] / static_cast<double>(rows);
-    FitParallelCamera(view.Renderer, view.Surfaces, view.Camera, width / height);
+    FitParallelCamera(view.Renderer, view.Surfaces, view.Camera, width / height, view.ScalarBar);
     if (!window->HasRenderer(view.Renderer))
     {
       window->AddRenderer(view.Renderer);

@@ -84,8 +84,11 @@ public:
 
   /// Adds a surface to the last view: shaded, coloured by the point array `colorArray` (with a
   /// scalar bar) or in a plain colour when it is null or missing, with the mesh edges drawn
-  /// when `showEdges` is true. The surface is kept by reference. Starts a view if there is none.
-  void AddSurface(vtkPolyData* surface, const char* colorArray, bool showEdges);
+  /// when `showEdges` is true. `component` picks one component of a multi-component array (-1:
+  /// the magnitude). Values of both signs get a diverging map symmetric about 0 (blue negative,
+  /// red positive), others a sequential one. The surface is kept by reference. Starts a view if
+  /// there is none.
+  void AddSurface(vtkPolyData* surface, const char* colorArray, bool showEdges, int component = -1);
 
   /// The render window holding the scene, laid out at ImageSize (for regression tests).
   vtkRenderWindow* GetRenderWindow();

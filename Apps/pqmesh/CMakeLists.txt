@@ -4,6 +4,7 @@ add_executable(pqmesh
   Commands.h
   CommandSupport.cxx
   CommandSupport.h
+  CurvatureCommand.cxx
   InfoCommand.cxx
   RunCommand.cxx)
 target_link_libraries(pqmesh PRIVATE

@@ -6,6 +6,7 @@
 #include "AtomicFile.h"
 #include "Error.h"
 
+#include "vtkPQCurvatureTensor.h"
 #include "vtkPQDefaultSurfaceSource.h"
 #include "vtkPQMeshValidator.h"
 #include "vtkPQMessageCollector.h"
@@ -34,6 +35,7 @@ namespace
 
 struct RunOptions
 {
+  CurvatureOptionsForCli Curvature;
   std::string Input;
   std::string OutputFolder = "pqmesh-out";
   double EdgeLength = 0.2;
@@ -122,8 +124,19 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
   auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
   validator->SetInputData(input);
   validator->SetRepairOrientation(options.RepairOrientation);
-  UpdateOrThrow(validator, options.Input.empty() ? "default surface" : options.Input, global);
-  vtkPolyData* surface = validator->GetOutput();
+  const std::string subject = options.Input.empty() ? "default surface" : options.Input;
+  UpdateOrThrow(validator, subject, global);
+  const double validationSeconds = surfaceTime.Seconds();
+
+  // Stage 1: curvature tensors; surface.vtp carries their arrays.
+  const Stopwatch curvatureTime;
+  auto curvature = vtkSmartPointer<vtkPQCurvatureTensor>::New();
+  curvature->SetInputConnection(validator->GetOutputPort());
+  options.Curvature.Apply(curvature);
+  AttachProgressBar(curvature, "curvature", global);
+  UpdateOrThrow(curvature, subject, global);
+  const double curvatureSeconds = curvatureTime.Seconds();
+  vtkPolyData* surface = curvature->GetOutput();
 
   fs::create_directories(folder, error);
   if (error)
@@ -132,11 +145,12 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
       kFailure, folder.string() + ": cannot create the folder: " + error.message());
   }
   const std::string surfacePath = output("surface.vtp");
+  const Stopwatch writeTime;
   // From here files change: a summary left by an earlier run would present this run's partial
   // output as complete.
   fs::remove(folder / "summary.json", error);
   WriteMesh(surface, surfacePath, inputs);
-  const double surfaceSeconds = surfaceTime.Seconds();
+  const double surfaceSeconds = validationSeconds + writeTime.Seconds();
 
   std::vector<std::string> files = { "surface.vtp" };
   {
@@ -156,14 +170,30 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     { "eulerCharacteristic", static_cast<int>(FieldValue(surface, "EulerCharacteristic")) },
     { "meanEdgeLength", FieldValue(surface, "MeanEdgeLength") }, { "file", "surface.vtp" } });
 
+  {
+    auto scene = vtkSmartPointer<vtkPQScene>::New();
+    scene->AddView("k1 (larger principal curvature)");
+    scene->AddSurface(surface, "PrincipalCurvatures", false, 0);
+    scene->AddView("k2 (smaller principal curvature)");
+    scene->AddSurface(surface, "PrincipalCurvatures", false, 1);
+    WritePicture(scene, options, output("curvature.png"));
+    files.push_back("curvature.png");
+  }
+  vtkDataArray* range = surface->GetFieldData()->GetArray("CurvatureRange");
+  stages.push_back({ { "stage", "curvature" }, { "seconds", curvatureSeconds },
+    { "method", options.Curvature.Method },
+    { "k1", { range->GetComponent(0, 0), range->GetComponent(1, 0) } },
+    { "k2", { range->GetComponent(2, 0), range->GetComponent(3, 0) } },
+    { "invalid", static_cast<long long>(FieldValue(surface, "NumberOfInvalidCurvatures")) },
+    { "file", "surface.vtp" } });
+
   // The overview: every stage's result side by side.
   {
     auto scene = vtkSmartPointer<vtkPQScene>::New();
     scene->AddView("surface");
     scene->AddSurface(surface, nullptr, true);
-    scene->AddView("surface, from above");
-    scene->SetViewCamera(1, vtkPQScene::CAMERA_TOP);
-    scene->AddSurface(surface, nullptr, true);
+    scene->AddView("principal curvature k1");
+    scene->AddSurface(surface, "PrincipalCurvatures", false, 0);
     WritePicture(scene, options, output("overview.png"));
     files.push_back("overview.png");
   }
@@ -216,6 +246,7 @@ Command AddRunCommand(CLI::App& app, const GlobalOptions& global)
     ->expected(2)
     ->capture_default_str();
   sub->add_flag("--dark", options->Dark, "Dark background in the pictures");
+  options->Curvature.Register(sub);
   return { sub, [options, &global] { return RunPipeline(*options, global); } };
 }
 

@@ -1,6 +1,8 @@
 // pqmesh: planar quad meshes from relative principal curvature lines (command line).
 #include "Commands.h"
 
+#include "Parallel.h"
+
 #include <iostream>
 #include <new>
 
@@ -10,6 +12,9 @@ int main(int argc, char** argv)
   CLI::App app("pqmesh: planar quad meshes from relative principal curvature lines", "pqmesh");
   GlobalOptions global;
   app.add_flag("-q,--quiet", global.Quiet, "Print nothing but errors");
+  int threads = 0;
+  app.add_option("--threads", threads, "Threads to use (0: all); results do not depend on it")
+    ->check(CLI::Range(0, 4096));
   app.set_version_flag("--version", std::string("pqmesh ") + PQMESH_VERSION);
   app.require_subcommand(1, 1);
   app.footer("Exit codes: 0 success, 2 usage error, 3 bad input (the message names the file and\n"
@@ -19,6 +24,7 @@ int main(int argc, char** argv)
   // DESIGN.md's commands, each registered here once it is implemented.
   const std::vector<Command> commands = {
     AddInfoCommand(app, global),
+    AddCurvatureCommand(app, global),
     AddRunCommand(app, global),
   };
 
@@ -32,6 +38,7 @@ int main(int argc, char** argv)
     return code == 0 ? kSuccess : kUsage;
   }
   InstallMessageHandler(global);
+  pqmesh::SetThreadCount(threads);
   try
   {
     for (const Command& command : commands)

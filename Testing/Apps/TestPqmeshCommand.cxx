@@ -1,9 +1,12 @@
 // The pqmesh program: DESIGN.md's command line, exit codes and output layout.
+#include "AnalyticSurfaces.h"
 #include "CommandRunner.h"
 
 #include "vtkPQMeshReader.h"
 
+#include <vtkDataArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
@@ -129,21 +132,41 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   const std::string out = folder.File("out");
   const auto result = RunPqmesh("run --edge-length 0.5 --image-size 400 300 -o " + Quote(out));
   ASSERT_EQ(result.Code, 0) << result.Err;
-  for (const char* file : { "surface.vtp", "surface.png", "overview.png", "summary.json" })
+  for (const char* file :
+    { "surface.vtp", "surface.png", "curvature.png", "overview.png", "summary.json" })
   {
     EXPECT_TRUE(fs::is_regular_file(out + "/" + file)) << file;
   }
   const nlohmann::json summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
-  ASSERT_EQ(summary["stages"].size(), 1u);
+  ASSERT_EQ(summary["stages"].size(), 2u);
   const auto& surface = summary["stages"][0];
   EXPECT_EQ(surface["stage"], "surface");
   vtkNew<vtkPQMeshReader> reader;
   reader->SetFileName((out + "/surface.vtp").c_str());
   reader->Update();
-  EXPECT_EQ(surface["triangles"], reader->GetOutput()->GetNumberOfPolys());
-  EXPECT_EQ(surface["points"], reader->GetOutput()->GetNumberOfPoints());
+  vtkPolyData* written = reader->GetOutput();
+  EXPECT_EQ(surface["triangles"], written->GetNumberOfPolys());
+  EXPECT_EQ(surface["points"], written->GetNumberOfPoints());
   EXPECT_EQ(surface["eulerCharacteristic"], 1);
   EXPECT_GT(surface["seconds"].get<double>(), 0);
+
+  // The curvature stage adds its arrays to surface.vtp and reports their range.
+  const auto& curvature = summary["stages"][1];
+  EXPECT_EQ(curvature["stage"], "curvature");
+  EXPECT_EQ(curvature["method"], "jet");
+  EXPECT_EQ(curvature["invalid"], 0);
+  vtkDataArray* k = written->GetPointData()->GetArray("PrincipalCurvatures");
+  ASSERT_NE(k, nullptr);
+  ASSERT_EQ(k->GetNumberOfComponents(), 2);
+  double k1Range[2];
+  k->GetRange(k1Range, 0);
+  EXPECT_DOUBLE_EQ(curvature["k1"][0].get<double>(), k1Range[0]);
+  EXPECT_DOUBLE_EQ(curvature["k1"][1].get<double>(), k1Range[1]);
+  for (const char* name : { "Normals", "PrincipalDirection1", "PrincipalDirection2",
+         "CurvatureTensor", "CurvatureValid" })
+  {
+    EXPECT_NE(written->GetPointData()->GetArray(name), nullptr) << name;
+  }
   // Nothing but the listed files (no temporaries).
   std::size_t files = 0;
   for (const auto& entry : fs::directory_iterator(out))
@@ -195,6 +218,79 @@ TEST(PqmeshCommand, RunOnAnInputFileAndItsFailures)
   EXPECT_EQ(result.Code, 1);
   EXPECT_NE(result.Err.find("xvfb-run"), std::string::npos) << result.Err;
   EXPECT_FALSE(fs::exists(out + "/summary.json"));
+}
+
+TEST(PqmeshCommand, CurvatureWritesTheArraysAndRejectsBadInput)
+{
+  const testing::TemporaryFolder folder;
+  const std::string input = folder.File("ellipsoid.off");
+  testing::WriteOff(input, testing::MakeEllipsoid(3, 2, 1)->Mesh(3000));
+  const std::string out = folder.File("curvature.vtp");
+  auto result = RunPqmesh("curvature " + Quote(input) + " -o " + Quote(out));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_NE(result.Out.find("pqmesh curvature (jet): k1 in ["), std::string::npos) << result.Out;
+  EXPECT_NE(result.Out.find("0 of 3"), std::string::npos) << result.Out;
+  vtkNew<vtkPQMeshReader> reader;
+  reader->SetFileName(out.c_str());
+  reader->Update();
+  vtkPointData* pd = reader->GetOutput()->GetPointData();
+  for (const char* name : { "Normals", "PrincipalCurvatures", "PrincipalDirection1",
+         "PrincipalDirection2", "CurvatureTensor", "CurvatureValid", "CurvatureFlags" })
+  {
+    EXPECT_NE(pd->GetArray(name), nullptr) << name;
+  }
+  // The extreme curvature of the ellipsoid is a / c^2 = 3 at (±3, 0, 0).
+  double range[2];
+  pd->GetArray("PrincipalCurvatures")->GetRange(range, 0);
+  EXPECT_NEAR(range[1], 3.0, 0.15);
+
+  // One thread or all: the same bytes.
+  const std::string single = folder.File("single.vtp");
+  result = RunPqmesh("--threads 1 curvature " + Quote(input) + " -o " + Quote(single));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_EQ(testing::ReadBytes(single), testing::ReadBytes(out));
+
+  // The other methods and options, and a chained run on the output.
+  for (const std::string options : { "--method face", "--method ii --radius 0.3",
+         "--method ii --domain ball --radius-factor 4", "--degree 2 --rings 3 --smooth 2" })
+  {
+    const std::string other = folder.File("other.obj");
+    result = RunPqmesh("--quiet curvature " + Quote(out) + " -o " + Quote(other) + " " + options);
+    EXPECT_EQ(result.Code, 0) << options << result.Err;
+    EXPECT_TRUE(result.Out.empty()) << result.Out;
+    EXPECT_TRUE(fs::is_regular_file(other)) << options;
+  }
+
+  // Usage errors: exit 2.
+  EXPECT_EQ(RunPqmesh("curvature " + Quote(input)).Code, 2) << "-o is required";
+  EXPECT_EQ(RunPqmesh("curvature " + Quote(input) + " -o x.vtp --method foo").Code, 2);
+  EXPECT_EQ(RunPqmesh("curvature " + Quote(input) + " -o x.vtp --degree 5").Code, 2);
+  EXPECT_EQ(RunPqmesh("curvature " + Quote(input) + " -o x.vtp --radius -1").Code, 2);
+  const std::string before = testing::ReadBytes(out);
+  result = RunPqmesh("curvature " + Quote(out) + " -o " + Quote(out));
+  EXPECT_EQ(result.Code, 2);
+  EXPECT_NE(result.Err.find("refusing to overwrite the input"), std::string::npos) << result.Err;
+  EXPECT_EQ(testing::ReadBytes(out), before);
+
+  // Bad input: exit 3, the file and the defect named, nothing written.
+  for (const char* name : { "non-manifold-edge", "inconsistent-orientation", "empty-mesh" })
+  {
+    const std::string bad = folder.File(std::string(name) + ".off");
+    testing::WriteOff(bad, testing::FindBadMesh(name).Mesh);
+    const std::string badOut = folder.File(std::string(name) + ".vtp");
+    result = RunPqmesh("curvature " + Quote(bad) + " -o " + Quote(badOut));
+    EXPECT_EQ(result.Code, 3) << name;
+    EXPECT_NE(result.Err.find(bad), std::string::npos) << result.Err;
+    EXPECT_NE(result.Err.find(ToString(testing::FindBadMesh(name).Expected)), std::string::npos)
+      << result.Err;
+    EXPECT_FALSE(fs::exists(badOut)) << name;
+  }
+  // --repair-orientation turns the orientation defect into a warning.
+  const std::string repaired = folder.File("repaired.vtp");
+  result = RunPqmesh("curvature " + Quote(folder.File("inconsistent-orientation.off")) +
+                     " --repair-orientation -o " + Quote(repaired));
+  EXPECT_EQ(result.Code, 0) << result.Err;
+  EXPECT_TRUE(fs::is_regular_file(repaired));
 }
 
 } // namespace

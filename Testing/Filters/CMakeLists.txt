@@ -1,5 +1,6 @@
 set(sources
   TestMeshReaderWriter.cxx
+  TestCurvatureTensor.cxx
   TestMeshValidator.cxx
   TestNormalsPeer.cxx
   TestSources.cxx)

@@ -12,14 +12,16 @@ from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 
 import pqmesh
-from pqmesh import (vtkPQDefaultSurfaceSource, vtkPQErrorCode, vtkPQMeshReader,
-                    vtkPQMeshValidator, vtkPQMeshWriter, vtkPQMessageCollector, vtkPQScene)
+from pqmesh import (vtkPQCurvatureTensor, vtkPQDefaultSurfaceSource, vtkPQErrorCode,
+                    vtkPQMeshReader, vtkPQMeshValidator, vtkPQMeshWriter, vtkPQMessageCollector,
+                    vtkPQScene)
 
 
-def ellipsoid(a, b, c):
+def ellipsoid(a, b, c, resolution=30):
     sphere = vtkSphereSource()
-    sphere.SetThetaResolution(60)
-    sphere.SetPhiResolution(30)
+    sphere.SetRadius(1.0)
+    sphere.SetThetaResolution(2 * resolution)
+    sphere.SetPhiResolution(resolution)
     transform = vtkTransform()
     transform.Scale(a, b, c)
     scaled = vtkTransformPolyDataFilter()
@@ -49,6 +51,31 @@ class PipelineTest(unittest.TestCase):
         fd = out.GetFieldData()
         self.assertEqual(fd.GetArray("EulerCharacteristic").GetValue(0), 2)
         self.assertEqual(validator.GetNumberOfIssues(), 0)
+
+    def test_curvature_of_an_ellipsoid(self):
+        a, b, c = 3.0, 2.0, 1.0
+        errors = []
+        for resolution in (30, 60):
+            curvature = vtkPQCurvatureTensor()  # fed by vtkmodules filters
+            curvature.SetInputData(ellipsoid(a, b, c, resolution))
+            curvature.Update()
+            self.assertEqual(curvature.GetErrorCode(), 0)
+            out = curvature.GetOutput()
+            points = numpy_support.vtk_to_numpy(out.GetPoints().GetData())
+            k = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("PrincipalCurvatures"))
+            self.assertEqual(k.shape, (out.GetNumberOfPoints(), 2))
+            self.assertTrue(np.all(k[:, 0] >= k[:, 1]))
+            self.assertTrue(np.all(k[:, 1] > 0), "outward normals: positive curvatures")
+            # Against the exact Gauss curvature of the ellipsoid.
+            q = ((points / np.array([a * a, b * b, c * c])) ** 2).sum(1)
+            gauss = 1.0 / (a * a * b * b * c * c * q * q)
+            errors.append(np.median(np.abs(k[:, 0] * k[:, 1] - gauss) / gauss))
+            method = out.GetFieldData().GetAbstractArray("CurvatureMethod").GetValue(0)
+            self.assertEqual(method, "jet")
+            self.assertEqual(out.GetPointData().GetArray("CurvatureTensor").GetNumberOfComponents(), 6)
+        # Measured: 5.8 % and 1.5 % (second order in the edge length).
+        self.assertLess(errors[1], 0.02)
+        self.assertLess(errors[1], errors[0] / 3)
 
     def test_default_surface_write_and_read_back(self):
         source = vtkPQDefaultSurfaceSource()
@@ -82,7 +109,7 @@ class PipelineTest(unittest.TestCase):
         self.assertTrue(vtkPQErrorCode.IsBadInput(reader.GetErrorCode()))
 
     def test_package_exposes_the_classes(self):
-        for name in ("vtkPQMeshReader", "vtkPQMeshWriter", "vtkPQMeshValidator",
+        for name in ("vtkPQMeshReader", "vtkPQMeshWriter", "vtkPQMeshValidator", "vtkPQCurvatureTensor",
                      "vtkPQDefaultSurfaceSource", "vtkPQMessageCollector", "vtkPQScene"):
             self.assertTrue(hasattr(pqmesh, name), name)
         scene = vtkPQScene()

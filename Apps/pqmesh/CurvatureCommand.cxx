@@ -1,0 +1,140 @@
+// pqmesh curvature INPUT -o OUT: per-vertex curvature tensors (stage 1).
+#include "Commands.h"
+
+#include "vtkPQCurvatureTensor.h"
+#include "vtkPQMeshValidator.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+
+namespace pqmesh
+{
+namespace cli
+{
+
+void CurvatureOptionsForCli::Register(CLI::App* sub)
+{
+  sub
+    ->add_option("--method", Method,
+      "Estimator: jet (local polynomial fit, the most accurate on clean meshes), face (per-face "
+      "tensors, the fastest), ii (integral invariants, for noisy input)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "jet", "face", "ii" }));
+  sub
+    ->add_option("--radius", Radius,
+      "Integral-invariant radius in model units (0: --radius-factor mean edge lengths)")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  sub
+    ->add_option("--radius-factor", RadiusFactor,
+      "Integral-invariant radius in mean edge lengths when --radius is 0")
+    ->capture_default_str()
+    ->check(CLI::Range(0.5, 1000.0));
+  sub
+    ->add_option("--domain", Domain,
+      "Integral-invariant domain: patch (surface patch, robust to noise) or ball (ball "
+      "neighbourhood, the thesis' PCA)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "patch", "ball" }));
+  sub->add_option("--degree", Degree, "Jet degree (2 or 3)")
+    ->capture_default_str()
+    ->check(CLI::Range(2, 3));
+  sub->add_option("--rings", Rings, "Rings of neighbours the jet is fitted to")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 20));
+  sub
+    ->add_option(
+      "--smooth", Smooth, "Iterations of confidence-weighted Laplacian smoothing of the tensors")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 10000));
+}
+
+void CurvatureOptionsForCli::Apply(vtkPQCurvatureTensor* filter) const
+{
+  filter->SetMethod(Method == "face" ? vtkPQCurvatureTensor::FACE_TENSORS
+                    : Method == "ii" ? vtkPQCurvatureTensor::INTEGRAL_INVARIANTS
+                                     : vtkPQCurvatureTensor::JET_FIT);
+  filter->SetRadius(Radius);
+  filter->SetRadiusFactor(RadiusFactor);
+  filter->SetIntegralInvariantDomain(
+    Domain == "ball" ? vtkPQCurvatureTensor::BALL : vtkPQCurvatureTensor::PATCH);
+  filter->SetJetDegree(Degree);
+  filter->SetJetRings(Rings);
+  filter->SetSmoothingIterations(Smooth);
+}
+
+std::string CurvatureSummary(vtkPolyData* surface)
+{
+  vtkFieldData* fd = surface->GetFieldData();
+  vtkDataArray* range = fd->GetArray("CurvatureRange");
+  vtkDataArray* invalid = fd->GetArray("NumberOfInvalidCurvatures");
+  std::ostringstream out;
+  out << std::setprecision(4) << "k1 in [" << range->GetComponent(0, 0) << ", "
+      << range->GetComponent(1, 0) << "], k2 in [" << range->GetComponent(2, 0) << ", "
+      << range->GetComponent(3, 0) << "], " << static_cast<long long>(invalid->GetTuple1(0))
+      << " of " << surface->GetNumberOfPoints() << " vertices invalid";
+  return out.str();
+}
+
+namespace
+{
+
+struct CurvatureCommandOptions
+{
+  std::string Input;
+  std::string Output;
+  bool RepairOrientation = false;
+  CurvatureOptionsForCli Curvature;
+};
+
+int RunCurvature(const CurvatureCommandOptions& options, const GlobalOptions& global)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const ReadResult read = ReadMesh(options.Input, global);
+  auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
+  validator->SetInputData(read.Mesh);
+  validator->SetRepairOrientation(options.RepairOrientation);
+  UpdateOrThrow(validator, options.Input, global);
+  auto curvature = vtkSmartPointer<vtkPQCurvatureTensor>::New();
+  curvature->SetInputConnection(validator->GetOutputPort());
+  options.Curvature.Apply(curvature);
+  AttachProgressBar(curvature, "curvature", global);
+  UpdateOrThrow(curvature, options.Input, global);
+  WriteMesh(curvature->GetOutput(), options.Output, { options.Input });
+  if (!global.Quiet)
+  {
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "pqmesh curvature (" << options.Curvature.Method
+              << "): " << CurvatureSummary(curvature->GetOutput()) << "; " << std::fixed
+              << std::setprecision(2) << seconds << " s; wrote " << options.Output << "\n";
+  }
+  return kSuccess;
+}
+
+} // namespace
+
+Command AddCurvatureCommand(CLI::App& app, const GlobalOptions& global)
+{
+  auto options = std::make_shared<CurvatureCommandOptions>();
+  CLI::App* sub = app.add_subcommand("curvature",
+    "Estimate per-vertex normals, principal curvatures and directions (arrays of DESIGN.md)");
+  sub->add_option("INPUT", options->Input, "Input surface (.vtp .vtk .obj .ply .stl .off)")
+    ->required();
+  sub
+    ->add_option(
+      "-o,--output", options->Output, "Output mesh (.vtp keeps the arrays; .vtk .obj .ply)")
+    ->required();
+  sub->add_flag("--repair-orientation", options->RepairOrientation,
+    "Re-orient faces that disagree with their neighbours instead of rejecting the input");
+  options->Curvature.Register(sub);
+  return { sub, [options, &global] { return RunCurvature(*options, global); } };
+}
+
+} // namespace cli
+} // namespace pqmesh

@@ -1,0 +1,169 @@
+#include "vtkPQCurvatureTensor.h"
+
+#include "vtkPQCoreConversion.h"
+#include "vtkPQErrorCode.h"
+#include "vtkPQMeshValidator.h"
+#include "vtkPQMessageCollector.h"
+
+#include "CurvatureEstimation.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <algorithm>
+#include <limits>
+#include <thread>
+
+vtkStandardNewMacro(vtkPQCurvatureTensor);
+
+int vtkPQCurvatureTensor::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->SetErrorCode(vtkErrorCode::NoError);
+
+  // The same checks as vtkPQMeshValidator, by running one: its errors become ours.
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(input);
+  auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
+  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
+  messages->Watch(validator);
+  validator->SetInputData(copy);
+  validator->Update();
+  for (int i = 0; i < messages->GetNumberOfWarnings(); ++i)
+  {
+    vtkWarningMacro(<< messages->GetWarning(i));
+  }
+  if (validator->GetErrorCode() != vtkErrorCode::NoError || messages->GetNumberOfErrors() > 0)
+  {
+    vtkErrorMacro(<< messages->GetErrorText());
+    this->SetErrorCode(validator->GetErrorCode());
+    return 0;
+  }
+  vtkPolyData* surface = validator->GetOutput();
+  this->UpdateProgress(0.05);
+
+  pqmesh::CurvatureOptions options;
+  options.Method = this->Method == FACE_TENSORS ? pqmesh::CurvatureMethod::FaceTensors
+                   : this->Method == INTEGRAL_INVARIANTS
+                     ? pqmesh::CurvatureMethod::IntegralInvariants
+                     : pqmesh::CurvatureMethod::JetFit;
+  options.Jet.Degree = this->JetDegree;
+  options.Jet.Rings = this->JetRings;
+  options.Integral.Radius = this->Radius;
+  options.Integral.RadiusFactor = this->RadiusFactor;
+  options.Integral.Domain = this->IntegralInvariantDomain == BALL
+                              ? pqmesh::IntegralInvariantDomain::Ball
+                              : pqmesh::IntegralInvariantDomain::Patch;
+  options.SmoothingIterations = this->SmoothingIterations;
+  // The core reports from its worker threads; VTK observers expect the calling thread.
+  const std::thread::id caller = std::this_thread::get_id();
+  options.Progress = [this, caller](double fraction)
+  {
+    if (std::this_thread::get_id() == caller)
+    {
+      this->UpdateProgress(0.05 + 0.9 * fraction);
+    }
+    return !this->GetAbortExecute();
+  };
+
+  pqmesh::CurvatureField field;
+  try
+  {
+    const pqmesh::TriangleMesh mesh = pqmesh::convert::ToTriangleMesh(surface);
+    field = pqmesh::EstimateCurvature(mesh, options);
+  }
+  catch (const pqmesh::CancelledError&)
+  {
+    this->SetErrorCode(vtkPQErrorCode::CancelledError);
+    return 0;
+  }
+  catch (const pqmesh::InputError& error)
+  {
+    vtkErrorMacro(<< error.what());
+    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    return 0;
+  }
+
+  output->ShallowCopy(surface);
+  vtkPointData* pd = output->GetPointData();
+  pd->SetNormals(pqmesh::convert::ToVTKArray(field.Normals, "Normals"));
+  pd->AddArray(pqmesh::convert::ToVTKArray(field.Curvatures, "PrincipalCurvatures"));
+  pd->AddArray(pqmesh::convert::ToVTKArray(field.Directions1, "PrincipalDirection1"));
+  pd->AddArray(pqmesh::convert::ToVTKArray(field.Directions2, "PrincipalDirection2"));
+  Eigen::MatrixXd tensor(6, field.NumVertices());
+  for (pqmesh::Index v = 0; v < field.NumVertices(); ++v)
+  {
+    const Eigen::Matrix3d t = field.Tensor(v);
+    tensor.col(v) << t(0, 0), t(1, 1), t(2, 2), t(0, 1), t(1, 2), t(0, 2);
+  }
+  pd->AddArray(pqmesh::convert::ToVTKArray(tensor, "CurvatureTensor"));
+  pd->AddArray(pqmesh::convert::ToVTKIntArray(field.Valid, "CurvatureValid"));
+  pd->AddArray(pqmesh::convert::ToVTKIntArray(field.Flags, "CurvatureFlags"));
+  pd->AddArray(pqmesh::convert::ToVTKArray(
+    Eigen::Map<const Eigen::RowVectorXd>(field.Diagnostic.data(), field.NumVertices()),
+    "CurvatureDiagnostic"));
+
+  // Summary in field data.
+  double range[4] = { std::numeric_limits<double>::infinity(),
+    -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+    -std::numeric_limits<double>::infinity() };
+  int invalid = 0;
+  for (pqmesh::Index v = 0; v < field.NumVertices(); ++v)
+  {
+    if (!field.Valid[v])
+    {
+      ++invalid;
+      continue;
+    }
+    range[0] = std::min(range[0], field.Curvatures(0, v));
+    range[1] = std::max(range[1], field.Curvatures(0, v));
+    range[2] = std::min(range[2], field.Curvatures(1, v));
+    range[3] = std::max(range[3], field.Curvatures(1, v));
+  }
+  if (invalid == field.NumVertices())
+  {
+    std::fill(range, range + 4, 0.0);
+  }
+  vtkFieldData* fd = output->GetFieldData();
+  auto method = vtkSmartPointer<vtkStringArray>::New();
+  method->SetName("CurvatureMethod");
+  method->InsertNextValue(pqmesh::ToString(options.Method));
+  fd->AddArray(method);
+  auto rangeArray = vtkSmartPointer<vtkDoubleArray>::New();
+  rangeArray->SetName("CurvatureRange");
+  for (double value : range)
+  {
+    rangeArray->InsertNextValue(value);
+  }
+  fd->AddArray(rangeArray);
+  auto invalidArray = vtkSmartPointer<vtkIntArray>::New();
+  invalidArray->SetName("NumberOfInvalidCurvatures");
+  invalidArray->InsertNextValue(invalid);
+  fd->AddArray(invalidArray);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPQCurvatureTensor::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* methods[] = { "JET_FIT", "FACE_TENSORS", "INTEGRAL_INVARIANTS" };
+  os << indent << "Method: " << methods[this->Method] << "\n";
+  os << indent << "JetDegree: " << this->JetDegree << "\n";
+  os << indent << "JetRings: " << this->JetRings << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
+  os << indent
+     << "IntegralInvariantDomain: " << (this->IntegralInvariantDomain == BALL ? "BALL" : "PATCH")
+     << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+}

@@ -1,0 +1,125 @@
+/**
+ * @class   vtkPQCurvatureTensor
+ * @brief   per-vertex curvature tensors of a triangle mesh (pqmesh stage 1)
+ *
+ * Estimates at every vertex the normal, the principal curvatures k1 >= k2 (signed: a sphere
+ * with outward normals has +1/r) and the principal directions, by one of three methods:
+ *
+ * - JET_FIT (the default): a least-squares polynomial of JetDegree (3) over the vertices within
+ *   JetRings (2) edges, in the vertex's tangent frame. The most accurate on clean meshes.
+ * - FACE_TENSORS: per-face second fundamental forms from the normals' changes along the edges,
+ *   averaged at the vertices (Rusinkiewicz 2004). The fastest; noise in the normals goes
+ *   straight into the curvatures.
+ * - INTEGRAL_INVARIANTS: integrals over the ball of radius Radius (0: RadiusFactor, default 6,
+ *   mean edge lengths) around the vertex, computed exactly for the mesh: over the surface patch
+ *   (PATCH domain, the default, an area-weighted cubic fit) or the ball neighbourhood behind the
+ *   surface (BALL, the thesis' principal component analysis). The method for noisy input: the
+ *   radius sets how much noise is averaged out.
+ *
+ * SmoothingIterations (0) steps of confidence-weighted Laplacian smoothing can follow (thesis
+ * 4.21). The input is validated as vtkPQMeshValidator does (polygons are triangulated, defects
+ * are errors). The output is the validated mesh with the point arrays `Normals` (the
+ * estimator's), `PrincipalCurvatures` (k1, k2), `PrincipalDirection1`, `PrincipalDirection2`,
+ * `CurvatureTensor` (XX YY ZZ XY YZ XZ of sum k_i e_i e_i^T), `CurvatureValid` (0 where the
+ * neighbourhood is degenerate, too small or the fit ill-conditioned; the other arrays are then 0
+ * or an arbitrary frame, never NaN), `CurvatureFlags` (bits: 1 boundary vertex, 2 neighbourhood
+ * reaches the boundary, 4 fallback used) and `CurvatureDiagnostic` (the jet fit's condition
+ * number, the patch's triangle count, or the Voronoi area), and the field data
+ * `CurvatureMethod`, `CurvatureRange` (k1 min, k1 max, k2 min, k2 max over valid vertices) and
+ * `NumberOfInvalidCurvatures`.
+ *
+ * The work runs in parallel (TBB); the result does not depend on the number of threads.
+ */
+#ifndef vtkPQCurvatureTensor_h
+#define vtkPQCurvatureTensor_h
+
+#include "PQMeshFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class PQMESHFILTERS_EXPORT vtkPQCurvatureTensor : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkPQCurvatureTensor* New();
+  vtkTypeMacro(vtkPQCurvatureTensor, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Methods
+  {
+    JET_FIT = 0,
+    FACE_TENSORS = 1,
+    INTEGRAL_INVARIANTS = 2,
+  };
+
+  ///@{
+  /// The estimator. Default: JET_FIT.
+  vtkSetClampMacro(Method, int, JET_FIT, INTEGRAL_INVARIANTS);
+  vtkGetMacro(Method, int);
+  void SetMethodToJetFit() { this->SetMethod(JET_FIT); }
+  void SetMethodToFaceTensors() { this->SetMethod(FACE_TENSORS); }
+  void SetMethodToIntegralInvariants() { this->SetMethod(INTEGRAL_INVARIANTS); }
+  ///@}
+
+  ///@{
+  /// Degree of the jet (2 or 3). Default: 3.
+  vtkSetClampMacro(JetDegree, int, 2, 3);
+  vtkGetMacro(JetDegree, int);
+  ///@}
+
+  ///@{
+  /// Rings of neighbours the jet is fitted to. Default: 2.
+  vtkSetClampMacro(JetRings, int, 1, 20);
+  vtkGetMacro(JetRings, int);
+  ///@}
+
+  ///@{
+  /// Integral-invariant radius in model units; 0 uses RadiusFactor. Default: 0.
+  vtkSetClampMacro(Radius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  ///@{
+  /// Integral-invariant radius in mean edge lengths when Radius is 0. Default: 6.
+  vtkSetClampMacro(RadiusFactor, double, 0.5, 1000.0);
+  vtkGetMacro(RadiusFactor, double);
+  ///@}
+
+  enum Domains
+  {
+    PATCH = 0,
+    BALL = 1,
+  };
+
+  ///@{
+  /// The integral invariants' domain. Default: PATCH.
+  vtkSetClampMacro(IntegralInvariantDomain, int, PATCH, BALL);
+  vtkGetMacro(IntegralInvariantDomain, int);
+  void SetIntegralInvariantDomainToPatch() { this->SetIntegralInvariantDomain(PATCH); }
+  void SetIntegralInvariantDomainToBall() { this->SetIntegralInvariantDomain(BALL); }
+  ///@}
+
+  ///@{
+  /// Iterations of confidence-weighted Laplacian smoothing of the tensors. Default: 0.
+  vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
+  vtkGetMacro(SmoothingIterations, int);
+  ///@}
+
+protected:
+  vtkPQCurvatureTensor() = default;
+  ~vtkPQCurvatureTensor() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Method = JET_FIT;
+  int JetDegree = 3;
+  int JetRings = 2;
+  double Radius = 0.0;
+  double RadiusFactor = 6.0;
+  int IntegralInvariantDomain = PATCH;
+  int SmoothingIterations = 0;
+
+private:
+  vtkPQCurvatureTensor(const vtkPQCurvatureTensor&) = delete;
+  void operator=(const vtkPQCurvatureTensor&) = delete;
+};
+
+#endif
