@@ -63,6 +63,7 @@ int vtkPQCurvatureTensor::RequestData(
   options.Integral.Domain = this->IntegralInvariantDomain == BALL
                               ? pqmesh::IntegralInvariantDomain::Ball
                               : pqmesh::IntegralInvariantDomain::Patch;
+  options.Integral.PatchDegree = this->PatchDegree;
   options.SmoothingIterations = this->SmoothingIterations;
   // The core reports from its worker threads; VTK observers expect the calling thread.
   const std::thread::id caller = std::this_thread::get_id();
@@ -165,5 +166,6 @@ void vtkPQCurvatureTensor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "IntegralInvariantDomain: " << (this->IntegralInvariantDomain == BALL ? "BALL" : "PATCH")
      << "\n";
+  os << indent << "PatchDegree: " << this->PatchDegree << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
 }

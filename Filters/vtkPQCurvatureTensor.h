@@ -10,11 +10,13 @@
  * - FACE_TENSORS: per-face second fundamental forms from the normals' changes along the edges,
  *   averaged at the vertices (Rusinkiewicz 2004). The fastest; noise in the normals goes
  *   straight into the curvatures.
- * - INTEGRAL_INVARIANTS: integrals over the ball of radius Radius (0: RadiusFactor, default 6,
+ * - INTEGRAL_INVARIANTS: integrals over the ball of radius Radius (0: RadiusFactor, default 3,
  *   mean edge lengths) around the vertex, computed exactly for the mesh: over the surface patch
- *   (PATCH domain, the default, an area-weighted cubic fit) or the ball neighbourhood behind the
- *   surface (BALL, the thesis' principal component analysis). The method for noisy input: the
- *   radius sets how much noise is averaged out.
+ *   (PATCH domain, the default, an area-weighted least-squares polynomial of PatchDegree, 3) or
+ *   the ball neighbourhood behind the surface (BALL, the thesis' principal component analysis).
+ *   The method for noisy input: the radius sets how much noise is averaged out (for noise of
+ *   0.1 to 0.3 mean edge lengths, RadiusFactor 12 to 14 with PatchDegree 4; see
+ *   Documentation/curvature.md).
  *
  * SmoothingIterations (0) steps of confidence-weighted Laplacian smoothing can follow (thesis
  * 4.21). The input is validated as vtkPQMeshValidator does (polygons are triangulated, defects
@@ -23,7 +25,8 @@
  * `CurvatureTensor` (XX YY ZZ XY YZ XZ of sum k_i e_i e_i^T), `CurvatureValid` (0 where the
  * neighbourhood is degenerate, too small or the fit ill-conditioned; the other arrays are then 0
  * or an arbitrary frame, never NaN), `CurvatureFlags` (bits: 1 boundary vertex, 2 neighbourhood
- * reaches the boundary, 4 fallback used) and `CurvatureDiagnostic` (the jet fit's condition
+ * reaches the boundary, 4 fallback used, 8 integral-invariant radius larger than the radius of
+ * curvature) and `CurvatureDiagnostic` (the jet fit's condition
  * number, the patch's triangle count, or the Voronoi area), and the field data
  * `CurvatureMethod`, `CurvatureRange` (k1 min, k1 max, k2 min, k2 max over valid vertices) and
  * `NumberOfInvalidCurvatures`.
@@ -78,7 +81,7 @@ public:
   ///@}
 
   ///@{
-  /// Integral-invariant radius in mean edge lengths when Radius is 0. Default: 6.
+  /// Integral-invariant radius in mean edge lengths when Radius is 0. Default: 3.
   vtkSetClampMacro(RadiusFactor, double, 0.5, 1000.0);
   vtkGetMacro(RadiusFactor, double);
   ///@}
@@ -98,6 +101,13 @@ public:
   ///@}
 
   ///@{
+  /// Degree of the PATCH domain's least-squares polynomial, 2 to 4: 4 removes the bias that
+  /// grows with the radius, for the large radii noisy input needs. Default: 3.
+  vtkSetClampMacro(PatchDegree, int, 2, 4);
+  vtkGetMacro(PatchDegree, int);
+  ///@}
+
+  ///@{
   /// Iterations of confidence-weighted Laplacian smoothing of the tensors. Default: 0.
   vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
   vtkGetMacro(SmoothingIterations, int);
@@ -113,8 +123,9 @@ protected:
   int JetDegree = 3;
   int JetRings = 2;
   double Radius = 0.0;
-  double RadiusFactor = 6.0;
+  double RadiusFactor = 3.0;
   int IntegralInvariantDomain = PATCH;
+  int PatchDegree = 3;
   int SmoothingIterations = 0;
 
 private:

@@ -22,8 +22,9 @@ struct CurvatureOptionsForCli
 {
   std::string Method = "jet";
   double Radius = 0;
-  double RadiusFactor = 6;
+  double RadiusFactor = 3;
   std::string Domain = "patch";
+  int PatchDegree = 3;
   int Degree = 3;
   int Rings = 2;
   int Smooth = 0;

@@ -32,7 +32,8 @@ void CurvatureOptionsForCli::Register(CLI::App* sub)
     ->check(CLI::NonNegativeNumber);
   sub
     ->add_option("--radius-factor", RadiusFactor,
-      "Integral-invariant radius in mean edge lengths when --radius is 0")
+      "Integral-invariant radius in mean edge lengths when --radius is 0 (raise it for noisy "
+      "input: Documentation/curvature.md)")
     ->capture_default_str()
     ->check(CLI::Range(0.5, 1000.0));
   sub
@@ -41,6 +42,11 @@ void CurvatureOptionsForCli::Register(CLI::App* sub)
       "neighbourhood, the thesis' PCA)")
     ->capture_default_str()
     ->check(CLI::IsMember({ "patch", "ball" }));
+  sub
+    ->add_option("--patch-degree", PatchDegree,
+      "Degree of the integral-invariant patch fit, 2 to 4 (4 for large radii on noisy input)")
+    ->capture_default_str()
+    ->check(CLI::Range(2, 4));
   sub->add_option("--degree", Degree, "Jet degree (2 or 3)")
     ->capture_default_str()
     ->check(CLI::Range(2, 3));
@@ -63,6 +69,7 @@ void CurvatureOptionsForCli::Apply(vtkPQCurvatureTensor* filter) const
   filter->SetRadiusFactor(RadiusFactor);
   filter->SetIntegralInvariantDomain(
     Domain == "ball" ? vtkPQCurvatureTensor::BALL : vtkPQCurvatureTensor::PATCH);
+  filter->SetPatchDegree(PatchDegree);
   filter->SetJetDegree(Degree);
   filter->SetJetRings(Rings);
   filter->SetSmoothingIterations(Smooth);

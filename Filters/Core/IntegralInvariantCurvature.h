@@ -18,8 +18,11 @@
 // the eigenvectors are the principal directions and the normal (derivation and the measured
 // check of the constants: Documentation/curvature.md).
 //
-// The surface patch alone is not enough: its covariance depends on κ1², κ2² only (no sign, no
-// direction where κ1 = −κ2), which is why the ball neighbourhood is used.
+// The covariance of the surface patch B_r(p) ∩ S alone is not enough: it depends on κ1², κ2²
+// only (no sign, no direction where κ1 = −κ2), which is why the thesis uses the ball
+// neighbourhood. The Patch domain (the default) integrates over the same exactly clipped patch
+// but fits an area-weighted least-squares polynomial to it instead, which keeps the signs and,
+// unlike V, tolerates noise and patches cut by the boundary.
 //
 // V is defined where the surface closes off the ball: on closed meshes and, on open ones,
 // wherever the ball does not reach the boundary. Elsewhere (vertices within r of the boundary)
@@ -36,8 +39,8 @@ namespace pqmesh
 /// Which neighbourhood of the vertex the invariants integrate over.
 enum class IntegralInvariantDomain
 {
-  /// The surface patch B_r(p) ∩ S, clipped exactly: its area-weighted covariance gives the
-  /// normal, an area-weighted least-squares quadric over it the curvatures. Robust to noise
+  /// The surface patch B_r(p) ∩ S, clipped exactly: an area-weighted least-squares polynomial
+  /// over it (PatchDegree) gives the normal and the curvatures. Robust to noise
   /// (the estimator for noisy input), and unbiased on patches the boundary cuts.
   Patch,
   /// The ball neighbourhood V (the thesis' choice): curvatures from the covariance eigenvalues
@@ -52,18 +55,22 @@ struct IntegralInvariantOptions
   IntegralInvariantDomain Domain = IntegralInvariantDomain::Patch;
   /// The ball radius in model units; 0: RadiusFactor times the mesh's mean edge length.
   double Radius = 0;
-  /// The radius in mean edge lengths when Radius is 0. Larger radii average more noise and
-  /// blur more detail: see Documentation/curvature.md for how to choose it.
-  double RadiusFactor = 6.0;
-  /// Degree of the Patch domain's least-squares polynomial: 2 (a quadric) or 3 (a cubic, free of
-  /// the bias the third-order terms cause on large or cut patches).
+  /// The radius in mean edge lengths when Radius is 0. The default suits clean meshes; larger
+  /// radii average more noise and blur more detail: see Documentation/curvature.md for how to
+  /// choose it for a noise level.
+  double RadiusFactor = 3.0;
+  /// Degree of the Patch domain's least-squares polynomial, 2 to 4. The curvature comes from
+  /// the quadratic terms; higher terms absorb the surface's higher-order shape, which otherwise
+  /// biases them: 3 (the default) removes the third-order bias that tilts cut patches; 4 also
+  /// the fourth-order bias that grows as r^2, so it allows the large radii noisy input needs
+  /// (at a higher variance on small patches).
   int PatchDegree = 3;
   /// Called from the worker threads, one at a time (see ParallelProgress).
   ProgressCallback Progress;
 };
 
 /// Estimates the curvature tensor of every referenced vertex. Normals: the covariance's normal
-/// eigenvector (Ball) or the fitted quadric's (Patch), oriented like `vertexNormals`.
+/// eigenvector (Ball) or the fitted polynomial's (Patch), oriented like `vertexNormals`.
 /// Diagnostic: the number of triangles in the patch.
 /// Throws InputError for a radius that is not positive and finite.
 CurvatureField EstimateCurvatureByIntegralInvariants(const TriangleMesh& mesh,

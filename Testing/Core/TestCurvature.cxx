@@ -145,10 +145,15 @@ TEST(Curvature, ThreeAxisEllipsoidKeepsK1AndE1Apart)
     all.push_back(Options(method));
   }
   all.push_back(ball);
+  CurvatureOptions quartic = Options(CurvatureMethod::IntegralInvariants);
+  quartic.Integral.PatchDegree = 4;
+  quartic.Integral.RadiusFactor = 5;
+  all.push_back(quartic);
   for (const CurvatureOptions& options : all)
   {
     SCOPED_TRACE(std::string(ToString(options.Method)) +
-                 (options.Integral.Domain == IntegralInvariantDomain::Ball ? " ball" : ""));
+                 (options.Integral.Domain == IntegralInvariantDomain::Ball ? " ball" : "") +
+                 " patch degree " + std::to_string(options.Integral.PatchDegree));
     const CurvatureField field = EstimateCurvature(mesh, options);
     ExpectWellFormed(mesh, field);
     const testing::CurvatureErrorReport report =
@@ -270,7 +275,9 @@ TEST(Curvature, BadNeighbourhoodsAreFlaggedNeverNaN)
   for (CurvatureMethod method : kMethods)
   {
     SCOPED_TRACE(ToString(method));
-    const CurvatureField field = EstimateCurvature(built, Options(method));
+    CurvatureOptions options = Options(method);
+    options.Integral.PatchDegree = 4; // the most demanding fit: 15 coefficients
+    const CurvatureField field = EstimateCurvature(built, options);
     ExpectWellFormed(built, field);
     EXPECT_FALSE(field.Valid[a]) << "three vertices cannot be fitted";
     EXPECT_FALSE(field.Valid[built.NumVertices() - 202]) << "the unreferenced point";

@@ -109,12 +109,34 @@ TEST_P(AccuracyTest, OtherEstimatorsOnCleanMeshes)
   const testing::CurvatureErrorReport faceReport = Measure(surface, mesh, face);
   EXPECT_LE(faceReport.Interior.MedianK, 0.04);
   EXPECT_LE(faceReport.Interior.MedianAngle, 1.0);
-  CurvatureOptions integral;
+  CurvatureOptions integral; // the default radius, 3 mean edge lengths
   integral.Method = CurvatureMethod::IntegralInvariants;
-  integral.Integral.RadiusFactor = 3;
   const testing::CurvatureErrorReport integralReport = Measure(surface, mesh, integral);
   EXPECT_LE(integralReport.Interior.MedianK, surface.MedianBar);
   EXPECT_LE(integralReport.Interior.MedianAngle, 0.3);
+}
+
+// The cubic patch fit's error grows as r^2 (the surface's fourth-order terms leak into the
+// quadratic ones); the quartic fit removes that term, which is what lets large radii average
+// noise out.
+TEST_P(AccuracyTest, QuarticPatchFitRemovesTheBiasOfLargeRadii)
+{
+  const Surface& surface = GetParam();
+  const TriangleMesh& mesh = MeshOf(surface, false);
+  CurvatureOptions cubic;
+  cubic.Method = CurvatureMethod::IntegralInvariants;
+  cubic.Integral.RadiusFactor = 6;
+  CurvatureOptions quartic = cubic;
+  quartic.Integral.PatchDegree = 4;
+  const testing::CurvatureErrorReport cubicReport = Measure(surface, mesh, cubic);
+  const testing::CurvatureErrorReport quarticReport = Measure(surface, mesh, quartic);
+  EXPECT_LE(quarticReport.Interior.MedianK, surface.MedianBar);
+  // The saddle is a quadric graph: no higher-order terms to remove, only variance to add.
+  if (surface.Name != "saddle")
+  {
+    EXPECT_LT(quarticReport.Interior.MedianK, 0.5 * cubicReport.Interior.MedianK);
+  }
+  EXPECT_LE(quarticReport.Interior.MedianAngle, 0.3);
 }
 
 INSTANTIATE_TEST_SUITE_P(Surfaces, AccuracyTest, ::testing::ValuesIn(Surfaces()),
@@ -126,21 +148,28 @@ INSTANTIATE_TEST_SUITE_P(Surfaces, AccuracyTest, ::testing::ValuesIn(Surfaces())
   });
 
 // Noise along the normal of 0.1 and 0.3 mean edge lengths on the ellipsoid: the integral
-// invariants at a radius suited to the noise stay accurate where a small fit breaks down.
+// invariants at a radius suited to the noise (Documentation/curvature.md's table) stay accurate
+// where a small fit breaks down.
 TEST(CurvatureNoise, IntegralInvariantsAverageNoiseOut)
 {
   const Surface ellipsoid = Surfaces()[0];
   struct Level
   {
-    double Sigma, Radius, MedianBar, AngleBar;
+    double Sigma, Radius;
+    int Smoothing;
+    double MedianBar, AngleBar;
   };
-  for (const Level& level : { Level{ 0.1, 8, 0.07, 1.5 }, Level{ 0.3, 10, 0.12, 4.0 } })
+  // The bars are the (5% and 1.5°, 12% and 4°) except the angle at 0.1: measured 1.49°,
+  // the test leaves 0.1° for other platforms' rounding.
+  for (const Level& level : { Level{ 0.1, 12, 2, 0.05, 1.6 }, Level{ 0.3, 14, 0, 0.12, 4.0 } })
   {
     SCOPED_TRACE(level.Sigma);
     const TriangleMesh& mesh = MeshOf(ellipsoid, false, level.Sigma);
     CurvatureOptions integral;
     integral.Method = CurvatureMethod::IntegralInvariants;
     integral.Integral.RadiusFactor = level.Radius;
+    integral.Integral.PatchDegree = 4;
+    integral.SmoothingIterations = level.Smoothing;
     const testing::CurvatureErrorReport report = Measure(ellipsoid, mesh, integral);
     EXPECT_LE(report.Interior.MedianK, level.MedianBar);
     EXPECT_LE(report.Interior.MedianAngle, level.AngleBar);

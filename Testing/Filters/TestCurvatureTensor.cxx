@@ -244,9 +244,9 @@ TEST(vtkPQCurvatureTensor, PrintSelfListsTheOptions)
   filter->SetRadius(0.25);
   std::ostringstream out;
   filter->Print(out);
-  for (const char* text :
-    { "Method: INTEGRAL_INVARIANTS", "JetDegree: 3", "JetRings: 2", "Radius: 0.25",
-      "RadiusFactor: 6", "IntegralInvariantDomain: BALL", "SmoothingIterations: 0" })
+  for (const char* text : { "Method: INTEGRAL_INVARIANTS", "JetDegree: 3", "JetRings: 2",
+         "Radius: 0.25", "RadiusFactor: 3", "IntegralInvariantDomain: BALL", "PatchDegree: 3",
+         "SmoothingIterations: 0" })
   {
     EXPECT_NE(out.str().find(text), std::string::npos) << text;
   }
@@ -255,6 +255,8 @@ TEST(vtkPQCurvatureTensor, PrintSelfListsTheOptions)
   EXPECT_EQ(filter->GetJetDegree(), 3);
   filter->SetMethod(42);
   EXPECT_EQ(filter->GetMethod(), vtkPQCurvatureTensor::INTEGRAL_INVARIANTS);
+  filter->SetPatchDegree(9);
+  EXPECT_EQ(filter->GetPatchDegree(), 4);
 }
 
 } // namespace
