@@ -433,8 +433,11 @@ bool CollectPatch(const TriangleMesh& mesh, Index v, double r, PatchScratch& scr
         continue;
       }
       const Face& u = mesh.GetFace(g);
-      if (SquaredDistanceToTriangle(
-            mesh.Point(u[0]) - p, mesh.Point(u[1]) - p, mesh.Point(u[2]) - p) < r * r)
+      const Eigen::Vector3d a = mesh.Point(u[0]) - p, b = mesh.Point(u[1]) - p,
+                            c = mesh.Point(u[2]) - p;
+      // Most faces have a corner inside: the exact distance only for the others.
+      if (a.squaredNorm() < r * r || b.squaredNorm() < r * r || c.squaredNorm() < r * r ||
+          SquaredDistanceToTriangle(a, b, c) < r * r)
       {
         scratch.Visited[g] = 1;
         scratch.Faces.push_back(g);
@@ -487,7 +490,6 @@ BallMoments ComputeBallMomentsAt(const TriangleMesh& mesh, Index v, double r, Pa
 }
 
 // Gauss–Legendre nodes and weights on [-1, 1].
-constexpr double kGauss2[2][2] = { { -0.5773502691896258, 1.0 }, { 0.5773502691896258, 1.0 } };
 constexpr double kGauss3[3][2] = { { -0.7745966692414834, 0.5555555555555556 },
   { 0.0, 0.8888888888888888 }, { 0.7745966692414834, 0.5555555555555556 } };
 
@@ -594,33 +596,51 @@ struct PatchQuadrature
     }
   }
 
-  // The circular segment between the arc of radius rho from angle t0 over dt (0 < dt < pi) and
-  // its chord, in polar coordinates: along each ray the region runs from the chord, at
-  // distance delta / cos(theta - middle), to the arc. Gauss–Legendre, 3 points in angle per
-  // piece of at most pi/8 and 2 along the ray: the segment is thin (a chord of about an edge
-  // length, a sagitta of a few percent of it) and of small area: with AddSmallTriangle, the
-  // curvatures differ by less than 5e-4 relative from 12-point rules everywhere (measured).
+  // The circular segment between the arc of radius rho running counter-clockwise from the
+  // crossing `a` to the crossing `b` (plane coordinates along (eu, ev) from the circle's centre,
+  // less than pi apart) and its chord, in polar coordinates about the arc's middle direction m:
+  // along the ray at angle t from m the region runs from the chord, at distance delta / cos t,
+  // to the arc. Gauss–Legendre, 3 points in angle per piece of at most pi/8, and the midpoint
+  // along the ray: the segment is thin (a chord of about an edge length, a sagitta of a few
+  // percent of it) and of small area: with AddSmallTriangle, the curvatures differ by less than
+  // 5e-4 relative from 12-point rules everywhere (measured). The ray directions come from the
+  // chord's geometry and rotations, with two sincos per segment (this runs for every face the
+  // sphere cuts).
   void AddSegment(const Eigen::Vector3d& centre, const Eigen::Vector3d& eu,
-    const Eigen::Vector3d& ev, double rho, double t0, double dt)
+    const Eigen::Vector3d& ev, double rho, const Eigen::Vector2d& a, const Eigen::Vector2d& b)
   {
-    const double middle = t0 + dt / 2;
-    const double delta = rho * std::cos(dt / 2);
-    const int pieces = std::max(1, static_cast<int>(std::ceil(dt / (kPi / 8))));
-    const double step = dt / pieces;
+    const Eigen::Vector2d mid = a + b;
+    const double delta = 0.5 * mid.norm();
+    const double halfChord = 0.5 * (b - a).norm();
+    const double alpha = std::atan2(halfChord, delta); // half the arc's angle
+    const Eigen::Vector2d m = mid / (2 * delta);
+    const Eigen::Vector3d along = m.x() * eu + m.y() * ev;  // t = 0
+    const Eigen::Vector3d across = m.x() * ev - m.y() * eu; // t = pi / 2
+    const int pieces = std::max(1, static_cast<int>(std::ceil(2 * alpha / (kPi / 8))));
+    const double half = alpha / pieces; // half a piece's angle
+    const double sinHalf = std::sin(half), cosHalf = std::cos(half);
+    const double sinNode = std::sin(half * kGauss3[2][0]), cosNode = std::cos(half * kGauss3[2][0]);
+    const double cosStep = cosHalf * cosHalf - sinHalf * sinHalf; // rotation by 2 half
+    const double sinStep = 2 * sinHalf * cosHalf;
+    // The first piece's middle, at t = half - alpha (cos alpha = delta / rho).
+    double c = (delta * cosHalf + halfChord * sinHalf) / rho;
+    double sn = (delta * sinHalf - halfChord * cosHalf) / rho;
     for (int piece = 0; piece < pieces; ++piece)
     {
-      for (const auto& angle : kGauss3)
+      // The piece's Gauss nodes: its middle rotated by -+ the outer node's angle.
+      const double cosines[3] = { c * cosNode + sn * sinNode, c, c * cosNode - sn * sinNode };
+      const double sines[3] = { sn * cosNode - c * sinNode, sn, sn * cosNode + c * sinNode };
+      for (int k = 0; k < 3; ++k)
       {
-        const double theta = t0 + step * (piece + 0.5 * (angle[0] + 1));
-        const double chord = delta / std::cos(theta - middle);
-        const Eigen::Vector3d direction = std::cos(theta) * eu + std::sin(theta) * ev;
-        const double half = 0.5 * (rho - chord);
-        for (const auto& radius : kGauss2)
-        {
-          const double s = chord + half * (radius[0] + 1);
-          Add(centre + (s * Scale) * direction, 0.5 * step * angle[1] * half * radius[1] * s);
-        }
+        const double chord = delta / cosines[k];
+        const Eigen::Vector3d direction = cosines[k] * along + sines[k] * across;
+        const double radial = 0.5 * (rho - chord);
+        const double s = chord + radial; // the midpoint, weight 2 radial
+        Add(centre + (s * Scale) * direction, 2 * half * kGauss3[k][1] * radial * s);
       }
+      const double next = c * cosStep - sn * sinStep;
+      sn = sn * cosStep + c * sinStep;
+      c = next;
     }
   }
 };
@@ -704,18 +724,23 @@ void AddPatchFace(
     {
       continue;
     }
-    const double phi0 = std::atan2(exit.Point.y(), exit.Point.x());
-    double dphi = std::atan2(entry.Point.y(), entry.Point.x()) - phi0;
-    while (dphi <= 0)
+    // The arc runs counter-clockwise from the exit to the entry; under 0.9 pi (the chord's
+    // distance from the centre above rho cos(0.45 pi)) it is a thin segment.
+    const Eigen::Vector2d& a = exit.Point;
+    const Eigen::Vector2d& b = entry.Point;
+    const bool lessThanPi = a.x() * b.y() - a.y() * b.x() > 0;
+    if (lessThanPi && 0.5 * (a + b).norm() > std::cos(0.45 * kPi) * clip.Rho)
     {
-      dphi += 2 * kPi;
-    }
-    if (dphi < 0.9 * kPi)
-    {
-      quadrature.AddSegment(foot, eu, ev, clip.Rho, phi0, dphi);
+      quadrature.AddSegment(foot, eu, ev, clip.Rho, a, b);
     }
     else
     {
+      const double phi0 = std::atan2(a.y(), a.x());
+      double dphi = std::atan2(b.y(), b.x()) - phi0;
+      while (dphi <= 0)
+      {
+        dphi += 2 * kPi;
+      }
       // A segment near or past a half disk: sector minus the triangle (centre, exit, entry).
       quadrature.AddSector(foot, eu, ev, clip.Rho, phi0, dphi);
       quadrature.AddTriangle(foot, quadrature.Local(exit.Point3), quadrature.Local(entry.Point3),
@@ -727,9 +752,9 @@ void AddPatchFace(
 // The surface-patch estimate: an area-weighted least-squares polynomial h = q(u, v) of the given
 // degree (2 to 4) over the exactly clipped patch, in the frame of the vertex normal (the fit's
 // linear terms tilt it to the surface's). Returns false for a degenerate patch.
-bool EstimateFromPatch(const TriangleMesh& mesh, Index v, const Eigen::Vector3d& vertexNormal,
-  double r, int degree, const PatchScratch& scratch, PatchQuadrature& quadrature,
-  CurvatureField& field)
+bool EstimateFromPatch(const TriangleMesh& mesh, const Points& faceNormals, Index v,
+  const Eigen::Vector3d& vertexNormal, double r, int degree, const PatchScratch& scratch,
+  PatchQuadrature& quadrature, CurvatureField& field)
 {
   const Eigen::Vector3d p = mesh.Point(v);
   quadrature.Clear();
@@ -743,7 +768,7 @@ bool EstimateFromPatch(const TriangleMesh& mesh, Index v, const Eigen::Vector3d&
     const Eigen::Vector3d corners[3] = { mesh.Point(t[0]) - p, mesh.Point(t[1]) - p,
       mesh.Point(t[2]) - p };
     const bool incident = t[0] == v || t[1] == v || t[2] == v;
-    if (!ClipFace(corners, incident, mesh.FaceNormal(f), r, false, clip))
+    if (!ClipFace(corners, incident, faceNormals.col(f), r, false, clip))
     {
       return false;
     }
@@ -835,6 +860,16 @@ CurvatureField EstimateCurvatureByIntegralInvariants(
     PatchQuadrature Quadrature;
   };
   const Index numFaces = mesh.NumFaces();
+  // Every face is clipped for each of the ~(r/h)^2 vertices whose ball it meets.
+  Points faceNormals(3, numFaces);
+  ParallelFor(numFaces,
+    [&](Index begin, Index end)
+    {
+      for (Index f = begin; f < end; ++f)
+      {
+        faceNormals.col(f) = mesh.FaceNormal(f);
+      }
+    });
   tbb::enumerable_thread_specific<Scratch> scratch(
     [numFaces]
     {
@@ -874,7 +909,7 @@ CurvatureField EstimateCurvatureByIntegralInvariants(
         if (options.Domain == IntegralInvariantDomain::Patch || !moments.Closed)
         {
           if (!EstimateFromPatch(
-                mesh, v, normal, r, options.PatchDegree, s.Patch, s.Quadrature, field))
+                mesh, faceNormals, v, normal, r, options.PatchDegree, s.Patch, s.Quadrature, field))
           {
             field.SetInvalid(v, normal);
           }
