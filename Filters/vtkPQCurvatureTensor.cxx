@@ -64,6 +64,9 @@ int vtkPQCurvatureTensor::RequestData(
                               ? pqmesh::IntegralInvariantDomain::Ball
                               : pqmesh::IntegralInvariantDomain::Patch;
   options.Integral.PatchDegree = this->PatchDegree;
+  options.Integral.Scales = this->Scales;
+  options.Integral.ScaleRatio = this->ScaleRatio;
+  options.Integral.ConfidenceFactor = this->ScaleConfidence;
   options.SmoothingIterations = this->SmoothingIterations;
   // The core reports from its worker threads; VTK observers expect the calling thread.
   const std::thread::id caller = std::this_thread::get_id();
@@ -167,5 +170,8 @@ void vtkPQCurvatureTensor::PrintSelf(ostream& os, vtkIndent indent)
      << "IntegralInvariantDomain: " << (this->IntegralInvariantDomain == BALL ? "BALL" : "PATCH")
      << "\n";
   os << indent << "PatchDegree: " << this->PatchDegree << "\n";
+  os << indent << "Scales: " << this->Scales << "\n";
+  os << indent << "ScaleRatio: " << this->ScaleRatio << "\n";
+  os << indent << "ScaleConfidence: " << this->ScaleConfidence << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
 }

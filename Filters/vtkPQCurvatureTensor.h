@@ -15,8 +15,8 @@
  *   (PATCH domain, the default, an area-weighted least-squares polynomial of PatchDegree, 3) or
  *   the ball neighbourhood behind the surface (BALL, the thesis' principal component analysis).
  *   The method for noisy input: the radius sets how much noise is averaged out (for noise of
- *   0.1 to 0.3 mean edge lengths, RadiusFactor 12 to 14 with PatchDegree 4; see
- *   Documentation/curvature.md).
+ *   0.1 to 0.3 mean edge lengths, RadiusFactor 12 to 14 with PatchDegree 4), or Scales > 1
+ *   chooses it per vertex from the data (see Documentation/curvature.md).
  *
  * SmoothingIterations (0) steps of confidence-weighted Laplacian smoothing can follow (thesis
  * 4.21). The input is validated as vtkPQMeshValidator does (polygons are triangulated, defects
@@ -27,7 +27,8 @@
  * or an arbitrary frame, never NaN), `CurvatureFlags` (bits: 1 boundary vertex, 2 neighbourhood
  * reaches the boundary, 4 fallback used, 8 integral-invariant radius larger than the radius of
  * curvature) and `CurvatureDiagnostic` (the jet fit's condition
- * number, the patch's triangle count, or the Voronoi area), and the field data
+ * number, the patch's triangle count (multi-scale: the selected radius), or the Voronoi area),
+ * and the field data
  * `CurvatureMethod`, `CurvatureRange` (k1 min, k1 max, k2 min, k2 max over valid vertices) and
  * `NumberOfInvalidCurvatures`.
  *
@@ -108,6 +109,20 @@ public:
   ///@}
 
   ///@{
+  /// Multi-scale integral invariants (PATCH domain): Scales radii, the radius times
+  /// ScaleRatio^k; each vertex keeps the largest whose estimate agrees with the smaller ones'
+  /// within ScaleConfidence standard deviations of their noise (intersection of confidence
+  /// intervals), so the scale adapts to noise of unknown level. CurvatureDiagnostic is then the
+  /// selected radius. Defaults: 1 (one radius), sqrt(2), 2.
+  vtkSetClampMacro(Scales, int, 1, 32);
+  vtkGetMacro(Scales, int);
+  vtkSetClampMacro(ScaleRatio, double, 1.01, 10.0);
+  vtkGetMacro(ScaleRatio, double);
+  vtkSetClampMacro(ScaleConfidence, double, 0.1, 100.0);
+  vtkGetMacro(ScaleConfidence, double);
+  ///@}
+
+  ///@{
   /// Iterations of confidence-weighted Laplacian smoothing of the tensors. Default: 0.
   vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
   vtkGetMacro(SmoothingIterations, int);
@@ -126,6 +141,9 @@ protected:
   double RadiusFactor = 3.0;
   int IntegralInvariantDomain = PATCH;
   int PatchDegree = 3;
+  int Scales = 1;
+  double ScaleRatio = 1.4142135623730951;
+  double ScaleConfidence = 2.0;
   int SmoothingIterations = 0;
 
 private:

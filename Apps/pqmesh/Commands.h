@@ -25,6 +25,9 @@ struct CurvatureOptionsForCli
   double RadiusFactor = 3;
   std::string Domain = "patch";
   int PatchDegree = 3;
+  int Scales = 1;
+  double ScaleRatio = 1.4142135623730951;
+  double Confidence = 2;
   int Degree = 3;
   int Rings = 2;
   int Smooth = 0;

@@ -47,6 +47,20 @@ void CurvatureOptionsForCli::Register(CLI::App* sub)
       "Degree of the integral-invariant patch fit, 2 to 4 (4 for large radii on noisy input)")
     ->capture_default_str()
     ->check(CLI::Range(2, 4));
+  sub
+    ->add_option("--scales", Scales,
+      "Multi-scale integral invariants: radii tried per vertex, from the radius up by "
+      "--scale-ratio; each vertex keeps the largest that agrees with the smaller ones (1: off)")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 32));
+  sub->add_option("--scale-ratio", ScaleRatio, "Ratio of consecutive multi-scale radii")
+    ->capture_default_str()
+    ->check(CLI::Range(1.01, 10.0));
+  sub
+    ->add_option("--confidence", Confidence,
+      "Multi-scale agreement, in standard deviations of the estimated noise")
+    ->capture_default_str()
+    ->check(CLI::Range(0.1, 100.0));
   sub->add_option("--degree", Degree, "Jet degree (2 or 3)")
     ->capture_default_str()
     ->check(CLI::Range(2, 3));
@@ -62,6 +76,10 @@ void CurvatureOptionsForCli::Register(CLI::App* sub)
 
 void CurvatureOptionsForCli::Apply(vtkPQCurvatureTensor* filter) const
 {
+  if (Scales > 1 && Domain == "ball")
+  {
+    throw CommandError(kUsage, "--scales needs --domain patch");
+  }
   filter->SetMethod(Method == "face" ? vtkPQCurvatureTensor::FACE_TENSORS
                     : Method == "ii" ? vtkPQCurvatureTensor::INTEGRAL_INVARIANTS
                                      : vtkPQCurvatureTensor::JET_FIT);
@@ -70,6 +88,9 @@ void CurvatureOptionsForCli::Apply(vtkPQCurvatureTensor* filter) const
   filter->SetIntegralInvariantDomain(
     Domain == "ball" ? vtkPQCurvatureTensor::BALL : vtkPQCurvatureTensor::PATCH);
   filter->SetPatchDegree(PatchDegree);
+  filter->SetScales(Scales);
+  filter->SetScaleRatio(ScaleRatio);
+  filter->SetScaleConfidence(Confidence);
   filter->SetJetDegree(Degree);
   filter->SetJetRings(Rings);
   filter->SetSmoothingIterations(Smooth);

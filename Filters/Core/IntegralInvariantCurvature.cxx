@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <tuple>
 
 namespace pqmesh
@@ -749,12 +750,25 @@ void AddPatchFace(
   }
 }
 
+// A patch fit: the derivatives at the vertex of the graph h(u, v) over the frame (T1, T2, N) of
+// the vertex normal, and the standard deviations noise gives the second derivatives.
+struct PatchFit
+{
+  double Hu = 0, Hv = 0, Huu = 0, Huv = 0, Hvv = 0;
+  Eigen::Vector3d Deviation = Eigen::Vector3d::Zero(); // of (Huu, Huv, Hvv)
+};
+
 // The surface-patch estimate: an area-weighted least-squares polynomial h = q(u, v) of the given
 // degree (2 to 4) over the exactly clipped patch, in the frame of the vertex normal (the fit's
 // linear terms tilt it to the surface's). Returns false for a degenerate patch.
-bool EstimateFromPatch(const TriangleMesh& mesh, const Points& faceNormals, Index v,
-  const Eigen::Vector3d& vertexNormal, double r, int degree, const PatchScratch& scratch,
-  PatchQuadrature& quadrature, CurvatureField& field)
+//
+// The deviations model the residual as vertex noise interpolated over the faces: for i.i.d.
+// vertex offsets of variance σ² the fitted coefficients have the covariance σ² ā G⁻¹ (G the
+// normal equations' matrix, ā the mean vertex area), and the residual's mean square is σ²/2.
+// Computed only when `deviations` is set (three more solves).
+bool FitPatch(const TriangleMesh& mesh, const Points& faceNormals, Index v,
+  const Eigen::Vector3d& vertexNormal, double r, int degree, double vertexArea, bool deviations,
+  const PatchScratch& scratch, PatchQuadrature& quadrature, PatchFit& fit)
 {
   const Eigen::Vector3d p = mesh.Point(v);
   quadrature.Clear();
@@ -782,7 +796,7 @@ bool EstimateFromPatch(const TriangleMesh& mesh, const Points& faceNormals, Inde
   constexpr Eigen::Index kBlock = 128;
   Eigen::Array<double, kBlock, 9> weightedU; // w u^i
   Eigen::Array<double, kBlock, 9> powersV;   // v^j
-  double plane[9][9] = {}, height[5][5] = {};
+  double plane[9][9] = {}, height[5][5] = {}, squares = 0;
   for (Eigen::Index start = 0; start < count; start += kBlock)
   {
     const Eigen::Index m = std::min(kBlock, count - start);
@@ -791,6 +805,7 @@ bool EstimateFromPatch(const TriangleMesh& mesh, const Points& faceNormals, Inde
     const Eigen::Map<const Eigen::ArrayXd> pointH(quadrature.H.data() + start, m);
     weightedU.col(0).head(m) = Eigen::Map<const Eigen::ArrayXd>(quadrature.W.data() + start, m);
     powersV.col(0).head(m).setOnes();
+    squares += (weightedU.col(0).head(m) * pointH.square()).sum();
     for (int k = 1; k <= 2 * d; ++k)
     {
       weightedU.col(k).head(m) = weightedU.col(k - 1).head(m) * pointU;
@@ -829,9 +844,82 @@ bool EstimateFromPatch(const TriangleMesh& mesh, const Points& faceNormals, Inde
     return false;
   }
   const auto c = factorization.solve(rhs);
-  SetFromGraphDerivatives(field, v, quadrature.T1, quadrature.T2, quadrature.N, c(1), c(2),
-    2 * c(3) / r, c(4) / r, 2 * c(5) / r);
-  return field.Valid[v] != 0;
+  fit.Hu = c(1);
+  fit.Hv = c(2);
+  fit.Huu = 2 * c(3) / r;
+  fit.Huv = c(4) / r;
+  fit.Hvv = 2 * c(5) / r;
+  if (!deviations)
+  {
+    return std::isfinite(fit.Huu) && std::isfinite(fit.Huv) && std::isfinite(fit.Hvv) &&
+           std::isfinite(fit.Hu) && std::isfinite(fit.Hv);
+  }
+  const double area = plane[0][0];
+  const double meanSquare = std::max(0.0, squares - c.dot(rhs)) / area; // in units of r²
+  for (int k = 0; k < 3; ++k)
+  {
+    decltype(rhs) unit = decltype(rhs)::Zero(n);
+    unit(3 + k) = 1;
+    const double variance = 2 * meanSquare * vertexArea * factorization.solve(unit)(3 + k);
+    fit.Deviation(k) = (k == 1 ? 1.0 : 2.0) * std::sqrt(std::max(0.0, variance)) / r;
+  }
+  return std::isfinite(fit.Huu) && std::isfinite(fit.Huv) && std::isfinite(fit.Hvv) &&
+         std::isfinite(fit.Hu) && std::isfinite(fit.Hv) && fit.Deviation.allFinite();
+}
+
+// The patch estimate at one radius, or, with several, at the radius the intersection of
+// confidence intervals rule selects (Katkovnik; the adaptive scale of local polynomial
+// regression): the radii grow geometrically, each fit's second derivatives get intervals of
+// ConfidenceFactor standard deviations, and the largest radius whose interval still meets all
+// the smaller radii' intervals (in each of Huu, Huv, Hvv) wins, where noise, not bias, still
+// dominates the change between scales. Sets vertex v of `field` (Diagnostic: the number of faces
+// of the patch, or with several radii the selected radius) and returns the selected radius, 0 if
+// no fit succeeded.
+double EstimateFromPatches(const TriangleMesh& mesh, const Points& faceNormals, Index v,
+  const Eigen::Vector3d& vertexNormal, double r, const IntegralInvariantOptions& options,
+  double vertexArea, PatchScratch& scratch, PatchQuadrature& quadrature, CurvatureField& field,
+  bool& closed)
+{
+  const int scales = std::max(1, options.Scales);
+  Eigen::Vector3d lower = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
+  Eigen::Vector3d upper = -lower;
+  PatchFit best;
+  double bestRadius = 0;
+  Index bestFaces = 0;
+  bool bestClosed = true;
+  double radius = r;
+  for (int k = 0; k < scales; ++k, radius *= options.ScaleRatio)
+  {
+    const bool patchClosed = CollectPatch(mesh, v, radius, scratch);
+    PatchFit fit;
+    if (!FitPatch(mesh, faceNormals, v, vertexNormal, radius, options.PatchDegree, vertexArea,
+          scales > 1, scratch, quadrature, fit))
+    {
+      continue;
+    }
+    const Eigen::Vector3d value(fit.Huu, fit.Huv, fit.Hvv);
+    lower = lower.cwiseMax(value - options.ConfidenceFactor * fit.Deviation);
+    upper = upper.cwiseMin(value + options.ConfidenceFactor * fit.Deviation);
+    if (bestRadius > 0 && (lower.array() > upper.array()).any())
+    {
+      break;
+    }
+    best = fit;
+    bestRadius = radius;
+    bestFaces = static_cast<Index>(scratch.Faces.size());
+    bestClosed = patchClosed;
+  }
+  closed = bestClosed;
+  if (bestRadius == 0)
+  {
+    return 0;
+  }
+  Eigen::Vector3d t1, t2;
+  TangentFrame(vertexNormal, t1, t2);
+  SetFromGraphDerivatives(
+    field, v, t1, t2, vertexNormal, best.Hu, best.Hv, best.Huu, best.Huv, best.Hvv);
+  field.Diagnostic[v] = scales > 1 ? bestRadius : static_cast<double>(bestFaces);
+  return field.Valid[v] ? bestRadius : 0;
 }
 
 } // namespace
@@ -851,6 +939,22 @@ CurvatureField EstimateCurvatureByIntegralInvariants(
   if (!(r > 0) || !std::isfinite(r))
   {
     throw InputError("the integral-invariant radius must be positive and finite");
+  }
+  if (options.Scales < 1 || options.Scales > 32 ||
+      (options.Scales > 1 &&
+        (!(options.ScaleRatio > 1) || !std::isfinite(options.ScaleRatio) ||
+          !(options.ConfidenceFactor > 0) || !std::isfinite(options.ConfidenceFactor))))
+  {
+    throw InputError("multi-scale integral invariants need 1 to 32 scales, a scale ratio above "
+                     "1 and a positive confidence factor");
+  }
+  if (options.PatchDegree < 2 || options.PatchDegree > 4)
+  {
+    throw InputError("the integral-invariant patch degree must be 2, 3 or 4");
+  }
+  if (options.Scales > 1 && options.Domain != IntegralInvariantDomain::Patch)
+  {
+    throw InputError("multi-scale integral invariants need the patch domain");
   }
   const Index n = mesh.NumVertices();
   CurvatureField field(n);
@@ -879,6 +983,8 @@ CurvatureField EstimateCurvatureByIntegralInvariants(
     });
   ParallelProgress progress(options.Progress, static_cast<std::size_t>(n));
   const double radius = r;
+  const double vertexArea = mesh.TotalArea() / std::max<Index>(1, mesh.NumVertices());
+  std::vector<double> selected(static_cast<std::size_t>(n), r); // the radius used per vertex
 
   ParallelFor(n,
     [&](Index begin, Index end)
@@ -894,32 +1000,33 @@ CurvatureField EstimateCurvatureByIntegralInvariants(
         }
         const double r = radius;
         const double r6 = std::pow(r, 6);
+        const std::uint8_t boundary = mesh.IsBoundaryVertex(v) ? kBoundaryVertex : 0;
         BallMoments moments;
         if (options.Domain == IntegralInvariantDomain::Ball)
         {
           moments = ComputeBallMomentsWith(mesh, v, r, s.Patch);
         }
-        else
-        {
-          moments.Closed = CollectPatch(mesh, v, r, s.Patch);
-          moments.NumFaces = static_cast<Index>(s.Patch.Faces.size());
-        }
-        const std::uint8_t flags = static_cast<std::uint8_t>(
-          (mesh.IsBoundaryVertex(v) ? kBoundaryVertex : 0) | (moments.Closed ? 0 : kNearBoundary));
         if (options.Domain == IntegralInvariantDomain::Patch || !moments.Closed)
         {
-          if (!EstimateFromPatch(
-                mesh, faceNormals, v, normal, r, options.PatchDegree, s.Patch, s.Quadrature, field))
+          // The ball domain falls back to the patch at its own radius only.
+          IntegralInvariantOptions patchOptions = options;
+          if (options.Domain == IntegralInvariantDomain::Ball)
+          {
+            patchOptions.Scales = 1;
+          }
+          bool closed = true;
+          selected[v] = EstimateFromPatches(mesh, faceNormals, v, normal, r, patchOptions,
+            vertexArea, s.Patch, s.Quadrature, field, closed);
+          if (selected[v] == 0)
           {
             field.SetInvalid(v, normal);
           }
           field.Flags[v] = static_cast<std::uint8_t>(
-            flags |
+            boundary | (closed ? 0 : kNearBoundary) |
             (options.Domain == IntegralInvariantDomain::Ball && field.Valid[v] ? kFallback : 0));
-          field.Diagnostic[v] = field.Valid[v] ? static_cast<double>(moments.NumFaces) : 0.0;
           continue;
         }
-        field.Flags[v] = flags;
+        field.Flags[v] = boundary;
         if (!(moments.Volume > 0))
         {
           field.SetInvalid(v, normal);
@@ -956,7 +1063,8 @@ CurvatureField EstimateCurvatureByIntegralInvariants(
   for (Index v = 0; v < n; ++v)
   {
     if (field.Valid[v] &&
-        r * std::max(std::abs(field.Curvatures(0, v)), std::abs(field.Curvatures(1, v))) > 1)
+        selected[v] * std::max(std::abs(field.Curvatures(0, v)), std::abs(field.Curvatures(1, v))) >
+          1)
     {
       field.Flags[v] |= kScaleTooLarge;
     }

@@ -65,14 +65,23 @@ struct IntegralInvariantOptions
   /// the fourth-order bias that grows as r^2, so it allows the large radii noisy input needs
   /// (at a higher variance on small patches).
   int PatchDegree = 3;
+  /// Multi-scale (Patch domain): the number of radii tried, Radius (or RadiusFactor) times
+  /// ScaleRatio^k for k = 0 .. Scales - 1; each vertex keeps the largest radius whose estimate
+  /// agrees with all smaller radii's within ConfidenceFactor standard deviations of their noise,
+  /// estimated from the fit's residual (the intersection of confidence intervals rule). Adapts
+  /// the scale to noise of unknown level and to the local geometry; costs about twice the
+  /// largest radius's fit where noise drives the selection up. 1: the single radius.
+  int Scales = 1;
+  double ScaleRatio = 1.4142135623730951;
+  double ConfidenceFactor = 2.0;
   /// Called from the worker threads, one at a time (see ParallelProgress).
   ProgressCallback Progress;
 };
 
 /// Estimates the curvature tensor of every referenced vertex. Normals: the covariance's normal
 /// eigenvector (Ball) or the fitted polynomial's (Patch), oriented like `vertexNormals`.
-/// Diagnostic: the number of triangles in the patch.
-/// Throws InputError for a radius that is not positive and finite.
+/// Diagnostic: the number of triangles in the patch; with several Scales, the selected radius.
+/// Throws InputError for a radius that is not positive and finite or bad multi-scale options.
 CurvatureField EstimateCurvatureByIntegralInvariants(const TriangleMesh& mesh,
   const Points& vertexNormals, const IntegralInvariantOptions& options = {});
 

@@ -253,7 +253,8 @@ TEST(PqmeshCommand, CurvatureWritesTheArraysAndRejectsBadInput)
   // The other methods and options, and a chained run on the output.
   for (const std::string options :
     { "--method face", "--method ii --radius 0.3", "--method ii --domain ball --radius-factor 4",
-      "--method ii --patch-degree 4 --radius-factor 5", "--degree 2 --rings 3 --smooth 2" })
+      "--method ii --patch-degree 4 --radius-factor 5", "--method ii --scales 3 --scale-ratio 1.5",
+      "--degree 2 --rings 3 --smooth 2" })
   {
     const std::string other = folder.File("other.obj");
     result = RunPqmesh("--quiet curvature " + Quote(out) + " -o " + Quote(other) + " " + options);
@@ -267,6 +268,10 @@ TEST(PqmeshCommand, CurvatureWritesTheArraysAndRejectsBadInput)
   EXPECT_EQ(RunPqmesh("curvature " + Quote(input) + " -o x.vtp --method foo").Code, 2);
   EXPECT_EQ(RunPqmesh("curvature " + Quote(input) + " -o x.vtp --degree 5").Code, 2);
   EXPECT_EQ(RunPqmesh("curvature " + Quote(input) + " -o x.vtp --patch-degree 5").Code, 2);
+  result =
+    RunPqmesh("curvature " + Quote(input) + " -o x.vtp --method ii --domain ball --scales 3");
+  EXPECT_EQ(result.Code, 2);
+  EXPECT_NE(result.Err.find("--scales needs --domain patch"), std::string::npos) << result.Err;
   EXPECT_EQ(RunPqmesh("curvature " + Quote(input) + " -o x.vtp --radius -1").Code, 2);
   const std::string before = testing::ReadBytes(out);
   result = RunPqmesh("curvature " + Quote(out) + " -o " + Quote(out));

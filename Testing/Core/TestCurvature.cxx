@@ -232,9 +232,17 @@ TEST(Curvature, ResultsDoNotDependOnThreads)
   const auto torus = testing::MakeTorus(2.0, 0.75);
   const GeneratedMesh generated = torus->Mesh(6000, 8);
   const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  std::vector<CurvatureOptions> settings;
   for (CurvatureMethod method : kMethods)
   {
-    CurvatureOptions options = Options(method);
+    settings.push_back(Options(method));
+  }
+  CurvatureOptions multiScale = Options(CurvatureMethod::IntegralInvariants);
+  multiScale.Integral.Scales = 3;
+  settings.push_back(multiScale);
+  for (CurvatureOptions options : settings)
+  {
+    const CurvatureMethod method = options.Method;
     options.SmoothingIterations = 2;
     SetThreadCount(1);
     const CurvatureField one = EstimateCurvature(mesh, options);
@@ -244,6 +252,7 @@ TEST(Curvature, ResultsDoNotDependOnThreads)
     EXPECT_EQ(one.Directions1, all.Directions1) << ToString(method);
     EXPECT_EQ(one.Normals, all.Normals) << ToString(method);
     EXPECT_EQ(one.Valid, all.Valid) << ToString(method);
+    EXPECT_EQ(one.Diagnostic, all.Diagnostic) << ToString(method);
   }
 }
 
@@ -327,6 +336,23 @@ TEST(Curvature, OptionsAreChecked)
   options.Integral.Radius = -1;
   options.Integral.RadiusFactor = 0;
   EXPECT_THROW(EstimateCurvature(mesh, options), InputError);
+  options.Integral = {};
+  options.Integral.PatchDegree = 5;
+  EXPECT_THROW(EstimateCurvature(mesh, options), InputError);
+  options.Integral = {};
+  options.Integral.Scales = 0;
+  EXPECT_THROW(EstimateCurvature(mesh, options), InputError);
+  options.Integral.Scales = 3;
+  options.Integral.ScaleRatio = 1;
+  EXPECT_THROW(EstimateCurvature(mesh, options), InputError);
+  options.Integral.ScaleRatio = 2;
+  options.Integral.ConfidenceFactor = std::nan("");
+  EXPECT_THROW(EstimateCurvature(mesh, options), InputError);
+  options.Integral.ConfidenceFactor = 2;
+  options.Integral.Domain = IntegralInvariantDomain::Ball;
+  EXPECT_THROW(EstimateCurvature(mesh, options), InputError) << "multi-scale needs the patch";
+  options.Integral.Domain = IntegralInvariantDomain::Patch;
+  EXPECT_NO_THROW(EstimateCurvature(mesh, options));
   CurvatureMethod method;
   EXPECT_TRUE(ParseCurvatureMethod("ii", method));
   EXPECT_EQ(method, CurvatureMethod::IntegralInvariants);

@@ -148,8 +148,9 @@ INSTANTIATE_TEST_SUITE_P(Surfaces, AccuracyTest, ::testing::ValuesIn(Surfaces())
   });
 
 // Noise along the normal of 0.1 and 0.3 mean edge lengths on the ellipsoid: the integral
-// invariants at a radius suited to the noise (Documentation/curvature.md's table) stay accurate
-// where a small fit breaks down.
+// invariants stay accurate where a small fit breaks down, at a fixed radius suited to the noise
+// (Documentation/curvature.md's table) and with the multi-scale selection, one setting that
+// needs no noise level.
 TEST(CurvatureNoise, IntegralInvariantsAverageNoiseOut)
 {
   const Surface ellipsoid = Surfaces()[0];
@@ -159,8 +160,8 @@ TEST(CurvatureNoise, IntegralInvariantsAverageNoiseOut)
     int Smoothing;
     double MedianBar, AngleBar;
   };
-  // The bars are the (5% and 1.5°, 12% and 4°) except the angle at 0.1: measured 1.49°,
-  // the test leaves 0.1° for other platforms' rounding.
+  // The bars are the (5% and 1.5°, 12% and 4°) except the angle at 0.1 for the fixed
+  // radius: measured 1.49°, the test leaves 0.1° for other platforms' rounding.
   for (const Level& level : { Level{ 0.1, 12, 2, 0.05, 1.6 }, Level{ 0.3, 14, 0, 0.12, 4.0 } })
   {
     SCOPED_TRACE(level.Sigma);
@@ -173,6 +174,16 @@ TEST(CurvatureNoise, IntegralInvariantsAverageNoiseOut)
     const testing::CurvatureErrorReport report = Measure(ellipsoid, mesh, integral);
     EXPECT_LE(report.Interior.MedianK, level.MedianBar);
     EXPECT_LE(report.Interior.MedianAngle, level.AngleBar);
+
+    CurvatureOptions multiScale;
+    multiScale.Method = CurvatureMethod::IntegralInvariants;
+    multiScale.Integral.RadiusFactor = 6;
+    multiScale.Integral.PatchDegree = 4;
+    multiScale.Integral.Scales = 5;
+    const testing::CurvatureErrorReport adaptive = Measure(ellipsoid, mesh, multiScale);
+    EXPECT_LE(adaptive.Interior.MedianK, level.MedianBar);
+    EXPECT_LE(adaptive.Interior.MedianAngle, level.Sigma < 0.2 ? 1.5 : 4.0);
+
     const testing::CurvatureErrorReport local = Measure(ellipsoid, mesh, {});
     EXPECT_GT(local.Interior.MedianK, 3 * report.Interior.MedianK)
       << "the 2-ring jet is not made for noise";

@@ -246,7 +246,7 @@ TEST(vtkPQCurvatureTensor, PrintSelfListsTheOptions)
   filter->Print(out);
   for (const char* text : { "Method: INTEGRAL_INVARIANTS", "JetDegree: 3", "JetRings: 2",
          "Radius: 0.25", "RadiusFactor: 3", "IntegralInvariantDomain: BALL", "PatchDegree: 3",
-         "SmoothingIterations: 0" })
+         "Scales: 1", "ScaleConfidence: 2", "SmoothingIterations: 0" })
   {
     EXPECT_NE(out.str().find(text), std::string::npos) << text;
   }
