@@ -26,9 +26,13 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <X11/Xlib.h> // last: its macros (Status, None, Bool) must not reach VTK's headers
 
 // The factories of the OpenGL render window and of text rendering, so that the scene works in
 // any program or Python session that loads this library.
@@ -152,6 +156,36 @@ struct vtkPQScene::Internals
   };
   vtkSmartPointer<vtkRenderWindow> Window;
   std::vector<View> Views;
+  // Our connection to the X server, handed to the window: VTK 9.1 aborts the process when it
+  // cannot connect itself, and a loaded Xvfb refuses a connection now and then.
+  Display* XDisplay = nullptr;
+
+  ~Internals()
+  {
+    if (this->Window)
+    {
+      this->Window->Finalize(); // releases its GL context on our connection
+      this->Window = nullptr;
+    }
+    if (this->XDisplay)
+    {
+      XCloseDisplay(this->XDisplay);
+    }
+  }
+
+  // Connects to `name`, retrying for about two seconds.
+  bool Connect(const char* name)
+  {
+    for (int attempt = 0; !this->XDisplay && attempt < 12; ++attempt)
+    {
+      if (attempt > 0)
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(std::min(400, 10 << attempt)));
+      }
+      this->XDisplay = XOpenDisplay(name);
+    }
+    return this->XDisplay != nullptr;
+  }
 };
 
 vtkPQScene::vtkPQScene()
@@ -328,10 +362,17 @@ int vtkPQScene::WritePNG(const char* fileName)
                   << "under xvfb-run -a -s \"-screen 0 1280x1024x24\")");
     return 0;
   }
+  if (!this->Scene->XDisplay && !this->Scene->Connect(display))
+  {
+    vtkErrorMacro(<< fileName << ": cannot render: cannot connect to the X display " << display
+                  << " (run under xvfb-run -a -s \"-screen 0 1280x1024x24\")");
+    return 0;
+  }
   try
   {
     pqmesh::AtomicFile file(fileName);
     vtkRenderWindow* window = this->GetRenderWindow();
+    window->SetDisplayId(this->Scene->XDisplay);
     [[maybe_unused]] const pqmesh::IgnoreLeaksInScope
       driverLeaks; // Mesa's, see LeakCheckExemption.h
     window->Render();

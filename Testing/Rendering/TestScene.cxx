@@ -116,6 +116,20 @@ TEST(Scene, NoDisplayIsAnErrorNotACrash)
   ASSERT_EQ(messages->GetNumberOfErrors(), 1);
   EXPECT_NE(messages->GetError(0).find("xvfb-run"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(folder.File("x.png")));
+
+  // A display that is set but does not answer: VTK alone would abort the process.
+  ::setenv("DISPLAY", ":4242", 1);
+  vtkNew<vtkPQScene> unreachable;
+  vtkNew<vtkPQMessageCollector> unreachableMessages;
+  unreachable->AddObserver(vtkCommand::ErrorEvent, unreachableMessages);
+  unreachable->AddSurface(CoarseRoof(), nullptr, false);
+  EXPECT_EQ(unreachable->WritePNG(folder.File("y.png").c_str()), 0);
+  ASSERT_EQ(unreachableMessages->GetNumberOfErrors(), 1);
+  EXPECT_NE(unreachableMessages->GetError(0).find("cannot connect to the X display :4242"),
+    std::string::npos)
+    << unreachableMessages->GetError(0);
+  EXPECT_FALSE(std::filesystem::exists(folder.File("y.png")));
+  ::unsetenv("DISPLAY");
   if (!saved.empty())
   {
     ::setenv("DISPLAY", saved.c_str(), 1);
