@@ -758,6 +758,93 @@ struct PatchFit
   Eigen::Vector3d Deviation = Eigen::Vector3d::Zero(); // of (Huu, Huv, Hvv)
 };
 
+// The least-squares polynomial of degree D over the quadrature points (sizes fixed at compile
+// time: the loops unroll and the normal equations stay on the stack). The normal equations have
+// Hankel structure: their entries are the moments sum w u^i v^j (i + j <= 2D) and
+// sum w h u^i v^j (i + j <= D), accumulated as dot products over blocks of points that stay in
+// the L1 cache (vectorised, no allocation).
+template<int D>
+bool SolvePatchFit(
+  const PatchQuadrature& quadrature, double r, double vertexArea, bool deviations, PatchFit& fit)
+{
+  constexpr int kPowers = 2 * D + 1;
+  constexpr int kTerms = (D + 1) * (D + 2) / 2;
+  const Eigen::Index count = static_cast<Eigen::Index>(quadrature.W.size());
+  constexpr Eigen::Index kBlock = 128;
+  Eigen::Array<double, kBlock, kPowers> weightedU; // w u^i
+  Eigen::Array<double, kBlock, kPowers> powersV;   // v^j
+  double plane[kPowers][kPowers] = {}, height[D + 1][D + 1] = {}, squares = 0;
+  for (Eigen::Index start = 0; start < count; start += kBlock)
+  {
+    const Eigen::Index m = std::min(kBlock, count - start);
+    const Eigen::Map<const Eigen::ArrayXd> pointU(quadrature.U.data() + start, m);
+    const Eigen::Map<const Eigen::ArrayXd> pointV(quadrature.V.data() + start, m);
+    const Eigen::Map<const Eigen::ArrayXd> pointH(quadrature.H.data() + start, m);
+    weightedU.col(0).head(m) = Eigen::Map<const Eigen::ArrayXd>(quadrature.W.data() + start, m);
+    powersV.col(0).head(m).setOnes();
+    squares += (weightedU.col(0).head(m) * pointH.square()).sum();
+    for (int k = 1; k < kPowers; ++k)
+    {
+      weightedU.col(k).head(m) = weightedU.col(k - 1).head(m) * pointU;
+      powersV.col(k).head(m) = powersV.col(k - 1).head(m) * pointV;
+    }
+    for (int i = 0; i < kPowers; ++i)
+    {
+      for (int j = 0; i + j < kPowers; ++j)
+      {
+        plane[i][j] += (weightedU.col(i).head(m) * powersV.col(j).head(m)).sum();
+        if (i + j <= D)
+        {
+          height[i][j] += (weightedU.col(i).head(m) * powersV.col(j).head(m) * pointH).sum();
+        }
+      }
+    }
+  }
+  // The monomials u^i v^j by degree, as exponents (i, j).
+  static const int kExponents[15][2] = { { 0, 0 }, { 1, 0 }, { 0, 1 }, { 2, 0 }, { 1, 1 }, { 0, 2 },
+    { 3, 0 }, { 2, 1 }, { 1, 2 }, { 0, 3 }, { 4, 0 }, { 3, 1 }, { 2, 2 }, { 1, 3 }, { 0, 4 } };
+  Eigen::Matrix<double, kTerms, kTerms> gram;
+  Eigen::Matrix<double, kTerms, 1> rhs;
+  for (int a = 0; a < kTerms; ++a)
+  {
+    for (int b = 0; b < kTerms; ++b)
+    {
+      gram(a, b) = plane[kExponents[a][0] + kExponents[b][0]][kExponents[a][1] + kExponents[b][1]];
+    }
+    rhs(a) = height[kExponents[a][0]][kExponents[a][1]];
+  }
+  // Too few points or points on a curve (a sliver patch): the fit is not determined. The
+  // pivots of the diagonally pivoted factorization show it (their spread bounds the matrix's
+  // conditioning from below) at no extra cost.
+  const Eigen::LDLT<Eigen::Matrix<double, kTerms, kTerms>> factorization(gram);
+  const Eigen::Matrix<double, kTerms, 1> pivots = factorization.vectorD().cwiseAbs();
+  if (factorization.info() != Eigen::Success || !(pivots.minCoeff() > 1e-12 * pivots.maxCoeff()))
+  {
+    return false;
+  }
+  const Eigen::Matrix<double, kTerms, 1> c = factorization.solve(rhs);
+  fit.Hu = c(1);
+  fit.Hv = c(2);
+  fit.Huu = 2 * c(3) / r;
+  fit.Huv = c(4) / r;
+  fit.Hvv = 2 * c(5) / r;
+  if (!deviations)
+  {
+    return std::isfinite(fit.Huu) && std::isfinite(fit.Huv) && std::isfinite(fit.Hvv) &&
+           std::isfinite(fit.Hu) && std::isfinite(fit.Hv);
+  }
+  const double area = plane[0][0];
+  const double meanSquare = std::max(0.0, squares - c.dot(rhs)) / area; // in units of r²
+  for (int k = 0; k < 3; ++k)
+  {
+    const Eigen::Matrix<double, kTerms, 1> unit = Eigen::Matrix<double, kTerms, 1>::Unit(3 + k);
+    const double variance = 2 * meanSquare * vertexArea * factorization.solve(unit)(3 + k);
+    fit.Deviation(k) = (k == 1 ? 1.0 : 2.0) * std::sqrt(std::max(0.0, variance)) / r;
+  }
+  return std::isfinite(fit.Huu) && std::isfinite(fit.Huv) && std::isfinite(fit.Hvv) &&
+         std::isfinite(fit.Hu) && std::isfinite(fit.Hv) && fit.Deviation.allFinite();
+}
+
 // The surface-patch estimate: an area-weighted least-squares polynomial h = q(u, v) of the given
 // degree (2 to 4) over the exactly clipped patch, in the frame of the vertex normal (the fit's
 // linear terms tilt it to the surface's). Returns false for a degenerate patch.
@@ -788,83 +875,15 @@ bool FitPatch(const TriangleMesh& mesh, const Points& faceNormals, Index v,
     }
     AddPatchFace(corners, clip, quadrature);
   }
-  // The normal equations of the fit have Hankel structure: their entries are the moments
-  // sum w u^i v^j (i + j <= 2 degree) and sum w h u^i v^j (i + j <= degree), accumulated as dot
-  // products over blocks of points that stay in the L1 cache (vectorised, no allocation).
-  const int d = std::clamp(degree, 2, 4);
-  const Eigen::Index count = static_cast<Eigen::Index>(quadrature.W.size());
-  constexpr Eigen::Index kBlock = 128;
-  Eigen::Array<double, kBlock, 9> weightedU; // w u^i
-  Eigen::Array<double, kBlock, 9> powersV;   // v^j
-  double plane[9][9] = {}, height[5][5] = {}, squares = 0;
-  for (Eigen::Index start = 0; start < count; start += kBlock)
+  switch (std::clamp(degree, 2, 4))
   {
-    const Eigen::Index m = std::min(kBlock, count - start);
-    const Eigen::Map<const Eigen::ArrayXd> pointU(quadrature.U.data() + start, m);
-    const Eigen::Map<const Eigen::ArrayXd> pointV(quadrature.V.data() + start, m);
-    const Eigen::Map<const Eigen::ArrayXd> pointH(quadrature.H.data() + start, m);
-    weightedU.col(0).head(m) = Eigen::Map<const Eigen::ArrayXd>(quadrature.W.data() + start, m);
-    powersV.col(0).head(m).setOnes();
-    squares += (weightedU.col(0).head(m) * pointH.square()).sum();
-    for (int k = 1; k <= 2 * d; ++k)
-    {
-      weightedU.col(k).head(m) = weightedU.col(k - 1).head(m) * pointU;
-      powersV.col(k).head(m) = powersV.col(k - 1).head(m) * pointV;
-    }
-    for (int i = 0; i <= 2 * d; ++i)
-    {
-      for (int j = 0; i + j <= 2 * d; ++j)
-      {
-        plane[i][j] += (weightedU.col(i).head(m) * powersV.col(j).head(m)).sum();
-        if (i + j <= d)
-        {
-          height[i][j] += (weightedU.col(i).head(m) * powersV.col(j).head(m) * pointH).sum();
-        }
-      }
-    }
+    case 2:
+      return SolvePatchFit<2>(quadrature, r, vertexArea, deviations, fit);
+    case 3:
+      return SolvePatchFit<3>(quadrature, r, vertexArea, deviations, fit);
+    default:
+      return SolvePatchFit<4>(quadrature, r, vertexArea, deviations, fit);
   }
-  // The monomials u^i v^j by degree, as exponents (i, j).
-  static const int kExponents[15][2] = { { 0, 0 }, { 1, 0 }, { 0, 1 }, { 2, 0 }, { 1, 1 }, { 0, 2 },
-    { 3, 0 }, { 2, 1 }, { 1, 2 }, { 0, 3 }, { 4, 0 }, { 3, 1 }, { 2, 2 }, { 1, 3 }, { 0, 4 } };
-  const int n = (d + 1) * (d + 2) / 2;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 15, 15> gram(n, n);
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 15, 1> rhs(n);
-  for (int a = 0; a < n; ++a)
-  {
-    for (int b = 0; b < n; ++b)
-    {
-      gram(a, b) = plane[kExponents[a][0] + kExponents[b][0]][kExponents[a][1] + kExponents[b][1]];
-    }
-    rhs(a) = height[kExponents[a][0]][kExponents[a][1]];
-  }
-  // Too few points or points on a curve (a sliver patch): the fit is not determined.
-  const Eigen::LDLT<decltype(gram)> factorization(gram);
-  if (factorization.info() != Eigen::Success || !(factorization.rcond() > 1e-12))
-  {
-    return false;
-  }
-  const auto c = factorization.solve(rhs);
-  fit.Hu = c(1);
-  fit.Hv = c(2);
-  fit.Huu = 2 * c(3) / r;
-  fit.Huv = c(4) / r;
-  fit.Hvv = 2 * c(5) / r;
-  if (!deviations)
-  {
-    return std::isfinite(fit.Huu) && std::isfinite(fit.Huv) && std::isfinite(fit.Hvv) &&
-           std::isfinite(fit.Hu) && std::isfinite(fit.Hv);
-  }
-  const double area = plane[0][0];
-  const double meanSquare = std::max(0.0, squares - c.dot(rhs)) / area; // in units of r²
-  for (int k = 0; k < 3; ++k)
-  {
-    decltype(rhs) unit = decltype(rhs)::Zero(n);
-    unit(3 + k) = 1;
-    const double variance = 2 * meanSquare * vertexArea * factorization.solve(unit)(3 + k);
-    fit.Deviation(k) = (k == 1 ? 1.0 : 2.0) * std::sqrt(std::max(0.0, variance)) / r;
-  }
-  return std::isfinite(fit.Huu) && std::isfinite(fit.Huv) && std::isfinite(fit.Hvv) &&
-         std::isfinite(fit.Hu) && std::isfinite(fit.Hv) && fit.Deviation.allFinite();
 }
 
 // The patch estimate at one radius, or, with several, at the radius the intersection of

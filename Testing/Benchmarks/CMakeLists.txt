@@ -9,6 +9,14 @@ target_compile_definitions(PQMeshCoreBenchmarks PRIVATE PQMESH_SHARED_DIR="${PQM
 add_test(NAME benchmark-core COMMAND PQMeshCoreBenchmarks --benchmark_min_time=0.01)
 set_tests_properties(benchmark-core PROPERTIES LABELS benchmark)
 
+add_executable(PQMeshCurvatureBenchmarks BenchmarkCurvature.cxx)
+target_link_libraries(PQMeshCurvatureBenchmarks PRIVATE PQMeshTestSupport benchmark::benchmark_main)
+target_compile_options(PQMeshCurvatureBenchmarks PRIVATE ${PQMESH_WARNINGS})
+# The smoke test runs the smallest size only: the 1M-vertex cases take minutes.
+add_test(NAME benchmark-curvature
+  COMMAND PQMeshCurvatureBenchmarks --benchmark_min_time=0.01 "--benchmark_filter=vertices:20000/")
+set_tests_properties(benchmark-curvature PROPERTIES LABELS benchmark)
+
 if (PQMESH_USE_VTK)
   add_executable(PQMeshFiltersBenchmarks BenchmarkFilters.cxx)
   target_link_libraries(PQMeshFiltersBenchmarks PRIVATE PQMeshTestSupportVTK PQMesh::Filters
@@ -17,4 +25,22 @@ if (PQMESH_USE_VTK)
   target_compile_definitions(PQMeshFiltersBenchmarks PRIVATE PQMESH_SHARED_DIR="${PQMESH_SHARED_DIR}")
   add_test(NAME benchmark-filters COMMAND PQMeshFiltersBenchmarks --benchmark_min_time=0.01)
   set_tests_properties(benchmark-filters PROPERTIES LABELS benchmark)
+endif ()
+
+# Optional: our curvature estimators next to CGAL's Monge_via_jet_fitting on the same meshes
+# (markdown tables for Documentation/curvature.md). Measure with
+#   build/release/bin/PQMeshCurvaturePeer --vertices 25000
+find_package(CGAL QUIET)
+if (CGAL_FOUND)
+  # CGAL's jet fitting needs its Eigen support (CGAL_EIGEN3_ENABLED): Eigen3 is found above.
+  include(CGAL_Eigen3_support)
+  add_executable(PQMeshCurvaturePeer CurvaturePeerCGAL.cxx)
+  target_link_libraries(PQMeshCurvaturePeer PRIVATE PQMeshTestSupport CGAL::CGAL
+    CGAL::Eigen3_support)
+  target_compile_options(PQMeshCurvaturePeer PRIVATE ${PQMESH_WARNINGS})
+  add_test(NAME benchmark-curvature-peer
+    COMMAND PQMeshCurvaturePeer --vertices 800 --repeat 1)
+  set_tests_properties(benchmark-curvature-peer PROPERTIES LABELS benchmark)
+else ()
+  message(STATUS "CGAL not found: skipping PQMeshCurvaturePeer (the CGAL curvature comparison)")
 endif ()

@@ -1,0 +1,112 @@
+// Speed of the curvature estimators at several mesh sizes (items: vertices). Figures:
+// Documentation/curvature.md. The second argument is the thread count (0: all).
+#include "AnalyticSurfaces.h"
+#include "CurvatureEstimation.h"
+#include "Parallel.h"
+#include "TriangleMesh.h"
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+namespace pqmesh
+{
+namespace
+{
+
+// Irregular torus meshes, built once per size.
+const TriangleMesh& Torus(int vertices)
+{
+  static std::map<int, std::unique_ptr<TriangleMesh>> cache;
+  auto it = cache.find(vertices);
+  if (it == cache.end())
+  {
+    const GeneratedMesh mesh = testing::MakeTorus(2.0, 0.75)->Mesh(vertices, 3);
+    it =
+      cache.emplace(vertices, std::make_unique<TriangleMesh>(mesh.Coordinates, mesh.Faces)).first;
+  }
+  return *it->second;
+}
+
+void RunEstimator(benchmark::State& state, const CurvatureOptions& options)
+{
+  const TriangleMesh& mesh = Torus(static_cast<int>(state.range(0)));
+  SetThreadCount(static_cast<int>(state.range(1)));
+  for (auto _ : state)
+  {
+    const CurvatureField field = EstimateCurvature(mesh, options);
+    benchmark::DoNotOptimize(field.Curvatures.data());
+  }
+  SetThreadCount(0);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * mesh.NumVertices());
+  state.counters["vertices"] = mesh.NumVertices();
+}
+
+CurvatureOptions Method(CurvatureMethod method)
+{
+  CurvatureOptions options;
+  options.Method = method;
+  return options;
+}
+
+void BM_JetFit(benchmark::State& state)
+{
+  RunEstimator(state, Method(CurvatureMethod::JetFit));
+}
+
+void BM_FaceTensors(benchmark::State& state)
+{
+  RunEstimator(state, Method(CurvatureMethod::FaceTensors));
+}
+
+// At the default radius (IntegralInvariantOptions::RadiusFactor mean edge lengths).
+void BM_IntegralInvariantsPatch(benchmark::State& state)
+{
+  RunEstimator(state, Method(CurvatureMethod::IntegralInvariants));
+}
+
+// The setting Documentation/curvature.md recommends for noise of 0.1 mean edge lengths.
+void BM_IntegralInvariantsForNoise(benchmark::State& state)
+{
+  CurvatureOptions options = Method(CurvatureMethod::IntegralInvariants);
+  options.Integral.RadiusFactor = 12;
+  options.Integral.PatchDegree = 4;
+  options.SmoothingIterations = 2;
+  RunEstimator(state, options);
+}
+
+void BM_IntegralInvariantsBall(benchmark::State& state)
+{
+  CurvatureOptions options = Method(CurvatureMethod::IntegralInvariants);
+  options.Integral.Domain = IntegralInvariantDomain::Ball;
+  RunEstimator(state, options);
+}
+
+// Sizes (20k to 1M vertices) on all threads, and 20k / 1M on one thread.
+void Sizes(benchmark::internal::Benchmark* b)
+{
+  for (int vertices : { 20000, 80000, 320000, 1000000 })
+  {
+    b->Args({ vertices, 0 });
+  }
+  b->Args({ 20000, 1 });
+  b->Args({ 1000000, 1 });
+  b->ArgNames({ "vertices", "threads" });
+  b->Unit(benchmark::kMillisecond);
+  b->UseRealTime();
+}
+
+BENCHMARK(BM_JetFit)->Apply(Sizes);
+BENCHMARK(BM_FaceTensors)->Apply(Sizes);
+BENCHMARK(BM_IntegralInvariantsPatch)->Apply(Sizes);
+BENCHMARK(BM_IntegralInvariantsBall)->Apply(Sizes);
+BENCHMARK(BM_IntegralInvariantsForNoise)
+  ->Args({ 20000, 0 })
+  ->Args({ 80000, 0 })
+  ->ArgNames({ "vertices", "threads" })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+} // namespace
+} // namespace pqmesh
