@@ -404,25 +404,12 @@ int Main(int argc, char** argv)
     return estimators;
   };
 
-  StarDomain domain;
-  domain.RadiusX = 1.5;
-  domain.RadiusY = 1.2;
   const std::shared_ptr<testing::AnalyticSurface> ellipsoid = testing::MakeEllipsoid(3, 2, 1);
   const std::vector<Case> cases = {
     { "ellipsoid 3, 2, 1", ellipsoid, 0, clean },
     { "torus R = 2, r = 0.75", testing::MakeTorus(2.0, 0.75), 0, clean },
     { "saddle R = 1, extent 1", testing::MakeSaddle(1.0, 1.0), 0, clean },
-    { "height field (two Gaussian bumps)",
-      testing::MakeHeightField(
-        "bumps",
-        [](double x, double y)
-        {
-          HeightSample h = GaussianBump(x, y, 0.6, -0.4, 0.1, 0.5, 0.6);
-          h += GaussianBump(x, y, -0.4, 0.5, -0.3, 0.4, 0.45);
-          return h;
-        },
-        domain),
-      0, clean },
+    { "height field (two Gaussian bumps)", testing::MakeTwoBumps(), 0, clean },
     { "ellipsoid 3, 2, 1, noise sigma 0.1", ellipsoid, 0.1, noisy(12, 2) },
     { "ellipsoid 3, 2, 1, noise sigma 0.3", ellipsoid, 0.3, noisy(14, 0) },
   };

@@ -24,24 +24,11 @@ struct Surface
 
 std::vector<Surface> Surfaces()
 {
-  StarDomain domain;
-  domain.RadiusX = 1.5;
-  domain.RadiusY = 1.2;
   return {
     { "ellipsoid", testing::MakeEllipsoid(3, 2, 1), 0.01, 0.03 },
     { "torus", testing::MakeTorus(2.0, 0.75), 0.015, 0.03 },
     { "saddle", testing::MakeSaddle(1.0, 1.0), 0.01, 0.03 },
-    { "height-field",
-      testing::MakeHeightField(
-        "bumps",
-        [](double x, double y)
-        {
-          HeightSample h = GaussianBump(x, y, 0.6, -0.4, 0.1, 0.5, 0.6);
-          h += GaussianBump(x, y, -0.4, 0.5, -0.3, 0.4, 0.45);
-          return h;
-        },
-        domain),
-      0.015, 0.05 },
+    { "height-field", testing::MakeTwoBumps(), 0.015, 0.05 },
   };
 }
 

@@ -375,6 +375,22 @@ std::unique_ptr<AnalyticSurface> MakeMonkeySaddle(double a, double extent)
   return surface;
 }
 
+std::unique_ptr<AnalyticSurface> MakeTwoBumps()
+{
+  StarDomain domain;
+  domain.RadiusX = 1.5;
+  domain.RadiusY = 1.2;
+  return MakeHeightField(
+    "bumps",
+    [](double x, double y)
+    {
+      HeightSample h = GaussianBump(x, y, 0.6, -0.4, 0.1, 0.5, 0.6);
+      h += GaussianBump(x, y, -0.4, 0.5, -0.3, 0.4, 0.45);
+      return h;
+    },
+    domain);
+}
+
 std::unique_ptr<AnalyticSurface> MakeDefaultRoof()
 {
   return MakeHeightField("default-roof", DefaultRoofHeight, DefaultRoofDomain());

@@ -85,6 +85,9 @@ std::unique_ptr<AnalyticSurface> MakeSaddle(double radius, double extent);
 std::unique_ptr<AnalyticSurface> MakeMonkeySaddle(double a, double extent);
 /// The default surface of `pqmesh run` (Data/DefaultSurface.h).
 std::unique_ptr<AnalyticSurface> MakeDefaultRoof();
+/// Two Gaussian bumps, one up, one down, over an elliptic domain (radii 1.5, 1.2): the smooth
+/// height field of the curvature accuracy tests.
+std::unique_ptr<AnalyticSurface> MakeTwoBumps();
 
 /// Moves each vertex along the truth normal by a Gaussian distance of standard deviation
 /// `sigma` mean edge lengths (seeded).
