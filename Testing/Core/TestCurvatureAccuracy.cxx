@@ -22,6 +22,12 @@ struct Surface
   double P95Bar;
 };
 
+// What gtest prints for a parameter (instead of its bytes).
+void PrintTo(const Surface& surface, std::ostream* out)
+{
+  *out << surface.Name;
+}
+
 std::vector<Surface> Surfaces()
 {
   return {
