@@ -18,6 +18,8 @@ set(headers
   PlyReader.h
   PolygonMesh.h
   Progress.h
+  RelativeCurvature.h
+  RelativeSphere.h
   TokenStream.h
   TriangleMesh.h
   Types.h
@@ -38,6 +40,8 @@ set(sources
   PointIndex.cxx
   PlyReader.cxx
   PolygonMesh.cxx
+  RelativeCurvature.cxx
+  RelativeSphere.cxx
   TriangleMesh.cxx
   VertexNormals.cxx)
 

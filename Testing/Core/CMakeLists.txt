@@ -9,6 +9,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestOffReader.cxx
     TestPlyReader.cxx
     TestPointIndex.cxx
+    TestRelativeSphere.cxx
     TestTriangleMesh.cxx
     TestVertexNormals.cxx
   LIBRARIES PQMeshTestSupport

@@ -1,0 +1,191 @@
+#include "RelativeSphere.h"
+
+#include "Error.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <sstream>
+
+namespace pqmesh
+{
+namespace
+{
+
+bool PositiveFinite(double value)
+{
+  return value > 0 && std::isfinite(value);
+}
+
+class SphereR : public RelativeSphere
+{
+public:
+  explicit SphereR(double radius)
+    : Radius(radius)
+  {
+  }
+  std::string Describe() const override
+  {
+    std::ostringstream out;
+    out << "sphere " << Radius;
+    return out.str();
+  }
+
+protected:
+  SupportSample EvaluateLocal(const Eigen::Vector3d& m) const override
+  {
+    SupportSample sample;
+    sample.Value = Radius;
+    sample.Point = Radius * m;
+    sample.InverseWeingarten = Radius * (Eigen::Matrix3d::Identity() - m * m.transpose());
+    return sample;
+  }
+
+private:
+  double Radius;
+};
+
+class EllipsoidR : public RelativeSphere
+{
+public:
+  explicit EllipsoidR(const Eigen::Vector3d& axes)
+    : Squares(axes.cwiseProduct(axes))
+    , Axes(axes)
+  {
+  }
+  std::string Describe() const override
+  {
+    std::ostringstream out;
+    out << "ellipsoid " << Axes.x() << ", " << Axes.y() << ", " << Axes.z();
+    return out.str();
+  }
+
+protected:
+  SupportSample EvaluateLocal(const Eigen::Vector3d& m) const override
+  {
+    // h = sqrt(mᵀ A² m), ∇h = A² m / h, ∇²h = A² / h − (A² m)(A² m)ᵀ / h³.
+    const Eigen::Vector3d stretched = Squares.cwiseProduct(m);
+    const double h = std::sqrt(m.dot(stretched));
+    SupportSample sample;
+    sample.Value = h;
+    sample.Point = stretched / h;
+    sample.InverseWeingarten =
+      Eigen::Matrix3d(Squares.asDiagonal()) / h - stretched * stretched.transpose() / (h * h * h);
+    return sample;
+  }
+
+private:
+  Eigen::Vector3d Squares;
+  Eigen::Vector3d Axes;
+};
+
+class SuperellipsoidR : public RelativeSphere
+{
+public:
+  SuperellipsoidR(const Eigen::Vector3d& axes, double l)
+    : Axes(axes)
+    , L(l)
+    , Q(l / (l - 1))
+  {
+  }
+  std::string Describe() const override
+  {
+    std::ostringstream out;
+    out << "superellipsoid " << Axes.x() << ", " << Axes.y() << ", " << Axes.z() << ", " << L;
+    return out.str();
+  }
+
+protected:
+  SupportSample EvaluateLocal(const Eigen::Vector3d& m) const override
+  {
+    // s = Σ (a_i |m_i|)^q, h = s^(1/q); with u_i = a_i^q |m_i|^(q−1) sgn m_i:
+    // ∇h = h^(1−q) u, ∇²h = (q − 1) h^(1−q) (diag(a_i^q |m_i|^(q−2)) − h^(−q) u uᵀ).
+    Eigen::Vector3d u, diagonal;
+    double s = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+      const double magnitude = std::max(std::abs(m(i)), 1e-150);
+      const double weight = std::pow(Axes(i), Q);
+      const double power = std::pow(magnitude, Q - 2); // |m_i|^(q−2)
+      diagonal(i) = weight * power;
+      u(i) = std::copysign(weight * power * magnitude, m(i));
+      s += weight * power * magnitude * magnitude;
+    }
+    const double h = std::pow(s, 1 / Q);
+    const double scale = std::pow(h, 1 - Q);
+    SupportSample sample;
+    sample.Value = h;
+    sample.Point = scale * u;
+    sample.InverseWeingarten =
+      (Q - 1) * scale * (Eigen::Matrix3d(diagonal.asDiagonal()) - u * u.transpose() / s);
+    return sample;
+  }
+
+private:
+  Eigen::Vector3d Axes;
+  double L, Q;
+};
+
+} // namespace
+
+std::unique_ptr<RelativeSphere> RelativeSphere::Sphere(double radius)
+{
+  if (!PositiveFinite(radius))
+  {
+    throw InputError("the relative sphere's radius must be positive and finite");
+  }
+  return std::make_unique<SphereR>(radius);
+}
+
+std::unique_ptr<RelativeSphere> RelativeSphere::Ellipsoid(double a, double b, double c)
+{
+  if (!PositiveFinite(a) || !PositiveFinite(b) || !PositiveFinite(c))
+  {
+    throw InputError("the relative ellipsoid's axes must be positive and finite");
+  }
+  return std::make_unique<EllipsoidR>(Eigen::Vector3d(a, b, c));
+}
+
+std::unique_ptr<RelativeSphere> RelativeSphere::Superellipsoid(
+  double a, double b, double c, double l)
+{
+  if (!PositiveFinite(a) || !PositiveFinite(b) || !PositiveFinite(c))
+  {
+    throw InputError("the relative superellipsoid's axes must be positive and finite");
+  }
+  if (!(l > 1) || !std::isfinite(l))
+  {
+    throw InputError("the relative superellipsoid's exponent must be finite and above 1");
+  }
+  return std::make_unique<SuperellipsoidR>(Eigen::Vector3d(a, b, c), l);
+}
+
+SupportSample RelativeSphere::Evaluate(const Eigen::Vector3d& n) const
+{
+  SupportSample sample = this->EvaluateLocal(Rotation.transpose() * n);
+  sample.Point = Rotation * sample.Point;
+  sample.InverseWeingarten = Rotation * sample.InverseWeingarten * Rotation.transpose();
+  return sample;
+}
+
+void RelativeSphere::SetRotation(const Eigen::Matrix3d& rotation)
+{
+  if (!rotation.allFinite() ||
+      !(rotation.transpose() * rotation).isApprox(Eigen::Matrix3d::Identity(), 1e-9) ||
+      !(std::abs(rotation.determinant() - 1) < 1e-9))
+  {
+    throw InputError("the relative sphere's rotation is not a rotation matrix");
+  }
+  Rotation = rotation;
+}
+
+Eigen::Matrix3d RotationFromDegrees(double rx, double ry, double rz)
+{
+  const double toRadians = std::acos(-1.0) / 180;
+  return (Eigen::AngleAxisd(rz * toRadians, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(ry * toRadians, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rx * toRadians, Eigen::Vector3d::UnitX()))
+    .toRotationMatrix();
+}
+
+} // namespace pqmesh

@@ -1,0 +1,254 @@
+// The relative sphere's analytic representations and the relative curvature tensor: the
+// envelope and inverse Weingarten map against closed forms and finite differences, rotations,
+// S = s·R, the unit sphere giving back the classical tensor, conjugacy, non-convexity.
+#include "AnalyticSurfaces.h"
+#include "CurvatureEstimation.h"
+#include "Error.h"
+#include "Parallel.h"
+#include "RelativeCurvature.h"
+#include "RelativeSphere.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace pqmesh
+{
+namespace
+{
+
+std::vector<Eigen::Vector3d> RandomNormals(int count, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::normal_distribution<double> gauss;
+  std::vector<Eigen::Vector3d> normals;
+  while (static_cast<int>(normals.size()) < count)
+  {
+    const Eigen::Vector3d x(gauss(random), gauss(random), gauss(random));
+    if (x.norm() > 1e-3)
+    {
+      normals.push_back(x.normalized());
+    }
+  }
+  return normals;
+}
+
+// The envelope y(n) is the point with normal n on R, ⟨y, n⟩ = h, and dν⁻¹ is the derivative
+// of y along the sphere of normals (central differences along two tangent directions).
+void ExpectConsistent(const RelativeSphere& sphere, const Eigen::Vector3d& n, double tolerance)
+{
+  const SupportSample sample = sphere.Evaluate(n);
+  EXPECT_NEAR(sample.Point.dot(n), sample.Value, 1e-12 * sample.Value);
+  EXPECT_LT((sample.InverseWeingarten * n).norm(), 1e-9 * sample.InverseWeingarten.norm());
+  EXPECT_LT((sample.InverseWeingarten - sample.InverseWeingarten.transpose()).norm(),
+    1e-12 * sample.InverseWeingarten.norm());
+  Eigen::Vector3d t1 = n.unitOrthogonal();
+  const Eigen::Vector3d t2 = n.cross(t1);
+  for (const Eigen::Vector3d& t : { t1, t2 })
+  {
+    const double step = 1e-5;
+    const Eigen::Vector3d forward = sphere.Evaluate((n + step * t).normalized()).Point;
+    const Eigen::Vector3d backward = sphere.Evaluate((n - step * t).normalized()).Point;
+    const Eigen::Vector3d difference = (forward - backward) / (2 * step);
+    EXPECT_LT((difference - sample.InverseWeingarten * t).norm(),
+      tolerance * (1 + sample.InverseWeingarten.norm()))
+      << sphere.Describe() << " at " << n.transpose();
+  }
+}
+
+TEST(RelativeSphere, SphereEllipsoidSuperellipsoidAreConsistent)
+{
+  const auto sphere = RelativeSphere::Sphere(2.5);
+  const auto ellipsoid = RelativeSphere::Ellipsoid(2, 0.7, 1.4);
+  const auto superellipsoid = RelativeSphere::Superellipsoid(2, 0.7, 1.4, 2.5);
+  for (const Eigen::Vector3d& n : RandomNormals(200, 1))
+  {
+    ExpectConsistent(*sphere, n, 1e-6);
+    ExpectConsistent(*ellipsoid, n, 1e-6);
+    ExpectConsistent(*superellipsoid, n, 1e-5);
+    // The envelope lies on the surface the support function describes.
+    const Eigen::Vector3d y = ellipsoid->Evaluate(n).Point;
+    EXPECT_NEAR(
+      std::pow(y.x() / 2, 2) + std::pow(y.y() / 0.7, 2) + std::pow(y.z() / 1.4, 2), 1, 1e-12);
+    const Eigen::Vector3d z = superellipsoid->Evaluate(n).Point;
+    EXPECT_NEAR(std::pow(std::abs(z.x() / 2), 2.5) + std::pow(std::abs(z.y() / 0.7), 2.5) +
+                  std::pow(std::abs(z.z() / 1.4), 2.5),
+      1, 1e-12);
+    // ... with normal n: the implicit gradient is parallel to n.
+    const Eigen::Vector3d gradient(y.x() / 4, y.y() / 0.49, y.z() / 1.96);
+    EXPECT_LT((gradient.normalized() - n).norm(), 1e-12);
+  }
+  const SupportSample s = sphere->Evaluate(Eigen::Vector3d(0, 0.6, 0.8));
+  EXPECT_NEAR(s.Value, 2.5, 1e-15);
+  EXPECT_LT((s.Point - Eigen::Vector3d(0, 1.5, 2.0)).norm(), 1e-15);
+}
+
+TEST(RelativeSphere, PrincipalRadiiOfTheEllipsoid)
+{
+  // At the end of the a-axis of the ellipsoid (a, b, c) the principal radii are b²/a, c²/a.
+  const auto ellipsoid = RelativeSphere::Ellipsoid(3, 2, 1);
+  const SupportSample tip = ellipsoid->Evaluate(Eigen::Vector3d::UnitX());
+  EXPECT_LT((tip.Point - Eigen::Vector3d(3, 0, 0)).norm(), 1e-15);
+  EXPECT_NEAR(tip.InverseWeingarten(1, 1), 4.0 / 3, 1e-14);
+  EXPECT_NEAR(tip.InverseWeingarten(2, 2), 1.0 / 3, 1e-14);
+  // The superellipsoid with l = 2 is the ellipsoid.
+  const auto round = RelativeSphere::Superellipsoid(3, 2, 1, 2);
+  for (const Eigen::Vector3d& n : RandomNormals(50, 2))
+  {
+    const SupportSample a = ellipsoid->Evaluate(n), b = round->Evaluate(n);
+    EXPECT_NEAR(a.Value, b.Value, 1e-12);
+    EXPECT_LT((a.InverseWeingarten - b.InverseWeingarten).norm(), 1e-10);
+  }
+}
+
+TEST(RelativeSphere, RotationRotatesEverything)
+{
+  auto ellipsoid = RelativeSphere::Ellipsoid(3, 2, 1);
+  const auto fixed = RelativeSphere::Ellipsoid(3, 2, 1);
+  const Eigen::Matrix3d q = RotationFromDegrees(30, -50, 115);
+  ellipsoid->SetRotation(q);
+  for (const Eigen::Vector3d& n : RandomNormals(50, 3))
+  {
+    const SupportSample rotated = ellipsoid->Evaluate(q * n);
+    const SupportSample original = fixed->Evaluate(n);
+    EXPECT_NEAR(rotated.Value, original.Value, 1e-12);
+    EXPECT_LT((rotated.Point - q * original.Point).norm(), 1e-12);
+    EXPECT_LT(
+      (rotated.InverseWeingarten - q * original.InverseWeingarten * q.transpose()).norm(), 1e-12);
+  }
+  // 90° about x takes the y axis to z.
+  EXPECT_LT(
+    (RotationFromDegrees(90, 0, 0) * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm(),
+    1e-15);
+  EXPECT_THROW(ellipsoid->SetRotation(2 * Eigen::Matrix3d::Identity()), InputError);
+  EXPECT_THROW(ellipsoid->SetRotation(-Eigen::Matrix3d::Identity()), InputError);
+}
+
+TEST(RelativeSphere, BadParametersAreInputErrors)
+{
+  EXPECT_THROW(RelativeSphere::Sphere(0), InputError);
+  EXPECT_THROW(RelativeSphere::Ellipsoid(1, -1, 1), InputError);
+  EXPECT_THROW(RelativeSphere::Ellipsoid(1, std::nan(""), 1), InputError);
+  EXPECT_THROW(RelativeSphere::Superellipsoid(1, 1, 1, 1), InputError);
+  EXPECT_THROW(RelativeSphere::Superellipsoid(1, 1, 1, INFINITY), InputError);
+  // Near a coordinate plane the boxy superellipsoid is flat: large, finite radii.
+  const auto boxy = RelativeSphere::Superellipsoid(1, 1, 1, 4);
+  const SupportSample s = boxy->Evaluate(Eigen::Vector3d::UnitZ());
+  EXPECT_TRUE(s.Point.allFinite() && s.InverseWeingarten.allFinite());
+  EXPECT_GT(s.InverseWeingarten(0, 0), 1e10);
+}
+
+// The exact curvature field of an analytic surface at its mesh's vertices.
+CurvatureField TruthField(const testing::AnalyticSurface& surface, const TriangleMesh& mesh)
+{
+  CurvatureField field(mesh.NumVertices());
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    const testing::SurfaceTruth truth = surface.TruthAt(mesh.Point(v));
+    field.Normals.col(v) = truth.Normal;
+    field.Curvatures.col(v) << truth.K1, truth.K2;
+    field.Directions1.col(v) = truth.E1;
+    field.Directions2.col(v) = truth.Normal.cross(truth.E1);
+    field.Valid[v] = 1;
+  }
+  return field;
+}
+
+TEST(RelativeCurvature, SurfaceSimilarToTheSphereIsRelativelyUmbilic)
+{
+  // S = s·R: k1R = k2R = 1/s and the Gauss image is S / s, for the exact field of S, and
+  // within the estimator's error for stage 1's estimate.
+  const double s = 2.5;
+  const auto sphere = RelativeSphere::Ellipsoid(3, 2, 1);
+  const auto surface = testing::MakeEllipsoid(3 * s, 2 * s, 1 * s);
+  const GeneratedMesh generated = surface->Mesh(6000, 5);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const RelativeCurvatureField exact =
+    ComputeRelativeCurvature(TruthField(*surface, mesh), *sphere);
+  EXPECT_EQ(exact.NumNonConvex, 0u);
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    ASSERT_TRUE(exact.Valid[v]);
+    EXPECT_NEAR(exact.Curvatures(0, v) * s, 1, 1e-9);
+    EXPECT_NEAR(exact.Curvatures(1, v) * s, 1, 1e-9);
+    EXPECT_LT((exact.GaussImage.col(v) * s - mesh.Point(v)).norm(), 1e-9 * s);
+  }
+  const RelativeCurvatureField estimated =
+    ComputeRelativeCurvature(EstimateCurvature(mesh), *sphere);
+  std::vector<double> errors;
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    errors.push_back(std::abs(estimated.Curvatures(0, v) * s - 1));
+    errors.push_back(std::abs(estimated.Curvatures(1, v) * s - 1));
+  }
+  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 0.01) << "median relative error of k1R, k2R";
+}
+
+TEST(RelativeCurvature, UnitSphereGivesBackTheClassicalTensor)
+{
+  const auto surface = testing::MakeTorus(2.0, 0.75);
+  const GeneratedMesh generated = surface->Mesh(4000, 6);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const CurvatureField classical = EstimateCurvature(mesh);
+  const RelativeCurvatureField relative =
+    ComputeRelativeCurvature(classical, *RelativeSphere::Sphere(1));
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    ASSERT_TRUE(relative.Valid[v]);
+    EXPECT_NEAR(relative.Curvatures(0, v), classical.Curvatures(0, v), 1e-12);
+    EXPECT_NEAR(relative.Curvatures(1, v), classical.Curvatures(1, v), 1e-12);
+    EXPECT_NEAR(std::abs(relative.Directions1.col(v).dot(classical.Directions1.col(v))), 1, 1e-9);
+    EXPECT_NEAR(relative.Angles[v], 90, 1e-6);
+    EXPECT_LT((relative.GaussImage.col(v) - classical.Normals.col(v)).norm(), 1e-15);
+  }
+}
+
+TEST(RelativeCurvature, DirectionsAreConjugateAndThreadIndependent)
+{
+  const auto surface = testing::MakeTorus(2.0, 0.75);
+  const GeneratedMesh generated = surface->Mesh(4000, 7);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const CurvatureField classical = EstimateCurvature(mesh);
+  auto sphere = RelativeSphere::Superellipsoid(2, 0.7, 1.4, 2.5);
+  sphere->SetRotation(RotationFromDegrees(10, 20, 30));
+  SetThreadCount(1);
+  const RelativeCurvatureField one = ComputeRelativeCurvature(classical, *sphere);
+  SetThreadCount(0);
+  const RelativeCurvatureField relative = ComputeRelativeCurvature(classical, *sphere);
+  EXPECT_EQ(one.Curvatures, relative.Curvatures);
+  EXPECT_EQ(one.Directions1, relative.Directions1);
+  double smallestAngle = 90;
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    ASSERT_TRUE(relative.Valid[v]);
+    const Eigen::Matrix3d second = classical.Tensor(v); // II as a 3×3 form on the tangent plane
+    const Eigen::Vector3d e1 = relative.Directions1.col(v), e2 = relative.Directions2.col(v);
+    const double scale = std::abs(e1.dot(second * e1)) + std::abs(e2.dot(second * e2));
+    EXPECT_LT(std::abs(e1.dot(second * e2)), 1e-12 * scale) << "vertex " << v;
+    EXPECT_GE(relative.Curvatures(0, v), relative.Curvatures(1, v));
+    EXPECT_GT(e1.cross(e2).dot(classical.Normals.col(v)), 0);
+    smallestAngle = std::min(smallestAngle, relative.Angles[v]);
+  }
+  EXPECT_LT(smallestAngle, 80) << "a non-spherical R makes the directions non-orthogonal";
+}
+
+TEST(RelativeCurvature, InvalidInputStaysInvalidNeverNaN)
+{
+  CurvatureField field(3);
+  for (Index v = 0; v < 3; ++v)
+  {
+    field.SetInvalid(v, Eigen::Vector3d::UnitZ());
+  }
+  field.Valid[1] = 1;
+  field.Curvatures.col(1) << 1, -1;
+  const RelativeCurvatureField relative =
+    ComputeRelativeCurvature(field, *RelativeSphere::Ellipsoid(1, 2, 3));
+  EXPECT_FALSE(relative.Valid[0]);
+  EXPECT_TRUE(relative.Valid[1]);
+  EXPECT_TRUE(relative.Curvatures.allFinite() && relative.Directions1.allFinite() &&
+              relative.GaussImage.allFinite());
+}
+
+} // namespace
+} // namespace pqmesh
