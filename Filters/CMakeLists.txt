@@ -5,7 +5,9 @@ set(classes
   vtkPQMeshReader
   vtkPQMeshValidator
   vtkPQMeshWriter
-  vtkPQMessageCollector)
+  vtkPQMessageCollector
+  vtkPQRelativeCurvature
+  vtkPQRelativeSphere)
 vtk_module_add_module(PQMesh::Filters
   CLASSES ${classes}
   SOURCES vtkPQErrorCode.cxx vtkPQCoreConversion.cxx

@@ -1,8 +1,10 @@
-// Speed of the curvature estimators at several mesh sizes (items: vertices). Figures:
-// Documentation/curvature.md. The second argument is the thread count (0: all).
+// Speed of the curvature estimators and of the relative curvature tensor at several mesh sizes
+// (items: vertices). Figures: Documentation/curvature.md and relative.md. The second argument
+// is the thread count (0: all).
 #include "AnalyticSurfaces.h"
 #include "CurvatureEstimation.h"
 #include "Parallel.h"
+#include "RelativeCurvature.h"
 #include "TriangleMesh.h"
 
 #include <benchmark/benchmark.h>
@@ -104,6 +106,33 @@ BENCHMARK(BM_IntegralInvariantsBall)->Apply(Sizes);
 BENCHMARK(BM_IntegralInvariantsForNoise)
   ->Args({ 20000, 0 })
   ->Args({ 80000, 0 })
+  ->ArgNames({ "vertices", "threads" })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+// The relative tensor's update when only R changes (stage 1 done once): the superellipsoid of
+// the thesis' architectural example, rotated, is the costliest analytic R (powers per normal).
+void BM_RelativeCurvatureSuperellipsoid(benchmark::State& state)
+{
+  const TriangleMesh& mesh = Torus(static_cast<int>(state.range(0)));
+  const CurvatureField field = EstimateCurvature(mesh, Method(CurvatureMethod::FaceTensors));
+  auto sphere = RelativeSphere::Superellipsoid(2, 0.7, 1.4, 2.5);
+  sphere->SetRotation(RotationFromDegrees(10, 20, 30));
+  SetThreadCount(static_cast<int>(state.range(1)));
+  for (auto _ : state)
+  {
+    const RelativeCurvatureField relative = ComputeRelativeCurvature(field, *sphere);
+    benchmark::DoNotOptimize(relative.Curvatures.data());
+  }
+  SetThreadCount(0);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * mesh.NumVertices());
+  state.counters["vertices"] = mesh.NumVertices();
+}
+
+BENCHMARK(BM_RelativeCurvatureSuperellipsoid)
+  ->Args({ 4845, 0 })
+  ->Args({ 4845, 1 })
+  ->Args({ 1000000, 0 })
   ->ArgNames({ "vertices", "threads" })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();

@@ -1,6 +1,7 @@
 set(sources
   TestMeshReaderWriter.cxx
   TestCurvatureTensor.cxx
+  TestRelativeCurvature.cxx
   TestMeshValidator.cxx
   TestNormalsPeer.cxx
   TestSources.cxx)

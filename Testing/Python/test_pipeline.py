@@ -14,7 +14,7 @@ from vtkmodules.vtkFiltersSources import vtkSphereSource
 import pqmesh
 from pqmesh import (vtkPQCurvatureTensor, vtkPQDefaultSurfaceSource, vtkPQErrorCode,
                     vtkPQMeshReader, vtkPQMeshValidator, vtkPQMeshWriter, vtkPQMessageCollector,
-                    vtkPQScene)
+                    vtkPQRelativeCurvature, vtkPQRelativeSphere, vtkPQScene)
 
 
 def ellipsoid(a, b, c, resolution=30):
@@ -77,6 +77,30 @@ class PipelineTest(unittest.TestCase):
         self.assertLess(errors[1], 0.02)
         self.assertLess(errors[1], errors[0] / 3)
 
+    def test_relative_curvature_follows_the_sphere(self):
+        # S = 2 R for R the ellipsoid (3, 2, 1): relative curvature 1/2; changing R re-runs the
+        # relative filter only.
+        curvature = vtkPQCurvatureTensor()
+        curvature.SetInputData(ellipsoid(6.0, 4.0, 2.0, 60))
+        sphere = vtkPQRelativeSphere()
+        sphere.SetRepresentationToEllipsoid()
+        sphere.SetAxes(3.0, 2.0, 1.0)
+        relative = vtkPQRelativeCurvature()
+        relative.SetInputConnection(curvature.GetOutputPort())
+        relative.SetRelativeSphere(sphere)
+        relative.Update()
+        self.assertEqual(relative.GetErrorCode(), 0)
+        pd = relative.GetOutput().GetPointData()
+        k = numpy_support.vtk_to_numpy(pd.GetArray("RelativeCurvatures"))
+        self.assertLess(np.median(np.abs(k * 2.0 - 1.0)), 0.02)
+        self.assertEqual(sphere.Describe(), "ellipsoid 3, 2, 1")
+        runs = curvature.GetOutput().GetMTime()
+        sphere.SetRotationAngles(0.0, 0.0, 30.0)
+        relative.Update()
+        self.assertEqual(curvature.GetOutput().GetMTime(), runs)
+        angles = numpy_support.vtk_to_numpy(relative.GetOutput().GetPointData().GetArray("RelativeAngle"))
+        self.assertLess(angles.min(), 89.0)
+
     def test_default_surface_write_and_read_back(self):
         source = vtkPQDefaultSurfaceSource()
         source.SetEdgeLength(0.8)
@@ -110,7 +134,8 @@ class PipelineTest(unittest.TestCase):
 
     def test_package_exposes_the_classes(self):
         for name in ("vtkPQMeshReader", "vtkPQMeshWriter", "vtkPQMeshValidator", "vtkPQCurvatureTensor",
-                     "vtkPQDefaultSurfaceSource", "vtkPQMessageCollector", "vtkPQScene"):
+                     "vtkPQDefaultSurfaceSource", "vtkPQMessageCollector", "vtkPQScene",
+                     "vtkPQRelativeSphere", "vtkPQRelativeCurvature"):
             self.assertTrue(hasattr(pqmesh, name), name)
         scene = vtkPQScene()
         scene.SetImageSize(320, 200)

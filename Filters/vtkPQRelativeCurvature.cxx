@@ -1,0 +1,182 @@
+#include "vtkPQRelativeCurvature.h"
+
+#include "vtkPQCoreConversion.h"
+#include "vtkPQErrorCode.h"
+#include "vtkPQRelativeSphere.h"
+
+#include "RelativeCurvature.h"
+
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <algorithm>
+#include <thread>
+
+vtkStandardNewMacro(vtkPQRelativeCurvature);
+vtkCxxSetObjectMacro(vtkPQRelativeCurvature, RelativeSphere, vtkPQRelativeSphere);
+
+vtkPQRelativeCurvature::~vtkPQRelativeCurvature()
+{
+  this->SetRelativeSphere(nullptr);
+}
+
+vtkMTimeType vtkPQRelativeCurvature::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  if (this->RelativeSphere)
+  {
+    time = std::max(time, this->RelativeSphere->GetMTime());
+  }
+  return time;
+}
+
+namespace
+{
+
+// The named point array with `components` components, or null.
+vtkDataArray* FindArray(vtkPointData* pd, const char* name, int components)
+{
+  vtkDataArray* array = pd->GetArray(name);
+  return array && array->GetNumberOfComponents() == components ? array : nullptr;
+}
+
+Eigen::MatrixXd ToMatrix(vtkDataArray* array)
+{
+  Eigen::MatrixXd values(array->GetNumberOfComponents(), array->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+    {
+      values(c, i) = array->GetComponent(i, c);
+    }
+  }
+  return values;
+}
+
+} // namespace
+
+int vtkPQRelativeCurvature::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->SetErrorCode(vtkErrorCode::NoError);
+  vtkPointData* pd = input->GetPointData();
+  vtkDataArray* normals = FindArray(pd, "Normals", 3);
+  vtkDataArray* curvatures = FindArray(pd, "PrincipalCurvatures", 2);
+  vtkDataArray* directions1 = FindArray(pd, "PrincipalDirection1", 3);
+  vtkDataArray* directions2 = FindArray(pd, "PrincipalDirection2", 3);
+  if (!normals || !curvatures || !directions1 || !directions2)
+  {
+    vtkErrorMacro(<< "the input has no curvature tensor (point arrays Normals, "
+                     "PrincipalCurvatures, PrincipalDirection1, PrincipalDirection2): run "
+                     "vtkPQCurvatureTensor first");
+    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    return 0;
+  }
+  const pqmesh::Index n = static_cast<pqmesh::Index>(input->GetNumberOfPoints());
+  pqmesh::CurvatureField field(n);
+  field.Normals = ToMatrix(normals);
+  field.Curvatures = ToMatrix(curvatures);
+  field.Directions1 = ToMatrix(directions1);
+  field.Directions2 = ToMatrix(directions2);
+  vtkDataArray* valid = FindArray(pd, "CurvatureValid", 1);
+  for (pqmesh::Index v = 0; v < n; ++v)
+  {
+    const bool finite = field.Normals.col(v).allFinite() && field.Curvatures.col(v).allFinite() &&
+                        field.Directions1.col(v).allFinite() &&
+                        field.Directions2.col(v).allFinite();
+    field.Valid[v] = finite && (!valid || valid->GetComponent(v, 0) != 0) ? 1 : 0;
+    if (!finite)
+    {
+      field.SetInvalid(v, Eigen::Vector3d::UnitZ());
+    }
+  }
+
+  pqmesh::RelativeCurvatureField relative;
+  std::string description = "sphere 1";
+  try
+  {
+    auto unit = vtkSmartPointer<vtkPQRelativeSphere>::New();
+    vtkPQRelativeSphere* sphere = this->RelativeSphere ? this->RelativeSphere : unit.Get();
+    description = sphere->Describe();
+    const std::unique_ptr<pqmesh::RelativeSphere> core = sphere->Build();
+    const std::thread::id caller = std::this_thread::get_id();
+    relative = pqmesh::ComputeRelativeCurvature(field, *core,
+      [this, caller](double fraction)
+      {
+        if (std::this_thread::get_id() == caller)
+        {
+          this->UpdateProgress(fraction);
+        }
+        return !this->GetAbortExecute();
+      });
+  }
+  catch (const pqmesh::CancelledError&)
+  {
+    this->SetErrorCode(vtkPQErrorCode::CancelledError);
+    return 0;
+  }
+  catch (const pqmesh::InputError& error)
+  {
+    vtkErrorMacro(<< error.what());
+    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    return 0;
+  }
+
+  output->ShallowCopy(input);
+  vtkPointData* out = output->GetPointData();
+  out->AddArray(pqmesh::convert::ToVTKArray(relative.Curvatures, "RelativeCurvatures"));
+  out->AddArray(pqmesh::convert::ToVTKArray(relative.Directions1, "RelativeDirection1"));
+  out->AddArray(pqmesh::convert::ToVTKArray(relative.Directions2, "RelativeDirection2"));
+  out->AddArray(pqmesh::convert::ToVTKArray(relative.GaussImage, "RelativeGaussImage"));
+  out->AddArray(pqmesh::convert::ToVTKArray(
+    Eigen::Map<const Eigen::RowVectorXd>(relative.Angles.data(), n), "RelativeAngle"));
+  out->AddArray(pqmesh::convert::ToVTKIntArray(relative.Valid, "RelativeValid"));
+
+  double smallest = 90;
+  for (pqmesh::Index v = 0; v < n; ++v)
+  {
+    if (relative.Valid[v])
+    {
+      smallest = std::min(smallest, relative.Angles[v]);
+    }
+  }
+  vtkFieldData* fd = output->GetFieldData();
+  auto name = vtkSmartPointer<vtkStringArray>::New();
+  name->SetName("RelativeSphere");
+  name->InsertNextValue(description);
+  fd->AddArray(name);
+  auto nonConvex = vtkSmartPointer<vtkIntArray>::New();
+  nonConvex->SetName("NumberOfNonConvexNormals");
+  nonConvex->InsertNextValue(static_cast<int>(relative.NumNonConvex));
+  fd->AddArray(nonConvex);
+  auto angle = vtkSmartPointer<vtkDoubleArray>::New();
+  angle->SetName("SmallestRelativeAngle");
+  angle->InsertNextValue(smallest);
+  fd->AddArray(angle);
+  if (relative.NumNonConvex > 0)
+  {
+    vtkWarningMacro(<< "the relative sphere (" << description << ") is not strictly convex at "
+                    << relative.NumNonConvex << " of the surface's " << n
+                    << " normals: those vertices have no relative curvature (RelativeValid 0)");
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPQRelativeCurvature::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RelativeSphere: "
+     << (this->RelativeSphere ? this->RelativeSphere->Describe() : std::string("(unit sphere)"))
+     << "\n";
+}

@@ -1,0 +1,164 @@
+// vtkPQRelativeSphere and vtkPQRelativeCurvature: the arrays of DESIGN.md, S = s·R through the
+// whole pipeline, the unit sphere giving back stage 1, updates that do not recompute stage 1,
+// and errors for input without a curvature tensor or an impossible sphere.
+#include "AnalyticSurfaces.h"
+#include "VTKFixtures.h"
+
+#include "vtkPQCurvatureTensor.h"
+#include "vtkPQErrorCode.h"
+#include "vtkPQMessageCollector.h"
+#include "vtkPQRelativeCurvature.h"
+#include "vtkPQRelativeSphere.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+
+namespace pqmesh
+{
+namespace
+{
+
+double Median(std::vector<double> values)
+{
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+TEST(vtkPQRelativeCurvature, ScaledSphereIsRelativelyUmbilicAndOnlyThisFilterUpdates)
+{
+  const double s = 2.0;
+  const auto surface = testing::MakeEllipsoid(3 * s, 2 * s, s);
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputData(testing::ToPolyData(surface->Mesh(6000, 3)));
+  int curvatureRuns = 0;
+  vtkNew<vtkCallbackCommand> counter;
+  counter->SetClientData(&curvatureRuns);
+  counter->SetCallback(
+    [](vtkObject*, unsigned long, void* runs, void*) { ++*static_cast<int*>(runs); });
+  curvature->AddObserver(vtkCommand::EndEvent, counter);
+
+  vtkNew<vtkPQRelativeSphere> sphere;
+  sphere->SetRepresentationToEllipsoid();
+  sphere->SetAxes(3, 2, 1);
+  vtkNew<vtkPQRelativeCurvature> relative;
+  relative->SetInputConnection(curvature->GetOutputPort());
+  relative->SetRelativeSphere(sphere);
+  relative->Update();
+  ASSERT_EQ(relative->GetErrorCode(), 0u);
+  vtkPolyData* output = relative->GetOutput();
+  vtkPointData* pd = output->GetPointData();
+  for (const auto& [name, components] : std::vector<std::pair<const char*, int>>{
+         { "RelativeCurvatures", 2 }, { "RelativeDirection1", 3 }, { "RelativeDirection2", 3 },
+         { "RelativeGaussImage", 3 }, { "RelativeAngle", 1 }, { "RelativeValid", 1 } })
+  {
+    ASSERT_NE(pd->GetArray(name), nullptr) << name;
+    EXPECT_EQ(pd->GetArray(name)->GetNumberOfComponents(), components) << name;
+    EXPECT_EQ(pd->GetArray(name)->GetNumberOfTuples(), output->GetNumberOfPoints()) << name;
+  }
+  EXPECT_NE(pd->GetArray("PrincipalCurvatures"), nullptr) << "stage 1's arrays are kept";
+  vtkDataArray* k = pd->GetArray("RelativeCurvatures");
+  std::vector<double> errors;
+  for (vtkIdType i = 0; i < k->GetNumberOfTuples(); ++i)
+  {
+    errors.push_back(std::abs(k->GetComponent(i, 0) * s - 1));
+    errors.push_back(std::abs(k->GetComponent(i, 1) * s - 1));
+  }
+  EXPECT_LT(Median(errors), 0.01);
+  vtkFieldData* fd = output->GetFieldData();
+  EXPECT_EQ(vtkStringArray::SafeDownCast(fd->GetAbstractArray("RelativeSphere"))->GetValue(0),
+    "ellipsoid 3, 2, 1");
+  EXPECT_EQ(fd->GetArray("NumberOfNonConvexNormals")->GetTuple1(0), 0);
+  EXPECT_LT(fd->GetArray("SmallestRelativeAngle")->GetTuple1(0), 90);
+  EXPECT_EQ(curvatureRuns, 1);
+
+  // Changing R updates the relative tensor, not stage 1.
+  const double before = k->GetComponent(0, 0);
+  sphere->SetRotationAngles(0, 0, 40);
+  relative->Update();
+  EXPECT_EQ(curvatureRuns, 1);
+  EXPECT_NE(
+    relative->GetOutput()->GetPointData()->GetArray("RelativeCurvatures")->GetComponent(0, 0),
+    before);
+  EXPECT_NE(vtkStringArray::SafeDownCast(
+              relative->GetOutput()->GetFieldData()->GetAbstractArray("RelativeSphere"))
+              ->GetValue(0)
+              .find("rotated 0, 0, 40"),
+    std::string::npos);
+}
+
+TEST(vtkPQRelativeCurvature, WithoutASphereItIsTheClassicalTensor)
+{
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputData(testing::ToPolyData(testing::MakeTorus(2, 0.75)->Mesh(3000, 4)));
+  vtkNew<vtkPQRelativeCurvature> relative;
+  relative->SetInputConnection(curvature->GetOutputPort());
+  relative->Update();
+  ASSERT_EQ(relative->GetErrorCode(), 0u);
+  vtkPointData* pd = relative->GetOutput()->GetPointData();
+  vtkDataArray* classical = pd->GetArray("PrincipalCurvatures");
+  vtkDataArray* k = pd->GetArray("RelativeCurvatures");
+  for (vtkIdType i = 0; i < k->GetNumberOfTuples(); ++i)
+  {
+    EXPECT_NEAR(k->GetComponent(i, 0), classical->GetComponent(i, 0), 1e-12);
+    EXPECT_NEAR(k->GetComponent(i, 1), classical->GetComponent(i, 1), 1e-12);
+    EXPECT_NEAR(pd->GetArray("RelativeAngle")->GetTuple1(i), 90, 1e-6);
+  }
+}
+
+TEST(vtkPQRelativeCurvature, MissingTensorAndImpossibleSphereAreErrors)
+{
+  vtkNew<vtkPQRelativeCurvature> relative;
+  vtkNew<vtkPQMessageCollector> messages;
+  messages->Watch(relative);
+  relative->SetInputData(testing::ToPolyData(testing::MakeSphere(1)->Mesh(500, 1)));
+  relative->Update();
+  EXPECT_EQ(relative->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
+  EXPECT_NE(messages->GetErrorText().find("run vtkPQCurvatureTensor first"), std::string::npos)
+    << messages->GetErrorText();
+
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputData(testing::ToPolyData(testing::MakeSphere(1)->Mesh(500, 1)));
+  vtkNew<vtkPQRelativeSphere> sphere;
+  sphere->SetRepresentationToSuperellipsoid();
+  sphere->SetExponent(0.5);
+  vtkNew<vtkPQRelativeCurvature> bad;
+  vtkNew<vtkPQMessageCollector> badMessages;
+  badMessages->Watch(bad);
+  bad->SetInputConnection(curvature->GetOutputPort());
+  bad->SetRelativeSphere(sphere);
+  bad->Update();
+  EXPECT_EQ(bad->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
+  EXPECT_NE(badMessages->GetErrorText().find("exponent"), std::string::npos)
+    << badMessages->GetErrorText();
+}
+
+TEST(vtkPQRelativeSphere, PrintSelfAndDescribe)
+{
+  vtkNew<vtkPQRelativeSphere> sphere;
+  EXPECT_EQ(sphere->Describe(), "sphere 1");
+  sphere->SetRepresentationToSuperellipsoid();
+  sphere->SetAxes(2, 0.7, 1.4);
+  EXPECT_EQ(sphere->Describe(), "superellipsoid 2, 0.7, 1.4, 2.5");
+  std::ostringstream out;
+  sphere->Print(out);
+  for (const char* text : { "Representation: SUPERELLIPSOID", "Axes: 2, 0.7, 1.4", "Exponent: 2.5",
+         "RotationAngles: 0, 0, 0" })
+  {
+    EXPECT_NE(out.str().find(text), std::string::npos) << text;
+  }
+  sphere->SetRepresentation(9);
+  EXPECT_EQ(sphere->GetRepresentation(), vtkPQRelativeSphere::SUPERELLIPSOID);
+}
+
+} // namespace
+} // namespace pqmesh
