@@ -102,6 +102,7 @@ int vtkPQRelativeCurvature::RequestData(
   }
 
   pqmesh::RelativeCurvatureField relative;
+  pqmesh::RelativeSphereSurvey survey;
   std::string description = "sphere 1";
   try
   {
@@ -109,6 +110,7 @@ int vtkPQRelativeCurvature::RequestData(
     vtkPQRelativeSphere* sphere = this->RelativeSphere ? this->RelativeSphere : unit.Get();
     description = sphere->Describe();
     const std::unique_ptr<pqmesh::RelativeSphere> core = sphere->Build();
+    survey = pqmesh::SurveyRelativeSphere(*core, 5000);
     const std::thread::id caller = std::this_thread::get_id();
     relative = pqmesh::ComputeRelativeCurvature(field, *core,
       [this, caller](double fraction)
@@ -163,6 +165,14 @@ int vtkPQRelativeCurvature::RequestData(
   angle->SetName("SmallestRelativeAngle");
   angle->InsertNextValue(smallest);
   fd->AddArray(angle);
+  auto bound = vtkSmartPointer<vtkDoubleArray>::New();
+  bound->SetName("MinimumAngleBound");
+  bound->InsertNextValue(survey.MinimumAngleBound);
+  fd->AddArray(bound);
+  auto ratio = vtkSmartPointer<vtkDoubleArray>::New();
+  ratio->SetName("MaximumRadiusRatio");
+  ratio->InsertNextValue(survey.MaximumRatio);
+  fd->AddArray(ratio);
   if (relative.NumNonConvex > 0)
   {
     vtkWarningMacro(<< "the relative sphere (" << description << ") is not strictly convex at "

@@ -12,9 +12,11 @@
  * general not orthogonal), `RelativeGaussImage` (the point of R with the vertex's normal),
  * `RelativeAngle` (degrees between the two directions, 0 to 90) and `RelativeValid` (0 where
  * the input's curvature is invalid or R is not strictly convex at the normal), and the field
- * data `RelativeSphere` (its description), `NumberOfNonConvexNormals` and
- * `SmallestRelativeAngle`. Vertices where R is not strictly convex are counted and warned
- * about.
+ * data `RelativeSphere` (its description), `NumberOfNonConvexNormals`,
+ * `SmallestRelativeAngle` (degrees, over the surface), `MaximumRadiusRatio` (ã, the largest
+ * ratio of R's principal radii over 5000 normals) and `MinimumAngleBound` (acos((ã−1)/(ã+1))
+ * in degrees, thesis 2.2.3: no two relative directions on any surface come closer). Vertices where
+ * R is not strictly convex are counted and warned about.
  *
  * Changing only the relative sphere re-executes only this filter: the surface's curvature
  * tensor upstream is not recomputed, and this filter is a single parallel pass over the

@@ -2,9 +2,12 @@
 
 #include "Error.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace pqmesh
@@ -177,6 +180,44 @@ void RelativeSphere::SetRotation(const Eigen::Matrix3d& rotation)
     throw InputError("the relative sphere's rotation is not a rotation matrix");
   }
   Rotation = rotation;
+}
+
+RelativeSphereSurvey SurveyRelativeSphere(const RelativeSphere& sphere, int samples)
+{
+  RelativeSphereSurvey survey;
+  survey.Samples = static_cast<std::size_t>(std::max(samples, 1));
+  survey.MinimumRadius = std::numeric_limits<double>::infinity();
+  const double golden = std::acos(-1.0) * (3 - std::sqrt(5.0));
+  for (std::size_t i = 0; i < survey.Samples; ++i)
+  {
+    const double z = 1 - (2 * static_cast<double>(i) + 1) / static_cast<double>(survey.Samples);
+    const double rho = std::sqrt(std::max(0.0, 1 - z * z));
+    const double phi = golden * static_cast<double>(i);
+    const Eigen::Vector3d n(rho * std::cos(phi), rho * std::sin(phi), z);
+    const Eigen::Matrix3d map = sphere.Evaluate(n).InverseWeingarten;
+    // The radii: the tangential eigenvalues (the third eigenvector is n, eigenvalue 0).
+    const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+    Eigen::Matrix<double, 3, 2> frame;
+    frame << t1, t2;
+    const Eigen::Vector2d radii =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(frame.transpose() * map * frame).eigenvalues();
+    if (!(radii(0) >= survey.MinimumRadius))
+    {
+      survey.MinimumRadius = radii(0);
+      survey.MinimumRadiusNormal = n;
+    }
+    if (radii(0) > 0 && radii(1) / radii(0) > survey.MaximumRatio)
+    {
+      survey.MaximumRatio = radii(1) / radii(0);
+      survey.MaximumRatioNormal = n;
+    }
+  }
+  const double toDegrees = 180 / std::acos(-1.0);
+  survey.MinimumAngleBound =
+    survey.MinimumRadius > 0
+      ? std::acos((survey.MaximumRatio - 1) / (survey.MaximumRatio + 1)) * toDegrees
+      : 0;
+  return survey;
 }
 
 Eigen::Matrix3d RotationFromDegrees(double rx, double ry, double rz)

@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -68,6 +69,23 @@ protected:
 private:
   Eigen::Matrix3d Rotation = Eigen::Matrix3d::Identity();
 };
+
+/// R's principal radii over a dense, deterministic set of normals (a Fibonacci sphere): where
+/// R is least convex and how anisotropic it is, evaluated exactly at every sample.
+struct RelativeSphereSurvey
+{
+  std::size_t Samples = 0;
+  double MinimumRadius = 0; ///< smallest principal radius seen (≤ 0: not convex)
+  Eigen::Vector3d MinimumRadiusNormal = Eigen::Vector3d::UnitZ();
+  double MaximumRatio = 1; ///< largest ratio ã of the principal radii
+  Eigen::Vector3d MaximumRatioNormal = Eigen::Vector3d::UnitZ();
+  /// The smallest angle conjugate directions of R can make, acos((ã − 1)/(ã + 1)) in degrees
+  /// (thesis 2.2.3): a bound on the angle between relative principal directions on any S.
+  /// 0 where R is not strictly convex.
+  double MinimumAngleBound = 90;
+};
+
+RelativeSphereSurvey SurveyRelativeSphere(const RelativeSphere& sphere, int samples = 20000);
 
 /// The rotation by rx, then ry, then rz degrees about the world's x, y and z axes
 /// (`--sphere-rotate RX,RY,RZ`).

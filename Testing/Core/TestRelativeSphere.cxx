@@ -138,6 +138,21 @@ TEST(RelativeSphere, BadParametersAreInputErrors)
   EXPECT_GT(s.InverseWeingarten(0, 0), 1e10);
 }
 
+TEST(RelativeSphere, SurveyFindsTheMostAnisotropicNormal)
+{
+  // Ellipsoid (3, 2, 1): at the ends of the middle axis the radii are 9/2 and 1/2, ratio 9, the
+  // largest; the smallest radius 1/3 is at the ends of the long axis.
+  const RelativeSphereSurvey survey = SurveyRelativeSphere(*RelativeSphere::Ellipsoid(3, 2, 1));
+  EXPECT_EQ(survey.Samples, 20000u);
+  EXPECT_GT(survey.MaximumRatio, 8.9);
+  EXPECT_LE(survey.MaximumRatio, 9.0 + 1e-9);
+  EXPECT_GT(std::abs(survey.MaximumRatioNormal.y()), 0.99);
+  EXPECT_NEAR(survey.MinimumRadius, 1.0 / 3, 1e-3);
+  EXPECT_GT(std::abs(survey.MinimumRadiusNormal.x()), 0.99);
+  EXPECT_NEAR(survey.MinimumAngleBound, std::acos(0.8) * 180 / M_PI, 0.1);
+  EXPECT_NEAR(SurveyRelativeSphere(*RelativeSphere::Sphere(2)).MinimumAngleBound, 90, 1e-9);
+}
+
 // The exact curvature field of an analytic surface at its mesh's vertices.
 CurvatureField TruthField(const testing::AnalyticSurface& surface, const TriangleMesh& mesh)
 {
@@ -231,6 +246,8 @@ TEST(RelativeCurvature, DirectionsAreConjugateAndThreadIndependent)
     smallestAngle = std::min(smallestAngle, relative.Angles[v]);
   }
   EXPECT_LT(smallestAngle, 80) << "a non-spherical R makes the directions non-orthogonal";
+  EXPECT_GE(smallestAngle, SurveyRelativeSphere(*sphere).MinimumAngleBound - 0.5)
+    << "thesis 2.2.3: no relative directions closer than R's conjugate directions allow";
 }
 
 TEST(RelativeCurvature, InvalidInputStaysInvalidNeverNaN)

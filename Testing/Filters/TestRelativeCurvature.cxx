@@ -79,6 +79,9 @@ TEST(vtkPQRelativeCurvature, ScaledSphereIsRelativelyUmbilicAndOnlyThisFilterUpd
     "ellipsoid 3, 2, 1");
   EXPECT_EQ(fd->GetArray("NumberOfNonConvexNormals")->GetTuple1(0), 0);
   EXPECT_LT(fd->GetArray("SmallestRelativeAngle")->GetTuple1(0), 90);
+  EXPECT_GT(fd->GetArray("MaximumRadiusRatio")->GetTuple1(0), 8.8); // 9 at (0, ±2, 0)
+  EXPECT_GE(fd->GetArray("SmallestRelativeAngle")->GetTuple1(0),
+    fd->GetArray("MinimumAngleBound")->GetTuple1(0) - 0.5);
   EXPECT_EQ(curvatureRuns, 1);
 
   // Changing R updates the relative tensor, not stage 1.
