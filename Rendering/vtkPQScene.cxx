@@ -362,17 +362,20 @@ int vtkPQScene::WritePNG(const char* fileName)
                   << "under xvfb-run -a -s \"-screen 0 1280x1024x24\")");
     return 0;
   }
-  if (!this->Scene->XDisplay && !this->Scene->Connect(display))
+  vtkRenderWindow* window = this->GetRenderWindow();
+  if (!window->GetGenericDisplayId()) // not yet connected (by us, or by a caller's render)
   {
-    vtkErrorMacro(<< fileName << ": cannot render: cannot connect to the X display " << display
-                  << " (run under xvfb-run -a -s \"-screen 0 1280x1024x24\")");
-    return 0;
+    if (!this->Scene->XDisplay && !this->Scene->Connect(display))
+    {
+      vtkErrorMacro(<< fileName << ": cannot render: cannot connect to the X display " << display
+                    << " (run under xvfb-run -a -s \"-screen 0 1280x1024x24\")");
+      return 0;
+    }
+    window->SetDisplayId(this->Scene->XDisplay);
   }
   try
   {
     pqmesh::AtomicFile file(fileName);
-    vtkRenderWindow* window = this->GetRenderWindow();
-    window->SetDisplayId(this->Scene->XDisplay);
     [[maybe_unused]] const pqmesh::IgnoreLeaksInScope
       driverLeaks; // Mesa's, see LeakCheckExemption.h
     window->Render();

@@ -1027,15 +1027,10 @@ CurvatureField EstimateCurvatureByIntegralInvariants(
         }
         if (options.Domain == IntegralInvariantDomain::Patch || !moments.Closed)
         {
-          // The ball domain falls back to the patch at its own radius only.
-          IntegralInvariantOptions patchOptions = options;
-          if (options.Domain == IntegralInvariantDomain::Ball)
-          {
-            patchOptions.Scales = 1;
-          }
+          // (The ball domain has one scale: several are rejected above.)
           bool closed = true;
-          selected[v] = EstimateFromPatches(mesh, faceNormals, v, normal, r, patchOptions,
-            vertexArea, s.Patch, s.Quadrature, field, closed);
+          selected[v] = EstimateFromPatches(mesh, faceNormals, v, normal, r, options, vertexArea,
+            s.Patch, s.Quadrature, field, closed);
           if (selected[v] == 0)
           {
             field.SetInvalid(v, normal);
