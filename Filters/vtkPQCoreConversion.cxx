@@ -1,5 +1,7 @@
 #include "vtkPQCoreConversion.h"
 
+#include <vtkAlgorithm.h>
+
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDoubleArray.h>
@@ -9,6 +11,7 @@
 #include <vtkPolyData.h>
 
 #include <limits>
+#include <thread>
 
 namespace pqmesh
 {
@@ -137,6 +140,32 @@ vtkSmartPointer<vtkDataArray> ToVTKArray(const Eigen::MatrixXd& values, const ch
   // Eigen is column-major: each column is one tuple, contiguous.
   std::copy(values.data(), values.data() + values.size(), array->GetPointer(0));
   return array;
+}
+
+Eigen::MatrixXd ToMatrix(vtkDataArray* array)
+{
+  Eigen::MatrixXd values(array->GetNumberOfComponents(), array->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+    {
+      values(c, i) = array->GetComponent(i, c);
+    }
+  }
+  return values;
+}
+
+ProgressCallback ToProgressCallback(vtkAlgorithm* filter, double offset, double scale)
+{
+  const std::thread::id caller = std::this_thread::get_id();
+  return [filter, caller, offset, scale](double fraction)
+  {
+    if (std::this_thread::get_id() == caller)
+    {
+      filter->UpdateProgress(offset + scale * fraction);
+    }
+    return !filter->GetAbortExecute();
+  };
 }
 
 vtkSmartPointer<vtkDataArray> ToVTKIntArray(

@@ -4,6 +4,7 @@
 #define vtkPQCoreConversion_h
 
 #include "PolygonMesh.h"
+#include "Progress.h"
 #include "TriangleMesh.h"
 
 #include <vtkSmartPointer.h>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkCellArray;
 class vtkDataArray;
 class vtkPoints;
@@ -40,6 +42,9 @@ vtkSmartPointer<vtkCellArray> ToVTKCells(const CompressedRows& polygons);
 /// A named double array with one tuple per column of `values` (any number of rows).
 vtkSmartPointer<vtkDataArray> ToVTKArray(const Eigen::MatrixXd& values, const char* name);
 
+/// The tuples of `array` as the columns of a matrix (the inverse of ToVTKArray).
+Eigen::MatrixXd ToMatrix(vtkDataArray* array);
+
 /// A named int array of `values`.
 vtkSmartPointer<vtkDataArray> ToVTKIntArray(
   const std::vector<std::uint8_t>& values, const char* name);
@@ -47,6 +52,12 @@ vtkSmartPointer<vtkDataArray> ToVTKIntArray(
 /// The TriangleMesh of a polydata whose polygons are all triangles (e.g. vtkPQMeshValidator's
 /// output). Throws MeshDefectError for an invalid mesh.
 TriangleMesh ToTriangleMesh(vtkPolyData* surface, const MeshOptions& options = {});
+
+/// The core's progress callback for `filter`: reports offset + scale × fraction through
+/// UpdateProgress, from the calling thread only (the core calls it from its workers, VTK
+/// observers expect the thread that runs the filter), and stops the core when the filter's
+/// AbortExecute is set.
+ProgressCallback ToProgressCallback(vtkAlgorithm* filter, double offset = 0, double scale = 1);
 
 } // namespace convert
 } // namespace pqmesh

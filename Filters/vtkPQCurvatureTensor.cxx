@@ -19,7 +19,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <thread>
 
 vtkStandardNewMacro(vtkPQCurvatureTensor);
 
@@ -68,16 +67,7 @@ int vtkPQCurvatureTensor::RequestData(
   options.Integral.ScaleRatio = this->ScaleRatio;
   options.Integral.ConfidenceFactor = this->ScaleConfidence;
   options.SmoothingIterations = this->SmoothingIterations;
-  // The core reports from its worker threads; VTK observers expect the calling thread.
-  const std::thread::id caller = std::this_thread::get_id();
-  options.Progress = [this, caller](double fraction)
-  {
-    if (std::this_thread::get_id() == caller)
-    {
-      this->UpdateProgress(0.05 + 0.9 * fraction);
-    }
-    return !this->GetAbortExecute();
-  };
+  options.Progress = pqmesh::convert::ToProgressCallback(this, 0.05, 0.9);
 
   pqmesh::CurvatureField field;
   try

@@ -18,7 +18,6 @@
 #include <vtkStringArray.h>
 
 #include <algorithm>
-#include <thread>
 
 vtkStandardNewMacro(vtkPQRelativeCurvature);
 vtkCxxSetObjectMacro(vtkPQRelativeCurvature, RelativeSphere, vtkPQRelativeSphere);
@@ -48,19 +47,6 @@ vtkDataArray* FindArray(vtkPointData* pd, const char* name, int components)
   return array && array->GetNumberOfComponents() == components ? array : nullptr;
 }
 
-Eigen::MatrixXd ToMatrix(vtkDataArray* array)
-{
-  Eigen::MatrixXd values(array->GetNumberOfComponents(), array->GetNumberOfTuples());
-  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
-  {
-    for (int c = 0; c < array->GetNumberOfComponents(); ++c)
-    {
-      values(c, i) = array->GetComponent(i, c);
-    }
-  }
-  return values;
-}
-
 } // namespace
 
 int vtkPQRelativeCurvature::RequestData(
@@ -84,10 +70,10 @@ int vtkPQRelativeCurvature::RequestData(
   }
   const pqmesh::Index n = static_cast<pqmesh::Index>(input->GetNumberOfPoints());
   pqmesh::CurvatureField field(n);
-  field.Normals = ToMatrix(normals);
-  field.Curvatures = ToMatrix(curvatures);
-  field.Directions1 = ToMatrix(directions1);
-  field.Directions2 = ToMatrix(directions2);
+  field.Normals = pqmesh::convert::ToMatrix(normals);
+  field.Curvatures = pqmesh::convert::ToMatrix(curvatures);
+  field.Directions1 = pqmesh::convert::ToMatrix(directions1);
+  field.Directions2 = pqmesh::convert::ToMatrix(directions2);
   vtkDataArray* valid = FindArray(pd, "CurvatureValid", 1);
   for (pqmesh::Index v = 0; v < n; ++v)
   {
@@ -111,16 +97,8 @@ int vtkPQRelativeCurvature::RequestData(
     description = sphere->Describe();
     const std::unique_ptr<pqmesh::RelativeSphere> core = sphere->Build();
     survey = pqmesh::SurveyRelativeSphere(*core, 5000);
-    const std::thread::id caller = std::this_thread::get_id();
-    relative = pqmesh::ComputeRelativeCurvature(field, *core,
-      [this, caller](double fraction)
-      {
-        if (std::this_thread::get_id() == caller)
-        {
-          this->UpdateProgress(fraction);
-        }
-        return !this->GetAbortExecute();
-      });
+    relative =
+      pqmesh::ComputeRelativeCurvature(field, *core, pqmesh::convert::ToProgressCallback(this));
   }
   catch (const pqmesh::CancelledError&)
   {
