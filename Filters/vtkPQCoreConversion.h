@@ -3,6 +3,9 @@
 #ifndef vtkPQCoreConversion_h
 #define vtkPQCoreConversion_h
 
+#include "vtkPQErrorCode.h"
+
+#include "Error.h"
 #include "PolygonMesh.h"
 #include "Progress.h"
 #include "TriangleMesh.h"
@@ -58,6 +61,29 @@ TriangleMesh ToTriangleMesh(vtkPolyData* surface, const MeshOptions& options = {
 /// observers expect the thread that runs the filter), and stops the core when the filter's
 /// AbortExecute is set.
 ProgressCallback ToProgressCallback(vtkAlgorithm* filter, double offset = 0, double scale = 1);
+
+/// Runs a stage's core computation `work` and maps the core's typed errors to the filter's
+/// error code: 0 when it succeeds, vtkPQErrorCode::CancelledError when the progress callback
+/// stopped it, vtkPQErrorCode::BadInputError with `message` set for an InputError. Other
+/// exceptions propagate.
+template<class Work>
+unsigned long RunCore(Work&& work, std::string& message)
+{
+  try
+  {
+    work();
+    return 0;
+  }
+  catch (const CancelledError&)
+  {
+    return vtkPQErrorCode::CancelledError;
+  }
+  catch (const InputError& error)
+  {
+    message = error.what();
+    return vtkPQErrorCode::BadInputError;
+  }
+}
 
 } // namespace convert
 } // namespace pqmesh

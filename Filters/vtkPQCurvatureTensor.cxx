@@ -70,20 +70,20 @@ int vtkPQCurvatureTensor::RequestData(
   options.Progress = pqmesh::convert::ToProgressCallback(this, 0.05, 0.9);
 
   pqmesh::CurvatureField field;
-  try
+  std::string message;
+  if (const unsigned long code = pqmesh::convert::RunCore(
+        [&]
+        {
+          const pqmesh::TriangleMesh mesh = pqmesh::convert::ToTriangleMesh(surface);
+          field = pqmesh::EstimateCurvature(mesh, options);
+        },
+        message))
   {
-    const pqmesh::TriangleMesh mesh = pqmesh::convert::ToTriangleMesh(surface);
-    field = pqmesh::EstimateCurvature(mesh, options);
-  }
-  catch (const pqmesh::CancelledError&)
-  {
-    this->SetErrorCode(vtkPQErrorCode::CancelledError);
-    return 0;
-  }
-  catch (const pqmesh::InputError& error)
-  {
-    vtkErrorMacro(<< error.what());
-    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    if (!message.empty())
+    {
+      vtkErrorMacro(<< message);
+    }
+    this->SetErrorCode(code);
     return 0;
   }
 

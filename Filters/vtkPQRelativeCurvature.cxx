@@ -90,25 +90,25 @@ int vtkPQRelativeCurvature::RequestData(
   pqmesh::RelativeCurvatureField relative;
   pqmesh::RelativeSphereSurvey survey;
   std::string description = "sphere 1";
-  try
+  std::string message;
+  if (const unsigned long code = pqmesh::convert::RunCore(
+        [&]
+        {
+          auto unit = vtkSmartPointer<vtkPQRelativeSphere>::New();
+          vtkPQRelativeSphere* sphere = this->RelativeSphere ? this->RelativeSphere : unit.Get();
+          description = sphere->Describe();
+          const std::unique_ptr<pqmesh::RelativeSphere> core = sphere->Build();
+          survey = pqmesh::SurveyRelativeSphere(*core, 5000);
+          relative = pqmesh::ComputeRelativeCurvature(
+            field, *core, pqmesh::convert::ToProgressCallback(this));
+        },
+        message))
   {
-    auto unit = vtkSmartPointer<vtkPQRelativeSphere>::New();
-    vtkPQRelativeSphere* sphere = this->RelativeSphere ? this->RelativeSphere : unit.Get();
-    description = sphere->Describe();
-    const std::unique_ptr<pqmesh::RelativeSphere> core = sphere->Build();
-    survey = pqmesh::SurveyRelativeSphere(*core, 5000);
-    relative =
-      pqmesh::ComputeRelativeCurvature(field, *core, pqmesh::convert::ToProgressCallback(this));
-  }
-  catch (const pqmesh::CancelledError&)
-  {
-    this->SetErrorCode(vtkPQErrorCode::CancelledError);
-    return 0;
-  }
-  catch (const pqmesh::InputError& error)
-  {
-    vtkErrorMacro(<< error.what());
-    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    if (!message.empty())
+    {
+      vtkErrorMacro(<< message);
+    }
+    this->SetErrorCode(code);
     return 0;
   }
 

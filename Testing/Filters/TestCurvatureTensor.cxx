@@ -236,6 +236,20 @@ TEST(vtkPQCurvatureTensor, ProgressRunsFromZeroToOne)
   EXPECT_EQ(seen.back(), 1.0);
 }
 
+TEST(vtkPQCurvatureTensor, AbortIsACancelledErrorWithoutOutput)
+{
+  vtkNew<vtkPQCurvatureTensor> filter;
+  filter->SetInputData(testing::ToPolyData(testing::MakeTorus(2, 0.75)->Mesh(20000, 2)));
+  filter->SetMethodToIntegralInvariants();
+  vtkNew<vtkCallbackCommand> abort;
+  abort->SetCallback([](vtkObject* caller, unsigned long, void*, void*)
+    { static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1); });
+  filter->AddObserver(vtkCommand::ProgressEvent, abort);
+  filter->Update();
+  EXPECT_EQ(filter->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::CancelledError));
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+}
+
 TEST(vtkPQCurvatureTensor, PrintSelfListsTheOptions)
 {
   vtkNew<vtkPQCurvatureTensor> filter;
