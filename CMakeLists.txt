@@ -40,6 +40,7 @@ endif ()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(TBB REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 
 set(PQMESH_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/pqmesh")
 
@@ -106,7 +107,6 @@ if (PQMESH_USE_VTK)
   endif ()
 
   find_package(CLI11 REQUIRED)
-  find_package(nlohmann_json 3.10 REQUIRED)
   add_subdirectory(Apps)
 endif ()
 

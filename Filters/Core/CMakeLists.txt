@@ -20,6 +20,9 @@ set(headers
   Progress.h
   RelativeCurvature.h
   RelativeSphere.h
+  SphericalHarmonicRotation.h
+  SphericalHarmonics.h
+  SphericalHarmonicsFile.h
   TokenStream.h
   TriangleMesh.h
   Types.h
@@ -42,6 +45,9 @@ set(sources
   PolygonMesh.cxx
   RelativeCurvature.cxx
   RelativeSphere.cxx
+  SphericalHarmonicRotation.cxx
+  SphericalHarmonics.cxx
+  SphericalHarmonicsFile.cxx
   TriangleMesh.cxx
   VertexNormals.cxx)
 
@@ -54,7 +60,7 @@ target_include_directories(PQMeshCore PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pqmesh/Core>")
 target_link_libraries(PQMeshCore
   PUBLIC Eigen3::Eigen
-  PRIVATE nanoflann::nanoflann TBB::tbb)
+  PRIVATE nanoflann::nanoflann TBB::tbb nlohmann_json::nlohmann_json)
 target_compile_options(PQMeshCore PRIVATE ${PQMESH_WARNINGS})
 
 install(TARGETS PQMeshCore EXPORT PQMesh

@@ -1,6 +1,8 @@
 #include "RelativeSphere.h"
 
 #include "Error.h"
+#include "Parallel.h"
+#include "SphericalHarmonics.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -9,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 namespace pqmesh
 {
@@ -129,6 +132,28 @@ private:
   double L, Q;
 };
 
+class SphericalHarmonicR : public RelativeSphere
+{
+public:
+  explicit SphericalHarmonicR(const SphericalHarmonicCoefficients& coefficients)
+    : Support(coefficients)
+  {
+  }
+  std::string Describe() const override
+  {
+    return "spherical harmonics of degree " + std::to_string(Support.Coefficients().Degree());
+  }
+
+protected:
+  SupportSample EvaluateLocal(const Eigen::Vector3d& m) const override
+  {
+    return Support.Evaluate(m);
+  }
+
+private:
+  SphericalHarmonicSupport Support;
+};
+
 } // namespace
 
 std::unique_ptr<RelativeSphere> RelativeSphere::Sphere(double radius)
@@ -163,6 +188,21 @@ std::unique_ptr<RelativeSphere> RelativeSphere::Superellipsoid(
   return std::make_unique<SuperellipsoidR>(Eigen::Vector3d(a, b, c), l);
 }
 
+std::unique_ptr<RelativeSphere> RelativeSphere::SphericalHarmonics(
+  const SphericalHarmonicCoefficients& coefficients)
+{
+  if (!coefficients.Values.allFinite())
+  {
+    throw InputError("a spherical-harmonic coefficient of the relative sphere is not finite");
+  }
+  if (!(coefficients(0, 0) > 0))
+  {
+    throw InputError("the relative sphere's coefficient h_0^0 must be positive (it is " +
+                     std::to_string(coefficients(0, 0)) + ")");
+  }
+  return std::make_unique<SphericalHarmonicR>(coefficients);
+}
+
 SupportSample RelativeSphere::Evaluate(const Eigen::Vector3d& n) const
 {
   SupportSample sample = this->EvaluateLocal(Rotation.transpose() * n);
@@ -182,35 +222,93 @@ void RelativeSphere::SetRotation(const Eigen::Matrix3d& rotation)
   Rotation = rotation;
 }
 
+Eigen::Vector3d FibonacciSphereNormal(std::size_t i, std::size_t count)
+{
+  const double golden = std::acos(-1.0) * (3 - std::sqrt(5.0));
+  const double z = 1 - (2 * static_cast<double>(i) + 1) / static_cast<double>(count);
+  const double rho = std::sqrt(std::max(0.0, 1 - z * z));
+  const double phi = golden * static_cast<double>(i);
+  return Eigen::Vector3d(rho * std::cos(phi), rho * std::sin(phi), z);
+}
+
+namespace
+{
+
+/// R's principal radii at n, ascending: the tangential eigenvalues of dν⁻¹ (the third
+/// eigenvector is n, eigenvalue 0).
+Eigen::Vector2d PrincipalRadii(const RelativeSphere& sphere, const Eigen::Vector3d& n)
+{
+  const Eigen::Matrix3d map = sphere.Evaluate(n).InverseWeingarten;
+  const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+  Eigen::Matrix<double, 3, 2> frame;
+  frame << t1, t2;
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(frame.transpose() * map * frame)
+    .eigenvalues();
+}
+
+/// A local minimum of the smallest principal radius near `start`, by a compass search on the
+/// sphere from an initial step of about the sample spacing down to 1e-10 rad.
+void RefineMinimumRadius(const RelativeSphere& sphere, double step, Eigen::Vector3d& normal,
+  double& radius)
+{
+  while (step > 1e-10)
+  {
+    const Eigen::Vector3d t1 = normal.unitOrthogonal(), t2 = normal.cross(t1);
+    bool improved = false;
+    for (const Eigen::Vector3d& direction : { t1, Eigen::Vector3d(-t1), t2, Eigen::Vector3d(-t2) })
+    {
+      const Eigen::Vector3d candidate = (normal + step * direction).normalized();
+      const double value = PrincipalRadii(sphere, candidate)(0);
+      if (value < radius)
+      {
+        radius = value;
+        normal = candidate;
+        improved = true;
+        break;
+      }
+    }
+    if (!improved)
+    {
+      step *= 0.5;
+    }
+  }
+}
+
+} // namespace
+
 RelativeSphereSurvey SurveyRelativeSphere(const RelativeSphere& sphere, int samples)
 {
   RelativeSphereSurvey survey;
   survey.Samples = static_cast<std::size_t>(std::max(samples, 1));
+  std::vector<Eigen::Vector2d> radii(survey.Samples);
+  ParallelFor(static_cast<Index>(survey.Samples),
+    [&](Index begin, Index end)
+    {
+      for (Index i = begin; i < end; ++i)
+      {
+        radii[static_cast<std::size_t>(i)] = PrincipalRadii(
+          sphere, FibonacciSphereNormal(static_cast<std::size_t>(i), survey.Samples));
+      }
+    });
   survey.MinimumRadius = std::numeric_limits<double>::infinity();
-  const double golden = std::acos(-1.0) * (3 - std::sqrt(5.0));
   for (std::size_t i = 0; i < survey.Samples; ++i)
   {
-    const double z = 1 - (2 * static_cast<double>(i) + 1) / static_cast<double>(survey.Samples);
-    const double rho = std::sqrt(std::max(0.0, 1 - z * z));
-    const double phi = golden * static_cast<double>(i);
-    const Eigen::Vector3d n(rho * std::cos(phi), rho * std::sin(phi), z);
-    const Eigen::Matrix3d map = sphere.Evaluate(n).InverseWeingarten;
-    // The radii: the tangential eigenvalues (the third eigenvector is n, eigenvalue 0).
-    const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
-    Eigen::Matrix<double, 3, 2> frame;
-    frame << t1, t2;
-    const Eigen::Vector2d radii =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(frame.transpose() * map * frame).eigenvalues();
-    if (!(radii(0) >= survey.MinimumRadius))
+    const Eigen::Vector2d& r = radii[i];
+    if (!(r(0) >= survey.MinimumRadius))
     {
-      survey.MinimumRadius = radii(0);
-      survey.MinimumRadiusNormal = n;
+      survey.MinimumRadius = r(0);
+      survey.MinimumRadiusNormal = FibonacciSphereNormal(i, survey.Samples);
     }
-    if (radii(0) > 0 && radii(1) / radii(0) > survey.MaximumRatio)
+    if (r(0) > 0 && r(1) / r(0) > survey.MaximumRatio)
     {
-      survey.MaximumRatio = radii(1) / radii(0);
-      survey.MaximumRatioNormal = n;
+      survey.MaximumRatio = r(1) / r(0);
+      survey.MaximumRatioNormal = FibonacciSphereNormal(i, survey.Samples);
     }
+  }
+  if (std::isfinite(survey.MinimumRadius))
+  {
+    RefineMinimumRadius(sphere, 2 / std::sqrt(static_cast<double>(survey.Samples)),
+      survey.MinimumRadiusNormal, survey.MinimumRadius);
   }
   const double toDegrees = 180 / std::acos(-1.0);
   survey.MinimumAngleBound =

@@ -25,6 +25,8 @@
 namespace pqmesh
 {
 
+class SphericalHarmonicCoefficients;
+
 /// The extended support function h̃ at a unit normal, with its gradient y(n) and Hessian dν⁻¹.
 struct SupportSample
 {
@@ -50,6 +52,12 @@ public:
   /// |n_i|^(q − 2)); it stays finite (components are taken as at least 1e-150 in size).
   /// Throws InputError unless a, b, c are positive and finite and l > 1 is finite.
   static std::unique_ptr<RelativeSphere> Superellipsoid(double a, double b, double c, double l);
+
+  /// The support function Σ h_l^m Y_l^m (SphericalHarmonics.h), evaluated by
+  /// SphericalHarmonicSupport. Whether it is convex is for SurveyRelativeSphere to tell.
+  /// Throws InputError if a coefficient is not finite or h_0^0 is not positive.
+  static std::unique_ptr<RelativeSphere> SphericalHarmonics(
+    const SphericalHarmonicCoefficients& coefficients);
 
   /// h̃, y and dν⁻¹ at the unit normal n (world frame).
   SupportSample Evaluate(const Eigen::Vector3d& n) const;
@@ -86,6 +94,9 @@ struct RelativeSphereSurvey
 };
 
 RelativeSphereSurvey SurveyRelativeSphere(const RelativeSphere& sphere, int samples = 20000);
+
+/// Sample i of `count` nearly uniform, deterministic unit vectors (a Fibonacci sphere).
+Eigen::Vector3d FibonacciSphereNormal(std::size_t i, std::size_t count);
 
 /// The rotation by rx, then ry, then rz degrees about the world's x, y and z axes
 /// (`--sphere-rotate RX,RY,RZ`).

@@ -5,6 +5,7 @@
 #include "CurvatureEstimation.h"
 #include "Parallel.h"
 #include "RelativeCurvature.h"
+#include "SphericalHarmonics.h"
 #include "TriangleMesh.h"
 
 #include <benchmark/benchmark.h>
@@ -134,6 +135,33 @@ BENCHMARK(BM_RelativeCurvatureSuperellipsoid)
   ->Args({ 4845, 1 })
   ->Args({ 1000000, 0 })
   ->ArgNames({ "vertices", "threads" })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+// Thesis table 6.1: the update of the relative tensor when R, a spherical-harmonic support
+// function of the given degree, changes (its construction, the rotation of its coefficients
+// into the pole frame, included).
+void BM_RelativeCurvatureSphericalHarmonics(benchmark::State& state)
+{
+  const TriangleMesh& mesh = Torus(static_cast<int>(state.range(0)));
+  const CurvatureField field = EstimateCurvature(mesh, Method(CurvatureMethod::FaceTensors));
+  const int degree = static_cast<int>(state.range(1));
+  const SphericalHarmonicCoefficients coefficients =
+    FitSphericalHarmonics(*RelativeSphere::Superellipsoid(2, 0.7, 1.4, 2.5), degree);
+  for (auto _ : state)
+  {
+    const auto sphere = RelativeSphere::SphericalHarmonics(coefficients);
+    const RelativeCurvatureField relative = ComputeRelativeCurvature(field, *sphere);
+    benchmark::DoNotOptimize(relative.Curvatures.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * mesh.NumVertices());
+  state.counters["vertices"] = mesh.NumVertices();
+}
+
+BENCHMARK(BM_RelativeCurvatureSphericalHarmonics)
+  ->ArgsProduct({ { 4845 }, { 5, 10, 20, 30, 40, 50, 60 } })
+  ->Args({ 1000000, 20 })
+  ->ArgNames({ "vertices", "degree" })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 

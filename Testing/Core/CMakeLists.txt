@@ -10,6 +10,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestPlyReader.cxx
     TestPointIndex.cxx
     TestRelativeSphere.cxx
+    TestSphericalHarmonics.cxx
     TestTriangleMesh.cxx
     TestVertexNormals.cxx
   LIBRARIES PQMeshTestSupport

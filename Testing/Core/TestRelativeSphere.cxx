@@ -7,9 +7,12 @@
 #include "Parallel.h"
 #include "RelativeCurvature.h"
 #include "RelativeSphere.h"
+#include "SphericalHarmonicRotation.h"
+#include "SphericalHarmonics.h"
 
 #include <gtest/gtest.h>
 
+#include <tuple>
 #include <random>
 
 namespace pqmesh
@@ -265,6 +268,82 @@ TEST(RelativeCurvature, InvalidInputStaysInvalidNeverNaN)
   EXPECT_TRUE(relative.Valid[1]);
   EXPECT_TRUE(relative.Curvatures.allFinite() && relative.Directions1.allFinite() &&
               relative.GaussImage.allFinite());
+}
+
+} // namespace
+} // namespace pqmesh
+
+namespace pqmesh
+{
+namespace
+{
+
+TEST(RelativeSphere, SphericalHarmonicsAreConsistentAndRotate)
+{
+  auto sphere =
+    RelativeSphere::SphericalHarmonics(FitSphericalHarmonics(*RelativeSphere::Ellipsoid(2, 1.5, 1), 12));
+  EXPECT_EQ(sphere->Describe(), "spherical harmonics of degree 12");
+  for (const Eigen::Vector3d& n : RandomNormals(30, 11))
+  {
+    ExpectConsistent(*sphere, n, 1e-6);
+  }
+  // A rotation of R is the rotation of its coefficients.
+  const Eigen::Matrix3d q = RotationFromDegrees(10, 20, 30);
+  const SphericalHarmonicCoefficients fitted = FitSphericalHarmonics(*sphere, 12);
+  auto rotated = RelativeSphere::SphericalHarmonics(RotateSphericalHarmonics(fitted, q));
+  sphere->SetRotation(q);
+  for (const Eigen::Vector3d& n : RandomNormals(30, 12))
+  {
+    const SupportSample a = sphere->Evaluate(n), b = rotated->Evaluate(n);
+    EXPECT_NEAR(a.Value, b.Value, 1e-12);
+    EXPECT_LT((a.Point - b.Point).norm(), 1e-11);
+    EXPECT_LT((a.InverseWeingarten - b.InverseWeingarten).norm(), 1e-10);
+  }
+}
+
+TEST(RelativeSphere, SuperellipsoidFittedAtDegree35IsConvex)
+{
+  // The thesis' architectural example 1: a1 = 2, a2 = 0.7, a3 = 1.4, l = 2.5. Its support
+  // function is not smooth where a normal lies in a coordinate plane (R is flat there), so the
+  // expansion converges slowly, yet at degree 35 it is strictly convex.
+  const auto analytic = RelativeSphere::Superellipsoid(2, 0.7, 1.4, 2.5);
+  const SphericalHarmonicCoefficients fitted = FitSphericalHarmonics(*analytic, 35);
+  const auto sphere = RelativeSphere::SphericalHarmonics(fitted);
+  const RelativeSphereSurvey survey = SurveyRelativeSphere(*sphere, 100000);
+  EXPECT_GT(survey.MinimumRadius, 0) << "at " << survey.MinimumRadiusNormal.transpose();
+  // (The analytic R's smallest radius is 0.37; the fit's, 0.20, is where it rings most.)
+  EXPECT_GT(survey.MinimumRadius, 0.1);
+  double worst = 0;
+  for (const Eigen::Vector3d& n : RandomNormals(2000, 13))
+  {
+    worst = std::max(worst, (sphere->Evaluate(n).Point - analytic->Evaluate(n).Point).norm());
+  }
+  EXPECT_LT(worst, 0.1) << "the envelope is close to the superellipsoid (largest axis 2)";
+}
+
+TEST(RelativeCurvature, SurfaceSimilarToASphericalHarmonicFitIsRelativelyUmbilic)
+{
+  // S = s·E with the exact field of S, R the spherical-harmonic fit of E: k1R = k2R = 1/s up to
+  // the fit's truncation error, which falls geometrically with the degree (relative.md's
+  // table): E (2, 1.5, 1) at degree 20 and the more eccentric (3, 2, 1) at degree 30.
+  const double s = 2.5;
+  for (const auto& [a, b, c, degree] : { std::tuple{ 2.0, 1.5, 1.0, 20 }, { 3.0, 2.0, 1.0, 30 } })
+  {
+    const auto sphere = RelativeSphere::SphericalHarmonics(
+      FitSphericalHarmonics(*RelativeSphere::Ellipsoid(a, b, c), degree));
+    const auto surface = testing::MakeEllipsoid(a * s, b * s, c * s);
+    const GeneratedMesh generated = surface->Mesh(6000, 5);
+    const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+    const RelativeCurvatureField field =
+      ComputeRelativeCurvature(TruthField(*surface, mesh), *sphere);
+    EXPECT_EQ(field.NumNonConvex, 0u);
+    for (Index v = 0; v < mesh.NumVertices(); ++v)
+    {
+      ASSERT_TRUE(field.Valid[v]);
+      EXPECT_NEAR(field.Curvatures(0, v) * s, 1, 1e-3) << a << ", " << b << ", " << c;
+      EXPECT_NEAR(field.Curvatures(1, v) * s, 1, 1e-3) << a << ", " << b << ", " << c;
+    }
+  }
 }
 
 } // namespace
