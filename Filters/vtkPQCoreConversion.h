@@ -64,8 +64,9 @@ ProgressCallback ToProgressCallback(vtkAlgorithm* filter, double offset = 0, dou
 
 /// Runs a stage's core computation `work` and maps the core's typed errors to the filter's
 /// error code: 0 when it succeeds, vtkPQErrorCode::CancelledError when the progress callback
-/// stopped it, vtkPQErrorCode::BadInputError with `message` set for an InputError. Other
-/// exceptions propagate.
+/// stopped it, vtkPQErrorCode::BadInputError with `message` set for an InputError,
+/// vtkPQErrorCode::NumericalError with `message` set for a NumericalError. Other exceptions
+/// propagate.
 template<class Work>
 unsigned long RunCore(Work&& work, std::string& message)
 {
@@ -82,6 +83,11 @@ unsigned long RunCore(Work&& work, std::string& message)
   {
     message = error.what();
     return vtkPQErrorCode::BadInputError;
+  }
+  catch (const NumericalError& error)
+  {
+    message = error.what();
+    return vtkPQErrorCode::NumericalError;
   }
 }
 

@@ -147,6 +147,10 @@ int vtkPQRelativeCurvature::RequestData(
   bound->SetName("MinimumAngleBound");
   bound->InsertNextValue(survey.MinimumAngleBound);
   fd->AddArray(bound);
+  auto radius = vtkSmartPointer<vtkDoubleArray>::New();
+  radius->SetName("MinimumPrincipalRadius");
+  radius->InsertNextValue(survey.MinimumRadius);
+  fd->AddArray(radius);
   auto ratio = vtkSmartPointer<vtkDoubleArray>::New();
   ratio->SetName("MaximumRadiusRatio");
   ratio->InsertNextValue(survey.MaximumRatio);
@@ -155,7 +159,16 @@ int vtkPQRelativeCurvature::RequestData(
   {
     vtkWarningMacro(<< "the relative sphere (" << description << ") is not strictly convex at "
                     << relative.NumNonConvex << " of the surface's " << n
-                    << " normals: those vertices have no relative curvature (RelativeValid 0)");
+                    << " normals: those vertices have no relative curvature (RelativeValid 0)"
+                    << " (a spherical-harmonic R: raise its degree, thesis 6.2)");
+  }
+  else if (!(survey.MinimumRadius > 0))
+  {
+    const Eigen::Vector3d& where = survey.MinimumRadiusNormal;
+    vtkWarningMacro(<< "the relative sphere (" << description
+                    << ") is not strictly convex: principal radius " << survey.MinimumRadius
+                    << " at the normal (" << where.x() << ", " << where.y() << ", " << where.z()
+                    << "), where the surface has no normal");
   }
   this->UpdateProgress(1.0);
   return 1;

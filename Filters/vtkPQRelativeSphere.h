@@ -9,7 +9,14 @@
  * - SPHERE of radius Radius (default 1: the classical curvature lines);
  * - ELLIPSOID with semi-axes Axes (a, b, c);
  * - SUPERELLIPSOID |x/a|^l + |y/b|^l + |z/c|^l = 1 with Axes and Exponent l (> 1; for l > 2 a
- *   rounded box, flat where its normal lies in a coordinate plane).
+ *   rounded box, flat where its normal lies in a coordinate plane);
+ * - SPHERICAL_HARMONICS: the support function Σ h_l^m Y_l^m with Coefficients ((L + 1)²
+ *   values, index l(l + 1) + m, Documentation/relative.md), evaluated by stable recurrences;
+ * - MESH: a closed, strictly convex triangle Mesh; its curvature is estimated once (stage 1,
+ *   default options) and kept until the mesh changes, so rotating it is cheap.
+ *
+ * FitDegree L > 0 replaces any of them by its spherical-harmonic fit of degree L (thesis 6.2;
+ * `--sphere-lmax`); 0 (default) uses R as given.
  *
  * RotationAngles (degrees) rotate R about the world's x, then y, then z axis. Any change
  * modifies the object, so a vtkPQRelativeCurvature using it updates (and only it: the surface's
@@ -24,6 +31,8 @@
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
 
+class vtkDoubleArray;
+class vtkPolyData;
 namespace pqmesh
 {
 class RelativeSphere;
@@ -41,15 +50,19 @@ public:
     SPHERE = 0,
     ELLIPSOID = 1,
     SUPERELLIPSOID = 2,
+    SPHERICAL_HARMONICS = 3,
+    MESH = 4,
   };
 
   ///@{
   /// The representation. Default: SPHERE.
-  vtkSetClampMacro(Representation, int, SPHERE, SUPERELLIPSOID);
+  vtkSetClampMacro(Representation, int, SPHERE, MESH);
   vtkGetMacro(Representation, int);
   void SetRepresentationToSphere() { this->SetRepresentation(SPHERE); }
   void SetRepresentationToEllipsoid() { this->SetRepresentation(ELLIPSOID); }
   void SetRepresentationToSuperellipsoid() { this->SetRepresentation(SUPERELLIPSOID); }
+  void SetRepresentationToSphericalHarmonics() { this->SetRepresentation(SPHERICAL_HARMONICS); }
+  void SetRepresentationToMesh() { this->SetRepresentation(MESH); }
   ///@}
 
   ///@{
@@ -71,6 +84,25 @@ public:
   ///@}
 
   ///@{
+  /// SPHERICAL_HARMONICS: the coefficients h_l^m at index l(l + 1) + m, one component,
+  /// (L + 1)² values. Default: none.
+  virtual void SetCoefficients(vtkDoubleArray* coefficients);
+  vtkGetObjectMacro(Coefficients, vtkDoubleArray);
+  ///@}
+
+  ///@{
+  /// MESH: a closed, strictly convex triangle mesh. Default: none.
+  virtual void SetMesh(vtkPolyData* mesh);
+  vtkGetObjectMacro(Mesh, vtkPolyData);
+  ///@}
+
+  ///@{
+  /// The degree of the spherical-harmonic fit that replaces R, 0 … 200. Default: 0 (none).
+  vtkSetClampMacro(FitDegree, int, 0, 200);
+  vtkGetMacro(FitDegree, int);
+  ///@}
+
+  ///@{
   /// Rotation about x, then y, then z, in degrees. Default: 0, 0, 0.
   vtkSetVector3Macro(RotationAngles, double);
   vtkGetVector3Macro(RotationAngles, double);
@@ -79,23 +111,33 @@ public:
   /// "ellipsoid 2, 1, 1 rotated 0, 0, 30", for messages and field data.
   std::string Describe() const;
 
+  /// Modified, or the mesh's or the coefficients' MTime for those representations.
+  vtkMTimeType GetMTime() override;
+
 #ifndef __VTK_WRAP__
   /// The core object for the current parameters. Throws pqmesh::InputError for impossible
-  /// parameters (a non-positive axis, an exponent not above 1).
-  std::unique_ptr<pqmesh::RelativeSphere> Build() const;
+  /// parameters (a non-positive axis, an exponent not above 1, no mesh or coefficients, a
+  /// coefficient count that is not a square), pqmesh::NumericalError for a mesh that is not
+  /// strictly convex. The mesh R's curvature is cached while the mesh is unchanged.
+  std::unique_ptr<pqmesh::RelativeSphere> Build();
 #endif
 
 protected:
-  vtkPQRelativeSphere() = default;
-  ~vtkPQRelativeSphere() override = default;
+  vtkPQRelativeSphere();
+  ~vtkPQRelativeSphere() override;
 
   int Representation = SPHERE;
   double Radius = 1.0;
   double Axes[3] = { 1.0, 1.0, 1.0 };
   double Exponent = 2.5;
   double RotationAngles[3] = { 0.0, 0.0, 0.0 };
+  vtkDoubleArray* Coefficients = nullptr;
+  vtkPolyData* Mesh = nullptr;
+  int FitDegree = 0;
 
 private:
+  struct MeshCache;
+  std::unique_ptr<MeshCache> Cache;
   vtkPQRelativeSphere(const vtkPQRelativeSphere&) = delete;
   void operator=(const vtkPQRelativeSphere&) = delete;
 };

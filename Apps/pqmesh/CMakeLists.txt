@@ -6,6 +6,7 @@ add_executable(pqmesh
   CommandSupport.h
   CurvatureCommand.cxx
   InfoCommand.cxx
+  RelativeCommand.cxx
   RunCommand.cxx)
 target_link_libraries(pqmesh PRIVATE
   PQMesh::Filters

@@ -7,13 +7,17 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <memory>
 #include <string>
 
 class vtkPQCurvatureTensor;
+class vtkPQRelativeSphere;
 class vtkPolyData;
 
 namespace pqmesh
 {
+class RelativeSphere;
+
 namespace cli
 {
 
@@ -39,6 +43,28 @@ struct CurvatureOptionsForCli
 /// "k1 in [.., ..], k2 in [.., ..], N of M vertices invalid" from vtkPQCurvatureTensor's output.
 std::string CurvatureSummary(vtkPolyData* surface);
 
+/// The relative sphere's options (`--sphere SPEC --sphere-lmax L --sphere-rotate RX,RY,RZ`),
+/// shared by `pqmesh relative`, `pqmesh sphere` and `pqmesh run`.
+struct RelativeSphereOptionsForCli
+{
+  std::string Spec = "sphere";
+  int FitDegree = 0;
+  std::string Rotation;
+  /// `positional`: SPEC is the command's first argument (`pqmesh sphere SPEC`).
+  void Register(CLI::App* sub, bool positional);
+  /// The sphere the options describe; a malformed SPEC is a CommandError(kUsage), a file that
+  /// cannot be read one with kBadInput.
+  vtkSmartPointer<vtkPQRelativeSphere> Build(const GlobalOptions& global) const;
+  /// sphere->Build(), its errors as CommandErrors (bad parameters 3, a non-convex mesh 4).
+  std::unique_ptr<RelativeSphere> BuildCore(vtkPQRelativeSphere* sphere) const;
+};
+
+/// Throws CommandError(kNumerical) naming where R is not strictly convex.
+void RequireConvex(const RelativeSphere& sphere, const std::string& spec);
+
+/// "k1R in [.., ..], k2R in [.., ..], smallest angle ..." from vtkPQRelativeCurvature's output.
+std::string RelativeSummary(vtkPolyData* surface);
+
 struct Command
 {
   CLI::App* Parser = nullptr;
@@ -51,6 +77,10 @@ Command AddInfoCommand(CLI::App& app, const GlobalOptions& global);
 /// pqmesh curvature INPUT -o OUT [--method jet|face|ii] ...
 Command AddCurvatureCommand(CLI::App& app, const GlobalOptions& global);
 
+/// pqmesh relative INPUT -o OUT --sphere SPEC ...
+Command AddRelativeCommand(CLI::App& app, const GlobalOptions& global);
+/// pqmesh sphere SPEC -o R.vtp|R.json
+Command AddSphereCommand(CLI::App& app, const GlobalOptions& global);
 /// pqmesh run [INPUT] [-o DIR]
 Command AddRunCommand(CLI::App& app, const GlobalOptions& global);
 

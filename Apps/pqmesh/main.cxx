@@ -25,6 +25,8 @@ int main(int argc, char** argv)
   const std::vector<Command> commands = {
     AddInfoCommand(app, global),
     AddCurvatureCommand(app, global),
+    AddRelativeCommand(app, global),
+    AddSphereCommand(app, global),
     AddRunCommand(app, global),
   };
 

@@ -10,6 +10,7 @@ set(headers
   IntegralInvariantCurvature.h
   JetFitCurvature.h
   LeakCheckExemption.h
+  MeshRelativeSphere.h
   MeshValidation.h
   ObjReader.h
   OffReader.h
@@ -36,6 +37,7 @@ set(sources
   InputFile.cxx
   IntegralInvariantCurvature.cxx
   JetFitCurvature.cxx
+  MeshRelativeSphere.cxx
   MeshValidation.cxx
   ObjReader.cxx
   OffReader.cxx

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -154,7 +155,32 @@ private:
   SphericalHarmonicSupport Support;
 };
 
+class SharingR : public RelativeSphere
+{
+public:
+  explicit SharingR(std::shared_ptr<const RelativeSphere> base)
+    : Base(std::move(base))
+  {
+  }
+  std::string Describe() const override { return Base->Describe(); }
+
+protected:
+  SupportSample EvaluateLocal(const Eigen::Vector3d& m) const override { return Base->Evaluate(m); }
+
+private:
+  std::shared_ptr<const RelativeSphere> Base;
+};
+
 } // namespace
+
+std::unique_ptr<RelativeSphere> RelativeSphere::Sharing(std::shared_ptr<const RelativeSphere> base)
+{
+  if (!base)
+  {
+    throw InputError("no relative sphere to share");
+  }
+  return std::make_unique<SharingR>(std::move(base));
+}
 
 std::unique_ptr<RelativeSphere> RelativeSphere::Sphere(double radius)
 {
@@ -316,6 +342,72 @@ RelativeSphereSurvey SurveyRelativeSphere(const RelativeSphere& sphere, int samp
       ? std::acos((survey.MaximumRatio - 1) / (survey.MaximumRatio + 1)) * toDegrees
       : 0;
   return survey;
+}
+
+RelativeSphereSurface TessellateRelativeSphere(const RelativeSphere& sphere, int subdivisions)
+{
+  if (subdivisions < 0 || subdivisions > 8)
+  {
+    throw InputError("the relative sphere's tessellation level must be 0 to 8");
+  }
+  const double t = (1 + std::sqrt(5.0)) / 2;
+  std::vector<Eigen::Vector3d> normals = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 },
+    { 0, -1, t }, { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 },
+    { -t, 0, -1 }, { -t, 0, 1 } };
+  std::vector<Face> faces = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 },
+    { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 },
+    { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 },
+    { 9, 8, 1 } };
+  for (Eigen::Vector3d& n : normals)
+  {
+    n.normalize();
+  }
+  for (int level = 0; level < subdivisions; ++level)
+  {
+    std::map<std::pair<Index, Index>, Index> midpoints;
+    auto midpoint = [&](Index a, Index b)
+    {
+      const auto key = std::minmax(a, b);
+      const auto found = midpoints.find(key);
+      if (found != midpoints.end())
+      {
+        return found->second;
+      }
+      normals.push_back((normals[static_cast<std::size_t>(a)] + normals[static_cast<std::size_t>(b)]).normalized());
+      const Index created = static_cast<Index>(normals.size() - 1);
+      midpoints.emplace(key, created);
+      return created;
+    };
+    std::vector<Face> finer;
+    finer.reserve(faces.size() * 4);
+    for (const Face& f : faces)
+    {
+      const Index ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
+      finer.push_back({ f[0], ab, ca });
+      finer.push_back({ f[1], bc, ab });
+      finer.push_back({ f[2], ca, bc });
+      finer.push_back({ ab, bc, ca });
+    }
+    faces = std::move(finer);
+  }
+  RelativeSphereSurface surface;
+  const Index count = static_cast<Index>(normals.size());
+  surface.Coordinates.resize(3, count);
+  surface.Normals.resize(3, count);
+  surface.Radii.resize(2, count);
+  ParallelFor(count,
+    [&](Index begin, Index end)
+    {
+      for (Index v = begin; v < end; ++v)
+      {
+        const Eigen::Vector3d& n = normals[static_cast<std::size_t>(v)];
+        surface.Normals.col(v) = n;
+        surface.Coordinates.col(v) = sphere.Evaluate(n).Point;
+        surface.Radii.col(v) = PrincipalRadii(sphere, n);
+      }
+    });
+  surface.Faces = std::move(faces);
+  return surface;
 }
 
 Eigen::Matrix3d RotationFromDegrees(double rx, double ry, double rz)

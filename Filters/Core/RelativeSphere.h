@@ -16,6 +16,8 @@
 // world by a rotation Q: h_R(n) = h(Qᵀ n).
 #pragma once
 
+#include "Types.h"
+
 #include <Eigen/Core>
 
 #include <cstddef>
@@ -59,6 +61,10 @@ public:
   static std::unique_ptr<RelativeSphere> SphericalHarmonics(
     const SphericalHarmonicCoefficients& coefficients);
 
+  /// `base` (evaluated in its own world frame) with a rotation of its own: how a costly R
+  /// (a mesh with its precomputed curvature) is turned interactively without being rebuilt.
+  static std::unique_ptr<RelativeSphere> Sharing(std::shared_ptr<const RelativeSphere> base);
+
   /// h̃, y and dν⁻¹ at the unit normal n (world frame).
   SupportSample Evaluate(const Eigen::Vector3d& n) const;
 
@@ -94,6 +100,18 @@ struct RelativeSphereSurvey
 };
 
 RelativeSphereSurvey SurveyRelativeSphere(const RelativeSphere& sphere, int samples = 20000);
+
+/// R as a triangle mesh for display and export: a subdivided icosahedron of normals mapped
+/// to R by y(n), so the vertex normals are evenly spread (remark after 5.7).
+struct RelativeSphereSurface
+{
+  Points Coordinates;           ///< y(n)
+  Points Normals;               ///< n
+  Eigen::Matrix2Xd Radii;       ///< R's principal radii at n, ascending
+  std::vector<Face> Faces;      ///< outward oriented
+};
+/// `subdivisions` 0 … 8 (20 · 4^s faces). Throws InputError outside that range.
+RelativeSphereSurface TessellateRelativeSphere(const RelativeSphere& sphere, int subdivisions = 5);
 
 /// Sample i of `count` nearly uniform, deterministic unit vectors (a Fibonacci sphere).
 Eigen::Vector3d FibonacciSphereNormal(std::size_t i, std::size_t count);

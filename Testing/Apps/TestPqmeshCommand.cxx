@@ -300,5 +300,75 @@ TEST(PqmeshCommand, CurvatureWritesTheArraysAndRejectsBadInput)
   EXPECT_TRUE(fs::is_regular_file(repaired));
 }
 
+TEST(PqmeshCommand, RelativeAndSphereCommands)
+{
+  const testing::TemporaryFolder folder;
+  // S = 2.5 R for R the ellipsoid (3, 2, 1): relatively umbilic with k = 0.4, for R analytic,
+  // as a spherical-harmonic file and as a mesh file written by `pqmesh sphere`.
+  const std::string input = folder.File("surface.off");
+  testing::WriteOff(input, testing::MakeEllipsoid(7.5, 5, 2.5)->Mesh(4000));
+  const std::string json = folder.File("r.json"), mesh = folder.File("r.vtp");
+  auto result = RunPqmesh("sphere ellipsoid:3,2,1 --sphere-lmax 30 -o " + Quote(json));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_NE(result.Out.find("angle bound"), std::string::npos) << result.Out;
+  result = RunPqmesh("sphere ellipsoid:3,2,1 --subdivisions 6 -o " + Quote(mesh));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  for (const std::string& spec : { std::string("ellipsoid:3,2,1"), "sh:" + json, "mesh:" + mesh })
+  {
+    const std::string out = folder.File("relative.vtp");
+    result = RunPqmesh("relative " + Quote(input) + " -o " + Quote(out) + " --sphere " + Quote(spec));
+    ASSERT_EQ(result.Code, 0) << spec << result.Err;
+    EXPECT_NE(result.Out.find("pqmesh relative ("), std::string::npos) << result.Out;
+    vtkNew<vtkPQMeshReader> reader;
+    reader->SetFileName(out.c_str());
+    reader->Update();
+    vtkPointData* pd = reader->GetOutput()->GetPointData();
+    for (const char* name : { "RelativeCurvatures", "RelativeDirection1", "RelativeDirection2",
+           "RelativeGaussImage", "RelativeAngle", "RelativeValid", "PrincipalCurvatures" })
+    {
+      EXPECT_NE(pd->GetArray(name), nullptr) << name;
+    }
+    std::vector<double> k;
+    vtkDataArray* relative = pd->GetArray("RelativeCurvatures");
+    for (vtkIdType v = 0; v < relative->GetNumberOfTuples(); ++v)
+    {
+      k.push_back(relative->GetComponent(v, 0));
+      k.push_back(relative->GetComponent(v, 1));
+    }
+    std::nth_element(k.begin(), k.begin() + k.size() / 2, k.end());
+    EXPECT_NEAR(k[k.size() / 2], 0.4, 0.01) << spec;
+    // Chained: stage 1's output is used as it is.
+    const std::string chained = folder.File("chained.vtp");
+    result = RunPqmesh("--quiet relative " + Quote(out) + " -o " + Quote(chained) +
+                       " --sphere-rotate 0,0,30 --sphere " + Quote(spec));
+    EXPECT_EQ(result.Code, 0) << result.Err;
+  }
+  // A fit of the superellipsoid of degree 8 is not convex: exit 4, nothing written.
+  const std::string notConvex = folder.File("not-convex.json");
+  result = RunPqmesh("sphere superellipsoid:2,0.7,1.4,2.5 --sphere-lmax 8 -o " + Quote(notConvex));
+  EXPECT_EQ(result.Code, 4);
+  EXPECT_NE(result.Err.find("not strictly convex"), std::string::npos) << result.Err;
+  EXPECT_FALSE(fs::exists(notConvex));
+  result = RunPqmesh("relative " + Quote(input) + " -o x.vtp --sphere superellipsoid:2,0.7,1.4,2.5 "
+                     "--sphere-lmax 8");
+  EXPECT_EQ(result.Code, 4) << result.Err;
+  // Usage errors 2, bad parameters and files 3, a non-convex mesh 4.
+  EXPECT_EQ(RunPqmesh("relative " + Quote(input) + " -o x.vtp --sphere cube:1").Code, 2);
+  EXPECT_EQ(RunPqmesh("relative " + Quote(input) + " -o x.vtp --sphere ellipsoid:1,2").Code, 2);
+  EXPECT_EQ(RunPqmesh("relative " + Quote(input) + " -o x.vtp --sphere-rotate 1,2").Code, 2);
+  EXPECT_EQ(RunPqmesh("sphere ellipsoid:3,2,1 -o " + Quote(folder.File("e.json"))).Code, 2)
+    << "--sphere-lmax is needed for coefficients";
+  EXPECT_EQ(RunPqmesh("relative " + Quote(input) + " -o x.vtp --sphere ellipsoid:1,-1,1").Code, 3);
+  result = RunPqmesh("relative " + Quote(input) + " -o x.vtp --sphere sh:" + Quote(input));
+  EXPECT_EQ(result.Code, 3);
+  EXPECT_NE(result.Err.find(input), std::string::npos) << result.Err;
+  const std::string torus = folder.File("torus.off");
+  testing::WriteOff(torus, testing::MakeTorus(2, 0.75)->Mesh(1500));
+  result = RunPqmesh("relative " + Quote(input) + " -o x.vtp --sphere mesh:" + Quote(torus));
+  EXPECT_EQ(result.Code, 4);
+  EXPECT_NE(result.Err.find("not strictly convex"), std::string::npos) << result.Err;
+  EXPECT_FALSE(fs::exists("x.vtp"));
+}
+
 } // namespace
 } // namespace pqmesh

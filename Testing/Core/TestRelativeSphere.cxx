@@ -6,6 +6,7 @@
 #include "Error.h"
 #include "Parallel.h"
 #include "RelativeCurvature.h"
+#include "MeshRelativeSphere.h"
 #include "RelativeSphere.h"
 #include "SphericalHarmonicRotation.h"
 #include "SphericalHarmonics.h"
@@ -343,6 +344,91 @@ TEST(RelativeCurvature, SurfaceSimilarToASphericalHarmonicFitIsRelativelyUmbilic
       EXPECT_NEAR(field.Curvatures(0, v) * s, 1, 1e-3) << a << ", " << b << ", " << c;
       EXPECT_NEAR(field.Curvatures(1, v) * s, 1, 1e-3) << a << ", " << b << ", " << c;
     }
+  }
+}
+
+} // namespace
+} // namespace pqmesh
+
+namespace pqmesh
+{
+namespace
+{
+
+TriangleMesh EllipsoidMesh(double a, double b, double c, int vertices, std::uint64_t seed)
+{
+  const GeneratedMesh generated = testing::MakeEllipsoid(a, b, c)->Mesh(vertices, seed);
+  return TriangleMesh(generated.Coordinates, generated.Faces);
+}
+
+TEST(RelativeSphere, MeshSimilarToTheSurfaceIsRelativelyUmbilic)
+{
+  // S = s·R as meshes, both curvatures estimated by stage 1: every normal of S matches R's
+  // vertex exactly and k1R = k2R = 1/s at every vertex.
+  const double s = 2.5;
+  const TriangleMesh r = EllipsoidMesh(3, 2, 1, 3000, 8);
+  const TriangleMesh surface(r.GetPoints() * s, r.GetFaces());
+  const auto sphere = MakeMeshRelativeSphere(r);
+  EXPECT_EQ(sphere->Describe(), "mesh of " + std::to_string(r.NumVertices()) + " vertices");
+  const RelativeCurvatureField field = ComputeRelativeCurvature(EstimateCurvature(surface), *sphere);
+  EXPECT_EQ(field.NumNonConvex, 0u);
+  for (Index v = 0; v < surface.NumVertices(); ++v)
+  {
+    ASSERT_TRUE(field.Valid[v]);
+    EXPECT_NEAR(field.Curvatures(0, v) * s, 1, 1e-3);
+    EXPECT_NEAR(field.Curvatures(1, v) * s, 1, 1e-3);
+    EXPECT_LT((field.GaussImage.col(v) - r.Point(v)).norm(), 1e-9);
+  }
+}
+
+TEST(RelativeSphere, MeshMatchesTheAnalyticSphereItApproximates)
+{
+  // R: an irregular mesh of the ellipsoid (3, 2, 1), inward-oriented (it is turned); S: another
+  // mesh of 2.5 times that ellipsoid with its exact field. The match interpolates R's estimated
+  // curvature between vertices: the relative curvatures are 1/s within R's estimation error.
+  const double s = 2.5;
+  const TriangleMesh outward = EllipsoidMesh(3, 2, 1, 8000, 9);
+  std::vector<Face> inward = outward.GetFaces();
+  for (Face& face : inward)
+  {
+    std::swap(face[1], face[2]);
+  }
+  MeshOptions keep;
+  keep.OrientClosedOutward = false;
+  const auto sphere = MakeMeshRelativeSphere(TriangleMesh(outward.GetPoints(), inward, keep));
+  const auto surface = testing::MakeEllipsoid(3 * s, 2 * s, 1 * s);
+  const GeneratedMesh generated = surface->Mesh(4000, 10);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const RelativeCurvatureField field = ComputeRelativeCurvature(TruthField(*surface, mesh), *sphere);
+  std::vector<double> errors;
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    ASSERT_TRUE(field.Valid[v]);
+    errors.push_back(std::max(std::abs(field.Curvatures(0, v) * s - 1), std::abs(field.Curvatures(1, v) * s - 1)));
+  }
+  std::sort(errors.begin(), errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 0.015) << "median (0.9% measured)";
+  EXPECT_LT(errors[errors.size() * 95 / 100], 0.08) << "95th percentile (5.2% measured)";
+}
+
+TEST(RelativeSphere, MeshThatIsNotConvexOrNotClosedIsRefused)
+{
+  const GeneratedMesh torus = testing::MakeTorus(2, 0.75)->Mesh(2000, 3);
+  EXPECT_THROW(MakeMeshRelativeSphere(TriangleMesh(torus.Coordinates, torus.Faces)), NumericalError);
+  const GeneratedMesh open = testing::MakeSaddle(1, 1)->Mesh(500, 3);
+  EXPECT_THROW(MakeMeshRelativeSphere(TriangleMesh(open.Coordinates, open.Faces)), InputError);
+  // A dent: one vertex of a sphere pushed inwards.
+  const GeneratedMesh sphere = testing::MakeSphere(1)->Mesh(2000, 4);
+  Points dented = sphere.Coordinates;
+  dented.col(0) *= 0.8;
+  try
+  {
+    MakeMeshRelativeSphere(TriangleMesh(dented, sphere.Faces));
+    ADD_FAILURE() << "a dented sphere was accepted";
+  }
+  catch (const NumericalError& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("not"), std::string::npos) << error.what();
   }
 }
 

@@ -1,0 +1,390 @@
+// pqmesh relative INPUT -o OUT --sphere SPEC: relative curvature tensors (stage 2), and
+// pqmesh sphere SPEC -o R.vtp|R.json: the relative sphere itself, as a mesh or as
+// spherical-harmonic coefficients.
+#include "Commands.h"
+
+#include "Error.h"
+#include "RelativeSphere.h"
+#include "SphericalHarmonics.h"
+#include "SphericalHarmonicsFile.h"
+#include "vtkPQCoreConversion.h"
+#include "vtkPQCurvatureTensor.h"
+#include "vtkPQMeshValidator.h"
+#include "vtkPQRelativeCurvature.h"
+#include "vtkPQRelativeSphere.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace pqmesh
+{
+namespace cli
+{
+namespace
+{
+
+std::vector<double> ParseNumbers(const std::string& text, const std::string& what)
+{
+  std::vector<double> numbers;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+  {
+    std::size_t used = 0;
+    double value = 0;
+    try
+    {
+      value = std::stod(item, &used);
+    }
+    catch (const std::exception&)
+    {
+      used = 0;
+    }
+    if (used == 0 || used != item.size())
+    {
+      throw CommandError(kUsage, what + ": '" + item + "' is not a number");
+    }
+    numbers.push_back(value);
+  }
+  return numbers;
+}
+
+bool EndsWith(const std::string& text, const std::string& suffix)
+{
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+} // namespace
+
+void RelativeSphereOptionsForCli::Register(CLI::App* sub, bool positional)
+{
+  const char* help = "The relative sphere R: sphere[:R] | ellipsoid:A,B,C | "
+                     "superellipsoid:A,B,C,L | mesh:FILE (closed convex triangle mesh) | "
+                     "sh:FILE.json (spherical-harmonic coefficients)";
+  if (positional)
+  {
+    sub->add_option("SPEC", Spec, help)->required();
+  }
+  else
+  {
+    sub->add_option("--sphere", Spec, help)->capture_default_str();
+  }
+  sub
+    ->add_option("--sphere-lmax", FitDegree,
+      "Replace R by its spherical-harmonic fit of this degree (0: R as given)")
+    ->capture_default_str()
+    ->check(CLI::Range(0, SphericalHarmonicCoefficients::kMaxDegree));
+  sub->add_option("--sphere-rotate", Rotation, "Rotate R about x, then y, then z (degrees): RX,RY,RZ")
+    ->capture_default_str();
+}
+
+vtkSmartPointer<vtkPQRelativeSphere> RelativeSphereOptionsForCli::Build(
+  const GlobalOptions& global) const
+{
+  auto sphere = vtkSmartPointer<vtkPQRelativeSphere>::New();
+  const std::size_t colon = Spec.find(':');
+  const std::string kind = Spec.substr(0, colon);
+  const std::string argument = colon == std::string::npos ? "" : Spec.substr(colon + 1);
+  const std::string what = "--sphere " + Spec;
+  if (kind == "sphere")
+  {
+    sphere->SetRepresentationToSphere();
+    if (!argument.empty())
+    {
+      const std::vector<double> radius = ParseNumbers(argument, what);
+      if (radius.size() != 1)
+      {
+        throw CommandError(kUsage, what + ": sphere takes one radius");
+      }
+      sphere->SetRadius(radius[0]);
+    }
+  }
+  else if (kind == "ellipsoid" || kind == "superellipsoid")
+  {
+    const std::vector<double> values = ParseNumbers(argument, what);
+    const std::size_t expected = kind == "ellipsoid" ? 3 : 4;
+    if (values.size() != expected)
+    {
+      throw CommandError(kUsage, what + ": " + kind + " takes " + std::to_string(expected) +
+                                   " numbers separated by commas");
+    }
+    sphere->SetRepresentation(
+      kind == "ellipsoid" ? vtkPQRelativeSphere::ELLIPSOID : vtkPQRelativeSphere::SUPERELLIPSOID);
+    sphere->SetAxes(values[0], values[1], values[2]);
+    if (expected == 4)
+    {
+      sphere->SetExponent(values[3]);
+    }
+  }
+  else if (kind == "mesh" && !argument.empty())
+  {
+    const ReadResult read = ReadMesh(argument, global);
+    auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
+    validator->SetInputData(read.Mesh);
+    UpdateOrThrow(validator, argument, global);
+    auto mesh = vtkSmartPointer<vtkPolyData>::New();
+    mesh->ShallowCopy(validator->GetOutput());
+    sphere->SetRepresentationToMesh();
+    sphere->SetMesh(mesh);
+  }
+  else if (kind == "sh" && !argument.empty())
+  {
+    SphericalHarmonicCoefficients coefficients;
+    try
+    {
+      coefficients = ReadSphericalHarmonics(argument);
+    }
+    catch (const InputError& error)
+    {
+      throw CommandError(kBadInput, error.what());
+    }
+    auto values = vtkSmartPointer<vtkDoubleArray>::New();
+    values->SetNumberOfValues(coefficients.Values.size());
+    for (Eigen::Index i = 0; i < coefficients.Values.size(); ++i)
+    {
+      values->SetValue(i, coefficients.Values(i));
+    }
+    sphere->SetRepresentationToSphericalHarmonics();
+    sphere->SetCoefficients(values);
+  }
+  else
+  {
+    throw CommandError(kUsage, what + ": expected sphere[:R], ellipsoid:A,B,C, "
+                                      "superellipsoid:A,B,C,L, mesh:FILE or sh:FILE.json");
+  }
+  sphere->SetFitDegree(FitDegree);
+  if (!Rotation.empty())
+  {
+    const std::vector<double> angles = ParseNumbers(Rotation, "--sphere-rotate");
+    if (angles.size() != 3)
+    {
+      throw CommandError(kUsage, "--sphere-rotate takes three angles RX,RY,RZ");
+    }
+    sphere->SetRotationAngles(angles[0], angles[1], angles[2]);
+  }
+  return sphere;
+}
+
+std::unique_ptr<RelativeSphere> RelativeSphereOptionsForCli::BuildCore(
+  vtkPQRelativeSphere* sphere) const
+{
+  try
+  {
+    return sphere->Build();
+  }
+  catch (const NumericalError& error)
+  {
+    throw CommandError(kNumerical, "--sphere " + Spec + ": " + error.what());
+  }
+  catch (const InputError& error)
+  {
+    throw CommandError(kBadInput, "--sphere " + Spec + ": " + error.what());
+  }
+}
+
+void RequireConvex(const RelativeSphere& sphere, const std::string& spec)
+{
+  const RelativeSphereSurvey survey = SurveyRelativeSphere(sphere, 20000);
+  if (!(survey.MinimumRadius > 0))
+  {
+    const Eigen::Vector3d& n = survey.MinimumRadiusNormal;
+    std::ostringstream message;
+    message << "--sphere " << spec << ": R (" << sphere.Describe()
+            << ") is not strictly convex: principal radius " << survey.MinimumRadius
+            << " at the normal (" << n.x() << ", " << n.y() << ", " << n.z()
+            << "); for a spherical-harmonic fit raise --sphere-lmax";
+    throw CommandError(kNumerical, message.str());
+  }
+}
+
+std::string RelativeSummary(vtkPolyData* surface)
+{
+  vtkFieldData* fd = surface->GetFieldData();
+  vtkDataArray* k = surface->GetPointData()->GetArray("RelativeCurvatures");
+  double range[4] = { 0, 0, 0, 0 };
+  if (k && k->GetNumberOfTuples() > 0)
+  {
+    k->GetRange(range, 0);
+    k->GetRange(range + 2, 1);
+  }
+  std::ostringstream out;
+  out << std::setprecision(4) << "k1R in [" << range[0] << ", " << range[1] << "], k2R in ["
+      << range[2] << ", " << range[3] << "], smallest angle "
+      << fd->GetArray("SmallestRelativeAngle")->GetTuple1(0) << "° (bound "
+      << fd->GetArray("MinimumAngleBound")->GetTuple1(0) << "°), "
+      << static_cast<long long>(fd->GetArray("NumberOfNonConvexNormals")->GetTuple1(0))
+      << " non-convex normals";
+  return out.str();
+}
+
+namespace
+{
+
+struct RelativeCommandOptions
+{
+  std::string Input;
+  std::string Output;
+  RelativeSphereOptionsForCli Sphere;
+  CurvatureOptionsForCli Curvature;
+};
+
+bool HasCurvatureTensor(vtkPolyData* mesh)
+{
+  vtkPointData* pd = mesh->GetPointData();
+  return pd->GetArray("Normals") && pd->GetArray("PrincipalCurvatures") &&
+         pd->GetArray("PrincipalDirection1") && pd->GetArray("PrincipalDirection2");
+}
+
+int RunRelative(const RelativeCommandOptions& options, const GlobalOptions& global)
+{
+  const auto start = std::chrono::steady_clock::now();
+  RefuseToOverwrite(options.Output, { options.Input });
+  vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Sphere.Build(global);
+  RequireConvex(*options.Sphere.BuildCore(sphere), options.Sphere.Spec);
+
+  const ReadResult read = ReadMesh(options.Input, global);
+  auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
+  validator->SetInputData(read.Mesh);
+  UpdateOrThrow(validator, options.Input, global);
+  vtkSmartPointer<vtkAlgorithm> tensor = validator;
+  bool estimated = false;
+  if (!HasCurvatureTensor(read.Mesh))
+  {
+    // A plain mesh: stage 1 first, with its options.
+    auto curvature = vtkSmartPointer<vtkPQCurvatureTensor>::New();
+    curvature->SetInputConnection(validator->GetOutputPort());
+    options.Curvature.Apply(curvature);
+    AttachProgressBar(curvature, "curvature", global);
+    UpdateOrThrow(curvature, options.Input, global);
+    tensor = curvature;
+    estimated = true;
+  }
+  auto relative = vtkSmartPointer<vtkPQRelativeCurvature>::New();
+  relative->SetInputConnection(tensor->GetOutputPort());
+  relative->SetRelativeSphere(sphere);
+  AttachProgressBar(relative, "relative curvature", global);
+  UpdateOrThrow(relative, options.Input, global);
+  WriteMesh(relative->GetOutput(), options.Output, { options.Input });
+  if (!global.Quiet)
+  {
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "pqmesh relative (" << sphere->Describe()
+              << (estimated ? ", curvature " + options.Curvature.Method : std::string())
+              << "): " << RelativeSummary(relative->GetOutput()) << "; " << std::fixed
+              << std::setprecision(2) << seconds << " s; wrote " << options.Output << "\n";
+  }
+  return kSuccess;
+}
+
+struct SphereCommandOptions
+{
+  std::string Output;
+  int Subdivisions = 5;
+  RelativeSphereOptionsForCli Sphere;
+};
+
+int RunSphere(const SphereCommandOptions& options, const GlobalOptions& global)
+{
+  vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Sphere.Build(global);
+  const std::unique_ptr<RelativeSphere> core = options.Sphere.BuildCore(sphere);
+  RequireConvex(*core, options.Sphere.Spec); // nothing is written for a non-convex R
+  const RelativeSphereSurvey survey = SurveyRelativeSphere(*core, 20000);
+  if (EndsWith(options.Output, ".json"))
+  {
+    // Coefficients: the fit of R (rotation included), exact when R is band-limited.
+    int degree = options.Sphere.FitDegree;
+    if (degree == 0 && sphere->GetRepresentation() == vtkPQRelativeSphere::SPHERICAL_HARMONICS)
+    {
+      degree = static_cast<int>(std::lround(
+                 std::sqrt(static_cast<double>(sphere->GetCoefficients()->GetNumberOfValues())))) -
+               1;
+    }
+    if (degree == 0)
+    {
+      throw CommandError(kUsage, "writing " + options.Output +
+                                   " needs --sphere-lmax L: the degree of the spherical-harmonic fit");
+    }
+    WriteSphericalHarmonics(options.Output, FitSphericalHarmonics(*core, degree));
+  }
+  else
+  {
+    const RelativeSphereSurface surface = TessellateRelativeSphere(*core, options.Subdivisions);
+    auto mesh = vtkSmartPointer<vtkPolyData>::New();
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(surface.Coordinates.cols());
+    for (Index v = 0; v < surface.Coordinates.cols(); ++v)
+    {
+      points->SetPoint(v, surface.Coordinates.col(v).data());
+    }
+    mesh->SetPoints(points);
+    auto polys = vtkSmartPointer<vtkCellArray>::New();
+    for (const Face& face : surface.Faces)
+    {
+      const vtkIdType ids[3] = { face[0], face[1], face[2] };
+      polys->InsertNextCell(3, ids);
+    }
+    mesh->SetPolys(polys);
+    mesh->GetPointData()->SetNormals(convert::ToVTKArray(surface.Normals, "Normals"));
+    mesh->GetPointData()->AddArray(convert::ToVTKArray(surface.Radii, "PrincipalRadii"));
+    WriteMesh(mesh, options.Output, {});
+  }
+  if (!global.Quiet)
+  {
+    std::cout << "pqmesh sphere (" << sphere->Describe() << "): principal radii ≥ "
+              << std::setprecision(4) << survey.MinimumRadius << ", largest ratio "
+              << survey.MaximumRatio << " (angle bound " << survey.MinimumAngleBound
+              << "°); wrote " << options.Output << "\n";
+  }
+  return kSuccess;
+}
+
+} // namespace
+
+Command AddRelativeCommand(CLI::App& app, const GlobalOptions& global)
+{
+  auto options = std::make_shared<RelativeCommandOptions>();
+  CLI::App* sub = app.add_subcommand("relative",
+    "Relative principal curvatures and directions with respect to a relative sphere R (stage 2)");
+  sub
+    ->add_option("INPUT", options->Input,
+      "Surface: stage 1's output, or any mesh (then its curvature is estimated first)")
+    ->required();
+  sub->add_option("-o,--output", options->Output, "Output mesh (.vtp keeps the arrays)")
+    ->required();
+  options->Sphere.Register(sub, false);
+  options->Curvature.Register(sub);
+  return { sub, [options, &global] { return RunRelative(*options, global); } };
+}
+
+Command AddSphereCommand(CLI::App& app, const GlobalOptions& global)
+{
+  auto options = std::make_shared<SphereCommandOptions>();
+  CLI::App* sub = app.add_subcommand("sphere",
+    "Export a relative sphere R: as a mesh (.vtp .vtk .obj .ply, arrays Normals and "
+    "PrincipalRadii) or as spherical-harmonic coefficients (.json)");
+  options->Sphere.Register(sub, true);
+  sub->add_option("-o,--output", options->Output, "R.vtp (a mesh) or R.json (coefficients)")
+    ->required();
+  sub
+    ->add_option("--subdivisions", options->Subdivisions,
+      "Mesh output: icosahedron subdivisions of the normals (20·4^S faces)")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 8));
+  return { sub, [options, &global] { return RunSphere(*options, global); } };
+}
+
+} // namespace cli
+} // namespace pqmesh
