@@ -120,8 +120,8 @@ std::string vtkPQRelativeSphere::Describe() const
       break;
     case ELLIPSOID:
     case SUPERELLIPSOID:
-      out << (this->Representation == ELLIPSOID ? "ellipsoid " : "superellipsoid ")
-          << this->Axes[0] << ", " << this->Axes[1] << ", " << this->Axes[2];
+      out << (this->Representation == ELLIPSOID ? "ellipsoid " : "superellipsoid ") << this->Axes[0]
+          << ", " << this->Axes[1] << ", " << this->Axes[2];
       if (this->Representation == SUPERELLIPSOID)
       {
         out << ", " << this->Exponent;
@@ -129,8 +129,7 @@ std::string vtkPQRelativeSphere::Describe() const
       break;
     case SPHERICAL_HARMONICS:
       out << "spherical harmonics ("
-          << (this->Coefficients ? this->Coefficients->GetNumberOfValues() : 0)
-          << " coefficients)";
+          << (this->Coefficients ? this->Coefficients->GetNumberOfValues() : 0) << " coefficients)";
       break;
     default:
       out << "mesh of " << (this->Mesh ? this->Mesh->GetNumberOfPoints() : 0) << " vertices";
@@ -157,8 +156,9 @@ void vtkPQRelativeSphere::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Axes: " << this->Axes[0] << ", " << this->Axes[1] << ", " << this->Axes[2]
      << "\n";
   os << indent << "Exponent: " << this->Exponent << "\n";
-  os << indent << "Coefficients: "
-     << (this->Coefficients ? this->Coefficients->GetNumberOfValues() : 0) << " values\n";
+  os << indent
+     << "Coefficients: " << (this->Coefficients ? this->Coefficients->GetNumberOfValues() : 0)
+     << " values\n";
   os << indent << "Mesh: "
      << (this->Mesh ? std::to_string(this->Mesh->GetNumberOfPoints()) + " points" : "(none)")
      << "\n";

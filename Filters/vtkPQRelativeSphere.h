@@ -85,7 +85,8 @@ public:
 
   ///@{
   /// SPHERICAL_HARMONICS: the coefficients h_l^m at index l(l + 1) + m, one component,
-  /// (L + 1)² values. Default: none.
+  /// (L + 1)² values. Default: none. After changing values in place call the array's
+  /// Modified(), as for any VTK array, so that the filters using R update.
   virtual void SetCoefficients(vtkDoubleArray* coefficients);
   vtkGetObjectMacro(Coefficients, vtkDoubleArray);
   ///@}

@@ -85,7 +85,9 @@ void RelativeSphereOptionsForCli::Register(CLI::App* sub, bool positional)
       "Replace R by its spherical-harmonic fit of this degree (0: R as given)")
     ->capture_default_str()
     ->check(CLI::Range(0, SphericalHarmonicCoefficients::kMaxDegree));
-  sub->add_option("--sphere-rotate", Rotation, "Rotate R about x, then y, then z (degrees): RX,RY,RZ")
+  sub
+    ->add_option(
+      "--sphere-rotate", Rotation, "Rotate R about x, then y, then z (degrees): RX,RY,RZ")
     ->capture_default_str();
 }
 
@@ -116,8 +118,8 @@ vtkSmartPointer<vtkPQRelativeSphere> RelativeSphereOptionsForCli::Build(
     const std::size_t expected = kind == "ellipsoid" ? 3 : 4;
     if (values.size() != expected)
     {
-      throw CommandError(kUsage, what + ": " + kind + " takes " + std::to_string(expected) +
-                                   " numbers separated by commas");
+      throw CommandError(kUsage,
+        what + ": " + kind + " takes " + std::to_string(expected) + " numbers separated by commas");
     }
     sphere->SetRepresentation(
       kind == "ellipsoid" ? vtkPQRelativeSphere::ELLIPSOID : vtkPQRelativeSphere::SUPERELLIPSOID);
@@ -313,8 +315,9 @@ int RunSphere(const SphereCommandOptions& options, const GlobalOptions& global)
     }
     if (degree == 0)
     {
-      throw CommandError(kUsage, "writing " + options.Output +
-                                   " needs --sphere-lmax L: the degree of the spherical-harmonic fit");
+      throw CommandError(
+        kUsage, "writing " + options.Output +
+                  " needs --sphere-lmax L: the degree of the spherical-harmonic fit");
     }
     WriteSphericalHarmonics(options.Output, FitSphericalHarmonics(*core, degree));
   }
@@ -345,8 +348,8 @@ int RunSphere(const SphereCommandOptions& options, const GlobalOptions& global)
   {
     std::cout << "pqmesh sphere (" << sphere->Describe() << "): principal radii ≥ "
               << std::setprecision(4) << survey.MinimumRadius << ", largest ratio "
-              << survey.MaximumRatio << " (angle bound " << survey.MinimumAngleBound
-              << "°); wrote " << options.Output << "\n";
+              << survey.MaximumRatio << " (angle bound " << survey.MinimumAngleBound << "°); wrote "
+              << options.Output << "\n";
   }
   return kSuccess;
 }

@@ -35,10 +35,9 @@ public:
     {
       const Span<Index> around = mesh.VertexFaces(v);
       VertexFaces.emplace_back(around.begin(), around.end());
-      Maps.push_back(field.Directions1.col(v) * field.Directions1.col(v).transpose() /
-                       field.Curvatures(0, v) +
-                     field.Directions2.col(v) * field.Directions2.col(v).transpose() /
-                       field.Curvatures(1, v));
+      Maps.push_back(
+        field.Directions1.col(v) * field.Directions1.col(v).transpose() / field.Curvatures(0, v) +
+        field.Directions2.col(v) * field.Directions2.col(v).transpose() / field.Curvatures(1, v));
     }
     Inverses.reserve(Faces.size());
     for (const Face& face : Faces)
@@ -142,10 +141,11 @@ std::unique_ptr<RelativeSphere> MakeMeshRelativeSphere(
   }
   if (flat > 0)
   {
-    throw NumericalError("the relative sphere mesh is not strictly convex: " +
-                         std::to_string(flat) + " vertices have a principal curvature ≤ 0 or none (first: vertex " +
-                         std::to_string(firstFlat) + " at " + Where(mesh.Point(firstFlat)) +
-                         ", k2 = " + std::to_string(field.Curvatures(1, firstFlat)) + ")");
+    throw NumericalError(
+      "the relative sphere mesh is not strictly convex: " + std::to_string(flat) +
+      " vertices have a principal curvature ≤ 0 or none (first: vertex " +
+      std::to_string(firstFlat) + " at " + Where(mesh.Point(firstFlat)) +
+      ", k2 = " + std::to_string(field.Curvatures(1, firstFlat)) + ")");
   }
   std::size_t folded = 0;
   Index firstFolded = kInvalidIndex;
@@ -162,10 +162,10 @@ std::unique_ptr<RelativeSphere> MakeMeshRelativeSphere(
   }
   if (folded > 0)
   {
-    throw NumericalError("the relative sphere mesh's normals are not unique (R is not convex): the Gauss images of " +
-                         std::to_string(folded) + " faces fold over (first: face " +
-                         std::to_string(firstFolded) + " at " +
-                         Where(mesh.Point(mesh.GetFace(firstFolded)[0])) + ")");
+    throw NumericalError(
+      "the relative sphere mesh's normals are not unique (R is not convex): the Gauss images of " +
+      std::to_string(folded) + " faces fold over (first: face " + std::to_string(firstFolded) +
+      " at " + Where(mesh.Point(mesh.GetFace(firstFolded)[0])) + ")");
   }
   return std::make_unique<MeshR>(mesh, field);
 }

@@ -274,8 +274,8 @@ Eigen::Vector2d PrincipalRadii(const RelativeSphere& sphere, const Eigen::Vector
 
 /// A local minimum of the smallest principal radius near `start`, by a compass search on the
 /// sphere from an initial step of about the sample spacing down to 1e-10 rad.
-void RefineMinimumRadius(const RelativeSphere& sphere, double step, Eigen::Vector3d& normal,
-  double& radius)
+void RefineMinimumRadius(
+  const RelativeSphere& sphere, double step, Eigen::Vector3d& normal, double& radius)
 {
   while (step > 1e-10)
   {
@@ -373,7 +373,8 @@ RelativeSphereSurface TessellateRelativeSphere(const RelativeSphere& sphere, int
       {
         return found->second;
       }
-      normals.push_back((normals[static_cast<std::size_t>(a)] + normals[static_cast<std::size_t>(b)]).normalized());
+      normals.push_back(
+        (normals[static_cast<std::size_t>(a)] + normals[static_cast<std::size_t>(b)]).normalized());
       const Index created = static_cast<Index>(normals.size() - 1);
       midpoints.emplace(key, created);
       return created;

@@ -105,10 +105,10 @@ RelativeSphereSurvey SurveyRelativeSphere(const RelativeSphere& sphere, int samp
 /// to R by y(n), so the vertex normals are evenly spread (remark after 5.7).
 struct RelativeSphereSurface
 {
-  Points Coordinates;           ///< y(n)
-  Points Normals;               ///< n
-  Eigen::Matrix2Xd Radii;       ///< R's principal radii at n, ascending
-  std::vector<Face> Faces;      ///< outward oriented
+  Points Coordinates;      ///< y(n)
+  Points Normals;          ///< n
+  Eigen::Matrix2Xd Radii;  ///< R's principal radii at n, ascending
+  std::vector<Face> Faces; ///< outward oriented
 };
 /// `subdivisions` 0 … 8 (20 · 4^s faces). Throws InputError outside that range.
 RelativeSphereSurface TessellateRelativeSphere(const RelativeSphere& sphere, int subdivisions = 5);

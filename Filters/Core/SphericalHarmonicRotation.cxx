@@ -111,9 +111,10 @@ std::vector<Eigen::MatrixXd> SphericalHarmonicRotationMatrices(
         }
         if (w != 0)
         {
-          const double term = m > 0
-            ? AuxiliaryP(1, l, m + 1, n, r1, previous) + AuxiliaryP(-1, l, -m - 1, n, r1, previous)
-            : AuxiliaryP(1, l, m - 1, n, r1, previous) - AuxiliaryP(-1, l, -m + 1, n, r1, previous);
+          const double term = m > 0 ? AuxiliaryP(1, l, m + 1, n, r1, previous) +
+                                        AuxiliaryP(-1, l, -m - 1, n, r1, previous)
+                                    : AuxiliaryP(1, l, m - 1, n, r1, previous) -
+                                        AuxiliaryP(-1, l, -m + 1, n, r1, previous);
           value += w * term;
         }
         current(m + l, n + l) = value;

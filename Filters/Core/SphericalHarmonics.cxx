@@ -200,8 +200,10 @@ SphericalHarmonicCoefficients FitSphericalHarmonics(
           {
             // The angle reduced mod 2π exactly through the integer product m·k.
             const double phi = 2 * kPi * static_cast<double>((m * k) % columns) / columns;
-            cosSums[static_cast<std::size_t>(m)] += samples[static_cast<std::size_t>(k)] * std::cos(phi);
-            sinSums[static_cast<std::size_t>(m)] += samples[static_cast<std::size_t>(k)] * std::sin(phi);
+            cosSums[static_cast<std::size_t>(m)] +=
+              samples[static_cast<std::size_t>(k)] * std::cos(phi);
+            sinSums[static_cast<std::size_t>(m)] +=
+              samples[static_cast<std::size_t>(k)] * std::sin(phi);
           }
         }
         NormalizedLegendre(degree, x, s, legendre);
@@ -243,12 +245,13 @@ SphericalHarmonicCoefficients FitSphericalHarmonics(
 SphericalHarmonicCoefficients FitSphericalHarmonics(
   const RelativeSphere& sphere, int degree, int quadratureDegree)
 {
-  return FitSphericalHarmonics(
-    [&sphere](const Eigen::Vector3d& n) { return sphere.Evaluate(n).Value; }, degree,
-    quadratureDegree);
+  return FitSphericalHarmonics([&sphere](const Eigen::Vector3d& n)
+    { return sphere.Evaluate(n).Value; },
+    degree, quadratureDegree);
 }
 
-SphericalHarmonicSupport::SphericalHarmonicSupport(const SphericalHarmonicCoefficients& coefficients)
+SphericalHarmonicSupport::SphericalHarmonicSupport(
+  const SphericalHarmonicCoefficients& coefficients)
   : Original(coefficients)
   , Degree(coefficients.Degree())
   , Terms(BuildTerms(coefficients))
@@ -383,9 +386,9 @@ PerturbationCondition EvaluatePerturbationCondition(
         const SupportSample g = support.Evaluate(n);
         // The derivatives of the 0-homogeneous g(x/|x|) from those of the 1-homogeneous g̃.
         const Eigen::Vector3d first = g.Point - g.Value * n;
-        const Eigen::Matrix3d second = g.InverseWeingarten - g.Point * n.transpose() -
-                                       n * g.Point.transpose() -
-                                       g.Value * (Eigen::Matrix3d::Identity() - 3 * n * n.transpose());
+        const Eigen::Matrix3d second =
+          g.InverseWeingarten - g.Point * n.transpose() - n * g.Point.transpose() -
+          g.Value * (Eigen::Matrix3d::Identity() - 3 * n * n.transpose());
         left[static_cast<std::size_t>(i)] = 54 * second.cwiseAbs().maxCoeff() +
                                             27 * std::sqrt(2.0) * first.cwiseAbs().maxCoeff() +
                                             std::abs(g.Value);

@@ -94,8 +94,8 @@ private:
   /// cosine and sine coefficients, the latter also times l(l + 1) for Legendre's equation.
   struct Term
   {
-    double A, B, F;          ///< P_l = A (x P_{l−1} − B P_{l−2}); ∂θ P_l = (l x P_l − F P_{l−1}) / s
-    double Cos, Sin;         ///< h_l^m, h_l^−m
+    double A, B, F; ///< P_l = A (x P_{l−1} − B P_{l−2}); ∂θ P_l = (l x P_l − F P_{l−1}) / s
+    double Cos, Sin;           ///< h_l^m, h_l^−m
     double CosEigen, SinEigen; ///< times l(l + 1)
   };
   SupportSample EvaluateInFrame(const Eigen::Vector3d& m, const std::vector<Term>& terms) const;
@@ -103,8 +103,8 @@ private:
 
   SphericalHarmonicCoefficients Original;
   int Degree;
-  std::vector<Term> Terms;     ///< the original frame
-  std::vector<Term> PoleTerms; ///< the frame turned 90° about x: m = G n
+  std::vector<Term> Terms;             ///< the original frame
+  std::vector<Term> PoleTerms;         ///< the frame turned 90° about x: m = G n
   std::vector<double> DiagonalFactors; ///< P_m^m = DiagonalFactors[m] s P_{m−1}^{m−1}
 };
 

@@ -34,11 +34,10 @@ SphericalHarmonicCoefficients ReadSphericalHarmonics(const std::string& path)
   {
     throw FileError(path, std::string("not a JSON file (") + error.what() + ")");
   }
-  if (!document.is_object() || !document.contains("format") ||
-      document["format"] != kFormat)
+  if (!document.is_object() || !document.contains("format") || document["format"] != kFormat)
   {
-    throw FileError(path, std::string("not a spherical-harmonics file (\"format\" must be \"") +
-                            kFormat + "\")");
+    throw FileError(
+      path, std::string("not a spherical-harmonics file (\"format\" must be \"") + kFormat + "\")");
   }
   if (!document.contains("version") || document["version"] != 1)
   {

@@ -316,7 +316,8 @@ TEST(PqmeshCommand, RelativeAndSphereCommands)
   for (const std::string& spec : { std::string("ellipsoid:3,2,1"), "sh:" + json, "mesh:" + mesh })
   {
     const std::string out = folder.File("relative.vtp");
-    result = RunPqmesh("relative " + Quote(input) + " -o " + Quote(out) + " --sphere " + Quote(spec));
+    result =
+      RunPqmesh("relative " + Quote(input) + " -o " + Quote(out) + " --sphere " + Quote(spec));
     ASSERT_EQ(result.Code, 0) << spec << result.Err;
     EXPECT_NE(result.Out.find("pqmesh relative ("), std::string::npos) << result.Out;
     vtkNew<vtkPQMeshReader> reader;
@@ -349,7 +350,8 @@ TEST(PqmeshCommand, RelativeAndSphereCommands)
   EXPECT_EQ(result.Code, 4);
   EXPECT_NE(result.Err.find("not strictly convex"), std::string::npos) << result.Err;
   EXPECT_FALSE(fs::exists(notConvex));
-  result = RunPqmesh("relative " + Quote(input) + " -o x.vtp --sphere superellipsoid:2,0.7,1.4,2.5 "
+  result = RunPqmesh("relative " + Quote(input) +
+                     " -o x.vtp --sphere superellipsoid:2,0.7,1.4,2.5 "
                      "--sphere-lmax 8");
   EXPECT_EQ(result.Code, 4) << result.Err;
   // Usage errors 2, bad parameters and files 3, a non-convex mesh 4.

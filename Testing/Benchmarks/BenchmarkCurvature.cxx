@@ -3,6 +3,7 @@
 // is the thread count (0: all).
 #include "AnalyticSurfaces.h"
 #include "CurvatureEstimation.h"
+#include "MeshRelativeSphere.h"
 #include "Parallel.h"
 #include "RelativeCurvature.h"
 #include "SphericalHarmonics.h"
@@ -10,6 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -30,6 +32,37 @@ const TriangleMesh& Torus(int vertices)
       cache.emplace(vertices, std::make_unique<TriangleMesh>(mesh.Coordinates, mesh.Faces)).first;
   }
   return *it->second;
+}
+
+// The size of the thesis' table 6.1 mesh, 4845 vertices and 9408 faces: a 57 × 85 grid, here
+// on the height field z = 0.3 sin x cos y over [−2, 2] × [−3, 3].
+const TriangleMesh& ThesisGrid()
+{
+  static const TriangleMesh grid = []
+  {
+    const int nx = 57, ny = 85;
+    Points points(3, nx * ny);
+    for (int j = 0; j < ny; ++j)
+    {
+      for (int i = 0; i < nx; ++i)
+      {
+        const double x = -2 + 4.0 * i / (nx - 1), y = -3 + 6.0 * j / (ny - 1);
+        points.col(j * nx + i) << x, y, 0.3 * std::sin(x) * std::cos(y);
+      }
+    }
+    std::vector<Face> faces;
+    for (int j = 0; j + 1 < ny; ++j)
+    {
+      for (int i = 0; i + 1 < nx; ++i)
+      {
+        const Index a = j * nx + i, b = a + 1, c = a + nx, d = c + 1;
+        faces.push_back({ a, b, d });
+        faces.push_back({ a, d, c });
+      }
+    }
+    return TriangleMesh(points, faces);
+  }();
+  return grid;
 }
 
 void RunEstimator(benchmark::State& state, const CurvatureOptions& options)
@@ -143,7 +176,8 @@ BENCHMARK(BM_RelativeCurvatureSuperellipsoid)
 // into the pole frame, included).
 void BM_RelativeCurvatureSphericalHarmonics(benchmark::State& state)
 {
-  const TriangleMesh& mesh = Torus(static_cast<int>(state.range(0)));
+  const TriangleMesh& mesh =
+    state.range(0) == 4845 ? ThesisGrid() : Torus(static_cast<int>(state.range(0)));
   const CurvatureField field = EstimateCurvature(mesh, Method(CurvatureMethod::FaceTensors));
   const int degree = static_cast<int>(state.range(1));
   const SphericalHarmonicCoefficients coefficients =
@@ -162,6 +196,37 @@ BENCHMARK(BM_RelativeCurvatureSphericalHarmonics)
   ->ArgsProduct({ { 4845 }, { 5, 10, 20, 30, 40, 50, 60 } })
   ->Args({ 1000000, 20 })
   ->ArgNames({ "vertices", "degree" })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+// Thesis table 6.1, mesh rows: the update when R is a convex mesh that is rotated (R's
+// curvature, estimated once, is not part of the update, as in the thesis).
+void BM_RelativeCurvatureMesh(benchmark::State& state)
+{
+  const TriangleMesh& mesh = ThesisGrid();
+  const CurvatureField field = EstimateCurvature(mesh, Method(CurvatureMethod::FaceTensors));
+  const GeneratedMesh generated =
+    testing::MakeEllipsoid(2, 0.7, 1.4)->Mesh(static_cast<int>(state.range(0)), 5);
+  const std::shared_ptr<const RelativeSphere> base =
+    MakeMeshRelativeSphere(TriangleMesh(generated.Coordinates, generated.Faces));
+  double angle = 0;
+  for (auto _ : state)
+  {
+    auto sphere = RelativeSphere::Sharing(base);
+    sphere->SetRotation(RotationFromDegrees(0, 0, angle += 1));
+    const RelativeCurvatureField relative = ComputeRelativeCurvature(field, *sphere);
+    benchmark::DoNotOptimize(relative.Curvatures.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * mesh.NumVertices());
+  state.counters["vertices"] = mesh.NumVertices();
+  state.counters["sphere_vertices"] = static_cast<double>(generated.Coordinates.cols());
+}
+
+BENCHMARK(BM_RelativeCurvatureMesh)
+  ->Arg(2039)
+  ->Arg(4487)
+  ->Arg(16004)
+  ->ArgName("sphere")
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 

@@ -4,17 +4,17 @@
 #include "AnalyticSurfaces.h"
 #include "CurvatureEstimation.h"
 #include "Error.h"
+#include "MeshRelativeSphere.h"
 #include "Parallel.h"
 #include "RelativeCurvature.h"
-#include "MeshRelativeSphere.h"
 #include "RelativeSphere.h"
 #include "SphericalHarmonicRotation.h"
 #include "SphericalHarmonics.h"
 
 #include <gtest/gtest.h>
 
-#include <tuple>
 #include <random>
+#include <tuple>
 
 namespace pqmesh
 {
@@ -281,8 +281,8 @@ namespace
 
 TEST(RelativeSphere, SphericalHarmonicsAreConsistentAndRotate)
 {
-  auto sphere =
-    RelativeSphere::SphericalHarmonics(FitSphericalHarmonics(*RelativeSphere::Ellipsoid(2, 1.5, 1), 12));
+  auto sphere = RelativeSphere::SphericalHarmonics(
+    FitSphericalHarmonics(*RelativeSphere::Ellipsoid(2, 1.5, 1), 12));
   EXPECT_EQ(sphere->Describe(), "spherical harmonics of degree 12");
   for (const Eigen::Vector3d& n : RandomNormals(30, 11))
   {
@@ -370,7 +370,8 @@ TEST(RelativeSphere, MeshSimilarToTheSurfaceIsRelativelyUmbilic)
   const TriangleMesh surface(r.GetPoints() * s, r.GetFaces());
   const auto sphere = MakeMeshRelativeSphere(r);
   EXPECT_EQ(sphere->Describe(), "mesh of " + std::to_string(r.NumVertices()) + " vertices");
-  const RelativeCurvatureField field = ComputeRelativeCurvature(EstimateCurvature(surface), *sphere);
+  const RelativeCurvatureField field =
+    ComputeRelativeCurvature(EstimateCurvature(surface), *sphere);
   EXPECT_EQ(field.NumNonConvex, 0u);
   for (Index v = 0; v < surface.NumVertices(); ++v)
   {
@@ -399,22 +400,49 @@ TEST(RelativeSphere, MeshMatchesTheAnalyticSphereItApproximates)
   const auto surface = testing::MakeEllipsoid(3 * s, 2 * s, 1 * s);
   const GeneratedMesh generated = surface->Mesh(4000, 10);
   const TriangleMesh mesh(generated.Coordinates, generated.Faces);
-  const RelativeCurvatureField field = ComputeRelativeCurvature(TruthField(*surface, mesh), *sphere);
+  const RelativeCurvatureField field =
+    ComputeRelativeCurvature(TruthField(*surface, mesh), *sphere);
   std::vector<double> errors;
   for (Index v = 0; v < mesh.NumVertices(); ++v)
   {
     ASSERT_TRUE(field.Valid[v]);
-    errors.push_back(std::max(std::abs(field.Curvatures(0, v) * s - 1), std::abs(field.Curvatures(1, v) * s - 1)));
+    errors.push_back(
+      std::max(std::abs(field.Curvatures(0, v) * s - 1), std::abs(field.Curvatures(1, v) * s - 1)));
   }
   std::sort(errors.begin(), errors.end());
   EXPECT_LT(errors[errors.size() / 2], 0.015) << "median (0.9% measured)";
   EXPECT_LT(errors[errors.size() * 95 / 100], 0.08) << "95th percentile (5.2% measured)";
 }
 
+TEST(RelativeSphere, TessellationIsOnROutwardWithItsRadii)
+{
+  auto sphere = RelativeSphere::Ellipsoid(3, 2, 1);
+  sphere->SetRotation(RotationFromDegrees(0, 30, 0));
+  const RelativeSphereSurface surface = TessellateRelativeSphere(*sphere, 3);
+  EXPECT_EQ(surface.Faces.size(), 20u * 64);
+  EXPECT_EQ(surface.Coordinates.cols(), 642);
+  const Eigen::Matrix3d q = sphere->GetRotation();
+  for (Index v = 0; v < surface.Coordinates.cols(); ++v)
+  {
+    const Eigen::Vector3d local = q.transpose() * surface.Coordinates.col(v);
+    EXPECT_NEAR(local.cwiseQuotient(Eigen::Vector3d(3, 2, 1)).squaredNorm(), 1, 1e-12);
+    EXPECT_GT(surface.Radii(0, v), 1.0 / 3 - 1e-9);
+    EXPECT_LE(surface.Radii(0, v), surface.Radii(1, v));
+  }
+  for (const Face& f : surface.Faces)
+  {
+    const Eigen::Vector3d a = surface.Coordinates.col(f[0]), b = surface.Coordinates.col(f[1]),
+                          c = surface.Coordinates.col(f[2]);
+    EXPECT_GT((b - a).cross(c - a).dot(a + b + c), 0) << "outward";
+  }
+  EXPECT_THROW(TessellateRelativeSphere(*sphere, 9), InputError);
+}
+
 TEST(RelativeSphere, MeshThatIsNotConvexOrNotClosedIsRefused)
 {
   const GeneratedMesh torus = testing::MakeTorus(2, 0.75)->Mesh(2000, 3);
-  EXPECT_THROW(MakeMeshRelativeSphere(TriangleMesh(torus.Coordinates, torus.Faces)), NumericalError);
+  EXPECT_THROW(
+    MakeMeshRelativeSphere(TriangleMesh(torus.Coordinates, torus.Faces)), NumericalError);
   const GeneratedMesh open = testing::MakeSaddle(1, 1)->Mesh(500, 3);
   EXPECT_THROW(MakeMeshRelativeSphere(TriangleMesh(open.Coordinates, open.Faces)), InputError);
   // A dent: one vertex of a sphere pushed inwards.

@@ -88,8 +88,8 @@ TEST(SphericalHarmonics, QuadratureIsOrthonormalAndRecoversBandLimitedFunctions)
   {
     SphericalHarmonicCoefficients unit(12);
     unit(l, m) = 1;
-    const SphericalHarmonicCoefficients fitted = FitSphericalHarmonics(
-      [&](const Eigen::Vector3d& n) { return Expand(unit, n); }, 12, 24);
+    const SphericalHarmonicCoefficients fitted =
+      FitSphericalHarmonics([&](const Eigen::Vector3d& n) { return Expand(unit, n); }, 12, 24);
     EXPECT_LT((fitted.Values - unit.Values).cwiseAbs().maxCoeff(), 1e-13) << l << ", " << m;
   }
   // A random expansion of degree 60 comes back to round-off, with the default quadrature and
@@ -97,13 +97,13 @@ TEST(SphericalHarmonics, QuadratureIsOrthonormalAndRecoversBandLimitedFunctions)
   const SphericalHarmonicCoefficients c = RandomCoefficients(60, 2);
   for (int quadrature : { 0, 120 })
   {
-    const SphericalHarmonicCoefficients fitted = FitSphericalHarmonics(
-      [&](const Eigen::Vector3d& n) { return Expand(c, n); }, 60, quadrature);
+    const SphericalHarmonicCoefficients fitted =
+      FitSphericalHarmonics([&](const Eigen::Vector3d& n) { return Expand(c, n); }, 60, quadrature);
     EXPECT_LT((fitted.Values - c.Values).cwiseAbs().maxCoeff(), 1e-12) << quadrature;
   }
   // Fitting to a lower degree than the function's gives its truncation.
-  const SphericalHarmonicCoefficients low = FitSphericalHarmonics(
-    [&](const Eigen::Vector3d& n) { return Expand(c, n); }, 20, 80);
+  const SphericalHarmonicCoefficients low =
+    FitSphericalHarmonics([&](const Eigen::Vector3d& n) { return Expand(c, n); }, 20, 80);
   EXPECT_LT((low.Values - c.Values.head(low.Values.size())).cwiseAbs().maxCoeff(), 1e-12);
 }
 
@@ -235,8 +235,8 @@ TEST(SphericalHarmonics, PerturbationConditionOfCorollary56)
 TEST(SphericalHarmonics, BadDegreesAndCoefficientsAreInputErrors)
 {
   EXPECT_THROW(SphericalHarmonicCoefficients(-1), InputError);
-  EXPECT_THROW(SphericalHarmonicCoefficients(SphericalHarmonicCoefficients::kMaxDegree + 1),
-    InputError);
+  EXPECT_THROW(
+    SphericalHarmonicCoefficients(SphericalHarmonicCoefficients::kMaxDegree + 1), InputError);
   EXPECT_THROW(EvaluateSphericalHarmonics(-2, Eigen::Vector3d::UnitZ()), InputError);
   SphericalHarmonicCoefficients c(2);
   EXPECT_THROW(RelativeSphere::SphericalHarmonics(c), InputError) << "h_0^0 = 0";
@@ -287,7 +287,8 @@ TEST(SphericalHarmonicsFile, DefectsAreNamed)
     }
   }
   EXPECT_THROW(ReadSphericalHarmonics(folder.File("missing.json")), FileError);
-  EXPECT_THROW(WriteSphericalHarmonics(folder.File("no/such/folder/r.json"), RandomCoefficients(2, 1)),
+  EXPECT_THROW(
+    WriteSphericalHarmonics(folder.File("no/such/folder/r.json"), RandomCoefficients(2, 1)),
     FileError);
 }
 

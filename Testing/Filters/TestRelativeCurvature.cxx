@@ -4,6 +4,8 @@
 #include "AnalyticSurfaces.h"
 #include "VTKFixtures.h"
 
+#include "RelativeSphere.h"
+#include "SphericalHarmonics.h"
 #include "vtkPQCurvatureTensor.h"
 #include "vtkPQErrorCode.h"
 #include "vtkPQMessageCollector.h"
@@ -12,6 +14,7 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -160,7 +163,75 @@ TEST(vtkPQRelativeSphere, PrintSelfAndDescribe)
     EXPECT_NE(out.str().find(text), std::string::npos) << text;
   }
   sphere->SetRepresentation(9);
-  EXPECT_EQ(sphere->GetRepresentation(), vtkPQRelativeSphere::SUPERELLIPSOID);
+  EXPECT_EQ(sphere->GetRepresentation(), vtkPQRelativeSphere::MESH);
+}
+
+TEST(vtkPQRelativeSphere, SphericalHarmonicsAndMeshRepresentations)
+{
+  // S = 2 E for E the ellipsoid (2, 1.5, 1): R as coefficients (E fitted at degree 20), as E's
+  // mesh, and as the analytic E fitted on the fly (FitDegree) all give k1R, k2R near 1/2.
+  const auto ellipsoid = testing::MakeEllipsoid(2, 1.5, 1);
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputData(testing::ToPolyData(testing::MakeEllipsoid(4, 3, 2)->Mesh(3000, 2)));
+  vtkNew<vtkPQRelativeSphere> sphere;
+  vtkNew<vtkPQRelativeCurvature> relative;
+  relative->SetInputConnection(curvature->GetOutputPort());
+  relative->SetRelativeSphere(sphere);
+  auto medianK = [&]
+  {
+    relative->Update();
+    EXPECT_EQ(relative->GetErrorCode(), 0u) << sphere->Describe();
+    vtkDataArray* k = relative->GetOutput()->GetPointData()->GetArray("RelativeCurvatures");
+    std::vector<double> values;
+    for (vtkIdType v = 0; v < k->GetNumberOfTuples(); ++v)
+    {
+      values.push_back(k->GetComponent(v, 0));
+      values.push_back(k->GetComponent(v, 1));
+    }
+    return Median(values);
+  };
+  const SphericalHarmonicCoefficients fitted =
+    FitSphericalHarmonics(*RelativeSphere::Ellipsoid(2, 1.5, 1), 20);
+  vtkNew<vtkDoubleArray> coefficients;
+  for (Eigen::Index i = 0; i < fitted.Values.size(); ++i)
+  {
+    coefficients->InsertNextValue(fitted.Values(i));
+  }
+  sphere->SetRepresentationToSphericalHarmonics();
+  sphere->SetCoefficients(coefficients);
+  EXPECT_NEAR(medianK(), 0.5, 0.005);
+  EXPECT_EQ(sphere->Describe(), "spherical harmonics (441 coefficients)");
+  coefficients->SetValue(0, 2 * coefficients->GetValue(0)); // a bigger R
+  coefficients->Modified();                                 // (VTK arrays need it)
+  EXPECT_GT(medianK(), 0.8) << "R bigger: relative curvatures bigger";
+
+  sphere->SetRepresentationToMesh();
+  vtkSmartPointer<vtkPolyData> mesh = testing::ToPolyData(ellipsoid->Mesh(4000, 3));
+  sphere->SetMesh(mesh);
+  EXPECT_NEAR(medianK(), 0.5, 0.01);
+  sphere->SetRotationAngles(0, 0, 90); // rotated: the cached mesh R is reused
+  EXPECT_GT(std::abs(medianK() - 0.5), 0.02);
+
+  sphere->SetRepresentationToEllipsoid();
+  sphere->SetAxes(2, 1.5, 1);
+  sphere->SetRotationAngles(0, 0, 0);
+  sphere->SetFitDegree(20);
+  EXPECT_NEAR(medianK(), 0.5, 0.005);
+  EXPECT_EQ(sphere->Describe(), "ellipsoid 2, 1.5, 1 fitted at degree 20");
+
+  // Wrong coefficient counts and a non-convex mesh are errors with their code.
+  vtkNew<vtkPQMessageCollector> messages;
+  messages->Watch(relative);
+  coefficients->SetNumberOfValues(5);
+  sphere->SetRepresentationToSphericalHarmonics();
+  relative->Update();
+  EXPECT_EQ(relative->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
+  sphere->SetRepresentationToMesh();
+  sphere->SetMesh(testing::ToPolyData(testing::MakeTorus(2, 0.75)->Mesh(1500, 3)));
+  relative->Update();
+  EXPECT_EQ(relative->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::NumericalError));
+  EXPECT_NE(messages->GetErrorText().find("not strictly convex"), std::string::npos)
+    << messages->GetErrorText();
 }
 
 } // namespace
