@@ -4,6 +4,8 @@
 #include "Commands.h"
 
 #include "Error.h"
+#include "PointIndex.h"
+#include "PrescribedUmbilics.h"
 #include "RelativeSphere.h"
 #include "SphericalHarmonics.h"
 #include "SphericalHarmonicsFile.h"
@@ -74,14 +76,14 @@ void RelativeSphereOptionsForCli::Register(CLI::App* sub, bool positional)
                      "sh:FILE.json (spherical-harmonic coefficients)";
   if (positional)
   {
-    sub->add_option("SPEC", Spec, help)->required();
+    sub->add_option("SPEC", Spec, help);
   }
   else
   {
     sub->add_option("--sphere", Spec, help)->capture_default_str();
   }
   sub
-    ->add_option("--sphere-lmax", FitDegree,
+    ->add_option("--sphere-lmax,--lmax", FitDegree,
       "Replace R by its spherical-harmonic fit of this degree (0: R as given)")
     ->capture_default_str()
     ->check(CLI::Range(0, SphericalHarmonicCoefficients::kMaxDegree));
@@ -248,6 +250,36 @@ bool HasCurvatureTensor(vtkPolyData* mesh)
          pd->GetArray("PrincipalDirection1") && pd->GetArray("PrincipalDirection2");
 }
 
+/// The surface with its curvature tensor: its own arrays if it has them, else stage 1's
+/// estimate with `curvatureOptions`.
+vtkSmartPointer<vtkPolyData> SurfaceWithTensor(const std::string& path,
+  const CurvatureOptionsForCli& curvatureOptions, const GlobalOptions& global,
+  bool* estimated = nullptr)
+{
+  const ReadResult read = ReadMesh(path, global);
+  auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
+  validator->SetInputData(read.Mesh);
+  UpdateOrThrow(validator, path, global);
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  const bool has = HasCurvatureTensor(read.Mesh);
+  if (estimated)
+  {
+    *estimated = !has;
+  }
+  if (has)
+  {
+    surface->ShallowCopy(validator->GetOutput());
+    return surface;
+  }
+  auto curvature = vtkSmartPointer<vtkPQCurvatureTensor>::New();
+  curvature->SetInputConnection(validator->GetOutputPort());
+  curvatureOptions.Apply(curvature);
+  AttachProgressBar(curvature, "curvature", global);
+  UpdateOrThrow(curvature, path, global);
+  surface->ShallowCopy(curvature->GetOutput());
+  return surface;
+}
+
 int RunRelative(const RelativeCommandOptions& options, const GlobalOptions& global)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -255,25 +287,11 @@ int RunRelative(const RelativeCommandOptions& options, const GlobalOptions& glob
   vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Sphere.Build(global);
   RequireConvex(*options.Sphere.BuildCore(sphere), options.Sphere.Spec);
 
-  const ReadResult read = ReadMesh(options.Input, global);
-  auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
-  validator->SetInputData(read.Mesh);
-  UpdateOrThrow(validator, options.Input, global);
-  vtkSmartPointer<vtkAlgorithm> tensor = validator;
   bool estimated = false;
-  if (!HasCurvatureTensor(read.Mesh))
-  {
-    // A plain mesh: stage 1 first, with its options.
-    auto curvature = vtkSmartPointer<vtkPQCurvatureTensor>::New();
-    curvature->SetInputConnection(validator->GetOutputPort());
-    options.Curvature.Apply(curvature);
-    AttachProgressBar(curvature, "curvature", global);
-    UpdateOrThrow(curvature, options.Input, global);
-    tensor = curvature;
-    estimated = true;
-  }
+  vtkSmartPointer<vtkPolyData> surface =
+    SurfaceWithTensor(options.Input, options.Curvature, global, &estimated);
   auto relative = vtkSmartPointer<vtkPQRelativeCurvature>::New();
-  relative->SetInputConnection(tensor->GetOutputPort());
+  relative->SetInputData(surface);
   relative->SetRelativeSphere(sphere);
   AttachProgressBar(relative, "relative curvature", global);
   UpdateOrThrow(relative, options.Input, global);
@@ -294,19 +312,116 @@ struct SphereCommandOptions
 {
   std::string Output;
   int Subdivisions = 5;
+  std::string Prescribe;
+  std::string Surface;
   RelativeSphereOptionsForCli Sphere;
+  CurvatureOptionsForCli Curvature;
 };
+
+/// `pqmesh sphere --prescribe POINTS --surface S`: the spherical-harmonic R of degree --lmax
+/// (default 3) for which the points are relative umbilics, with the largest convexity margin.
+vtkSmartPointer<vtkPQRelativeSphere> PrescribedSphere(
+  const SphereCommandOptions& options, const GlobalOptions& global)
+{
+  if (options.Surface.empty())
+  {
+    throw CommandError(kUsage, "--prescribe needs --surface S: the surface the points are on");
+  }
+  if (!options.Sphere.Spec.empty() || !options.Sphere.Rotation.empty())
+  {
+    throw CommandError(kUsage, "--prescribe makes R: give no SPEC and no --sphere-rotate");
+  }
+  const ReadResult points = ReadMesh(options.Prescribe, global);
+  if (points.Mesh->GetNumberOfPoints() == 0)
+  {
+    throw CommandError(kBadInput, options.Prescribe + ": no points to prescribe");
+  }
+  vtkSmartPointer<vtkPolyData> surface =
+    SurfaceWithTensor(options.Surface, options.Curvature, global);
+  const TriangleMesh mesh = convert::ToTriangleMesh(surface);
+  CurvatureField field(mesh.NumVertices());
+  vtkPointData* pd = surface->GetPointData();
+  field.Normals = convert::ToMatrix(pd->GetArray("Normals"));
+  field.Curvatures = convert::ToMatrix(pd->GetArray("PrincipalCurvatures"));
+  field.Directions1 = convert::ToMatrix(pd->GetArray("PrincipalDirection1"));
+  field.Directions2 = convert::ToMatrix(pd->GetArray("PrincipalDirection2"));
+  const PointIndex index(mesh.GetPoints());
+  const double size = mesh.BoundingBox().diagonal().norm();
+  std::vector<UmbilicTarget> targets;
+  for (vtkIdType i = 0; i < points.Mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points.Mesh->GetPoint(i, p);
+    double distance = 0;
+    targets.push_back(UmbilicTargetAt(mesh, field, index, Eigen::Vector3d(p), &distance));
+    if (distance > 1e-3 * size && !global.Quiet)
+    {
+      std::cerr << "pqmesh: warning: " << options.Prescribe << ": point " << i << " is "
+                << distance << " from the surface; its projection is used\n";
+    }
+  }
+  UmbilicPrescriptionOptions prescription;
+  prescription.Degree = options.Sphere.FitDegree > 0 ? options.Sphere.FitDegree : 3;
+  UmbilicPrescriptionResult result;
+  try
+  {
+    result = PrescribeUmbilics(targets, prescription);
+  }
+  catch (const NumericalError& error)
+  {
+    throw CommandError(kNumerical, error.what());
+  }
+  catch (const InputError& error)
+  {
+    throw CommandError(kBadInput, options.Prescribe + ": " + error.what());
+  }
+  if (!result.Convex())
+  {
+    const Eigen::Vector3d& n = result.MinimumRadiusNormal;
+    std::ostringstream message;
+    message << "no strictly convex relative sphere of degree " << prescription.Degree
+            << " makes these " << targets.size()
+            << " points relative umbilics: the best has principal radius " << result.MinimumRadius
+            << " at the normal (" << n.x() << ", " << n.y() << ", " << n.z()
+            << "); raise --lmax, or move the points (a saddle point can never be one)";
+    throw CommandError(kNumerical, message.str());
+  }
+  if (!global.Quiet)
+  {
+    std::cout << "pqmesh sphere: " << targets.size() << " prescribed umbilics at degree "
+              << prescription.Degree << ": " << result.Kernel.cols()
+              << " free directions, smallest principal radius " << std::setprecision(4)
+              << result.MinimumNormRadius << " (minimum-norm solution) raised to "
+              << result.MinimumRadius << " (mean radius 1), residual " << result.Residual << "\n";
+  }
+  auto values = vtkSmartPointer<vtkDoubleArray>::New();
+  values->SetNumberOfValues(result.Coefficients.Values.size());
+  for (Eigen::Index i = 0; i < result.Coefficients.Values.size(); ++i)
+  {
+    values->SetValue(i, result.Coefficients.Values(i));
+  }
+  auto sphere = vtkSmartPointer<vtkPQRelativeSphere>::New();
+  sphere->SetRepresentationToSphericalHarmonics();
+  sphere->SetCoefficients(values);
+  return sphere;
+}
 
 int RunSphere(const SphereCommandOptions& options, const GlobalOptions& global)
 {
-  vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Sphere.Build(global);
+  if (options.Prescribe.empty() && options.Sphere.Spec.empty())
+  {
+    throw CommandError(kUsage, "give SPEC (the relative sphere) or --prescribe POINTS");
+  }
+  vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Prescribe.empty()
+    ? options.Sphere.Build(global)
+    : PrescribedSphere(options, global);
   const std::unique_ptr<RelativeSphere> core = options.Sphere.BuildCore(sphere);
   RequireConvex(*core, options.Sphere.Spec); // nothing is written for a non-convex R
   const RelativeSphereSurvey survey = SurveyRelativeSphere(*core, 20000);
   if (EndsWith(options.Output, ".json"))
   {
     // Coefficients: the fit of R (rotation included), exact when R is band-limited.
-    int degree = options.Sphere.FitDegree;
+    int degree = options.Prescribe.empty() ? options.Sphere.FitDegree : 0;
     if (degree == 0 && sphere->GetRepresentation() == vtkPQRelativeSphere::SPHERICAL_HARMONICS)
     {
       degree = static_cast<int>(std::lround(
@@ -375,6 +490,7 @@ Command AddRelativeCommand(CLI::App& app, const GlobalOptions& global)
 Command AddSphereCommand(CLI::App& app, const GlobalOptions& global)
 {
   auto options = std::make_shared<SphereCommandOptions>();
+  options->Sphere.Spec.clear(); // SPEC or --prescribe
   CLI::App* sub = app.add_subcommand("sphere",
     "Export a relative sphere R: as a mesh (.vtp .vtk .obj .ply, arrays Normals and "
     "PrincipalRadii) or as spherical-harmonic coefficients (.json)");
@@ -386,6 +502,12 @@ Command AddSphereCommand(CLI::App& app, const GlobalOptions& global)
       "Mesh output: icosahedron subdivisions of the normals (20·4^S faces)")
     ->capture_default_str()
     ->check(CLI::Range(0, 8));
+  sub->add_option("--prescribe", options->Prescribe,
+    "Make R a spherical-harmonic support function (degree --lmax, default 3) for which these "
+    "points (any mesh file; its points are used) are relative umbilics of --surface (thesis 5.3)");
+  sub->add_option("--surface", options->Surface,
+    "The surface of --prescribe: stage 1's output or any mesh (its curvature is estimated)");
+  options->Curvature.Register(sub);
   return { sub, [options, &global] { return RunSphere(*options, global); } };
 }
 

@@ -18,6 +18,7 @@ set(headers
   PointIndex.h
   PlyReader.h
   PolygonMesh.h
+  PrescribedUmbilics.h
   Progress.h
   RelativeCurvature.h
   RelativeSphere.h
@@ -45,6 +46,7 @@ set(sources
   PointIndex.cxx
   PlyReader.cxx
   PolygonMesh.cxx
+  PrescribedUmbilics.cxx
   RelativeCurvature.cxx
   RelativeSphere.cxx
   SphericalHarmonicRotation.cxx

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
 
 namespace pqmesh
 {
@@ -370,6 +371,61 @@ TEST(PqmeshCommand, RelativeAndSphereCommands)
   EXPECT_EQ(result.Code, 4);
   EXPECT_NE(result.Err.find("not strictly convex"), std::string::npos) << result.Err;
   EXPECT_FALSE(fs::exists("x.vtp"));
+}
+
+TEST(PqmeshCommand, SpherePrescribesUmbilics)
+{
+  const testing::TemporaryFolder folder;
+  const std::string surface = folder.File("ellipsoid.off");
+  const GeneratedMesh mesh = testing::MakeEllipsoid(3, 2, 1)->Mesh(3000, 4);
+  testing::WriteOff(surface, mesh);
+  // Two vertices of the surface become relative umbilics.
+  const std::string points = folder.File("points.obj");
+  {
+    std::ofstream out(points);
+    out.precision(17);
+    for (const Index v : { 10, 1200 })
+    {
+      out << "v " << mesh.Coordinates(0, v) << " " << mesh.Coordinates(1, v) << " "
+          << mesh.Coordinates(2, v) << "\n";
+    }
+  }
+  const std::string json = folder.File("prescribed.json");
+  auto result = RunPqmesh("sphere --prescribe " + Quote(points) + " --surface " + Quote(surface) +
+                          " --lmax 6 -o " + Quote(json));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_NE(result.Out.find("2 prescribed umbilics at degree 6"), std::string::npos) << result.Out;
+  const std::string out = folder.File("relative.vtp");
+  result = RunPqmesh("relative " + Quote(surface) + " -o " + Quote(out) + " --sphere sh:" + Quote(json));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  vtkNew<vtkPQMeshReader> reader;
+  reader->SetFileName(out.c_str());
+  reader->Update();
+  vtkDataArray* k = reader->GetOutput()->GetPointData()->GetArray("RelativeCurvatures");
+  for (const vtkIdType v : { 10, 1200 })
+  {
+    EXPECT_NEAR(k->GetComponent(v, 0), k->GetComponent(v, 1), 1e-9 * std::abs(k->GetComponent(v, 0)))
+      << "vertex " << v;
+  }
+  EXPECT_GT(std::abs(k->GetComponent(11, 0) - k->GetComponent(11, 1)), 1e-3) << "not elsewhere";
+  // Usage: --surface is needed; SPEC and --prescribe exclude each other; neither is an error.
+  EXPECT_EQ(RunPqmesh("sphere --prescribe " + Quote(points) + " -o " + Quote(json)).Code, 2);
+  EXPECT_EQ(RunPqmesh("sphere sphere --prescribe " + Quote(points) + " --surface " +
+                      Quote(surface) + " -o " + Quote(json)).Code,
+    2);
+  EXPECT_EQ(RunPqmesh("sphere -o " + Quote(json)).Code, 2);
+  // A saddle point can never be a relative umbilic of a convex R: exit 4, nothing written.
+  const std::string saddle = folder.File("saddle.off");
+  const GeneratedMesh saddleMesh = testing::MakeSaddle(1, 1)->Mesh(1500, 4);
+  testing::WriteOff(saddle, saddleMesh);
+  const std::string centre = folder.File("centre.obj");
+  std::ofstream(centre) << "v 0 0 0\n";
+  const std::string none = folder.File("none.json");
+  result = RunPqmesh("sphere --prescribe " + Quote(centre) + " --surface " + Quote(saddle) +
+                     " -o " + Quote(none));
+  EXPECT_EQ(result.Code, 4) << result.Err;
+  EXPECT_NE(result.Err.find("no strictly convex relative sphere"), std::string::npos) << result.Err;
+  EXPECT_FALSE(fs::exists(none));
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include "CurvatureEstimation.h"
 #include "Error.h"
 #include "MeshRelativeSphere.h"
+#include "PrescribedUmbilics.h"
 #include "Parallel.h"
 #include "RelativeCurvature.h"
 #include "RelativeSphere.h"
@@ -458,6 +459,105 @@ TEST(RelativeSphere, MeshThatIsNotConvexOrNotClosedIsRefused)
   {
     EXPECT_NE(std::string(error.what()).find("not"), std::string::npos) << error.what();
   }
+}
+
+} // namespace
+} // namespace pqmesh
+
+namespace pqmesh
+{
+namespace
+{
+
+UmbilicTarget TargetAt(const testing::AnalyticSurface& surface, const Eigen::Vector3d& p)
+{
+  const testing::SurfaceTruth truth = surface.TruthAt(p);
+  UmbilicTarget target;
+  target.Normal = truth.Normal;
+  target.Curvatures << truth.K1, truth.K2;
+  target.Direction1 = truth.E1;
+  target.Direction2 = truth.Normal.cross(truth.E1);
+  return target;
+}
+
+TEST(PrescribedUmbilics, PrescribedPointsBecomeRelativeUmbilicsOfAConvexR)
+{
+  // Thesis example 5.13: two points at degree 3. On the ellipsoid (3, 2, 1), two points that
+  // are not umbilics of the classical tensor.
+  const auto surface = testing::MakeEllipsoid(3, 2, 1);
+  const std::vector<Eigen::Vector3d> points = { Eigen::Vector3d(1.2, 0.9, 0).normalized(),
+    Eigen::Vector3d(-0.4, 0.5, 0.7).normalized() };
+  std::vector<UmbilicTarget> targets;
+  for (const Eigen::Vector3d& direction : points)
+  {
+    // The point of the ellipsoid in that direction.
+    const Eigen::Vector3d p =
+      direction / direction.cwiseQuotient(Eigen::Vector3d(3, 2, 1)).norm();
+    targets.push_back(TargetAt(*surface, p));
+  }
+  for (const int degree : { 3, 6 })
+  {
+    UmbilicPrescriptionOptions options;
+    options.Degree = degree;
+    const UmbilicPrescriptionResult result = PrescribeUmbilics(targets, options);
+    EXPECT_EQ(result.Equations, 4);
+    EXPECT_EQ(result.Rank, 4);
+    EXPECT_EQ(result.Kernel.cols(), static_cast<Eigen::Index>((degree + 1) * (degree + 1) - 3 - 4 - 1));
+    EXPECT_LT(result.Residual, 1e-12);
+    EXPECT_TRUE(result.Convex()) << "degree " << degree << ": radius " << result.MinimumRadius;
+    EXPECT_NEAR(result.Coefficients(0, 0), std::sqrt(4 * M_PI), 1e-12);
+    // The points are relative umbilics: k1R = k2R.
+    const auto sphere = RelativeSphere::SphericalHarmonics(result.Coefficients);
+    CurvatureField field(static_cast<Index>(targets.size()));
+    for (std::size_t i = 0; i < targets.size(); ++i)
+    {
+      const Index v = static_cast<Index>(i);
+      field.Normals.col(v) = targets[i].Normal;
+      field.Curvatures.col(v) = targets[i].Curvatures;
+      field.Directions1.col(v) = targets[i].Direction1;
+      field.Directions2.col(v) = targets[i].Direction2;
+      field.Valid[v] = 1;
+    }
+    const RelativeCurvatureField relative = ComputeRelativeCurvature(field, *sphere);
+    for (Index v = 0; v < relative.NumVertices(); ++v)
+    {
+      ASSERT_TRUE(relative.Valid[v]);
+      EXPECT_NEAR(relative.Curvatures(0, v), relative.Curvatures(1, v),
+        1e-9 * std::abs(relative.Curvatures(0, v)))
+        << "degree " << degree << ", point " << v;
+    }
+    EXPECT_GT(result.MinimumRadius, result.MinimumNormRadius) << "the kernel was used";
+  }
+}
+
+TEST(PrescribedUmbilics, SaddlePointsHaveNoConvexSolution)
+{
+  const auto saddle = testing::MakeSaddle(1, 1);
+  std::vector<UmbilicTarget> targets = { TargetAt(*saddle, Eigen::Vector3d(0.1, 0.2, 0)) };
+  targets[0].Curvatures << 0.8, -0.5; // opposite signs: dν⁻¹ would have to be indefinite
+  const UmbilicPrescriptionResult result = PrescribeUmbilics(targets);
+  EXPECT_FALSE(result.Convex());
+  EXPECT_LT(result.Residual, 1e-12) << "the points are still umbilics of the (non-convex) R";
+}
+
+TEST(PrescribedUmbilics, BadTargetsAndTooManyPoints)
+{
+  UmbilicTarget bad;
+  bad.Normal = Eigen::Vector3d(1, 1, 0);
+  EXPECT_THROW(PrescribeUmbilics({ bad }), InputError);
+  UmbilicPrescriptionOptions options;
+  options.Degree = 1;
+  EXPECT_THROW(PrescribeUmbilics({}, options), InputError);
+  // 7 generic points at degree 2 (6 unknowns besides the mean): A h = 0 forces h = 0.
+  const auto surface = testing::MakeEllipsoid(3, 2, 1);
+  std::vector<UmbilicTarget> targets;
+  for (const Eigen::Vector3d& n : RandomNormals(7, 30))
+  {
+    targets.push_back(TargetAt(*surface, n.cwiseProduct(Eigen::Vector3d(3, 2, 1)) /
+                                           n.cwiseProduct(Eigen::Vector3d(3, 2, 1)).cwiseQuotient(Eigen::Vector3d(3, 2, 1)).norm()));
+  }
+  options.Degree = 2;
+  EXPECT_THROW(PrescribeUmbilics(targets, options), NumericalError);
 }
 
 } // namespace
