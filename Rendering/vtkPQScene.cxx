@@ -11,6 +11,7 @@
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
+#include <vtkMath.h>
 #include <vtkObjectFactory.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
@@ -254,6 +255,24 @@ void vtkPQScene::AddSurface(
     const int used = scalars->GetNumberOfComponents() == 1 ? 0 : component;
     double range[2];
     scalars->GetRange(range, used);
+    if (this->ColorRangeQuantile > 0 && scalars->GetNumberOfTuples() > 0)
+    {
+      std::vector<double> values(static_cast<std::size_t>(scalars->GetNumberOfTuples()));
+      for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+      {
+        values[static_cast<std::size_t>(i)] =
+          used >= 0 ? scalars->GetComponent(i, used) : vtkMath::Norm(scalars->GetTuple3(i));
+      }
+      const auto at = [&values](double q)
+      {
+        const auto k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1));
+        std::nth_element(
+          values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+        return values[k];
+      };
+      range[0] = at(this->ColorRangeQuantile);
+      range[1] = at(1 - this->ColorRangeQuantile);
+    }
     mapper->SetScalarModeToUsePointFieldData();
     mapper->SelectColorArray(colorArray);
     mapper->SetColorModeToMapScalars();
@@ -410,5 +429,6 @@ void vtkPQScene::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Background: " << (this->Background == DARK_BACKGROUND ? "dark" : "white")
      << "\n";
   os << indent << "Columns: " << this->Columns << "\n";
+  os << indent << "ColorRangeQuantile: " << this->ColorRangeQuantile << "\n";
   os << indent << "Views: " << this->GetNumberOfViews() << "\n";
 }

@@ -90,6 +90,14 @@ public:
   /// there is none.
   void AddSurface(vtkPolyData* surface, const char* colorArray, bool showEdges, int component = -1);
 
+  ///@{
+  /// The colour range of surfaces added from now on: the values between the quantiles q and
+  /// 1 − q, so that a few extreme values (a relative sphere's flat spots, a curvature spike) do
+  /// not wash out the rest; values outside get the end colours. Default: 0 (the full range).
+  vtkSetClampMacro(ColorRangeQuantile, double, 0.0, 0.25);
+  vtkGetMacro(ColorRangeQuantile, double);
+  ///@}
+
   /// The render window holding the scene, laid out at ImageSize (for regression tests).
   vtkRenderWindow* GetRenderWindow();
 
@@ -104,6 +112,7 @@ protected:
   int ImageSize[2] = { 1200, 900 };
   int Background = WHITE_BACKGROUND;
   int Columns = 0;
+  double ColorRangeQuantile = 0.0;
 
 private:
   vtkPQScene(const vtkPQScene&) = delete;

@@ -356,8 +356,8 @@ vtkSmartPointer<vtkPQRelativeSphere> PrescribedSphere(
     targets.push_back(UmbilicTargetAt(mesh, field, index, Eigen::Vector3d(p), &distance));
     if (distance > 1e-3 * size && !global.Quiet)
     {
-      std::cerr << "pqmesh: warning: " << options.Prescribe << ": point " << i << " is "
-                << distance << " from the surface; its projection is used\n";
+      std::cerr << "pqmesh: warning: " << options.Prescribe << ": point " << i << " is " << distance
+                << " from the surface; its projection is used\n";
     }
   }
   UmbilicPrescriptionOptions prescription;
@@ -412,9 +412,8 @@ int RunSphere(const SphereCommandOptions& options, const GlobalOptions& global)
   {
     throw CommandError(kUsage, "give SPEC (the relative sphere) or --prescribe POINTS");
   }
-  vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Prescribe.empty()
-    ? options.Sphere.Build(global)
-    : PrescribedSphere(options, global);
+  vtkSmartPointer<vtkPQRelativeSphere> sphere =
+    options.Prescribe.empty() ? options.Sphere.Build(global) : PrescribedSphere(options, global);
   const std::unique_ptr<RelativeSphere> core = options.Sphere.BuildCore(sphere);
   RequireConvex(*core, options.Sphere.Spec); // nothing is written for a non-convex R
   const RelativeSphereSurvey survey = SurveyRelativeSphere(*core, 20000);

@@ -5,16 +5,20 @@
 
 #include "AtomicFile.h"
 #include "Error.h"
+#include "RelativeSphere.h"
 
 #include "vtkPQCurvatureTensor.h"
 #include "vtkPQDefaultSurfaceSource.h"
 #include "vtkPQMeshValidator.h"
 #include "vtkPQMessageCollector.h"
+#include "vtkPQRelativeCurvature.h"
+#include "vtkPQRelativeSphere.h"
 #include "vtkPQScene.h"
 
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
@@ -36,6 +40,7 @@ namespace
 struct RunOptions
 {
   CurvatureOptionsForCli Curvature;
+  RelativeSphereOptionsForCli Sphere;
   std::string Input;
   std::string OutputFolder = "pqmesh-out";
   double EdgeLength = 0.2;
@@ -106,6 +111,10 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
   summary["input"] = options.Input.empty() ? "embedded default surface" : options.Input;
   nlohmann::ordered_json stages = nlohmann::ordered_json::array();
 
+  // The relative sphere first: a SPEC that cannot be used stops the run before any file.
+  vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Sphere.Build(global);
+  RequireConvex(*options.Sphere.BuildCore(sphere), options.Sphere.Spec);
+
   // Stage: the surface (read or generated, validated, with normals).
   const Stopwatch surfaceTime;
   vtkSmartPointer<vtkPolyData> input;
@@ -136,7 +145,17 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
   AttachProgressBar(curvature, "curvature", global);
   UpdateOrThrow(curvature, subject, global);
   const double curvatureSeconds = curvatureTime.Seconds();
-  vtkPolyData* surface = curvature->GetOutput();
+
+  // Stage 2: relative curvature tensors (R the unit sphere by default: the classical ones);
+  // surface.vtp carries both.
+  const Stopwatch relativeTime;
+  auto relative = vtkSmartPointer<vtkPQRelativeCurvature>::New();
+  relative->SetInputConnection(curvature->GetOutputPort());
+  relative->SetRelativeSphere(sphere);
+  AttachProgressBar(relative, "relative curvature", global);
+  UpdateOrThrow(relative, subject, global);
+  const double relativeSeconds = relativeTime.Seconds();
+  vtkPolyData* surface = relative->GetOutput();
 
   fs::create_directories(folder, error);
   if (error)
@@ -186,6 +205,30 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     { "k2", { range->GetComponent(2, 0), range->GetComponent(3, 0) } },
     { "invalid", static_cast<long long>(FieldValue(surface, "NumberOfInvalidCurvatures")) },
     { "file", "surface.vtp" } });
+
+  {
+    auto scene = vtkSmartPointer<vtkPQScene>::New();
+    scene->SetColorRangeQuantile(0.01); // R's flat spots make extreme values
+    scene->AddView("k1R (larger relative curvature)");
+    scene->AddSurface(surface, "RelativeCurvatures", false, 0);
+    scene->AddView("angle between the relative directions (degrees)");
+    scene->AddSurface(surface, "RelativeAngle", false, 0);
+    WritePicture(scene, options, output("relative.png"));
+    files.push_back("relative.png");
+  }
+  {
+    vtkDataArray* k = surface->GetPointData()->GetArray("RelativeCurvatures");
+    double k1[2], k2[2];
+    k->GetRange(k1, 0);
+    k->GetRange(k2, 1);
+    stages.push_back({ { "stage", "relative" }, { "seconds", relativeSeconds },
+      { "sphere", sphere->Describe() }, { "k1R", { k1[0], k1[1] } }, { "k2R", { k2[0], k2[1] } },
+      { "smallestAngle", FieldValue(surface, "SmallestRelativeAngle") },
+      { "angleBound", FieldValue(surface, "MinimumAngleBound") },
+      { "nonConvexNormals",
+        static_cast<long long>(FieldValue(surface, "NumberOfNonConvexNormals")) },
+      { "file", "surface.vtp" } });
+  }
 
   // The overview: every stage's result side by side.
   {
@@ -247,6 +290,7 @@ Command AddRunCommand(CLI::App& app, const GlobalOptions& global)
     ->capture_default_str();
   sub->add_flag("--dark", options->Dark, "Dark background in the pictures");
   options->Curvature.Register(sub);
+  options->Sphere.Register(sub, false);
   return { sub, [options, &global] { return RunPipeline(*options, global); } };
 }
 

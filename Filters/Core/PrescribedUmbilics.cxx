@@ -108,7 +108,8 @@ public:
     Eigen::Vector3d unused;
     for (Eigen::Index i = 0; i < Samples(); ++i)
     {
-      smallest = std::min(smallest, SmallestEigenvalue(y(3 * i), y(3 * i + 1), y(3 * i + 2), 0, unused));
+      smallest =
+        std::min(smallest, SmallestEigenvalue(y(3 * i), y(3 * i + 1), y(3 * i + 2), 0, unused));
     }
     return smallest;
   }
@@ -329,7 +330,8 @@ UmbilicPrescriptionResult PrescribeUmbilics(
   Eigen::MatrixXd free;
   {
     const Eigen::HouseholderQR<Eigen::MatrixXd> qr(meanRow.transpose());
-    const Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(meanRow.size(), meanRow.size());
+    const Eigen::MatrixXd q =
+      qr.householderQ() * Eigen::MatrixXd::Identity(meanRow.size(), meanRow.size());
     free = kernel * q.rightCols(meanRow.size() - 1);
   }
 
@@ -337,7 +339,8 @@ UmbilicPrescriptionResult PrescribeUmbilics(
   const Index samples = options.Samples;
   Eigen::VectorXd offsets(3 * samples);
   Eigen::MatrixXd slopes(3 * samples, free.cols());
-  ParallelFor(samples,
+  ParallelFor(
+    samples,
     [&](Index begin, Index end)
     {
       for (Index i = begin; i < end; ++i)

@@ -41,9 +41,9 @@ struct UmbilicTarget
 
 struct UmbilicPrescriptionOptions
 {
-  int Degree = 3;           ///< L, 2 … 30
-  double Radius = 1;        ///< the mean of h (R's size)
-  int Samples = 4000;       ///< normals at which the margin is maximised
+  int Degree = 3;              ///< L, 2 … 30
+  double Radius = 1;           ///< the mean of h (R's size)
+  int Samples = 4000;          ///< normals at which the margin is maximised
   int MaximumIterations = 300; ///< BFGS iterations per sharpness step
 };
 
@@ -53,8 +53,8 @@ struct UmbilicPrescriptionResult
   /// A basis of the directions h may move in with the points staying umbilic (columns, full
   /// coefficient indexing; the mean radius fixed): ker(A) ∩ {h_0^0 = 0}.
   Eigen::MatrixXd Kernel;
-  int Equations = 0;  ///< rows of A (2 per point; 0 for a flat point, where any R will do)
-  int Rank = 0;       ///< rank of A
+  int Equations = 0;   ///< rows of A (2 per point; 0 for a flat point, where any R will do)
+  int Rank = 0;        ///< rank of A
   double Residual = 0; ///< the largest |row of A · h| relative to |h|: round-off when it worked
   /// The smallest principal radius over the samples of the minimum-norm solution h0, before
   /// the margin is maximised (what the thesis' SVD alone gives).

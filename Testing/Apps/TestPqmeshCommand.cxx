@@ -134,12 +134,13 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   const auto result = RunPqmesh("run --edge-length 0.5 --image-size 400 300 -o " + Quote(out));
   ASSERT_EQ(result.Code, 0) << result.Err;
   for (const char* file :
-    { "surface.vtp", "surface.png", "curvature.png", "overview.png", "summary.json" })
+    { "surface.vtp", "surface.png", "curvature.png", "relative.png", "overview.png",
+      "summary.json" })
   {
     EXPECT_TRUE(fs::is_regular_file(out + "/" + file)) << file;
   }
   const nlohmann::json summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
-  ASSERT_EQ(summary["stages"].size(), 2u);
+  ASSERT_EQ(summary["stages"].size(), 3u);
   const auto& surface = summary["stages"][0];
   EXPECT_EQ(surface["stage"], "surface");
   vtkNew<vtkPQMeshReader> reader;
@@ -165,6 +166,18 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   EXPECT_DOUBLE_EQ(curvature["k1"][1].get<double>(), k1Range[1]);
   for (const char* name : { "Normals", "PrincipalDirection1", "PrincipalDirection2",
          "CurvatureTensor", "CurvatureValid" })
+  {
+    EXPECT_NE(written->GetPointData()->GetArray(name), nullptr) << name;
+  }
+  // The relative stage (R the unit sphere by default: the classical tensor again).
+  const auto& relative = summary["stages"][2];
+  EXPECT_EQ(relative["stage"], "relative");
+  EXPECT_EQ(relative["sphere"], "sphere 1");
+  EXPECT_EQ(relative["nonConvexNormals"], 0);
+  EXPECT_NEAR(relative["k1R"][1].get<double>(), k1Range[1], 1e-12);
+  EXPECT_NEAR(relative["smallestAngle"].get<double>(), 90, 1e-6);
+  for (const char* name : { "RelativeCurvatures", "RelativeDirection1", "RelativeDirection2",
+         "RelativeGaussImage", "RelativeAngle", "RelativeValid" })
   {
     EXPECT_NE(written->GetPointData()->GetArray(name), nullptr) << name;
   }
@@ -355,6 +368,11 @@ TEST(PqmeshCommand, RelativeAndSphereCommands)
                      " -o x.vtp --sphere superellipsoid:2,0.7,1.4,2.5 "
                      "--sphere-lmax 8");
   EXPECT_EQ(result.Code, 4) << result.Err;
+  const std::string runFolder = folder.File("run");
+  result = RunPqmesh("run -o " + Quote(runFolder) +
+                     " --sphere superellipsoid:2,0.7,1.4,2.5 --sphere-lmax 8");
+  EXPECT_EQ(result.Code, 4) << result.Err;
+  EXPECT_FALSE(fs::exists(runFolder)) << "the run stops before writing anything";
   // Usage errors 2, bad parameters and files 3, a non-convex mesh 4.
   EXPECT_EQ(RunPqmesh("relative " + Quote(input) + " -o x.vtp --sphere cube:1").Code, 2);
   EXPECT_EQ(RunPqmesh("relative " + Quote(input) + " -o x.vtp --sphere ellipsoid:1,2").Code, 2);
@@ -396,7 +414,8 @@ TEST(PqmeshCommand, SpherePrescribesUmbilics)
   ASSERT_EQ(result.Code, 0) << result.Err;
   EXPECT_NE(result.Out.find("2 prescribed umbilics at degree 6"), std::string::npos) << result.Out;
   const std::string out = folder.File("relative.vtp");
-  result = RunPqmesh("relative " + Quote(surface) + " -o " + Quote(out) + " --sphere sh:" + Quote(json));
+  result =
+    RunPqmesh("relative " + Quote(surface) + " -o " + Quote(out) + " --sphere sh:" + Quote(json));
   ASSERT_EQ(result.Code, 0) << result.Err;
   vtkNew<vtkPQMeshReader> reader;
   reader->SetFileName(out.c_str());
@@ -404,14 +423,16 @@ TEST(PqmeshCommand, SpherePrescribesUmbilics)
   vtkDataArray* k = reader->GetOutput()->GetPointData()->GetArray("RelativeCurvatures");
   for (const vtkIdType v : { 10, 1200 })
   {
-    EXPECT_NEAR(k->GetComponent(v, 0), k->GetComponent(v, 1), 1e-9 * std::abs(k->GetComponent(v, 0)))
+    EXPECT_NEAR(
+      k->GetComponent(v, 0), k->GetComponent(v, 1), 1e-9 * std::abs(k->GetComponent(v, 0)))
       << "vertex " << v;
   }
   EXPECT_GT(std::abs(k->GetComponent(11, 0) - k->GetComponent(11, 1)), 1e-3) << "not elsewhere";
   // Usage: --surface is needed; SPEC and --prescribe exclude each other; neither is an error.
   EXPECT_EQ(RunPqmesh("sphere --prescribe " + Quote(points) + " -o " + Quote(json)).Code, 2);
   EXPECT_EQ(RunPqmesh("sphere sphere --prescribe " + Quote(points) + " --surface " +
-                      Quote(surface) + " -o " + Quote(json)).Code,
+                      Quote(surface) + " -o " + Quote(json))
+              .Code,
     2);
   EXPECT_EQ(RunPqmesh("sphere -o " + Quote(json)).Code, 2);
   // A saddle point can never be a relative umbilic of a convex R: exit 4, nothing written.
@@ -421,8 +442,8 @@ TEST(PqmeshCommand, SpherePrescribesUmbilics)
   const std::string centre = folder.File("centre.obj");
   std::ofstream(centre) << "v 0 0 0\n";
   const std::string none = folder.File("none.json");
-  result = RunPqmesh("sphere --prescribe " + Quote(centre) + " --surface " + Quote(saddle) +
-                     " -o " + Quote(none));
+  result = RunPqmesh(
+    "sphere --prescribe " + Quote(centre) + " --surface " + Quote(saddle) + " -o " + Quote(none));
   EXPECT_EQ(result.Code, 4) << result.Err;
   EXPECT_NE(result.Err.find("no strictly convex relative sphere"), std::string::npos) << result.Err;
   EXPECT_FALSE(fs::exists(none));

@@ -5,8 +5,8 @@
 #include "CurvatureEstimation.h"
 #include "Error.h"
 #include "MeshRelativeSphere.h"
-#include "PrescribedUmbilics.h"
 #include "Parallel.h"
+#include "PrescribedUmbilics.h"
 #include "RelativeCurvature.h"
 #include "RelativeSphere.h"
 #include "SphericalHarmonicRotation.h"
@@ -491,8 +491,7 @@ TEST(PrescribedUmbilics, PrescribedPointsBecomeRelativeUmbilicsOfAConvexR)
   for (const Eigen::Vector3d& direction : points)
   {
     // The point of the ellipsoid in that direction.
-    const Eigen::Vector3d p =
-      direction / direction.cwiseQuotient(Eigen::Vector3d(3, 2, 1)).norm();
+    const Eigen::Vector3d p = direction / direction.cwiseQuotient(Eigen::Vector3d(3, 2, 1)).norm();
     targets.push_back(TargetAt(*surface, p));
   }
   for (const int degree : { 3, 6 })
@@ -502,7 +501,8 @@ TEST(PrescribedUmbilics, PrescribedPointsBecomeRelativeUmbilicsOfAConvexR)
     const UmbilicPrescriptionResult result = PrescribeUmbilics(targets, options);
     EXPECT_EQ(result.Equations, 4);
     EXPECT_EQ(result.Rank, 4);
-    EXPECT_EQ(result.Kernel.cols(), static_cast<Eigen::Index>((degree + 1) * (degree + 1) - 3 - 4 - 1));
+    EXPECT_EQ(
+      result.Kernel.cols(), static_cast<Eigen::Index>((degree + 1) * (degree + 1) - 3 - 4 - 1));
     EXPECT_LT(result.Residual, 1e-12);
     EXPECT_TRUE(result.Convex()) << "degree " << degree << ": radius " << result.MinimumRadius;
     EXPECT_NEAR(result.Coefficients(0, 0), std::sqrt(4 * M_PI), 1e-12);
@@ -553,8 +553,9 @@ TEST(PrescribedUmbilics, BadTargetsAndTooManyPoints)
   std::vector<UmbilicTarget> targets;
   for (const Eigen::Vector3d& n : RandomNormals(7, 30))
   {
-    targets.push_back(TargetAt(*surface, n.cwiseProduct(Eigen::Vector3d(3, 2, 1)) /
-                                           n.cwiseProduct(Eigen::Vector3d(3, 2, 1)).cwiseQuotient(Eigen::Vector3d(3, 2, 1)).norm()));
+    targets.push_back(TargetAt(*surface,
+      n.cwiseProduct(Eigen::Vector3d(3, 2, 1)) /
+        n.cwiseProduct(Eigen::Vector3d(3, 2, 1)).cwiseQuotient(Eigen::Vector3d(3, 2, 1)).norm()));
   }
   options.Degree = 2;
   EXPECT_THROW(PrescribeUmbilics(targets, options), NumericalError);
