@@ -12,6 +12,7 @@ set(headers
   LeakCheckExemption.h
   MeshRelativeSphere.h
   MeshValidation.h
+  NormalMatching.h
   ObjReader.h
   OffReader.h
   Parallel.h
@@ -40,6 +41,7 @@ set(sources
   JetFitCurvature.cxx
   MeshRelativeSphere.cxx
   MeshValidation.cxx
+  NormalMatching.cxx
   ObjReader.cxx
   OffReader.cxx
   Parallel.cxx

@@ -133,9 +133,8 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   const std::string out = folder.File("out");
   const auto result = RunPqmesh("run --edge-length 0.5 --image-size 400 300 -o " + Quote(out));
   ASSERT_EQ(result.Code, 0) << result.Err;
-  for (const char* file :
-    { "surface.vtp", "surface.png", "curvature.png", "relative.png", "overview.png",
-      "summary.json" })
+  for (const char* file : { "surface.vtp", "surface.png", "curvature.png", "relative.png",
+         "overview.png", "summary.json" })
   {
     EXPECT_TRUE(fs::is_regular_file(out + "/" + file)) << file;
   }
@@ -369,8 +368,8 @@ TEST(PqmeshCommand, RelativeAndSphereCommands)
                      "--sphere-lmax 8");
   EXPECT_EQ(result.Code, 4) << result.Err;
   const std::string runFolder = folder.File("run");
-  result = RunPqmesh("run -o " + Quote(runFolder) +
-                     " --sphere superellipsoid:2,0.7,1.4,2.5 --sphere-lmax 8");
+  result = RunPqmesh(
+    "run -o " + Quote(runFolder) + " --sphere superellipsoid:2,0.7,1.4,2.5 --sphere-lmax 8");
   EXPECT_EQ(result.Code, 4) << result.Err;
   EXPECT_FALSE(fs::exists(runFolder)) << "the run stops before writing anything";
   // Usage errors 2, bad parameters and files 3, a non-convex mesh 4.

@@ -4,6 +4,7 @@
 #include "AnalyticSurfaces.h"
 #include "CurvatureEstimation.h"
 #include "MeshRelativeSphere.h"
+#include "NormalMatching.h"
 #include "Parallel.h"
 #include "RelativeCurvature.h"
 #include "SphericalHarmonics.h"
@@ -227,6 +228,34 @@ BENCHMARK(BM_RelativeCurvatureMesh)
   ->Arg(4487)
   ->Arg(16004)
   ->ArgName("sphere")
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+// Matching the thesis grid's normals to R's vertices: the walks of algorithms 6.1/6.2 (0) and
+// the k-d tree (1), R the ellipsoid (2, 0.7, 1.4) with evenly spread normals (where the walk
+// is exact) at 2,562 / 10,242 / 40,962 vertices.
+void BM_NormalMatching(benchmark::State& state)
+{
+  const TriangleMesh& mesh = ThesisGrid();
+  const Points normals = EstimateCurvature(mesh, Method(CurvatureMethod::FaceTensors)).Normals;
+  const RelativeSphereSurface even = TessellateRelativeSphere(
+    *RelativeSphere::Ellipsoid(2, 0.7, 1.4), static_cast<int>(state.range(0)));
+  const TriangleMesh sphere(even.Coordinates, even.Faces);
+  const PointIndex index(even.Normals);
+  for (auto _ : state)
+  {
+    const std::vector<Index> matches = state.range(1) == 0
+                                         ? MatchNormalsByWalk(mesh, normals, sphere, even.Normals)
+                                         : MatchNormalsByIndex(normals, index);
+    benchmark::DoNotOptimize(matches.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * mesh.NumVertices());
+  state.counters["sphere_vertices"] = sphere.NumVertices();
+}
+
+BENCHMARK(BM_NormalMatching)
+  ->ArgsProduct({ { 4, 5, 6 }, { 0, 1 } })
+  ->ArgNames({ "subdivisions", "index" })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 

@@ -5,7 +5,9 @@
 #include "CurvatureEstimation.h"
 #include "Error.h"
 #include "MeshRelativeSphere.h"
+#include "NormalMatching.h"
 #include "Parallel.h"
+#include "PointIndex.h"
 #include "PrescribedUmbilics.h"
 #include "RelativeCurvature.h"
 #include "RelativeSphere.h"
@@ -437,6 +439,58 @@ TEST(RelativeSphere, TessellationIsOnROutwardWithItsRadii)
     EXPECT_GT((b - a).cross(c - a).dot(a + b + c), 0) << "outward";
   }
   EXPECT_THROW(TessellateRelativeSphere(*sphere, 9), InputError);
+}
+
+// How many normals of S the thesis' walk (algorithms 6.1/6.2) matches to a vertex that is not the
+// best, checking that the index finds the best and the walk a local maximum.
+std::size_t EarlyStops(const TriangleMesh& r, const Points& rNormals)
+{
+  const GeneratedMesh torus = testing::MakeTorus(2, 0.75)->Mesh(5000, 13);
+  const TriangleMesh s(torus.Coordinates, torus.Faces);
+  const Points sNormals = EstimateCurvature(s).Normals;
+  const std::vector<Index> walked = MatchNormalsByWalk(s, sNormals, r, rNormals);
+  const std::vector<Index> indexed = MatchNormalsByIndex(sNormals, PointIndex(rNormals));
+  std::size_t early = 0;
+  for (Index v = 0; v < s.NumVertices(); ++v)
+  {
+    const Eigen::Vector3d n = sNormals.col(v);
+    const double best = rNormals.col(indexed[v]).dot(n);
+    for (Index w = 0; w < r.NumVertices(); w += 97)
+    {
+      EXPECT_LE(rNormals.col(w).dot(n), best + 1e-15) << "the index finds the maximum";
+    }
+    for (const Index u : r.VertexNeighbors(walked[v]))
+    {
+      EXPECT_LE(rNormals.col(u).dot(n), rNormals.col(walked[v]).dot(n)) << "a local maximum";
+    }
+    early += rNormals.col(walked[v]).dot(n) < best - 1e-12 ? 1 : 0;
+  }
+  return early;
+}
+
+TEST(NormalMatching, TheIndexIsExactWhereTheThesisWalksStopEarly)
+{
+  // R with evenly spread normals (TessellateRelativeSphere, as the thesis recommends for a
+  // mesh R): the walk finds the best vertex. An irregular mesh of a very anisotropic
+  // ellipsoid: its normals form a skewed triangulation on which the walk often stops at a
+  // vertex that no neighbour beats but another vertex does (thesis 6.1 expects it never to);
+  // the index is exact for both.
+  const auto ellipsoid = RelativeSphere::Ellipsoid(2, 0.7, 1.4);
+  const RelativeSphereSurface even = TessellateRelativeSphere(*ellipsoid, 4);
+  const std::size_t evenEarly =
+    EarlyStops(TriangleMesh(even.Coordinates, even.Faces), even.Normals);
+  EXPECT_LE(evenEarly, 5u);
+  const TriangleMesh irregular = EllipsoidMesh(2, 0.7, 1.4, 4000, 12);
+  const std::size_t irregularEarly = EarlyStops(irregular, EstimateCurvature(irregular).Normals);
+  EXPECT_GT(irregularEarly, 100u);
+  const Points& normals = even.Normals;
+  const TriangleMesh r(even.Coordinates, even.Faces);
+  int steps = 0;
+  EXPECT_EQ(MatchNormalByWalk(r, normals, normals.col(7), 7, &steps), 7);
+  EXPECT_EQ(steps, 0);
+  EXPECT_EQ(MatchNormalByWalk(r, normals, -normals.col(7), 7, &steps),
+    PointIndex(normals).Nearest(-normals.col(7)).Id);
+  EXPECT_GT(steps, 10) << "from the antipode";
 }
 
 TEST(RelativeSphere, MeshThatIsNotConvexOrNotClosedIsRefused)

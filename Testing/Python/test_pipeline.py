@@ -101,6 +101,27 @@ class PipelineTest(unittest.TestCase):
         angles = numpy_support.vtk_to_numpy(relative.GetOutput().GetPointData().GetArray("RelativeAngle"))
         self.assertLess(angles.min(), 89.0)
 
+    def test_spherical_harmonic_sphere_from_numpy(self):
+        # R as coefficients from numpy: h_0^0 = r sqrt(4 pi) is the sphere of radius r, so the
+        # relative curvatures of a sphere of radius 2 are r / 2.
+        curvature = vtkPQCurvatureTensor()
+        curvature.SetInputData(ellipsoid(2.0, 2.0, 2.0, 40))
+        coefficients = np.zeros(16)
+        coefficients[0] = 3.0 * np.sqrt(4.0 * np.pi)
+        sphere = vtkPQRelativeSphere()
+        sphere.SetRepresentationToSphericalHarmonics()
+        sphere.SetCoefficients(numpy_support.numpy_to_vtk(coefficients, deep=1))
+        relative = vtkPQRelativeCurvature()
+        relative.SetInputConnection(curvature.GetOutputPort())
+        relative.SetRelativeSphere(sphere)
+        relative.Update()
+        self.assertEqual(relative.GetErrorCode(), 0)
+        k = numpy_support.vtk_to_numpy(relative.GetOutput().GetPointData().GetArray("RelativeCurvatures"))
+        self.assertLess(np.median(np.abs(k - 1.5)), 0.02)
+        self.assertEqual(sphere.Describe(), "spherical harmonics (16 coefficients)")
+        fd = relative.GetOutput().GetFieldData()
+        self.assertAlmostEqual(fd.GetArray("MinimumPrincipalRadius").GetValue(0), 3.0, places=9)
+
     def test_default_surface_write_and_read_back(self):
         source = vtkPQDefaultSurfaceSource()
         source.SetEdgeLength(0.8)
