@@ -695,27 +695,59 @@ void AddPatchFace(
       polygon[size++] = clip.Events[event++].Point3;
     }
   }
-  // A fan from the lexicographically smallest corner: the same triangles whichever way the face
-  // is oriented (the 6-point rule is not exact for the fit's integrands, so a different
-  // triangulation would give a slightly different estimate on the reversed mesh).
-  int start = 0;
-  for (int k = 1; k < size; ++k)
+  // The 6-point rule is not exact for the fit's integrands, so the estimate depends a little on
+  // how the polygon is cut into triangles: the cut must not depend on the face's corner order
+  // (reversed or permuted meshes), nor on the frame (rotated meshes). A fan from the corner
+  // nearest the ball's centre is both (ties, non-generic, by coordinates); a polygon of crossings
+  // only, whose corners are all on the sphere, gets a fan from its centroid.
+  int start = -1;
+  for (int k = 0; k < size; ++k)
   {
+    if (!(polygon[k].squaredNorm() < r2))
+    {
+      continue;
+    }
+    if (start < 0)
+    {
+      start = k;
+      continue;
+    }
     const Eigen::Vector3d& a = polygon[k];
     const Eigen::Vector3d& b = polygon[start];
-    if (std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z()))
+    if (std::make_tuple(a.squaredNorm(), a.x(), a.y(), a.z()) <
+        std::make_tuple(b.squaredNorm(), b.x(), b.y(), b.z()))
     {
       start = k;
     }
   }
-  const Eigen::Vector3d& apex = polygon[start];
-  const Eigen::Vector3d first = quadrature.Local(apex);
-  for (int k = 1; k + 1 < size; ++k)
+  if (start >= 0)
   {
-    const Eigen::Vector3d& b = polygon[(start + k) % size];
-    const Eigen::Vector3d& c = polygon[(start + k + 1) % size];
-    quadrature.AddSmallTriangle(
-      first, quadrature.Local(b), quadrature.Local(c), signedArea(apex, b, c));
+    const Eigen::Vector3d& apex = polygon[start];
+    const Eigen::Vector3d first = quadrature.Local(apex);
+    for (int k = 1; k + 1 < size; ++k)
+    {
+      const Eigen::Vector3d& b = polygon[(start + k) % size];
+      const Eigen::Vector3d& c = polygon[(start + k + 1) % size];
+      quadrature.AddSmallTriangle(
+        first, quadrature.Local(b), quadrature.Local(c), signedArea(apex, b, c));
+    }
+  }
+  else if (size >= 3)
+  {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int k = 0; k < size; ++k)
+    {
+      centroid += polygon[k];
+    }
+    centroid /= size;
+    const Eigen::Vector3d apex = quadrature.Local(centroid);
+    for (int k = 0; k < size; ++k)
+    {
+      const Eigen::Vector3d& b = polygon[k];
+      const Eigen::Vector3d& c = polygon[(k + 1) % size];
+      quadrature.AddSmallTriangle(
+        apex, quadrature.Local(b), quadrature.Local(c), signedArea(centroid, b, c));
+    }
   }
   for (int k = 0; k < clip.NumEvents; ++k)
   {

@@ -5,6 +5,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestCurvature.cxx
     TestDefaultSurface.cxx
     TestMeshValidation.cxx
+    TestMetamorphic.cxx
     TestObjReader.cxx
     TestOffReader.cxx
     TestPlyReader.cxx

@@ -1,0 +1,343 @@
+// The mesh zoo (issue 11): every fixture through every command of the implemented stages. Each
+// run either succeeds with complete, finite output or fails with its exit code and a message
+// naming the file; never a crash, a hang (each run has a time limit), a partial output file or
+// a changed input file.
+#include "AnalyticSurfaces.h"
+#include "CommandRunner.h"
+#include "SharedData.h"
+
+#include "vtkPQMeshReader.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+namespace pqmesh
+{
+namespace
+{
+
+namespace fs = std::filesystem;
+
+struct Fixture
+{
+  std::string Name;
+  std::string Path;
+  bool Good = true; ///< a mesh every stage must accept (exit 0)
+  /// `pqmesh sphere mesh:FIXTURE`: 0 for a closed convex mesh, 4 for a closed one that is not
+  /// convex, 3 for one that is not a single closed surface.
+  int AsRelativeSphere = 3;
+};
+
+GeneratedMesh SingleTriangle()
+{
+  GeneratedMesh mesh;
+  mesh.Coordinates.resize(3, 3);
+  mesh.Coordinates << 0, 1, 0, 0, 0, 1, 0, 0, 0;
+  mesh.Faces = { { 0, 1, 2 } };
+  return mesh;
+}
+
+/// A fan of `sectors` triangles around one vertex; `rings` more rings make a flat disc.
+GeneratedMesh FlatDisc(int rings, int sectors)
+{
+  GeneratedMesh mesh;
+  mesh.Coordinates.resize(3, 1 + rings * sectors);
+  mesh.Coordinates.col(0).setZero();
+  for (int r = 1; r <= rings; ++r)
+  {
+    for (int s = 0; s < sectors; ++s)
+    {
+      const double angle = 2 * M_PI * (s + 0.5 * r) / sectors;
+      mesh.Coordinates.col(1 + (r - 1) * sectors + s) << r * std::cos(angle), r * std::sin(angle),
+        0;
+    }
+  }
+  auto id = [sectors](int r, int s)
+  { return static_cast<Index>(1 + (r - 1) * sectors + (s % sectors)); };
+  for (int s = 0; s < sectors; ++s)
+  {
+    mesh.Faces.push_back({ 0, id(1, s), id(1, s + 1) });
+  }
+  for (int r = 1; r < rings; ++r)
+  {
+    for (int s = 0; s < sectors; ++s)
+    {
+      mesh.Faces.push_back({ id(r, s), id(r + 1, s), id(r + 1, s + 1) });
+      mesh.Faces.push_back({ id(r, s), id(r + 1, s + 1), id(r, s + 1) });
+    }
+  }
+  return mesh;
+}
+
+/// Two rows of points, 1e-3 apart, 10 long: triangles with angles near 0.
+GeneratedMesh SkinnyStrip(int columns)
+{
+  GeneratedMesh mesh;
+  mesh.Coordinates.resize(3, 2 * columns);
+  for (int i = 0; i < columns; ++i)
+  {
+    const double x = 10.0 * i / (columns - 1);
+    mesh.Coordinates.col(2 * i) << x, 0, 0.01 * std::sin(x);
+    mesh.Coordinates.col(2 * i + 1) << x, 1e-3, 0.01 * std::sin(x);
+  }
+  for (Index i = 0; i + 1 < columns; ++i)
+  {
+    mesh.Faces.push_back({ 2 * i, 2 * i + 2, 2 * i + 3 });
+    mesh.Faces.push_back({ 2 * i, 2 * i + 3, 2 * i + 1 });
+  }
+  return mesh;
+}
+
+GeneratedMesh Transformed(GeneratedMesh mesh, double scale, double offset)
+{
+  mesh.Coordinates = (mesh.Coordinates * scale).array() + offset;
+  return mesh;
+}
+
+GeneratedMesh TwoComponents()
+{
+  GeneratedMesh a = testing::MakeSphere(1)->Mesh(800, 1);
+  const GeneratedMesh b = Transformed(testing::MakeTorus(2, 0.75)->Mesh(1200, 2), 1, 5);
+  const Index offset = static_cast<Index>(a.Coordinates.cols());
+  Points both(3, a.Coordinates.cols() + b.Coordinates.cols());
+  both << a.Coordinates, b.Coordinates;
+  a.Coordinates = both;
+  for (const Face& f : b.Faces)
+  {
+    a.Faces.push_back({ f[0] + offset, f[1] + offset, f[2] + offset });
+  }
+  return a;
+}
+
+GeneratedMesh WithHole()
+{
+  GeneratedMesh mesh = testing::MakeSaddle(2, 1)->Mesh(1500, 3);
+  std::vector<Face> kept;
+  for (const Face& f : mesh.Faces)
+  {
+    const Eigen::Vector3d c =
+      (mesh.Coordinates.col(f[0]) + mesh.Coordinates.col(f[1]) + mesh.Coordinates.col(f[2])) / 3;
+    if (c.head<2>().norm() > 0.3)
+    {
+      kept.push_back(f);
+    }
+  }
+  mesh.Faces = kept;
+  return mesh;
+}
+
+GeneratedMesh Noisy()
+{
+  GeneratedMesh mesh = testing::MakeSphere(1)->Mesh(3000, 4);
+  std::mt19937 random(5);
+  std::normal_distribution<double> gauss(0, 0.01);
+  for (Index v = 0; v < mesh.Coordinates.cols(); ++v)
+  {
+    mesh.Coordinates.col(v) += Eigen::Vector3d(gauss(random), gauss(random), gauss(random));
+  }
+  return mesh;
+}
+
+std::vector<Fixture> MakeZoo(const testing::TemporaryFolder& folder)
+{
+  std::vector<Fixture> zoo;
+  auto add = [&](const std::string& name, const GeneratedMesh& mesh, bool good = true,
+               int asRelativeSphere = 3)
+  {
+    const std::string path = folder.File(name + ".off");
+    testing::WriteOff(path, mesh);
+    zoo.push_back({ name, path, good, asRelativeSphere });
+  };
+  add("single-triangle", SingleTriangle());
+  add("flat-disc", FlatDisc(12, 40));
+  add("sphere", testing::MakeSphere(1)->Mesh(2000, 6), true, 0);
+  add("cylinder", testing::MakeCylinder(1, 3)->Mesh(2000, 7));
+  add("skinny-strip", SkinnyStrip(300));
+  add("fan-valence-200", FlatDisc(1, 200));
+  add("two-components", TwoComponents());
+  add("hole", WithHole());
+  add("around-1e6", Transformed(testing::MakeSphere(1)->Mesh(1500, 8), 1, 1e6), true, 0);
+  add("around-1e-6", Transformed(testing::MakeSphere(1)->Mesh(1500, 9), 1e-6, 0), true, 0);
+  add("noisy", Noisy(), true, 4); // noise of 1% of the radius dents it
+  for (const testing::BadMesh& bad : testing::MakeBadMeshes())
+  {
+    // Some fixtures are only warnings (an unreferenced vertex): those must be accepted.
+    add(bad.Name, bad.Mesh, !bad.IsError);
+  }
+  auto addBytes = [&](const std::string& name, const std::string& bytes)
+  {
+    const std::string path = folder.File(name);
+    testing::WriteBytes(path, bytes);
+    zoo.push_back({ name, path, false, 3 });
+  };
+  std::mt19937 random(11);
+  std::string garbage(4096, '\0');
+  for (char& c : garbage)
+  {
+    c = static_cast<char>(random() & 0xff);
+  }
+  for (const char* extension : { ".off", ".obj", ".ply", ".stl", ".vtp", ".vtk" })
+  {
+    addBytes(std::string("garbage") + extension, garbage);
+    addBytes(std::string("empty") + extension, "");
+  }
+  // Binary STL and PLY cut off in the middle of their data.
+  std::string stl(80, ' ');
+  const std::uint32_t triangles = 100;
+  stl.append(reinterpret_cast<const char*>(&triangles), 4);
+  stl.append(50 * 40, '\1');
+  addBytes("truncated.stl", stl);
+  addBytes("truncated.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 100\nproperty "
+                            "float x\nproperty float y\nproperty float z\nelement face 10\n"
+                            "property list uchar int vertex_indices\nend_header\n" +
+                              std::string(300, '\2'));
+  if (fs::exists(testing::SharedDataPath("SOURCES.md")))
+  {
+    for (const testing::SharedDataFile& file : testing::SharedDataFiles())
+    {
+      // The closed ones (torus, spot, bumpy torus) are not convex.
+      zoo.push_back(
+        { file.Name, testing::SharedDataPath(file.Name), true, file.BoundaryLoops == 0 ? 4 : 3 });
+    }
+  }
+  return zoo;
+}
+
+/// Every point and cell array of `path` is complete and finite; the named arrays exist.
+void ExpectCompleteAndFinite(const std::string& path, const std::vector<const char*>& required)
+{
+  vtkNew<vtkPQMeshReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetErrorCode(), 0u) << path;
+  vtkPolyData* mesh = reader->GetOutput();
+  for (const char* name : required)
+  {
+    EXPECT_NE(mesh->GetPointData()->GetArray(name), nullptr) << path << ": " << name;
+  }
+  vtkPointData* pd = mesh->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = pd->GetArray(a);
+    if (!array)
+    {
+      continue;
+    }
+    EXPECT_EQ(array->GetNumberOfTuples(), mesh->GetNumberOfPoints())
+      << path << ": " << array->GetName();
+    for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i)
+    {
+      if (!std::isfinite(array->GetComponent(i / array->GetNumberOfComponents(),
+            static_cast<int>(i % array->GetNumberOfComponents()))))
+      {
+        ADD_FAILURE() << path << ": " << array->GetName() << " is not finite at " << i;
+        break;
+      }
+    }
+  }
+}
+
+struct Command
+{
+  std::string Name;
+  std::string Arguments; ///< with INPUT and OUTPUT placeholders
+  std::string Output;    ///< file name of the output in the run's folder
+  std::vector<const char*> Arrays;
+};
+
+std::string Replace(std::string text, const std::string& from, const std::string& to)
+{
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
+  {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+TEST(Zoo, EveryFixtureThroughEveryCommand)
+{
+  const testing::TemporaryFolder folder;
+  const std::vector<Fixture> zoo = MakeZoo(folder);
+  const std::vector<const char*> curvatureArrays = { "Normals", "PrincipalCurvatures",
+    "PrincipalDirection1", "PrincipalDirection2", "CurvatureValid" };
+  std::vector<const char*> relativeArrays = curvatureArrays;
+  for (const char* name : { "RelativeCurvatures", "RelativeDirection1", "RelativeDirection2",
+         "RelativeGaussImage", "RelativeAngle", "RelativeValid" })
+  {
+    relativeArrays.push_back(name);
+  }
+  const std::vector<Command> commands = {
+    { "info", "info --json INPUT", "", {} },
+    { "curvature", "curvature INPUT -o OUTPUT", "out.vtp", curvatureArrays },
+    { "curvature-ii", "curvature INPUT -o OUTPUT --method ii", "out.vtp", curvatureArrays },
+    { "relative", "relative INPUT -o OUTPUT --sphere ellipsoid:2,1,1 --sphere-rotate 10,20,30",
+      "out.vtp", relativeArrays },
+    { "relative-sh",
+      "relative INPUT -o OUTPUT --sphere superellipsoid:2,0.7,1.4,2.5 --sphere-lmax 35", "out.vtp",
+      relativeArrays },
+    { "sphere-mesh", "sphere mesh:INPUT --subdivisions 2 -o OUTPUT", "r.vtp",
+      { "Normals", "PrincipalRadii" } },
+    { "run", "run INPUT -o OUTPUT --image-size 160 120", "run", {} },
+  };
+  for (const Fixture& fixture : zoo)
+  {
+    const std::string before = testing::ReadBytes(fixture.Path);
+    for (const Command& command : commands)
+    {
+      SCOPED_TRACE(fixture.Name + " / " + command.Name);
+      const testing::TemporaryFolder work("pqmesh-zoo");
+      const std::string output = command.Output.empty() ? "" : work.File(command.Output);
+      const std::string arguments =
+        Replace(Replace(command.Arguments, "INPUT", "'" + fixture.Path + "'"), "OUTPUT",
+          "'" + output + "'");
+      const testing::CommandResult result =
+        testing::RunPqmesh("--quiet " + arguments, "timeout 300");
+      ASSERT_NE(result.Code, 124) << "timed out";
+      ASSERT_LT(result.Code, 5) << "crashed: " << result.Err;
+      const int expected = !fixture.Good                   ? 3
+                           : command.Name == "sphere-mesh" ? fixture.AsRelativeSphere
+                                                           : 0;
+      EXPECT_EQ(result.Code, expected) << result.Err;
+      if (result.Code == 0)
+      {
+        if (command.Name == "run")
+        {
+          EXPECT_TRUE(fs::is_regular_file(output + "/summary.json"));
+          ExpectCompleteAndFinite(output + "/surface.vtp", relativeArrays);
+        }
+        else if (!output.empty())
+        {
+          ExpectCompleteAndFinite(output, command.Arrays);
+        }
+      }
+      else
+      {
+        EXPECT_TRUE(result.Code == 3 || result.Code == 4) << result.Code << ": " << result.Err;
+        EXPECT_NE(result.Err.find("pqmesh: "), std::string::npos) << result.Err;
+        EXPECT_EQ(result.Err.find('\n'), result.Err.size() - 1) << "one line: " << result.Err;
+        if (!output.empty() && command.Name != "run")
+        {
+          EXPECT_FALSE(fs::exists(output)) << "no partial output";
+        }
+        if (command.Name == "run")
+        {
+          EXPECT_FALSE(fs::exists(output + "/summary.json"));
+        }
+      }
+    }
+    EXPECT_EQ(testing::ReadBytes(fixture.Path), before) << fixture.Name << " was changed";
+  }
+}
+
+} // namespace
+} // namespace pqmesh

@@ -1,0 +1,173 @@
+// Metamorphic tests of stages 1 and 2 (issue 11): the answer known relative to another run.
+// Scaling S by s scales curvatures by 1/s and leaves directions; a rigid motion of S (and the
+// same rotation of R) rotates directions and leaves curvatures; permuting vertices and faces
+// permutes the results. Every estimator is defined in a scale-free, frame-free way (rings,
+// radii in mean edge lengths, local frames), so the tolerances are round-off: documented in
+// Documentation/reliability.md.
+#include "AnalyticSurfaces.h"
+#include "CurvatureEstimation.h"
+#include "RelativeCurvature.h"
+#include "RelativeSphere.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+namespace pqmesh
+{
+namespace
+{
+
+struct Case
+{
+  const char* Name;
+  CurvatureMethod Method;
+};
+
+const Case kCases[] = { { "jet", CurvatureMethod::JetFit },
+  { "face", CurvatureMethod::FaceTensors }, { "ii", CurvatureMethod::IntegralInvariants } };
+
+GeneratedMesh Surface()
+{
+  return testing::MakeTorus(2.0, 0.75)->Mesh(2500, 21);
+}
+
+CurvatureField Estimate(const GeneratedMesh& mesh, CurvatureMethod method)
+{
+  CurvatureOptions options;
+  options.Method = method;
+  return EstimateCurvature(TriangleMesh(mesh.Coordinates, mesh.Faces), options);
+}
+
+/// |a − b| over the largest |a|, for curvature arrays.
+double RelativeDifference(const Eigen::Matrix2Xd& a, const Eigen::Matrix2Xd& b)
+{
+  return (a - b).cwiseAbs().maxCoeff() / a.cwiseAbs().maxCoeff();
+}
+
+/// The largest sin of the angle between corresponding directions (up to sign), over the vertices
+/// where k1 and k2 differ by more than 1% of the scale (elsewhere directions are not defined).
+double DirectionDifference(const Points& a, const Points& b, const Eigen::Matrix2Xd& k)
+{
+  const double scale = k.cwiseAbs().maxCoeff();
+  double worst = 0;
+  for (Index v = 0; v < a.cols(); ++v)
+  {
+    if (std::abs(k(0, v) - k(1, v)) > 0.01 * scale)
+    {
+      worst = std::max(worst, a.col(v).cross(b.col(v)).norm());
+    }
+  }
+  return worst;
+}
+
+TEST(Metamorphic, ScalingScalesCurvatureAndKeepsDirections)
+{
+  const GeneratedMesh base = Surface();
+  const auto sphere = RelativeSphere::Superellipsoid(2, 0.7, 1.4, 2.5);
+  for (const Case& c : kCases)
+  {
+    const CurvatureField reference = Estimate(base, c.Method);
+    const RelativeCurvatureField relativeReference = ComputeRelativeCurvature(reference, *sphere);
+    for (const double s : { 1e-3, 1e3 })
+    {
+      GeneratedMesh scaled = base;
+      scaled.Coordinates *= s;
+      const CurvatureField field = Estimate(scaled, c.Method);
+      EXPECT_EQ(field.Valid, reference.Valid) << c.Name;
+      EXPECT_LT(RelativeDifference(reference.Curvatures, field.Curvatures * s), 1e-9)
+        << c.Name << " " << s;
+      EXPECT_LT(
+        DirectionDifference(reference.Directions1, field.Directions1, reference.Curvatures), 1e-7)
+        << c.Name << " " << s;
+      const RelativeCurvatureField relative = ComputeRelativeCurvature(field, *sphere);
+      EXPECT_LT(RelativeDifference(relativeReference.Curvatures, relative.Curvatures * s), 1e-9)
+        << c.Name << " " << s;
+    }
+  }
+}
+
+TEST(Metamorphic, RigidMotionRotatesDirectionsAndKeepsCurvature)
+{
+  const GeneratedMesh base = Surface();
+  const Eigen::Matrix3d q =
+    Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  const Eigen::Vector3d t(3.5, -2.0, 7.25);
+  GeneratedMesh moved = base;
+  moved.Coordinates = (q * base.Coordinates).colwise() + t;
+  auto sphere = RelativeSphere::Superellipsoid(2, 0.7, 1.4, 2.5);
+  auto rotatedSphere = RelativeSphere::Superellipsoid(2, 0.7, 1.4, 2.5);
+  rotatedSphere->SetRotation(q);
+  for (const Case& c : kCases)
+  {
+    const CurvatureField reference = Estimate(base, c.Method);
+    const CurvatureField field = Estimate(moved, c.Method);
+    EXPECT_EQ(field.Valid, reference.Valid) << c.Name;
+    EXPECT_LT(RelativeDifference(reference.Curvatures, field.Curvatures), 1e-9) << c.Name;
+    EXPECT_LT((q * reference.Normals - field.Normals).cwiseAbs().maxCoeff(), 1e-12) << c.Name;
+    EXPECT_LT(
+      DirectionDifference(q * reference.Directions1, field.Directions1, reference.Curvatures), 1e-7)
+      << c.Name;
+    const RelativeCurvatureField a = ComputeRelativeCurvature(reference, *sphere);
+    const RelativeCurvatureField b = ComputeRelativeCurvature(field, *rotatedSphere);
+    EXPECT_LT(RelativeDifference(a.Curvatures, b.Curvatures), 1e-9) << c.Name;
+    EXPECT_LT(DirectionDifference(q * a.Directions1, b.Directions1, a.Curvatures), 1e-7) << c.Name;
+    EXPECT_LT((q * a.GaussImage - b.GaussImage).cwiseAbs().maxCoeff(), 1e-12) << c.Name;
+  }
+}
+
+TEST(Metamorphic, PermutingVerticesAndFacesPermutesTheResults)
+{
+  const GeneratedMesh base = Surface();
+  std::mt19937 random(4);
+  std::vector<Index> order(static_cast<std::size_t>(base.Coordinates.cols()));
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), random); // new vertex i is old vertex order[i]
+  std::vector<Index> inverse(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    inverse[static_cast<std::size_t>(order[i])] = static_cast<Index>(i);
+  }
+  GeneratedMesh permuted;
+  permuted.Coordinates.resize(3, base.Coordinates.cols());
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    permuted.Coordinates.col(static_cast<Index>(i)) = base.Coordinates.col(order[i]);
+  }
+  for (const Face& f : base.Faces)
+  {
+    // Each face's corners rotated too: the same triangle, starting elsewhere.
+    permuted.Faces.push_back({ inverse[f[1]], inverse[f[2]], inverse[f[0]] });
+  }
+  std::shuffle(permuted.Faces.begin(), permuted.Faces.end(), random);
+  const auto sphere = RelativeSphere::Ellipsoid(3, 2, 1);
+  for (const Case& c : kCases)
+  {
+    const CurvatureField reference = Estimate(base, c.Method);
+    const CurvatureField field = Estimate(permuted, c.Method);
+    Eigen::Matrix2Xd back(2, field.NumVertices());
+    Points directions(3, field.NumVertices());
+    for (std::size_t i = 0; i < order.size(); ++i)
+    {
+      back.col(order[i]) = field.Curvatures.col(static_cast<Index>(i));
+      directions.col(order[i]) = field.Directions1.col(static_cast<Index>(i));
+      EXPECT_EQ(field.Valid[static_cast<Index>(i)], reference.Valid[order[i]]);
+    }
+    EXPECT_LT(RelativeDifference(reference.Curvatures, back), 1e-9) << c.Name;
+    EXPECT_LT(DirectionDifference(reference.Directions1, directions, reference.Curvatures), 1e-7)
+      << c.Name;
+    const RelativeCurvatureField a = ComputeRelativeCurvature(reference, *sphere);
+    const RelativeCurvatureField b = ComputeRelativeCurvature(field, *sphere);
+    for (std::size_t i = 0; i < order.size(); ++i)
+    {
+      back.col(order[i]) = b.Curvatures.col(static_cast<Index>(i));
+    }
+    EXPECT_LT(RelativeDifference(a.Curvatures, back), 1e-9) << c.Name;
+  }
+}
+
+} // namespace
+} // namespace pqmesh
