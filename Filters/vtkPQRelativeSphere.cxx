@@ -17,12 +17,15 @@ vtkStandardNewMacro(vtkPQRelativeSphere);
 vtkCxxSetObjectMacro(vtkPQRelativeSphere, Coefficients, vtkDoubleArray);
 vtkCxxSetObjectMacro(vtkPQRelativeSphere, Mesh, vtkPolyData);
 
-/// The mesh R with its estimated curvature, kept while the mesh is unchanged.
+/// The mesh R with its estimated curvature, kept while the mesh is unchanged, and the fit of
+/// degree FitDegree, kept while R's shape (everything but its rotation) is unchanged.
 struct vtkPQRelativeSphere::MeshCache
 {
   vtkPolyData* Mesh = nullptr;
   vtkMTimeType Time = 0;
   std::shared_ptr<const pqmesh::RelativeSphere> Sphere;
+  std::string FitKey;
+  std::shared_ptr<const pqmesh::RelativeSphere> Fitted;
 };
 
 vtkPQRelativeSphere::vtkPQRelativeSphere()
@@ -52,6 +55,27 @@ vtkMTimeType vtkPQRelativeSphere::GetMTime()
 
 std::unique_ptr<pqmesh::RelativeSphere> vtkPQRelativeSphere::Build()
 {
+  std::string fitKey;
+  if (this->FitDegree > 0)
+  {
+    std::ostringstream key;
+    key.precision(17);
+    key << this->Representation << " " << this->Radius << " " << this->Axes[0] << " "
+        << this->Axes[1] << " " << this->Axes[2] << " " << this->Exponent << " "
+        << (this->Coefficients ? this->Coefficients->GetMTime() : 0) << " "
+        << static_cast<const void*>(this->Coefficients) << " "
+        << (this->Mesh ? this->Mesh->GetMTime() : 0) << " " << static_cast<const void*>(this->Mesh)
+        << " " << this->FitDegree;
+    fitKey = key.str();
+    if (this->Cache->Fitted && this->Cache->FitKey == fitKey)
+    {
+      std::unique_ptr<pqmesh::RelativeSphere> sphere =
+        pqmesh::RelativeSphere::Sharing(this->Cache->Fitted);
+      sphere->SetRotation(pqmesh::RotationFromDegrees(
+        this->RotationAngles[0], this->RotationAngles[1], this->RotationAngles[2]));
+      return sphere;
+    }
+  }
   std::unique_ptr<pqmesh::RelativeSphere> sphere;
   switch (this->Representation)
   {
@@ -64,6 +88,10 @@ std::unique_ptr<pqmesh::RelativeSphere> vtkPQRelativeSphere::Build()
       break;
     case SPHERICAL_HARMONICS:
     {
+      if (this->Coefficients && this->Coefficients->GetNumberOfComponents() != 1)
+      {
+        throw pqmesh::InputError("the relative sphere's coefficient array must have one component");
+      }
       const vtkIdType count = this->Coefficients ? this->Coefficients->GetNumberOfValues() : 0;
       const int degree = static_cast<int>(std::lround(std::sqrt(static_cast<double>(count)))) - 1;
       if (count == 0 || degree < 0 ||
@@ -102,8 +130,10 @@ std::unique_ptr<pqmesh::RelativeSphere> vtkPQRelativeSphere::Build()
   }
   if (this->FitDegree > 0)
   {
-    sphere = pqmesh::RelativeSphere::SphericalHarmonics(
+    this->Cache->Fitted = pqmesh::RelativeSphere::SphericalHarmonics(
       pqmesh::FitSphericalHarmonics(*sphere, this->FitDegree));
+    this->Cache->FitKey = fitKey;
+    sphere = pqmesh::RelativeSphere::Sharing(this->Cache->Fitted);
   }
   sphere->SetRotation(pqmesh::RotationFromDegrees(
     this->RotationAngles[0], this->RotationAngles[1], this->RotationAngles[2]));

@@ -98,8 +98,8 @@ public:
   ///@}
 
   ///@{
-  /// The degree of the spherical-harmonic fit that replaces R, 0 … 200. Default: 0 (none).
-  vtkSetClampMacro(FitDegree, int, 0, 200);
+  /// The degree of the spherical-harmonic fit that replaces R, 0 … 80. Default: 0 (none).
+  vtkSetClampMacro(FitDegree, int, 0, 80);
   vtkGetMacro(FitDegree, int);
   ///@}
 

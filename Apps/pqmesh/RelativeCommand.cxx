@@ -40,6 +40,10 @@ std::vector<double> ParseNumbers(const std::string& text, const std::string& wha
   std::vector<double> numbers;
   std::stringstream in(text);
   std::string item;
+  if (!text.empty() && text.back() == ',')
+  {
+    throw CommandError(kUsage, what + ": a number is missing after the last comma");
+  }
   while (std::getline(in, item, ','))
   {
     std::size_t used = 0;
@@ -243,11 +247,32 @@ struct RelativeCommandOptions
   CurvatureOptionsForCli Curvature;
 };
 
-bool HasCurvatureTensor(vtkPolyData* mesh)
+/// Whether `mesh` (read from `path`) carries stage 1's tensor; arrays of those names with the
+/// wrong shape are bad input.
+bool HasCurvatureTensor(vtkPolyData* mesh, const std::string& path)
 {
   vtkPointData* pd = mesh->GetPointData();
-  return pd->GetArray("Normals") && pd->GetArray("PrincipalCurvatures") &&
-         pd->GetArray("PrincipalDirection1") && pd->GetArray("PrincipalDirection2");
+  const std::pair<const char*, int> arrays[] = { { "Normals", 3 }, { "PrincipalCurvatures", 2 },
+    { "PrincipalDirection1", 3 }, { "PrincipalDirection2", 3 } };
+  int found = 0;
+  for (const auto& [name, components] : arrays)
+  {
+    vtkDataArray* array = pd->GetArray(name);
+    if (!array)
+    {
+      continue;
+    }
+    if (array->GetNumberOfComponents() != components ||
+        array->GetNumberOfTuples() != mesh->GetNumberOfPoints())
+    {
+      throw CommandError(kBadInput,
+        path + ": point array " + name + " has " + std::to_string(array->GetNumberOfComponents()) +
+          " components and " + std::to_string(array->GetNumberOfTuples()) + " tuples; expected " +
+          std::to_string(components) + " components per point");
+    }
+    ++found;
+  }
+  return found == 4;
 }
 
 /// The surface with its curvature tensor: its own arrays if it has them, else stage 1's
@@ -261,7 +286,7 @@ vtkSmartPointer<vtkPolyData> SurfaceWithTensor(const std::string& path,
   validator->SetInputData(read.Mesh);
   UpdateOrThrow(validator, path, global);
   auto surface = vtkSmartPointer<vtkPolyData>::New();
-  const bool has = HasCurvatureTensor(read.Mesh);
+  const bool has = HasCurvatureTensor(read.Mesh, path);
   if (estimated)
   {
     *estimated = !has;
@@ -352,6 +377,11 @@ vtkSmartPointer<vtkPQRelativeSphere> PrescribedSphere(
   {
     double p[3];
     points.Mesh->GetPoint(i, p);
+    if (!Eigen::Vector3d(p).allFinite())
+    {
+      throw CommandError(kBadInput, options.Prescribe + ": point " + std::to_string(i) +
+                                      " has a coordinate that is not a finite number");
+    }
     double distance = 0;
     targets.push_back(UmbilicTargetAt(mesh, field, index, Eigen::Vector3d(p), &distance));
     if (distance > 1e-3 * size && !global.Quiet)
@@ -362,6 +392,11 @@ vtkSmartPointer<vtkPQRelativeSphere> PrescribedSphere(
   }
   UmbilicPrescriptionOptions prescription;
   prescription.Degree = options.Sphere.FitDegree > 0 ? options.Sphere.FitDegree : 3;
+  if (prescription.Degree < 2 || prescription.Degree > kMaxPrescribedDegree)
+  {
+    throw CommandError(
+      kUsage, "--prescribe: --lmax must be 2 to " + std::to_string(kMaxPrescribedDegree));
+  }
   UmbilicPrescriptionResult result;
   try
   {
@@ -380,7 +415,7 @@ vtkSmartPointer<vtkPQRelativeSphere> PrescribedSphere(
     const Eigen::Vector3d& n = result.MinimumRadiusNormal;
     std::ostringstream message;
     message << "no strictly convex relative sphere of degree " << prescription.Degree
-            << " makes these " << targets.size()
+            << " was found that makes these " << targets.size()
             << " points relative umbilics: the best has principal radius " << result.MinimumRadius
             << " at the normal (" << n.x() << ", " << n.y() << ", " << n.z()
             << "); raise --lmax, or move the points (a saddle point can never be one)";

@@ -31,27 +31,24 @@ std::vector<int> UnknownIndices(int degree)
   return indices;
 }
 
-/// dν⁻¹ of each basis function Y_l^m in a tangent frame (t1, t2): rows Y11, Y12, Y22.
+/// dν⁻¹ of each unknown's basis function in a tangent frame (t1, t2): rows Y11, Y12, Y22.
 class TangentialBasis
 {
 public:
   TangentialBasis(int degree, const std::vector<int>& unknowns)
+    : Basis(degree)
+    , Unknowns(unknowns)
   {
-    Supports.reserve(unknowns.size());
-    for (const int index : unknowns)
-    {
-      SphericalHarmonicCoefficients unit(degree);
-      unit.Values(index) = 1;
-      Supports.emplace_back(unit);
-    }
   }
   Eigen::Matrix<double, 3, Eigen::Dynamic> At(
     const Eigen::Vector3d& n, const Eigen::Vector3d& t1, const Eigen::Vector3d& t2) const
   {
-    Eigen::Matrix<double, 3, Eigen::Dynamic> rows(3, static_cast<Eigen::Index>(Supports.size()));
-    for (std::size_t k = 0; k < Supports.size(); ++k)
+    std::vector<Eigen::Matrix3d> maps;
+    Basis.Evaluate(n, maps);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> rows(3, static_cast<Eigen::Index>(Unknowns.size()));
+    for (std::size_t k = 0; k < Unknowns.size(); ++k)
     {
-      const Eigen::Matrix3d map = Supports[k].Evaluate(n).InverseWeingarten;
+      const Eigen::Matrix3d& map = maps[static_cast<std::size_t>(Unknowns[k])];
       rows.col(static_cast<Eigen::Index>(k)) << t1.dot(map * t1), t1.dot(map * t2),
         t2.dot(map * t2);
     }
@@ -59,7 +56,8 @@ public:
   }
 
 private:
-  std::vector<SphericalHarmonicSupport> Supports;
+  SphericalHarmonicBasis Basis;
+  std::vector<int> Unknowns;
 };
 
 void CheckTarget(const UmbilicTarget& target, std::size_t i)
@@ -194,7 +192,7 @@ void Maximise(const Margin& margin, double beta, int iterations, Eigen::VectorXd
     c = next;
     gradient = nextGradient;
     value = nextValue;
-    if (change < 1e-13 * (1 + std::abs(value)))
+    if (change < 1e-10 * (1 + std::abs(value)))
     {
       break;
     }
@@ -263,9 +261,10 @@ UmbilicTarget UmbilicTargetAt(const TriangleMesh& mesh, const CurvatureField& fi
 UmbilicPrescriptionResult PrescribeUmbilics(
   const std::vector<UmbilicTarget>& targets, const UmbilicPrescriptionOptions& options)
 {
-  if (options.Degree < 2 || options.Degree > 30)
+  if (options.Degree < 2 || options.Degree > kMaxPrescribedDegree)
   {
-    throw InputError("the degree of a prescribed relative sphere must be 2 to 30");
+    throw InputError("the degree of a prescribed relative sphere must be 2 to " +
+                     std::to_string(kMaxPrescribedDegree));
   }
   if (!(options.Radius > 0) || !std::isfinite(options.Radius))
   {

@@ -13,9 +13,10 @@
 // margin, the smallest principal radius of R over a dense set of normals: each radius is the
 // smallest eigenvalue of a 2×2 matrix linear in c, a concave function, so the margin is concave
 // and its maximum is global. It is found by BFGS on a soft minimum (continuation in its
-// sharpness). If the best margin is not positive, no strictly convex R of this degree makes
-// the points umbilic (up to the sampling of the normals): the result says so. Points whose
-// curvatures have opposite signs can never be relative umbilics of a convex R.
+// sharpness, iterations capped). If the best margin found is not positive, the result says so:
+// no strictly convex R of this degree was found (by concavity a better one is unlikely, but the
+// margin is maximised at 4,000 sampled normals and the iterations are capped: not a proof). Points
+// whose curvatures have opposite signs can never be relative umbilics of a convex R.
 #pragma once
 
 #include "CurvatureField.h"
@@ -39,9 +40,13 @@ struct UmbilicTarget
   Eigen::Vector3d Direction2 = Eigen::Vector3d::UnitY();
 };
 
+/// The highest degree of a prescribed R: the optimisation's cost grows about as L⁴ (measured for
+/// two points: degree 3 0.2 s, 6 1.6 s, 10 7.5 s, 12 8.2 s).
+inline constexpr int kMaxPrescribedDegree = 12;
+
 struct UmbilicPrescriptionOptions
 {
-  int Degree = 3;              ///< L, 2 … 30
+  int Degree = 3;              ///< L, 2 … kMaxPrescribedDegree
   double Radius = 1;           ///< the mean of h (R's size)
   int Samples = 4000;          ///< normals at which the margin is maximised
   int MaximumIterations = 300; ///< BFGS iterations per sharpness step

@@ -231,6 +231,11 @@ std::unique_ptr<RelativeSphere> RelativeSphere::SphericalHarmonics(
 
 SupportSample RelativeSphere::Evaluate(const Eigen::Vector3d& n) const
 {
+  if (!n.allFinite() || !(n.squaredNorm() > 0))
+  {
+    throw InputError("the relative sphere was asked for the normal of a vector that is zero "
+                     "or not finite");
+  }
   SupportSample sample = this->EvaluateLocal(Rotation.transpose() * n);
   sample.Point = Rotation * sample.Point;
   sample.InverseWeingarten = Rotation * sample.InverseWeingarten * Rotation.transpose();
@@ -320,7 +325,14 @@ RelativeSphereSurvey SurveyRelativeSphere(const RelativeSphere& sphere, int samp
   for (std::size_t i = 0; i < survey.Samples; ++i)
   {
     const Eigen::Vector2d& r = radii[i];
-    if (!(r(0) >= survey.MinimumRadius))
+    if (!r.allFinite())
+    {
+      // Not finite is not convex: reported as such and kept (later samples cannot hide it).
+      survey.MinimumRadius = -std::numeric_limits<double>::infinity();
+      survey.MinimumRadiusNormal = FibonacciSphereNormal(i, survey.Samples);
+      break;
+    }
+    if (r(0) < survey.MinimumRadius)
     {
       survey.MinimumRadius = r(0);
       survey.MinimumRadiusNormal = FibonacciSphereNormal(i, survey.Samples);

@@ -65,7 +65,8 @@ public:
   /// (a mesh with its precomputed curvature) is turned interactively without being rebuilt.
   static std::unique_ptr<RelativeSphere> Sharing(std::shared_ptr<const RelativeSphere> base);
 
-  /// h̃, y and dν⁻¹ at the unit normal n (world frame).
+  /// h̃, y and dν⁻¹ at the unit normal n (world frame). Throws InputError for a zero or
+  /// non-finite n.
   SupportSample Evaluate(const Eigen::Vector3d& n) const;
 
   /// The rotation Q from R's own frame into the world (default: identity). Throws InputError

@@ -156,6 +156,10 @@ SphericalHarmonicCoefficients FitSphericalHarmonics(
   const std::function<double(const Eigen::Vector3d&)>& function, int degree, int quadratureDegree)
 {
   CheckDegree(degree);
+  if (quadratureDegree < 0)
+  {
+    throw InputError("the quadrature degree must not be negative");
+  }
   const int q = quadratureDegree > 0 ? std::max(quadratureDegree, degree) : 4 * degree + 8;
   if (q > 8 * SphericalHarmonicCoefficients::kMaxDegree)
   {
@@ -365,6 +369,94 @@ SupportSample SphericalHarmonicSupport::EvaluateInFrame(
                              hessianTP * (eTheta * ePhi.transpose() + ePhi * eTheta.transpose()) +
                              (h + hessianPP) * ePhi * ePhi.transpose();
   return sample;
+}
+
+SphericalHarmonicBasis::SphericalHarmonicBasis(int degree)
+  : MaxDegree(degree)
+{
+  CheckDegree(degree);
+  PoleBlocks = SphericalHarmonicRotationMatrices(PoleFrame(), degree);
+}
+
+void SphericalHarmonicBasis::Evaluate(
+  const Eigen::Vector3d& normal, std::vector<Eigen::Matrix3d>& maps) const
+{
+  const Eigen::Vector3d n = normal.normalized();
+  if (n.z() * n.z() <= 0.5)
+  {
+    EvaluateInFrame(n, maps);
+    return;
+  }
+  // h(n) = Σ_k (D c)_k Y_k(G n): basis function j is Σ_k D_kj Y_k(G n), in the frame of G n.
+  const Eigen::Matrix3d frame = PoleFrame();
+  std::vector<Eigen::Matrix3d> rotated;
+  EvaluateInFrame(frame * n, rotated);
+  maps.assign(rotated.size(), Eigen::Matrix3d::Zero());
+  for (int l = 0; l <= MaxDegree; ++l)
+  {
+    const Eigen::MatrixXd& block = PoleBlocks[static_cast<std::size_t>(l)];
+    const std::size_t first = static_cast<std::size_t>(l * l);
+    for (int j = 0; j < 2 * l + 1; ++j)
+    {
+      Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+      for (int k = 0; k < 2 * l + 1; ++k)
+      {
+        sum += block(k, j) * rotated[first + static_cast<std::size_t>(k)];
+      }
+      maps[first + static_cast<std::size_t>(j)] = frame.transpose() * sum * frame;
+    }
+  }
+}
+
+void SphericalHarmonicBasis::EvaluateInFrame(
+  const Eigen::Vector3d& n, std::vector<Eigen::Matrix3d>& maps) const
+{
+  maps.assign(SphericalHarmonicCoefficients::Count(MaxDegree), Eigen::Matrix3d::Zero());
+  const double x = n.z();
+  const double s = std::hypot(n.x(), n.y()); // ≥ 1/√2 by the choice of frame
+  const double inverseS = 1 / s, cot = x / s;
+  const double cosPhi = n.x() * inverseS, sinPhi = n.y() * inverseS;
+  const Eigen::Vector3d eTheta(x * cosPhi, x * sinPhi, -s), ePhi(-sinPhi, cosPhi, 0);
+  const Eigen::Matrix3d tt = eTheta * eTheta.transpose(), pp = ePhi * ePhi.transpose();
+  const Eigen::Matrix3d tp = eTheta * ePhi.transpose() + ePhi * eTheta.transpose();
+  // The map of f from f, ∂θ f, ∂φ f, ∂φφ f, ∂θφ f and l(l+1) (as EvaluateInFrame of the support).
+  auto map = [&](double f, double fT, double fP, double fPP, double fTP, double eigen)
+  {
+    const double hessianTT = -eigen * f - cot * fT - fPP * inverseS * inverseS;
+    const double hessianTP = (fTP - cot * fP) * inverseS;
+    const double hessianPP = fPP * inverseS * inverseS + cot * fT;
+    return Eigen::Matrix3d((f + hessianTT) * tt + hessianTP * tp + (f + hessianPP) * pp);
+  };
+  double diagonal = 1 / std::sqrt(4 * kPi), cosM = 1, sinM = 0;
+  for (int m = 0; m <= MaxDegree; ++m)
+  {
+    if (m > 0)
+    {
+      diagonal *= s * DiagonalFactor(m);
+      const double c = cosM * cosPhi - sinM * sinPhi;
+      sinM = sinM * cosPhi + cosM * sinPhi;
+      cosM = c;
+    }
+    double previous = 0, p = diagonal;
+    for (int l = m; l <= MaxDegree; ++l)
+    {
+      if (l > m)
+      {
+        const double next = RecurrenceA(l, m) * (x * p - RecurrenceB(l, m) * previous);
+        previous = p;
+        p = next;
+      }
+      const double dp = (l * x * p - (l > m ? DerivativeF(l, m) : 0) * previous) * inverseS;
+      const double eigen = double(l) * (l + 1), order = m;
+      maps[SphericalHarmonicCoefficients::Index(l, m)] = map(p * cosM, dp * cosM, -order * p * sinM,
+        -order * order * p * cosM, -order * dp * sinM, eigen);
+      if (m > 0)
+      {
+        maps[SphericalHarmonicCoefficients::Index(l, -m)] = map(p * sinM, dp * sinM,
+          order * p * cosM, -order * order * p * sinM, order * dp * cosM, eigen);
+      }
+    }
+  }
 }
 
 PerturbationCondition EvaluatePerturbationCondition(

@@ -30,9 +30,11 @@ public:
   /// All zero. Throws InputError unless 0 ≤ degree ≤ kMaxDegree.
   explicit SphericalHarmonicCoefficients(int degree = 0);
 
-  /// The highest degree pqmesh evaluates (the recurrences stay accurate far beyond it; the cost
-  /// grows as degree²).
-  static constexpr int kMaxDegree = 200;
+  /// The highest degree pqmesh evaluates. The Legendre recurrences stay accurate far beyond
+  /// it; the limit is the rotation into the pole frame (SphericalHarmonicRotation.h), whose
+  /// round-off grows with the degree: its blocks are orthogonal to 5e-10 at degree 80, 7e-8 at
+  /// 100 and 3e-4 at 140.
+  static constexpr int kMaxDegree = 80;
 
   static std::size_t Count(int degree)
   {
@@ -61,8 +63,8 @@ Eigen::VectorXd EvaluateSphericalHarmonics(int degree, const Eigen::Vector3d& n)
 /// to round-off (thesis 6.2 uses the equiangular grid of a discrete spherical-harmonic
 /// transform for the same purpose). quadratureDegree 0 means 4 × degree + 8, which keeps the
 /// aliasing of a smooth, non-band-limited f far below its truncation error. f is sampled at
-/// unit normals. Throws InputError for a degree out of range, NumericalError if f is not
-/// finite at a sample.
+/// unit normals, from several threads at once. Throws InputError for a degree out of range or
+/// a negative quadrature degree, NumericalError if f is not finite at a sample.
 SphericalHarmonicCoefficients FitSphericalHarmonics(
   const std::function<double(const Eigen::Vector3d&)>& function, int degree,
   int quadratureDegree = 0);
@@ -106,6 +108,23 @@ private:
   std::vector<Term> Terms;             ///< the original frame
   std::vector<Term> PoleTerms;         ///< the frame turned 90° about x: m = G n
   std::vector<double> DiagonalFactors; ///< P_m^m = DiagonalFactors[m] s P_{m−1}^{m−1}
+};
+
+/// dν⁻¹ = ∇²Ỹ (tangential, 3×3) of every basis function Y_l^m at a unit normal, index
+/// l(l + 1) + m: the linear map from coefficients to dν⁻¹ that prescribing umbilics needs. One
+/// pass of the recurrences per normal, plus, within 45° of the z axis, the pole frame's
+/// rotation blocks applied to the (2l + 1) maps of each degree: O(L³) per normal.
+class SphericalHarmonicBasis
+{
+public:
+  explicit SphericalHarmonicBasis(int degree);
+  int Degree() const { return MaxDegree; }
+  void Evaluate(const Eigen::Vector3d& n, std::vector<Eigen::Matrix3d>& maps) const;
+
+private:
+  void EvaluateInFrame(const Eigen::Vector3d& n, std::vector<Eigen::Matrix3d>& maps) const;
+  int MaxDegree;
+  std::vector<Eigen::MatrixXd> PoleBlocks; ///< D_l of the pole frame
 };
 
 /// Corollary 5.6 (d = 3) for h = r0 + g with r0 = h_0^0 Y_0^0: if

@@ -434,6 +434,19 @@ TEST(PqmeshCommand, SpherePrescribesUmbilics)
               .Code,
     2);
   EXPECT_EQ(RunPqmesh("sphere -o " + Quote(json)).Code, 2);
+  EXPECT_EQ(RunPqmesh("sphere --prescribe " + Quote(points) + " --surface " + Quote(surface) +
+                      " --lmax 40 -o " + Quote(json))
+              .Code,
+    2)
+    << "degree above the prescription's limit";
+  EXPECT_EQ(
+    RunPqmesh("relative " + Quote(surface) + " -o x.vtp --sphere ellipsoid:1,2,3,").Code, 2);
+  const std::string nanPoints = folder.File("nan.obj");
+  std::ofstream(nanPoints) << "v nan 0 0\n";
+  result = RunPqmesh("sphere --prescribe " + Quote(nanPoints) + " --surface " + Quote(surface) +
+                     " -o " + Quote(json));
+  EXPECT_EQ(result.Code, 3) << result.Err;
+  EXPECT_NE(result.Err.find("not a finite number"), std::string::npos) << result.Err;
   // A saddle point can never be a relative umbilic of a convex R: exit 4, nothing written.
   const std::string saddle = folder.File("saddle.off");
   const GeneratedMesh saddleMesh = testing::MakeSaddle(1, 1)->Mesh(1500, 4);

@@ -215,6 +215,67 @@ TEST(SphericalHarmonics, StableAtAndWithinANanoradianOfThePoles)
   }
 }
 
+TEST(SphericalHarmonics, PoleFrameIsRightUpToTheHighestDegree)
+{
+  // The pole frame's coefficients come from the rotation recurrence, whose round-off grows with
+  // the degree: at kMaxDegree the values near the poles still match direct evaluation, and y
+  // and dν⁻¹ are continuous where the evaluator switches frames (|z| = 1/√2).
+  const int degree = SphericalHarmonicCoefficients::kMaxDegree;
+  SphericalHarmonicCoefficients c = RandomCoefficients(degree, 17, 0.97);
+  c(0, 0) = 60;
+  const SphericalHarmonicSupport support(c);
+  const double scale = c.Values.cwiseAbs().sum();
+  std::mt19937 random(18);
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    Eigen::Vector3d n = RandomNormal(random);
+    n.z() = std::copysign(0.75 + 0.25 * std::abs(n.z()), n.z());
+    n.head<2>() *= std::sqrt(1 - n.z() * n.z()) / n.head<2>().norm();
+    EXPECT_NEAR(support.Evaluate(n).Value, Expand(c, n), 1e-10 * scale) << n.transpose();
+  }
+  for (int trial = 0; trial < 50; ++trial)
+  {
+    const double azimuth = 0.13 * trial, z = std::sqrt(0.5);
+    const Eigen::Vector3d below(std::cos(azimuth) * std::sqrt(0.5 + 1e-9),
+      std::sin(azimuth) * std::sqrt(0.5 + 1e-9), std::sqrt(0.5 - 1e-9));
+    const Eigen::Vector3d above(std::cos(azimuth) * std::sqrt(0.5 - 1e-9),
+      std::sin(azimuth) * std::sqrt(0.5 - 1e-9), std::sqrt(0.5 + 1e-9));
+    const SupportSample a = support.Evaluate(below), b = support.Evaluate(above);
+    // The normals are 1.4e-9 rad apart: y moves by dν⁻¹ times that, dν⁻¹ by up to l³ times.
+    const double step = (below - above).norm();
+    EXPECT_LT((a.Point - b.Point).norm(), 2 * a.InverseWeingarten.norm() * step + 1e-9 * scale)
+      << azimuth << " " << z;
+    EXPECT_LT((a.InverseWeingarten - b.InverseWeingarten).norm(),
+      (2.0 * degree * degree * degree * step + 1e-9 * degree * degree) * scale);
+  }
+}
+
+TEST(SphericalHarmonics, BasisMapsAreThoseOfTheUnitExpansions)
+{
+  const int degree = 7;
+  const SphericalHarmonicBasis basis(degree);
+  std::mt19937 random(19);
+  std::vector<Eigen::Vector3d> normals = { Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ() };
+  for (int i = 0; i < 20; ++i)
+  {
+    normals.push_back(RandomNormal(random));
+  }
+  std::vector<Eigen::Matrix3d> maps;
+  for (const Eigen::Vector3d& n : normals)
+  {
+    basis.Evaluate(n, maps);
+    ASSERT_EQ(maps.size(), SphericalHarmonicCoefficients::Count(degree));
+    for (std::size_t k = 0; k < maps.size(); ++k)
+    {
+      SphericalHarmonicCoefficients unit(degree);
+      unit.Values(static_cast<Eigen::Index>(k)) = 1;
+      const Eigen::Matrix3d expected = SphericalHarmonicSupport(unit).Evaluate(n).InverseWeingarten;
+      EXPECT_LT((maps[k] - expected).norm(), 1e-12 * (1 + expected.norm()))
+        << k << " at " << n.transpose();
+    }
+  }
+}
+
 TEST(SphericalHarmonics, PerturbationConditionOfCorollary56)
 {
   // A small perturbation of a big sphere satisfies it; an ellipsoid with axes 1.1, 1, 1 has
