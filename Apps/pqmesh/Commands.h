@@ -17,6 +17,7 @@ class vtkPolyData;
 namespace pqmesh
 {
 class RelativeSphere;
+struct RelativeSphereSurvey;
 
 namespace cli
 {
@@ -59,8 +60,9 @@ struct RelativeSphereOptionsForCli
   std::unique_ptr<RelativeSphere> BuildCore(vtkPQRelativeSphere* sphere) const;
 };
 
-/// Throws CommandError(kNumerical) naming where R is not strictly convex.
-void RequireConvex(const RelativeSphere& sphere, const std::string& spec);
+/// R's survey (20,000 normals); throws CommandError(kNumerical) naming where R is not
+/// strictly convex.
+RelativeSphereSurvey RequireConvex(const RelativeSphere& sphere, const std::string& spec);
 
 /// "k1R in [.., ..], k2R in [.., ..], smallest angle ..." from vtkPQRelativeCurvature's output.
 std::string RelativeSummary(vtkPolyData* surface);

@@ -201,7 +201,7 @@ std::unique_ptr<RelativeSphere> RelativeSphereOptionsForCli::BuildCore(
   }
 }
 
-void RequireConvex(const RelativeSphere& sphere, const std::string& spec)
+RelativeSphereSurvey RequireConvex(const RelativeSphere& sphere, const std::string& spec)
 {
   const RelativeSphereSurvey survey = SurveyRelativeSphere(sphere, 20000);
   if (!(survey.MinimumRadius > 0))
@@ -214,6 +214,7 @@ void RequireConvex(const RelativeSphere& sphere, const std::string& spec)
             << "); for a spherical-harmonic fit raise --sphere-lmax";
     throw CommandError(kNumerical, message.str());
   }
+  return survey;
 }
 
 std::string RelativeSummary(vtkPolyData* surface)
@@ -450,8 +451,8 @@ int RunSphere(const SphereCommandOptions& options, const GlobalOptions& global)
   vtkSmartPointer<vtkPQRelativeSphere> sphere =
     options.Prescribe.empty() ? options.Sphere.Build(global) : PrescribedSphere(options, global);
   const std::unique_ptr<RelativeSphere> core = options.Sphere.BuildCore(sphere);
-  RequireConvex(*core, options.Sphere.Spec); // nothing is written for a non-convex R
-  const RelativeSphereSurvey survey = SurveyRelativeSphere(*core, 20000);
+  // Nothing is written for a non-convex R.
+  const RelativeSphereSurvey survey = RequireConvex(*core, options.Sphere.Spec);
   if (EndsWith(options.Output, ".json"))
   {
     // Coefficients: the fit of R (rotation included), exact when R is band-limited.

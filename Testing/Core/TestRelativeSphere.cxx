@@ -176,6 +176,18 @@ CurvatureField TruthField(const testing::AnalyticSurface& surface, const Triangl
   return field;
 }
 
+// Every vertex valid, R convex at every normal, and k1R = k2R = 1/s within `tolerance`.
+void ExpectRelativelyUmbilic(const RelativeCurvatureField& field, double s, double tolerance)
+{
+  EXPECT_EQ(field.NumNonConvex, 0u);
+  for (Index v = 0; v < field.NumVertices(); ++v)
+  {
+    ASSERT_TRUE(field.Valid[v]) << "vertex " << v;
+    EXPECT_NEAR(field.Curvatures(0, v) * s, 1, tolerance) << "vertex " << v;
+    EXPECT_NEAR(field.Curvatures(1, v) * s, 1, tolerance) << "vertex " << v;
+  }
+}
+
 TEST(RelativeCurvature, SurfaceSimilarToTheSphereIsRelativelyUmbilic)
 {
   // S = s·R: k1R = k2R = 1/s and the Gauss image is S / s, for the exact field of S, and
@@ -187,12 +199,9 @@ TEST(RelativeCurvature, SurfaceSimilarToTheSphereIsRelativelyUmbilic)
   const TriangleMesh mesh(generated.Coordinates, generated.Faces);
   const RelativeCurvatureField exact =
     ComputeRelativeCurvature(TruthField(*surface, mesh), *sphere);
-  EXPECT_EQ(exact.NumNonConvex, 0u);
+  ExpectRelativelyUmbilic(exact, s, 1e-9);
   for (Index v = 0; v < mesh.NumVertices(); ++v)
   {
-    ASSERT_TRUE(exact.Valid[v]);
-    EXPECT_NEAR(exact.Curvatures(0, v) * s, 1, 1e-9);
-    EXPECT_NEAR(exact.Curvatures(1, v) * s, 1, 1e-9);
     EXPECT_LT((exact.GaussImage.col(v) * s - mesh.Point(v)).norm(), 1e-9 * s);
   }
   const RelativeCurvatureField estimated =
@@ -338,15 +347,8 @@ TEST(RelativeCurvature, SurfaceSimilarToASphericalHarmonicFitIsRelativelyUmbilic
     const auto surface = testing::MakeEllipsoid(a * s, b * s, c * s);
     const GeneratedMesh generated = surface->Mesh(6000, 5);
     const TriangleMesh mesh(generated.Coordinates, generated.Faces);
-    const RelativeCurvatureField field =
-      ComputeRelativeCurvature(TruthField(*surface, mesh), *sphere);
-    EXPECT_EQ(field.NumNonConvex, 0u);
-    for (Index v = 0; v < mesh.NumVertices(); ++v)
-    {
-      ASSERT_TRUE(field.Valid[v]);
-      EXPECT_NEAR(field.Curvatures(0, v) * s, 1, 1e-3) << a << ", " << b << ", " << c;
-      EXPECT_NEAR(field.Curvatures(1, v) * s, 1, 1e-3) << a << ", " << b << ", " << c;
-    }
+    SCOPED_TRACE(std::to_string(a) + ", " + std::to_string(b) + ", " + std::to_string(c));
+    ExpectRelativelyUmbilic(ComputeRelativeCurvature(TruthField(*surface, mesh), *sphere), s, 1e-3);
   }
 }
 
@@ -375,12 +377,9 @@ TEST(RelativeSphere, MeshSimilarToTheSurfaceIsRelativelyUmbilic)
   EXPECT_EQ(sphere->Describe(), "mesh of " + std::to_string(r.NumVertices()) + " vertices");
   const RelativeCurvatureField field =
     ComputeRelativeCurvature(EstimateCurvature(surface), *sphere);
-  EXPECT_EQ(field.NumNonConvex, 0u);
+  ExpectRelativelyUmbilic(field, s, 1e-3);
   for (Index v = 0; v < surface.NumVertices(); ++v)
   {
-    ASSERT_TRUE(field.Valid[v]);
-    EXPECT_NEAR(field.Curvatures(0, v) * s, 1, 1e-3);
-    EXPECT_NEAR(field.Curvatures(1, v) * s, 1, 1e-3);
     EXPECT_LT((field.GaussImage.col(v) - r.Point(v)).norm(), 1e-9);
   }
 }
