@@ -27,8 +27,10 @@ set(headers
   SphericalHarmonics.h
   SphericalHarmonicsFile.h
   TokenStream.h
+  TriangleGeometry.h
   TriangleMesh.h
   Types.h
+  UmbilicDetection.h
   VertexNormals.h)
 set(sources
   AtomicFile.cxx
@@ -54,7 +56,9 @@ set(sources
   SphericalHarmonicRotation.cxx
   SphericalHarmonics.cxx
   SphericalHarmonicsFile.cxx
+  TriangleGeometry.cxx
   TriangleMesh.cxx
+  UmbilicDetection.cxx
   VertexNormals.cxx)
 
 add_library(PQMeshCore STATIC ${sources} ${headers})

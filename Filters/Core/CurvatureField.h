@@ -62,6 +62,17 @@ struct CurvatureField
 /// An orthonormal tangent frame (t1, t2) of a unit normal with t1 x t2 = normal.
 void TangentFrame(const Eigen::Vector3d& normal, Eigen::Vector3d& t1, Eigen::Vector3d& t2);
 
+/// `tangent` (a vector in the tangent plane of unit normal `from`) carried to the tangent plane of
+/// unit normal `to` by the minimal rotation taking `from` to `to`: the parallel transport of the
+/// Gauss sphere along the great arc. Undefined for opposite normals (from · to = −1).
+inline Eigen::Vector3d TransportTangent(
+  const Eigen::Vector3d& tangent, const Eigen::Vector3d& from, const Eigen::Vector3d& to)
+{
+  const Eigen::Vector3d axis = from.cross(to); // sin θ times the unit axis
+  const double c = from.dot(to);
+  return c * tangent + axis.cross(tangent) + axis * (axis.dot(tangent) / (1 + c));
+}
+
 /// The vertices within `rings` edges of `v` (v first, then by ring), using `scratch` (one entry
 /// per vertex, all 0 on entry and on return) to mark visited vertices.
 void CollectRings(const TriangleMesh& mesh, Index v, int rings, std::vector<Index>& out,

@@ -13,11 +13,12 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestRelativeSphere.cxx
     TestSphericalHarmonics.cxx
     TestTriangleMesh.cxx
+    TestUmbilics.cxx
     TestVertexNormals.cxx
   LIBRARIES PQMeshTestSupport
   LABELS core)
 
 pqmesh_add_gtest(PQMeshAccuracyTests
-  SOURCES TestCurvatureAccuracy.cxx
+  SOURCES TestCurvatureAccuracy.cxx TestUmbilicAccuracy.cxx
   LIBRARIES PQMeshTestSupport
   LABELS accuracy)

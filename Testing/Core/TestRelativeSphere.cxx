@@ -2,6 +2,7 @@
 // envelope and inverse Weingarten map against closed forms and finite differences, rotations,
 // S = s·R, the unit sphere giving back the classical tensor, conjugacy, non-convexity.
 #include "AnalyticSurfaces.h"
+#include "CurvatureErrors.h"
 #include "CurvatureEstimation.h"
 #include "Error.h"
 #include "MeshRelativeSphere.h"
@@ -160,22 +161,6 @@ TEST(RelativeSphere, SurveyFindsTheMostAnisotropicNormal)
   EXPECT_NEAR(SurveyRelativeSphere(*RelativeSphere::Sphere(2)).MinimumAngleBound, 90, 1e-9);
 }
 
-// The exact curvature field of an analytic surface at its mesh's vertices.
-CurvatureField TruthField(const testing::AnalyticSurface& surface, const TriangleMesh& mesh)
-{
-  CurvatureField field(mesh.NumVertices());
-  for (Index v = 0; v < mesh.NumVertices(); ++v)
-  {
-    const testing::SurfaceTruth truth = surface.TruthAt(mesh.Point(v));
-    field.Normals.col(v) = truth.Normal;
-    field.Curvatures.col(v) << truth.K1, truth.K2;
-    field.Directions1.col(v) = truth.E1;
-    field.Directions2.col(v) = truth.Normal.cross(truth.E1);
-    field.Valid[v] = 1;
-  }
-  return field;
-}
-
 // Every vertex valid, R convex at every normal, and k1R = k2R = 1/s within `tolerance`.
 void ExpectRelativelyUmbilic(const RelativeCurvatureField& field, double s, double tolerance)
 {
@@ -198,7 +183,7 @@ TEST(RelativeCurvature, SurfaceSimilarToTheSphereIsRelativelyUmbilic)
   const GeneratedMesh generated = surface->Mesh(6000, 5);
   const TriangleMesh mesh(generated.Coordinates, generated.Faces);
   const RelativeCurvatureField exact =
-    ComputeRelativeCurvature(TruthField(*surface, mesh), *sphere);
+    ComputeRelativeCurvature(testing::TruthField(*surface, mesh), *sphere);
   ExpectRelativelyUmbilic(exact, s, 1e-9);
   for (Index v = 0; v < mesh.NumVertices(); ++v)
   {
@@ -348,7 +333,8 @@ TEST(RelativeCurvature, SurfaceSimilarToASphericalHarmonicFitIsRelativelyUmbilic
     const GeneratedMesh generated = surface->Mesh(6000, 5);
     const TriangleMesh mesh(generated.Coordinates, generated.Faces);
     SCOPED_TRACE(std::to_string(a) + ", " + std::to_string(b) + ", " + std::to_string(c));
-    ExpectRelativelyUmbilic(ComputeRelativeCurvature(TruthField(*surface, mesh), *sphere), s, 1e-3);
+    ExpectRelativelyUmbilic(
+      ComputeRelativeCurvature(testing::TruthField(*surface, mesh), *sphere), s, 1e-3);
   }
 }
 
@@ -403,7 +389,7 @@ TEST(RelativeSphere, MeshMatchesTheAnalyticSphereItApproximates)
   const GeneratedMesh generated = surface->Mesh(4000, 10);
   const TriangleMesh mesh(generated.Coordinates, generated.Faces);
   const RelativeCurvatureField field =
-    ComputeRelativeCurvature(TruthField(*surface, mesh), *sphere);
+    ComputeRelativeCurvature(testing::TruthField(*surface, mesh), *sphere);
   std::vector<double> errors;
   for (Index v = 0; v < mesh.NumVertices(); ++v)
   {

@@ -7,7 +7,9 @@ add_library(PQMeshTestSupport STATIC
   CurvatureErrors.h
   BadMeshes.h
   ReaderTestSupport.h
-  SharedData.h)
+  SharedData.h
+  UmbilicReport.cxx
+  UmbilicReport.h)
 target_include_directories(PQMeshTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(PQMeshTestSupport PUBLIC PQMesh::Core PQMesh::Data)
 target_compile_options(PQMeshTestSupport PRIVATE ${PQMESH_WARNINGS})

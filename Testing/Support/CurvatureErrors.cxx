@@ -120,5 +120,20 @@ std::ostream& operator<<(std::ostream& out, const CurvatureErrorStats& s)
   return out;
 }
 
+CurvatureField TruthField(const AnalyticSurface& surface, const TriangleMesh& mesh)
+{
+  CurvatureField field(mesh.NumVertices());
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    const SurfaceTruth truth = surface.TruthAt(mesh.Point(v));
+    field.Normals.col(v) = truth.Normal;
+    field.Curvatures.col(v) << truth.K1, truth.K2;
+    field.Directions1.col(v) = truth.E1;
+    field.Directions2.col(v) = truth.Normal.cross(truth.E1);
+    field.Valid[v] = 1;
+  }
+  return field;
+}
+
 } // namespace testing
 } // namespace pqmesh

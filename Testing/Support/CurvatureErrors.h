@@ -39,6 +39,9 @@ CurvatureErrorReport MeasureCurvatureErrors(const TriangleMesh& mesh, const Curv
 /// closed components).
 std::vector<double> DistanceToBoundary(const TriangleMesh& mesh);
 
+/// The exact curvature field of `surface` at the vertices of `mesh` (every vertex valid).
+CurvatureField TruthField(const AnalyticSurface& surface, const TriangleMesh& mesh);
+
 std::ostream& operator<<(std::ostream& out, const CurvatureErrorStats& stats);
 
 } // namespace testing
