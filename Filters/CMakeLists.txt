@@ -7,7 +7,8 @@ set(classes
   vtkPQMeshWriter
   vtkPQMessageCollector
   vtkPQRelativeCurvature
-  vtkPQRelativeSphere)
+  vtkPQRelativeSphere
+  vtkPQUmbilicDetector)
 vtk_module_add_module(PQMesh::Filters
   CLASSES ${classes}
   SOURCES vtkPQErrorCode.cxx vtkPQCoreConversion.cxx

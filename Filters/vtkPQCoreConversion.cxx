@@ -7,6 +7,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
@@ -184,6 +185,43 @@ vtkSmartPointer<vtkDataArray> ToVTKIntArray(
 TriangleMesh ToTriangleMesh(vtkPolyData* surface, const MeshOptions& options)
 {
   return TriangleMesh(ToPoints(surface->GetPoints()), ToFaces(surface->GetPolys()), options);
+}
+
+bool ToCurvatureField(vtkPolyData* surface, CurvatureField& field)
+{
+  vtkPointData* pd = surface->GetPointData();
+  const auto find = [pd](const char* name, int components) -> vtkDataArray*
+  {
+    vtkDataArray* array = pd->GetArray(name);
+    return array && array->GetNumberOfComponents() == components ? array : nullptr;
+  };
+  vtkDataArray* normals = find("Normals", 3);
+  vtkDataArray* curvatures = find("PrincipalCurvatures", 2);
+  vtkDataArray* directions1 = find("PrincipalDirection1", 3);
+  vtkDataArray* directions2 = find("PrincipalDirection2", 3);
+  if (!normals || !curvatures || !directions1 || !directions2)
+  {
+    return false;
+  }
+  const Index n = static_cast<Index>(surface->GetNumberOfPoints());
+  field = CurvatureField(n);
+  field.Normals = ToMatrix(normals);
+  field.Curvatures = ToMatrix(curvatures);
+  field.Directions1 = ToMatrix(directions1);
+  field.Directions2 = ToMatrix(directions2);
+  vtkDataArray* valid = find("CurvatureValid", 1);
+  for (Index v = 0; v < n; ++v)
+  {
+    const bool finite = field.Normals.col(v).allFinite() && field.Curvatures.col(v).allFinite() &&
+                        field.Directions1.col(v).allFinite() &&
+                        field.Directions2.col(v).allFinite();
+    field.Valid[v] = finite && (!valid || valid->GetComponent(v, 0) != 0) ? 1 : 0;
+    if (!finite)
+    {
+      field.SetInvalid(v, Eigen::Vector3d::UnitZ());
+    }
+  }
+  return true;
 }
 
 } // namespace convert

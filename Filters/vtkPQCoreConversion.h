@@ -5,6 +5,7 @@
 
 #include "vtkPQErrorCode.h"
 
+#include "CurvatureField.h"
 #include "Error.h"
 #include "PolygonMesh.h"
 #include "Progress.h"
@@ -55,6 +56,12 @@ vtkSmartPointer<vtkDataArray> ToVTKIntArray(
 /// The TriangleMesh of a polydata whose polygons are all triangles (e.g. vtkPQMeshValidator's
 /// output). Throws MeshDefectError for an invalid mesh.
 TriangleMesh ToTriangleMesh(vtkPolyData* surface, const MeshOptions& options = {});
+
+/// Stage 1's curvature tensor from the point arrays `Normals`, `PrincipalCurvatures`,
+/// `PrincipalDirection1`, `PrincipalDirection2` and (if present) `CurvatureValid` of
+/// `surface`; vertices with non-finite values are invalid. False when an array is missing or
+/// has the wrong number of components.
+bool ToCurvatureField(vtkPolyData* surface, CurvatureField& field);
 
 /// The core's progress callback for `filter`: reports offset + scale × fraction through
 /// UpdateProgress, from the calling thread only (the core calls it from its workers, VTK

@@ -37,30 +37,14 @@ vtkMTimeType vtkPQRelativeCurvature::GetMTime()
   return time;
 }
 
-namespace
-{
-
-// The named point array with `components` components, or null.
-vtkDataArray* FindArray(vtkPointData* pd, const char* name, int components)
-{
-  vtkDataArray* array = pd->GetArray(name);
-  return array && array->GetNumberOfComponents() == components ? array : nullptr;
-}
-
-} // namespace
-
 int vtkPQRelativeCurvature::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->SetErrorCode(vtkErrorCode::NoError);
-  vtkPointData* pd = input->GetPointData();
-  vtkDataArray* normals = FindArray(pd, "Normals", 3);
-  vtkDataArray* curvatures = FindArray(pd, "PrincipalCurvatures", 2);
-  vtkDataArray* directions1 = FindArray(pd, "PrincipalDirection1", 3);
-  vtkDataArray* directions2 = FindArray(pd, "PrincipalDirection2", 3);
-  if (!normals || !curvatures || !directions1 || !directions2)
+  pqmesh::CurvatureField field;
+  if (!pqmesh::convert::ToCurvatureField(input, field))
   {
     vtkErrorMacro(<< "the input has no curvature tensor (point arrays Normals, "
                      "PrincipalCurvatures, PrincipalDirection1, PrincipalDirection2): run "
@@ -68,24 +52,7 @@ int vtkPQRelativeCurvature::RequestData(
     this->SetErrorCode(vtkPQErrorCode::BadInputError);
     return 0;
   }
-  const pqmesh::Index n = static_cast<pqmesh::Index>(input->GetNumberOfPoints());
-  pqmesh::CurvatureField field(n);
-  field.Normals = pqmesh::convert::ToMatrix(normals);
-  field.Curvatures = pqmesh::convert::ToMatrix(curvatures);
-  field.Directions1 = pqmesh::convert::ToMatrix(directions1);
-  field.Directions2 = pqmesh::convert::ToMatrix(directions2);
-  vtkDataArray* valid = FindArray(pd, "CurvatureValid", 1);
-  for (pqmesh::Index v = 0; v < n; ++v)
-  {
-    const bool finite = field.Normals.col(v).allFinite() && field.Curvatures.col(v).allFinite() &&
-                        field.Directions1.col(v).allFinite() &&
-                        field.Directions2.col(v).allFinite();
-    field.Valid[v] = finite && (!valid || valid->GetComponent(v, 0) != 0) ? 1 : 0;
-    if (!finite)
-    {
-      field.SetInvalid(v, Eigen::Vector3d::UnitZ());
-    }
-  }
+  const pqmesh::Index n = field.NumVertices();
 
   pqmesh::RelativeCurvatureField relative;
   pqmesh::RelativeSphereSurvey survey;

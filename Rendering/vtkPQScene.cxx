@@ -7,14 +7,18 @@
 #include <Eigen/Geometry>
 
 #include <vtkActor.h>
+#include <vtkAppendPolyData.h>
 #include <vtkAutoInit.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
 #include <vtkMath.h>
 #include <vtkObjectFactory.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -22,8 +26,10 @@
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
@@ -321,6 +327,108 @@ void vtkPQScene::AddSurface(
   actor->GetProperty()->SetDiffuse(0.85);
   actor->GetProperty()->SetSpecular(0.1);
   renderer->AddActor(actor);
+  this->Modified();
+}
+
+void vtkPQScene::AddUmbilics(vtkPolyData* umbilics, vtkPolyData* regions, double radius)
+{
+  if (!umbilics)
+  {
+    vtkErrorMacro(<< "AddUmbilics: no umbilics");
+    return;
+  }
+  if (this->Scene->Views.empty())
+  {
+    this->AddView("");
+  }
+  vtkRenderer* renderer = this->Scene->Views.back().Renderer;
+  if (regions && regions->GetNumberOfPolys() > 0)
+  {
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(regions);
+    mapper->ScalarVisibilityOff();
+    // Drawn over the surface it is part of.
+    mapper->SetResolveCoincidentTopologyToPolygonOffset();
+    mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -2);
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.62, 0.45, 0.80);
+    actor->GetProperty()->SetAmbient(0.2);
+    renderer->AddActor(actor);
+  }
+  vtkDataArray* type = umbilics->GetPointData()->GetArray("UmbilicType");
+  vtkDataArray* manual = umbilics->GetPointData()->GetArray("Manual");
+  vtkDataArray* count = umbilics->GetPointData()->GetArray("Separatrices");
+  vtkDataArray* directions = umbilics->GetPointData()->GetArray("SeparatrixDirections");
+  auto markers = vtkSmartPointer<vtkAppendPolyData>::New();
+  auto ticks = vtkSmartPointer<vtkPolyData>::New();
+  auto tickPoints = vtkSmartPointer<vtkPoints>::New();
+  auto tickLines = vtkSmartPointer<vtkCellArray>::New();
+  for (vtkIdType i = 0; i < umbilics->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    umbilics->GetPoint(i, p);
+    const int kind = type ? static_cast<int>(type->GetComponent(i, 0)) : 0;
+    const bool byHand = manual && manual->GetComponent(i, 0) != 0;
+    const unsigned char color[3][3] = { { 140, 140, 140 }, { 215, 50, 40 }, { 40, 90, 215 } };
+    const unsigned char green[3] = { 40, 170, 70 };
+    const unsigned char* rgb = byHand ? green : color[std::clamp(kind, 0, 2)];
+    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+    sphere->SetCenter(p);
+    sphere->SetRadius(radius);
+    sphere->SetThetaResolution(16);
+    sphere->SetPhiResolution(12);
+    sphere->Update();
+    auto marker = vtkSmartPointer<vtkPolyData>::New();
+    marker->ShallowCopy(sphere->GetOutput());
+    auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    colors->SetName("Colors");
+    colors->SetNumberOfComponents(3);
+    for (vtkIdType k = 0; k < marker->GetNumberOfPoints(); ++k)
+    {
+      colors->InsertNextTypedTuple(rgb);
+    }
+    marker->GetPointData()->SetScalars(colors);
+    markers->AddInputData(marker);
+    const int n = count && directions && directions->GetNumberOfComponents() == 9
+                    ? std::clamp(static_cast<int>(count->GetComponent(i, 0)), 0, 3)
+                    : 0;
+    for (int s = 0; s < n; ++s)
+    {
+      double q[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        q[c] = p[c] + 4 * radius * directions->GetComponent(i, 3 * s + c);
+      }
+      const vtkIdType ids[2] = { tickPoints->InsertNextPoint(p), tickPoints->InsertNextPoint(q) };
+      tickLines->InsertNextCell(2, ids);
+    }
+  }
+  if (umbilics->GetNumberOfPoints() > 0)
+  {
+    markers->Update();
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputConnection(markers->GetOutputPort());
+    mapper->SetColorModeToDirectScalars();
+    mapper->ScalarVisibilityOn();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    renderer->AddActor(actor);
+  }
+  if (tickLines->GetNumberOfCells() > 0)
+  {
+    ticks->SetPoints(tickPoints);
+    ticks->SetLines(tickLines);
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(ticks);
+    mapper->ScalarVisibilityOff();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.1, 0.1, 0.1);
+    actor->GetProperty()->SetLineWidth(3.0);
+    actor->GetProperty()->SetLighting(false);
+    renderer->AddActor(actor);
+  }
   this->Modified();
 }
 

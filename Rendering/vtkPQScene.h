@@ -90,6 +90,12 @@ public:
   /// there is none.
   void AddSurface(vtkPolyData* surface, const char* colorArray, bool showEdges, int component = -1);
 
+  /// Adds umbilic markers (vtkPQUmbilicDetector's outputs) to the last view: a sphere of
+  /// `radius` per umbilic, red for wedges, blue for trisectors, grey where not generic, green
+  /// for manual ones, with a tick of 4 radii along each of family 1's separatrices; and, if
+  /// `regions` is given, the umbilic regions shaded in violet over the surface.
+  void AddUmbilics(vtkPolyData* umbilics, vtkPolyData* regions, double radius);
+
   ///@{
   /// The colour range of surfaces added from now on: the values between the quantiles q and
   /// 1 − q, so that a few extreme values (a relative sphere's flat spots, a curvature spike) do

@@ -7,7 +7,8 @@ add_executable(pqmesh
   CurvatureCommand.cxx
   InfoCommand.cxx
   RelativeCommand.cxx
-  RunCommand.cxx)
+  RunCommand.cxx
+  UmbilicsCommand.cxx)
 target_link_libraries(pqmesh PRIVATE
   PQMesh::Filters
   PQMesh::Rendering

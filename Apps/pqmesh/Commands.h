@@ -12,6 +12,7 @@
 
 class vtkPQCurvatureTensor;
 class vtkPQRelativeSphere;
+class vtkPQUmbilicDetector;
 class vtkPolyData;
 
 namespace pqmesh
@@ -67,6 +68,33 @@ RelativeSphereSurvey RequireConvex(const RelativeSphere& sphere, const std::stri
 /// "k1R in [.., ..], k2R in [.., ..], smallest angle ..." from vtkPQRelativeCurvature's output.
 std::string RelativeSummary(vtkPolyData* surface);
 
+/// Whether `mesh` (read from `path`) carries stage 1's tensor; arrays of those names with the
+/// wrong shape are a CommandError(kBadInput).
+bool HasCurvatureTensor(vtkPolyData* mesh, const std::string& path);
+
+/// The validated surface read from `path` with its curvature tensor: its own arrays if it has
+/// them, else stage 1's estimate with `curvatureOptions` (`*estimated` says which).
+vtkSmartPointer<vtkPolyData> SurfaceWithTensor(const std::string& path,
+  const CurvatureOptionsForCli& curvatureOptions, const GlobalOptions& global,
+  bool* estimated = nullptr);
+
+/// The umbilic stage's options, shared by `pqmesh umbilics` and `pqmesh run`.
+struct UmbilicOptionsForCli
+{
+  std::string Detection = "index";
+  double RegionThreshold = 0.02;
+  double MinimumRegionArea = 0;
+  double CancellationDistance = -1;
+  double GenericTolerance = 1e-3;
+
+  void Register(CLI::App* sub);
+  void Apply(vtkPQUmbilicDetector* filter) const;
+};
+
+/// "4 umbilics (4 wedges, 0 trisectors), 0 regions, 0 cancelled pairs, index sum 2" from
+/// vtkPQUmbilicDetector's output.
+std::string UmbilicSummary(vtkPolyData* umbilics);
+
 struct Command
 {
   CLI::App* Parser = nullptr;
@@ -83,6 +111,8 @@ Command AddCurvatureCommand(CLI::App& app, const GlobalOptions& global);
 Command AddRelativeCommand(CLI::App& app, const GlobalOptions& global);
 /// pqmesh sphere SPEC -o R.vtp|R.json
 Command AddSphereCommand(CLI::App& app, const GlobalOptions& global);
+/// pqmesh umbilics INPUT -o OUT [--sphere SPEC] ...
+Command AddUmbilicsCommand(CLI::App& app, const GlobalOptions& global);
 /// pqmesh run [INPUT] [-o DIR]
 Command AddRunCommand(CLI::App& app, const GlobalOptions& global);
 

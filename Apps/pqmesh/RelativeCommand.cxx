@@ -248,64 +248,6 @@ struct RelativeCommandOptions
   CurvatureOptionsForCli Curvature;
 };
 
-/// Whether `mesh` (read from `path`) carries stage 1's tensor; arrays of those names with the
-/// wrong shape are bad input.
-bool HasCurvatureTensor(vtkPolyData* mesh, const std::string& path)
-{
-  vtkPointData* pd = mesh->GetPointData();
-  const std::pair<const char*, int> arrays[] = { { "Normals", 3 }, { "PrincipalCurvatures", 2 },
-    { "PrincipalDirection1", 3 }, { "PrincipalDirection2", 3 } };
-  int found = 0;
-  for (const auto& [name, components] : arrays)
-  {
-    vtkDataArray* array = pd->GetArray(name);
-    if (!array)
-    {
-      continue;
-    }
-    if (array->GetNumberOfComponents() != components ||
-        array->GetNumberOfTuples() != mesh->GetNumberOfPoints())
-    {
-      throw CommandError(kBadInput,
-        path + ": point array " + name + " has " + std::to_string(array->GetNumberOfComponents()) +
-          " components and " + std::to_string(array->GetNumberOfTuples()) + " tuples; expected " +
-          std::to_string(components) + " components per point");
-    }
-    ++found;
-  }
-  return found == 4;
-}
-
-/// The surface with its curvature tensor: its own arrays if it has them, else stage 1's
-/// estimate with `curvatureOptions`.
-vtkSmartPointer<vtkPolyData> SurfaceWithTensor(const std::string& path,
-  const CurvatureOptionsForCli& curvatureOptions, const GlobalOptions& global,
-  bool* estimated = nullptr)
-{
-  const ReadResult read = ReadMesh(path, global);
-  auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
-  validator->SetInputData(read.Mesh);
-  UpdateOrThrow(validator, path, global);
-  auto surface = vtkSmartPointer<vtkPolyData>::New();
-  const bool has = HasCurvatureTensor(read.Mesh, path);
-  if (estimated)
-  {
-    *estimated = !has;
-  }
-  if (has)
-  {
-    surface->ShallowCopy(validator->GetOutput());
-    return surface;
-  }
-  auto curvature = vtkSmartPointer<vtkPQCurvatureTensor>::New();
-  curvature->SetInputConnection(validator->GetOutputPort());
-  curvatureOptions.Apply(curvature);
-  AttachProgressBar(curvature, "curvature", global);
-  UpdateOrThrow(curvature, path, global);
-  surface->ShallowCopy(curvature->GetOutput());
-  return surface;
-}
-
 int RunRelative(const RelativeCommandOptions& options, const GlobalOptions& global)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -365,12 +307,8 @@ vtkSmartPointer<vtkPQRelativeSphere> PrescribedSphere(
   vtkSmartPointer<vtkPolyData> surface =
     SurfaceWithTensor(options.Surface, options.Curvature, global);
   const TriangleMesh mesh = convert::ToTriangleMesh(surface);
-  CurvatureField field(mesh.NumVertices());
-  vtkPointData* pd = surface->GetPointData();
-  field.Normals = convert::ToMatrix(pd->GetArray("Normals"));
-  field.Curvatures = convert::ToMatrix(pd->GetArray("PrincipalCurvatures"));
-  field.Directions1 = convert::ToMatrix(pd->GetArray("PrincipalDirection1"));
-  field.Directions2 = convert::ToMatrix(pd->GetArray("PrincipalDirection2"));
+  CurvatureField field;
+  convert::ToCurvatureField(surface, field);
   const PointIndex index(mesh.GetPoints());
   const double size = mesh.BoundingBox().diagonal().norm();
   std::vector<UmbilicTarget> targets;
@@ -505,6 +443,61 @@ int RunSphere(const SphereCommandOptions& options, const GlobalOptions& global)
 }
 
 } // namespace
+
+/// Whether `mesh` (read from `path`) carries stage 1's tensor; arrays of those names with the
+/// wrong shape are bad input.
+bool HasCurvatureTensor(vtkPolyData* mesh, const std::string& path)
+{
+  vtkPointData* pd = mesh->GetPointData();
+  const std::pair<const char*, int> arrays[] = { { "Normals", 3 }, { "PrincipalCurvatures", 2 },
+    { "PrincipalDirection1", 3 }, { "PrincipalDirection2", 3 } };
+  int found = 0;
+  for (const auto& [name, components] : arrays)
+  {
+    vtkDataArray* array = pd->GetArray(name);
+    if (!array)
+    {
+      continue;
+    }
+    if (array->GetNumberOfComponents() != components ||
+        array->GetNumberOfTuples() != mesh->GetNumberOfPoints())
+    {
+      throw CommandError(kBadInput,
+        path + ": point array " + name + " has " + std::to_string(array->GetNumberOfComponents()) +
+          " components and " + std::to_string(array->GetNumberOfTuples()) + " tuples; expected " +
+          std::to_string(components) + " components per point");
+    }
+    ++found;
+  }
+  return found == 4;
+}
+
+vtkSmartPointer<vtkPolyData> SurfaceWithTensor(const std::string& path,
+  const CurvatureOptionsForCli& curvatureOptions, const GlobalOptions& global, bool* estimated)
+{
+  const ReadResult read = ReadMesh(path, global);
+  auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
+  validator->SetInputData(read.Mesh);
+  UpdateOrThrow(validator, path, global);
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  const bool has = HasCurvatureTensor(read.Mesh, path);
+  if (estimated)
+  {
+    *estimated = !has;
+  }
+  if (has)
+  {
+    surface->ShallowCopy(validator->GetOutput());
+    return surface;
+  }
+  auto curvature = vtkSmartPointer<vtkPQCurvatureTensor>::New();
+  curvature->SetInputConnection(validator->GetOutputPort());
+  curvatureOptions.Apply(curvature);
+  AttachProgressBar(curvature, "curvature", global);
+  UpdateOrThrow(curvature, path, global);
+  surface->ShallowCopy(curvature->GetOutput());
+  return surface;
+}
 
 Command AddRelativeCommand(CLI::App& app, const GlobalOptions& global)
 {

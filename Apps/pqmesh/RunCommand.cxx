@@ -14,6 +14,7 @@
 #include "vtkPQRelativeCurvature.h"
 #include "vtkPQRelativeSphere.h"
 #include "vtkPQScene.h"
+#include "vtkPQUmbilicDetector.h"
 
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
@@ -41,6 +42,7 @@ struct RunOptions
 {
   CurvatureOptionsForCli Curvature;
   RelativeSphereOptionsForCli Sphere;
+  UmbilicOptionsForCli Umbilics;
   std::string Input;
   std::string OutputFolder = "pqmesh-out";
   double EdgeLength = 0.2;
@@ -81,6 +83,13 @@ void WritePicture(vtkPQScene* scene, const RunOptions& options, const std::strin
   {
     throw CommandError(kFailure, messages->GetErrorText());
   }
+}
+
+/// Umbilic markers a little over a mean edge across, and visible on coarse views.
+double UmbilicMarkerRadius(vtkPolyData* surface)
+{
+  const double h = FieldValue(surface, "MeanEdgeLength");
+  return std::max(0.8 * h, 0.006 * surface->GetLength());
 }
 
 int RunPipeline(const RunOptions& options, const GlobalOptions& global)
@@ -157,6 +166,15 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
   const double relativeSeconds = relativeTime.Seconds();
   vtkPolyData* surface = relative->GetOutput();
 
+  // Stage 3: umbilics of the relative field (classical for the unit sphere).
+  const Stopwatch umbilicTime;
+  auto umbilics = vtkSmartPointer<vtkPQUmbilicDetector>::New();
+  umbilics->SetInputConnection(relative->GetOutputPort());
+  options.Umbilics.Apply(umbilics);
+  AttachProgressBar(umbilics, "umbilics", global);
+  UpdateOrThrow(umbilics, subject, global);
+  const double umbilicSeconds = umbilicTime.Seconds();
+
   fs::create_directories(folder, error);
   if (error)
   {
@@ -230,6 +248,34 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
       { "file", "surface.vtp" } });
   }
 
+  {
+    const Stopwatch writeUmbilics;
+    WriteMesh(umbilics->GetOutput(0), output("umbilics.vtp"), inputs);
+    WriteMesh(umbilics->GetOutput(1), output("umbilic-regions.vtp"), inputs);
+    files.push_back("umbilics.vtp");
+    files.push_back("umbilic-regions.vtp");
+    auto scene = vtkSmartPointer<vtkPQScene>::New();
+    const std::string title = "umbilics: " + UmbilicSummary(umbilics->GetOutput(0));
+    scene->AddView(title.c_str());
+    scene->AddSurface(surface, nullptr, false);
+    scene->AddUmbilics(
+      umbilics->GetOutput(0), umbilics->GetOutput(1), UmbilicMarkerRadius(surface));
+    WritePicture(scene, options, output("umbilics.png"));
+    files.push_back("umbilics.png");
+    vtkPolyData* points = umbilics->GetOutput(0);
+    stages.push_back(
+      { { "stage", "umbilics" }, { "seconds", umbilicSeconds + writeUmbilics.Seconds() },
+        { "field",
+          points->GetFieldData()->GetAbstractArray("UmbilicField")->GetVariantValue(0).ToString() },
+        { "umbilics", points->GetNumberOfPoints() },
+        { "wedges", static_cast<int>(FieldValue(points, "NumberOfWedges")) },
+        { "trisectors", static_cast<int>(FieldValue(points, "NumberOfTrisectors")) },
+        { "notGeneric", static_cast<int>(FieldValue(points, "NumberOfNotGeneric")) },
+        { "regions", static_cast<int>(FieldValue(points, "NumberOfRegions")) },
+        { "cancelledPairs", static_cast<int>(FieldValue(points, "NumberOfCancelledPairs")) },
+        { "indexSum", FieldValue(points, "IndexSum") }, { "file", "umbilics.vtp" } });
+  }
+
   // The overview: every stage's result side by side.
   {
     auto scene = vtkSmartPointer<vtkPQScene>::New();
@@ -237,6 +283,10 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     scene->AddSurface(surface, nullptr, true);
     scene->AddView("principal curvature k1");
     scene->AddSurface(surface, "PrincipalCurvatures", false, 0);
+    scene->AddView("umbilics");
+    scene->AddSurface(surface, nullptr, false);
+    scene->AddUmbilics(
+      umbilics->GetOutput(0), umbilics->GetOutput(1), UmbilicMarkerRadius(surface));
     WritePicture(scene, options, output("overview.png"));
     files.push_back("overview.png");
   }
@@ -291,6 +341,7 @@ Command AddRunCommand(CLI::App& app, const GlobalOptions& global)
   sub->add_flag("--dark", options->Dark, "Dark background in the pictures");
   options->Curvature.Register(sub);
   options->Sphere.Register(sub, false);
+  options->Umbilics.Register(sub);
   return { sub, [options, &global] { return RunPipeline(*options, global); } };
 }
 

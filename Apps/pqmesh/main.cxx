@@ -27,6 +27,7 @@ int main(int argc, char** argv)
     AddCurvatureCommand(app, global),
     AddRelativeCommand(app, global),
     AddSphereCommand(app, global),
+    AddUmbilicsCommand(app, global),
     AddRunCommand(app, global),
   };
 

@@ -276,6 +276,9 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
   {
     relativeArrays.push_back(name);
   }
+  const std::vector<const char*> umbilicArrays = { "UmbilicType", "UmbilicIndex", "FaceId",
+    "Separatrices", "SeparatrixDirections", "Barycentric", "Manual", "RelativeDelta",
+    "Residual" };
   const std::vector<Command> commands = {
     { "info", "info --json INPUT", "", {} },
     { "curvature", "curvature INPUT -o OUTPUT", "out.vtp", curvatureArrays },
@@ -285,6 +288,11 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
     { "relative-sh",
       "relative INPUT -o OUTPUT --sphere superellipsoid:2,0.7,1.4,2.5 --sphere-lmax 35", "out.vtp",
       relativeArrays },
+    { "umbilics", "umbilics INPUT -o OUTPUT --regions OUTPUT-regions.vtp", "u.vtp",
+      umbilicArrays },
+    { "umbilics-relative",
+      "umbilics INPUT -o OUTPUT --sphere ellipsoid:2,1,1 --detection thesis --method ii", "u.vtp",
+      umbilicArrays },
     { "sphere-mesh", "sphere mesh:INPUT --subdivisions 2 -o OUTPUT", "r.vtp",
       { "Normals", "PrincipalRadii" } },
     { "run", "run INPUT -o OUTPUT --image-size 160 120", "run", {} },
@@ -314,6 +322,7 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
         {
           EXPECT_TRUE(fs::is_regular_file(output + "/summary.json"));
           ExpectCompleteAndFinite(output + "/surface.vtp", relativeArrays);
+          ExpectCompleteAndFinite(output + "/umbilics.vtp", umbilicArrays);
         }
         else if (!output.empty())
         {
@@ -328,6 +337,7 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
         if (!output.empty() && command.Name != "run")
         {
           EXPECT_FALSE(fs::exists(output)) << "no partial output";
+          EXPECT_FALSE(fs::exists(output + "-regions.vtp")) << "no partial output";
         }
         if (command.Name == "run")
         {

@@ -1,0 +1,235 @@
+// pqmesh umbilics INPUT -o OUT [--sphere SPEC]: umbilic points, their type, index and
+// separatrices, and umbilic regions (stage 3).
+#include "Commands.h"
+
+#include "RelativeSphere.h"
+#include "vtkPQRelativeCurvature.h"
+#include "vtkPQRelativeSphere.h"
+#include "vtkPQUmbilicDetector.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace pqmesh
+{
+namespace cli
+{
+
+void UmbilicOptionsForCli::Register(CLI::App* sub)
+{
+  sub
+    ->add_option("--detection", Detection,
+      "How faces with an umbilic are found: index (the direction field's index per face; "
+      "indices add up to the Euler characteristic) | thesis (the thesis' barycentric solve, 6.4)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "index", "thesis" }));
+  sub
+    ->add_option("--region-threshold", RegionThreshold,
+      "Largest anisotropy (k1-k2)/(|k1|+|k2|+k0) of an umbilic region's vertices (0: no regions)")
+    ->capture_default_str()
+    ->check(CLI::Range(0.0, 0.999));
+  sub
+    ->add_option("--region-area", MinimumRegionArea,
+      "Smallest area of an umbilic region (0: a disc two mean edge lengths in radius)")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  sub
+    ->add_option("--cancel-distance", CancellationDistance,
+      "Wedge-trisector pairs closer than this cancel (negative: 3 mean edge lengths; 0: none)")
+    ->capture_default_str();
+  sub
+    ->add_option("--generic-tolerance", GenericTolerance,
+      "|delta| below this fraction of its largest value: not generic (type 0)")
+    ->capture_default_str()
+    ->check(CLI::Range(0.0, 0.999));
+}
+
+void UmbilicOptionsForCli::Apply(vtkPQUmbilicDetector* filter) const
+{
+  filter->SetDetection(Detection == "thesis" ? vtkPQUmbilicDetector::BARYCENTRIC_SOLVE
+                                             : vtkPQUmbilicDetector::LINE_FIELD_INDEX);
+  filter->SetRegionThreshold(RegionThreshold);
+  filter->SetMinimumRegionArea(MinimumRegionArea);
+  filter->SetCancellationDistance(std::max(CancellationDistance, -1.0));
+  filter->SetGenericTolerance(GenericTolerance);
+}
+
+namespace
+{
+
+double FieldNumber(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = vtkDataArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
+  return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : 0.0;
+}
+
+} // namespace
+
+std::string UmbilicSummary(vtkPolyData* umbilics)
+{
+  std::ostringstream out;
+  out << umbilics->GetNumberOfPoints() << " umbilics (" << FieldNumber(umbilics, "NumberOfWedges")
+      << " wedges, " << FieldNumber(umbilics, "NumberOfTrisectors") << " trisectors";
+  if (const double other = FieldNumber(umbilics, "NumberOfNotGeneric"))
+  {
+    out << ", " << other << " not generic";
+  }
+  out << "), " << FieldNumber(umbilics, "NumberOfRegions") << " regions, "
+      << FieldNumber(umbilics, "NumberOfCancelledPairs") << " cancelled pairs, index sum "
+      << FieldNumber(umbilics, "IndexSum");
+  if (const double skipped = FieldNumber(umbilics, "NumberOfSkippedFaces"))
+  {
+    out << ", " << skipped << " faces skipped (invalid tensors)";
+  }
+  return out.str();
+}
+
+namespace
+{
+
+struct UmbilicsCommandOptions
+{
+  std::string Input;
+  std::string Output;
+  std::string Regions;
+  std::string Manual;
+  RelativeSphereOptionsForCli Sphere;
+  CurvatureOptionsForCli Curvature;
+  UmbilicOptionsForCli Umbilics;
+};
+
+int RunUmbilics(const UmbilicsCommandOptions& options, const GlobalOptions& global)
+{
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::string> inputs = { options.Input };
+  if (!options.Manual.empty())
+  {
+    inputs.push_back(options.Manual);
+  }
+  RefuseToOverwrite(options.Output, inputs);
+  if (!options.Regions.empty())
+  {
+    RefuseToOverwrite(options.Regions, inputs);
+    if (options.Regions == options.Output)
+    {
+      throw CommandError(kUsage, "--regions must name another file than -o");
+    }
+  }
+  // With --sphere, relative umbilics; without, the input's relative field if it has one, else
+  // the classical umbilics.
+  vtkSmartPointer<vtkPQRelativeSphere> sphere;
+  if (!options.Sphere.Spec.empty())
+  {
+    sphere = options.Sphere.Build(global);
+    RequireConvex(*options.Sphere.BuildCore(sphere), options.Sphere.Spec);
+  }
+  else if (!options.Sphere.Rotation.empty() || options.Sphere.FitDegree > 0)
+  {
+    throw CommandError(kUsage, "--sphere-rotate and --sphere-lmax need --sphere SPEC");
+  }
+  vtkSmartPointer<vtkPolyData> manual;
+  if (!options.Manual.empty())
+  {
+    manual = ReadMesh(options.Manual, global).Mesh;
+    for (vtkIdType i = 0; i < manual->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      manual->GetPoint(i, p);
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      {
+        throw CommandError(kBadInput, options.Manual + ": point " + std::to_string(i) +
+                                        " has a coordinate that is not a finite number");
+      }
+    }
+  }
+
+  bool estimated = false;
+  vtkSmartPointer<vtkPolyData> surface =
+    SurfaceWithTensor(options.Input, options.Curvature, global, &estimated);
+  auto detector = vtkSmartPointer<vtkPQUmbilicDetector>::New();
+  if (sphere)
+  {
+    auto relative = vtkSmartPointer<vtkPQRelativeCurvature>::New();
+    relative->SetInputData(surface);
+    relative->SetRelativeSphere(sphere);
+    AttachProgressBar(relative, "relative curvature", global);
+    UpdateOrThrow(relative, options.Input, global);
+    detector->SetInputData(relative->GetOutput());
+    detector->SetField(vtkPQUmbilicDetector::RELATIVE);
+  }
+  else
+  {
+    detector->SetInputData(surface);
+  }
+  if (manual)
+  {
+    detector->SetManualUmbilicsData(manual);
+  }
+  options.Umbilics.Apply(detector);
+  AttachProgressBar(detector, "umbilics", global);
+  UpdateOrThrow(detector, options.Input, global);
+  std::vector<std::string> written = { options.Output };
+  WriteMesh(detector->GetOutput(0), options.Output, inputs);
+  if (!options.Regions.empty())
+  {
+    WriteMesh(detector->GetOutput(1), options.Regions, inputs);
+    written.push_back(options.Regions);
+  }
+  if (!global.Quiet)
+  {
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    vtkPolyData* out = detector->GetOutput(0);
+    const char* field = sphere ? "relative" : "classical";
+    if (auto* name = out->GetFieldData()->GetAbstractArray("UmbilicField"))
+    {
+      field = name->GetVariantValue(0).ToString() == "relative" ? "relative" : "classical";
+    }
+    std::cout << "pqmesh umbilics (" << field
+              << (sphere ? ", " + sphere->Describe() : std::string())
+              << (estimated ? ", curvature " + options.Curvature.Method : std::string())
+              << "): " << UmbilicSummary(out) << "; " << std::fixed << std::setprecision(2)
+              << seconds << " s; wrote";
+    for (const std::string& file : written)
+    {
+      std::cout << " " << file;
+    }
+    std::cout << "\n";
+  }
+  return kSuccess;
+}
+
+} // namespace
+
+Command AddUmbilicsCommand(CLI::App& app, const GlobalOptions& global)
+{
+  auto options = std::make_shared<UmbilicsCommandOptions>();
+  options->Sphere.Spec.clear(); // no --sphere: the input's own field
+  CLI::App* sub = app.add_subcommand("umbilics",
+    "Umbilic points (type, index, separatrices) and umbilic regions of the curvature or the "
+    "relative curvature (stage 3)");
+  sub
+    ->add_option("INPUT", options->Input,
+      "Surface: stage 1 or 2's output, or any mesh (then its curvature is estimated first)")
+    ->required();
+  sub->add_option("-o,--output", options->Output, "Output points (.vtp keeps the arrays)")
+    ->required();
+  sub->add_option("--regions", options->Regions,
+    "Also write the umbilic regions (the faces in them, cell data RegionId, FaceId)");
+  sub->add_option("--manual", options->Manual,
+    "Umbilics to add by hand: any mesh file whose points are them (thesis remark 6.4)");
+  options->Sphere.Register(sub, false);
+  options->Umbilics.Register(sub);
+  options->Curvature.Register(sub);
+  return { sub, [options, &global] { return RunUmbilics(*options, global); } };
+}
+
+} // namespace cli
+} // namespace pqmesh

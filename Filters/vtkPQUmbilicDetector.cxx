@@ -1,0 +1,347 @@
+#include "vtkPQUmbilicDetector.h"
+
+#include "vtkPQCoreConversion.h"
+#include "vtkPQErrorCode.h"
+
+#include "UmbilicDetection.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkPQUmbilicDetector);
+
+vtkPQUmbilicDetector::vtkPQUmbilicDetector()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkPQUmbilicDetector::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (!this->Superclass::FillInputPortInformation(port, info))
+  {
+    return 0;
+  }
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+void vtkPQUmbilicDetector::SetManualUmbilicsConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkPQUmbilicDetector::SetManualUmbilicsData(vtkDataObject* points)
+{
+  this->SetInputData(1, points);
+}
+
+namespace
+{
+
+vtkDataArray* FindArray(vtkPointData* pd, const char* name, int components)
+{
+  vtkDataArray* array = pd->GetArray(name);
+  return array && array->GetNumberOfComponents() == components ? array : nullptr;
+}
+
+void AddValue(vtkFieldData* fd, const char* name, double value)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fd->AddArray(array);
+}
+
+void AddCount(vtkFieldData* fd, const char* name, std::size_t value)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  array->InsertNextValue(static_cast<int>(value));
+  fd->AddArray(array);
+}
+
+vtkSmartPointer<vtkDoubleArray> NewTuples(const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  return array;
+}
+
+vtkSmartPointer<vtkIntArray> NewInts(const char* name, vtkIdType values)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(values);
+  return array;
+}
+
+} // namespace
+
+int vtkPQUmbilicDetector::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPointSet* manualInput = vtkPointSet::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* regionsOutput = vtkPolyData::GetData(outputVector, 1);
+  this->SetErrorCode(vtkErrorCode::NoError);
+
+  pqmesh::CurvatureField classical;
+  if (!pqmesh::convert::ToCurvatureField(input, classical))
+  {
+    vtkErrorMacro(<< "the input has no curvature tensor (point arrays Normals, "
+                     "PrincipalCurvatures, PrincipalDirection1, PrincipalDirection2): run "
+                     "vtkPQCurvatureTensor first");
+    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    return 0;
+  }
+  vtkPointData* pd = input->GetPointData();
+  vtkDataArray* relativeCurvatures = FindArray(pd, "RelativeCurvatures", 2);
+  const bool relative =
+    this->Field == RELATIVE || (this->Field == AUTOMATIC && relativeCurvatures != nullptr);
+  // The relative field, in a CurvatureField's layout (S's normals).
+  pqmesh::CurvatureField relativeField;
+  double unit = 1;
+  if (relative)
+  {
+    vtkDataArray* d1 = FindArray(pd, "RelativeDirection1", 3);
+    vtkDataArray* d2 = FindArray(pd, "RelativeDirection2", 3);
+    if (!relativeCurvatures || !d1 || !d2)
+    {
+      vtkErrorMacro(<< "the input has no relative curvature tensor (point arrays "
+                       "RelativeCurvatures, RelativeDirection1, RelativeDirection2): run "
+                       "vtkPQRelativeCurvature first");
+      this->SetErrorCode(vtkPQErrorCode::BadInputError);
+      return 0;
+    }
+    relativeField = classical;
+    relativeField.Curvatures = pqmesh::convert::ToMatrix(relativeCurvatures);
+    relativeField.Directions1 = pqmesh::convert::ToMatrix(d1);
+    relativeField.Directions2 = pqmesh::convert::ToMatrix(d2);
+    vtkDataArray* valid = FindArray(pd, "RelativeValid", 1);
+    for (pqmesh::Index v = 0; v < relativeField.NumVertices(); ++v)
+    {
+      const bool finite =
+        relativeField.Curvatures.col(v).allFinite() &&
+        relativeField.Directions1.col(v).allFinite() &&
+        relativeField.Directions2.col(v).allFinite() &&
+        std::abs(relativeField.Directions1.col(v).cross(relativeField.Directions2.col(v)).norm()) >
+          1e-9;
+      relativeField.Valid[v] =
+        classical.Valid[v] && finite && (!valid || valid->GetComponent(v, 0) != 0);
+    }
+    // Relative curvature is S's curvature times R's radius: R's typical radius is its unit.
+    if (vtkDataArray* gauss = FindArray(pd, "RelativeGaussImage", 3))
+    {
+      std::vector<double> radii;
+      for (vtkIdType v = 0; v < gauss->GetNumberOfTuples(); ++v)
+      {
+        double y[3];
+        gauss->GetTuple(v, y);
+        const double r = std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
+        if (relativeField.Valid[v] && std::isfinite(r) && r > 0)
+        {
+          radii.push_back(r);
+        }
+      }
+      if (!radii.empty())
+      {
+        std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+        unit = radii[radii.size() / 2];
+      }
+    }
+  }
+  const pqmesh::CurvatureField& field = relative ? relativeField : classical;
+
+  std::vector<Eigen::Vector3d> manual;
+  if (manualInput && manualInput->GetPoints())
+  {
+    for (vtkIdType i = 0; i < manualInput->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      manualInput->GetPoint(i, p);
+      manual.emplace_back(p[0], p[1], p[2]);
+    }
+  }
+
+  pqmesh::UmbilicOptions options;
+  options.Detection = this->Detection == BARYCENTRIC_SOLVE
+                        ? pqmesh::UmbilicDetection::BarycentricSolve
+                        : pqmesh::UmbilicDetection::LineFieldIndex;
+  options.RegionThreshold = this->RegionThreshold;
+  options.MinimumRegionArea = this->MinimumRegionArea;
+  options.CancellationDistance = this->CancellationDistance;
+  options.GenericTolerance = this->GenericTolerance;
+  options.BarycentricTolerance = this->BarycentricTolerance;
+  options.ResidualTolerance = this->ResidualTolerance;
+
+  pqmesh::UmbilicResult result;
+  std::string message;
+  if (const unsigned long code = pqmesh::convert::RunCore(
+        [&]
+        {
+          const pqmesh::TriangleMesh mesh = pqmesh::convert::ToTriangleMesh(input);
+          const pqmesh::PrincipalFieldView view{ field.Normals, field.Curvatures, field.Directions1,
+            field.Directions2, field.Valid, unit };
+          result = pqmesh::DetectUmbilics(
+            mesh, view, options, manual, pqmesh::convert::ToProgressCallback(this));
+        },
+        message))
+  {
+    if (!message.empty())
+    {
+      vtkErrorMacro(<< message);
+    }
+    this->SetErrorCode(code);
+    return 0;
+  }
+
+  // Output 0: the umbilics.
+  const vtkIdType n = static_cast<vtkIdType>(result.Umbilics.size());
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  auto vertices = vtkSmartPointer<vtkCellArray>::New();
+  auto type = NewInts("UmbilicType", n);
+  auto index = NewTuples("UmbilicIndex", 1, n);
+  auto face = NewInts("FaceId", n);
+  auto count = NewInts("Separatrices", n);
+  auto directions = NewTuples("SeparatrixDirections", 9, n);
+  auto barycentric = NewTuples("Barycentric", 3, n);
+  auto manualFlag = NewInts("Manual", n);
+  auto delta = NewTuples("RelativeDelta", 1, n);
+  auto residual = NewTuples("Residual", 1, n);
+  int wedges = 0, trisectors = 0, notGeneric = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const pqmesh::Umbilic& u = result.Umbilics[static_cast<std::size_t>(i)];
+    points->SetPoint(i, u.Position.data());
+    vertices->InsertNextCell(1, &i);
+    type->SetValue(i, u.Type);
+    index->SetValue(i, u.IndexValue);
+    face->SetValue(i, u.Face);
+    count->SetValue(i, u.NumSeparatrices);
+    double d[9] = {};
+    for (int s = 0; s < u.NumSeparatrices; ++s)
+    {
+      std::copy(u.Separatrices[s].data(), u.Separatrices[s].data() + 3, d + 3 * s);
+    }
+    directions->SetTypedTuple(i, d);
+    barycentric->SetTypedTuple(i, u.Barycentric.data());
+    manualFlag->SetValue(i, u.Manual ? 1 : 0);
+    delta->SetValue(i, u.RelativeDelta);
+    residual->SetValue(i, u.Residual);
+    wedges += u.Type == pqmesh::kWedge;
+    trisectors += u.Type == pqmesh::kTrisector;
+    notGeneric += u.Type == pqmesh::kNotGeneric;
+  }
+  output->SetPoints(points);
+  output->SetVerts(vertices);
+  vtkPointData* out = output->GetPointData();
+  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{
+         type, index, face, count, directions, barycentric, manualFlag, delta, residual })
+  {
+    out->AddArray(array);
+  }
+
+  vtkFieldData* fd = output->GetFieldData();
+  auto fieldName = vtkSmartPointer<vtkStringArray>::New();
+  fieldName->SetName("UmbilicField");
+  fieldName->InsertNextValue(relative ? "relative" : "classical");
+  fd->AddArray(fieldName);
+  AddCount(fd, "NumberOfWedges", static_cast<std::size_t>(wedges));
+  AddCount(fd, "NumberOfTrisectors", static_cast<std::size_t>(trisectors));
+  AddCount(fd, "NumberOfNotGeneric", static_cast<std::size_t>(notGeneric));
+  AddValue(fd, "IndexSum", result.IndexSum);
+  AddCount(fd, "NumberOfRegions", result.Regions.size());
+  const vtkIdType numRegions = static_cast<vtkIdType>(result.Regions.size());
+  auto regionArea = NewTuples("RegionArea", 1, numRegions);
+  auto regionIndex = NewTuples("RegionIndex", 1, numRegions);
+  auto regionCentroid = NewTuples("RegionCentroid", 3, numRegions);
+  for (vtkIdType r = 0; r < numRegions; ++r)
+  {
+    const pqmesh::UmbilicRegion& region = result.Regions[static_cast<std::size_t>(r)];
+    regionArea->SetValue(r, region.Area);
+    regionIndex->SetValue(r, region.IndexSum);
+    regionCentroid->SetTypedTuple(r, region.Centroid.data());
+  }
+  fd->AddArray(regionArea);
+  fd->AddArray(regionIndex);
+  fd->AddArray(regionCentroid);
+  AddCount(fd, "NumberOfCancelledPairs", result.CancelledPairs.size());
+  const vtkIdType numPairs = static_cast<vtkIdType>(result.CancelledPairs.size());
+  auto pairs = NewTuples("CancelledPairs", 6, numPairs);
+  for (vtkIdType p = 0; p < numPairs; ++p)
+  {
+    const pqmesh::CancelledPair& pair = result.CancelledPairs[static_cast<std::size_t>(p)];
+    const double tuple[6] = { pair.Wedge.Position.x(), pair.Wedge.Position.y(),
+      pair.Wedge.Position.z(), pair.Trisector.Position.x(), pair.Trisector.Position.y(),
+      pair.Trisector.Position.z() };
+    pairs->SetTypedTuple(p, tuple);
+  }
+  fd->AddArray(pairs);
+  AddCount(fd, "NumberOfSkippedFaces", static_cast<std::size_t>(result.NumSkippedFaces));
+  AddValue(fd, "CancellationDistance", result.CancellationDistance);
+  AddValue(fd, "MinimumRegionArea", result.MinimumRegionArea);
+
+  // Output 1: the faces of the regions.
+  regionsOutput->SetPoints(input->GetPoints());
+  auto regionCells = vtkSmartPointer<vtkCellArray>::New();
+  auto regionId = NewInts("RegionId", 0);
+  auto regionFace = NewInts("FaceId", 0);
+  vtkCellArray* polys = input->GetPolys();
+  for (vtkIdType r = 0; r < numRegions; ++r)
+  {
+    for (const pqmesh::Index f : result.Regions[static_cast<std::size_t>(r)].Faces)
+    {
+      vtkIdType size = 0;
+      const vtkIdType* ids = nullptr;
+      polys->GetCellAtId(f, size, ids);
+      regionCells->InsertNextCell(size, ids);
+      regionId->InsertNextValue(static_cast<int>(r));
+      regionFace->InsertNextValue(f);
+    }
+  }
+  regionsOutput->SetPolys(regionCells);
+  regionsOutput->GetCellData()->AddArray(regionId);
+  regionsOutput->GetCellData()->AddArray(regionFace);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPQUmbilicDetector::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const char* fields[] = { "AUTOMATIC", "CLASSICAL", "RELATIVE" };
+  os << indent << "Field: " << fields[this->Field] << "\n";
+  os << indent << "Detection: "
+     << (this->Detection == BARYCENTRIC_SOLVE ? "BARYCENTRIC_SOLVE" : "LINE_FIELD_INDEX") << "\n";
+  os << indent << "RegionThreshold: " << this->RegionThreshold << "\n";
+  os << indent << "MinimumRegionArea: " << this->MinimumRegionArea << "\n";
+  os << indent << "CancellationDistance: " << this->CancellationDistance << "\n";
+  os << indent << "GenericTolerance: " << this->GenericTolerance << "\n";
+  os << indent << "BarycentricTolerance: " << this->BarycentricTolerance << "\n";
+  os << indent << "ResidualTolerance: " << this->ResidualTolerance << "\n";
+}
