@@ -233,7 +233,7 @@ int vtkPQUmbilicDetector::RequestData(
   auto manualFlag = NewInts("Manual", n);
   auto delta = NewTuples("RelativeDelta", 1, n);
   auto residual = NewTuples("Residual", 1, n);
-  int wedges = 0, trisectors = 0, notGeneric = 0;
+  int wedges = 0, trisectors = 0, notGeneric = 0, manualCount = 0;
   for (vtkIdType i = 0; i < n; ++i)
   {
     const pqmesh::Umbilic& u = result.Umbilics[static_cast<std::size_t>(i)];
@@ -253,9 +253,10 @@ int vtkPQUmbilicDetector::RequestData(
     manualFlag->SetValue(i, u.Manual ? 1 : 0);
     delta->SetValue(i, u.RelativeDelta);
     residual->SetValue(i, u.Residual);
-    wedges += u.Type == pqmesh::kWedge;
-    trisectors += u.Type == pqmesh::kTrisector;
-    notGeneric += u.Type == pqmesh::kNotGeneric;
+    manualCount += u.Manual;
+    wedges += !u.Manual && u.Type == pqmesh::kWedge;
+    trisectors += !u.Manual && u.Type == pqmesh::kTrisector;
+    notGeneric += !u.Manual && u.Type == pqmesh::kNotGeneric;
   }
   output->SetPoints(points);
   output->SetVerts(vertices);
@@ -274,6 +275,7 @@ int vtkPQUmbilicDetector::RequestData(
   AddCount(fd, "NumberOfWedges", static_cast<std::size_t>(wedges));
   AddCount(fd, "NumberOfTrisectors", static_cast<std::size_t>(trisectors));
   AddCount(fd, "NumberOfNotGeneric", static_cast<std::size_t>(notGeneric));
+  AddCount(fd, "NumberOfManual", static_cast<std::size_t>(manualCount));
   AddValue(fd, "IndexSum", result.IndexSum);
   AddCount(fd, "NumberOfRegions", result.Regions.size());
   const vtkIdType numRegions = static_cast<vtkIdType>(result.Regions.size());

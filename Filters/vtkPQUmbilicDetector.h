@@ -25,7 +25,7 @@
  * (3), `Manual` (1 for input 1's points), `RelativeDelta` (δ over its largest value, [−1, 1])
  * and `Residual` (of the linear solve, relative to the largest corner deviator); field data
  * `UmbilicField` ("classical" / "relative"), `NumberOfWedges`, `NumberOfTrisectors`,
- * `NumberOfNotGeneric`, `IndexSum` (umbilics and regions), `NumberOfRegions`, `RegionArea`,
+ * `NumberOfNotGeneric` (detected ones), `NumberOfManual`, `IndexSum` (detected ones) (umbilics and regions), `NumberOfRegions`, `RegionArea`,
  * `RegionIndex`, `RegionCentroid` (one tuple per region), `NumberOfCancelledPairs`,
  * `CancelledPairs` (6 components: wedge x y z, trisector x y z), `NumberOfSkippedFaces`, and
  * the resolved `CancellationDistance` and `MinimumRegionArea`.
@@ -74,7 +74,7 @@ public:
 
   ///@{
   /// Largest anisotropy (k1 − k2) / (|k1| + |k2| + κ0) of an isotropic vertex; 0 disables
-  /// regions. Default: 0.02.
+  /// regions. Default: 0.05.
   vtkSetClampMacro(RegionThreshold, double, 0.0, 0.999);
   vtkGetMacro(RegionThreshold, double);
   ///@}
@@ -123,7 +123,7 @@ protected:
 
   int Field = AUTOMATIC;
   int Detection = LINE_FIELD_INDEX;
-  double RegionThreshold = 0.02;
+  double RegionThreshold = 0.05;
   double MinimumRegionArea = 0.0;
   double CancellationDistance = -1.0;
   double GenericTolerance = 1e-3;

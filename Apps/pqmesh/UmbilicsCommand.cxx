@@ -81,6 +81,10 @@ std::string UmbilicSummary(vtkPolyData* umbilics)
   {
     out << ", " << other << " not generic";
   }
+  if (const double manual = FieldNumber(umbilics, "NumberOfManual"))
+  {
+    out << ", " << manual << " manual";
+  }
   out << "), " << FieldNumber(umbilics, "NumberOfRegions") << " regions, "
       << FieldNumber(umbilics, "NumberOfCancelledPairs") << " cancelled pairs, index sum "
       << FieldNumber(umbilics, "IndexSum");

@@ -95,7 +95,7 @@ struct UmbilicOptions
 {
   UmbilicDetection Detection = UmbilicDetection::LineFieldIndex;
   /// Largest anisotropy of an isotropic vertex (see Regions above). 0 disables regions.
-  double RegionThreshold = 0.02;
+  double RegionThreshold = 0.05;
   /// Smallest area of an umbilic region; 0: automatic, π (2h)² with h the mean edge length (a
   /// disc two edges across: smaller isotropic patches are the neighbourhood of one umbilic).
   double MinimumRegionArea = 0;

@@ -134,12 +134,24 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   const auto result = RunPqmesh("run --edge-length 0.5 --image-size 400 300 -o " + Quote(out));
   ASSERT_EQ(result.Code, 0) << result.Err;
   for (const char* file : { "surface.vtp", "surface.png", "curvature.png", "relative.png",
-         "overview.png", "summary.json" })
+         "umbilics.vtp", "umbilic-regions.vtp", "umbilics.png", "overview.png", "summary.json" })
   {
     EXPECT_TRUE(fs::is_regular_file(out + "/" + file)) << file;
   }
   const nlohmann::json summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
-  ASSERT_EQ(summary["stages"].size(), 3u);
+  ASSERT_EQ(summary["stages"].size(), 4u);
+  const auto& umbilics = summary["stages"][3];
+  EXPECT_EQ(umbilics["stage"], "umbilics");
+  EXPECT_EQ(umbilics["file"], "umbilics.vtp");
+  {
+    vtkNew<vtkPQMeshReader> points;
+    points->SetFileName((out + "/umbilics.vtp").c_str());
+    points->Update();
+    EXPECT_EQ(umbilics["umbilics"], points->GetOutput()->GetNumberOfPoints());
+    EXPECT_EQ(umbilics["wedges"].get<int>() + umbilics["trisectors"].get<int>() +
+                umbilics["notGeneric"].get<int>(),
+      umbilics["umbilics"].get<int>());
+  }
   const auto& surface = summary["stages"][0];
   EXPECT_EQ(surface["stage"], "surface");
   vtkNew<vtkPQMeshReader> reader;
@@ -388,6 +400,80 @@ TEST(PqmeshCommand, RelativeAndSphereCommands)
   EXPECT_EQ(result.Code, 4);
   EXPECT_NE(result.Err.find("not strictly convex"), std::string::npos) << result.Err;
   EXPECT_FALSE(fs::exists("x.vtp"));
+}
+
+TEST(PqmeshCommand, UmbilicsCommand)
+{
+  const testing::TemporaryFolder folder;
+  const std::string input = folder.File("ellipsoid.off");
+  testing::WriteOff(input, testing::MakeEllipsoid(3, 2, 1)->Mesh(6000, 2));
+  const std::string out = folder.File("u.vtp"), regions = folder.File("regions.vtp");
+  auto result = RunPqmesh("umbilics " + Quote(input) + " -o " + Quote(out));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_NE(result.Out.find("4 umbilics (4 wedges, 0 trisectors)"), std::string::npos)
+    << result.Out;
+  const auto read = [](const std::string& path)
+  {
+    vtkNew<vtkPQMeshReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkSmartPointer<vtkPolyData> mesh = reader->GetOutput();
+    return mesh;
+  };
+  vtkSmartPointer<vtkPolyData> points = read(out);
+  ASSERT_EQ(points->GetNumberOfPoints(), 4);
+  for (const char* name : { "UmbilicType", "UmbilicIndex", "FaceId", "Separatrices" })
+  {
+    EXPECT_NE(points->GetPointData()->GetArray(name), nullptr) << name;
+  }
+
+  // Chained from stage 2 with S = R: one region (written with --regions), no points; manual
+  // umbilics from a points file are kept.
+  const std::string relative = folder.File("relative.vtp");
+  ASSERT_EQ(RunPqmesh("--quiet relative " + Quote(input) + " -o " + Quote(relative) +
+                      " --sphere ellipsoid:3,2,1")
+              .Code,
+    0);
+  const std::string manual = folder.File("manual.obj");
+  std::ofstream(manual) << "v 0 0 1\nv 3 0 0\n";
+  result = RunPqmesh("umbilics " + Quote(relative) + " -o " + Quote(out) + " --regions " +
+                     Quote(regions) + " --manual " + Quote(manual));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_NE(result.Out.find("1 regions"), std::string::npos) << result.Out;
+  points = read(out);
+  EXPECT_EQ(points->GetNumberOfPoints(), 2);
+  EXPECT_GT(read(regions)->GetNumberOfPolys(), 0);
+
+  // --sphere recomputes the relative field; the thesis' method finds the same four.
+  result = RunPqmesh("--quiet umbilics " + Quote(input) + " -o " + Quote(out) +
+                     " --sphere ellipsoid:1.2,1,0.9 --detection thesis");
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_EQ(read(out)->GetNumberOfPoints(), 4);
+
+  // Usage errors 2, bad input 3, a non-convex R 4; nothing written.
+  const std::string never = folder.File("never.vtp");
+  EXPECT_EQ(
+    RunPqmesh("umbilics " + Quote(input) + " -o " + Quote(never) + " --detection x").Code, 2);
+  EXPECT_EQ(
+    RunPqmesh("umbilics " + Quote(input) + " -o " + Quote(never) + " --sphere-rotate 1,2,3").Code,
+    2);
+  EXPECT_EQ(RunPqmesh("umbilics " + Quote(input) + " -o " + Quote(input)).Code, 2);
+  EXPECT_EQ(
+    RunPqmesh("umbilics " + Quote(input) + " -o " + Quote(never) + " --regions " + Quote(never))
+      .Code,
+    2);
+  EXPECT_EQ(
+    RunPqmesh("umbilics " + Quote(folder.File("missing.off")) + " -o " + Quote(never)).Code, 3);
+  const std::string nan = folder.File("nan.obj");
+  std::ofstream(nan) << "v nan 0 0\n";
+  EXPECT_EQ(
+    RunPqmesh("umbilics " + Quote(input) + " -o " + Quote(never) + " --manual " + Quote(nan)).Code,
+    3);
+  EXPECT_EQ(RunPqmesh("umbilics " + Quote(input) + " -o " + Quote(never) +
+                      " --sphere superellipsoid:2,0.7,1.4,2.5 --sphere-lmax 8")
+              .Code,
+    4);
+  EXPECT_FALSE(fs::exists(never));
 }
 
 TEST(PqmeshCommand, SpherePrescribesUmbilics)

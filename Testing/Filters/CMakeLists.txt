@@ -4,7 +4,8 @@ set(sources
   TestRelativeCurvature.cxx
   TestMeshValidator.cxx
   TestNormalsPeer.cxx
-  TestSources.cxx)
+  TestSources.cxx
+  TestUmbilicDetector.cxx)
 if (PQMESH_HAVE_SHARED)
   list(APPEND sources TestSharedData.cxx)
 endif ()

@@ -9,12 +9,15 @@ from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkElevationFilter, vtkPolyDataNormals
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 
 import pqmesh
 from pqmesh import (vtkPQCurvatureTensor, vtkPQDefaultSurfaceSource, vtkPQErrorCode,
                     vtkPQMeshReader, vtkPQMeshValidator, vtkPQMeshWriter, vtkPQMessageCollector,
-                    vtkPQRelativeCurvature, vtkPQRelativeSphere, vtkPQScene)
+                    vtkPQRelativeCurvature, vtkPQRelativeSphere, vtkPQScene,
+                    vtkPQUmbilicDetector)
 
 
 def ellipsoid(a, b, c, resolution=30):
@@ -100,6 +103,30 @@ class PipelineTest(unittest.TestCase):
         self.assertEqual(curvature.GetOutput().GetMTime(), runs)
         angles = numpy_support.vtk_to_numpy(relative.GetOutput().GetPointData().GetArray("RelativeAngle"))
         self.assertLess(angles.min(), 89.0)
+
+    def test_umbilics_of_an_ellipsoid_with_a_manual_one(self):
+        # Four wedges on an ellipsoid with three axes; a point added by hand on the second port.
+        curvature = vtkPQCurvatureTensor()
+        curvature.SetInputData(ellipsoid(3.0, 2.0, 1.0, 80))
+        points = vtkPoints()
+        points.InsertNextPoint(0.0, 0.0, 1.0)
+        manual = vtkPolyData()
+        manual.SetPoints(points)
+        detector = vtkPQUmbilicDetector()
+        detector.SetInputConnection(curvature.GetOutputPort())
+        detector.SetManualUmbilicsData(manual)
+        detector.Update()
+        self.assertEqual(detector.GetErrorCode(), 0)
+        out = detector.GetOutput(0)
+        kinds = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("UmbilicType"))
+        by_hand = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("Manual"))
+        self.assertEqual(list(kinds[by_hand == 0]), [1, 1, 1, 1])
+        self.assertEqual(int(by_hand.sum()), 1)
+        where = numpy_support.vtk_to_numpy(out.GetPoints().GetData())[by_hand == 0]
+        # Analytic: (+-3 sqrt(5/8), 0, +-sqrt(3/8)); the mesh is a coarse UV sphere, so loosely.
+        self.assertLess(np.abs(np.abs(where[:, 0]) - 3 * np.sqrt(5 / 8)).max(), 0.1)
+        self.assertLess(np.abs(np.abs(where[:, 2]) - np.sqrt(3 / 8)).max(), 0.1)
+        self.assertEqual(out.GetFieldData().GetArray("IndexSum").GetValue(0), 2.0)
 
     def test_spherical_harmonic_sphere_from_numpy(self):
         # R as coefficients from numpy: h_0^0 = r sqrt(4 pi) is the sphere of radius r, so the
