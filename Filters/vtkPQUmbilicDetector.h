@@ -74,7 +74,7 @@ public:
 
   ///@{
   /// Largest anisotropy (k1 − k2) / (|k1| + |k2| + κ0) of an isotropic vertex; 0 disables
-  /// regions. Default: 0.05.
+  /// regions. Default: 0.02.
   vtkSetClampMacro(RegionThreshold, double, 0.0, 0.999);
   vtkGetMacro(RegionThreshold, double);
   ///@}
@@ -123,7 +123,7 @@ protected:
 
   int Field = AUTOMATIC;
   int Detection = LINE_FIELD_INDEX;
-  double RegionThreshold = 0.05;
+  double RegionThreshold = 0.02;
   double MinimumRegionArea = 0.0;
   double CancellationDistance = -1.0;
   double GenericTolerance = 1e-3;

@@ -82,7 +82,7 @@ vtkSmartPointer<vtkPolyData> SurfaceWithTensor(const std::string& path,
 struct UmbilicOptionsForCli
 {
   std::string Detection = "index";
-  double RegionThreshold = 0.05;
+  double RegionThreshold = 0.02;
   double MinimumRegionArea = 0;
   double CancellationDistance = -1;
   double GenericTolerance = 1e-3;

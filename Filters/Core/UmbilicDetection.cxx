@@ -328,6 +328,77 @@ double BoundingDiagonal(const TriangleMesh& mesh)
   return box.isEmpty() ? 0.0 : box.diagonal().norm();
 }
 
+/// Holes in regions smaller than `minimumArea` (a few vertices where the estimate's error
+/// exceeds the threshold) join the region around them: connected sets of other faces that touch
+/// one region only and not the mesh boundary. Region centroids are area-weighted sums here.
+void AbsorbIslands(const TriangleMesh& mesh, double minimumArea,
+  std::vector<UmbilicRegion>& regions, std::vector<Index>& inRegion)
+{
+  if (regions.empty())
+  {
+    return;
+  }
+  const Index nf = mesh.NumFaces();
+  std::vector<std::uint8_t> visited(static_cast<std::size_t>(nf), 0);
+  std::vector<Index> stack, island;
+  for (Index seed = 0; seed < nf; ++seed)
+  {
+    if (inRegion[seed] >= 0 || visited[seed])
+    {
+      continue;
+    }
+    island.clear();
+    visited[seed] = 1;
+    stack.assign(1, seed);
+    double area = 0;
+    Index neighbour = kInvalidIndex;
+    bool enclosed = true;
+    while (!stack.empty())
+    {
+      const Index f = stack.back();
+      stack.pop_back();
+      island.push_back(f);
+      area += mesh.FaceArea(f);
+      for (int i = 0; i < 3; ++i)
+      {
+        const Index g = mesh.FaceNeighbor(f, i);
+        if (g == kInvalidIndex)
+        {
+          enclosed = false;
+        }
+        else if (inRegion[g] >= 0)
+        {
+          enclosed = enclosed && (neighbour == kInvalidIndex || neighbour == inRegion[g]);
+          neighbour = inRegion[g];
+        }
+        else if (!visited[g])
+        {
+          visited[g] = 1;
+          stack.push_back(g);
+        }
+      }
+    }
+    if (!enclosed || neighbour == kInvalidIndex || !(area < minimumArea))
+    {
+      continue;
+    }
+    UmbilicRegion& region = regions[neighbour];
+    for (const Index f : island)
+    {
+      inRegion[f] = neighbour;
+      region.Faces.push_back(f);
+      const Face& face = mesh.GetFace(f);
+      const double a = mesh.FaceArea(f);
+      region.Area += a;
+      region.Centroid += a / 3 * (mesh.Point(face[0]) + mesh.Point(face[1]) + mesh.Point(face[2]));
+    }
+  }
+  for (UmbilicRegion& region : regions)
+  {
+    std::sort(region.Faces.begin(), region.Faces.end());
+  }
+}
+
 /// Faces whose three corners are isotropic, grouped by edge connectivity; components of at
 /// least `minimumArea` become regions. `inRegion` receives each face's region or −1.
 std::vector<UmbilicRegion> FindRegions(const TriangleMesh& mesh, const PrincipalFieldView& field,
@@ -340,7 +411,8 @@ std::vector<UmbilicRegion> FindRegions(const TriangleMesh& mesh, const Principal
   {
     return regions;
   }
-  std::vector<std::uint8_t> isotropic(static_cast<std::size_t>(mesh.NumVertices()), 0);
+  // Anisotropy per vertex; 2 (above any threshold) where the tensor is invalid.
+  std::vector<double> anisotropy(static_cast<std::size_t>(mesh.NumVertices()), 2.0);
   ParallelFor(mesh.NumVertices(),
     [&](Index begin, Index end)
     {
@@ -348,16 +420,25 @@ std::vector<UmbilicRegion> FindRegions(const TriangleMesh& mesh, const Principal
       {
         const double k1 = field.Curvatures(0, v), k2 = field.Curvatures(1, v);
         const double denominator = std::abs(k1) + std::abs(k2) + kappa0;
-        isotropic[v] = field.Valid[v] && denominator > 0 && (k1 - k2) <= threshold * denominator;
+        if (field.Valid[v] && denominator > 0)
+        {
+          anisotropy[v] = (k1 - k2) / denominator;
+        }
+        else if (field.Valid[v] && k1 == k2)
+        {
+          anisotropy[v] = 0; // a plane with κ0 = 0 (a mesh of one point)
+        }
       }
     });
+  const auto isotropic = [&](Index v) { return anisotropy[v] <= threshold; };
   std::vector<std::uint8_t> candidate(static_cast<std::size_t>(nf), 0);
   for (Index f = 0; f < nf; ++f)
   {
     const Face& face = mesh.GetFace(f);
-    candidate[f] = isotropic[face[0]] && isotropic[face[1]] && isotropic[face[2]];
+    candidate[f] = isotropic(face[0]) && isotropic(face[1]) && isotropic(face[2]);
   }
   std::vector<std::uint8_t> visited(static_cast<std::size_t>(nf), 0);
+  std::vector<std::uint8_t> counted(static_cast<std::size_t>(mesh.NumVertices()), 0);
   std::vector<Index> stack;
   for (Index seed = 0; seed < nf; ++seed)
   {
@@ -392,15 +473,43 @@ std::vector<UmbilicRegion> FindRegions(const TriangleMesh& mesh, const Principal
       region.Centroid +=
         area / 3 * (mesh.Point(face[0]) + mesh.Point(face[1]) + mesh.Point(face[2]));
     }
-    if (region.Area >= minimumArea && region.Area > 0)
+    // The isotropic disc around an isolated umbilic, where the anisotropy grows linearly from
+    // 0 to the threshold, has half its vertices above threshold / √2; an umbilic region has
+    // the estimate's noise level almost everywhere. So at least half of a region's vertices
+    // must be below half the threshold.
+    std::size_t vertices = 0, quiet = 0;
+    for (const Index f : region.Faces)
     {
-      region.Centroid /= region.Area;
+      for (const Index v : mesh.GetFace(f))
+      {
+        if (!counted[v])
+        {
+          counted[v] = 1;
+          ++vertices;
+          quiet += anisotropy[v] <= 0.5 * threshold;
+        }
+      }
+    }
+    for (const Index f : region.Faces)
+    {
+      for (const Index v : mesh.GetFace(f))
+      {
+        counted[v] = 0;
+      }
+    }
+    if (region.Area >= minimumArea && region.Area > 0 && 2 * quiet >= vertices)
+    {
       for (const Index f : region.Faces)
       {
         inRegion[f] = static_cast<Index>(regions.size());
       }
       regions.push_back(std::move(region));
     }
+  }
+  AbsorbIslands(mesh, minimumArea, regions, inRegion);
+  for (UmbilicRegion& region : regions)
+  {
+    region.Centroid /= region.Area;
   }
   return regions;
 }

@@ -39,9 +39,14 @@
 // Regions. A vertex is isotropic where its anisotropy (k1 − k2) / (|k1| + |k2| + κ0) is at
 // most RegionThreshold; κ0 = CurvatureUnit / L, L the bounding-box diagonal, keeps the
 // measure finite on planes and makes it scale-invariant. Faces whose three corners are
-// isotropic and that connect through edges into a set of at least MinimumRegionArea form an
-// umbilic region (plane, sphere, a spherical cap): reported once with its faces, area and the
-// sum of the indices inside it, instead of the points the direction noise makes there.
+// isotropic and that connect through edges into a set of at least MinimumRegionArea, at least
+// half of whose vertices have anisotropy below RegionThreshold / 2, form an umbilic region (the
+// second condition tells a region from the isotropic disc around an isolated umbilic, where
+// the anisotropy grows linearly from 0 and half the vertices are above RegionThreshold / √2)
+// (plane, sphere, a spherical cap): reported once with its faces, area and the sum of the indices
+// inside it, instead of the points the direction noise makes there. Holes smaller than
+// MinimumRegionArea inside one region (vertices where the estimate's error passes the threshold)
+// are part of it.
 //
 // Cancellation. Noise in an estimated field makes wedge–trisector pairs a few edges apart.
 // Wedges and trisectors closer than CancellationDistance are paired, closest first, and
@@ -95,7 +100,7 @@ struct UmbilicOptions
 {
   UmbilicDetection Detection = UmbilicDetection::LineFieldIndex;
   /// Largest anisotropy of an isotropic vertex (see Regions above). 0 disables regions.
-  double RegionThreshold = 0.05;
+  double RegionThreshold = 0.02;
   /// Smallest area of an umbilic region; 0: automatic, π (2h)² with h the mean edge length (a
   /// disc two edges across: smaller isotropic patches are the neighbourhood of one umbilic).
   double MinimumRegionArea = 0;

@@ -17,6 +17,13 @@ add_test(NAME benchmark-curvature
   COMMAND PQMeshCurvatureBenchmarks --benchmark_min_time=0.01 "--benchmark_filter=vertices:20000/")
 set_tests_properties(benchmark-curvature PROPERTIES LABELS benchmark)
 
+add_executable(PQMeshUmbilicBenchmarks BenchmarkUmbilics.cxx)
+target_link_libraries(PQMeshUmbilicBenchmarks PRIVATE PQMeshTestSupport benchmark::benchmark_main)
+target_compile_options(PQMeshUmbilicBenchmarks PRIVATE ${PQMESH_WARNINGS})
+add_test(NAME benchmark-umbilics
+  COMMAND PQMeshUmbilicBenchmarks --benchmark_min_time=0.01 "--benchmark_filter=vertices:10000/")
+set_tests_properties(benchmark-umbilics PROPERTIES LABELS benchmark)
+
 if (PQMESH_USE_VTK)
   add_executable(PQMeshFiltersBenchmarks BenchmarkFilters.cxx)
   target_link_libraries(PQMeshFiltersBenchmarks PRIVATE PQMeshTestSupportVTK PQMesh::Filters
@@ -34,13 +41,20 @@ find_package(CGAL QUIET)
 if (CGAL_FOUND)
   # CGAL's jet fitting needs its Eigen support (CGAL_EIGEN3_ENABLED): Eigen3 is found above.
   include(CGAL_Eigen3_support)
-  add_executable(PQMeshCurvaturePeer CurvaturePeerCGAL.cxx)
+  add_executable(PQMeshCurvaturePeer CurvaturePeerCGAL.cxx CgalJetCurvature.cxx)
   target_link_libraries(PQMeshCurvaturePeer PRIVATE PQMeshTestSupport CGAL::CGAL
     CGAL::Eigen3_support)
   target_compile_options(PQMeshCurvaturePeer PRIVATE ${PQMESH_WARNINGS})
   add_test(NAME benchmark-curvature-peer
     COMMAND PQMeshCurvaturePeer --vertices 800 --repeat 1)
   set_tests_properties(benchmark-curvature-peer PROPERTIES LABELS benchmark)
+  # Umbilics next to CGAL's (Documentation/umbilics.md): build/release/bin/PQMeshUmbilicPeer
+  add_executable(PQMeshUmbilicPeer UmbilicPeerCGAL.cxx CgalJetCurvature.cxx)
+  target_link_libraries(PQMeshUmbilicPeer PRIVATE PQMeshTestSupport CGAL::CGAL
+    CGAL::Eigen3_support)
+  target_compile_options(PQMeshUmbilicPeer PRIVATE ${PQMESH_WARNINGS})
+  add_test(NAME benchmark-umbilic-peer COMMAND PQMeshUmbilicPeer --vertices 2000)
+  set_tests_properties(benchmark-umbilic-peer PROPERTIES LABELS benchmark)
 else ()
   message(STATUS "CGAL not found: skipping PQMeshCurvaturePeer (the CGAL curvature comparison)")
 endif ()

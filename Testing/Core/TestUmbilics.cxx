@@ -68,6 +68,23 @@ TEST(Umbilics, EllipsoidHasFourWedges)
   }
 }
 
+// A nearly round ellipsoid is isotropic within a wide disc around each umbilic (the anisotropy
+// grows slowly): still four points, not four regions, at any resolution.
+TEST(Umbilics, WideIsotropicDiscsAroundUmbilicsArePoints)
+{
+  const auto surface = MakeEllipsoid(1.1, 1.0, 0.95);
+  for (const int vertices : { 5000, 40000 })
+  {
+    const GeneratedMesh generated = surface->Mesh(vertices, 2);
+    const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+    const UmbilicResult result = Detect(mesh, TruthField(*surface, mesh));
+    SCOPED_TRACE(Describe(result));
+    EXPECT_EQ(Count(result, kWedge), 4);
+    EXPECT_TRUE(result.Regions.empty());
+    EXPECT_LT(WorstPositionError(result, surface->Umbilics()), 0.5 * mesh.MeanEdgeLength());
+  }
+}
+
 // The separatrix of a lemon is a line of family 1: e1 points along it just beside the umbilic.
 TEST(Umbilics, SeparatrixIsAlongItsFamily)
 {

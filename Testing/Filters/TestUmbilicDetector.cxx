@@ -98,6 +98,9 @@ TEST(vtkPQUmbilicDetector, RelativeFieldAndRegions)
   relative->SetRelativeSphere(sphere);
   vtkNew<vtkPQUmbilicDetector> detector;
   detector->SetInputConnection(relative->GetOutputPort());
+  // The jet fit's anisotropy error at the ellipsoid's sharp ends reaches 3% on this coarse
+  // mesh (h k = 0.25 there): above the default threshold 0.02, which covers 96% of S.
+  detector->SetRegionThreshold(0.05);
   detector->Update();
   ASSERT_EQ(detector->GetErrorCode(), 0u);
   // S = s R: one region over all of S, no isolated points.
@@ -111,6 +114,7 @@ TEST(vtkPQUmbilicDetector, RelativeFieldAndRegions)
   ASSERT_NE(regions->GetCellData()->GetArray("FaceId"), nullptr);
 
   // The classical field of the same input: four wedges.
+  detector->SetRegionThreshold(0.02);
   detector->SetField(vtkPQUmbilicDetector::CLASSICAL);
   detector->Update();
   EXPECT_EQ(detector->GetOutput(0)->GetNumberOfPoints(), 4);
