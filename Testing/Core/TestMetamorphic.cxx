@@ -1,13 +1,15 @@
-// Metamorphic tests of stages 1 and 2 (issue 11): the answer known relative to another run.
+// Metamorphic tests of stages 1 to 3 (issue 11): the answer known relative to another run.
 // Scaling S by s scales curvatures by 1/s and leaves directions; a rigid motion of S (and the
 // same rotation of R) rotates directions and leaves curvatures; permuting vertices and faces
-// permutes the results. Every estimator is defined in a scale-free, frame-free way (rings,
+// permutes the results; umbilics move with the surface and keep their faces, barycentric
+// coordinates and types. Every estimator is defined in a scale-free, frame-free way (rings,
 // radii in mean edge lengths, local frames), so the tolerances are round-off: documented in
 // Documentation/reliability.md.
 #include "AnalyticSurfaces.h"
 #include "CurvatureEstimation.h"
 #include "RelativeCurvature.h"
 #include "RelativeSphere.h"
+#include "UmbilicReport.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -167,6 +169,96 @@ TEST(Metamorphic, PermutingVerticesAndFacesPermutesTheResults)
     }
     EXPECT_LT(RelativeDifference(a.Curvatures, back), 1e-9) << c.Name;
   }
+}
+
+// The umbilics of an ellipsoid's estimated field under scaling, a rigid motion, permuted vertices
+// and faces, and (on an open saddle) reversed faces: the same faces and barycentric coordinates
+// (to round-off), positions transformed, the same types and separatrix counts.
+void ExpectSameUmbilics(const UmbilicResult& a, const UmbilicResult& b, const Eigen::Matrix3d& q,
+  const Eigen::Vector3d& t, double scale, bool sameFaces)
+{
+  ASSERT_EQ(a.Umbilics.size(), b.Umbilics.size()) << testing::Describe(a) << "\n"
+                                                  << testing::Describe(b);
+  EXPECT_EQ(a.IndexSum, b.IndexSum);
+  for (const Umbilic& u : a.Umbilics)
+  {
+    const Eigen::Vector3d expected = scale * (q * u.Position) + t;
+    const auto match = std::min_element(b.Umbilics.begin(), b.Umbilics.end(),
+      [&](const Umbilic& x, const Umbilic& y)
+      { return (x.Position - expected).norm() < (y.Position - expected).norm(); });
+    EXPECT_LT((match->Position - expected).norm(), 1e-9 * std::max(scale, 1.0) * (1 + t.norm()));
+    EXPECT_EQ(match->Type, u.Type);
+    EXPECT_EQ(match->IndexValue, u.IndexValue);
+    EXPECT_EQ(match->NumSeparatrices, u.NumSeparatrices);
+    if (sameFaces)
+    {
+      EXPECT_EQ(match->Face, u.Face);
+      EXPECT_LT((match->Barycentric - u.Barycentric).cwiseAbs().maxCoeff(), 1e-9);
+    }
+  }
+}
+
+TEST(Metamorphic, UmbilicsMoveWithTheSurface)
+{
+  const GeneratedMesh base = testing::MakeEllipsoid(3, 2, 1)->Mesh(4000, 5);
+  for (const Case& c : kCases)
+  {
+    SCOPED_TRACE(c.Name);
+    const TriangleMesh mesh(base.Coordinates, base.Faces);
+    const UmbilicResult reference = testing::Detect(mesh, Estimate(base, c.Method));
+    ASSERT_FALSE(reference.Umbilics.empty());
+    for (const double scale : { 1e-3, 1e3 })
+    {
+      GeneratedMesh scaled = base;
+      scaled.Coordinates *= scale;
+      const TriangleMesh m(scaled.Coordinates, scaled.Faces);
+      ExpectSameUmbilics(reference, testing::Detect(m, Estimate(scaled, c.Method)),
+        Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), scale, true);
+    }
+    const Eigen::Matrix3d q =
+      Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+    const Eigen::Vector3d t(3.5, -2.0, 7.25);
+    GeneratedMesh moved = base;
+    moved.Coordinates = (q * base.Coordinates).colwise() + t;
+    const TriangleMesh m(moved.Coordinates, moved.Faces);
+    ExpectSameUmbilics(reference, testing::Detect(m, Estimate(moved, c.Method)), q, t, 1.0, true);
+
+    std::mt19937 random(9);
+    std::vector<Index> order(static_cast<std::size_t>(base.Coordinates.cols()));
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), random);
+    std::vector<Index> inverse(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+    {
+      inverse[static_cast<std::size_t>(order[i])] = static_cast<Index>(i);
+    }
+    GeneratedMesh permuted;
+    permuted.Coordinates.resize(3, base.Coordinates.cols());
+    for (std::size_t i = 0; i < order.size(); ++i)
+    {
+      permuted.Coordinates.col(static_cast<Index>(i)) = base.Coordinates.col(order[i]);
+    }
+    for (const Face& f : base.Faces)
+    {
+      permuted.Faces.push_back({ inverse[f[1]], inverse[f[2]], inverse[f[0]] });
+    }
+    std::shuffle(permuted.Faces.begin(), permuted.Faces.end(), random);
+    const TriangleMesh p(permuted.Coordinates, permuted.Faces);
+    ExpectSameUmbilics(reference, testing::Detect(p, Estimate(permuted, c.Method)),
+      Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 1.0, false);
+  }
+  // Reversed faces of an open surface: normals and curvature signs flip, k1 and k2 swap; the
+  // trisector of the monkey saddle stays where and what it is.
+  const GeneratedMesh saddle = testing::MakeMonkeySaddle(0.3, 1.0)->Mesh(3000, 4);
+  GeneratedMesh flipped = saddle;
+  for (Face& f : flipped.Faces)
+  {
+    std::swap(f[1], f[2]);
+  }
+  const TriangleMesh a(saddle.Coordinates, saddle.Faces), b(flipped.Coordinates, flipped.Faces);
+  ExpectSameUmbilics(testing::Detect(a, Estimate(saddle, CurvatureMethod::JetFit)),
+    testing::Detect(b, Estimate(flipped, CurvatureMethod::JetFit)), Eigen::Matrix3d::Identity(),
+    Eigen::Vector3d::Zero(), 1.0, false);
 }
 
 } // namespace

@@ -1,6 +1,10 @@
-// Every mesh in ../shared/data reads, validates and has the counts SOURCES.md lists.
+// Every mesh in ../shared/data reads, validates and has the counts SOURCES.md lists; on the
+// closed ones the umbilic indices add up to the Euler characteristic.
 #include "FilterTestSupport.h"
 #include "SharedData.h"
+
+#include "vtkPQCurvatureTensor.h"
+#include "vtkPQUmbilicDetector.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -37,6 +41,28 @@ TEST_P(SharedDataTest, ReadsWithTheListedCounts)
   const double edges = fd->GetArray("NumberOfEdges")->GetTuple1(0);
   EXPECT_EQ(file.Points - edges + file.Faces, file.EulerCharacteristic());
   EXPECT_EQ(outcome.Surface->GetNumberOfPolys(), file.Faces * (file.FaceSize - 2));
+}
+
+// Poincaré–Hopf on real meshes (a torus, Crane's spot, a bumpy torus): exact whatever the noise
+// of the estimated field.
+TEST_P(SharedDataTest, ClosedMeshesHaveTheirIndexSum)
+{
+  const testing::SharedDataFile& file = GetParam();
+  if (file.BoundaryLoops > 0)
+  {
+    GTEST_SKIP() << "open: the index sum depends on the boundary";
+  }
+  const testing::Outcome outcome = testing::ReadAndValidate(testing::SharedDataPath(file.Name));
+  ASSERT_TRUE(outcome.Valid) << outcome.Error;
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputData(outcome.Surface);
+  vtkNew<vtkPQUmbilicDetector> umbilics;
+  umbilics->SetInputConnection(curvature->GetOutputPort());
+  umbilics->Update();
+  ASSERT_EQ(umbilics->GetErrorCode(), 0u);
+  vtkFieldData* fd = umbilics->GetOutput()->GetFieldData();
+  EXPECT_EQ(fd->GetArray("NumberOfSkippedFaces")->GetTuple1(0), 0);
+  EXPECT_EQ(fd->GetArray("IndexSum")->GetTuple1(0), file.EulerCharacteristic());
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, SharedDataTest, ::testing::ValuesIn(testing::SharedDataFiles()),
