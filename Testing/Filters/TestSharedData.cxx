@@ -45,13 +45,13 @@ TEST_P(SharedDataTest, ReadsWithTheListedCounts)
 
 // Poincaré–Hopf on real meshes (a torus, Crane's spot, a bumpy torus): exact whatever the noise
 // of the estimated field.
-TEST_P(SharedDataTest, ClosedMeshesHaveTheirIndexSum)
+class ClosedSharedDataTest : public ::testing::TestWithParam<testing::SharedDataFile>
+{
+};
+
+TEST_P(ClosedSharedDataTest, UmbilicIndicesAddUpToTheEulerCharacteristic)
 {
   const testing::SharedDataFile& file = GetParam();
-  if (file.BoundaryLoops > 0)
-  {
-    GTEST_SKIP() << "open: the index sum depends on the boundary";
-  }
   const testing::Outcome outcome = testing::ReadAndValidate(testing::SharedDataPath(file.Name));
   ASSERT_TRUE(outcome.Valid) << outcome.Error;
   vtkNew<vtkPQCurvatureTensor> curvature;
@@ -65,16 +65,32 @@ TEST_P(SharedDataTest, ClosedMeshesHaveTheirIndexSum)
   EXPECT_EQ(fd->GetArray("IndexSum")->GetTuple1(0), file.EulerCharacteristic());
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, SharedDataTest, ::testing::ValuesIn(testing::SharedDataFiles()),
-  [](const auto& info)
+std::string TestName(const ::testing::TestParamInfo<testing::SharedDataFile>& info)
+{
+  std::string name = info.param.Name;
+  for (char& c : name)
   {
-    std::string name = info.param.Name;
-    for (char& c : name)
+    c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  }
+  return name;
+}
+
+std::vector<testing::SharedDataFile> ClosedFiles()
+{
+  std::vector<testing::SharedDataFile> closed;
+  for (const testing::SharedDataFile& file : testing::SharedDataFiles())
+  {
+    if (file.BoundaryLoops == 0) // open: the index sum depends on the field at the boundary
     {
-      c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      closed.push_back(file);
     }
-    return name;
-  });
+  }
+  return closed;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+  Files, SharedDataTest, ::testing::ValuesIn(testing::SharedDataFiles()), TestName);
+INSTANTIATE_TEST_SUITE_P(Files, ClosedSharedDataTest, ::testing::ValuesIn(ClosedFiles()), TestName);
 
 } // namespace
 } // namespace pqmesh
