@@ -90,6 +90,11 @@ std::vector<Face> ToFaces(vtkCellArray* cells)
     vtkIdType size = 0;
     const vtkIdType* ids = nullptr;
     it->GetCurrentCell(size, ids);
+    if (size != 3)
+    {
+      throw InputError("polygon " + std::to_string(faces.size()) + " has " + std::to_string(size) +
+                       " points, not 3: triangulate the surface first (vtkPQMeshValidator)");
+    }
     faces.push_back(
       { static_cast<Index>(ids[0]), static_cast<Index>(ids[1]), static_cast<Index>(ids[2]) });
   }
@@ -190,10 +195,14 @@ TriangleMesh ToTriangleMesh(vtkPolyData* surface, const MeshOptions& options)
 bool ToCurvatureField(vtkPolyData* surface, CurvatureField& field)
 {
   vtkPointData* pd = surface->GetPointData();
-  const auto find = [pd](const char* name, int components) -> vtkDataArray*
+  const vtkIdType points = surface->GetNumberOfPoints();
+  const auto find = [pd, points](const char* name, int components) -> vtkDataArray*
   {
     vtkDataArray* array = pd->GetArray(name);
-    return array && array->GetNumberOfComponents() == components ? array : nullptr;
+    return array && array->GetNumberOfComponents() == components &&
+               array->GetNumberOfTuples() == points
+             ? array
+             : nullptr;
   };
   vtkDataArray* normals = find("Normals", 3);
   vtkDataArray* curvatures = find("PrincipalCurvatures", 2);

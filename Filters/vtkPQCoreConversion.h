@@ -37,7 +37,7 @@ vtkSmartPointer<vtkPoints> ToVTKPoints(const Points& points);
 /// The cells of `cells` as compressed rows of point ids.
 CompressedRows ToRows(vtkCellArray* cells);
 
-/// The triangles of `cells` (every cell must have three points).
+/// The triangles of `cells`. Throws InputError for a cell that is not a triangle.
 std::vector<Face> ToFaces(vtkCellArray* cells);
 
 vtkSmartPointer<vtkCellArray> ToVTKCells(const std::vector<Face>& faces);
@@ -59,8 +59,9 @@ TriangleMesh ToTriangleMesh(vtkPolyData* surface, const MeshOptions& options = {
 
 /// Stage 1's curvature tensor from the point arrays `Normals`, `PrincipalCurvatures`,
 /// `PrincipalDirection1`, `PrincipalDirection2` and (if present) `CurvatureValid` of
-/// `surface`; vertices with non-finite values are invalid. False when an array is missing or
-/// has the wrong number of components.
+/// `surface`; vertices with non-finite values or normals far from unit length are invalid, the
+/// others' normals are normalised. False when an array is missing or does not have the right
+/// number of components and one tuple per point.
 bool ToCurvatureField(vtkPolyData* surface, CurvatureField& field);
 
 /// The core's progress callback for `filter`: reports offset + scale × fraction through

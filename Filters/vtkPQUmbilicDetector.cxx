@@ -58,10 +58,14 @@ void vtkPQUmbilicDetector::SetManualUmbilicsData(vtkDataObject* points)
 namespace
 {
 
-vtkDataArray* FindArray(vtkPointData* pd, const char* name, int components)
+// The named point array if it has `components` components and one tuple per point.
+vtkDataArray* FindArray(vtkPolyData* data, const char* name, int components)
 {
-  vtkDataArray* array = pd->GetArray(name);
-  return array && array->GetNumberOfComponents() == components ? array : nullptr;
+  vtkDataArray* array = data->GetPointData()->GetArray(name);
+  return array && array->GetNumberOfComponents() == components &&
+             array->GetNumberOfTuples() == data->GetNumberOfPoints()
+           ? array
+           : nullptr;
 }
 
 void AddValue(vtkFieldData* fd, const char* name, double value)
@@ -117,8 +121,7 @@ int vtkPQUmbilicDetector::RequestData(
     this->SetErrorCode(vtkPQErrorCode::BadInputError);
     return 0;
   }
-  vtkPointData* pd = input->GetPointData();
-  vtkDataArray* relativeCurvatures = FindArray(pd, "RelativeCurvatures", 2);
+  vtkDataArray* relativeCurvatures = FindArray(input, "RelativeCurvatures", 2);
   const bool relative =
     this->Field == RELATIVE || (this->Field == AUTOMATIC && relativeCurvatures != nullptr);
   // The relative field, in a CurvatureField's layout (S's normals).
@@ -126,8 +129,8 @@ int vtkPQUmbilicDetector::RequestData(
   double unit = 1;
   if (relative)
   {
-    vtkDataArray* d1 = FindArray(pd, "RelativeDirection1", 3);
-    vtkDataArray* d2 = FindArray(pd, "RelativeDirection2", 3);
+    vtkDataArray* d1 = FindArray(input, "RelativeDirection1", 3);
+    vtkDataArray* d2 = FindArray(input, "RelativeDirection2", 3);
     if (!relativeCurvatures || !d1 || !d2)
     {
       vtkErrorMacro(<< "the input has no relative curvature tensor (point arrays "
@@ -140,7 +143,7 @@ int vtkPQUmbilicDetector::RequestData(
     relativeField.Curvatures = pqmesh::convert::ToMatrix(relativeCurvatures);
     relativeField.Directions1 = pqmesh::convert::ToMatrix(d1);
     relativeField.Directions2 = pqmesh::convert::ToMatrix(d2);
-    vtkDataArray* valid = FindArray(pd, "RelativeValid", 1);
+    vtkDataArray* valid = FindArray(input, "RelativeValid", 1);
     for (pqmesh::Index v = 0; v < relativeField.NumVertices(); ++v)
     {
       const bool finite =
@@ -153,7 +156,7 @@ int vtkPQUmbilicDetector::RequestData(
         classical.Valid[v] && finite && (!valid || valid->GetComponent(v, 0) != 0);
     }
     // Relative curvature is S's curvature times R's radius: R's typical radius is its unit.
-    if (vtkDataArray* gauss = FindArray(pd, "RelativeGaussImage", 3))
+    if (vtkDataArray* gauss = FindArray(input, "RelativeGaussImage", 3))
     {
       std::vector<double> radii;
       for (vtkIdType v = 0; v < gauss->GetNumberOfTuples(); ++v)
@@ -207,6 +210,28 @@ int vtkPQUmbilicDetector::RequestData(
             field.Directions2, field.Valid, unit };
           result = pqmesh::DetectUmbilics(
             mesh, view, options, manual, pqmesh::convert::ToProgressCallback(this));
+          // Barycentric coordinates in the input's corner order (TriangleMesh may have reversed
+          // an inward-facing closed component).
+          vtkCellArray* polys = input->GetPolys();
+          for (pqmesh::Umbilic& u : result.Umbilics)
+          {
+            vtkIdType size = 0;
+            const vtkIdType* ids = nullptr;
+            polys->GetCellAtId(u.Face, size, ids);
+            const pqmesh::Face& corners = mesh.GetFace(u.Face);
+            Eigen::Vector3d lambda = u.Barycentric;
+            for (int j = 0; j < 3; ++j)
+            {
+              for (int k = 0; k < 3; ++k)
+              {
+                if (corners[k] == ids[j])
+                {
+                  lambda[j] = u.Barycentric[k];
+                }
+              }
+            }
+            u.Barycentric = lambda;
+          }
         },
         message))
   {

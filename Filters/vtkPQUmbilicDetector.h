@@ -19,16 +19,18 @@
  * below RegionThreshold) of at least MinimumRegionArea form umbilic regions.
  *
  * Output 0: one vertex per umbilic, with point data `UmbilicType` (1 wedge, 2 trisector, 0 not
- * generic), `UmbilicIndex` (+0.5 / −0.5), `FaceId`, `Separatrices` (their number, 1 or 3),
- * `SeparatrixDirections` (9 components: up to three unit vectors in the face's plane along which
- * family 1 runs into the umbilic; family 2's are their negatives; zeros pad), `Barycentric`
- * (3), `Manual` (1 for input 1's points), `RelativeDelta` (δ over its largest value, [−1, 1])
- * and `Residual` (of the linear solve, relative to the largest corner deviator); field data
- * `UmbilicField` ("classical" / "relative"), `NumberOfWedges`, `NumberOfTrisectors`,
- * `NumberOfNotGeneric` (detected ones), `NumberOfManual`, `IndexSum` (detected ones) (umbilics and regions), `NumberOfRegions`, `RegionArea`,
- * `RegionIndex`, `RegionCentroid` (one tuple per region), `NumberOfCancelledPairs`,
- * `CancelledPairs` (6 components: wedge x y z, trisector x y z), `NumberOfSkippedFaces`, and
- * the resolved `CancellationDistance` and `MinimumRegionArea`.
+ * generic), `UmbilicIndex` (+0.5 / −0.5), `FaceId` (the index among the input's polygons,
+ * which must all be triangles), `Separatrices` (their number, 0 to 3), `SeparatrixDirections`
+ * (9 components: up to three unit vectors in the face's plane along which family 1 runs into
+ * the umbilic; family 2's are their negatives; zeros pad), `Barycentric` (3, in the corner
+ * order of the input's triangle), `Manual` (1 for input 1's points), `RelativeDelta` (δ over
+ * its largest value, [−1, 1]) and `Residual` (of the linear solve, relative to the largest
+ * corner deviator); field data `UmbilicField` ("classical" / "relative"), `NumberOfWedges`,
+ * `NumberOfTrisectors`, `NumberOfNotGeneric` (of the detected umbilics), `NumberOfManual`,
+ * `IndexSum` (detected umbilics and regions), `NumberOfRegions`, `RegionArea`, `RegionIndex`,
+ * `RegionCentroid` (one tuple per region), `NumberOfCancelledPairs`, `CancelledPairs` (6
+ * components: wedge x y z, trisector x y z), `NumberOfSkippedFaces`, and the resolved
+ * `CancellationDistance` and `MinimumRegionArea`.
  * Output 1: the umbilic regions: the input's points and the faces in regions, with cell data
  * `RegionId` and `FaceId` (the face in the input).
  *

@@ -162,13 +162,18 @@ void RefuseToOverwrite(const std::string& output, const std::vector<std::string>
   }
 }
 
-void WriteMesh(vtkPolyData* mesh, const std::string& path, const std::vector<std::string>& inputs)
+void CheckOutputPath(const std::string& path, const std::vector<std::string>& inputs)
 {
   RefuseToOverwrite(path, inputs);
   if (vtkPQMeshWriter::GetFormatForFileName(path).empty())
   {
     throw CommandError(kUsage, path + ": unknown output type (pqmesh writes .vtp .vtk .obj .ply)");
   }
+}
+
+void WriteMesh(vtkPolyData* mesh, const std::string& path, const std::vector<std::string>& inputs)
+{
+  CheckOutputPath(path, inputs);
   auto writer = vtkSmartPointer<vtkPQMeshWriter>::New();
   writer->SetFileName(path.c_str());
   writer->SetInputData(mesh);

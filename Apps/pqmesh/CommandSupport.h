@@ -65,6 +65,10 @@ ReadResult ReadMesh(const std::string& path, const GlobalOptions& global);
 /// Throws CommandError(kUsage) if `output` is the same file as one of `inputs`.
 void RefuseToOverwrite(const std::string& output, const std::vector<std::string>& inputs);
 
+/// Throws CommandError(kUsage) if `path` is one of `inputs` or has no output format: checked
+/// before the work, when a command writes several files.
+void CheckOutputPath(const std::string& path, const std::vector<std::string>& inputs);
+
 /// Writes `mesh` to `path` atomically, in the format its extension names.
 void WriteMesh(vtkPolyData* mesh, const std::string& path, const std::vector<std::string>& inputs);
 

@@ -13,6 +13,8 @@
 #include <vtkPolyData.h>
 
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -117,11 +119,14 @@ int RunUmbilics(const UmbilicsCommandOptions& options, const GlobalOptions& glob
   {
     inputs.push_back(options.Manual);
   }
-  RefuseToOverwrite(options.Output, inputs);
+  CheckOutputPath(options.Output, inputs);
   if (!options.Regions.empty())
   {
-    RefuseToOverwrite(options.Regions, inputs);
-    if (options.Regions == options.Output)
+    CheckOutputPath(options.Regions, inputs);
+    std::error_code error;
+    const auto canonical = [&error](const std::string& path)
+    { return std::filesystem::weakly_canonical(std::filesystem::absolute(path), error); };
+    if (canonical(options.Regions) == canonical(options.Output))
     {
       throw CommandError(kUsage, "--regions must name another file than -o");
     }
@@ -183,7 +188,16 @@ int RunUmbilics(const UmbilicsCommandOptions& options, const GlobalOptions& glob
   WriteMesh(detector->GetOutput(0), options.Output, inputs);
   if (!options.Regions.empty())
   {
-    WriteMesh(detector->GetOutput(1), options.Regions, inputs);
+    try
+    {
+      WriteMesh(detector->GetOutput(1), options.Regions, inputs);
+    }
+    catch (const CommandError&)
+    {
+      std::error_code error;
+      std::filesystem::remove(options.Output, error); // no half of the result
+      throw;
+    }
     written.push_back(options.Regions);
   }
   if (!global.Quiet)

@@ -58,13 +58,32 @@ Eigen::Matrix2d TensorInBasis(
   return m;
 }
 
+/// Whether the corner normals of face f are within 150° of its normal (the transport into the
+/// face's plane is defined); false for a face without area.
+bool CornersAgreeWithFace(const TriangleMesh& mesh, const PrincipalFieldView& field, Index f)
+{
+  const Eigen::Vector3d normal = mesh.FaceNormal(f);
+  if (!normal.allFinite() || !(normal.squaredNorm() > 0.5))
+  {
+    return false;
+  }
+  for (const Index v : mesh.GetFace(f))
+  {
+    if (!(field.Normals.col(v).dot(normal) > kLargestNormalTurnCosine))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 FaceDeviator ComputeFaceDeviator(const TriangleMesh& mesh, const PrincipalFieldView& field, Index f)
 {
   FaceDeviator fd;
   const Face& face = mesh.GetFace(f);
   const Eigen::Vector3d p0 = mesh.Point(face[0]);
   const Eigen::Vector3d normal = (mesh.Point(face[1]) - p0).cross(mesh.Point(face[2]) - p0);
-  if (!(normal.norm() > 0))
+  if (!(normal.norm() > 0) || !CornersAgreeWithFace(mesh, field, f))
   {
     return fd;
   }
@@ -299,6 +318,11 @@ std::vector<double> FaceIndices(
       for (Index f = begin; f < end; ++f)
       {
         const Face& face = mesh.GetFace(f);
+        if (!CornersAgreeWithFace(mesh, field, f))
+        {
+          indices[f] = std::numeric_limits<double>::quiet_NaN();
+          continue;
+        }
         const std::array<Index, 3> edges = mesh.FaceEdges(f);
         double sum = 0;
         for (int i = 0; i < 3; ++i)
@@ -747,76 +771,80 @@ UmbilicResult DetectUmbilics(const TriangleMesh& mesh, const PrincipalFieldView&
   }
   else
   {
-    std::vector<std::uint8_t> hit(static_cast<std::size_t>(nf), 0);
-    std::vector<Umbilic> perFace(static_cast<std::size_t>(nf));
-    std::vector<std::uint8_t> skipped(static_cast<std::size_t>(nf), 0);
+    // Per face: 0 no zero, 1 a zero (λ and residual kept), 2 skipped.
+    struct Solve
+    {
+      Eigen::Vector3d Lambda;
+      double Residual;
+      std::uint8_t State;
+    };
+    std::vector<Solve> solves(static_cast<std::size_t>(nf));
     ParallelFor(
       nf,
       [&](Index begin, Index end)
       {
         for (Index f = begin; f < end; ++f)
         {
+          Solve& solve = solves[f];
+          solve.State = 0;
           if (!FaceUsable(field, mesh.GetFace(f)))
           {
-            skipped[f] = 1;
+            solve.State = 2;
             continue;
           }
           const FaceDeviator fd = ComputeFaceDeviator(mesh, field, f);
-          Eigen::Vector3d lambda;
-          double residual = 0;
-          if (!fd.Regular || !SolveBarycentric(fd, lambda, residual))
+          if (!fd.Regular)
           {
+            solve.State = 2;
             continue;
           }
           const double tol = options.BarycentricTolerance;
-          if (lambda.minCoeff() < -tol || lambda.maxCoeff() > 1 + tol ||
-              residual > options.ResidualTolerance)
+          if (!SolveBarycentric(fd, solve.Lambda, solve.Residual) ||
+              solve.Lambda.minCoeff() < -tol || solve.Lambda.maxCoeff() > 1 + tol ||
+              solve.Residual > options.ResidualTolerance)
           {
             continue;
           }
-          lambda = lambda.cwiseMax(0.0);
-          lambda /= lambda.sum();
-          Umbilic u = MakeUmbilic(mesh, fd, f, lambda, options);
-          u.Residual = residual;
-          u.IndexValue = u.Type == kWedge ? 0.5 : u.Type == kTrisector ? -0.5 : 0.0;
-          perFace[f] = u;
-          hit[f] = 1;
+          solve.Lambda = solve.Lambda.cwiseMax(0.0);
+          solve.Lambda /= solve.Lambda.sum();
+          solve.State = 1;
         }
       },
       1024);
     ReportProgress(progress, 0.7);
     // Merge: a zero on or near a shared edge or vertex is found by the faces around it (each
     // in its own plane, so at slightly different points): of faces sharing a vertex and
-    // finding umbilics of the same index, the lowest face id's is kept.
-    std::vector<Index> acceptedAt(static_cast<std::size_t>(mesh.NumVertices()), kInvalidIndex);
+    // finding umbilics of the same index, the lowest face id's is kept. One slot per vertex
+    // and index value (−1/2, 0, +1/2).
+    std::array<std::vector<std::uint8_t>, 3> taken;
+    for (auto& slot : taken)
+    {
+      slot.assign(static_cast<std::size_t>(mesh.NumVertices()), 0);
+    }
     for (Index f = 0; f < nf; ++f)
     {
-      result.NumSkippedFaces += skipped[f];
-      if (!hit[f])
+      const Solve& solve = solves[f];
+      result.NumSkippedFaces += solve.State == 2;
+      if (solve.State != 1)
       {
         continue;
       }
-      const Umbilic& u = perFace[f];
+      Umbilic u = MakeUmbilic(mesh, ComputeFaceDeviator(mesh, field, f), f, solve.Lambda, options);
+      u.Residual = solve.Residual;
+      u.IndexValue = u.Type == kWedge ? 0.5 : u.Type == kTrisector ? -0.5 : 0.0;
+      std::vector<std::uint8_t>& slot = taken[static_cast<std::size_t>(2 * u.IndexValue + 1)];
+      const Face& face = mesh.GetFace(f);
+      if (slot[face[0]] || slot[face[1]] || slot[face[2]])
+      {
+        continue;
+      }
+      slot[face[0]] = slot[face[1]] = slot[face[2]] = 1;
       if (inRegion[f] >= 0)
       {
         result.Regions[inRegion[f]].IndexSum += u.IndexValue;
         continue;
       }
-      const Face& face = mesh.GetFace(f);
-      const bool duplicate = std::any_of(face.begin(), face.end(),
-        [&](Index v)
-        {
-          return acceptedAt[v] != kInvalidIndex &&
-                 found[static_cast<std::size_t>(acceptedAt[v])].IndexValue == u.IndexValue;
-        });
-      if (!duplicate)
-      {
-        for (const Index v : face)
-        {
-          acceptedAt[v] = static_cast<Index>(found.size());
-        }
-        found.push_back(u);
-      }
+      found.push_back(u);
     }
   }
 
@@ -825,12 +853,26 @@ UmbilicResult DetectUmbilics(const TriangleMesh& mesh, const PrincipalFieldView&
 
   if (!manual.empty() && nf > 0)
   {
-    const PointIndex vertices(mesh.GetPoints());
+    // Only vertices with faces: an isolated vertex nearest to the point has no face to offer.
+    std::vector<Index> referenced;
+    for (Index v = 0; v < mesh.NumVertices(); ++v)
+    {
+      if (mesh.IsReferenced(v))
+      {
+        referenced.push_back(v);
+      }
+    }
+    Points where(3, static_cast<Index>(referenced.size()));
+    for (std::size_t i = 0; i < referenced.size(); ++i)
+    {
+      where.col(static_cast<Index>(i)) = mesh.Point(referenced[i]);
+    }
+    const PointIndex vertices(where);
     std::vector<Index> ring;
     std::vector<std::uint8_t> scratch(static_cast<std::size_t>(mesh.NumVertices()), 0);
     for (const Eigen::Vector3d& p : manual)
     {
-      const Index nearest = vertices.Nearest(p).Id;
+      const Index nearest = referenced[static_cast<std::size_t>(vertices.Nearest(p).Id)];
       CollectRings(mesh, nearest, 2, ring, scratch);
       Index bestFace = kInvalidIndex;
       Eigen::Vector3d bestLambda;
@@ -855,11 +897,11 @@ UmbilicResult DetectUmbilics(const TriangleMesh& mesh, const PrincipalFieldView&
           }
         }
       }
-      if (bestFace == kInvalidIndex)
-      {
-        continue; // an isolated vertex: no face to put it on
-      }
       Umbilic u = ClassifyInFace(mesh, field, bestFace, bestLambda, options);
+      if (!FaceUsable(field, mesh.GetFace(bestFace)))
+      {
+        u = MakeUmbilic(mesh, FaceDeviator(), bestFace, bestLambda, options); // no field there
+      }
       u.Manual = true;
       found.push_back(u);
     }

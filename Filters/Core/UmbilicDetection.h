@@ -165,8 +165,9 @@ struct UmbilicResult
   std::vector<Umbilic> Umbilics;
   std::vector<UmbilicRegion> Regions;
   std::vector<CancelledPair> CancelledPairs;
-  /// Faces not examined: a corner's tensor is invalid, or two corner normals are more than
-  /// 150° apart (the transport between them is not defined).
+  /// Faces not examined: a corner's tensor is invalid, or two corner normals, or a corner
+  /// normal and the face normal, are more than 150° apart (the transport between them is not
+  /// defined: a fold, or normals inconsistent with the faces).
   Index NumSkippedFaces = 0;
   /// Sum of the indices of the umbilics, the regions and the cancelled pairs (0 each): the
   /// Euler characteristic on a closed mesh with no skipped face (LineFieldIndex).

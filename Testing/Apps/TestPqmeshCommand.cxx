@@ -462,6 +462,15 @@ TEST(PqmeshCommand, UmbilicsCommand)
     RunPqmesh("umbilics " + Quote(input) + " -o " + Quote(never) + " --regions " + Quote(never))
       .Code,
     2);
+  const std::string dotted = fs::path(never).parent_path().string() + "/./never.vtp";
+  EXPECT_EQ(
+    RunPqmesh("umbilics " + Quote(input) + " -o " + Quote(never) + " --regions " + Quote(dotted))
+      .Code,
+    2);
+  EXPECT_EQ(RunPqmesh("umbilics " + Quote(input) + " -o " + Quote(never) + " --regions " +
+                      Quote(folder.File("regions.xyz")))
+              .Code,
+    2);
   EXPECT_EQ(
     RunPqmesh("umbilics " + Quote(folder.File("missing.off")) + " -o " + Quote(never)).Code, 3);
   const std::string nan = folder.File("nan.obj");

@@ -277,8 +277,7 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
     relativeArrays.push_back(name);
   }
   const std::vector<const char*> umbilicArrays = { "UmbilicType", "UmbilicIndex", "FaceId",
-    "Separatrices", "SeparatrixDirections", "Barycentric", "Manual", "RelativeDelta",
-    "Residual" };
+    "Separatrices", "SeparatrixDirections", "Barycentric", "Manual", "RelativeDelta", "Residual" };
   const std::vector<Command> commands = {
     { "info", "info --json INPUT", "", {} },
     { "curvature", "curvature INPUT -o OUTPUT", "out.vtp", curvatureArrays },
@@ -288,8 +287,7 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
     { "relative-sh",
       "relative INPUT -o OUTPUT --sphere superellipsoid:2,0.7,1.4,2.5 --sphere-lmax 35", "out.vtp",
       relativeArrays },
-    { "umbilics", "umbilics INPUT -o OUTPUT --regions OUTPUT-regions.vtp", "u.vtp",
-      umbilicArrays },
+    { "umbilics", "umbilics INPUT -o OUTPUT --regions OUTPUT-regions.vtp", "u.vtp", umbilicArrays },
     { "umbilics-relative",
       "umbilics INPUT -o OUTPUT --sphere ellipsoid:2,1,1 --detection thesis --method ii", "u.vtp",
       umbilicArrays },

@@ -328,6 +328,17 @@ TEST(Umbilics, ManualUmbilicsAndErrors)
   EXPECT_DOUBLE_EQ(result.IndexSum, 2.0);
 
   EXPECT_THROW(Detect(mesh, field, {}, { Eigen::Vector3d(NAN, 0, 0) }), InputError);
+
+  // An unreferenced vertex nearest to the picked point does not lose it.
+  GeneratedMesh extra = generated;
+  extra.Coordinates.conservativeResize(3, extra.Coordinates.cols() + 1);
+  extra.Coordinates.col(extra.Coordinates.cols() - 1) = picked;
+  const TriangleMesh withIsolated(extra.Coordinates, extra.Faces);
+  const CurvatureField extraField = EstimateCurvature(withIsolated);
+  const UmbilicResult kept = Detect(withIsolated, extraField, {}, { picked });
+  ASSERT_FALSE(kept.Umbilics.empty());
+  EXPECT_TRUE(kept.Umbilics.back().Manual);
+  EXPECT_LT(kept.Umbilics.back().Position.z(), 1.0 + 1e-9);
   UmbilicOptions bad;
   bad.RegionThreshold = -1;
   EXPECT_THROW(Detect(mesh, field, bad), InputError);

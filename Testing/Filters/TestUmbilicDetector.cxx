@@ -151,7 +151,32 @@ TEST(vtkPQUmbilicDetector, ErrorsAndCancellation)
   EXPECT_EQ(detector->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
   EXPECT_NE(messages->GetErrorText().find("vtkPQRelativeCurvature"), std::string::npos);
 
+  // Arrays without one tuple per point, and polygons that are not triangles, are bad input.
+  vtkNew<vtkPolyData> broken;
+  broken->DeepCopy(curvature->GetOutput());
+  vtkDataArray* k = broken->GetPointData()->GetArray("PrincipalCurvatures");
+  k->SetNumberOfTuples(k->GetNumberOfTuples() - 1);
+  detector->SetInputData(broken);
   detector->SetField(vtkPQUmbilicDetector::CLASSICAL);
+  detector->Update();
+  EXPECT_EQ(detector->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
+  vtkNew<vtkPolyData> quads;
+  quads->ShallowCopy(testing::MakeQuadGrid(6));
+  vtkNew<vtkPolyData> withTensor;
+  {
+    vtkNew<vtkPQCurvatureTensor> tensor; // triangulates: put the quads back afterwards
+    tensor->SetInputData(quads);
+    tensor->Update();
+    withTensor->DeepCopy(tensor->GetOutput());
+    withTensor->SetPoints(quads->GetPoints());
+    withTensor->SetPolys(quads->GetPolys());
+  }
+  detector->SetInputData(withTensor);
+  detector->Update();
+  EXPECT_EQ(detector->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
+  EXPECT_NE(messages->GetErrorText().find("not 3"), std::string::npos) << messages->GetErrorText();
+
+  detector->SetInputConnection(curvature->GetOutputPort());
   vtkNew<vtkCallbackCommand> abort;
   abort->SetCallback([](vtkObject* caller, unsigned long, void*, void*)
     { static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1); });
