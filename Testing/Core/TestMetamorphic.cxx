@@ -121,13 +121,14 @@ TEST(Metamorphic, RigidMotionRotatesDirectionsAndKeepsCurvature)
   }
 }
 
-TEST(Metamorphic, PermutingVerticesAndFacesPermutesTheResults)
+// `base` with its vertices and faces shuffled (new vertex i is old vertex order[i]) and each
+// face's corners rotated: the same triangles, starting elsewhere.
+GeneratedMesh Permuted(const GeneratedMesh& base, unsigned seed, std::vector<Index>& order)
 {
-  const GeneratedMesh base = Surface();
-  std::mt19937 random(4);
-  std::vector<Index> order(static_cast<std::size_t>(base.Coordinates.cols()));
+  std::mt19937 random(seed);
+  order.resize(static_cast<std::size_t>(base.Coordinates.cols()));
   std::iota(order.begin(), order.end(), 0);
-  std::shuffle(order.begin(), order.end(), random); // new vertex i is old vertex order[i]
+  std::shuffle(order.begin(), order.end(), random);
   std::vector<Index> inverse(order.size());
   for (std::size_t i = 0; i < order.size(); ++i)
   {
@@ -141,10 +142,17 @@ TEST(Metamorphic, PermutingVerticesAndFacesPermutesTheResults)
   }
   for (const Face& f : base.Faces)
   {
-    // Each face's corners rotated too: the same triangle, starting elsewhere.
     permuted.Faces.push_back({ inverse[f[1]], inverse[f[2]], inverse[f[0]] });
   }
   std::shuffle(permuted.Faces.begin(), permuted.Faces.end(), random);
+  return permuted;
+}
+
+TEST(Metamorphic, PermutingVerticesAndFacesPermutesTheResults)
+{
+  const GeneratedMesh base = Surface();
+  std::vector<Index> order;
+  const GeneratedMesh permuted = Permuted(base, 4, order);
   const auto sphere = RelativeSphere::Ellipsoid(3, 2, 1);
   for (const Case& c : kCases)
   {
@@ -223,26 +231,8 @@ TEST(Metamorphic, UmbilicsMoveWithTheSurface)
     const TriangleMesh m(moved.Coordinates, moved.Faces);
     ExpectSameUmbilics(reference, testing::Detect(m, Estimate(moved, c.Method)), q, t, 1.0, true);
 
-    std::mt19937 random(9);
-    std::vector<Index> order(static_cast<std::size_t>(base.Coordinates.cols()));
-    std::iota(order.begin(), order.end(), 0);
-    std::shuffle(order.begin(), order.end(), random);
-    std::vector<Index> inverse(order.size());
-    for (std::size_t i = 0; i < order.size(); ++i)
-    {
-      inverse[static_cast<std::size_t>(order[i])] = static_cast<Index>(i);
-    }
-    GeneratedMesh permuted;
-    permuted.Coordinates.resize(3, base.Coordinates.cols());
-    for (std::size_t i = 0; i < order.size(); ++i)
-    {
-      permuted.Coordinates.col(static_cast<Index>(i)) = base.Coordinates.col(order[i]);
-    }
-    for (const Face& f : base.Faces)
-    {
-      permuted.Faces.push_back({ inverse[f[1]], inverse[f[2]], inverse[f[0]] });
-    }
-    std::shuffle(permuted.Faces.begin(), permuted.Faces.end(), random);
+    std::vector<Index> order;
+    const GeneratedMesh permuted = Permuted(base, 9, order);
     const TriangleMesh p(permuted.Coordinates, permuted.Faces);
     ExpectSameUmbilics(reference, testing::Detect(p, Estimate(permuted, c.Method)),
       Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 1.0, false);

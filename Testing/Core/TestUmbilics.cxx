@@ -337,7 +337,7 @@ TEST(Umbilics, ManualUmbilicsAndErrors)
   const CurvatureField extraField = EstimateCurvature(withIsolated);
   const UmbilicResult kept = Detect(withIsolated, extraField, {}, { picked });
   ASSERT_FALSE(kept.Umbilics.empty());
-  EXPECT_TRUE(kept.Umbilics.back().Manual);
+  EXPECT_TRUE(kept.Umbilics.back().Manual) << testing::Describe(kept);
   EXPECT_LT(kept.Umbilics.back().Position.z(), 1.0 + 1e-9);
   UmbilicOptions bad;
   bad.RegionThreshold = -1;
