@@ -15,6 +15,7 @@
 #include <vtkPolyData.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -96,6 +97,48 @@ public:
 
 } // namespace
 
+namespace
+{
+
+volatile std::sig_atomic_t Interrupted = 0;
+
+extern "C" void OnInterrupt(int signal)
+{
+  Interrupted = 1;
+  std::signal(signal, SIG_DFL); // a second one ends the process
+}
+
+// Sets AbortExecute on the algorithm it observes once a signal has arrived: the core's progress
+// callback (vtkPQCoreConversion's ToProgressCallback) then stops the computation.
+class AbortOnInterrupt : public vtkCommand
+{
+public:
+  static AbortOnInterrupt* New() { return new AbortOnInterrupt; }
+  void Execute(vtkObject* caller, unsigned long, void*) override
+  {
+    if (Interrupted)
+    {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    }
+  }
+};
+
+} // namespace
+
+void InstallInterruptHandler()
+{
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+}
+
+void ThrowIfInterrupted()
+{
+  if (Interrupted)
+  {
+    throw CommandError(kInterrupted, "interrupted: nothing more was written");
+  }
+}
+
 void InstallMessageHandler(const GlobalOptions& global)
 {
   auto window = vtkSmartPointer<BriefOutputWindow>::New();
@@ -107,11 +150,16 @@ void InstallMessageHandler(const GlobalOptions& global)
 
 void UpdateOrThrow(vtkAlgorithm* algorithm, const std::string& subject, const GlobalOptions& global)
 {
+  ThrowIfInterrupted();
   auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
   messages->Watch(algorithm);
+  auto abort = vtkSmartPointer<AbortOnInterrupt>::New();
+  const unsigned long observer = algorithm->AddObserver(vtkCommand::ProgressEvent, abort);
   algorithm->Update();
+  algorithm->RemoveObserver(observer);
   algorithm->RemoveObserver(messages);
   algorithm->GetExecutive()->RemoveObserver(messages);
+  ThrowIfInterrupted();
   if (!global.Quiet)
   {
     for (int i = 0; i < messages->GetNumberOfWarnings(); ++i)
@@ -173,6 +221,7 @@ void CheckOutputPath(const std::string& path, const std::vector<std::string>& in
 
 void WriteMesh(vtkPolyData* mesh, const std::string& path, const std::vector<std::string>& inputs)
 {
+  ThrowIfInterrupted();
   CheckOutputPath(path, inputs);
   auto writer = vtkSmartPointer<vtkPQMeshWriter>::New();
   writer->SetFileName(path.c_str());

@@ -23,7 +23,16 @@ enum ExitCode : int
   kUsage = 2,
   kBadInput = 3,
   kNumerical = 4,
+  kInterrupted = 130, ///< SIGINT or SIGTERM (128 + the signal number of SIGINT, as shells do)
 };
+
+/// Catches SIGINT and SIGTERM: the running stage is cancelled at its next progress report, no
+/// output file is left, and the command exits with kInterrupted. A second signal ends the
+/// process at once (the default action is restored by the first).
+void InstallInterruptHandler();
+
+/// Throws CommandError(kInterrupted) once a signal has arrived.
+void ThrowIfInterrupted();
 
 /// A failure a command reports: a message that names the file and the defect, and the exit code.
 class CommandError : public std::runtime_error

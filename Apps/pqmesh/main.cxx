@@ -41,6 +41,7 @@ int main(int argc, char** argv)
     return code == 0 ? kSuccess : kUsage;
   }
   InstallMessageHandler(global);
+  InstallInterruptHandler();
   pqmesh::SetThreadCount(threads);
   try
   {

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -483,6 +484,31 @@ TEST(PqmeshCommand, UmbilicsCommand)
               .Code,
     4);
   EXPECT_FALSE(fs::exists(never));
+}
+
+// SIGINT during a long stage: the stage stops at its next progress report, nothing is written,
+// exit code 130 with one line saying so.
+TEST(PqmeshCommand, InterruptStopsPromptlyWithoutOutput)
+{
+  const testing::TemporaryFolder folder;
+  const std::string input = folder.File("ellipsoid.off");
+  testing::WriteOff(input, testing::MakeEllipsoid(3, 2, 1)->Mesh(60000, 2));
+  const std::string out = folder.File("never.vtp");
+  const auto start = std::chrono::steady_clock::now();
+  // Integral invariants over 12 mean edge lengths: far longer than the 1.5 s before the signal.
+  const auto result =
+    RunPqmesh("curvature " + Quote(input) + " -o " + Quote(out) + " --method ii --radius-factor 12",
+      "timeout --preserve-status -s INT 1.5");
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(result.Code, 130) << result.Err;
+  EXPECT_EQ(result.Err, "pqmesh: interrupted: nothing more was written\n");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_LT(seconds, 6.0) << "stops promptly";
+  for (const auto& entry : fs::directory_iterator(folder.File("")))
+  {
+    EXPECT_EQ(entry.path().filename(), "ellipsoid.off") << "no temporary file left";
+  }
 }
 
 TEST(PqmeshCommand, SpherePrescribesUmbilics)
