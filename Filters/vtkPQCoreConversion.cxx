@@ -192,18 +192,19 @@ TriangleMesh ToTriangleMesh(vtkPolyData* surface, const MeshOptions& options)
   return TriangleMesh(ToPoints(surface->GetPoints()), ToFaces(surface->GetPolys()), options);
 }
 
+vtkDataArray* FindPointArray(vtkPolyData* data, const char* name, int components)
+{
+  vtkDataArray* array = data->GetPointData()->GetArray(name);
+  return array && array->GetNumberOfComponents() == components &&
+             array->GetNumberOfTuples() == data->GetNumberOfPoints()
+           ? array
+           : nullptr;
+}
+
 bool ToCurvatureField(vtkPolyData* surface, CurvatureField& field)
 {
-  vtkPointData* pd = surface->GetPointData();
-  const vtkIdType points = surface->GetNumberOfPoints();
-  const auto find = [pd, points](const char* name, int components) -> vtkDataArray*
-  {
-    vtkDataArray* array = pd->GetArray(name);
-    return array && array->GetNumberOfComponents() == components &&
-               array->GetNumberOfTuples() == points
-             ? array
-             : nullptr;
-  };
+  const auto find = [surface](const char* name, int components)
+  { return FindPointArray(surface, name, components); };
   vtkDataArray* normals = find("Normals", 3);
   vtkDataArray* curvatures = find("PrincipalCurvatures", 2);
   vtkDataArray* directions1 = find("PrincipalDirection1", 3);

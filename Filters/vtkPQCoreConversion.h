@@ -57,6 +57,10 @@ vtkSmartPointer<vtkDataArray> ToVTKIntArray(
 /// output). Throws MeshDefectError for an invalid mesh.
 TriangleMesh ToTriangleMesh(vtkPolyData* surface, const MeshOptions& options = {});
 
+/// The point array `name` of `data` if it has `components` components and one tuple per point,
+/// else null.
+vtkDataArray* FindPointArray(vtkPolyData* data, const char* name, int components);
+
 /// Stage 1's curvature tensor from the point arrays `Normals`, `PrincipalCurvatures`,
 /// `PrincipalDirection1`, `PrincipalDirection2` and (if present) `CurvatureValid` of
 /// `surface`; vertices with non-finite values or normals far from unit length are invalid, the

@@ -58,16 +58,6 @@ void vtkPQUmbilicDetector::SetManualUmbilicsData(vtkDataObject* points)
 namespace
 {
 
-// The named point array if it has `components` components and one tuple per point.
-vtkDataArray* FindArray(vtkPolyData* data, const char* name, int components)
-{
-  vtkDataArray* array = data->GetPointData()->GetArray(name);
-  return array && array->GetNumberOfComponents() == components &&
-             array->GetNumberOfTuples() == data->GetNumberOfPoints()
-           ? array
-           : nullptr;
-}
-
 void AddValue(vtkFieldData* fd, const char* name, double value)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
@@ -121,7 +111,8 @@ int vtkPQUmbilicDetector::RequestData(
     this->SetErrorCode(vtkPQErrorCode::BadInputError);
     return 0;
   }
-  vtkDataArray* relativeCurvatures = FindArray(input, "RelativeCurvatures", 2);
+  vtkDataArray* relativeCurvatures =
+    pqmesh::convert::FindPointArray(input, "RelativeCurvatures", 2);
   const bool relative =
     this->Field == RELATIVE || (this->Field == AUTOMATIC && relativeCurvatures != nullptr);
   // The relative field, in a CurvatureField's layout (S's normals).
@@ -129,8 +120,8 @@ int vtkPQUmbilicDetector::RequestData(
   double unit = 1;
   if (relative)
   {
-    vtkDataArray* d1 = FindArray(input, "RelativeDirection1", 3);
-    vtkDataArray* d2 = FindArray(input, "RelativeDirection2", 3);
+    vtkDataArray* d1 = pqmesh::convert::FindPointArray(input, "RelativeDirection1", 3);
+    vtkDataArray* d2 = pqmesh::convert::FindPointArray(input, "RelativeDirection2", 3);
     if (!relativeCurvatures || !d1 || !d2)
     {
       vtkErrorMacro(<< "the input has no relative curvature tensor (point arrays "
@@ -143,7 +134,7 @@ int vtkPQUmbilicDetector::RequestData(
     relativeField.Curvatures = pqmesh::convert::ToMatrix(relativeCurvatures);
     relativeField.Directions1 = pqmesh::convert::ToMatrix(d1);
     relativeField.Directions2 = pqmesh::convert::ToMatrix(d2);
-    vtkDataArray* valid = FindArray(input, "RelativeValid", 1);
+    vtkDataArray* valid = pqmesh::convert::FindPointArray(input, "RelativeValid", 1);
     for (pqmesh::Index v = 0; v < relativeField.NumVertices(); ++v)
     {
       const bool finite =
@@ -156,7 +147,7 @@ int vtkPQUmbilicDetector::RequestData(
         classical.Valid[v] && finite && (!valid || valid->GetComponent(v, 0) != 0);
     }
     // Relative curvature is S's curvature times R's radius: R's typical radius is its unit.
-    if (vtkDataArray* gauss = FindArray(input, "RelativeGaussImage", 3))
+    if (vtkDataArray* gauss = pqmesh::convert::FindPointArray(input, "RelativeGaussImage", 3))
     {
       std::vector<double> radii;
       for (vtkIdType v = 0; v < gauss->GetNumberOfTuples(); ++v)

@@ -7,8 +7,10 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkErrorCode.h>
 #include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkLogger.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
@@ -208,6 +210,12 @@ void RefuseToOverwrite(const std::string& output, const std::vector<std::string>
       throw CommandError(kUsage, output + ": refusing to overwrite the input file");
     }
   }
+}
+
+double FieldValue(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : 0.0;
 }
 
 void CheckOutputPath(const std::string& path, const std::vector<std::string>& inputs)

@@ -74,6 +74,9 @@ ReadResult ReadMesh(const std::string& path, const GlobalOptions& global);
 /// Throws CommandError(kUsage) if `output` is the same file as one of `inputs`.
 void RefuseToOverwrite(const std::string& output, const std::vector<std::string>& inputs);
 
+/// The first value of the field-data array `name` of `data`; 0 when there is none.
+double FieldValue(vtkPolyData* data, const char* name);
+
 /// Throws CommandError(kUsage) if `path` is one of `inputs` or has no output format: checked
 /// before the work, when a command writes several files.
 void CheckOutputPath(const std::string& path, const std::vector<std::string>& inputs);

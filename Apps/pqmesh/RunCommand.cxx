@@ -64,12 +64,6 @@ private:
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
 };
 
-double FieldValue(vtkPolyData* mesh, const char* name)
-{
-  vtkDataArray* array = mesh->GetFieldData()->GetArray(name);
-  return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : 0.0;
-}
-
 void WritePicture(vtkPQScene* scene, const RunOptions& options, const std::string& path)
 {
   scene->SetImageSize(options.ImageSize[0], options.ImageSize[1]);

@@ -63,34 +63,23 @@ void UmbilicOptionsForCli::Apply(vtkPQUmbilicDetector* filter) const
   filter->SetGenericTolerance(GenericTolerance);
 }
 
-namespace
-{
-
-double FieldNumber(vtkPolyData* data, const char* name)
-{
-  vtkDataArray* array = vtkDataArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
-  return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : 0.0;
-}
-
-} // namespace
-
 std::string UmbilicSummary(vtkPolyData* umbilics)
 {
   std::ostringstream out;
-  out << umbilics->GetNumberOfPoints() << " umbilics (" << FieldNumber(umbilics, "NumberOfWedges")
-      << " wedges, " << FieldNumber(umbilics, "NumberOfTrisectors") << " trisectors";
-  if (const double other = FieldNumber(umbilics, "NumberOfNotGeneric"))
+  out << umbilics->GetNumberOfPoints() << " umbilics (" << FieldValue(umbilics, "NumberOfWedges")
+      << " wedges, " << FieldValue(umbilics, "NumberOfTrisectors") << " trisectors";
+  if (const double other = FieldValue(umbilics, "NumberOfNotGeneric"))
   {
     out << ", " << other << " not generic";
   }
-  if (const double manual = FieldNumber(umbilics, "NumberOfManual"))
+  if (const double manual = FieldValue(umbilics, "NumberOfManual"))
   {
     out << ", " << manual << " manual";
   }
-  out << "), " << FieldNumber(umbilics, "NumberOfRegions") << " regions, "
-      << FieldNumber(umbilics, "NumberOfCancelledPairs") << " cancelled pairs, index sum "
-      << FieldNumber(umbilics, "IndexSum");
-  if (const double skipped = FieldNumber(umbilics, "NumberOfSkippedFaces"))
+  out << "), " << FieldValue(umbilics, "NumberOfRegions") << " regions, "
+      << FieldValue(umbilics, "NumberOfCancelledPairs") << " cancelled pairs, index sum "
+      << FieldValue(umbilics, "IndexSum");
+  if (const double skipped = FieldValue(umbilics, "NumberOfSkippedFaces"))
   {
     out << ", " << skipped << " faces skipped (invalid tensors)";
   }
