@@ -5,7 +5,10 @@ set(headers
   CurvatureField.h
   CurvatureSmoothing.h
   Error.h
+  FacePlaneTensors.h
   FaceTensorCurvature.h
+  GrowingPointIndex.h
+  CurvatureLineTracing.h
   InputFile.h
   IntegralInvariantCurvature.h
   JetFitCurvature.h
@@ -26,6 +29,7 @@ set(headers
   SphericalHarmonicRotation.h
   SphericalHarmonics.h
   SphericalHarmonicsFile.h
+  SurfaceLocator.h
   TokenStream.h
   TriangleGeometry.h
   TriangleMesh.h
@@ -37,7 +41,10 @@ set(sources
   CurvatureEstimation.cxx
   CurvatureField.cxx
   CurvatureSmoothing.cxx
+  FacePlaneTensors.cxx
   FaceTensorCurvature.cxx
+  GrowingPointIndex.cxx
+  CurvatureLineTracing.cxx
   InputFile.cxx
   IntegralInvariantCurvature.cxx
   JetFitCurvature.cxx
@@ -56,6 +63,7 @@ set(sources
   SphericalHarmonicRotation.cxx
   SphericalHarmonics.cxx
   SphericalHarmonicsFile.cxx
+  SurfaceLocator.cxx
   TriangleGeometry.cxx
   TriangleMesh.cxx
   UmbilicDetection.cxx

@@ -3,6 +3,7 @@
 #include "CurvatureField.h"
 #include "Parallel.h"
 #include "PointIndex.h"
+#include "SurfaceLocator.h"
 #include "TriangleGeometry.h"
 
 #include <Eigen/Eigenvalues>
@@ -19,9 +20,6 @@ namespace
 {
 
 constexpr double kPi = 3.14159265358979323846;
-/// Corner normals further apart than 150° have no usable transport between them.
-constexpr double kLargestNormalTurnCosine = -0.8660254037844386;
-
 /// The deviator of a corner tensor in a face's frame, as (√2 α, β, γ): its Euclidean norm is
 /// the Frobenius norm of D = [[α, γ], [β, −α]].
 using DeviatorVector = Eigen::Vector3d;
@@ -36,71 +34,22 @@ struct FaceDeviator
   bool Regular = false; ///< the face has an area and a frame
 };
 
-/// Vertex v's tensor T = k1 e1 ⊗ e1* + k2 e2 ⊗ e2* restricted to the plane spanned by (w1, w2)
-/// (vectors of v's tangent plane), as a 2×2 matrix in that basis.
-Eigen::Matrix2d TensorInBasis(
-  const PrincipalFieldView& field, Index v, const Eigen::Vector3d& w1, const Eigen::Vector3d& w2)
-{
-  const Eigen::Vector3d n = field.Normals.col(v);
-  const Eigen::Vector3d e1 = field.Directions1.col(v);
-  const Eigen::Vector3d e2 = field.Directions2.col(v);
-  // Dual basis in the tangent plane: e1*·e1 = 1, e1*·e2 = 0, e1*·n = 0.
-  const Eigen::Vector3d d1 = e2.cross(n) / e1.dot(e2.cross(n));
-  const Eigen::Vector3d d2 = n.cross(e1) / e2.dot(n.cross(e1));
-  const double k1 = field.Curvatures(0, v);
-  const double k2 = field.Curvatures(1, v);
-  Eigen::Matrix2d m;
-  // Coordinates of T w_j in the basis (w1, w2): the basis is orthonormal in the face, so the
-  // transported one is too.
-  const Eigen::Vector3d Tw1 = k1 * e1 * d1.dot(w1) + k2 * e2 * d2.dot(w1);
-  const Eigen::Vector3d Tw2 = k1 * e1 * d1.dot(w2) + k2 * e2 * d2.dot(w2);
-  m << w1.dot(Tw1), w1.dot(Tw2), w2.dot(Tw1), w2.dot(Tw2);
-  return m;
-}
-
-/// Whether the corner normals of face f are within 150° of its normal (the transport into the
-/// face's plane is defined); false for a face without area.
-bool CornersAgreeWithFace(const TriangleMesh& mesh, const PrincipalFieldView& field, Index f)
-{
-  const Eigen::Vector3d normal = mesh.FaceNormal(f);
-  if (!normal.allFinite() || !(normal.squaredNorm() > 0.5))
-  {
-    return false;
-  }
-  for (const Index v : mesh.GetFace(f))
-  {
-    if (!(field.Normals.col(v).dot(normal) > kLargestNormalTurnCosine))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 FaceDeviator ComputeFaceDeviator(const TriangleMesh& mesh, const PrincipalFieldView& field, Index f)
 {
   FaceDeviator fd;
-  const Face& face = mesh.GetFace(f);
-  const Eigen::Vector3d p0 = mesh.Point(face[0]);
-  const Eigen::Vector3d normal = (mesh.Point(face[1]) - p0).cross(mesh.Point(face[2]) - p0);
-  if (!(normal.norm() > 0) || !CornersAgreeWithFace(mesh, field, f))
+  const FacePlaneTensors ft = ComputeFacePlaneTensors(mesh, field, f);
+  if (!ft.Usable)
   {
     return fd;
   }
-  fd.Normal = normal.normalized();
-  TangentFrame(fd.Normal, fd.T1, fd.T2);
-  Eigen::Vector2d x[3];
+  fd.Normal = ft.Normal;
+  fd.T1 = ft.T1;
+  fd.T2 = ft.T2;
+  const std::array<Eigen::Vector2d, 3>& x = ft.Corners;
   for (int i = 0; i < 3; ++i)
   {
-    const Index v = face[i];
-    const Eigen::Vector3d n = field.Normals.col(v);
-    // The face frame carried into v's tangent plane: T rotated into the face's plane.
-    const Eigen::Vector3d w1 = TransportTangent(fd.T1, fd.Normal, n);
-    const Eigen::Vector3d w2 = TransportTangent(fd.T2, fd.Normal, n);
-    const Eigen::Matrix2d m = TensorInBasis(field, v, w1, w2);
+    const Eigen::Matrix2d& m = ft.Tensors[i];
     fd.Corner[i] = { std::sqrt(2.0) * 0.5 * (m(0, 0) - m(1, 1)), m(1, 0), m(0, 1) };
-    const Eigen::Vector3d q = mesh.Point(v) - p0;
-    x[i] = { q.dot(fd.T1), q.dot(fd.T2) };
   }
   Eigen::Matrix2d edges;
   edges << x[1] - x[0], x[2] - x[0];
@@ -853,50 +802,12 @@ UmbilicResult DetectUmbilics(const TriangleMesh& mesh, const PrincipalFieldView&
 
   if (!manual.empty() && nf > 0)
   {
-    // Only vertices with faces: an isolated vertex nearest to the point has no face to offer.
-    std::vector<Index> referenced;
-    for (Index v = 0; v < mesh.NumVertices(); ++v)
-    {
-      if (mesh.IsReferenced(v))
-      {
-        referenced.push_back(v);
-      }
-    }
-    Points where(3, static_cast<Index>(referenced.size()));
-    for (std::size_t i = 0; i < referenced.size(); ++i)
-    {
-      where.col(static_cast<Index>(i)) = mesh.Point(referenced[i]);
-    }
-    const PointIndex vertices(where);
-    std::vector<Index> ring;
-    std::vector<std::uint8_t> scratch(static_cast<std::size_t>(mesh.NumVertices()), 0);
+    const SurfaceLocator locator(mesh);
     for (const Eigen::Vector3d& p : manual)
     {
-      const Index nearest = referenced[static_cast<std::size_t>(vertices.Nearest(p).Id)];
-      CollectRings(mesh, nearest, 2, ring, scratch);
-      Index bestFace = kInvalidIndex;
-      Eigen::Vector3d bestLambda;
-      double bestDistance = 0;
-      for (const Index v : ring)
-      {
-        for (const Index f : mesh.VertexFaces(v))
-        {
-          const Face& face = mesh.GetFace(f);
-          const Eigen::Vector3d lambda = ClosestPointBarycentric(
-            p, mesh.Point(face[0]), mesh.Point(face[1]), mesh.Point(face[2]));
-          const double distance =
-            (lambda[0] * mesh.Point(face[0]) + lambda[1] * mesh.Point(face[1]) +
-              lambda[2] * mesh.Point(face[2]) - p)
-              .squaredNorm();
-          if (bestFace == kInvalidIndex || distance < bestDistance ||
-              (distance == bestDistance && f < bestFace))
-          {
-            bestFace = f;
-            bestLambda = lambda;
-            bestDistance = distance;
-          }
-        }
-      }
+      const SurfacePoint where = locator.Locate(p);
+      const Index bestFace = where.Face;
+      const Eigen::Vector3d bestLambda = where.Barycentric;
       Umbilic u = ClassifyInFace(mesh, field, bestFace, bestLambda, options);
       if (!FaceUsable(field, mesh.GetFace(bestFace)))
       {

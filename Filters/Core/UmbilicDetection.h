@@ -57,6 +57,7 @@
 // depend on the number of threads.
 #pragma once
 
+#include "FacePlaneTensors.h"
 #include "Progress.h"
 #include "TriangleMesh.h"
 
@@ -65,22 +66,6 @@
 
 namespace pqmesh
 {
-
-/// A tensor field to search, given by its eigen-decomposition at every vertex: the classical
-/// curvature (CurvatureField) or the relative one (RelativeCurvatureField with S's normals).
-/// The tensor is T = k1 e1 ⊗ e1* + k2 e2 ⊗ e2* (e1*, e2* the dual basis of e1, e2 in the
-/// tangent plane), so non-orthogonal relative directions are represented exactly.
-struct PrincipalFieldView
-{
-  const Points& Normals;
-  const Eigen::Matrix2Xd& Curvatures; ///< row 0: k1, row 1: k2 (k1 >= k2)
-  const Points& Directions1;
-  const Points& Directions2;
-  const std::vector<std::uint8_t>& Valid;
-  /// The unit of the curvatures: 1 for classical curvature (1/length), for relative curvature
-  /// R's typical radius (relative curvature is S's curvature times R's radius). Scales κ0.
-  double CurvatureUnit = 1;
-};
 
 enum class UmbilicDetection
 {

@@ -3,6 +3,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestAnalyticSurfaces.cxx
     TestAtomicFile.cxx
     TestCurvature.cxx
+    TestCurvatureLines.cxx
     TestDefaultSurface.cxx
     TestMeshValidation.cxx
     TestMetamorphic.cxx

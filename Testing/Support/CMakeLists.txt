@@ -6,6 +6,8 @@ add_library(PQMeshTestSupport STATIC
   CurvatureErrors.cxx
   CurvatureErrors.h
   BadMeshes.h
+  LineReport.cxx
+  LineReport.h
   ReaderTestSupport.h
   SharedData.h
   UmbilicReport.cxx
