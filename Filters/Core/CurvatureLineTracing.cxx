@@ -827,26 +827,56 @@ void Tracer::SeedInitial(const std::vector<UserSeed>& userSeeds)
           {
             ray = -ray;
           }
-          // Halfway to the face's boundary along the ray, at most a tenth of an edge out.
+          // The separatrix leaves the umbilic's face straight along the ray (to first
+          // order it is the ray); the line is traced from where the ray crosses the face's
+          // edge, in the neighbour face.
           const Eigen::Vector3d l0 = ff.Barycentric(origin);
           const Eigen::Vector3d dl = ff.Barycentric(origin + ray) - l0;
           double exit = kInfinity;
+          int exitCorner = -1;
           for (int c = 0; c < 3; ++c)
           {
-            if (dl[c] < 0)
+            if (dl[c] < 0 && std::max(0.0, l0[c]) / -dl[c] < exit)
             {
-              exit = std::min(exit, std::max(0.0, l0[c]) / -dl[c]);
+              exit = std::max(0.0, l0[c]) / -dl[c];
+              exitCorner = c;
             }
           }
-          const double t = std::min(0.5 * exit, 0.1 * ff.MeanEdge);
-          if (!(t > 0))
+          if (exitCorner < 0 || !std::isfinite(exit))
           {
             continue;
           }
-          Seed seed =
-            MakeSeed(u.Face, ff.Barycentric(origin + t * ray), family, 0, kSeedSeparatrix);
+          const Index next = Mesh.FaceNeighbor(u.Face, (exitCorner + 1) % 3);
+          if (next == kInvalidIndex || UmbilicFace[static_cast<std::size_t>(next)])
+          {
+            continue;
+          }
+          Eigen::Vector3d lambda = ff.Barycentric(origin + exit * ray);
+          lambda[exitCorner] = 0;
+          lambda = lambda.cwiseMax(0.0);
+          lambda /= lambda.sum();
+          const Face& from = Mesh.GetFace(u.Face);
+          const Face& to = Mesh.GetFace(next);
+          Eigen::Vector3d entry = Eigen::Vector3d::Zero();
+          for (int c = 0; c < 3; ++c)
+          {
+            for (int k = 0; k < 3; ++k)
+            {
+              if (k != exitCorner && to[c] == from[k])
+              {
+                entry[c] = lambda[k];
+              }
+            }
+          }
+          const FaceField nf = MakeFaceField(next);
+          if (!nf.Usable)
+          {
+            continue;
+          }
+          Seed seed = MakeSeed(next, entry, family, 0, kSeedSeparatrix);
           seed.Umbilic = static_cast<Index>(i);
-          seed.Direction = ff.Direction3D(ray);
+          seed.Direction =
+            TransportTangent(ff.Direction3D(ray), ff.Field.Normal, nf.Field.Normal);
           Push(seed);
         }
       }
@@ -945,10 +975,10 @@ bool Tracer::TraceSeed(const Seed& seed)
     HalfLine backward;
     if (seed.Umbilic >= 0)
     {
-      // A separatrix line starts at its umbilic (same face as the seed).
+      // A separatrix line starts at its umbilic (the seed is on its face's edge).
       const Eigen::Vector3d umbilic = Umbilics[static_cast<std::size_t>(seed.Umbilic)].Position;
       backward.Points = { seed.Position, umbilic };
-      backward.SegmentFaces = { seed.Face };
+      backward.SegmentFaces = { Umbilics[static_cast<std::size_t>(seed.Umbilic)].Face };
       backward.Length = (umbilic - seed.Position).norm();
       backward.Termination = kUmbilicFace;
     }

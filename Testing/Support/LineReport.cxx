@@ -139,16 +139,22 @@ void NeighbourSpacing(
   const LineTracingResult& result, int family, double cutoff, double& mean, double& deviation)
 {
   std::vector<Index> owner;
-  std::vector<Eigen::Vector3d> all;
+  std::vector<Eigen::Vector3d> all, tangents;
   for (std::size_t l = 0; l < result.Lines.size(); ++l)
   {
-    if (result.Lines[l].Family == family)
+    const TracedLine& line = result.Lines[l];
+    if (line.Family != family || line.Points.size() < 2)
     {
-      for (const Eigen::Vector3d& p : result.Lines[l].Points)
-      {
-        all.push_back(p);
-        owner.push_back(static_cast<Index>(l));
-      }
+      continue;
+    }
+    const std::size_t n = line.Points.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      all.push_back(line.Points[i]);
+      owner.push_back(static_cast<Index>(l));
+      const std::size_t before = i > 0 ? i - 1 : (line.Closed ? n - 1 : 0);
+      const std::size_t after = i + 1 < n ? i + 1 : (line.Closed ? 0 : n - 1);
+      tangents.push_back((line.Points[after] - line.Points[before]).normalized());
     }
   }
   Points where(3, static_cast<Index>(all.size()));
@@ -163,7 +169,10 @@ void NeighbourSpacing(
   {
     for (const Neighbor& n : index.WithinRadius(all[i], cutoff))
     {
-      if (owner[static_cast<std::size_t>(n.Id)] != owner[i])
+      const Eigen::Vector3d offset = all[static_cast<std::size_t>(n.Id)] - all[i];
+      // A neighbour beside the line (at least 60° off its tangent), not one ahead of it.
+      if (owner[static_cast<std::size_t>(n.Id)] != owner[i] &&
+          std::abs(offset.dot(tangents[i])) <= 0.5 * offset.norm())
       {
         sum += n.Distance;
         squares += n.Distance * n.Distance;
@@ -173,8 +182,8 @@ void NeighbourSpacing(
     }
   }
   mean = count ? sum / static_cast<double>(count) : 0.0;
-  deviation =
-    count ? std::sqrt(std::max(0.0, squares / static_cast<double>(count) - mean * mean)) : 0.0;
+  deviation = count ? std::sqrt(std::max(0.0, squares / static_cast<double>(count) - mean * mean))
+                    : 0.0;
 }
 
 } // namespace testing

@@ -26,9 +26,9 @@ int CountSameFamilyCrossings(const TriangleMesh& mesh, const LineTracingResult& 
 /// The largest distance of a line point from the face its FaceId names.
 double LargestDistanceFromFaces(const TriangleMesh& mesh, const LineTracingResult& result);
 
-/// The distance from each point of each line of `family` to the nearest other line of that
-/// family (over points whose nearest other line is closer than `cutoff`); mean and standard
-/// deviation.
+/// The distance from each point of each line of `family` to the nearest point of another line
+/// of that family beside it (at least 60° off the line's tangent, so lines ending ahead do not
+/// count), over points with such a neighbour closer than `cutoff`; mean and standard deviation.
 void NeighbourSpacing(
   const LineTracingResult& result, int family, double cutoff, double& mean, double& deviation);
 
