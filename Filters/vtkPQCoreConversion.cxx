@@ -11,6 +11,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <thread>
 
@@ -229,6 +231,53 @@ bool ToCurvatureField(vtkPolyData* surface, CurvatureField& field)
     if (!finite)
     {
       field.SetInvalid(v, Eigen::Vector3d::UnitZ());
+    }
+  }
+  return true;
+}
+
+bool ToRelativeField(
+  vtkPolyData* surface, const CurvatureField& classical, CurvatureField& relative, double& unit)
+{
+  vtkDataArray* curvatures = FindPointArray(surface, "RelativeCurvatures", 2);
+  vtkDataArray* d1 = FindPointArray(surface, "RelativeDirection1", 3);
+  vtkDataArray* d2 = FindPointArray(surface, "RelativeDirection2", 3);
+  if (!curvatures || !d1 || !d2)
+  {
+    return false;
+  }
+  relative = classical;
+  relative.Curvatures = ToMatrix(curvatures);
+  relative.Directions1 = ToMatrix(d1);
+  relative.Directions2 = ToMatrix(d2);
+  vtkDataArray* valid = FindPointArray(surface, "RelativeValid", 1);
+  for (Index v = 0; v < relative.NumVertices(); ++v)
+  {
+    const bool finite =
+      relative.Curvatures.col(v).allFinite() && relative.Directions1.col(v).allFinite() &&
+      relative.Directions2.col(v).allFinite() &&
+      std::abs(relative.Directions1.col(v).cross(relative.Directions2.col(v)).norm()) > 1e-9;
+    relative.Valid[v] = classical.Valid[v] && finite && (!valid || valid->GetComponent(v, 0) != 0);
+  }
+  // Relative curvature is S's curvature times R's radius: R's typical radius is its unit.
+  unit = 1;
+  if (vtkDataArray* gauss = FindPointArray(surface, "RelativeGaussImage", 3))
+  {
+    std::vector<double> radii;
+    for (vtkIdType v = 0; v < gauss->GetNumberOfTuples(); ++v)
+    {
+      double y[3];
+      gauss->GetTuple(v, y);
+      const double r = std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
+      if (relative.Valid[v] && std::isfinite(r) && r > 0)
+      {
+        radii.push_back(r);
+      }
+    }
+    if (!radii.empty())
+    {
+      std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+      unit = radii[radii.size() / 2];
     }
   }
   return true;

@@ -68,6 +68,13 @@ vtkDataArray* FindPointArray(vtkPolyData* data, const char* name, int components
 /// number of components and one tuple per point.
 bool ToCurvatureField(vtkPolyData* surface, CurvatureField& field);
 
+/// Stage 2's relative field from the point arrays `RelativeCurvatures`, `RelativeDirection1`,
+/// `RelativeDirection2` and (if present) `RelativeValid`, in a CurvatureField's layout with
+/// `classical`'s normals (a vertex is valid where both are and the directions are finite and
+/// independent), and its curvature unit: R's median radius from `RelativeGaussImage` (1 without
+/// it). False when an array is missing or has the wrong shape.
+bool ToRelativeField(
+  vtkPolyData* surface, const CurvatureField& classical, CurvatureField& relative, double& unit);
 /// The core's progress callback for `filter`: reports offset + scale × fraction through
 /// UpdateProgress, from the calling thread only (the core calls it from its workers, VTK
 /// observers expect the thread that runs the filter), and stops the core when the filter's

@@ -111,61 +111,19 @@ int vtkPQUmbilicDetector::RequestData(
     this->SetErrorCode(vtkPQErrorCode::BadInputError);
     return 0;
   }
-  vtkDataArray* relativeCurvatures =
-    pqmesh::convert::FindPointArray(input, "RelativeCurvatures", 2);
   const bool relative =
-    this->Field == RELATIVE || (this->Field == AUTOMATIC && relativeCurvatures != nullptr);
+    this->Field == RELATIVE || (this->Field == AUTOMATIC && pqmesh::convert::FindPointArray(input,
+                                                              "RelativeCurvatures", 2) != nullptr);
   // The relative field, in a CurvatureField's layout (S's normals).
   pqmesh::CurvatureField relativeField;
   double unit = 1;
-  if (relative)
+  if (relative && !pqmesh::convert::ToRelativeField(input, classical, relativeField, unit))
   {
-    vtkDataArray* d1 = pqmesh::convert::FindPointArray(input, "RelativeDirection1", 3);
-    vtkDataArray* d2 = pqmesh::convert::FindPointArray(input, "RelativeDirection2", 3);
-    if (!relativeCurvatures || !d1 || !d2)
-    {
-      vtkErrorMacro(<< "the input has no relative curvature tensor (point arrays "
-                       "RelativeCurvatures, RelativeDirection1, RelativeDirection2): run "
-                       "vtkPQRelativeCurvature first");
-      this->SetErrorCode(vtkPQErrorCode::BadInputError);
-      return 0;
-    }
-    relativeField = classical;
-    relativeField.Curvatures = pqmesh::convert::ToMatrix(relativeCurvatures);
-    relativeField.Directions1 = pqmesh::convert::ToMatrix(d1);
-    relativeField.Directions2 = pqmesh::convert::ToMatrix(d2);
-    vtkDataArray* valid = pqmesh::convert::FindPointArray(input, "RelativeValid", 1);
-    for (pqmesh::Index v = 0; v < relativeField.NumVertices(); ++v)
-    {
-      const bool finite =
-        relativeField.Curvatures.col(v).allFinite() &&
-        relativeField.Directions1.col(v).allFinite() &&
-        relativeField.Directions2.col(v).allFinite() &&
-        std::abs(relativeField.Directions1.col(v).cross(relativeField.Directions2.col(v)).norm()) >
-          1e-9;
-      relativeField.Valid[v] =
-        classical.Valid[v] && finite && (!valid || valid->GetComponent(v, 0) != 0);
-    }
-    // Relative curvature is S's curvature times R's radius: R's typical radius is its unit.
-    if (vtkDataArray* gauss = pqmesh::convert::FindPointArray(input, "RelativeGaussImage", 3))
-    {
-      std::vector<double> radii;
-      for (vtkIdType v = 0; v < gauss->GetNumberOfTuples(); ++v)
-      {
-        double y[3];
-        gauss->GetTuple(v, y);
-        const double r = std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
-        if (relativeField.Valid[v] && std::isfinite(r) && r > 0)
-        {
-          radii.push_back(r);
-        }
-      }
-      if (!radii.empty())
-      {
-        std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
-        unit = radii[radii.size() / 2];
-      }
-    }
+    vtkErrorMacro(<< "the input has no relative curvature tensor (point arrays "
+                     "RelativeCurvatures, RelativeDirection1, RelativeDirection2): run "
+                     "vtkPQRelativeCurvature first");
+    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    return 0;
   }
   const pqmesh::CurvatureField& field = relative ? relativeField : classical;
 

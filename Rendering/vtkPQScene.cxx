@@ -29,6 +29,7 @@
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
@@ -429,6 +430,52 @@ void vtkPQScene::AddUmbilics(vtkPolyData* umbilics, vtkPolyData* regions, double
     actor->GetProperty()->SetLighting(false);
     renderer->AddActor(actor);
   }
+  this->Modified();
+}
+
+void vtkPQScene::AddCurvatureLines(vtkPolyData* lines, double radius)
+{
+  if (!lines)
+  {
+    vtkErrorMacro(<< "AddCurvatureLines: no lines");
+    return;
+  }
+  if (this->Scene->Views.empty())
+  {
+    this->AddView("");
+  }
+  if (lines->GetNumberOfLines() == 0)
+  {
+    return;
+  }
+  vtkRenderer* renderer = this->Scene->Views.back().Renderer;
+  // Colours per cell from Family, as direct scalars (tubes carry the cell data along).
+  vtkDataArray* family = lines->GetCellData()->GetArray("Family");
+  auto coloured = vtkSmartPointer<vtkPolyData>::New();
+  coloured->ShallowCopy(lines);
+  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colors->SetName("LineColors");
+  colors->SetNumberOfComponents(3);
+  const unsigned char palette[2][3] = { { 230, 120, 20 }, { 30, 100, 200 } };
+  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
+  {
+    const int f = family ? static_cast<int>(family->GetComponent(c, 0)) : 1;
+    colors->InsertNextTypedTuple(palette[f == 2 ? 1 : 0]);
+  }
+  coloured->GetCellData()->SetScalars(colors);
+  auto tubes = vtkSmartPointer<vtkTubeFilter>::New();
+  tubes->SetInputData(coloured);
+  tubes->SetRadius(radius);
+  tubes->SetNumberOfSides(8);
+  tubes->CappingOn();
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(tubes->GetOutputPort());
+  mapper->SetScalarModeToUseCellData();
+  mapper->SetColorModeToDirectScalars();
+  mapper->ScalarVisibilityOn();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  renderer->AddActor(actor);
   this->Modified();
 }
 

@@ -96,6 +96,11 @@ public:
   /// `regions` is given, the umbilic regions shaded in violet over the surface.
   void AddUmbilics(vtkPolyData* umbilics, vtkPolyData* regions, double radius);
 
+  /// Adds curvature lines (vtkPQCurvatureLineTracer's output) to the last view as tubes of
+  /// `radius`, coloured by the cell array `Family`: family 1 orange, family 2 blue (one colour
+  /// without it).
+  void AddCurvatureLines(vtkPolyData* lines, double radius);
+
   ///@{
   /// The colour range of surfaces added from now on: the values between the quantiles q and
   /// 1 − q, so that a few extreme values (a relative sphere's flat spots, a curvature spike) do

@@ -8,6 +8,7 @@ add_executable(pqmesh
   InfoCommand.cxx
   RelativeCommand.cxx
   RunCommand.cxx
+  TraceCommand.cxx
   UmbilicsCommand.cxx)
 target_link_libraries(pqmesh PRIVATE
   PQMesh::Filters

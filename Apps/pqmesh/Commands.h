@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+class vtkPQCurvatureLineTracer;
 class vtkPQCurvatureTensor;
 class vtkPQRelativeSphere;
 class vtkPQUmbilicDetector;
@@ -95,6 +96,34 @@ struct UmbilicOptionsForCli
 /// vtkPQUmbilicDetector's output.
 std::string UmbilicSummary(vtkPolyData* umbilics);
 
+/// The line tracing stage's options, shared by `pqmesh trace` and `pqmesh run`.
+struct TraceOptionsForCli
+{
+  std::string Integration = "rk4";
+  std::string Initial = "separatrices";
+  double Epsilon = 0;
+  double FlatCurvature = 0;
+  double Spacing = 0;
+  double StopFactor = 0.5;
+  double FillFactor = 1.2;
+  double MinimumLengthFactor = 2;
+  double MaximumLength = 0;
+  double IsotropyThreshold = 0.01;
+  int Families = 0;
+  int MaximumLines = 0;
+
+  void Register(CLI::App* sub);
+  void Apply(vtkPQCurvatureLineTracer* filter) const;
+};
+
+/// "52 + 48 lines, 3 rejected, uncovered 0.10% / 0.20%, median spacing 0.12" from
+/// vtkPQCurvatureLineTracer's output.
+std::string LineSummary(vtkPolyData* lines);
+
+/// The points of the mesh file `path` (seeds, manual umbilics); a non-finite coordinate is a
+/// CommandError(kBadInput) naming the file and the point.
+vtkSmartPointer<vtkPolyData> ReadPoints(const std::string& path, const GlobalOptions& global);
+
 struct Command
 {
   CLI::App* Parser = nullptr;
@@ -113,6 +142,8 @@ Command AddRelativeCommand(CLI::App& app, const GlobalOptions& global);
 Command AddSphereCommand(CLI::App& app, const GlobalOptions& global);
 /// pqmesh umbilics INPUT -o OUT [--sphere SPEC] ...
 Command AddUmbilicsCommand(CLI::App& app, const GlobalOptions& global);
+/// pqmesh trace INPUT -o LINES [--sphere SPEC] ...
+Command AddTraceCommand(CLI::App& app, const GlobalOptions& global);
 /// pqmesh run [INPUT] [-o DIR]
 Command AddRunCommand(CLI::App& app, const GlobalOptions& global);
 

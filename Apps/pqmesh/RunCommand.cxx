@@ -7,6 +7,7 @@
 #include "Error.h"
 #include "RelativeSphere.h"
 
+#include "vtkPQCurvatureLineTracer.h"
 #include "vtkPQCurvatureTensor.h"
 #include "vtkPQDefaultSurfaceSource.h"
 #include "vtkPQMeshValidator.h"
@@ -43,6 +44,7 @@ struct RunOptions
   CurvatureOptionsForCli Curvature;
   RelativeSphereOptionsForCli Sphere;
   UmbilicOptionsForCli Umbilics;
+  TraceOptionsForCli Trace;
   std::string Input;
   std::string OutputFolder = "pqmesh-out";
   double EdgeLength = 0.2;
@@ -84,6 +86,13 @@ double UmbilicMarkerRadius(vtkPolyData* surface)
 {
   const double h = FieldValue(surface, "MeanEdgeLength");
   return std::max(0.8 * h, 0.006 * surface->GetLength());
+}
+
+/// Tubes thin enough for lines a few edges apart, visible on coarse views.
+double LineTubeRadius(vtkPolyData* surface)
+{
+  const double h = FieldValue(surface, "MeanEdgeLength");
+  return std::max(0.15 * h, 0.0012 * surface->GetLength());
 }
 
 int RunPipeline(const RunOptions& options, const GlobalOptions& global)
@@ -168,6 +177,17 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
   AttachProgressBar(umbilics, "umbilics", global);
   UpdateOrThrow(umbilics, subject, global);
   const double umbilicSeconds = umbilicTime.Seconds();
+
+  // Stage 4: the network of (relative) curvature lines, started on the umbilics' separatrices.
+  const Stopwatch lineTime;
+  auto tracer = vtkSmartPointer<vtkPQCurvatureLineTracer>::New();
+  tracer->SetInputConnection(relative->GetOutputPort());
+  tracer->SetUmbilicsConnection(umbilics->GetOutputPort(0));
+  options.Trace.Apply(tracer);
+  AttachProgressBar(tracer, "lines", global);
+  UpdateOrThrow(tracer, subject, global);
+  const double lineSeconds = lineTime.Seconds();
+  vtkPolyData* lines = tracer->GetOutput();
 
   fs::create_directories(folder, error);
   if (error)
@@ -270,6 +290,30 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
         { "indexSum", FieldValue(points, "IndexSum") }, { "file", "umbilics.vtp" } });
   }
 
+  {
+    const Stopwatch writeLines;
+    WriteMesh(lines, output("lines.vtp"), inputs);
+    files.push_back("lines.vtp");
+    auto scene = vtkSmartPointer<vtkPQScene>::New();
+    const std::string title = "lines: " + LineSummary(lines);
+    scene->AddView(title.c_str());
+    scene->AddSurface(surface, nullptr, false);
+    scene->AddCurvatureLines(lines, LineTubeRadius(surface));
+    scene->AddUmbilics(umbilics->GetOutput(0), nullptr, UmbilicMarkerRadius(surface));
+    WritePicture(scene, options, output("lines.png"));
+    files.push_back("lines.png");
+    stages.push_back({ { "stage", "lines" }, { "seconds", lineSeconds + writeLines.Seconds() },
+      { "field",
+        lines->GetFieldData()->GetAbstractArray("LineField")->GetVariantValue(0).ToString() },
+      { "family1", static_cast<int>(FieldValue(lines, "NumberOfFamily1Lines")) },
+      { "family2", static_cast<int>(FieldValue(lines, "NumberOfFamily2Lines")) },
+      { "rejected", static_cast<int>(FieldValue(lines, "NumberOfRejectedLines")) },
+      { "uncovered1", FieldValue(lines, "UncoveredFraction1") },
+      { "uncovered2", FieldValue(lines, "UncoveredFraction2") },
+      { "epsilon", FieldValue(lines, "Epsilon") },
+      { "medianSpacing", FieldValue(lines, "MedianSpacing") }, { "file", "lines.vtp" } });
+  }
+
   // The overview: every stage's result side by side.
   {
     auto scene = vtkSmartPointer<vtkPQScene>::New();
@@ -281,6 +325,9 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     scene->AddSurface(surface, nullptr, false);
     scene->AddUmbilics(
       umbilics->GetOutput(0), umbilics->GetOutput(1), UmbilicMarkerRadius(surface));
+    scene->AddView("curvature lines");
+    scene->AddSurface(surface, nullptr, false);
+    scene->AddCurvatureLines(lines, LineTubeRadius(surface));
     WritePicture(scene, options, output("overview.png"));
     files.push_back("overview.png");
   }
@@ -336,6 +383,7 @@ Command AddRunCommand(CLI::App& app, const GlobalOptions& global)
   options->Curvature.Register(sub);
   options->Sphere.Register(sub, false);
   options->Umbilics.Register(sub);
+  options->Trace.Register(sub);
   return { sub, [options, &global] { return RunPipeline(*options, global); } };
 }
 

@@ -135,17 +135,7 @@ int RunUmbilics(const UmbilicsCommandOptions& options, const GlobalOptions& glob
   vtkSmartPointer<vtkPolyData> manual;
   if (!options.Manual.empty())
   {
-    manual = ReadMesh(options.Manual, global).Mesh;
-    for (vtkIdType i = 0; i < manual->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      manual->GetPoint(i, p);
-      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      {
-        throw CommandError(kBadInput, options.Manual + ": point " + std::to_string(i) +
-                                        " has a coordinate that is not a finite number");
-      }
-    }
+    manual = ReadPoints(options.Manual, global);
   }
 
   bool estimated = false;

@@ -28,6 +28,7 @@ int main(int argc, char** argv)
     AddRelativeCommand(app, global),
     AddSphereCommand(app, global),
     AddUmbilicsCommand(app, global),
+    AddTraceCommand(app, global),
     AddRunCommand(app, global),
   };
 

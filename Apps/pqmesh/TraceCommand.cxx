@@ -1,0 +1,247 @@
+// pqmesh trace INPUT -o LINES [--sphere SPEC] [--epsilon E] [--spacing S] [--seeds FILE]: an
+// evenly spaced network of (relative) principal curvature lines (stage 4).
+#include "Commands.h"
+
+#include "RelativeSphere.h"
+#include "vtkPQCurvatureLineTracer.h"
+#include "vtkPQRelativeCurvature.h"
+#include "vtkPQRelativeSphere.h"
+#include "vtkPQUmbilicDetector.h"
+
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace pqmesh
+{
+namespace cli
+{
+
+void TraceOptionsForCli::Register(CLI::App* sub)
+{
+  sub
+    ->add_option("--integration", Integration,
+      "Inside faces: rk4 (4th-order Runge-Kutta on the interpolated field, exact edge "
+      "crossings) | segments (the thesis' one straight segment per face)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "rk4", "segments" }));
+  sub
+    ->add_option("--epsilon", Epsilon,
+      "Largest deviation of a chord from the surface, sets the spacing (4.23; 0: 1e-3 of the "
+      "bounding-box diagonal)")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  sub
+    ->add_option("--flat-curvature", FlatCurvature,
+      "c of 4.24, caps the spacing in flat regions (0: 20 / bounding-box diagonal)")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  sub
+    ->add_option("--spacing", Spacing,
+      "A constant spacing in model units instead of --epsilon (0: use --epsilon)")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  sub
+    ->add_option("--stop-factor", StopFactor,
+      "Lines stop closer than this times the spacing to a line of their family")
+    ->capture_default_str()
+    ->check(CLI::Range(0.01, 1.0));
+  sub
+    ->add_option("--fill-factor", FillFactor,
+      "The fill pass seeds where a family's nearest line is farther than this times the "
+      "spacing (0: no fill pass)")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  sub
+    ->add_option(
+      "--min-length", MinimumLengthFactor, "Lines shorter than this times the spacing are removed")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-length", MaximumLength, "Longest line (0: 10 bounding-box diagonals)")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  sub
+    ->add_option("--isotropy", IsotropyThreshold,
+      "Lines stop where the anisotropy (k1-k2)/(|k1|+|k2|+k0) is below this")
+    ->capture_default_str()
+    ->check(CLI::Range(0.0, 0.999));
+  sub
+    ->add_option("--initial", Initial,
+      "First lines: separatrices (of the umbilics; components without: the most anisotropic "
+      "vertex) | anisotropic (the most anisotropic vertex of each component)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "separatrices", "anisotropic" }));
+  sub->add_option("--families", Families, "Families to trace: 1, 2, or 0 for both")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 2));
+  sub->add_option("--max-lines", MaximumLines, "At most this many lines (0: no limit)")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+}
+
+void TraceOptionsForCli::Apply(vtkPQCurvatureLineTracer* filter) const
+{
+  filter->SetIntegration(Integration == "segments" ? vtkPQCurvatureLineTracer::FACE_SEGMENTS
+                                                   : vtkPQCurvatureLineTracer::RUNGE_KUTTA);
+  filter->SetInitialSeeds(Initial == "anisotropic" ? vtkPQCurvatureLineTracer::ANISOTROPIC
+                                                   : vtkPQCurvatureLineTracer::SEPARATRICES);
+  filter->SetEpsilon(Epsilon);
+  filter->SetFlatCurvature(FlatCurvature);
+  filter->SetSpacing(Spacing);
+  filter->SetStopFactor(StopFactor);
+  filter->SetFillFactor(FillFactor);
+  filter->SetMinimumLengthFactor(MinimumLengthFactor);
+  filter->SetMaximumLength(MaximumLength);
+  filter->SetIsotropyThreshold(IsotropyThreshold);
+  filter->SetFamilies(Families);
+  filter->SetMaximumLines(MaximumLines);
+}
+
+std::string LineSummary(vtkPolyData* lines)
+{
+  std::ostringstream out;
+  out << FieldValue(lines, "NumberOfFamily1Lines") << " + "
+      << FieldValue(lines, "NumberOfFamily2Lines") << " lines, "
+      << FieldValue(lines, "NumberOfRejectedLines") << " rejected, uncovered " << std::fixed
+      << std::setprecision(2) << 100 * FieldValue(lines, "UncoveredFraction1") << "% / "
+      << 100 * FieldValue(lines, "UncoveredFraction2") << "%, median spacing " << std::defaultfloat
+      << std::setprecision(4) << FieldValue(lines, "MedianSpacing");
+  return out.str();
+}
+
+vtkSmartPointer<vtkPolyData> ReadPoints(const std::string& path, const GlobalOptions& global)
+{
+  vtkSmartPointer<vtkPolyData> seeds = ReadMesh(path, global).Mesh;
+  for (vtkIdType i = 0; i < seeds->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    seeds->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      throw CommandError(kBadInput,
+        path + ": point " + std::to_string(i) + " has a coordinate that is not a finite number");
+    }
+  }
+  return seeds;
+}
+
+namespace
+{
+
+struct TraceCommandOptions
+{
+  std::string Input;
+  std::string Output;
+  std::string Seeds;
+  RelativeSphereOptionsForCli Sphere;
+  CurvatureOptionsForCli Curvature;
+  UmbilicOptionsForCli Umbilics;
+  TraceOptionsForCli Trace;
+};
+
+int RunTrace(const TraceCommandOptions& options, const GlobalOptions& global)
+{
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::string> inputs = { options.Input };
+  if (!options.Seeds.empty())
+  {
+    inputs.push_back(options.Seeds);
+  }
+  CheckOutputPath(options.Output, inputs);
+  vtkSmartPointer<vtkPQRelativeSphere> sphere;
+  if (!options.Sphere.Spec.empty())
+  {
+    sphere = options.Sphere.Build(global);
+    RequireConvex(*options.Sphere.BuildCore(sphere), options.Sphere.Spec);
+  }
+  else if (!options.Sphere.Rotation.empty() || options.Sphere.FitDegree > 0)
+  {
+    throw CommandError(kUsage, "--sphere-rotate and --sphere-lmax need --sphere SPEC");
+  }
+  vtkSmartPointer<vtkPolyData> seeds;
+  if (!options.Seeds.empty())
+  {
+    seeds = ReadPoints(options.Seeds, global);
+  }
+
+  bool estimated = false;
+  vtkSmartPointer<vtkPolyData> surface =
+    SurfaceWithTensor(options.Input, options.Curvature, global, &estimated);
+  if (sphere)
+  {
+    auto relative = vtkSmartPointer<vtkPQRelativeCurvature>::New();
+    relative->SetInputData(surface);
+    relative->SetRelativeSphere(sphere);
+    AttachProgressBar(relative, "relative curvature", global);
+    UpdateOrThrow(relative, options.Input, global);
+    surface = relative->GetOutput();
+  }
+  auto detector = vtkSmartPointer<vtkPQUmbilicDetector>::New();
+  detector->SetInputData(surface);
+  detector->SetField(sphere ? vtkPQUmbilicDetector::RELATIVE : vtkPQUmbilicDetector::AUTOMATIC);
+  options.Umbilics.Apply(detector);
+  AttachProgressBar(detector, "umbilics", global);
+  UpdateOrThrow(detector, options.Input, global);
+
+  auto tracer = vtkSmartPointer<vtkPQCurvatureLineTracer>::New();
+  tracer->SetInputData(surface);
+  tracer->SetUmbilicsData(detector->GetOutput(0));
+  if (seeds)
+  {
+    tracer->SetSeedsData(seeds);
+  }
+  tracer->SetField(
+    sphere ? vtkPQCurvatureLineTracer::RELATIVE : vtkPQCurvatureLineTracer::AUTOMATIC);
+  options.Trace.Apply(tracer);
+  AttachProgressBar(tracer, "lines", global);
+  UpdateOrThrow(tracer, options.Input, global);
+  WriteMesh(tracer->GetOutput(), options.Output, inputs);
+  if (!global.Quiet)
+  {
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    vtkPolyData* out = tracer->GetOutput();
+    std::string field = "classical";
+    if (auto* name = out->GetFieldData()->GetAbstractArray("LineField"))
+    {
+      field = name->GetVariantValue(0).ToString();
+    }
+    std::cout << "pqmesh trace (" << field << (sphere ? ", " + sphere->Describe() : std::string())
+              << (estimated ? ", curvature " + options.Curvature.Method : std::string())
+              << "): " << LineSummary(out) << "; " << std::fixed << std::setprecision(2) << seconds
+              << " s; wrote " << options.Output << "\n";
+  }
+  return kSuccess;
+}
+
+} // namespace
+
+Command AddTraceCommand(CLI::App& app, const GlobalOptions& global)
+{
+  auto options = std::make_shared<TraceCommandOptions>();
+  options->Sphere.Spec.clear(); // no --sphere: the input's own field
+  CLI::App* sub = app.add_subcommand(
+    "trace", "An evenly spaced network of curvature lines or relative curvature lines (stage 4)");
+  sub
+    ->add_option("INPUT", options->Input,
+      "Surface: stage 1 or 2's output, or any mesh (then its curvature is estimated first)")
+    ->required();
+  sub->add_option("-o,--output", options->Output, "Output polylines (.vtp keeps the arrays)")
+    ->required();
+  sub->add_option("--seeds", options->Seeds,
+    "Seed points: any mesh file whose points are them (a .vtp int point array Family "
+    "(1, 2, 0 = both) picks the families)");
+  options->Sphere.Register(sub, false);
+  options->Trace.Register(sub);
+  options->Umbilics.Register(sub);
+  options->Curvature.Register(sub);
+  return { sub, [options, &global] { return RunTrace(*options, global); } };
+}
+
+} // namespace cli
+} // namespace pqmesh

@@ -1,0 +1,350 @@
+#include "vtkPQCurvatureLineTracer.h"
+
+#include "vtkPQCoreConversion.h"
+#include "vtkPQErrorCode.h"
+
+#include "CurvatureLineTracing.h"
+#include "TriangleGeometry.h"
+#include "UmbilicDetection.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPointSet.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <string>
+
+vtkStandardNewMacro(vtkPQCurvatureLineTracer);
+
+vtkPQCurvatureLineTracer::vtkPQCurvatureLineTracer()
+{
+  this->SetNumberOfInputPorts(3);
+}
+
+int vtkPQCurvatureLineTracer::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (!this->Superclass::FillInputPortInformation(port, info))
+  {
+    return 0;
+  }
+  if (port > 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+void vtkPQCurvatureLineTracer::SetUmbilicsConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkPQCurvatureLineTracer::SetUmbilicsData(vtkDataObject* umbilics)
+{
+  this->SetInputData(1, umbilics);
+}
+
+void vtkPQCurvatureLineTracer::SetSeedsConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(2, output);
+}
+
+void vtkPQCurvatureLineTracer::SetSeedsData(vtkDataObject* seeds)
+{
+  this->SetInputData(2, seeds);
+}
+
+namespace
+{
+
+void AddValue(vtkFieldData* fd, const char* name, double value)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fd->AddArray(array);
+}
+
+void AddCount(vtkFieldData* fd, const char* name, long long value)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  array->InsertNextValue(static_cast<int>(value));
+  fd->AddArray(array);
+}
+
+vtkSmartPointer<vtkIntArray> NewInts(const char* name)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  return array;
+}
+
+/// vtkPQUmbilicDetector's output as the core's umbilics; an empty message when they fit `mesh`.
+std::vector<pqmesh::Umbilic> ToUmbilics(
+  vtkPointSet* points, const pqmesh::TriangleMesh& mesh, std::string& message)
+{
+  std::vector<pqmesh::Umbilic> umbilics;
+  if (!points || points->GetNumberOfPoints() == 0)
+  {
+    return umbilics;
+  }
+  vtkPointData* pd = points->GetPointData();
+  vtkDataArray* face = pd->GetArray("FaceId");
+  vtkDataArray* count = pd->GetArray("Separatrices");
+  vtkDataArray* directions = pd->GetArray("SeparatrixDirections");
+  vtkDataArray* type = pd->GetArray("UmbilicType");
+  const vtkIdType n = points->GetNumberOfPoints();
+  if (!face || face->GetNumberOfTuples() != n || !count || count->GetNumberOfTuples() != n ||
+      !directions || directions->GetNumberOfComponents() != 9 ||
+      directions->GetNumberOfTuples() != n)
+  {
+    message = "the umbilics (input 1) need point arrays FaceId, Separatrices and "
+              "SeparatrixDirections (9 components): use vtkPQUmbilicDetector's output 0";
+    return umbilics;
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    pqmesh::Umbilic u;
+    double p[3];
+    points->GetPoint(i, p);
+    u.Position = Eigen::Vector3d(p[0], p[1], p[2]);
+    const double f = face->GetComponent(i, 0);
+    if (!(f >= 0 && f < mesh.NumFaces()) || !u.Position.allFinite())
+    {
+      message = "umbilic " + std::to_string(i) + " (input 1) has FaceId " + std::to_string(f) +
+                " or a position that does not fit the surface's " +
+                std::to_string(mesh.NumFaces()) + " faces";
+      return {};
+    }
+    u.Face = static_cast<pqmesh::Index>(f);
+    const pqmesh::Face& corners = mesh.GetFace(u.Face);
+    u.Barycentric = pqmesh::ClosestPointBarycentric(
+      u.Position, mesh.Point(corners[0]), mesh.Point(corners[1]), mesh.Point(corners[2]));
+    u.Position = u.Barycentric[0] * mesh.Point(corners[0]) +
+                 u.Barycentric[1] * mesh.Point(corners[1]) +
+                 u.Barycentric[2] * mesh.Point(corners[2]);
+    u.NumSeparatrices = std::max(0, std::min(3, static_cast<int>(count->GetComponent(i, 0))));
+    for (int s = 0; s < u.NumSeparatrices; ++s)
+    {
+      u.Separatrices[s] = Eigen::Vector3d(directions->GetComponent(i, 3 * s),
+        directions->GetComponent(i, 3 * s + 1), directions->GetComponent(i, 3 * s + 2));
+      if (!u.Separatrices[s].allFinite())
+      {
+        u.NumSeparatrices = 0;
+      }
+    }
+    if (type)
+    {
+      u.Type = static_cast<pqmesh::UmbilicType>(static_cast<int>(type->GetComponent(i, 0)));
+    }
+    umbilics.push_back(u);
+  }
+  return umbilics;
+}
+
+} // namespace
+
+int vtkPQCurvatureLineTracer::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPointSet* umbilicInput = vtkPointSet::GetData(inputVector[1]);
+  vtkPointSet* seedInput = vtkPointSet::GetData(inputVector[2]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->SetErrorCode(vtkErrorCode::NoError);
+
+  pqmesh::CurvatureField classical;
+  if (!pqmesh::convert::ToCurvatureField(input, classical))
+  {
+    vtkErrorMacro(<< "the input has no curvature tensor (point arrays Normals, "
+                     "PrincipalCurvatures, PrincipalDirection1, PrincipalDirection2): run "
+                     "vtkPQCurvatureTensor first");
+    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    return 0;
+  }
+  const bool relative =
+    this->Field == RELATIVE || (this->Field == AUTOMATIC && pqmesh::convert::FindPointArray(input,
+                                                              "RelativeCurvatures", 2) != nullptr);
+  pqmesh::CurvatureField relativeField;
+  double unit = 1;
+  if (relative && !pqmesh::convert::ToRelativeField(input, classical, relativeField, unit))
+  {
+    vtkErrorMacro(<< "the input has no relative curvature tensor (point arrays "
+                     "RelativeCurvatures, RelativeDirection1, RelativeDirection2): run "
+                     "vtkPQRelativeCurvature first");
+    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    return 0;
+  }
+  const pqmesh::CurvatureField& field = relative ? relativeField : classical;
+
+  std::vector<pqmesh::UserSeed> seeds;
+  if (seedInput && seedInput->GetPoints())
+  {
+    vtkDataArray* family = seedInput->GetPointData()->GetArray("Family");
+    for (vtkIdType i = 0; i < seedInput->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      seedInput->GetPoint(i, p);
+      pqmesh::UserSeed seed;
+      seed.Position = Eigen::Vector3d(p[0], p[1], p[2]);
+      if (family && family->GetNumberOfTuples() == seedInput->GetNumberOfPoints())
+      {
+        const double value = family->GetComponent(i, 0);
+        seed.Family = value == 1 || value == 2 ? static_cast<int>(value) : 0;
+      }
+      seeds.push_back(seed);
+    }
+  }
+
+  pqmesh::LineTracingOptions options;
+  options.Integration = this->Integration == FACE_SEGMENTS ? pqmesh::LineIntegration::FaceSegments
+                                                           : pqmesh::LineIntegration::RungeKutta;
+  options.Initial = this->InitialSeeds == ANISOTROPIC ? pqmesh::InitialSeeds::Anisotropic
+                                                      : pqmesh::InitialSeeds::Separatrices;
+  options.Epsilon = this->Epsilon;
+  options.FlatCurvature = this->FlatCurvature;
+  options.Spacing = this->Spacing;
+  options.StopFactor = this->StopFactor;
+  options.FillFactor = this->FillFactor;
+  options.MinimumLengthFactor = this->MinimumLengthFactor;
+  options.MaximumLength = this->MaximumLength;
+  options.IsotropyThreshold = this->IsotropyThreshold;
+  options.StepFactor = this->StepFactor;
+  options.Families = this->Families;
+  options.MaximumLines = this->MaximumLines;
+
+  pqmesh::LineTracingResult result;
+  std::string message;
+  if (const unsigned long code = pqmesh::convert::RunCore(
+        [&]
+        {
+          const pqmesh::TriangleMesh mesh = pqmesh::convert::ToTriangleMesh(input);
+          const pqmesh::PrincipalFieldView view{ field.Normals, field.Curvatures, field.Directions1,
+            field.Directions2, field.Valid, unit };
+          const pqmesh::PrincipalFieldView surface{ classical.Normals, classical.Curvatures,
+            classical.Directions1, classical.Directions2, classical.Valid };
+          std::vector<pqmesh::Umbilic> umbilics;
+          if (umbilicInput)
+          {
+            std::string defect;
+            umbilics = ToUmbilics(umbilicInput, mesh, defect);
+            if (!defect.empty())
+            {
+              throw pqmesh::InputError(defect);
+            }
+          }
+          else
+          {
+            umbilics = pqmesh::DetectUmbilics(
+              mesh, view, {}, {}, pqmesh::convert::ToProgressCallback(this, 0.0, 0.1))
+                         .Umbilics;
+          }
+          result = pqmesh::TraceCurvatureLines(mesh, view, surface, umbilics, options, seeds,
+            pqmesh::convert::ToProgressCallback(this, 0.1, 0.9));
+        },
+        message))
+  {
+    if (!message.empty())
+    {
+      vtkErrorMacro(<< message);
+    }
+    this->SetErrorCode(code);
+    return 0;
+  }
+
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  auto faceId = NewInts("FaceId");
+  auto family = NewInts("Family");
+  auto level = NewInts("Level");
+  auto termination = NewInts("Termination");
+  auto startTermination = NewInts("StartTermination");
+  auto closed = NewInts("Closed");
+  auto seedType = NewInts("SeedType");
+  auto length = vtkSmartPointer<vtkDoubleArray>::New();
+  length->SetName("Length");
+  std::vector<vtkIdType> ids;
+  for (const pqmesh::TracedLine& line : result.Lines)
+  {
+    ids.clear();
+    for (std::size_t i = 0; i < line.Points.size(); ++i)
+    {
+      ids.push_back(points->InsertNextPoint(line.Points[i].data()));
+      faceId->InsertNextValue(static_cast<int>(line.Faces[i]));
+    }
+    if (line.Closed)
+    {
+      ids.push_back(ids.front());
+    }
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    family->InsertNextValue(line.Family);
+    level->InsertNextValue(line.Level);
+    termination->InsertNextValue(line.EndTermination);
+    startTermination->InsertNextValue(line.StartTermination);
+    closed->InsertNextValue(line.Closed ? 1 : 0);
+    seedType->InsertNextValue(line.Seed);
+    length->InsertNextValue(line.Length);
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(faceId);
+  vtkCellData* cd = output->GetCellData();
+  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{
+         family, level, termination, startTermination, closed, seedType, length })
+  {
+    cd->AddArray(array);
+  }
+  vtkFieldData* fd = output->GetFieldData();
+  auto fieldName = vtkSmartPointer<vtkStringArray>::New();
+  fieldName->SetName("LineField");
+  fieldName->InsertNextValue(relative ? "relative" : "classical");
+  fd->AddArray(fieldName);
+  AddCount(fd, "NumberOfFamily1Lines", result.NumLines[0]);
+  AddCount(fd, "NumberOfFamily2Lines", result.NumLines[1]);
+  AddCount(fd, "NumberOfRejectedLines", result.NumRejected);
+  AddValue(fd, "UncoveredFraction1", result.UncoveredFraction[0]);
+  AddValue(fd, "UncoveredFraction2", result.UncoveredFraction[1]);
+  AddValue(fd, "Epsilon", result.Epsilon);
+  AddValue(fd, "FlatCurvature", result.FlatCurvature);
+  AddValue(fd, "MaximumLength", result.MaximumLength);
+  AddValue(fd, "MedianSpacing", result.MedianSpacing);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPQCurvatureLineTracer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const char* fields[] = { "AUTOMATIC", "CLASSICAL", "RELATIVE" };
+  os << indent << "Field: " << fields[this->Field] << "\n";
+  os << indent
+     << "Integration: " << (this->Integration == FACE_SEGMENTS ? "FACE_SEGMENTS" : "RUNGE_KUTTA")
+     << "\n";
+  os << indent
+     << "InitialSeeds: " << (this->InitialSeeds == ANISOTROPIC ? "ANISOTROPIC" : "SEPARATRICES")
+     << "\n";
+  os << indent << "Epsilon: " << this->Epsilon << "\n";
+  os << indent << "FlatCurvature: " << this->FlatCurvature << "\n";
+  os << indent << "Spacing: " << this->Spacing << "\n";
+  os << indent << "StopFactor: " << this->StopFactor << "\n";
+  os << indent << "FillFactor: " << this->FillFactor << "\n";
+  os << indent << "MinimumLengthFactor: " << this->MinimumLengthFactor << "\n";
+  os << indent << "MaximumLength: " << this->MaximumLength << "\n";
+  os << indent << "IsotropyThreshold: " << this->IsotropyThreshold << "\n";
+  os << indent << "StepFactor: " << this->StepFactor << "\n";
+  os << indent << "Families: " << this->Families << "\n";
+  os << indent << "MaximumLines: " << this->MaximumLines << "\n";
+}

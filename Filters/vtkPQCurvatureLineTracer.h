@@ -1,0 +1,194 @@
+/**
+ * @class   vtkPQCurvatureLineTracer
+ * @brief   evenly spaced networks of (relative) principal curvature lines (pqmesh stage 4)
+ *
+ * Input 0: a triangle surface with stage 1's tensor (`Normals`, `PrincipalCurvatures`,
+ * `PrincipalDirection1`, `PrincipalDirection2`, optionally `CurvatureValid`) and, for relative
+ * lines, stage 2's (`RelativeCurvatures`, `RelativeDirection1`, `RelativeDirection2`,
+ * `RelativeValid`, `RelativeGaussImage`). Field chooses which (default AUTOMATIC: relative when
+ * present). S's classical tensor always sets the spacing (thesis 4.23: the normal curvature).
+ * Input 1 (optional): the umbilics of that field (vtkPQUmbilicDetector's output 0: points with
+ * `FaceId`, `Separatrices`, `SeparatrixDirections`); without it the tracer detects them itself
+ * with vtkPQUmbilicDetector's defaults.
+ * Input 2 (optional): seed points; an int point array `Family` (1, 2, or 0 for both) says
+ * which families to start there (default both).
+ *
+ * The tracing (Filters/Core/CurvatureLineTracing.h, Documentation/lines.md): 4th-order
+ * Runge–Kutta steps inside faces on the linearly interpolated field with exact edge crossings
+ * (RUNGE_KUTTA, the default) or the thesis' one straight segment per face (FACE_SEGMENTS);
+ * lines stop at the boundary, near lines of their family (StopFactor × d), in umbilic faces,
+ * where the field is isotropic, on closing, or at MaximumLength; a priority queue of seeds
+ * (separatrices or the most anisotropic vertex first, then type 1 and type 2 seeds by
+ * hierarchy level) and a fill pass. The spacing d comes from Epsilon and FlatCurvature (4.23,
+ * 4.24) or is the constant Spacing.
+ *
+ * Output: polylines (a closed line repeats its first point id at the end) with cell data
+ * `Family` (1, 2), `Level` (seed hierarchy), `Termination` (why the last point ended the line),
+ * `StartTermination` (why the first did), `Closed`, `SeedType` and `Length`, and point data
+ * `FaceId` (the input triangle the point is on: the one holding the segment to the next point);
+ * field data `NumberOfFamily1Lines`, `NumberOfFamily2Lines`, `NumberOfRejectedLines`,
+ * `UncoveredFraction1`, `UncoveredFraction2` (share of the area farther than 1.5 d from the
+ * family's lines), `LineField` ("classical" / "relative") and the resolved `Epsilon`,
+ * `FlatCurvature`, `MaximumLength`, `MedianSpacing`.
+ * Termination codes: 1 boundary, 2 too close to a line of the same family, 3 too close to
+ * itself, 4 entered a face with an umbilic, 5 isotropic, 6 closed loop, 7 maximum length,
+ * 8 invalid field.
+ *
+ * Sequential (a greedy construction) except the per-face setup and the coverage; the result
+ * does not depend on the number of threads.
+ */
+#ifndef vtkPQCurvatureLineTracer_h
+#define vtkPQCurvatureLineTracer_h
+
+#include "PQMeshFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class PQMESHFILTERS_EXPORT vtkPQCurvatureLineTracer : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkPQCurvatureLineTracer* New();
+  vtkTypeMacro(vtkPQCurvatureLineTracer, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Fields
+  {
+    AUTOMATIC = 0,
+    CLASSICAL = 1,
+    RELATIVE = 2,
+  };
+  enum Integrations
+  {
+    RUNGE_KUTTA = 0,
+    FACE_SEGMENTS = 1,
+  };
+  enum InitialSeedings
+  {
+    SEPARATRICES = 0,
+    ANISOTROPIC = 1,
+  };
+
+  ///@{
+  /// Which tensor field's lines to trace. Default: AUTOMATIC (RELATIVE when the input has
+  /// `RelativeCurvatures`, else CLASSICAL).
+  vtkSetClampMacro(Field, int, AUTOMATIC, RELATIVE);
+  vtkGetMacro(Field, int);
+  ///@}
+
+  ///@{
+  /// The integration inside faces. Default: RUNGE_KUTTA.
+  vtkSetClampMacro(Integration, int, RUNGE_KUTTA, FACE_SEGMENTS);
+  vtkGetMacro(Integration, int);
+  ///@}
+
+  ///@{
+  /// Where the first lines start: the umbilics' separatrices (components without umbilics: the
+  /// most anisotropic vertex) or the most anisotropic vertex of each component. Default:
+  /// SEPARATRICES.
+  vtkSetClampMacro(InitialSeeds, int, SEPARATRICES, ANISOTROPIC);
+  vtkGetMacro(InitialSeeds, int);
+  ///@}
+
+  ///@{
+  /// ε of 4.23, the largest deviation of a chord from the surface; 0: 1e-3 of the bounding-box
+  /// diagonal. Default: 0.
+  vtkSetClampMacro(Epsilon, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Epsilon, double);
+  ///@}
+
+  ///@{
+  /// c of 4.24, which caps the spacing in flat regions; 0: 20 / bounding-box diagonal.
+  /// Default: 0.
+  vtkSetClampMacro(FlatCurvature, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FlatCurvature, double);
+  ///@}
+
+  ///@{
+  /// > 0: a constant spacing in model units instead of 4.23 / 4.24. Default: 0.
+  vtkSetClampMacro(Spacing, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Spacing, double);
+  ///@}
+
+  ///@{
+  /// Lines stop closer than this times d to a line of their family. Default: 0.5.
+  vtkSetClampMacro(StopFactor, double, 0.01, 1.0);
+  vtkGetMacro(StopFactor, double);
+  ///@}
+
+  ///@{
+  /// The fill pass seeds where a family's nearest line is farther than this times d; 0: no
+  /// fill pass. Default: 1.2.
+  vtkSetClampMacro(FillFactor, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FillFactor, double);
+  ///@}
+
+  ///@{
+  /// Lines shorter than this times d are removed (and their seed retried once). Default: 2.
+  vtkSetClampMacro(MinimumLengthFactor, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumLengthFactor, double);
+  ///@}
+
+  ///@{
+  /// The longest line; 0: 10 bounding-box diagonals. Default: 0.
+  vtkSetClampMacro(MaximumLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumLength, double);
+  ///@}
+
+  ///@{
+  /// Lines stop where the anisotropy (k1 − k2) / (|k1| + |k2| + κ0) is below this. Default:
+  /// 0.01.
+  vtkSetClampMacro(IsotropyThreshold, double, 0.0, 0.999);
+  vtkGetMacro(IsotropyThreshold, double);
+  ///@}
+
+  ///@{
+  /// RUNGE_KUTTA: step length in mean edge lengths of the face. Default: 0.25.
+  vtkSetClampMacro(StepFactor, double, 0.01, 1.0);
+  vtkGetMacro(StepFactor, double);
+  ///@}
+
+  ///@{
+  /// Which families to trace: 1, 2, or 0 for both. Default: 0.
+  vtkSetClampMacro(Families, int, 0, 2);
+  vtkGetMacro(Families, int);
+  ///@}
+
+  ///@{
+  /// At most this many lines; 0: no limit. Default: 0.
+  vtkSetClampMacro(MaximumLines, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaximumLines, int);
+  ///@}
+
+  /// The optional umbilics (input 1) and seeds (input 2).
+  void SetUmbilicsConnection(vtkAlgorithmOutput* output);
+  void SetUmbilicsData(vtkDataObject* umbilics);
+  void SetSeedsConnection(vtkAlgorithmOutput* output);
+  void SetSeedsData(vtkDataObject* seeds);
+
+protected:
+  vtkPQCurvatureLineTracer();
+  ~vtkPQCurvatureLineTracer() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Field = AUTOMATIC;
+  int Integration = RUNGE_KUTTA;
+  int InitialSeeds = SEPARATRICES;
+  double Epsilon = 0.0;
+  double FlatCurvature = 0.0;
+  double Spacing = 0.0;
+  double StopFactor = 0.5;
+  double FillFactor = 1.2;
+  double MinimumLengthFactor = 2.0;
+  double MaximumLength = 0.0;
+  double IsotropyThreshold = 0.01;
+  double StepFactor = 0.25;
+  int Families = 0;
+  int MaximumLines = 0;
+
+private:
+  vtkPQCurvatureLineTracer(const vtkPQCurvatureLineTracer&) = delete;
+  void operator=(const vtkPQCurvatureLineTracer&) = delete;
+};
+
+#endif
