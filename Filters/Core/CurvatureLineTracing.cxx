@@ -201,6 +201,7 @@ public:
       }
     }
     MeanEdge = mesh.MeanEdgeLength();
+    MinimumSpacing = 0.25 * MeanEdge;
   }
 
   LineTracingResult Run(const std::vector<UserSeed>& userSeeds);
@@ -275,6 +276,9 @@ private:
   PointIndex UmbilicPositions;
   std::vector<char> UmbilicFace;
   double Epsilon = 0, FlatCurvature = 0, MaximumLength = 0, Kappa0 = 1, MeanEdge = 0;
+  /// Lines closer than a quarter edge carry nothing the interpolation does not; the bound
+  /// also bounds the work for a spacing given in the wrong units.
+  double MinimumSpacing = 0;
 
   std::array<GrowingPointIndex, 2> Samples;
   std::array<std::vector<SampleInfo>, 2> SampleLines;
@@ -366,14 +370,14 @@ double Tracer::SpacingFromCurvature(double kn) const
 {
   if (Options.Spacing > 0)
   {
-    return Options.Spacing;
+    return std::max(Options.Spacing, MinimumSpacing);
   }
   const double k = FlatCurvature + std::abs(kn);
   if (Epsilon >= 1 / k)
   {
-    return 2 / k; // the chord of the osculating circle cannot deviate by more than its radius
+    return std::max(2 / k, MinimumSpacing); // a chord deviates by at most the radius
   }
-  return 2 * std::sqrt(Epsilon * (2 / k - Epsilon));
+  return std::max(2 * std::sqrt(Epsilon * (2 / k - Epsilon)), MinimumSpacing);
 }
 
 double Tracer::Spacing(
@@ -381,7 +385,7 @@ double Tracer::Spacing(
 {
   if (Options.Spacing > 0)
   {
-    return Options.Spacing;
+    return SpacingFromCurvature(0);
   }
   const Eigen::Vector3d lambda = ff.Barycentric(x);
   const Eigen::Matrix2d s = lambda[0] * ff.Surface.Tensors[0] + lambda[1] * ff.Surface.Tensors[1] +
@@ -395,7 +399,7 @@ double Tracer::SpacingAtVertex(Index v, int family) const
 {
   if (Options.Spacing > 0)
   {
-    return Options.Spacing;
+    return SpacingFromCurvature(0);
   }
   const Eigen::Vector3d across =
     (family == 1 ? Field.Directions2.col(v) : Field.Directions1.col(v)).normalized();
@@ -452,8 +456,8 @@ HalfLine Tracer::Walk(Index face, const Eigen::Vector3d& barycentric, int family
   const bool tracing = lineId >= 0;
   const double cosTurn = std::cos(Options.MaximumTurn * kPi / 180);
   const bool segments = Options.Integration == LineIntegration::FaceSegments;
-  bool closing = false;
-  double closeRadius = 0;
+  bool closing = false, closingFailed = false;
+  double closeRadius = 0, closingFrom = 0;
   int stalls = 0;
   // Bounds the work: every step advances at least 1e-4 mean edges or counts as a stall.
   const std::size_t maxSteps =
@@ -653,43 +657,56 @@ HalfLine Tracer::Walk(Index face, const Eigen::Vector3d& barycentric, int family
       }
     }
 
-    half.Points.push_back(p);
-    half.SegmentFaces.push_back(ff.Id);
-    half.Length += advance;
-    stalls = advance > 1e-9 * ff.MeanEdge ? 0 : stalls + 1;
+    // A step that does not move (rounding, or a face whose direction sends the line straight
+    // back across the edge it came in by) adds no point but moves the last one onto this
+    // step's end, so that it lies on the face the line goes on in; eight in a row end the line.
+    const bool moved = advance > 1e-6 * ff.MeanEdge;
+    stalls = moved ? 0 : stalls + 1;
     if (stalls > 8)
     {
       half.Termination = kIsotropic;
       return half;
     }
-    if (half.Length >= maxLength)
+    if (!moved && half.Points.size() > 1)
     {
-      half.Termination = kMaximumLength;
-      return half;
+      half.Points.back() = p;
+      half.Length += advance;
     }
-
-    if (tracing)
+    if (moved)
     {
-      const LocalField at = Evaluate(ff, next);
-      const double d = at.Real ? Spacing(ff, next, at, family) : Spacing(ff, next, here, family);
-      const double r = Options.StopFactor * stopScale * RelaxedSpacing(p, d);
-      const double arc = arcSign * half.Length;
-      if (closeTo && half.Length > 4 * r)
+      half.Points.push_back(p);
+      half.SegmentFaces.push_back(ff.Id);
+      half.Length += advance;
+      if (half.Length >= maxLength)
       {
-        const double toSeed = (p - *closeTo).norm();
-        const Eigen::Vector3d heading = ff.Direction3D(u);
-        if (toSeed < std::max(r, 2 * ff.MeanEdge) && heading.dot(start) > 0.5)
-        {
-          closing = true;
-          closeRadius = r;
-        }
-        else if (closing && toSeed > 2 * std::max(r, 2 * ff.MeanEdge))
-        {
-          closing = false; // passed by without going through the seed's face
-        }
+        half.Termination = kMaximumLength;
+        return half;
       }
-      if (!closing)
+
+      if (tracing)
       {
+        const LocalField at = Evaluate(ff, next);
+        const double d = at.Real ? Spacing(ff, next, at, family) : Spacing(ff, next, here, family);
+        const double r = Options.StopFactor * stopScale * RelaxedSpacing(p, d);
+        const double arc = arcSign * half.Length;
+        if (closeTo && !closingFailed && half.Length > 4 * r)
+        {
+          // One attempt: near the seed heading the way the line started, until it has gone
+          // past (the seed's own samples do not stop it meanwhile).
+          const double window = std::max(r, 2 * ff.MeanEdge);
+          const double toSeed = (p - *closeTo).norm();
+          if (!closing && toSeed < window && ff.Direction3D(u).dot(start) > 0.5)
+          {
+            closing = true;
+            closeRadius = r;
+            closingFrom = half.Length;
+          }
+          else if (closing && (toSeed > 2 * window || half.Length - closingFrom > 4 * window))
+          {
+            closing = false; // passed by without reaching the seed
+            closingFailed = true;
+          }
+        }
         for (const Neighbor& n : Samples[fi].WithinRadius(p, r))
         {
           const SampleInfo& info = SampleLines[fi][static_cast<std::size_t>(n.Id)];
@@ -698,16 +715,16 @@ HalfLine Tracer::Walk(Index face, const Eigen::Vector3d& barycentric, int family
             half.Termination = kTooClose;
             return half;
           }
-          if (std::abs(info.Arc - arc) > 4 * r + 2 * ff.MeanEdge)
+          if (!closing && std::abs(info.Arc - arc) > 4 * r + 2 * ff.MeanEdge)
           {
             half.Termination = kSelfClose;
             return half;
           }
         }
+        SampleLines[fi].push_back({ lineId, arc });
+        Samples[fi].Add(p);
+        CheckProgress();
       }
-      SampleLines[fi].push_back({ lineId, arc });
-      Samples[fi].Add(p);
-      CheckProgress();
     }
 
     if (exitCorner < 0)
@@ -875,8 +892,7 @@ void Tracer::SeedInitial(const std::vector<UserSeed>& userSeeds)
           }
           Seed seed = MakeSeed(next, entry, family, 0, kSeedSeparatrix);
           seed.Umbilic = static_cast<Index>(i);
-          seed.Direction =
-            TransportTangent(ff.Direction3D(ray), ff.Field.Normal, nf.Field.Normal);
+          seed.Direction = TransportTangent(ff.Direction3D(ray), ff.Field.Normal, nf.Field.Normal);
           Push(seed);
         }
       }

@@ -47,7 +47,9 @@
 // kn the normal curvature of S in the other family's direction (lines of family 1 are spaced
 // along e2), ε the largest deviation of a chord from the surface (Epsilon), c the cap in flat
 // regions (FlatCurvature); where ε ≥ 1 / (c + |kn|) it is the osculating circle's diameter,
-// 2 / (c + |kn|). With Spacing > 0 the distance is that constant instead.
+// 2 / (c + |kn|). With Spacing > 0 the distance is that constant instead. Either is at least a
+// quarter of the mean edge length (denser lines carry nothing the interpolation does not, and
+// the bound keeps the work finite for a spacing given in the wrong units).
 //
 // Seeding (4.2.4). A priority queue: lower hierarchy level first, then the larger ratio of the
 // seed's actual distance to the nearest line of its family to the optimal distance. A seed

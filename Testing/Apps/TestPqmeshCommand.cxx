@@ -4,6 +4,7 @@
 
 #include "vtkPQMeshReader.h"
 
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -135,12 +136,27 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   const auto result = RunPqmesh("run --edge-length 0.5 --image-size 400 300 -o " + Quote(out));
   ASSERT_EQ(result.Code, 0) << result.Err;
   for (const char* file : { "surface.vtp", "surface.png", "curvature.png", "relative.png",
-         "umbilics.vtp", "umbilic-regions.vtp", "umbilics.png", "overview.png", "summary.json" })
+         "umbilics.vtp", "umbilic-regions.vtp", "umbilics.png", "lines.vtp", "lines.png",
+         "overview.png", "summary.json" })
   {
     EXPECT_TRUE(fs::is_regular_file(out + "/" + file)) << file;
   }
   const nlohmann::json summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
-  ASSERT_EQ(summary["stages"].size(), 4u);
+  ASSERT_EQ(summary["stages"].size(), 5u);
+  const auto& lineStage = summary["stages"][4];
+  EXPECT_EQ(lineStage["stage"], "lines");
+  EXPECT_EQ(lineStage["file"], "lines.vtp");
+  {
+    vtkNew<vtkPQMeshReader> lines;
+    lines->SetFileName((out + "/lines.vtp").c_str());
+    lines->Update();
+    EXPECT_EQ(lineStage["family1"].get<int>() + lineStage["family2"].get<int>(),
+      lines->GetOutput()->GetNumberOfLines());
+    EXPECT_GT(lineStage["family1"].get<int>(), 10);
+    EXPECT_GT(lineStage["family2"].get<int>(), 10);
+    EXPECT_LT(lineStage["uncovered1"].get<double>(), 0.02);
+    EXPECT_LT(lineStage["uncovered2"].get<double>(), 0.02);
+  }
   const auto& umbilics = summary["stages"][3];
   EXPECT_EQ(umbilics["stage"], "umbilics");
   EXPECT_EQ(umbilics["file"], "umbilics.vtp");
@@ -483,6 +499,63 @@ TEST(PqmeshCommand, UmbilicsCommand)
                       " --sphere superellipsoid:2,0.7,1.4,2.5 --sphere-lmax 8")
               .Code,
     4);
+  EXPECT_FALSE(fs::exists(never));
+}
+
+TEST(PqmeshCommand, TraceCommand)
+{
+  const testing::TemporaryFolder folder;
+  const std::string input = folder.File("torus.off");
+  testing::WriteOff(input, testing::MakeTorus(4, 1)->Mesh(8000, 2));
+  const std::string out = folder.File("lines.vtp");
+  const auto read = [](const std::string& path)
+  {
+    vtkNew<vtkPQMeshReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkSmartPointer<vtkPolyData> mesh = reader->GetOutput();
+    return mesh;
+  };
+  auto result = RunPqmesh("trace " + Quote(input) + " -o " + Quote(out));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_NE(result.Out.find("pqmesh trace (classical, curvature jet): "), std::string::npos)
+    << result.Out;
+  vtkSmartPointer<vtkPolyData> lines = read(out);
+  ASSERT_GT(lines->GetNumberOfLines(), 10);
+  for (const char* name : { "Family", "Level", "Termination" })
+  {
+    EXPECT_NE(lines->GetCellData()->GetArray(name), nullptr) << name;
+  }
+  EXPECT_NE(lines->GetPointData()->GetArray("FaceId"), nullptr);
+
+  // A constant spacing twice as wide gives fewer lines; segments, relative, seeds all run.
+  result = RunPqmesh("--quiet trace " + Quote(input) + " -o " + Quote(out) + " --spacing 0.6");
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  const vtkIdType wide = read(out)->GetNumberOfLines();
+  ASSERT_EQ(
+    RunPqmesh("--quiet trace " + Quote(input) + " -o " + Quote(out) + " --spacing 0.3").Code, 0);
+  EXPECT_LT(wide, read(out)->GetNumberOfLines());
+  const std::string seeds = folder.File("seeds.obj");
+  std::ofstream(seeds) << "v 5 0 0\n";
+  result = RunPqmesh("--quiet trace " + Quote(input) + " -o " + Quote(out) +
+                     " --integration segments --sphere ellipsoid:1.2,1,0.9 --seeds " +
+                     Quote(seeds) + " --max-lines 1 --initial anisotropic");
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_EQ(read(out)->GetNumberOfLines(), 1);
+
+  // Usage errors 2, bad input 3; nothing written.
+  const std::string never = folder.File("never.vtp");
+  EXPECT_EQ(
+    RunPqmesh("trace " + Quote(input) + " -o " + Quote(never) + " --integration euler").Code, 2);
+  EXPECT_EQ(
+    RunPqmesh("trace " + Quote(input) + " -o " + Quote(never) + " --stop-factor 2").Code, 2);
+  EXPECT_EQ(RunPqmesh("trace " + Quote(input) + " -o " + Quote(input)).Code, 2);
+  EXPECT_EQ(
+    RunPqmesh("trace " + Quote(folder.File("missing.off")) + " -o " + Quote(never)).Code, 3);
+  const std::string nan = folder.File("nan.obj");
+  std::ofstream(nan) << "v nan 0 0\n";
+  EXPECT_EQ(
+    RunPqmesh("trace " + Quote(input) + " -o " + Quote(never) + " --seeds " + Quote(nan)).Code, 3);
   EXPECT_FALSE(fs::exists(never));
 }
 

@@ -8,6 +8,7 @@
 
 #include "vtkPQMeshReader.h"
 
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -15,6 +16,9 @@
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
+
+#include <chrono>
+#include <iostream>
 
 #include <cmath>
 #include <filesystem>
@@ -224,23 +228,27 @@ void ExpectCompleteAndFinite(const std::string& path, const std::vector<const ch
   {
     EXPECT_NE(mesh->GetPointData()->GetArray(name), nullptr) << path << ": " << name;
   }
-  vtkPointData* pd = mesh->GetPointData();
-  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  for (vtkDataSetAttributes* data :
+    std::initializer_list<vtkDataSetAttributes*>{ mesh->GetPointData(), mesh->GetCellData() })
   {
-    vtkDataArray* array = pd->GetArray(a);
-    if (!array)
+    const vtkIdType tuples =
+      data == mesh->GetPointData() ? mesh->GetNumberOfPoints() : mesh->GetNumberOfCells();
+    for (int a = 0; a < data->GetNumberOfArrays(); ++a)
     {
-      continue;
-    }
-    EXPECT_EQ(array->GetNumberOfTuples(), mesh->GetNumberOfPoints())
-      << path << ": " << array->GetName();
-    for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i)
-    {
-      if (!std::isfinite(array->GetComponent(i / array->GetNumberOfComponents(),
-            static_cast<int>(i % array->GetNumberOfComponents()))))
+      vtkDataArray* array = data->GetArray(a);
+      if (!array)
       {
-        ADD_FAILURE() << path << ": " << array->GetName() << " is not finite at " << i;
-        break;
+        continue;
+      }
+      EXPECT_EQ(array->GetNumberOfTuples(), tuples) << path << ": " << array->GetName();
+      for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i)
+      {
+        if (!std::isfinite(array->GetComponent(i / array->GetNumberOfComponents(),
+              static_cast<int>(i % array->GetNumberOfComponents()))))
+        {
+          ADD_FAILURE() << path << ": " << array->GetName() << " is not finite at " << i;
+          break;
+        }
       }
     }
   }
@@ -291,6 +299,10 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
     { "umbilics-relative",
       "umbilics INPUT -o OUTPUT --sphere ellipsoid:2,1,1 --detection thesis --method ii", "u.vtp",
       umbilicArrays },
+    { "trace", "trace INPUT -o OUTPUT", "l.vtp", { "FaceId" } },
+    { "trace-relative",
+      "trace INPUT -o OUTPUT --sphere ellipsoid:2,1,1 --integration segments --initial anisotropic",
+      "l.vtp", { "FaceId" } },
     { "sphere-mesh", "sphere mesh:INPUT --subdivisions 2 -o OUTPUT", "r.vtp",
       { "Normals", "PrincipalRadii" } },
     { "run", "run INPUT -o OUTPUT --image-size 160 120", "run", {} },
@@ -306,8 +318,15 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
       const std::string arguments =
         Replace(Replace(command.Arguments, "INPUT", "'" + fixture.Path + "'"), "OUTPUT",
           "'" + output + "'");
+      const auto start = std::chrono::steady_clock::now();
       const testing::CommandResult result =
         testing::RunPqmesh("--quiet " + arguments, "timeout 300");
+      const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (seconds > 3)
+      {
+        std::cout << fixture.Name << " / " << command.Name << ": " << seconds << " s\n";
+      }
       ASSERT_NE(result.Code, 124) << "timed out";
       ASSERT_LT(result.Code, 5) << "crashed: " << result.Err;
       const int expected = !fixture.Good                   ? 3
@@ -321,6 +340,7 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
           EXPECT_TRUE(fs::is_regular_file(output + "/summary.json"));
           ExpectCompleteAndFinite(output + "/surface.vtp", relativeArrays);
           ExpectCompleteAndFinite(output + "/umbilics.vtp", umbilicArrays);
+          ExpectCompleteAndFinite(output + "/lines.vtp", { "FaceId" });
         }
         else if (!output.empty())
         {

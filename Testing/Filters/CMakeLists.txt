@@ -1,5 +1,6 @@
 set(sources
   TestMeshReaderWriter.cxx
+  TestCurvatureLineTracer.cxx
   TestCurvatureTensor.cxx
   TestRelativeCurvature.cxx
   TestMeshValidator.cxx

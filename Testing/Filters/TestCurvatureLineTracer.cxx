@@ -1,0 +1,195 @@
+// vtkPQCurvatureLineTracer: DESIGN.md's arrays, closed lines, the umbilics and seeds ports, the
+// relative field, errors and cancellation.
+#include "AnalyticSurfaces.h"
+#include "VTKFixtures.h"
+
+#include "vtkPQCurvatureLineTracer.h"
+#include "vtkPQCurvatureTensor.h"
+#include "vtkPQErrorCode.h"
+#include "vtkPQMessageCollector.h"
+#include "vtkPQRelativeCurvature.h"
+#include "vtkPQRelativeSphere.h"
+#include "vtkPQUmbilicDetector.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <gtest/gtest.h>
+
+namespace pqmesh
+{
+namespace
+{
+
+double FieldValue(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : -1;
+}
+
+TEST(vtkPQCurvatureLineTracer, TorusArraysAndClosedLines)
+{
+  const auto surface = testing::MakeTorus(4, 1);
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputData(testing::ToPolyData(surface->Mesh(12000, 3)));
+  vtkNew<vtkPQCurvatureLineTracer> tracer;
+  tracer->SetInputConnection(curvature->GetOutputPort());
+  tracer->Update();
+  ASSERT_EQ(tracer->GetErrorCode(), 0u);
+  vtkPolyData* out = tracer->GetOutput();
+  const vtkIdType lines = out->GetNumberOfLines();
+  ASSERT_GT(lines, 20);
+  EXPECT_EQ(
+    FieldValue(out, "NumberOfFamily1Lines") + FieldValue(out, "NumberOfFamily2Lines"), lines);
+  vtkCellData* cd = out->GetCellData();
+  for (const char* name :
+    { "Family", "Level", "Termination", "StartTermination", "Closed", "SeedType", "Length" })
+  {
+    ASSERT_NE(cd->GetArray(name), nullptr) << name;
+    EXPECT_EQ(cd->GetArray(name)->GetNumberOfTuples(), lines) << name;
+  }
+  vtkDataArray* face = out->GetPointData()->GetArray("FaceId");
+  ASSERT_NE(face, nullptr);
+  EXPECT_EQ(face->GetNumberOfTuples(), out->GetNumberOfPoints());
+  double range[2];
+  face->GetRange(range);
+  EXPECT_GE(range[0], 0);
+  EXPECT_LT(range[1], curvature->GetOutput()->GetNumberOfPolys());
+  // Every line on a torus closes: it repeats its first point id, no point twice otherwise.
+  vtkCellArray* cells = out->GetLines();
+  for (vtkIdType c = 0; c < lines; ++c)
+  {
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    cells->GetCellAtId(c, n, ids);
+    EXPECT_EQ(cd->GetArray("Closed")->GetComponent(c, 0), 1);
+    EXPECT_EQ(cd->GetArray("Termination")->GetComponent(c, 0), 6);
+    ASSERT_GT(n, 3);
+    EXPECT_EQ(ids[0], ids[n - 1]);
+  }
+  EXPECT_LT(FieldValue(out, "UncoveredFraction1"), 0.02);
+  EXPECT_LT(FieldValue(out, "UncoveredFraction2"), 0.02);
+  auto* field = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("LineField"));
+  ASSERT_NE(field, nullptr);
+  EXPECT_EQ(field->GetValue(0), "classical");
+
+  // One family only, and a cap on the lines.
+  tracer->SetFamilies(2);
+  tracer->SetMaximumLines(3);
+  tracer->Update();
+  EXPECT_EQ(tracer->GetOutput()->GetNumberOfLines(), 3);
+  EXPECT_EQ(FieldValue(tracer->GetOutput(), "NumberOfFamily1Lines"), 0);
+}
+
+TEST(vtkPQCurvatureLineTracer, RelativeLinesFromTheDetectorsUmbilicsAndUserSeeds)
+{
+  const auto surface = testing::MakeEllipsoid(3, 2, 1);
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputData(testing::ToPolyData(surface->Mesh(8000, 3)));
+  vtkNew<vtkPQRelativeSphere> sphere;
+  sphere->SetRepresentationToEllipsoid();
+  sphere->SetAxes(1, 1.4, 0.8);
+  vtkNew<vtkPQRelativeCurvature> relative;
+  relative->SetInputConnection(curvature->GetOutputPort());
+  relative->SetRelativeSphere(sphere);
+  vtkNew<vtkPQUmbilicDetector> detector;
+  detector->SetInputConnection(relative->GetOutputPort());
+  vtkNew<vtkPQCurvatureLineTracer> tracer;
+  tracer->SetInputConnection(relative->GetOutputPort());
+  tracer->SetUmbilicsConnection(detector->GetOutputPort(0));
+  tracer->Update();
+  ASSERT_EQ(tracer->GetErrorCode(), 0u);
+  vtkPolyData* out = tracer->GetOutput();
+  auto* field = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("LineField"));
+  ASSERT_NE(field, nullptr);
+  EXPECT_EQ(field->GetValue(0), "relative");
+  EXPECT_GT(FieldValue(out, "NumberOfFamily1Lines"), 5);
+  EXPECT_GT(FieldValue(out, "NumberOfFamily2Lines"), 5);
+  // Lines start on the separatrices of the detector's umbilics.
+  vtkDataArray* seedType = out->GetCellData()->GetArray("SeedType");
+  int separatrices = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfLines(); ++c)
+  {
+    separatrices += seedType->GetComponent(c, 0) == 0;
+  }
+  EXPECT_GE(separatrices, 2);
+
+  // A user seed for family 1 only, with one line allowed: it passes through the seed.
+  vtkNew<vtkPolyData> seeds;
+  vtkNew<vtkPoints> where;
+  where->InsertNextPoint(0.3, 1.2, 0.8);
+  seeds->SetPoints(where);
+  vtkNew<vtkIntArray> family;
+  family->SetName("Family");
+  family->InsertNextValue(1);
+  seeds->GetPointData()->AddArray(family);
+  tracer->SetSeedsData(seeds);
+  tracer->SetInitialSeeds(vtkPQCurvatureLineTracer::ANISOTROPIC);
+  tracer->SetMaximumLines(1);
+  tracer->Update();
+  ASSERT_EQ(tracer->GetOutput()->GetNumberOfLines(), 1);
+  EXPECT_EQ(tracer->GetOutput()->GetCellData()->GetArray("Family")->GetComponent(0, 0), 1);
+  EXPECT_EQ(tracer->GetOutput()->GetCellData()->GetArray("SeedType")->GetComponent(0, 0), 2);
+}
+
+TEST(vtkPQCurvatureLineTracer, ErrorsAndCancellation)
+{
+  vtkNew<vtkPQMessageCollector> messages;
+  vtkNew<vtkPQCurvatureLineTracer> tracer;
+  tracer->AddObserver(vtkCommand::ErrorEvent, messages);
+  tracer->SetInputData(testing::ToPolyData(testing::MakeSphere(1)->Mesh(500, 1)));
+  tracer->Update();
+  EXPECT_EQ(tracer->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
+  EXPECT_NE(messages->GetErrorText().find("vtkPQCurvatureTensor"), std::string::npos);
+
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputData(testing::ToPolyData(testing::MakeEllipsoid(3, 2, 1)->Mesh(4000, 2)));
+  tracer->SetInputConnection(curvature->GetOutputPort());
+  tracer->SetField(vtkPQCurvatureLineTracer::RELATIVE);
+  tracer->Update();
+  EXPECT_EQ(tracer->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
+  EXPECT_NE(messages->GetErrorText().find("vtkPQRelativeCurvature"), std::string::npos);
+
+  // Umbilics that do not belong to this surface.
+  tracer->SetField(vtkPQCurvatureLineTracer::AUTOMATIC);
+  vtkNew<vtkPolyData> umbilics;
+  vtkNew<vtkPoints> where;
+  where->InsertNextPoint(0, 0, 1);
+  umbilics->SetPoints(where);
+  for (const auto& [name, components, value] : std::vector<std::tuple<const char*, int, double>>{
+         { "FaceId", 1, 1e7 }, { "Separatrices", 1, 1 }, { "SeparatrixDirections", 9, 0 } })
+  {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    array->SetNumberOfComponents(components);
+    array->SetNumberOfTuples(1);
+    array->Fill(value);
+    umbilics->GetPointData()->AddArray(array);
+  }
+  tracer->SetUmbilicsData(umbilics);
+  tracer->Update();
+  EXPECT_EQ(tracer->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
+  EXPECT_NE(messages->GetErrorText().find("FaceId"), std::string::npos) << messages->GetErrorText();
+  tracer->SetUmbilicsData(nullptr);
+
+  vtkNew<vtkCallbackCommand> abort;
+  abort->SetCallback([](vtkObject* caller, unsigned long, void*, void*)
+    { static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1); });
+  tracer->AddObserver(vtkCommand::ProgressEvent, abort);
+  tracer->Update();
+  EXPECT_EQ(tracer->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::CancelledError));
+  EXPECT_EQ(tracer->GetOutput()->GetNumberOfLines(), 0);
+}
+
+} // namespace
+} // namespace pqmesh
