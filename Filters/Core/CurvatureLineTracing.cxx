@@ -243,10 +243,19 @@ private:
     const Eigen::Vector3d& start, double maxLength, Index lineId, double arcSign, double stopScale,
     const Eigen::Vector3d* closeTo);
 
+  /// Queues a seed with its priority: the ratio of its distance to its family's lines to the
+  /// optimal distance there (capped at 10: an empty neighbourhood).
   void Push(Seed seed)
   {
     seed.Order = NextOrder++;
+    seed.Ratio = SeedRatio(seed);
     Queue.push(seed);
+  }
+  double SeedRatio(const Seed& seed) const
+  {
+    const double relaxed = RelaxedSpacing(seed.Position, SpacingAtSeed(seed));
+    const double actual = DistanceToFamily(seed.Family, seed.Position);
+    return relaxed > 0 ? std::min(10.0, actual / relaxed) : 10.0;
   }
   Seed MakeSeed(
     Index face, const Eigen::Vector3d& barycentric, int family, int level, SeedKind kind) const;
@@ -787,7 +796,6 @@ Seed Tracer::MakeSeed(
   s.Family = family;
   s.Level = level;
   s.Kind = kind;
-  s.Ratio = 10; // unknown until popped; initial seeds are tried in order
   return s;
 }
 
@@ -1114,22 +1122,19 @@ void Tracer::RunQueue()
     }
     Seed seed = Queue.top();
     Queue.pop();
-    const double d = SpacingAtSeed(seed);
-    if (!(d > 0))
+    if (!(SpacingAtSeed(seed) > 0))
     {
       continue;
     }
-    const double relaxed = RelaxedSpacing(seed.Position, d);
-    const double actual = DistanceToFamily(seed.Family, seed.Position);
-    const double ratio = relaxed > 0 ? std::min(10.0, actual / relaxed) : 10.0;
+    // Lines traced since the seed was queued may have come closer.
+    const double ratio = SeedRatio(seed);
     if (ratio < Options.SeedFactor)
     {
       continue;
     }
     if (!seed.Repushed && ratio < 0.95 * seed.Ratio && !Queue.empty())
     {
-      seed.Ratio = ratio;
-      seed.Repushed = true;
+      seed.Repushed = true; // once: its priority is now up to date
       Push(seed);
       continue;
     }

@@ -122,6 +122,31 @@ double MedianAngleToTruth(const LineTracingResult& result, const AnalyticSurface
   return angles[angles.size() / 2];
 }
 
+// A 4× finer mesh of the torus (estimated field): the lines come closer to the circles.
+TEST(CurvatureLines, RefinementBringsTheLinesCloserToTheCircles)
+{
+  const double R = 4, r = 1;
+  const auto surface = MakeTorus(R, r);
+  double previous = 0;
+  for (const int vertices : { 7500, 30000 })
+  {
+    const GeneratedMesh generated = surface->Mesh(vertices, 5);
+    const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+    const LineTracingResult result = Trace(mesh, EstimateCurvature(mesh));
+    double worst = 0;
+    for (const TracedLine& line : result.Lines)
+    {
+      worst = std::max(worst, LargestCircleDeviation(line, R));
+    }
+    std::cout << vertices << " vertices: deviation " << worst / r << " r\n";
+    if (previous > 0)
+    {
+      EXPECT_LT(worst, 0.5 * previous);
+    }
+    previous = worst;
+  }
+}
+
 // Open cylinder: circles (k = ±1/r) closed, rulings (k = 0) straight from boundary to
 // boundary. Which family is which depends on the side the normals are on.
 TEST(CurvatureLines, CylinderRulingsAndCircles)

@@ -1,4 +1,4 @@
-// Metamorphic tests of stages 1 to 3 (issue 11): the answer known relative to another run.
+// Metamorphic tests of stages 1 to 4 (issue 11): the answer known relative to another run.
 // Scaling S by s scales curvatures by 1/s and leaves directions; a rigid motion of S (and the
 // same rotation of R) rotates directions and leaves curvatures; permuting vertices and faces
 // permutes the results; umbilics move with the surface and keep their faces, barycentric
@@ -9,6 +9,7 @@
 #include "CurvatureEstimation.h"
 #include "RelativeCurvature.h"
 #include "RelativeSphere.h"
+#include "LineReport.h"
 #include "UmbilicReport.h"
 
 #include <Eigen/Geometry>
@@ -249,6 +250,96 @@ TEST(Metamorphic, UmbilicsMoveWithTheSurface)
   ExpectSameUmbilics(testing::Detect(a, Estimate(saddle, CurvatureMethod::JetFit)),
     testing::Detect(b, Estimate(flipped, CurvatureMethod::JetFit)), Eigen::Matrix3d::Identity(),
     Eigen::Vector3d::Zero(), 1.0, false);
+}
+
+/// Total length of the lines of each family.
+std::array<double, 2> FamilyLengths(const LineTracingResult& result)
+{
+  std::array<double, 2> lengths{ 0, 0 };
+  for (const TracedLine& line : result.Lines)
+  {
+    lengths[static_cast<std::size_t>(line.Family - 1)] += line.Length;
+  }
+  return lengths;
+}
+
+// The line network of an ellipsoid's estimated field. Scaling by a power of ten changes the
+// field by less than round-off in the comparisons that decide the network: the same lines
+// through the same faces, points scaled. A rigid motion or permuted vertices and faces change
+// the estimates at round-off, and the greedy construction is discontinuous where a line ends
+// at distance exactly r from another or a seed at the SeedFactor bound, so the network may
+// differ in detail; reversing the faces swaps the families (k1 and k2 swap roles). There the
+// network is statistically the same: line counts within 20%, total length per family within
+// 5%, coverage as good.
+TEST(Metamorphic, CurvatureLinesMoveWithTheSurface)
+{
+  const GeneratedMesh base = testing::MakeEllipsoid(3, 2, 1)->Mesh(4000, 5);
+  const TriangleMesh mesh(base.Coordinates, base.Faces);
+  const LineTracingResult reference =
+    testing::Trace(mesh, Estimate(base, CurvatureMethod::JetFit));
+  ASSERT_GT(reference.Lines.size(), 20u);
+  const auto expectSameLines = [&](const LineTracingResult& other, const Eigen::Matrix3d& q,
+                                 const Eigen::Vector3d& t, double scale)
+  {
+    ASSERT_EQ(other.Lines.size(), reference.Lines.size()) << testing::Describe(other);
+    double worst = 0;
+    for (std::size_t l = 0; l < reference.Lines.size(); ++l)
+    {
+      const TracedLine& a = reference.Lines[l];
+      const TracedLine& b = other.Lines[l];
+      ASSERT_EQ(a.Faces, b.Faces);
+      EXPECT_EQ(a.Family, b.Family);
+      EXPECT_EQ(a.EndTermination, b.EndTermination);
+      EXPECT_EQ(a.StartTermination, b.StartTermination);
+      for (std::size_t i = 0; i < a.Points.size(); ++i)
+      {
+        worst = std::max(worst, (scale * (q * a.Points[i]) + t - b.Points[i]).norm() / scale);
+      }
+    }
+    EXPECT_LT(worst, 1e-9 * (1 + t.norm()));
+  };
+  for (const double scale : { 1e-3, 1e3 })
+  {
+    GeneratedMesh scaled = base;
+    scaled.Coordinates *= scale;
+    const TriangleMesh m(scaled.Coordinates, scaled.Faces);
+    expectSameLines(testing::Trace(m, Estimate(scaled, CurvatureMethod::JetFit)),
+      Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), scale);
+  }
+  const Eigen::Matrix3d q =
+    Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  const Eigen::Vector3d t(3.5, -2.0, 7.25);
+  GeneratedMesh moved = base;
+  moved.Coordinates = (q * base.Coordinates).colwise() + t;
+  const TriangleMesh m(moved.Coordinates, moved.Faces);
+
+  const auto expectSimilar = [&](const LineTracingResult& other, bool swapped)
+  {
+    SCOPED_TRACE(testing::Describe(reference) + "\n" + testing::Describe(other));
+    const std::array<double, 2> a = FamilyLengths(reference), b = FamilyLengths(other);
+    for (std::size_t f = 0; f < 2; ++f)
+    {
+      const std::size_t g = swapped ? 1 - f : f;
+      EXPECT_NEAR(static_cast<double>(other.NumLines[g]), static_cast<double>(reference.NumLines[f]),
+        0.2 * static_cast<double>(reference.NumLines[f]));
+      EXPECT_NEAR(b[g], a[f], 0.05 * a[f]);
+      EXPECT_LT(other.UncoveredFraction[g], 0.02);
+    }
+  };
+  std::vector<Index> order;
+  const GeneratedMesh permuted = Permuted(base, 9, order);
+  const TriangleMesh p(permuted.Coordinates, permuted.Faces);
+  expectSimilar(testing::Trace(p, Estimate(permuted, CurvatureMethod::JetFit)), false);
+  expectSimilar(testing::Trace(m, Estimate(moved, CurvatureMethod::JetFit)), false);
+  GeneratedMesh flipped = base;
+  for (Face& f : flipped.Faces)
+  {
+    std::swap(f[1], f[2]);
+  }
+  MeshOptions keep;
+  keep.OrientClosedOutward = false;
+  const TriangleMesh r(flipped.Coordinates, flipped.Faces, keep);
+  expectSimilar(testing::Trace(r, EstimateCurvature(r)), true);
 }
 
 } // namespace
