@@ -24,6 +24,13 @@ add_test(NAME benchmark-umbilics
   COMMAND PQMeshUmbilicBenchmarks --benchmark_min_time=0.01 "--benchmark_filter=vertices:10000/")
 set_tests_properties(benchmark-umbilics PROPERTIES LABELS benchmark)
 
+add_executable(PQMeshLineBenchmarks BenchmarkLines.cxx)
+target_link_libraries(PQMeshLineBenchmarks PRIVATE PQMeshTestSupport benchmark::benchmark_main)
+target_compile_options(PQMeshLineBenchmarks PRIVATE ${PQMESH_WARNINGS})
+add_test(NAME benchmark-lines
+  COMMAND PQMeshLineBenchmarks --benchmark_min_time=0.01 "--benchmark_filter=surface:0/threads:2")
+set_tests_properties(benchmark-lines PROPERTIES LABELS benchmark)
+
 if (PQMESH_USE_VTK)
   add_executable(PQMeshFiltersBenchmarks BenchmarkFilters.cxx)
   target_link_libraries(PQMeshFiltersBenchmarks PRIVATE PQMeshTestSupportVTK PQMesh::Filters

@@ -169,9 +169,10 @@ TEST(CurvatureLines, CylinderRulingsAndCircles)
       const Eigen::Vector3d& a = line.Points.front();
       for (const Eigen::Vector3d& p : line.Points)
       {
-        worst = std::max(worst, line.Family == circles ? std::abs(p.z() - a.z())
-                                                 : r * std::abs(Wrapped(std::atan2(p.y(), p.x()) -
-                                                                        std::atan2(a.y(), a.x()))));
+        worst = std::max(
+          worst, line.Family == circles
+                   ? std::abs(p.z() - a.z())
+                   : r * std::abs(Wrapped(std::atan2(p.y(), p.x()) - std::atan2(a.y(), a.x()))));
       }
       // Circles away from the boundary close (near it the estimate is one-sided).
       if (line.Family == circles && std::abs(a.z()) < 2 - 3 * mesh.MeanEdgeLength())
@@ -208,7 +209,8 @@ TEST(CurvatureLines, EllipsoidNetworkAroundUmbilics)
     for (const TracedLine& line : result.Lines)
     {
       separatrixLines += line.Seed == kSeedSeparatrix;
-      umbilicEnds += (line.StartTermination == kUmbilicFace) + (line.EndTermination == kUmbilicFace);
+      umbilicEnds +=
+        (line.StartTermination == kUmbilicFace) + (line.EndTermination == kUmbilicFace);
     }
     EXPECT_GE(separatrixLines, 2);
     EXPECT_GE(umbilicEnds, 4);
@@ -278,8 +280,8 @@ TEST(CurvatureLines, RelativeNetworkFollowsTheRelativeDirections)
           nearest = v;
         }
       }
-      const Eigen::Vector3d e = line.Family == 1 ? relative.Directions1.col(nearest)
-                                                 : relative.Directions2.col(nearest);
+      const Eigen::Vector3d e =
+        line.Family == 1 ? relative.Directions1.col(nearest) : relative.Directions2.col(nearest);
       angles.push_back(std::acos(std::min(1.0, std::abs(t.dot(e)))) * 180 / kPi);
     }
   }
@@ -342,12 +344,12 @@ TEST(CurvatureLines, BadInputIsAnInputError)
   options = {};
   options.Epsilon = std::nan("");
   EXPECT_THROW(TraceCurvatureLines(mesh, view, view, {}, options), InputError);
-  EXPECT_THROW(TraceCurvatureLines(mesh, view, view, {}, {},
-                 { UserSeed{ Eigen::Vector3d(std::nan(""), 0, 0), 0 } }),
+  EXPECT_THROW(TraceCurvatureLines(
+                 mesh, view, view, {}, {}, { UserSeed{ Eigen::Vector3d(std::nan(""), 0, 0), 0 } }),
     InputError);
   int calls = 0;
-  EXPECT_THROW(TraceCurvatureLines(mesh, view, view, {}, {}, {},
-                 [&](double) { return ++calls < 3; }),
+  EXPECT_THROW(
+    TraceCurvatureLines(mesh, view, view, {}, {}, {}, [&](double) { return ++calls < 3; }),
     CancelledError);
 }
 

@@ -7,9 +7,9 @@
 // Documentation/reliability.md.
 #include "AnalyticSurfaces.h"
 #include "CurvatureEstimation.h"
+#include "LineReport.h"
 #include "RelativeCurvature.h"
 #include "RelativeSphere.h"
-#include "LineReport.h"
 #include "UmbilicReport.h"
 
 #include <Eigen/Geometry>
@@ -275,8 +275,7 @@ TEST(Metamorphic, CurvatureLinesMoveWithTheSurface)
 {
   const GeneratedMesh base = testing::MakeEllipsoid(3, 2, 1)->Mesh(4000, 5);
   const TriangleMesh mesh(base.Coordinates, base.Faces);
-  const LineTracingResult reference =
-    testing::Trace(mesh, Estimate(base, CurvatureMethod::JetFit));
+  const LineTracingResult reference = testing::Trace(mesh, Estimate(base, CurvatureMethod::JetFit));
   ASSERT_GT(reference.Lines.size(), 20u);
   const auto expectSameLines = [&](const LineTracingResult& other, const Eigen::Matrix3d& q,
                                  const Eigen::Vector3d& t, double scale)
@@ -320,7 +319,8 @@ TEST(Metamorphic, CurvatureLinesMoveWithTheSurface)
     for (std::size_t f = 0; f < 2; ++f)
     {
       const std::size_t g = swapped ? 1 - f : f;
-      EXPECT_NEAR(static_cast<double>(other.NumLines[g]), static_cast<double>(reference.NumLines[f]),
+      EXPECT_NEAR(static_cast<double>(other.NumLines[g]),
+        static_cast<double>(reference.NumLines[f]),
         0.2 * static_cast<double>(reference.NumLines[f]));
       EXPECT_NEAR(b[g], a[f], 0.05 * a[f]);
       EXPECT_LT(other.UncoveredFraction[g], 0.02);

@@ -14,7 +14,7 @@ from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 
 import pqmesh
-from pqmesh import (vtkPQCurvatureTensor, vtkPQDefaultSurfaceSource, vtkPQErrorCode,
+from pqmesh import (vtkPQCurvatureLineTracer, vtkPQCurvatureTensor, vtkPQDefaultSurfaceSource, vtkPQErrorCode,
                     vtkPQMeshReader, vtkPQMeshValidator, vtkPQMeshWriter, vtkPQMessageCollector,
                     vtkPQRelativeCurvature, vtkPQRelativeSphere, vtkPQScene,
                     vtkPQUmbilicDetector)
@@ -128,6 +128,31 @@ class PipelineTest(unittest.TestCase):
         self.assertLess(np.abs(np.abs(where[:, 2]) - np.sqrt(3 / 8)).max(), 0.1)
         self.assertEqual(out.GetFieldData().GetArray("IndexSum").GetValue(0), 2.0)
 
+    def test_curvature_lines_of_the_default_surface(self):
+        # Both families of lines, started on the umbilics the detector found; numpy views of
+        # the cell arrays; FaceId names triangles of the input.
+        source = vtkPQDefaultSurfaceSource()
+        source.SetEdgeLength(0.4)
+        curvature = vtkPQCurvatureTensor()
+        curvature.SetInputConnection(source.GetOutputPort())
+        detector = vtkPQUmbilicDetector()
+        detector.SetInputConnection(curvature.GetOutputPort())
+        tracer = vtkPQCurvatureLineTracer()
+        tracer.SetInputConnection(curvature.GetOutputPort())
+        tracer.SetUmbilicsConnection(detector.GetOutputPort(0))
+        tracer.Update()
+        self.assertEqual(tracer.GetErrorCode(), 0)
+        lines = tracer.GetOutput()
+        family = numpy_support.vtk_to_numpy(lines.GetCellData().GetArray("Family"))
+        self.assertGreater((family == 1).sum(), 10)
+        self.assertGreater((family == 2).sum(), 10)
+        termination = numpy_support.vtk_to_numpy(lines.GetCellData().GetArray("Termination"))
+        self.assertTrue(((termination >= 1) & (termination <= 8)).all())
+        faces = numpy_support.vtk_to_numpy(lines.GetPointData().GetArray("FaceId"))
+        self.assertGreaterEqual(faces.min(), 0)
+        self.assertLess(faces.max(), curvature.GetOutput().GetNumberOfPolys())
+        self.assertLess(lines.GetFieldData().GetArray("UncoveredFraction1").GetValue(0), 0.02)
+
     def test_spherical_harmonic_sphere_from_numpy(self):
         # R as coefficients from numpy: h_0^0 = r sqrt(4 pi) is the sphere of radius r, so the
         # relative curvatures of a sphere of radius 2 are r / 2.
@@ -183,7 +208,8 @@ class PipelineTest(unittest.TestCase):
     def test_package_exposes_the_classes(self):
         for name in ("vtkPQMeshReader", "vtkPQMeshWriter", "vtkPQMeshValidator", "vtkPQCurvatureTensor",
                      "vtkPQDefaultSurfaceSource", "vtkPQMessageCollector", "vtkPQScene",
-                     "vtkPQRelativeSphere", "vtkPQRelativeCurvature"):
+                     "vtkPQRelativeSphere", "vtkPQRelativeCurvature", "vtkPQUmbilicDetector",
+                     "vtkPQCurvatureLineTracer"):
             self.assertTrue(hasattr(pqmesh, name), name)
         scene = vtkPQScene()
         scene.SetImageSize(320, 200)

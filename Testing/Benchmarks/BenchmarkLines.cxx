@@ -1,0 +1,105 @@
+// Stage 4's speed: a whole network of curvature lines (both families, the fill pass included)
+// on the default surface (the `pqmesh run` mesh, 0.2 m edges) and on an irregular 100k-triangle
+// height field; the tensor field and the umbilics are computed once, outside the timing. The
+// tracing is sequential: the thread count only affects the setup and the coverage figure.
+//
+//   build/release/bin/PQMeshLineBenchmarks --benchmark_repetitions=5
+#include "AnalyticSurfaces.h"
+#include "CurvatureEstimation.h"
+#include "CurvatureLineTracing.h"
+#include "DefaultSurface.h"
+#include "Parallel.h"
+#include "UmbilicDetection.h"
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+namespace pqmesh
+{
+namespace
+{
+
+struct Case
+{
+  std::unique_ptr<TriangleMesh> Mesh;
+  CurvatureField Field;
+  std::vector<Umbilic> Umbilics;
+};
+
+const Case& Prepare(int which)
+{
+  static std::map<int, Case> cache;
+  auto it = cache.find(which);
+  if (it == cache.end())
+  {
+    const GeneratedMesh mesh =
+      which == 0 ? MakeDefaultSurface() : testing::MakeTwoBumps()->Mesh(50000, 3);
+    Case c;
+    c.Mesh = std::make_unique<TriangleMesh>(mesh.Coordinates, mesh.Faces);
+    c.Field = EstimateCurvature(*c.Mesh);
+    const PrincipalFieldView view{ c.Field.Normals, c.Field.Curvatures, c.Field.Directions1,
+      c.Field.Directions2, c.Field.Valid };
+    c.Umbilics = DetectUmbilics(*c.Mesh, view).Umbilics;
+    it = cache.emplace(which, std::move(c)).first;
+  }
+  return it->second;
+}
+
+void Run(benchmark::State& state, LineIntegration integration)
+{
+  const Case& c = Prepare(static_cast<int>(state.range(0)));
+  SetThreadCount(static_cast<int>(state.range(1)));
+  LineTracingOptions options;
+  options.Integration = integration;
+  const PrincipalFieldView view{ c.Field.Normals, c.Field.Curvatures, c.Field.Directions1,
+    c.Field.Directions2, c.Field.Valid };
+  LineTracingResult result;
+  for (auto _ : state)
+  {
+    result = TraceCurvatureLines(*c.Mesh, view, view, c.Umbilics, options);
+    benchmark::DoNotOptimize(result.Lines.data());
+  }
+  SetThreadCount(0);
+  std::size_t points = 0;
+  for (const TracedLine& line : result.Lines)
+  {
+    points += line.Points.size();
+  }
+  state.counters["faces"] = c.Mesh->NumFaces();
+  state.counters["family1"] = static_cast<double>(result.NumLines[0]);
+  state.counters["family2"] = static_cast<double>(result.NumLines[1]);
+  state.counters["points"] = static_cast<double>(points);
+  state.counters["uncovered%"] =
+    100 * std::max(result.UncoveredFraction[0], result.UncoveredFraction[1]);
+}
+
+void BM_LinesRungeKutta(benchmark::State& state)
+{
+  Run(state, LineIntegration::RungeKutta);
+}
+
+void BM_LinesFaceSegments(benchmark::State& state)
+{
+  Run(state, LineIntegration::FaceSegments);
+}
+
+// Surface 0: the default surface; 1: the two-bumps height field, 100k triangles.
+void Cases(benchmark::internal::Benchmark* b)
+{
+  for (const int surface : { 0, 1 })
+  {
+    for (const int threads : { 1, 2 })
+    {
+      b->Args({ surface, threads });
+    }
+  }
+  b->ArgNames({ "surface", "threads" })->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+BENCHMARK(BM_LinesRungeKutta)->Apply(Cases);
+BENCHMARK(BM_LinesFaceSegments)->Apply(Cases);
+
+} // namespace
+} // namespace pqmesh
