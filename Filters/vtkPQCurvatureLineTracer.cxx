@@ -22,6 +22,8 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 vtkStandardNewMacro(vtkPQCurvatureLineTracer);
@@ -108,10 +110,11 @@ std::vector<pqmesh::Umbilic> ToUmbilics(
   const vtkIdType n = points->GetNumberOfPoints();
   if (!face || face->GetNumberOfTuples() != n || !count || count->GetNumberOfTuples() != n ||
       !directions || directions->GetNumberOfComponents() != 9 ||
-      directions->GetNumberOfTuples() != n)
+      directions->GetNumberOfTuples() != n || (type && type->GetNumberOfTuples() != n))
   {
     message = "the umbilics (input 1) need point arrays FaceId, Separatrices and "
-              "SeparatrixDirections (9 components): use vtkPQUmbilicDetector's output 0";
+              "SeparatrixDirections (9 components), one tuple per point (UmbilicType too if "
+              "present): use vtkPQUmbilicDetector's output 0";
     return umbilics;
   }
   for (vtkIdType i = 0; i < n; ++i)
@@ -135,7 +138,9 @@ std::vector<pqmesh::Umbilic> ToUmbilics(
     u.Position = u.Barycentric[0] * mesh.Point(corners[0]) +
                  u.Barycentric[1] * mesh.Point(corners[1]) +
                  u.Barycentric[2] * mesh.Point(corners[2]);
-    u.NumSeparatrices = std::max(0, std::min(3, static_cast<int>(count->GetComponent(i, 0))));
+    const double separatrices = count->GetComponent(i, 0);
+    u.NumSeparatrices =
+      std::isfinite(separatrices) ? static_cast<int>(std::clamp(separatrices, 0.0, 3.0)) : 0;
     for (int s = 0; s < u.NumSeparatrices; ++s)
     {
       u.Separatrices[s] = Eigen::Vector3d(directions->GetComponent(i, 3 * s),
@@ -147,7 +152,8 @@ std::vector<pqmesh::Umbilic> ToUmbilics(
     }
     if (type)
     {
-      u.Type = static_cast<pqmesh::UmbilicType>(static_cast<int>(type->GetComponent(i, 0)));
+      const double kind = type->GetComponent(i, 0);
+      u.Type = kind == 1 ? pqmesh::kWedge : kind == 2 ? pqmesh::kTrisector : pqmesh::kNotGeneric;
     }
     umbilics.push_back(u);
   }

@@ -451,6 +451,10 @@ void vtkPQScene::AddCurvatureLines(vtkPolyData* lines, double radius)
   vtkRenderer* renderer = this->Scene->Views.back().Renderer;
   // Colours per cell from Family, as direct scalars (tubes carry the cell data along).
   vtkDataArray* family = lines->GetCellData()->GetArray("Family");
+  if (family && family->GetNumberOfTuples() != lines->GetNumberOfCells())
+  {
+    family = nullptr;
+  }
   auto coloured = vtkSmartPointer<vtkPolyData>::New();
   coloured->ShallowCopy(lines);
   auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();

@@ -63,7 +63,7 @@ struct FaceField
 struct LocalField
 {
   /// Unit eigenvectors of families 1 and 2 (in the face frame, arbitrary sign).
-  std::array<Eigen::Vector2d, 2> Directions;
+  std::array<Eigen::Vector2d, 2> Directions{ Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero() };
   double Anisotropy = 0;
   bool Real = false; ///< the eigenvalues are real and distinct
 };
@@ -465,10 +465,10 @@ HalfLine Tracer::Walk(Index face, const Eigen::Vector3d& barycentric, int family
   const bool tracing = lineId >= 0;
   const double cosTurn = std::cos(Options.MaximumTurn * kPi / 180);
   const bool segments = Options.Integration == LineIntegration::FaceSegments;
-  bool closing = false, closingFailed = false;
-  double closeRadius = 0, closingFrom = 0;
+  bool closing = false, closingFailed = false, leftSeed = false;
   int stalls = 0;
-  // Bounds the work: every step advances at least 1e-4 mean edges or counts as a stall.
+  // Bounds the work: a step moves at least 1e-6 edges (or counts as a stall), a line has at
+  // most 64 steps per mean edge of its maximum length (reported as kMaximumLength).
   const std::size_t maxSteps =
     static_cast<std::size_t>(std::min(4e7, 64 * maxLength / std::max(MeanEdge, 1e-300))) + 1000;
 
@@ -522,6 +522,23 @@ HalfLine Tracer::Walk(Index face, const Eigen::Vector3d& barycentric, int family
     }
     else
     {
+      // The four Runge–Kutta stage directions of a step of length hh from x, each with the sign
+      // of the one before; false where a stage point has no real direction.
+      const auto stages = [&](double hh, std::array<Eigen::Vector2d, 4>& k)
+      {
+        k[0] = aligned(here.Directions[fi], u);
+        for (int stage = 1; stage < 4; ++stage)
+        {
+          const double along = stage == 3 ? hh : 0.5 * hh;
+          const LocalField f = Evaluate(ff, x + along * k[stage - 1]);
+          if (!f.Real)
+          {
+            return false;
+          }
+          k[stage] = aligned(f.Directions[fi], k[stage - 1]);
+        }
+        return true;
+      };
       const double scale = std::min(1.0, here.Anisotropy / 0.1);
       double h = Options.StepFactor * ff.MeanEdge * std::max(0.05, scale);
       const double smallest = 1e-4 * ff.MeanEdge;
@@ -529,17 +546,11 @@ HalfLine Tracer::Walk(Index face, const Eigen::Vector3d& barycentric, int family
       bool ok = false;
       while (h >= smallest)
       {
-        const Eigen::Vector2d k1 = aligned(here.Directions[fi], u);
-        const LocalField f2 = Evaluate(ff, x + 0.5 * h * k1);
-        const Eigen::Vector2d k2 = aligned(f2.Directions[fi], k1);
-        const LocalField f3 = Evaluate(ff, x + 0.5 * h * k2);
-        const Eigen::Vector2d k3 = aligned(f3.Directions[fi], k2);
-        const LocalField f4 = Evaluate(ff, x + h * k3);
-        const Eigen::Vector2d k4 = aligned(f4.Directions[fi], k3);
-        if (f2.Real && f3.Real && f4.Real && k1.dot(u) >= cosTurn && k2.dot(k1) >= cosTurn &&
-            k3.dot(k2) >= cosTurn && k4.dot(k3) >= cosTurn)
+        std::array<Eigen::Vector2d, 4> k;
+        if (stages(h, k) && k[0].dot(u) >= cosTurn && k[1].dot(k[0]) >= cosTurn &&
+            k[2].dot(k[1]) >= cosTurn && k[3].dot(k[2]) >= cosTurn)
         {
-          v = (k1 + 2 * k2 + 2 * k3 + k4) / 6;
+          v = (k[0] + 2 * k[1] + 2 * k[2] + k[3]) / 6;
           ok = v.norm() > 0;
           if (ok)
           {
@@ -572,21 +583,25 @@ HalfLine Tracer::Walk(Index face, const Eigen::Vector3d& barycentric, int family
             }
           }
         }
+        // Where a stage falls where the field has no direction, the chord's exit instead.
         double ha = 0, ga = std::max(0.0, l0[exitCorner]);
         double hb = h, gb = l[exitCorner];
         double hc = t * h;
         Eigen::Vector2d vc = v;
         for (int iteration = 0; iteration < 4; ++iteration)
         {
-          const Eigen::Vector2d k1 = aligned(here.Directions[fi], u);
-          const Eigen::Vector2d k2 = aligned(Evaluate(ff, x + 0.5 * hc * k1).Directions[fi], k1);
-          const Eigen::Vector2d k3 = aligned(Evaluate(ff, x + 0.5 * hc * k2).Directions[fi], k2);
-          const Eigen::Vector2d k4 = aligned(Evaluate(ff, x + hc * k3).Directions[fi], k3);
-          vc = (k1 + 2 * k2 + 2 * k3 + k4) / 6;
-          const double gc = ff.Barycentric(x + hc * vc)[exitCorner];
-          if (std::abs(gc) <= 1e-12)
+          std::array<Eigen::Vector2d, 4> k;
+          if (!stages(hc, k))
           {
+            hc = t * h;
+            vc = v;
             break;
+          }
+          vc = (k[0] + 2 * k[1] + 2 * k[2] + k[3]) / 6;
+          const double gc = ff.Barycentric(x + hc * vc)[exitCorner];
+          if (std::abs(gc) <= 1e-12 || iteration == 3)
+          {
+            break; // (hc, vc) belong together
           }
           if (gc > 0)
           {
@@ -614,7 +629,15 @@ HalfLine Tracer::Walk(Index face, const Eigen::Vector3d& barycentric, int family
       lambda[exitCorner] = 0;
       lambda = lambda.cwiseMax(0.0);
       const double sum = lambda.sum();
-      lambda = sum > 0 ? Eigen::Vector3d(lambda / sum) : Eigen::Vector3d::Constant(1.0 / 3);
+      if (sum > 0)
+      {
+        lambda /= sum;
+      }
+      else
+      {
+        lambda.setConstant(0.5);
+        lambda[exitCorner] = 0;
+      }
       // Not through a vertex: which face comes next would be ambiguous.
       const int a = (exitCorner + 1) % 3, b = (exitCorner + 2) % 3;
       const double nudge = 1e-7;
@@ -633,7 +656,8 @@ HalfLine Tracer::Walk(Index face, const Eigen::Vector3d& barycentric, int family
     else
     {
       lambda = lambda.cwiseMax(0.0);
-      lambda /= lambda.sum();
+      const double sum = lambda.sum();
+      lambda = sum > 0 ? Eigen::Vector3d(lambda / sum) : Eigen::Vector3d::Constant(1.0 / 3);
       next = ff.FromBarycentric(lambda);
     }
     const Eigen::Vector3d p = ff.To3D(next);
@@ -641,15 +665,17 @@ HalfLine Tracer::Walk(Index face, const Eigen::Vector3d& barycentric, int family
     const double advance = (p - previous).norm();
 
     // Closing: the step passes the seed, heading the way the line started. The line ends
-    // exactly at the seed; from the step's point nearest to it when the step is not in the
-    // seed's face (the closing segment then spans two neighbouring faces).
+    // exactly at the seed: from the step's point nearest to it when the step is in a neighbour
+    // of the seed's face (the closing segment then crosses their common edge).
     if (closeTo && closing)
     {
       const Eigen::Vector3d seg = p - previous;
       const double t =
-        seg.squaredNorm() > 0 ? (*closeTo - previous).dot(seg) / seg.squaredNorm() : -1.0;
+        seg.squaredNorm() > 0 ? (*closeTo - previous).dot(seg) / seg.squaredNorm() : 2.0;
       const Eigen::Vector3d q = previous + std::clamp(t, 0.0, 1.0) * seg;
-      if (t >= 0 && t <= 1 && (q - *closeTo).norm() <= 0.5 * std::max(closeRadius, ff.MeanEdge))
+      const bool near = ff.Id == face || Mesh.FaceNeighbor(ff.Id, 0) == face ||
+                        Mesh.FaceNeighbor(ff.Id, 1) == face || Mesh.FaceNeighbor(ff.Id, 2) == face;
+      if (t >= 0 && t <= 1 && near && (q - *closeTo).norm() <= 0.5 * ff.MeanEdge)
       {
         if (ff.Id != face)
         {
@@ -659,10 +685,15 @@ HalfLine Tracer::Walk(Index face, const Eigen::Vector3d& barycentric, int family
         }
         half.Length += (*closeTo - half.Points.back()).norm();
         half.Points.push_back(*closeTo);
-        half.SegmentFaces.push_back(ff.Id);
+        half.SegmentFaces.push_back(ff.Id); // the face of the last point
         half.Termination = kClosedLoop;
         half.Closed = true;
         return half;
+      }
+      if (t < 0 || (t <= 1 && !near))
+      {
+        closing = false; // went past without reaching the seed: it does not close
+        closingFailed = true;
       }
     }
 
@@ -698,37 +729,45 @@ HalfLine Tracer::Walk(Index face, const Eigen::Vector3d& barycentric, int family
         const double d = at.Real ? Spacing(ff, next, at, family) : Spacing(ff, next, here, family);
         const double r = Options.StopFactor * stopScale * RelaxedSpacing(p, d);
         const double arc = arcSign * half.Length;
-        if (closeTo && !closingFailed && half.Length > 4 * r)
+        if (closeTo && !closingFailed)
         {
-          // One attempt: near the seed heading the way the line started, until it has gone
-          // past (the seed's own samples do not stop it meanwhile).
+          // One attempt, once the line has been away: back near the seed heading the way it
+          // started, until it reaches or passes the seed (the seed's own samples do not stop it
+          // meanwhile).
           const double window = std::max(r, 2 * ff.MeanEdge);
           const double toSeed = (p - *closeTo).norm();
-          if (!closing && toSeed < window && ff.Direction3D(u).dot(start) > 0.5)
+          leftSeed = leftSeed || toSeed > 2 * window;
+          if (!closing && leftSeed && toSeed < window && ff.Direction3D(u).dot(start) > 0.5)
           {
             closing = true;
-            closeRadius = r;
-            closingFrom = half.Length;
           }
-          else if (closing && (toSeed > 2 * window || half.Length - closingFrom > 4 * window))
+          else if (closing && toSeed > 2 * window)
           {
-            closing = false; // passed by without reaching the seed
+            closing = false;
             closingFailed = true;
           }
         }
-        for (const Neighbor& n : Samples[fi].WithinRadius(p, r))
+        LineTermination stop = kBoundary;
+        const double selfArc = 4 * r + 2 * ff.MeanEdge;
+        if (Samples[fi].AnyWithin(p, r,
+              [&](Index id, double)
+              {
+                const SampleInfo& info = SampleLines[fi][static_cast<std::size_t>(id)];
+                if (info.Line != lineId)
+                {
+                  stop = kTooClose;
+                  return true;
+                }
+                if (!closing && std::abs(info.Arc - arc) > selfArc)
+                {
+                  stop = kSelfClose;
+                  return true;
+                }
+                return false;
+              }))
         {
-          const SampleInfo& info = SampleLines[fi][static_cast<std::size_t>(n.Id)];
-          if (info.Line != lineId)
-          {
-            half.Termination = kTooClose;
-            return half;
-          }
-          if (!closing && std::abs(info.Arc - arc) > 4 * r + 2 * ff.MeanEdge)
-          {
-            half.Termination = kSelfClose;
-            return half;
-          }
+          half.Termination = stop;
+          return half;
         }
         SampleLines[fi].push_back({ lineId, arc });
         Samples[fi].Add(p);
@@ -826,7 +865,6 @@ void Tracer::SeedInitial(const std::vector<UserSeed>& userSeeds)
       {
         continue;
       }
-      componentHasUmbilic[static_cast<std::size_t>(Mesh.FaceComponent(u.Face))] = 1;
       const FaceField ff = MakeFaceField(u.Face);
       if (!ff.Usable)
       {
@@ -900,8 +938,20 @@ void Tracer::SeedInitial(const std::vector<UserSeed>& userSeeds)
           }
           Seed seed = MakeSeed(next, entry, family, 0, kSeedSeparatrix);
           seed.Umbilic = static_cast<Index>(i);
-          seed.Direction = TransportTangent(ff.Direction3D(ray), ff.Field.Normal, nf.Field.Normal);
+          // The line goes on along the field, with the ray's sense: for family 1 that is the
+          // ray; family 2's separatrix is the opposite ray only where the directions are
+          // orthogonal (classical fields).
+          const Eigen::Vector2d along =
+            nf.Direction2D(TransportTangent(ff.Direction3D(ray), ff.Field.Normal, nf.Field.Normal));
+          const LocalField there = Evaluate(nf, nf.FromBarycentric(entry));
+          if (!there.Real)
+          {
+            continue;
+          }
+          const Eigen::Vector2d e = there.Directions[family - 1];
+          seed.Direction = nf.Direction3D(e.dot(along) >= 0 ? e : Eigen::Vector2d(-e));
           Push(seed);
+          componentHasUmbilic[static_cast<std::size_t>(Mesh.FaceComponent(u.Face))] = 1;
         }
       }
     }
@@ -1183,7 +1233,7 @@ void Tracer::FillPass()
         continue;
       }
       const double d = SpacingAtVertex(v, family);
-      if (DistanceToFamily(family, Mesh.Point(v)) <= Options.FillFactor * d)
+      if (Samples[family - 1].AnyWithin(Mesh.Point(v), Options.FillFactor * d))
       {
         continue;
       }
@@ -1242,7 +1292,7 @@ void Tracer::ComputeCoverage(LineTracingResult& result) const
             continue;
           }
           const double d = SpacingAtVertex(v, family);
-          if (!(DistanceToFamily(family, Mesh.Point(v)) <= 1.5 * d))
+          if (!Samples[family - 1].AnyWithin(Mesh.Point(v), 1.5 * d))
           {
             uncovered[static_cast<std::size_t>(v)] = area[static_cast<std::size_t>(v)];
           }
@@ -1311,6 +1361,22 @@ LineTracingResult TraceCurvatureLines(const TriangleMesh& mesh, const PrincipalF
     if (seed.Family < 0 || seed.Family > 2)
     {
       throw InputError("curvature line tracing: a seed's family must be 0, 1 or 2");
+    }
+  }
+  for (const Umbilic& u : umbilics)
+  {
+    if (u.Face < 0 || u.Face >= mesh.NumFaces() || u.NumSeparatrices < 0 || u.NumSeparatrices > 3 ||
+        !u.Position.allFinite() || !u.Barycentric.allFinite())
+    {
+      throw InputError("curvature line tracing: an umbilic has a face outside the mesh, more "
+                       "than three separatrices or a non-finite position");
+    }
+    for (int s = 0; s < u.NumSeparatrices; ++s)
+    {
+      if (!u.Separatrices[s].allFinite())
+      {
+        throw InputError("curvature line tracing: an umbilic has a non-finite separatrix");
+      }
     }
   }
   ReportProgress(progress, 0.0);

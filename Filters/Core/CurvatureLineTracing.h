@@ -13,32 +13,37 @@
 // straight segment per face, along the direction at the face's centroid, from the entry point
 // to the exit edge. LineIntegration::RungeKutta (default) integrates the interpolated field
 // with classical 4th-order Runge–Kutta steps in the face's plane. A step that would leave the
-// face is shortened until it ends on the edge (the exit point is exact to 1e-10 of the step),
+// face is shortened until it ends on the edge (false position on the step length, to 1e-12 in
+// barycentric coordinates),
 // and the line continues in the neighbour face with its direction unfolded about the shared
-// edge. Step lengths are StepFactor times the face's mean edge length, scaled down with the
-// anisotropy (the deviator norm relative to the tensor's size, 4.5 and 4.14) so that they
-// shrink near umbilics, and halved while the four Runge–Kutta directions disagree by more than
-// MaximumTurn. Every sample lies on a face of the mesh: points on the edges where the line
-// crosses, and step ends inside faces.
+// edge. (Up to four false-position iterations, to 1e-12 in barycentric coordinates; where a
+// stage point has no real direction, the chord's exit.) Step lengths are StepFactor times the
+// face's mean edge length, scaled down with the anisotropy (the deviator norm relative to the
+// tensor's size, 4.5 and 4.14) so that they shrink near umbilics, and halved while the four
+// Runge–Kutta directions disagree by more than MaximumTurn. Every sample lies on a face of the
+// mesh: points on the edges where the line crosses, and step ends inside faces.
 //
 // Stopping (4.2.3). A line is traced from its seed in both directions until, at each end:
 //   kBoundary        it reaches the mesh boundary;
 //   kTooClose        it comes closer than StopFactor × d to a line of the same family, d the
 //                    optimal spacing at that point (below); near an umbilic (within 2 d) the
-//                    factor shrinks linearly to a quarter, as lines meet there anyway;
+//                    distance shrinks linearly to 0 at the umbilic, as lines meet there
+//                    anyway (so lines radiating from it keep an angle, not a distance);
 //   kSelfClose       the same, to a part of itself more than 4 StopFactor d away along it;
 //   kUmbilicFace     it enters a face that contains an umbilic (a separatrix line instead
 //                    ends at its umbilic);
-//   kIsotropic       the anisotropy falls below IsotropyThreshold, or no step length keeps the
+//   kIsotropic       the anisotropy falls below IsotropyThreshold, no step length keeps the
 //                    direction within MaximumTurn (the field turns faster than the mesh
-//                    resolves);
-//   kClosedLoop      it returns to its seed heading the same way: the line then ends exactly
+//                    resolves), or nine steps in a row do not move (neighbouring faces send the
+//                    line back across their common edge);
+//   kClosedLoop      having been away, it returns to within half an edge of its seed heading
+//                    the same way, in the seed's face or a neighbour: the line then ends exactly
 //                    at the seed point and is reported Closed (no seam overlap, no backward
 //                    part);
-//   kMaximumLength   it is longer than MaximumLength;
+//   kMaximumLength   it is longer than MaximumLength (or has taken 64 steps per mean edge of
+//                    MaximumLength: a bound on the work);
 //   kInvalidField    it enters a face with an invalid corner tensor or with corner normals
-//                    that disagree with the face;
-//   kSeed            (start of a user seed line traced in one direction only; not used now).
+//                    that disagree with the face.
 // A line shorter than MinimumLengthFactor × d is removed; its seed is tried once more with
 // the stopping distance halved (lines squeezed between others), and dropped if still short.
 //
@@ -70,9 +75,9 @@
 // Coverage. Afterwards, for each family, the share of the surface's area (vertex areas: a third
 // of the adjacent faces') whose distance to the nearest line of that family exceeds 1.5 × d.
 //
-// Cost: O(total samples × log² samples); tracing is sequential (a greedy construction), the
-// per-face tensors and the coverage are parallel; the result does not depend on the number of
-// threads.
+// Cost: O(total samples × log² samples); the tracing is sequential (a greedy construction;
+// each face's tensors are set up when a line enters it), the coverage is parallel; the result
+// does not depend on the number of threads.
 #pragma once
 
 #include "FacePlaneTensors.h"

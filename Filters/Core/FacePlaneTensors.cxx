@@ -48,10 +48,6 @@ FacePlaneTensors ComputeFacePlaneTensors(
   const Eigen::Vector3d p0 = mesh.Point(face[0]);
   const Eigen::Vector3d normal = (mesh.Point(face[1]) - p0).cross(mesh.Point(face[2]) - p0);
   ft.Origin = p0;
-  for (Eigen::Matrix2d& t : ft.Tensors)
-  {
-    t.setZero();
-  }
   if (!(normal.norm() > 0) || !CornersAgreeWithFace(mesh, field, f))
   {
     return ft;

@@ -53,10 +53,12 @@ struct FacePlaneTensors
   /// Corner 0 of the face: the frame's origin.
   Eigen::Vector3d Origin = Eigen::Vector3d::Zero();
   /// The corners in the frame (corner 0 at the origin).
-  std::array<Eigen::Vector2d, 3> Corners{};
-  std::array<Eigen::Matrix2d, 3> Tensors{};
-  /// False for a face without area or whose corner normals disagree with it (Tensors are then
-  /// zero); the corners' validity is not checked here.
+  std::array<Eigen::Vector2d, 3> Corners{ Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+    Eigen::Vector2d::Zero() };
+  std::array<Eigen::Matrix2d, 3> Tensors{ Eigen::Matrix2d::Zero(), Eigen::Matrix2d::Zero(),
+    Eigen::Matrix2d::Zero() };
+  /// False for a face without area or whose corner normals disagree with it (Corners and
+  /// Tensors are then zero); the corners' validity is not checked here.
   bool Usable = false;
 };
 

@@ -8,6 +8,7 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -29,6 +30,34 @@ struct GrowingCloud
   bool kdtree_get_bbox(Box&) const
   {
     return false;
+  }
+};
+
+// A result set that stops at the first accepted point within the radius: afterwards its worst
+// distance is negative, so the remaining trees are pruned at their roots.
+struct FirstAccepted
+{
+  using DistanceType = double;
+  using IndexType = std::size_t;
+  double Squared;
+  const std::vector<char>& Removed;
+  const std::function<bool(Index, double)>& Accept;
+  bool Found = false;
+
+  bool full() const { return true; }
+  double worstDist() const { return Found ? -1.0 : Squared; }
+  bool addPoint(double squared, std::size_t id)
+  {
+    if (Found || squared > Squared || Removed[id])
+    {
+      return !Found;
+    }
+    if (!Accept || Accept(static_cast<Index>(id), std::sqrt(squared)))
+    {
+      Found = true;
+      return false;
+    }
+    return true;
   }
 };
 
@@ -115,6 +144,19 @@ std::vector<Neighbor> GrowingPointIndex::WithinRadius(
     [](const Neighbor& a, const Neighbor& b)
     { return a.Distance < b.Distance || (a.Distance == b.Distance && a.Id < b.Id); });
   return found;
+}
+
+bool GrowingPointIndex::AnyWithin(const Eigen::Vector3d& query, double radius,
+  const std::function<bool(Index id, double distance)>& accept) const
+{
+  if (Impl->NumPresent == 0 || !(radius >= 0))
+  {
+    return false;
+  }
+  // The leaves keep squared distances strictly below the bound: search a hair wider.
+  FirstAccepted results{ radius * radius * (1 + 1e-12) + 1e-300, Impl->Removed, accept };
+  Impl->Trees.findNeighbors(results, query.data(), nanoflann::SearchParams());
+  return results.Found;
 }
 
 Neighbor GrowingPointIndex::Nearest(const Eigen::Vector3d& query) const

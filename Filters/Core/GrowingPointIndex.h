@@ -4,14 +4,17 @@
 
 #include "PointIndex.h"
 
+#include <functional>
 #include <memory>
 
 namespace pqmesh
 {
 
-/// Add() is amortised O(log N); queries are O(log² N + answer). Removed points keep their ids
+/// Add() is amortised O(log N); queries are O(log² N + answer). Const queries may run
+/// concurrently with each other (nanoflann's searches keep their state on the stack), not with
+/// Add() or Remove(). Removed points keep their ids
 /// (ids are never reused). Results are ordered by distance, ties by id, so they do not depend
-/// on the trees' layout. Not thread-safe for concurrent Add()/Remove().
+/// on the trees' layout.
 class GrowingPointIndex
 {
 public:
@@ -32,6 +35,11 @@ public:
   std::vector<Neighbor> WithinRadius(const Eigen::Vector3d& query, double radius) const;
   /// The nearest present point; Id kInvalidIndex when there is none.
   Neighbor Nearest(const Eigen::Vector3d& query) const;
+  /// Whether some present point within `radius` of `query` passes `accept(id, distance)`
+  /// (always, without one). The search stops at the first that does: no sorting, no
+  /// allocation; which point that is depends only on the order of the additions.
+  bool AnyWithin(const Eigen::Vector3d& query, double radius,
+    const std::function<bool(Index id, double distance)>& accept = {}) const;
 
 private:
   struct Forest;

@@ -37,6 +37,7 @@ SurfaceLocator::SurfaceLocator(const TriangleMesh& mesh)
   : Mesh(mesh)
   , Referenced(ReferencedVertices(mesh))
   , Vertices(Coordinates(mesh, Referenced))
+  , Scratch(static_cast<std::size_t>(mesh.NumVertices()), 0)
 {
 }
 
@@ -48,11 +49,9 @@ SurfacePoint SurfaceLocator::Locate(const Eigen::Vector3d& point) const
     return best;
   }
   const Index nearest = Referenced[static_cast<std::size_t>(Vertices.Nearest(point).Id)];
-  std::vector<Index> ring;
-  std::vector<std::uint8_t> scratch(static_cast<std::size_t>(Mesh.NumVertices()), 0);
-  CollectRings(Mesh, nearest, 2, ring, scratch);
+  CollectRings(Mesh, nearest, 2, Ring, Scratch);
   double bestSquared = 0;
-  for (const Index v : ring)
+  for (const Index v : Ring)
   {
     for (const Index f : Mesh.VertexFaces(v))
     {

@@ -24,6 +24,7 @@ struct SurfacePoint
 
 /// Finds the nearest point among the faces within two rings of the nearest vertex (exact for
 /// points near the surface, which is what it is for). Built in O(V log V); Locate is O(log V).
+/// Locate uses scratch space: one locator per thread.
 class SurfaceLocator
 {
 public:
@@ -36,6 +37,8 @@ private:
   const TriangleMesh& Mesh;
   std::vector<Index> Referenced; ///< the vertices with faces, indexed by Vertices
   PointIndex Vertices;
+  mutable std::vector<Index> Ring;
+  mutable std::vector<std::uint8_t> Scratch; ///< one per vertex, all 0 between calls
 };
 
 } // namespace pqmesh

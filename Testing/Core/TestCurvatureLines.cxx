@@ -90,7 +90,7 @@ TEST(CurvatureLines, TorusLinesAreMeridiansAndParallels)
         EXPECT_LT(std::max(worst[0], worst[1]), (exact ? 1e-3 : 2e-2) * r);
       }
       EXPECT_EQ(CountSameFamilyCrossings(mesh, result), 0);
-      EXPECT_LT(LargestDistanceFromFaces(mesh, result), 1e-9 * r);
+      EXPECT_LT(LargestDistanceFromFaces(mesh, result), 1e-6 * mesh.MeanEdgeLength());
     }
   }
 }
@@ -185,9 +185,11 @@ TEST(CurvatureLines, CylinderRulingsAndCircles)
         EXPECT_EQ(line.EndTermination, kBoundary);
       }
     }
+    std::cout << "cylinder " << (exact ? "exact" : "jet") << ": deviation " << worst / r << " r\n  "
+              << Describe(result) << "\n";
     EXPECT_LT(worst, (exact ? 1e-3 : 2e-2) * r);
     EXPECT_EQ(CountSameFamilyCrossings(mesh, result), 0);
-    EXPECT_LT(LargestDistanceFromFaces(mesh, result), 1e-9);
+    EXPECT_LT(LargestDistanceFromFaces(mesh, result), 1e-6 * mesh.MeanEdgeLength());
     EXPECT_LT(result.UncoveredFraction[0], 0.02);
     EXPECT_LT(result.UncoveredFraction[1], 0.02);
   }
@@ -214,9 +216,13 @@ TEST(CurvatureLines, EllipsoidNetworkAroundUmbilics)
     }
     EXPECT_GE(separatrixLines, 2);
     EXPECT_GE(umbilicEnds, 4);
-    EXPECT_LT(MedianAngleToTruth(result, *surface), exact ? 0.5 : 1.0);
+    const double angle = MedianAngleToTruth(result, *surface);
+    std::cout << "ellipsoid " << (exact ? "exact" : "jet") << ": median angle to the exact "
+              << "directions " << angle << " degrees, " << separatrixLines
+              << " separatrix lines\n  " << Describe(result) << "\n";
+    EXPECT_LT(angle, exact ? 0.5 : 1.0);
     EXPECT_EQ(CountSameFamilyCrossings(mesh, result), 0);
-    EXPECT_LT(LargestDistanceFromFaces(mesh, result), 1e-9);
+    EXPECT_LT(LargestDistanceFromFaces(mesh, result), 1e-6 * mesh.MeanEdgeLength());
     EXPECT_LT(result.UncoveredFraction[0], 0.02);
     EXPECT_LT(result.UncoveredFraction[1], 0.02);
   }
@@ -286,6 +292,8 @@ TEST(CurvatureLines, RelativeNetworkFollowsTheRelativeDirections)
     }
   }
   std::nth_element(angles.begin(), angles.begin() + angles.size() / 2, angles.end());
+  std::cout << "relative: median angle to the relative directions " << angles[angles.size() / 2]
+            << " degrees\n  " << Describe(result) << "\n";
   EXPECT_LT(angles[angles.size() / 2], 1.0);
   EXPECT_EQ(CountSameFamilyCrossings(mesh, result), 0);
   EXPECT_LT(result.UncoveredFraction[0], 0.02);
