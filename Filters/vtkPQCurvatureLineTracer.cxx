@@ -49,22 +49,22 @@ int vtkPQCurvatureLineTracer::FillInputPortInformation(int port, vtkInformation*
 
 void vtkPQCurvatureLineTracer::SetUmbilicsConnection(vtkAlgorithmOutput* output)
 {
-  this->SetInputConnection(1, output);
+  this->SetInputConnection(2, output);
 }
 
 void vtkPQCurvatureLineTracer::SetUmbilicsData(vtkDataObject* umbilics)
 {
-  this->SetInputData(1, umbilics);
+  this->SetInputData(2, umbilics);
 }
 
 void vtkPQCurvatureLineTracer::SetSeedsConnection(vtkAlgorithmOutput* output)
 {
-  this->SetInputConnection(2, output);
+  this->SetInputConnection(1, output);
 }
 
 void vtkPQCurvatureLineTracer::SetSeedsData(vtkDataObject* seeds)
 {
-  this->SetInputData(2, seeds);
+  this->SetInputData(1, seeds);
 }
 
 namespace
@@ -112,7 +112,7 @@ std::vector<pqmesh::Umbilic> ToUmbilics(
       !directions || directions->GetNumberOfComponents() != 9 ||
       directions->GetNumberOfTuples() != n || (type && type->GetNumberOfTuples() != n))
   {
-    message = "the umbilics (input 1) need point arrays FaceId, Separatrices and "
+    message = "the umbilics (input 2) need point arrays FaceId, Separatrices and "
               "SeparatrixDirections (9 components), one tuple per point (UmbilicType too if "
               "present): use vtkPQUmbilicDetector's output 0";
     return umbilics;
@@ -126,7 +126,7 @@ std::vector<pqmesh::Umbilic> ToUmbilics(
     const double f = face->GetComponent(i, 0);
     if (!(f >= 0 && f < mesh.NumFaces()) || !u.Position.allFinite())
     {
-      message = "umbilic " + std::to_string(i) + " (input 1) has FaceId " + std::to_string(f) +
+      message = "umbilic " + std::to_string(i) + " (input 2) has FaceId " + std::to_string(f) +
                 " or a position that does not fit the surface's " +
                 std::to_string(mesh.NumFaces()) + " faces";
       return {};
@@ -166,8 +166,8 @@ int vtkPQCurvatureLineTracer::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPointSet* umbilicInput = vtkPointSet::GetData(inputVector[1]);
-  vtkPointSet* seedInput = vtkPointSet::GetData(inputVector[2]);
+  vtkPointSet* seedInput = vtkPointSet::GetData(inputVector[1]);
+  vtkPointSet* umbilicInput = vtkPointSet::GetData(inputVector[2]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->SetErrorCode(vtkErrorCode::NoError);
 

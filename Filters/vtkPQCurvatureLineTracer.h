@@ -7,11 +7,11 @@
  * lines, stage 2's (`RelativeCurvatures`, `RelativeDirection1`, `RelativeDirection2`,
  * `RelativeValid`, `RelativeGaussImage`). Field chooses which (default AUTOMATIC: relative when
  * present). S's classical tensor always sets the spacing (thesis 4.23: the normal curvature).
- * Input 1 (optional): the umbilics of that field (vtkPQUmbilicDetector's output 0: points with
+ * Input 1 (optional): seed points; an int point array `Family` (1, 2, or 0 for both) says
+ * which families to start there (default both).
+ * Input 2 (optional): the umbilics of that field (vtkPQUmbilicDetector's output 0: points with
  * `FaceId`, `Separatrices`, `SeparatrixDirections`); without it the tracer detects them itself
  * with vtkPQUmbilicDetector's defaults.
- * Input 2 (optional): seed points; an int point array `Family` (1, 2, or 0 for both) says
- * which families to start there (default both).
  *
  * The tracing (Filters/Core/CurvatureLineTracing.h, Documentation/lines.md): 4th-order
  * Runge–Kutta steps inside faces on the linearly interpolated field with exact edge crossings
@@ -158,7 +158,7 @@ public:
   vtkGetMacro(MaximumLines, int);
   ///@}
 
-  /// The optional umbilics (input 1) and seeds (input 2).
+  /// The optional seeds (input 1) and umbilics (input 2).
   void SetUmbilicsConnection(vtkAlgorithmOutput* output);
   void SetUmbilicsData(vtkDataObject* umbilics);
   void SetSeedsConnection(vtkAlgorithmOutput* output);

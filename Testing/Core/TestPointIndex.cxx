@@ -1,4 +1,5 @@
 // The k-d tree against brute force.
+#include "GrowingPointIndex.h"
 #include "PointIndex.h"
 #include "Random.h"
 
@@ -99,6 +100,61 @@ TEST(PointIndex, EmptyAndSmall)
   const PointIndex two{ RandomPoints(2, 1) };
   EXPECT_EQ(two.Nearest(Eigen::Vector3d::Zero(), 5).size(), 2u);
   EXPECT_TRUE(two.WithinRadius(Eigen::Vector3d::Zero(), -1).empty());
+}
+
+// The growing index against brute force while points are added and removed.
+TEST(GrowingPointIndex, AgreesWithBruteForceWhileItGrowsAndShrinks)
+{
+  const Points points = RandomPoints(3000, 5);
+  GrowingPointIndex index;
+  EXPECT_EQ(index.Nearest(Eigen::Vector3d::Zero()).Id, kInvalidIndex);
+  EXPECT_FALSE(index.AnyWithin(Eigen::Vector3d::Zero(), 10));
+  std::vector<char> present;
+  Random random(9);
+  for (Index i = 0; i < points.cols(); ++i)
+  {
+    EXPECT_EQ(index.Add(points.col(i)), i);
+    present.push_back(1);
+    if (i % 7 == 3)
+    {
+      const Index gone = static_cast<Index>(random.Uniform(0, static_cast<double>(i)));
+      index.Remove(gone);
+      present[static_cast<std::size_t>(gone)] = 0;
+    }
+    if (i % 250 != 0)
+    {
+      continue;
+    }
+    const Eigen::Vector3d q(random.Uniform(-1, 1), random.Uniform(-1, 1), 0);
+    std::vector<Neighbor> expected;
+    for (Index j = 0; j <= i; ++j)
+    {
+      const double d = (points.col(j) - q).norm();
+      if (present[static_cast<std::size_t>(j)] && d <= 0.2)
+      {
+        expected.push_back({ j, d });
+      }
+    }
+    std::sort(expected.begin(), expected.end(),
+      [](const Neighbor& a, const Neighbor& b) { return a.Distance < b.Distance; });
+    const std::vector<Neighbor> found = index.WithinRadius(q, 0.2);
+    ASSERT_EQ(found.size(), expected.size());
+    for (std::size_t k = 0; k < found.size(); ++k)
+    {
+      EXPECT_EQ(found[k].Id, expected[k].Id);
+    }
+    EXPECT_EQ(index.AnyWithin(q, 0.2), !expected.empty());
+    if (!expected.empty())
+    {
+      EXPECT_EQ(index.Nearest(q).Id, expected.front().Id);
+      // An acceptance test sees the candidates; rejecting all of them finds nothing.
+      int seen = 0;
+      EXPECT_FALSE(index.AnyWithin(q, 0.2, [&](Index, double) { return ++seen < 0; }));
+      EXPECT_EQ(seen, static_cast<int>(expected.size()));
+      EXPECT_TRUE(
+        index.AnyWithin(q, 0.2, [&](Index id, double) { return id == expected.back().Id; }));
+    }
+  }
 }
 
 } // namespace
