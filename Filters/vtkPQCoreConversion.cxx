@@ -5,6 +5,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
@@ -281,6 +282,42 @@ bool ToRelativeField(
     }
   }
   return true;
+}
+
+bool ToStageFields(vtkPolyData* surface, int mode, StageFields& fields, std::string& message)
+{
+  if (!ToCurvatureField(surface, fields.Classical))
+  {
+    message = "the input has no curvature tensor (point arrays Normals, PrincipalCurvatures, "
+              "PrincipalDirection1, PrincipalDirection2): run vtkPQCurvatureTensor first";
+    return false;
+  }
+  fields.IsRelative =
+    mode == 2 || (mode == 0 && FindPointArray(surface, "RelativeCurvatures", 2) != nullptr);
+  if (fields.IsRelative &&
+      !ToRelativeField(surface, fields.Classical, fields.Relative, fields.Unit))
+  {
+    message = "the input has no relative curvature tensor (point arrays RelativeCurvatures, "
+              "RelativeDirection1, RelativeDirection2): run vtkPQRelativeCurvature first";
+    return false;
+  }
+  return true;
+}
+
+void AddFieldValue(vtkFieldData* data, const char* name, double value)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->InsertNextValue(value);
+  data->AddArray(array);
+}
+
+void AddFieldCount(vtkFieldData* data, const char* name, long long value)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  array->InsertNextValue(static_cast<int>(value));
+  data->AddArray(array);
 }
 
 } // namespace convert

@@ -20,6 +20,7 @@
 class vtkAlgorithm;
 class vtkCellArray;
 class vtkDataArray;
+class vtkFieldData;
 class vtkPoints;
 class vtkPolyData;
 
@@ -75,6 +76,23 @@ bool ToCurvatureField(vtkPolyData* surface, CurvatureField& field);
 /// it). False when an array is missing or has the wrong shape.
 bool ToRelativeField(
   vtkPolyData* surface, const CurvatureField& classical, CurvatureField& relative, double& unit);
+/// The tensor fields a stage after stage 2 works on, read from its input's arrays.
+struct StageFields
+{
+  CurvatureField Classical; ///< stage 1's: S's shape operator
+  CurvatureField Relative;  ///< stage 2's, with S's normals (empty unless IsRelative)
+  double Unit = 1;          ///< the relative field's curvature unit (ToRelativeField)
+  bool IsRelative = false;
+  /// The field to work on.
+  const CurvatureField& Field() const { return IsRelative ? Relative : Classical; }
+};
+/// `mode` 0: the relative field when `surface` has `RelativeCurvatures`, else the classical
+/// one; 1: classical; 2: relative. False with `message` naming the filter to run first when an
+/// array that is needed is missing or has the wrong shape.
+bool ToStageFields(vtkPolyData* surface, int mode, StageFields& fields, std::string& message);
+/// Adds a one-value double / int array `name` to `data` (a stage's summary figures).
+void AddFieldValue(vtkFieldData* data, const char* name, double value);
+void AddFieldCount(vtkFieldData* data, const char* name, long long value);
 /// The core's progress callback for `filter`: reports offset + scale × fraction through
 /// UpdateProgress, from the calling thread only (the core calls it from its workers, VTK
 /// observers expect the thread that runs the filter), and stops the core when the filter's

@@ -70,22 +70,6 @@ void vtkPQCurvatureLineTracer::SetSeedsData(vtkDataObject* seeds)
 namespace
 {
 
-void AddValue(vtkFieldData* fd, const char* name, double value)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->InsertNextValue(value);
-  fd->AddArray(array);
-}
-
-void AddCount(vtkFieldData* fd, const char* name, long long value)
-{
-  auto array = vtkSmartPointer<vtkIntArray>::New();
-  array->SetName(name);
-  array->InsertNextValue(static_cast<int>(value));
-  fd->AddArray(array);
-}
-
 vtkSmartPointer<vtkIntArray> NewInts(const char* name)
 {
   auto array = vtkSmartPointer<vtkIntArray>::New();
@@ -171,29 +155,18 @@ int vtkPQCurvatureLineTracer::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->SetErrorCode(vtkErrorCode::NoError);
 
-  pqmesh::CurvatureField classical;
-  if (!pqmesh::convert::ToCurvatureField(input, classical))
+  pqmesh::convert::StageFields fields;
+  std::string defect;
+  if (!pqmesh::convert::ToStageFields(input, this->Field, fields, defect))
   {
-    vtkErrorMacro(<< "the input has no curvature tensor (point arrays Normals, "
-                     "PrincipalCurvatures, PrincipalDirection1, PrincipalDirection2): run "
-                     "vtkPQCurvatureTensor first");
+    vtkErrorMacro(<< defect);
     this->SetErrorCode(vtkPQErrorCode::BadInputError);
     return 0;
   }
-  const bool relative =
-    this->Field == RELATIVE || (this->Field == AUTOMATIC && pqmesh::convert::FindPointArray(input,
-                                                              "RelativeCurvatures", 2) != nullptr);
-  pqmesh::CurvatureField relativeField;
-  double unit = 1;
-  if (relative && !pqmesh::convert::ToRelativeField(input, classical, relativeField, unit))
-  {
-    vtkErrorMacro(<< "the input has no relative curvature tensor (point arrays "
-                     "RelativeCurvatures, RelativeDirection1, RelativeDirection2): run "
-                     "vtkPQRelativeCurvature first");
-    this->SetErrorCode(vtkPQErrorCode::BadInputError);
-    return 0;
-  }
-  const pqmesh::CurvatureField& field = relative ? relativeField : classical;
+  const bool relative = fields.IsRelative;
+  const double unit = fields.Unit;
+  const pqmesh::CurvatureField& classical = fields.Classical;
+  const pqmesh::CurvatureField& field = fields.Field();
 
   std::vector<pqmesh::UserSeed> seeds;
   if (seedInput && seedInput->GetPoints())
@@ -318,15 +291,15 @@ int vtkPQCurvatureLineTracer::RequestData(
   fieldName->SetName("LineField");
   fieldName->InsertNextValue(relative ? "relative" : "classical");
   fd->AddArray(fieldName);
-  AddCount(fd, "NumberOfFamily1Lines", result.NumLines[0]);
-  AddCount(fd, "NumberOfFamily2Lines", result.NumLines[1]);
-  AddCount(fd, "NumberOfRejectedLines", result.NumRejected);
-  AddValue(fd, "UncoveredFraction1", result.UncoveredFraction[0]);
-  AddValue(fd, "UncoveredFraction2", result.UncoveredFraction[1]);
-  AddValue(fd, "Epsilon", result.Epsilon);
-  AddValue(fd, "FlatCurvature", result.FlatCurvature);
-  AddValue(fd, "MaximumLength", result.MaximumLength);
-  AddValue(fd, "MedianSpacing", result.MedianSpacing);
+  pqmesh::convert::AddFieldCount(fd, "NumberOfFamily1Lines", result.NumLines[0]);
+  pqmesh::convert::AddFieldCount(fd, "NumberOfFamily2Lines", result.NumLines[1]);
+  pqmesh::convert::AddFieldCount(fd, "NumberOfRejectedLines", result.NumRejected);
+  pqmesh::convert::AddFieldValue(fd, "UncoveredFraction1", result.UncoveredFraction[0]);
+  pqmesh::convert::AddFieldValue(fd, "UncoveredFraction2", result.UncoveredFraction[1]);
+  pqmesh::convert::AddFieldValue(fd, "Epsilon", result.Epsilon);
+  pqmesh::convert::AddFieldValue(fd, "FlatCurvature", result.FlatCurvature);
+  pqmesh::convert::AddFieldValue(fd, "MaximumLength", result.MaximumLength);
+  pqmesh::convert::AddFieldValue(fd, "MedianSpacing", result.MedianSpacing);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -58,22 +58,6 @@ void vtkPQUmbilicDetector::SetManualUmbilicsData(vtkDataObject* points)
 namespace
 {
 
-void AddValue(vtkFieldData* fd, const char* name, double value)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->InsertNextValue(value);
-  fd->AddArray(array);
-}
-
-void AddCount(vtkFieldData* fd, const char* name, std::size_t value)
-{
-  auto array = vtkSmartPointer<vtkIntArray>::New();
-  array->SetName(name);
-  array->InsertNextValue(static_cast<int>(value));
-  fd->AddArray(array);
-}
-
 vtkSmartPointer<vtkDoubleArray> NewTuples(const char* name, int components, vtkIdType tuples)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
@@ -102,30 +86,17 @@ int vtkPQUmbilicDetector::RequestData(
   vtkPolyData* regionsOutput = vtkPolyData::GetData(outputVector, 1);
   this->SetErrorCode(vtkErrorCode::NoError);
 
-  pqmesh::CurvatureField classical;
-  if (!pqmesh::convert::ToCurvatureField(input, classical))
+  pqmesh::convert::StageFields fields;
+  std::string defect;
+  if (!pqmesh::convert::ToStageFields(input, this->Field, fields, defect))
   {
-    vtkErrorMacro(<< "the input has no curvature tensor (point arrays Normals, "
-                     "PrincipalCurvatures, PrincipalDirection1, PrincipalDirection2): run "
-                     "vtkPQCurvatureTensor first");
+    vtkErrorMacro(<< defect);
     this->SetErrorCode(vtkPQErrorCode::BadInputError);
     return 0;
   }
-  const bool relative =
-    this->Field == RELATIVE || (this->Field == AUTOMATIC && pqmesh::convert::FindPointArray(input,
-                                                              "RelativeCurvatures", 2) != nullptr);
-  // The relative field, in a CurvatureField's layout (S's normals).
-  pqmesh::CurvatureField relativeField;
-  double unit = 1;
-  if (relative && !pqmesh::convert::ToRelativeField(input, classical, relativeField, unit))
-  {
-    vtkErrorMacro(<< "the input has no relative curvature tensor (point arrays "
-                     "RelativeCurvatures, RelativeDirection1, RelativeDirection2): run "
-                     "vtkPQRelativeCurvature first");
-    this->SetErrorCode(vtkPQErrorCode::BadInputError);
-    return 0;
-  }
-  const pqmesh::CurvatureField& field = relative ? relativeField : classical;
+  const bool relative = fields.IsRelative;
+  const double unit = fields.Unit;
+  const pqmesh::CurvatureField& field = fields.Field();
 
   std::vector<Eigen::Vector3d> manual;
   if (manualInput && manualInput->GetPoints())
@@ -246,12 +217,12 @@ int vtkPQUmbilicDetector::RequestData(
   fieldName->SetName("UmbilicField");
   fieldName->InsertNextValue(relative ? "relative" : "classical");
   fd->AddArray(fieldName);
-  AddCount(fd, "NumberOfWedges", static_cast<std::size_t>(wedges));
-  AddCount(fd, "NumberOfTrisectors", static_cast<std::size_t>(trisectors));
-  AddCount(fd, "NumberOfNotGeneric", static_cast<std::size_t>(notGeneric));
-  AddCount(fd, "NumberOfManual", static_cast<std::size_t>(manualCount));
-  AddValue(fd, "IndexSum", result.IndexSum);
-  AddCount(fd, "NumberOfRegions", result.Regions.size());
+  pqmesh::convert::AddFieldCount(fd, "NumberOfWedges", static_cast<std::size_t>(wedges));
+  pqmesh::convert::AddFieldCount(fd, "NumberOfTrisectors", static_cast<std::size_t>(trisectors));
+  pqmesh::convert::AddFieldCount(fd, "NumberOfNotGeneric", static_cast<std::size_t>(notGeneric));
+  pqmesh::convert::AddFieldCount(fd, "NumberOfManual", static_cast<std::size_t>(manualCount));
+  pqmesh::convert::AddFieldValue(fd, "IndexSum", result.IndexSum);
+  pqmesh::convert::AddFieldCount(fd, "NumberOfRegions", result.Regions.size());
   const vtkIdType numRegions = static_cast<vtkIdType>(result.Regions.size());
   auto regionArea = NewTuples("RegionArea", 1, numRegions);
   auto regionIndex = NewTuples("RegionIndex", 1, numRegions);
@@ -266,7 +237,7 @@ int vtkPQUmbilicDetector::RequestData(
   fd->AddArray(regionArea);
   fd->AddArray(regionIndex);
   fd->AddArray(regionCentroid);
-  AddCount(fd, "NumberOfCancelledPairs", result.CancelledPairs.size());
+  pqmesh::convert::AddFieldCount(fd, "NumberOfCancelledPairs", result.CancelledPairs.size());
   const vtkIdType numPairs = static_cast<vtkIdType>(result.CancelledPairs.size());
   auto pairs = NewTuples("CancelledPairs", 6, numPairs);
   for (vtkIdType p = 0; p < numPairs; ++p)
@@ -278,9 +249,10 @@ int vtkPQUmbilicDetector::RequestData(
     pairs->SetTypedTuple(p, tuple);
   }
   fd->AddArray(pairs);
-  AddCount(fd, "NumberOfSkippedFaces", static_cast<std::size_t>(result.NumSkippedFaces));
-  AddValue(fd, "CancellationDistance", result.CancellationDistance);
-  AddValue(fd, "MinimumRegionArea", result.MinimumRegionArea);
+  pqmesh::convert::AddFieldCount(
+    fd, "NumberOfSkippedFaces", static_cast<std::size_t>(result.NumSkippedFaces));
+  pqmesh::convert::AddFieldValue(fd, "CancellationDistance", result.CancellationDistance);
+  pqmesh::convert::AddFieldValue(fd, "MinimumRegionArea", result.MinimumRegionArea);
 
   // Output 1: the faces of the regions.
   regionsOutput->SetPoints(input->GetPoints());

@@ -60,7 +60,16 @@ struct RelativeSphereOptionsForCli
   vtkSmartPointer<vtkPQRelativeSphere> Build(const GlobalOptions& global) const;
   /// sphere->Build(), its errors as CommandErrors (bad parameters 3, a non-convex mesh 4).
   std::unique_ptr<RelativeSphere> BuildCore(vtkPQRelativeSphere* sphere) const;
+  /// For commands where --sphere is optional (`umbilics`, `trace`): the sphere, checked to be
+  /// strictly convex (RequireConvex), or null without --sphere (then --sphere-rotate and
+  /// --sphere-lmax are usage errors).
+  vtkSmartPointer<vtkPQRelativeSphere> BuildIfGiven(const GlobalOptions& global) const;
 };
+
+/// `surface` with stage 2's arrays for `sphere` (vtkPQRelativeCurvature, with a progress bar);
+/// errors as CommandErrors naming `subject`.
+vtkSmartPointer<vtkPolyData> WithRelativeCurvature(vtkPolyData* surface,
+  vtkPQRelativeSphere* sphere, const std::string& subject, const GlobalOptions& global);
 
 /// R's survey (20,000 normals); throws CommandError(kNumerical) naming where R is not
 /// strictly convex.

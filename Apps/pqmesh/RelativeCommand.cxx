@@ -201,6 +201,34 @@ std::unique_ptr<RelativeSphere> RelativeSphereOptionsForCli::BuildCore(
   }
 }
 
+vtkSmartPointer<vtkPQRelativeSphere> RelativeSphereOptionsForCli::BuildIfGiven(
+  const GlobalOptions& global) const
+{
+  if (Spec.empty())
+  {
+    if (!Rotation.empty() || FitDegree > 0)
+    {
+      throw CommandError(kUsage, "--sphere-rotate and --sphere-lmax need --sphere SPEC");
+    }
+    return nullptr;
+  }
+  vtkSmartPointer<vtkPQRelativeSphere> sphere = Build(global);
+  RequireConvex(*BuildCore(sphere), Spec);
+  return sphere;
+}
+
+vtkSmartPointer<vtkPolyData> WithRelativeCurvature(vtkPolyData* surface,
+  vtkPQRelativeSphere* sphere, const std::string& subject, const GlobalOptions& global)
+{
+  auto relative = vtkSmartPointer<vtkPQRelativeCurvature>::New();
+  relative->SetInputData(surface);
+  relative->SetRelativeSphere(sphere);
+  AttachProgressBar(relative, "relative curvature", global);
+  UpdateOrThrow(relative, subject, global);
+  vtkSmartPointer<vtkPolyData> result = relative->GetOutput();
+  return result;
+}
+
 RelativeSphereSurvey RequireConvex(const RelativeSphere& sphere, const std::string& spec)
 {
   const RelativeSphereSurvey survey = SurveyRelativeSphere(sphere, 20000);

@@ -4,7 +4,6 @@
 
 #include "RelativeSphere.h"
 #include "vtkPQCurvatureLineTracer.h"
-#include "vtkPQRelativeCurvature.h"
 #include "vtkPQRelativeSphere.h"
 #include "vtkPQUmbilicDetector.h"
 
@@ -153,16 +152,7 @@ int RunTrace(const TraceCommandOptions& options, const GlobalOptions& global)
     inputs.push_back(options.Seeds);
   }
   CheckOutputPath(options.Output, inputs);
-  vtkSmartPointer<vtkPQRelativeSphere> sphere;
-  if (!options.Sphere.Spec.empty())
-  {
-    sphere = options.Sphere.Build(global);
-    RequireConvex(*options.Sphere.BuildCore(sphere), options.Sphere.Spec);
-  }
-  else if (!options.Sphere.Rotation.empty() || options.Sphere.FitDegree > 0)
-  {
-    throw CommandError(kUsage, "--sphere-rotate and --sphere-lmax need --sphere SPEC");
-  }
+  const vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Sphere.BuildIfGiven(global);
   vtkSmartPointer<vtkPolyData> seeds;
   if (!options.Seeds.empty())
   {
@@ -174,12 +164,7 @@ int RunTrace(const TraceCommandOptions& options, const GlobalOptions& global)
     SurfaceWithTensor(options.Input, options.Curvature, global, &estimated);
   if (sphere)
   {
-    auto relative = vtkSmartPointer<vtkPQRelativeCurvature>::New();
-    relative->SetInputData(surface);
-    relative->SetRelativeSphere(sphere);
-    AttachProgressBar(relative, "relative curvature", global);
-    UpdateOrThrow(relative, options.Input, global);
-    surface = relative->GetOutput();
+    surface = WithRelativeCurvature(surface, sphere, options.Input, global);
   }
   auto detector = vtkSmartPointer<vtkPQUmbilicDetector>::New();
   detector->SetInputData(surface);

@@ -3,7 +3,6 @@
 #include "Commands.h"
 
 #include "RelativeSphere.h"
-#include "vtkPQRelativeCurvature.h"
 #include "vtkPQRelativeSphere.h"
 #include "vtkPQUmbilicDetector.h"
 
@@ -122,16 +121,7 @@ int RunUmbilics(const UmbilicsCommandOptions& options, const GlobalOptions& glob
   }
   // With --sphere, relative umbilics; without, the input's relative field if it has one, else
   // the classical umbilics.
-  vtkSmartPointer<vtkPQRelativeSphere> sphere;
-  if (!options.Sphere.Spec.empty())
-  {
-    sphere = options.Sphere.Build(global);
-    RequireConvex(*options.Sphere.BuildCore(sphere), options.Sphere.Spec);
-  }
-  else if (!options.Sphere.Rotation.empty() || options.Sphere.FitDegree > 0)
-  {
-    throw CommandError(kUsage, "--sphere-rotate and --sphere-lmax need --sphere SPEC");
-  }
+  const vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Sphere.BuildIfGiven(global);
   vtkSmartPointer<vtkPolyData> manual;
   if (!options.Manual.empty())
   {
@@ -144,12 +134,7 @@ int RunUmbilics(const UmbilicsCommandOptions& options, const GlobalOptions& glob
   auto detector = vtkSmartPointer<vtkPQUmbilicDetector>::New();
   if (sphere)
   {
-    auto relative = vtkSmartPointer<vtkPQRelativeCurvature>::New();
-    relative->SetInputData(surface);
-    relative->SetRelativeSphere(sphere);
-    AttachProgressBar(relative, "relative curvature", global);
-    UpdateOrThrow(relative, options.Input, global);
-    detector->SetInputData(relative->GetOutput());
+    detector->SetInputData(WithRelativeCurvature(surface, sphere, options.Input, global));
     detector->SetField(vtkPQUmbilicDetector::RELATIVE);
   }
   else
