@@ -11,6 +11,7 @@ include(CMakePackageConfigHelpers)
 option(PQMESH_USE_VTK "Build the VTK modules, the pqmesh program and their tests (OFF: Filters/Core only)" ON)
 option(PQMESH_WRAP_PYTHON "Wrap the VTK modules for Python (package 'pqmesh')" ON)
 option(PQMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PQMESH_FUZZ "Build the libFuzzer targets (Clang only; with ASan and UBSan)" OFF)
 option(BUILD_TESTING "Build the tests" ON)
 option(PQMESH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 set(PQMESH_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
@@ -34,6 +35,16 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(PQMESH_WARNINGS -Wall -Wextra)
 if (PQMESH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+
+if (PQMESH_FUZZ)
+  if (NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PQMESH_FUZZ needs Clang (the preset \"fuzz\" uses clang++-14)")
+  endif ()
+  # Coverage instrumentation for everything; the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif ()
 
@@ -113,6 +124,10 @@ endif ()
 if (BUILD_TESTING)
   enable_testing()
   add_subdirectory(Testing)
+endif ()
+if (PQMESH_FUZZ)
+  enable_testing()
+  add_subdirectory(Testing/Fuzz)
 endif ()
 
 install(DIRECTORY Documentation/ DESTINATION "${CMAKE_INSTALL_DOCDIR}")

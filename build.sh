@@ -5,7 +5,8 @@
 #                     embedded default surface into ./pqmesh-out (surface, pictures, summary)
 #   ./build.sh test   install what is missing, build (release), run the whole test suite under
 #                     xvfb-run, then build Filters/Core alone with VTK off and with
-#                     AddressSanitizer + UBSan (preset "core-asan") and run its tests
+#                     AddressSanitizer + UBSan (preset "core-asan") and run its tests, then the
+#                     libFuzzer targets (preset "fuzz", clang-14) for a bounded time each
 #   ./build.sh asan   the whole suite built with AddressSanitizer + UBSan (preset "asan")
 #
 # Idempotent: a second run installs nothing and rebuilds only what changed. The Debian packages
@@ -56,6 +57,8 @@ case "${1:-}" in
     "${XVFB[@]}" ctest --preset release
     build core-asan
     ctest --preset core-asan
+    build fuzz
+    ctest --preset fuzz
     ;;
   asan)
     install_packages

@@ -25,6 +25,11 @@ const char* const kConvention =
 SphericalHarmonicCoefficients ReadSphericalHarmonics(const std::string& path)
 {
   std::ifstream in = OpenInputFile(path);
+  return ReadSphericalHarmonics(in, path);
+}
+
+SphericalHarmonicCoefficients ReadSphericalHarmonics(std::istream& in, const std::string& path)
+{
   nlohmann::json document;
   try
   {

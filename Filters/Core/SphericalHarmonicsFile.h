@@ -12,6 +12,7 @@
 
 #include "SphericalHarmonics.h"
 
+#include <istream>
 #include <string>
 
 namespace pqmesh
@@ -21,6 +22,8 @@ namespace pqmesh
 /// a degree out of range, the wrong number of coefficients, a coefficient that is not a finite
 /// number.
 SphericalHarmonicCoefficients ReadSphericalHarmonics(const std::string& path);
+/// The same from a stream; `name` stands for the file in the messages.
+SphericalHarmonicCoefficients ReadSphericalHarmonics(std::istream& in, const std::string& name);
 
 /// Writes atomically (AtomicFile), every coefficient to full precision. Throws FileError.
 void WriteSphericalHarmonics(
