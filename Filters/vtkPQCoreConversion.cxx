@@ -304,6 +304,23 @@ bool ToStageFields(vtkPolyData* surface, int mode, StageFields& fields, std::str
   return true;
 }
 
+vtkSmartPointer<vtkIntArray> NewIntArray(const char* name, vtkIdType values)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(values);
+  return array;
+}
+
+vtkSmartPointer<vtkDoubleArray> NewDoubleArray(const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  return array;
+}
+
 void AddFieldValue(vtkFieldData* data, const char* name, double value)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();

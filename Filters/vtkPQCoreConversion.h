@@ -20,7 +20,9 @@
 class vtkAlgorithm;
 class vtkCellArray;
 class vtkDataArray;
+class vtkDoubleArray;
 class vtkFieldData;
+class vtkIntArray;
 class vtkPoints;
 class vtkPolyData;
 
@@ -90,6 +92,10 @@ struct StageFields
 /// one; 1: classical; 2: relative. False with `message` naming the filter to run first when an
 /// array that is needed is missing or has the wrong shape.
 bool ToStageFields(vtkPolyData* surface, int mode, StageFields& fields, std::string& message);
+/// A named int array of `values` values (0: to be filled with InsertNextValue).
+vtkSmartPointer<vtkIntArray> NewIntArray(const char* name, vtkIdType values = 0);
+/// A named double array of `tuples` tuples of `components`.
+vtkSmartPointer<vtkDoubleArray> NewDoubleArray(const char* name, int components, vtkIdType tuples);
 /// Adds a one-value double / int array `name` to `data` (a stage's summary figures).
 void AddFieldValue(vtkFieldData* data, const char* name, double value);
 void AddFieldCount(vtkFieldData* data, const char* name, long long value);

@@ -70,13 +70,6 @@ void vtkPQCurvatureLineTracer::SetSeedsData(vtkDataObject* seeds)
 namespace
 {
 
-vtkSmartPointer<vtkIntArray> NewInts(const char* name)
-{
-  auto array = vtkSmartPointer<vtkIntArray>::New();
-  array->SetName(name);
-  return array;
-}
-
 /// vtkPQUmbilicDetector's output as the core's umbilics; an empty message when they fit `mesh`.
 std::vector<pqmesh::Umbilic> ToUmbilics(
   vtkPointSet* points, const pqmesh::TriangleMesh& mesh, std::string& message)
@@ -246,15 +239,14 @@ int vtkPQCurvatureLineTracer::RequestData(
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
-  auto faceId = NewInts("FaceId");
-  auto family = NewInts("Family");
-  auto level = NewInts("Level");
-  auto termination = NewInts("Termination");
-  auto startTermination = NewInts("StartTermination");
-  auto closed = NewInts("Closed");
-  auto seedType = NewInts("SeedType");
-  auto length = vtkSmartPointer<vtkDoubleArray>::New();
-  length->SetName("Length");
+  auto faceId = pqmesh::convert::NewIntArray("FaceId");
+  auto family = pqmesh::convert::NewIntArray("Family");
+  auto level = pqmesh::convert::NewIntArray("Level");
+  auto termination = pqmesh::convert::NewIntArray("Termination");
+  auto startTermination = pqmesh::convert::NewIntArray("StartTermination");
+  auto closed = pqmesh::convert::NewIntArray("Closed");
+  auto seedType = pqmesh::convert::NewIntArray("SeedType");
+  auto length = pqmesh::convert::NewDoubleArray("Length", 1, 0);
   std::vector<vtkIdType> ids;
   for (const pqmesh::TracedLine& line : result.Lines)
   {

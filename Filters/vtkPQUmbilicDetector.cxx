@@ -55,28 +55,6 @@ void vtkPQUmbilicDetector::SetManualUmbilicsData(vtkDataObject* points)
   this->SetInputData(1, points);
 }
 
-namespace
-{
-
-vtkSmartPointer<vtkDoubleArray> NewTuples(const char* name, int components, vtkIdType tuples)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(tuples);
-  return array;
-}
-
-vtkSmartPointer<vtkIntArray> NewInts(const char* name, vtkIdType values)
-{
-  auto array = vtkSmartPointer<vtkIntArray>::New();
-  array->SetName(name);
-  array->SetNumberOfValues(values);
-  return array;
-}
-
-} // namespace
-
 int vtkPQUmbilicDetector::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -169,15 +147,15 @@ int vtkPQUmbilicDetector::RequestData(
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
   auto vertices = vtkSmartPointer<vtkCellArray>::New();
-  auto type = NewInts("UmbilicType", n);
-  auto index = NewTuples("UmbilicIndex", 1, n);
-  auto face = NewInts("FaceId", n);
-  auto count = NewInts("Separatrices", n);
-  auto directions = NewTuples("SeparatrixDirections", 9, n);
-  auto barycentric = NewTuples("Barycentric", 3, n);
-  auto manualFlag = NewInts("Manual", n);
-  auto delta = NewTuples("RelativeDelta", 1, n);
-  auto residual = NewTuples("Residual", 1, n);
+  auto type = pqmesh::convert::NewIntArray("UmbilicType", n);
+  auto index = pqmesh::convert::NewDoubleArray("UmbilicIndex", 1, n);
+  auto face = pqmesh::convert::NewIntArray("FaceId", n);
+  auto count = pqmesh::convert::NewIntArray("Separatrices", n);
+  auto directions = pqmesh::convert::NewDoubleArray("SeparatrixDirections", 9, n);
+  auto barycentric = pqmesh::convert::NewDoubleArray("Barycentric", 3, n);
+  auto manualFlag = pqmesh::convert::NewIntArray("Manual", n);
+  auto delta = pqmesh::convert::NewDoubleArray("RelativeDelta", 1, n);
+  auto residual = pqmesh::convert::NewDoubleArray("Residual", 1, n);
   int wedges = 0, trisectors = 0, notGeneric = 0, manualCount = 0;
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -224,9 +202,9 @@ int vtkPQUmbilicDetector::RequestData(
   pqmesh::convert::AddFieldValue(fd, "IndexSum", result.IndexSum);
   pqmesh::convert::AddFieldCount(fd, "NumberOfRegions", result.Regions.size());
   const vtkIdType numRegions = static_cast<vtkIdType>(result.Regions.size());
-  auto regionArea = NewTuples("RegionArea", 1, numRegions);
-  auto regionIndex = NewTuples("RegionIndex", 1, numRegions);
-  auto regionCentroid = NewTuples("RegionCentroid", 3, numRegions);
+  auto regionArea = pqmesh::convert::NewDoubleArray("RegionArea", 1, numRegions);
+  auto regionIndex = pqmesh::convert::NewDoubleArray("RegionIndex", 1, numRegions);
+  auto regionCentroid = pqmesh::convert::NewDoubleArray("RegionCentroid", 3, numRegions);
   for (vtkIdType r = 0; r < numRegions; ++r)
   {
     const pqmesh::UmbilicRegion& region = result.Regions[static_cast<std::size_t>(r)];
@@ -239,7 +217,7 @@ int vtkPQUmbilicDetector::RequestData(
   fd->AddArray(regionCentroid);
   pqmesh::convert::AddFieldCount(fd, "NumberOfCancelledPairs", result.CancelledPairs.size());
   const vtkIdType numPairs = static_cast<vtkIdType>(result.CancelledPairs.size());
-  auto pairs = NewTuples("CancelledPairs", 6, numPairs);
+  auto pairs = pqmesh::convert::NewDoubleArray("CancelledPairs", 6, numPairs);
   for (vtkIdType p = 0; p < numPairs; ++p)
   {
     const pqmesh::CancelledPair& pair = result.CancelledPairs[static_cast<std::size_t>(p)];
@@ -257,8 +235,8 @@ int vtkPQUmbilicDetector::RequestData(
   // Output 1: the faces of the regions.
   regionsOutput->SetPoints(input->GetPoints());
   auto regionCells = vtkSmartPointer<vtkCellArray>::New();
-  auto regionId = NewInts("RegionId", 0);
-  auto regionFace = NewInts("FaceId", 0);
+  auto regionId = pqmesh::convert::NewIntArray("RegionId", 0);
+  auto regionFace = pqmesh::convert::NewIntArray("FaceId", 0);
   vtkCellArray* polys = input->GetPolys();
   for (vtkIdType r = 0; r < numRegions; ++r)
   {
