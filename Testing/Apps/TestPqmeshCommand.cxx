@@ -568,16 +568,18 @@ TEST(PqmeshCommand, InterruptStopsPromptlyWithoutOutput)
   testing::WriteOff(input, testing::MakeEllipsoid(3, 2, 1)->Mesh(60000, 2));
   const std::string out = folder.File("never.vtp");
   const auto start = std::chrono::steady_clock::now();
-  // Integral invariants over 12 mean edge lengths: far longer than the 1.5 s before the signal.
+  // Integral invariants over 12 mean edge lengths: far longer than the 3 s before the signal.
+  // (3 s, not less: on a loaded machine loading VTK's libraries can take over a second, and a
+  // signal before the handler is installed ends the program without its message.)
   const auto result =
     RunPqmesh("curvature " + Quote(input) + " -o " + Quote(out) + " --method ii --radius-factor 12",
-      "timeout --preserve-status -s INT 1.5");
+      "timeout --preserve-status -s INT 3");
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(result.Code, 130) << result.Err;
   EXPECT_EQ(result.Err, "pqmesh: interrupted: nothing more was written\n");
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_LT(seconds, 6.0) << "stops promptly";
+  EXPECT_LT(seconds, 7.5) << "stops promptly";
   for (const auto& entry : fs::directory_iterator(folder.File("")))
   {
     EXPECT_EQ(entry.path().filename(), "ellipsoid.off") << "no temporary file left";
