@@ -7,6 +7,7 @@ set(classes
   vtkPQMeshValidator
   vtkPQMeshWriter
   vtkPQMessageCollector
+  vtkPQQuadExtractor
   vtkPQRelativeCurvature
   vtkPQRelativeSphere
   vtkPQUmbilicDetector)

@@ -1,5 +1,7 @@
 #include "vtkPQCoreConversion.h"
 
+#include "TriangleGeometry.h"
+
 #include <vtkAlgorithm.h>
 
 #include <vtkCellArray.h>
@@ -9,6 +11,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
+#include <vtkPointSet.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
@@ -335,6 +338,71 @@ void AddFieldCount(vtkFieldData* data, const char* name, long long value)
   array->SetName(name);
   array->InsertNextValue(static_cast<int>(value));
   data->AddArray(array);
+}
+
+std::vector<Umbilic> ToUmbilics(vtkPointSet* points, const TriangleMesh& mesh, std::string& message)
+{
+  std::vector<Umbilic> umbilics;
+  if (!points || points->GetNumberOfPoints() == 0)
+  {
+    return umbilics;
+  }
+  vtkPointData* pd = points->GetPointData();
+  vtkDataArray* face = pd->GetArray("FaceId");
+  vtkDataArray* count = pd->GetArray("Separatrices");
+  vtkDataArray* directions = pd->GetArray("SeparatrixDirections");
+  vtkDataArray* type = pd->GetArray("UmbilicType");
+  const vtkIdType n = points->GetNumberOfPoints();
+  if (!face || face->GetNumberOfTuples() != n || !count || count->GetNumberOfTuples() != n ||
+      !directions || directions->GetNumberOfComponents() != 9 ||
+      directions->GetNumberOfTuples() != n || (type && type->GetNumberOfTuples() != n))
+  {
+    message = "the umbilics (input 2) need point arrays FaceId, Separatrices and "
+              "SeparatrixDirections (9 components), one tuple per point (UmbilicType too if "
+              "present): use vtkPQUmbilicDetector's output 0";
+    return umbilics;
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    Umbilic u;
+    double p[3];
+    points->GetPoint(i, p);
+    u.Position = Eigen::Vector3d(p[0], p[1], p[2]);
+    const double f = face->GetComponent(i, 0);
+    if (!(f >= 0 && f < mesh.NumFaces()) || !u.Position.allFinite())
+    {
+      message = "umbilic " + std::to_string(i) + " (input 2) has FaceId " + std::to_string(f) +
+                " or a position that does not fit the surface's " +
+                std::to_string(mesh.NumFaces()) + " faces";
+      return {};
+    }
+    u.Face = static_cast<Index>(f);
+    const Face& corners = mesh.GetFace(u.Face);
+    u.Barycentric = ClosestPointBarycentric(
+      u.Position, mesh.Point(corners[0]), mesh.Point(corners[1]), mesh.Point(corners[2]));
+    u.Position = u.Barycentric[0] * mesh.Point(corners[0]) +
+                 u.Barycentric[1] * mesh.Point(corners[1]) +
+                 u.Barycentric[2] * mesh.Point(corners[2]);
+    const double separatrices = count->GetComponent(i, 0);
+    u.NumSeparatrices =
+      std::isfinite(separatrices) ? static_cast<int>(std::clamp(separatrices, 0.0, 3.0)) : 0;
+    for (int s = 0; s < u.NumSeparatrices; ++s)
+    {
+      u.Separatrices[s] = Eigen::Vector3d(directions->GetComponent(i, 3 * s),
+        directions->GetComponent(i, 3 * s + 1), directions->GetComponent(i, 3 * s + 2));
+      if (!u.Separatrices[s].allFinite())
+      {
+        u.NumSeparatrices = 0;
+      }
+    }
+    if (type)
+    {
+      const double kind = type->GetComponent(i, 0);
+      u.Type = kind == 1 ? kWedge : kind == 2 ? kTrisector : kNotGeneric;
+    }
+    umbilics.push_back(u);
+  }
+  return umbilics;
 }
 
 } // namespace convert

@@ -10,6 +10,7 @@
 #include "PolygonMesh.h"
 #include "Progress.h"
 #include "TriangleMesh.h"
+#include "UmbilicDetection.h"
 
 #include <vtkSmartPointer.h>
 
@@ -24,6 +25,7 @@ class vtkDoubleArray;
 class vtkFieldData;
 class vtkIntArray;
 class vtkPoints;
+class vtkPointSet;
 class vtkPolyData;
 
 namespace pqmesh
@@ -92,6 +94,12 @@ struct StageFields
 /// one; 1: classical; 2: relative. False with `message` naming the filter to run first when an
 /// array that is needed is missing or has the wrong shape.
 bool ToStageFields(vtkPolyData* surface, int mode, StageFields& fields, std::string& message);
+
+/// vtkPQUmbilicDetector's output 0 (points with FaceId, Separatrices, SeparatrixDirections and
+/// optionally UmbilicType) as umbilics on `mesh`, each moved onto its face; `message` names
+/// the defect when they do not fit (then the result is empty).
+std::vector<Umbilic> ToUmbilics(
+  vtkPointSet* points, const TriangleMesh& mesh, std::string& message);
 /// A named int array of `values` values (0: to be filled with InsertNextValue).
 vtkSmartPointer<vtkIntArray> NewIntArray(const char* name, vtkIdType values = 0);
 /// A named double array of `tuples` tuples of `components`.

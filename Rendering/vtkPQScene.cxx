@@ -253,6 +253,8 @@ void vtkPQScene::AddSurface(
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   vtkDataArray* scalars = colorArray ? surface->GetPointData()->GetArray(colorArray) : nullptr;
+  const bool onCells =
+    !scalars && colorArray && (scalars = surface->GetCellData()->GetArray(colorArray)) != nullptr;
   if (scalars)
   {
     if (component >= scalars->GetNumberOfComponents())
@@ -280,7 +282,14 @@ void vtkPQScene::AddSurface(
       range[0] = at(this->ColorRangeQuantile);
       range[1] = at(1 - this->ColorRangeQuantile);
     }
-    mapper->SetScalarModeToUsePointFieldData();
+    if (onCells)
+    {
+      mapper->SetScalarModeToUseCellFieldData();
+    }
+    else
+    {
+      mapper->SetScalarModeToUsePointFieldData();
+    }
     mapper->SelectColorArray(colorArray);
     mapper->SetColorModeToMapScalars();
     auto map = MakeColorMap(range[0], range[1]);

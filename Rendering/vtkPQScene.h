@@ -82,8 +82,9 @@ public:
   /// Camera preset of a view. Default: CAMERA_ISOMETRIC. The camera fits the view's surfaces.
   void SetViewCamera(int view, int preset);
 
-  /// Adds a surface to the last view: shaded, coloured by the point array `colorArray` (with a
-  /// scalar bar) or in a plain colour when it is null or missing, with the mesh edges drawn
+  /// Adds a surface to the last view: shaded, coloured by the point array `colorArray` (a cell
+  /// array of that name when there is no such point array, e.g. a quad mesh's `Planarity`;
+  /// with a scalar bar) or in a plain colour when it is null or missing, with the mesh edges drawn
   /// when `showEdges` is true. `component` picks one component of a multi-component array (-1:
   /// the magnitude). Values of both signs get a diverging map symmetric about 0 (blue negative,
   /// red positive), others a sequential one. The surface is kept by reference. Starts a view if

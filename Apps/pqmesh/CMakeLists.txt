@@ -5,6 +5,7 @@ add_executable(pqmesh
   CommandSupport.cxx
   CommandSupport.h
   CurvatureCommand.cxx
+  ExtractCommand.cxx
   InfoCommand.cxx
   RelativeCommand.cxx
   RunCommand.cxx

@@ -11,6 +11,7 @@
 #include <string>
 
 class vtkPQCurvatureLineTracer;
+class vtkPQQuadExtractor;
 class vtkPQCurvatureTensor;
 class vtkPQRelativeSphere;
 class vtkPQUmbilicDetector;
@@ -129,6 +130,21 @@ struct TraceOptionsForCli
 /// vtkPQCurvatureLineTracer's output.
 std::string LineSummary(vtkPolyData* lines);
 
+/// The quad extraction stage's options, shared by `pqmesh extract` and `pqmesh run`.
+struct ExtractOptionsForCli
+{
+  bool SplitPolygons = false;
+  double CornerAngle = 30;
+  double BoundaryTolerance = 0.1;
+
+  void Register(CLI::App* sub);
+  void Apply(vtkPQQuadExtractor* filter) const;
+};
+
+/// "1852 faces, 89.6% quads (39×3, 125×5), planarity max 0.42 mean 0.0018, area ratio 0.999,
+/// Euler characteristic 1 (as the surface)" from vtkPQQuadExtractor's output.
+std::string QuadSummary(vtkPolyData* quads);
+
 /// The points of the mesh file `path` (seeds, manual umbilics); a non-finite coordinate is a
 /// CommandError(kBadInput) naming the file and the point.
 vtkSmartPointer<vtkPolyData> ReadPoints(const std::string& path, const GlobalOptions& global);
@@ -153,6 +169,8 @@ Command AddSphereCommand(CLI::App& app, const GlobalOptions& global);
 Command AddUmbilicsCommand(CLI::App& app, const GlobalOptions& global);
 /// pqmesh trace INPUT -o LINES [--sphere SPEC] ...
 Command AddTraceCommand(CLI::App& app, const GlobalOptions& global);
+/// pqmesh extract INPUT LINES -o QUADS [--split-ngons] ...
+Command AddExtractCommand(CLI::App& app, const GlobalOptions& global);
 /// pqmesh run [INPUT] [-o DIR]
 Command AddRunCommand(CLI::App& app, const GlobalOptions& global);
 

@@ -1,6 +1,8 @@
 // pqmesh info MESH: counts, topology, geometry and the validation report of a mesh file.
 #include "Commands.h"
 
+#include "PolygonQuality.h"
+#include "vtkPQCoreConversion.h"
 #include "vtkPQMeshValidator.h"
 
 #include <vtkCellArray.h>
@@ -97,6 +99,33 @@ int RunInfo(const InfoOptions& options, const GlobalOptions& global)
   info["lines"] = mesh->GetNumberOfLines();
   info["vertexCells"] = mesh->GetNumberOfVerts();
 
+  // A polygon mesh (a stage-5 or stage-6 result): its quality as polygons, before the
+  // validation as the triangle mesh pqmesh's stages 1-4 would see.
+  const bool polygons = !sizes.empty() && sizes.rbegin()->first > 3;
+  PolygonMeshQuality quality;
+  if (polygons)
+  {
+    PolygonMesh polygonMesh;
+    polygonMesh.Coordinates = convert::ToPoints(mesh->GetPoints());
+    polygonMesh.Polygons = convert::ToRows(mesh->GetPolys());
+    quality = MeasurePolygonMesh(polygonMesh);
+    nlohmann::ordered_json valence = nlohmann::ordered_json::object();
+    for (std::size_t k = 0; k < quality.ValenceCounts.size(); ++k)
+    {
+      if (quality.ValenceCounts[k] > 0)
+      {
+        valence[std::to_string(k)] = quality.ValenceCounts[k];
+      }
+    }
+    info["polygonMesh"] = { { "quadFraction", quality.QuadFraction },
+      { "interiorValences", valence }, { "maxPlanarity", quality.MaxPlanarity },
+      { "meanPlanarity", quality.MeanPlanarity },
+      { "maxAbsAngleDefect", quality.MaxAbsAngleDefect }, { "area", quality.Area },
+      { "eulerCharacteristic", quality.EulerCharacteristic },
+      { "boundaryLoops", quality.NumBoundaryLoops }, { "manifold", quality.IsManifold() },
+      { "oriented", quality.IsOriented() } };
+  }
+
   auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
   validator->SetInputData(mesh);
   validator->SetRepairOrientation(options.RepairOrientation);
@@ -190,6 +219,26 @@ int RunInfo(const InfoOptions& options, const GlobalOptions& global)
       {
         row(key) << info[key].get<long long>() << " (not used)\n";
       }
+    }
+    if (polygons)
+    {
+      row("quad fraction") << 100 * quality.QuadFraction << "%\n";
+      row("interior valences");
+      for (std::size_t k = 0; k < quality.ValenceCounts.size(); ++k)
+      {
+        if (quality.ValenceCounts[k] > 0)
+        {
+          out << " " << k << ": " << quality.ValenceCounts[k];
+        }
+      }
+      out << "\n";
+      row("planarity") << "max " << quality.MaxPlanarity << ", mean " << quality.MeanPlanarity
+                       << " (diagonal distance / mean diagonal)\n";
+      row("angle defect") << "max |" << quality.MaxAbsAngleDefect << "| rad\n";
+      row("polygon topology") << "Euler characteristic " << quality.EulerCharacteristic << ", "
+                              << quality.NumBoundaryLoops << " boundary loops, "
+                              << (quality.IsManifold() ? "manifold" : "NOT manifold") << ", "
+                              << (quality.IsOriented() ? "oriented" : "NOT oriented") << "\n";
     }
     if (failure.empty())
     {

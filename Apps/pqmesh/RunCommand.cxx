@@ -12,6 +12,7 @@
 #include "vtkPQDefaultSurfaceSource.h"
 #include "vtkPQMeshValidator.h"
 #include "vtkPQMessageCollector.h"
+#include "vtkPQQuadExtractor.h"
 #include "vtkPQRelativeCurvature.h"
 #include "vtkPQRelativeSphere.h"
 #include "vtkPQScene.h"
@@ -30,6 +31,8 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
+#include <sstream>
 
 namespace pqmesh
 {
@@ -45,6 +48,7 @@ struct RunOptions
   RelativeSphereOptionsForCli Sphere;
   UmbilicOptionsForCli Umbilics;
   TraceOptionsForCli Trace;
+  ExtractOptionsForCli Extract;
   std::string Input;
   std::string OutputFolder = "pqmesh-out";
   double EdgeLength = 0.2;
@@ -189,6 +193,18 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
   const double lineSeconds = lineTime.Seconds();
   vtkPolyData* lines = tracer->GetOutput();
 
+  // Stage 5: the quad-dominant mesh of the network.
+  const Stopwatch quadTime;
+  auto extractor = vtkSmartPointer<vtkPQQuadExtractor>::New();
+  extractor->SetInputConnection(relative->GetOutputPort());
+  extractor->SetLinesConnection(tracer->GetOutputPort());
+  extractor->SetUmbilicsConnection(umbilics->GetOutputPort(0));
+  options.Extract.Apply(extractor);
+  AttachProgressBar(extractor, "quads", global);
+  UpdateOrThrow(extractor, subject, global);
+  const double quadSeconds = quadTime.Seconds();
+  vtkPolyData* quads = extractor->GetOutput();
+
   fs::create_directories(folder, error);
   if (error)
   {
@@ -314,6 +330,41 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
       { "medianSpacing", FieldValue(lines, "MedianSpacing") }, { "file", "lines.vtp" } });
   }
 
+  {
+    const Stopwatch writeQuads;
+    WriteMesh(quads, output("quads.vtp"), inputs);
+    files.push_back("quads.vtp");
+    auto scene = vtkSmartPointer<vtkPQScene>::New();
+    std::ostringstream title;
+    title << "quad mesh: " << quads->GetNumberOfPolys() << " faces, " << std::fixed
+          << std::setprecision(1) << 100 * FieldValue(quads, "QuadFraction")
+          << "% quads, coloured by planarity";
+    scene->AddView(title.str().c_str());
+    scene->AddSurface(quads, "Planarity", true);
+    WritePicture(scene, options, output("quads.png"));
+    files.push_back("quads.png");
+    std::map<std::string, int> sizes;
+    if (vtkDataArray* counts = quads->GetFieldData()->GetArray("FaceSizeCounts"))
+    {
+      for (vtkIdType n = 0; n < counts->GetNumberOfTuples(); ++n)
+      {
+        if (counts->GetComponent(n, 0) > 0)
+        {
+          sizes[std::to_string(n)] = static_cast<int>(counts->GetComponent(n, 0));
+        }
+      }
+    }
+    stages.push_back({ { "stage", "quads" }, { "seconds", quadSeconds + writeQuads.Seconds() },
+      { "faces", static_cast<long long>(quads->GetNumberOfPolys()) },
+      { "quadFraction", FieldValue(quads, "QuadFraction") }, { "faceSizes", sizes },
+      { "maxPlanarity", FieldValue(quads, "MaxPlanarity") },
+      { "meanPlanarity", FieldValue(quads, "MeanPlanarity") },
+      { "minimumCrossingAngle", FieldValue(quads, "MinimumCrossingAngle") },
+      { "areaRatio", FieldValue(quads, "AreaRatio") },
+      { "eulerCharacteristic", static_cast<int>(FieldValue(quads, "EulerCharacteristic")) },
+      { "topologyMatches", FieldValue(quads, "TopologyMatches") == 1 }, { "file", "quads.vtp" } });
+  }
+
   // The overview: every stage's result side by side.
   {
     auto scene = vtkSmartPointer<vtkPQScene>::New();
@@ -328,6 +379,8 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     scene->AddView("curvature lines");
     scene->AddSurface(surface, nullptr, false);
     scene->AddCurvatureLines(lines, LineTubeRadius(surface));
+    scene->AddView("quad mesh (planarity)");
+    scene->AddSurface(quads, "Planarity", true);
     WritePicture(scene, options, output("overview.png"));
     files.push_back("overview.png");
   }
@@ -384,6 +437,7 @@ Command AddRunCommand(CLI::App& app, const GlobalOptions& global)
   options->Sphere.Register(sub, false);
   options->Umbilics.Register(sub);
   options->Trace.Register(sub);
+  options->Extract.Register(sub);
   return { sub, [options, &global] { return RunPipeline(*options, global); } };
 }
 

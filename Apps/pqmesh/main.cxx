@@ -29,6 +29,7 @@ int main(int argc, char** argv)
     AddSphereCommand(app, global),
     AddUmbilicsCommand(app, global),
     AddTraceCommand(app, global),
+    AddExtractCommand(app, global),
     AddRunCommand(app, global),
   };
 

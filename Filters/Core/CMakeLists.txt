@@ -22,7 +22,9 @@ set(headers
   PointIndex.h
   PlyReader.h
   PolygonMesh.h
+  PolygonQuality.h
   PrescribedUmbilics.h
+  QuadExtraction.h
   Progress.h
   RelativeCurvature.h
   RelativeSphere.h
@@ -57,7 +59,9 @@ set(sources
   PointIndex.cxx
   PlyReader.cxx
   PolygonMesh.cxx
+  PolygonQuality.cxx
   PrescribedUmbilics.cxx
+  QuadExtraction.cxx
   RelativeCurvature.cxx
   RelativeSphere.cxx
   SphericalHarmonicRotation.cxx

@@ -137,12 +137,25 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   ASSERT_EQ(result.Code, 0) << result.Err;
   for (const char* file : { "surface.vtp", "surface.png", "curvature.png", "relative.png",
          "umbilics.vtp", "umbilic-regions.vtp", "umbilics.png", "lines.vtp", "lines.png",
-         "overview.png", "summary.json" })
+         "quads.vtp", "quads.png", "overview.png", "summary.json" })
   {
     EXPECT_TRUE(fs::is_regular_file(out + "/" + file)) << file;
   }
   const nlohmann::json summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
-  ASSERT_EQ(summary["stages"].size(), 5u);
+  ASSERT_EQ(summary["stages"].size(), 6u);
+  const auto& quadStage = summary["stages"][5];
+  EXPECT_EQ(quadStage["stage"], "quads");
+  EXPECT_EQ(quadStage["file"], "quads.vtp");
+  EXPECT_EQ(quadStage["topologyMatches"], true);
+  EXPECT_GT(quadStage["quadFraction"].get<double>(), 0.8);
+  EXPECT_NEAR(quadStage["areaRatio"].get<double>(), 1.0, 0.02);
+  {
+    vtkNew<vtkPQMeshReader> quads;
+    quads->SetFileName((out + "/quads.vtp").c_str());
+    quads->Update();
+    EXPECT_EQ(quadStage["faces"], quads->GetOutput()->GetNumberOfPolys());
+    EXPECT_NE(quads->GetOutput()->GetCellData()->GetArray("Planarity"), nullptr);
+  }
   const auto& lineStage = summary["stages"][4];
   EXPECT_EQ(lineStage["stage"], "lines");
   EXPECT_EQ(lineStage["file"], "lines.vtp");
@@ -556,6 +569,61 @@ TEST(PqmeshCommand, TraceCommand)
   std::ofstream(nan) << "v nan 0 0\n";
   EXPECT_EQ(
     RunPqmesh("trace " + Quote(input) + " -o " + Quote(never) + " --seeds " + Quote(nan)).Code, 3);
+  EXPECT_FALSE(fs::exists(never));
+}
+
+TEST(PqmeshCommand, ExtractCommand)
+{
+  const testing::TemporaryFolder folder;
+  const std::string input = folder.File("cylinder.off");
+  testing::WriteOff(input, testing::MakeCylinder(1, 4)->Mesh(8000, 2));
+  const std::string lines = folder.File("lines.vtp");
+  ASSERT_EQ(RunPqmesh("--quiet trace " + Quote(input) + " -o " + Quote(lines)).Code, 0);
+  const std::string out = folder.File("quads.vtp");
+  auto result = RunPqmesh("extract " + Quote(input) + " " + Quote(lines) + " -o " + Quote(out));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_NE(result.Out.find("pqmesh extract: "), std::string::npos) << result.Out;
+  EXPECT_NE(result.Out.find("100.0% quads"), std::string::npos) << result.Out;
+  EXPECT_NE(result.Out.find("(as the surface)"), std::string::npos) << result.Out;
+  vtkNew<vtkPQMeshReader> reader;
+  reader->SetFileName(out.c_str());
+  reader->Update();
+  vtkPolyData* quads = reader->GetOutput();
+  ASSERT_GT(quads->GetNumberOfPolys(), 50);
+  EXPECT_NE(quads->GetCellData()->GetArray("Planarity"), nullptr);
+  EXPECT_NE(quads->GetCellData()->GetArray("AngleDefect"), nullptr);
+  EXPECT_NE(quads->GetPointData()->GetArray("VertexKind"), nullptr);
+  EXPECT_NE(quads->GetPointData()->GetArray("LineIds"), nullptr);
+  // info reports the polygon mesh's quality.
+  result = RunPqmesh("info --json " + Quote(out));
+  const nlohmann::json info = nlohmann::json::parse(result.Out);
+  EXPECT_EQ(info["polygonMesh"]["quadFraction"], 1.0);
+  EXPECT_EQ(info["polygonMesh"]["eulerCharacteristic"], 0);
+  EXPECT_EQ(info["polygonMesh"]["boundaryLoops"], 2);
+  // --split-ngons and the umbilics file run; OBJ output.
+  const std::string umbilics = folder.File("umbilics.vtp");
+  ASSERT_EQ(RunPqmesh("--quiet umbilics " + Quote(input) + " -o " + Quote(umbilics)).Code, 0);
+  EXPECT_EQ(RunPqmesh("--quiet extract " + Quote(input) + " " + Quote(lines) + " -o " +
+                      Quote(folder.File("q.obj")) + " --split-ngons --umbilics " + Quote(umbilics))
+              .Code,
+    0);
+
+  // Usage errors 2, bad input 3 (lines that are not polylines, or of another mesh); nothing
+  // written.
+  const std::string never = folder.File("never.vtp");
+  const std::string extract = "extract " + Quote(input) + " ";
+  EXPECT_EQ(
+    RunPqmesh(extract + Quote(lines) + " -o " + Quote(never) + " --corner-angle 200").Code, 2);
+  EXPECT_EQ(RunPqmesh(extract + Quote(lines) + " -o " + Quote(lines)).Code, 2);
+  result = RunPqmesh(extract + Quote(input) + " -o " + Quote(never));
+  EXPECT_EQ(result.Code, 3);
+  EXPECT_NE(result.Err.find("no polylines"), std::string::npos) << result.Err;
+  const std::string other = folder.File("small.off");
+  testing::WriteOff(other, testing::MakeCylinder(1, 4)->Mesh(500, 2));
+  result = RunPqmesh("extract " + Quote(other) + " " + Quote(lines) + " -o " + Quote(never));
+  EXPECT_EQ(result.Code, 3);
+  EXPECT_NE(result.Err.find("refers to face"), std::string::npos) << result.Err;
+  EXPECT_EQ(RunPqmesh(extract + Quote(folder.File("missing.vtp")) + " -o " + Quote(never)).Code, 3);
   EXPECT_FALSE(fs::exists(never));
 }
 

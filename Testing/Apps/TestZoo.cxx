@@ -341,6 +341,7 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
           ExpectCompleteAndFinite(output + "/surface.vtp", relativeArrays);
           ExpectCompleteAndFinite(output + "/umbilics.vtp", umbilicArrays);
           ExpectCompleteAndFinite(output + "/lines.vtp", { "FaceId" });
+          ExpectCompleteAndFinite(output + "/quads.vtp", { "VertexKind", "LineIds", "FaceId" });
         }
         else if (!output.empty())
         {

@@ -1,7 +1,8 @@
-// Stage 4's speed: a whole network of curvature lines (both families, the fill pass included)
-// on the default surface (the `pqmesh run` mesh, 0.2 m edges) and on an irregular 100k-triangle
-// height field; the tensor field and the umbilics are computed once, outside the timing. The
-// tracing is sequential: the thread count only affects the setup and the coverage figure.
+// Stages 4 and 5's speed: a whole network of curvature lines (both families, the fill pass
+// included) on the default surface (the `pqmesh run` mesh, 0.2 m edges) and on an irregular
+// 100k-triangle height field; the tensor field and the umbilics are computed once, outside the
+// timing. The tracing is sequential: the thread count only affects the setup and the coverage
+// figure. The quad extraction of each network (sequential).
 //
 //   build/release/bin/PQMeshLineBenchmarks --benchmark_repetitions=5
 #include "AnalyticSurfaces.h"
@@ -9,6 +10,7 @@
 #include "CurvatureLineTracing.h"
 #include "DefaultSurface.h"
 #include "Parallel.h"
+#include "QuadExtraction.h"
 #include "UmbilicDetection.h"
 
 #include <benchmark/benchmark.h>
@@ -98,8 +100,40 @@ void Cases(benchmark::internal::Benchmark* b)
   b->ArgNames({ "surface", "threads" })->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
+// Stage 5 on stage 4's default network of each surface (traced once, outside the timing).
+void BM_QuadExtraction(benchmark::State& state)
+{
+  const Case& c = Prepare(static_cast<int>(state.range(0)));
+  static std::map<int, LineTracingResult> networks;
+  auto it = networks.find(static_cast<int>(state.range(0)));
+  if (it == networks.end())
+  {
+    const PrincipalFieldView view{ c.Field.Normals, c.Field.Curvatures, c.Field.Directions1,
+      c.Field.Directions2, c.Field.Valid };
+    it = networks
+           .emplace(
+             static_cast<int>(state.range(0)), TraceCurvatureLines(*c.Mesh, view, view, c.Umbilics))
+           .first;
+  }
+  QuadExtractionResult result;
+  for (auto _ : state)
+  {
+    result = ExtractQuadMesh(*c.Mesh, it->second.Lines, c.Umbilics);
+    benchmark::DoNotOptimize(result.Mesh.Coordinates.data());
+  }
+  state.counters["lines"] = static_cast<double>(it->second.Lines.size());
+  state.counters["quadFaces"] = static_cast<double>(result.Mesh.NumPolygons());
+  state.counters["quads%"] = 100 * result.Quality.QuadFraction;
+}
+
 BENCHMARK(BM_LinesRungeKutta)->Apply(Cases);
 BENCHMARK(BM_LinesFaceSegments)->Apply(Cases);
+BENCHMARK(BM_QuadExtraction)
+  ->Arg(0)
+  ->Arg(1)
+  ->ArgName("surface")
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
 
 } // namespace
 } // namespace pqmesh

@@ -11,6 +11,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestOffReader.cxx
     TestPlyReader.cxx
     TestPointIndex.cxx
+    TestQuadExtraction.cxx
     TestRelativeSphere.cxx
     TestSphericalHarmonics.cxx
     TestTriangleMesh.cxx

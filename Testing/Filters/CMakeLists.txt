@@ -5,6 +5,7 @@ set(sources
   TestRelativeCurvature.cxx
   TestMeshValidator.cxx
   TestNormalsPeer.cxx
+  TestQuadExtractor.cxx
   TestSources.cxx
   TestUmbilicDetector.cxx)
 if (PQMESH_HAVE_SHARED)

@@ -14,12 +14,17 @@ namespace testing
 {
 
 LineTracingResult Trace(const TriangleMesh& mesh, const CurvatureField& field,
-  const LineTracingOptions& options, const std::vector<UserSeed>& seeds)
+  const LineTracingOptions& options, const std::vector<UserSeed>& seeds,
+  std::vector<Umbilic>* umbilics)
 {
   const PrincipalFieldView view{ field.Normals, field.Curvatures, field.Directions1,
     field.Directions2, field.Valid };
-  const UmbilicResult umbilics = DetectUmbilics(mesh, view);
-  return TraceCurvatureLines(mesh, view, view, umbilics.Umbilics, options, seeds);
+  const UmbilicResult detected = DetectUmbilics(mesh, view);
+  if (umbilics)
+  {
+    *umbilics = detected.Umbilics;
+  }
+  return TraceCurvatureLines(mesh, view, view, detected.Umbilics, options, seeds);
 }
 
 std::string Describe(const LineTracingResult& result)
@@ -182,8 +187,8 @@ void NeighbourSpacing(
     }
   }
   mean = count ? sum / static_cast<double>(count) : 0.0;
-  deviation = count ? std::sqrt(std::max(0.0, squares / static_cast<double>(count) - mean * mean))
-                    : 0.0;
+  deviation =
+    count ? std::sqrt(std::max(0.0, squares / static_cast<double>(count) - mean * mean)) : 0.0;
 }
 
 } // namespace testing

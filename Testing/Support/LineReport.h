@@ -12,9 +12,11 @@ namespace pqmesh
 namespace testing
 {
 
-/// Traces the classical network of `field` (umbilics detected with the default options).
+/// Traces the classical network of `field` (umbilics detected with the default options, and
+/// returned in `umbilics` if given).
 LineTracingResult Trace(const TriangleMesh& mesh, const CurvatureField& field,
-  const LineTracingOptions& options = {}, const std::vector<UserSeed>& seeds = {});
+  const LineTracingOptions& options = {}, const std::vector<UserSeed>& seeds = {},
+  std::vector<Umbilic>* umbilics = nullptr);
 
 /// "12 + 14 lines (3 closed), 2 rejected, uncovered 0.1% / 0.3%, terminations ...".
 std::string Describe(const LineTracingResult& result);

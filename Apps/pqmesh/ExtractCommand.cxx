@@ -1,0 +1,140 @@
+// pqmesh extract INPUT LINES -o QUADS [--umbilics FILE] [--split-ngons]: the quad-dominant mesh
+// of a curvature line network (stage 5).
+#include "Commands.h"
+
+#include "vtkPQQuadExtractor.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace pqmesh
+{
+namespace cli
+{
+
+void ExtractOptionsForCli::Register(CLI::App* sub)
+{
+  sub->add_flag("--split-ngons", SplitPolygons,
+    "Cut n-gons (n > 4) and concave quads into convex quads and triangles");
+  sub
+    ->add_option("--corner-angle", CornerAngle,
+      "Boundary vertices turning by more than this (degrees) become corners of the quad mesh")
+    ->capture_default_str()
+    ->check(CLI::Range(0.0, 180.0));
+  sub
+    ->add_option("--boundary-tolerance", BoundaryTolerance,
+      "Largest distance of a boundary edge from the surface's boundary, in median edge "
+      "lengths of the network")
+    ->capture_default_str()
+    ->check(CLI::PositiveNumber);
+}
+
+void ExtractOptionsForCli::Apply(vtkPQQuadExtractor* filter) const
+{
+  filter->SetSplitPolygons(SplitPolygons);
+  filter->SetCornerAngle(CornerAngle);
+  filter->SetBoundaryTolerance(BoundaryTolerance);
+}
+
+std::string QuadSummary(vtkPolyData* quads)
+{
+  std::ostringstream out;
+  out << quads->GetNumberOfPolys() << " faces, " << std::fixed << std::setprecision(1)
+      << 100 * FieldValue(quads, "QuadFraction") << "% quads";
+  if (vtkDataArray* sizes = quads->GetFieldData()->GetArray("FaceSizeCounts"))
+  {
+    std::string others;
+    for (vtkIdType n = 3; n < sizes->GetNumberOfTuples(); ++n)
+    {
+      const long long count = static_cast<long long>(sizes->GetComponent(n, 0));
+      if (n != 4 && count > 0)
+      {
+        others += (others.empty() ? "" : ", ") + std::to_string(count) + "×" + std::to_string(n);
+      }
+    }
+    if (!others.empty())
+    {
+      out << " (" << others << ")";
+    }
+  }
+  out << std::setprecision(4) << ", planarity max " << FieldValue(quads, "MaxPlanarity") << " mean "
+      << FieldValue(quads, "MeanPlanarity") << ", area ratio " << FieldValue(quads, "AreaRatio")
+      << ", Euler characteristic " << static_cast<int>(FieldValue(quads, "EulerCharacteristic"))
+      << (FieldValue(quads, "TopologyMatches") == 1 ? " (as the surface)"
+                                                    : " (NOT as the surface)");
+  return out.str();
+}
+
+namespace
+{
+
+struct ExtractCommandOptions
+{
+  std::string Input;
+  std::string Lines;
+  std::string Umbilics;
+  std::string Output;
+  ExtractOptionsForCli Extract;
+};
+
+int RunExtract(const ExtractCommandOptions& options, const GlobalOptions& global)
+{
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::string> inputs = { options.Input, options.Lines };
+  if (!options.Umbilics.empty())
+  {
+    inputs.push_back(options.Umbilics);
+  }
+  CheckOutputPath(options.Output, inputs);
+  const ReadResult surface = ReadMesh(options.Input, global);
+  const ReadResult lines = ReadMesh(options.Lines, global);
+  if (lines.Mesh->GetNumberOfLines() == 0)
+  {
+    throw CommandError(kBadInput, options.Lines + ": has no polylines (pqmesh trace's output)");
+  }
+  auto extractor = vtkSmartPointer<vtkPQQuadExtractor>::New();
+  extractor->SetInputData(surface.Mesh);
+  extractor->SetLinesData(lines.Mesh);
+  if (!options.Umbilics.empty())
+  {
+    extractor->SetUmbilicsData(ReadMesh(options.Umbilics, global).Mesh);
+  }
+  options.Extract.Apply(extractor);
+  AttachProgressBar(extractor, "quads", global);
+  UpdateOrThrow(extractor, options.Input + " with " + options.Lines, global);
+  WriteMesh(extractor->GetOutput(), options.Output, inputs);
+  if (!global.Quiet)
+  {
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "pqmesh extract: " << QuadSummary(extractor->GetOutput()) << "; " << std::fixed
+              << std::setprecision(2) << seconds << " s; wrote " << options.Output << "\n";
+  }
+  return kSuccess;
+}
+
+} // namespace
+
+Command AddExtractCommand(CLI::App& app, const GlobalOptions& global)
+{
+  auto options = std::make_shared<ExtractCommandOptions>();
+  CLI::App* sub = app.add_subcommand(
+    "extract", "The quad-dominant polygon mesh of a curvature line network (stage 5)");
+  sub->add_option("INPUT", options->Input, "The surface the lines were traced on")->required();
+  sub->add_option("LINES", options->Lines, "pqmesh trace's output (.vtp)")->required();
+  sub->add_option("-o,--output", options->Output, "Output quad mesh (.vtp keeps the arrays)")
+    ->required();
+  sub->add_option("--umbilics", options->Umbilics,
+    "pqmesh umbilics' output (.vtp), for umbilics no separatrix line starts at");
+  options->Extract.Register(sub);
+  return { sub, [options, &global] { return RunExtract(*options, global); } };
+}
+
+} // namespace cli
+} // namespace pqmesh

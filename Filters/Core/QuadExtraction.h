@@ -1,0 +1,114 @@
+// QuadExtraction: the quad-dominant polygon mesh of a curvature line network (stage 5, thesis
+// 4.2.5).
+//
+// Vertices. Where a family-1 line crosses a family-2 line (found per face of the surface, the
+// lines being polylines with one face per segment), where a line ends on the boundary, at the
+// boundary's corners (it turns by more than CornerAngle) and where the boundary must bend to
+// stay within BoundaryTolerance of the surface's boundary, and at the umbilics. Umbilics come
+// from the separatrix lines (which start at theirs) and from the `umbilics` argument. A line
+// that stops in an umbilic's face (kUmbilicFace) is not drawn on to the umbilic: a straight
+// piece there would cut across the separatrices; it ends like any free end (below).
+//
+// Edges. Consecutive vertices along each line; consecutive vertices along each boundary loop.
+// A line's free end (it stopped for being too close to another line, or for isotropy, ...)
+// is trimmed back to its last vertex, which then is a T-junction on the line it crosses there
+// (kind End). A closed line or a pair of lines that would join the same two vertices twice gets
+// a split vertex half-way (kind Split), so that every face has three distinct corners.
+//
+// Faces. The half-edge construction of 4.2.5: each vertex orders its edges by the angle of
+// their departure directions in its tangent plane (the surface face's normal), each half-edge
+// is followed by the next edge clockwise around its end vertex, and the loops of that
+// permutation are the faces, counter-clockwise seen from the surface's normals (boundary
+// edges carry one half-edge, the surface on its left, so there is no outer face). Then what
+// 4.2.5 leaves open: an umbilic reached by a single line (a wedge's one separatrix) or by none
+// lies inside a face; it is joined to every second corner of that face, which makes quads
+// (one triangle for an odd corner count). Loops that visit a vertex twice are cut there. A
+// walk that cannot close (edges whose order flipped in the projection) leaves a hole,
+// counted in NumHoles.
+//
+// n-gons are kept (stage 6 planarizes their consecutive sub-quads) or, with SplitPolygons,
+// cut into convex quads and triangles: concave quads too. The output keeps the orientation
+// of the surface.
+//
+// Cost: O(segments + crossings · log) and O(V log V) for the face loops; sequential (the
+// stage takes a few milliseconds for the default surface's network, see lines.md).
+#pragma once
+
+#include "CurvatureLineTracing.h"
+#include "PolygonMesh.h"
+#include "PolygonQuality.h"
+#include "Progress.h"
+#include "TriangleMesh.h"
+
+#include <array>
+#include <vector>
+
+namespace pqmesh
+{
+
+/// Where a vertex of the quad mesh comes from (the stage's VertexKind codes).
+enum QuadVertexKind : int
+{
+  kVertexCrossing = 1, ///< a family-1 line crosses a family-2 line
+  kVertexBoundary = 2, ///< a line ends on the boundary
+  kVertexCorner = 3,   ///< the boundary turns (a corner, or a point that keeps it close)
+  kVertexUmbilic = 4,
+  kVertexEnd = 5,  ///< a crossing where one of the lines ends: a T-junction
+  kVertexSplit = 6 ///< a point of a line that keeps faces from repeating corners
+};
+
+struct QuadExtractionOptions
+{
+  /// Boundary vertices turning by more than this (degrees) are corners.
+  double CornerAngle = 30;
+  /// The largest distance of a boundary edge from the surface's boundary, as a fraction of
+  /// the network's median edge length (more vertices are put on the boundary until it holds).
+  double BoundaryTolerance = 0.1;
+  /// Cut n-gons (n > 4) and concave quads into convex quads and triangles.
+  bool SplitPolygons = false;
+};
+
+struct QuadExtractionResult
+{
+  /// Faces counter-clockwise seen from the surface's normals.
+  PolygonMesh Mesh;
+  /// Per vertex: QuadVertexKind, the surface face it lies on, and the input lines (indices
+  /// into `lines`) of family 1 and family 2 through it (kInvalidIndex when none: a boundary
+  /// vertex has its line's family only, an umbilic or corner none).
+  std::vector<int> Kinds;
+  std::vector<Index> SurfaceFaces;
+  std::vector<std::array<Index, 2>> Lines;
+  /// The quality of Mesh (per-face Planarity and AngleDefect included).
+  PolygonMeshQuality Quality;
+  /// The smallest and the median angle between the two lines at crossings, in degrees.
+  double MinimumCrossingAngle = 0;
+  double MedianCrossingAngle = 0;
+  /// The surface's figures, to compare: area, Euler characteristic, boundary loops.
+  double SurfaceArea = 0;
+  int SurfaceEulerCharacteristic = 0;
+  Index SurfaceBoundaryLoops = 0;
+  Index NumTrimmedEnds = 0;     ///< free line ends cut back to their last vertex
+  Index NumUmbilicsJoined = 0;  ///< umbilics joined to the corners of the face around them
+  Index NumUmbilicsDropped = 0; ///< umbilics no face could take
+  Index NumHoles = 0;           ///< half-edge walks that did not close
+  Index NumPolygonsSplit = 0;   ///< with SplitPolygons
+  /// Area over the surface's area, and whether the Euler characteristic and the boundary loops
+  /// match the surface's while the mesh is manifold and oriented.
+  double AreaRatio() const { return SurfaceArea > 0 ? Quality.Area / SurfaceArea : 0.0; }
+  bool TopologyMatches() const
+  {
+    return Quality.EulerCharacteristic == SurfaceEulerCharacteristic &&
+           Quality.NumBoundaryLoops == SurfaceBoundaryLoops && Quality.IsManifold() &&
+           Quality.IsOriented();
+  }
+};
+
+/// Builds the quad-dominant mesh of `lines` (stage 4's network, on `mesh`). `umbilics` may be
+/// empty (the separatrix lines still give theirs). Throws InputError when a line refers to a
+/// face the mesh does not have, has fewer than two points, a family other than 1 or 2, or
+/// mismatched point and face counts; CancelledError when `progress` asks to stop.
+QuadExtractionResult ExtractQuadMesh(const TriangleMesh& mesh, const std::vector<TracedLine>& lines,
+  const std::vector<Umbilic>& umbilics = {}, const QuadExtractionOptions& options = {},
+  const ProgressCallback& progress = {});
+
+} // namespace pqmesh

@@ -1,0 +1,89 @@
+/**
+ * @class   vtkPQQuadExtractor
+ * @brief   the quad-dominant polygon mesh of a curvature line network (pqmesh stage 5)
+ *
+ * Input 0: the triangle surface the lines were traced on. Input 1: stage 4's lines
+ * (vtkPQCurvatureLineTracer's output: polylines with cell data `Family`, and optionally
+ * `Termination`, `StartTermination`, `Closed`, `SeedType`; point data `FaceId`). Input 2
+ * (optional): the umbilics (vtkPQUmbilicDetector's output 0); separatrix lines give theirs
+ * without it.
+ *
+ * The construction (Filters/Core/QuadExtraction.h, Documentation/quads.md): vertices where
+ * family-1 lines cross family-2 lines (per face of the surface), where lines reach the
+ * boundary, at the boundary's corners and at the umbilics; edges along the lines and the
+ * boundary; faces from the half-edge loops of 4.2.5 (each vertex's edges in angular order in
+ * its tangent plane), with free line ends trimmed to T-junctions and umbilics inside a face
+ * joined to its corners. n-gons are kept, or cut into convex quads and triangles with
+ * SplitPolygons.
+ *
+ * Output: polygons, counter-clockwise seen from the surface's normals; point data
+ * `VertexKind` (1 crossing, 2 line end on the boundary, 3 boundary corner, 4 umbilic,
+ * 5 T-junction, 6 split point), `LineIds` (2 components: the input line of family 1 and of
+ * family 2 through the vertex, −1 for none) and `FaceId` (the surface triangle it lies on);
+ * cell data `Planarity` (distance between the diagonals over their mean length; n-gons: the
+ * largest over consecutive 4-tuples) and `AngleDefect` ((n − 2)π − Σ angles); field data
+ * `QuadFraction`, `FaceSizeCounts` and `ValenceCounts` (index: size or valence),
+ * `MaxPlanarity`, `MeanPlanarity`, `MaxAbsAngleDefect`, `MinimumCrossingAngle`,
+ * `MedianCrossingAngle` (degrees), `AreaRatio` (over the surface's), `EulerCharacteristic`,
+ * `SurfaceEulerCharacteristic`, `NumberOfBoundaryLoops`, `TopologyMatches`,
+ * `NumberOfHoles`, `NumberOfTrimmedEnds`, `NumberOfUmbilicsJoined`.
+ *
+ * Sequential; a few milliseconds for a network of a few hundred lines.
+ */
+#ifndef vtkPQQuadExtractor_h
+#define vtkPQQuadExtractor_h
+
+#include "PQMeshFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class PQMESHFILTERS_EXPORT vtkPQQuadExtractor : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkPQQuadExtractor* New();
+  vtkTypeMacro(vtkPQQuadExtractor, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Boundary vertices where the boundary turns by more than this (degrees) become corners.
+  /// Default: 30.
+  vtkSetClampMacro(CornerAngle, double, 0.0, 180.0);
+  vtkGetMacro(CornerAngle, double);
+  ///@}
+
+  ///@{
+  /// The largest distance of a boundary edge from the surface's boundary, as a fraction of the
+  /// network's median edge length. Default: 0.1.
+  vtkSetClampMacro(BoundaryTolerance, double, 1e-6, VTK_DOUBLE_MAX);
+  vtkGetMacro(BoundaryTolerance, double);
+  ///@}
+
+  ///@{
+  /// Cut n-gons (n > 4) and concave quads into convex quads and triangles. Default: off.
+  vtkSetMacro(SplitPolygons, bool);
+  vtkGetMacro(SplitPolygons, bool);
+  vtkBooleanMacro(SplitPolygons, bool);
+  ///@}
+
+  /// The lines (input 1) and the umbilics (input 2).
+  void SetLinesConnection(vtkAlgorithmOutput* output);
+  void SetLinesData(vtkDataObject* lines);
+  void SetUmbilicsConnection(vtkAlgorithmOutput* output);
+  void SetUmbilicsData(vtkDataObject* umbilics);
+
+protected:
+  vtkPQQuadExtractor();
+  ~vtkPQQuadExtractor() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double CornerAngle = 30.0;
+  double BoundaryTolerance = 0.1;
+  bool SplitPolygons = false;
+
+private:
+  vtkPQQuadExtractor(const vtkPQQuadExtractor&) = delete;
+  void operator=(const vtkPQQuadExtractor&) = delete;
+};
+
+#endif

@@ -1,0 +1,350 @@
+// Stage 5: quad meshes from the line networks of irregular meshes of analytic surfaces. The
+// mesh covers the surface (area, Euler characteristic, boundary loops), is manifold and
+// oriented like it, and is made of quads wherever the network is regular.
+#include "AnalyticSurfaces.h"
+#include "CurvatureErrors.h"
+#include "CurvatureEstimation.h"
+#include "Error.h"
+#include "LineReport.h"
+#include "QuadExtraction.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace pqmesh
+{
+namespace
+{
+
+using namespace testing;
+
+struct Extracted
+{
+  LineTracingResult Lines;
+  std::vector<Umbilic> Umbilics;
+  QuadExtractionResult Quads;
+};
+
+Extracted TraceAndExtract(const TriangleMesh& mesh, const CurvatureField& field,
+  const LineTracingOptions& lineOptions = {}, const QuadExtractionOptions& options = {})
+{
+  Extracted e;
+  e.Lines = Trace(mesh, field, lineOptions, {}, &e.Umbilics);
+  e.Quads = ExtractQuadMesh(mesh, e.Lines.Lines, e.Umbilics, options);
+  return e;
+}
+
+std::string Describe(const QuadExtractionResult& q)
+{
+  std::ostringstream out;
+  out << q.Quality.NumFaces << " faces (";
+  for (std::size_t n = 3; n < q.Quality.FaceSizeCounts.size(); ++n)
+  {
+    if (q.Quality.FaceSizeCounts[n] > 0)
+    {
+      out << q.Quality.FaceSizeCounts[n] << "×" << n << " ";
+    }
+  }
+  out << "), quads " << q.Quality.QuadFraction << ", valence";
+  for (std::size_t k = 0; k < q.Quality.ValenceCounts.size(); ++k)
+  {
+    if (q.Quality.ValenceCounts[k] > 0)
+    {
+      out << " " << k << ":" << q.Quality.ValenceCounts[k];
+    }
+  }
+  out << ", area ratio " << q.AreaRatio() << ", χ " << q.Quality.EulerCharacteristic << " (surface "
+      << q.SurfaceEulerCharacteristic << "), loops " << q.Quality.NumBoundaryLoops << " ("
+      << q.SurfaceBoundaryLoops << "), non-manifold " << q.Quality.NumNonManifoldEdges << "/"
+      << q.Quality.NumNonManifoldVertices << ", misoriented " << q.Quality.NumMisorientedEdges
+      << ", holes " << q.NumHoles << ", trimmed " << q.NumTrimmedEnds << ", umbilics joined "
+      << q.NumUmbilicsJoined << " dropped " << q.NumUmbilicsDropped << ", planarity max "
+      << q.Quality.MaxPlanarity << " mean " << q.Quality.MeanPlanarity << ", crossing angle min "
+      << q.MinimumCrossingAngle << "° median " << q.MedianCrossingAngle << "°";
+  return out.str();
+}
+
+void ExpectCovers(const QuadExtractionResult& q)
+{
+  EXPECT_TRUE(q.TopologyMatches());
+  EXPECT_TRUE(q.Quality.IsManifold());
+  EXPECT_TRUE(q.Quality.IsOriented());
+  EXPECT_NEAR(q.AreaRatio(), 1.0, 0.02);
+  EXPECT_EQ(q.NumHoles, 0);
+}
+
+TEST(QuadExtraction, TorusGivesQuadsOfValenceFour)
+{
+  const auto surface = MakeTorus(4, 1);
+  const GeneratedMesh generated = surface->Mesh(30000, 5);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  for (const bool exact : { true, false })
+  {
+    const Extracted e =
+      TraceAndExtract(mesh, exact ? TruthField(*surface, mesh) : EstimateCurvature(mesh));
+    SCOPED_TRACE(std::string(exact ? "exact: " : "jet: ") + Describe(e.Quads));
+    ExpectCovers(e.Quads);
+    const PolygonMeshQuality& q = e.Quads.Quality;
+    EXPECT_EQ(q.QuadFraction, 1.0);
+    EXPECT_EQ(q.ValenceCounts.size(), 5u);
+    EXPECT_EQ(q.ValenceCounts.back(), q.NumVertices);
+    // Meridians and parallels cross at right angles; their quads are planar up to the
+    // network's deviation from the true lines.
+    EXPECT_GT(e.Quads.MedianCrossingAngle, 89.5);
+    EXPECT_LT(q.MeanPlanarity, 1e-3);
+  }
+}
+
+TEST(QuadExtraction, CylinderGivesQuadsAndKeepsItsTwoBoundaries)
+{
+  const auto surface = MakeCylinder(1, 4);
+  const GeneratedMesh generated = surface->Mesh(20000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const Extracted e = TraceAndExtract(mesh, EstimateCurvature(mesh));
+  SCOPED_TRACE(Describe(e.Quads));
+  ExpectCovers(e.Quads);
+  EXPECT_EQ(e.Quads.Quality.QuadFraction, 1.0);
+  EXPECT_EQ(e.Quads.Quality.NumBoundaryLoops, 2);
+  EXPECT_EQ(e.Quads.Quality.ValenceCounts.size(), 5u);
+}
+
+TEST(QuadExtraction, SaddleKeepsItsAreaAndTopologyWithBoundaryFaces)
+{
+  const auto surface = MakeSaddle(1, 1);
+  const GeneratedMesh generated = surface->Mesh(20000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const Extracted e = TraceAndExtract(mesh, EstimateCurvature(mesh));
+  SCOPED_TRACE(Describe(e.Quads));
+  ExpectCovers(e.Quads);
+  // No umbilic and no line ends inside: every interior vertex is a crossing of valence 4, and
+  // the faces that are not quads touch the boundary (its corners cut grid cells).
+  const QuadExtractionResult& q = e.Quads;
+  EXPECT_EQ(q.NumTrimmedEnds, 0);
+  EXPECT_EQ(q.Quality.ValenceCounts.size(), 5u);
+  Index boundaryFaces = 0;
+  for (Index f = 0; f < q.Mesh.NumPolygons(); ++f)
+  {
+    bool onBoundary = false;
+    for (Index v : q.Mesh.Polygons.Row(f))
+    {
+      onBoundary = onBoundary || q.Kinds[static_cast<std::size_t>(v)] == kVertexBoundary ||
+                   q.Kinds[static_cast<std::size_t>(v)] == kVertexCorner;
+    }
+    boundaryFaces += onBoundary ? 1 : 0;
+    if (!onBoundary)
+    {
+      EXPECT_EQ(q.Mesh.Polygons.Row(f).size(), 4u) << "interior face " << f;
+    }
+  }
+  EXPECT_GT(boundaryFaces, 50);
+  EXPECT_GT(q.Quality.QuadFraction, 0.85);
+}
+
+TEST(QuadExtraction, EllipsoidIsQuadsAwayFromTheUmbilics)
+{
+  const auto surface = MakeEllipsoid(3, 2, 1);
+  const GeneratedMesh generated = surface->Mesh(30000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const Extracted e = TraceAndExtract(mesh, TruthField(*surface, mesh));
+  SCOPED_TRACE(Describe(e.Quads));
+  ExpectCovers(e.Quads);
+  ASSERT_EQ(e.Umbilics.size(), 4u);
+  const QuadExtractionResult& q = e.Quads;
+  EXPECT_GT(q.Quality.QuadFraction, 0.97);
+  // The umbilics are vertices of the mesh.
+  for (const Umbilic& u : e.Umbilics)
+  {
+    double nearest = 1e9;
+    for (Index v = 0; v < q.Mesh.NumPoints(); ++v)
+    {
+      nearest = std::min(nearest, (q.Mesh.Coordinates.col(v) - u.Position).norm());
+    }
+    EXPECT_LT(nearest, 1e-9);
+  }
+  // Faces that are not quads: near an umbilic (within a fifth of the middle axis) or at a
+  // line end (a T-junction).
+  for (Index f = 0; f < q.Mesh.NumPolygons(); ++f)
+  {
+    const Span<Index> corners = q.Mesh.Polygons.Row(f);
+    if (corners.size() == 4)
+    {
+      continue;
+    }
+    double nearest = 1e9;
+    bool end = false;
+    for (Index v : corners)
+    {
+      end = end || q.Kinds[static_cast<std::size_t>(v)] == kVertexEnd;
+      for (const Umbilic& u : e.Umbilics)
+      {
+        nearest = std::min(nearest, (q.Mesh.Coordinates.col(v) - u.Position).norm());
+      }
+    }
+    EXPECT_TRUE(end || nearest < 0.4) << "face " << f << " of " << corners.size() << " corners";
+  }
+}
+
+TEST(QuadExtraction, DefaultSurfaceIsQuadDominant)
+{
+  const auto surface = MakeDefaultRoof();
+  const GeneratedMesh generated = surface->Mesh(20000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const Extracted e = TraceAndExtract(mesh, EstimateCurvature(mesh));
+  SCOPED_TRACE(Describe(e.Quads));
+  ExpectCovers(e.Quads);
+  // Measured 0.893 (jet), 0.895 (exact field): below the 0.9, see quads.md.
+  EXPECT_GT(e.Quads.Quality.QuadFraction, 0.88);
+  EXPECT_GT(e.Quads.NumTrimmedEnds, 0);
+}
+
+TEST(QuadExtraction, PlanarityImprovesAsTheNetworkGetsDenser)
+{
+  // Section 4.1: for a conjugate network the faces' non-planarity shrinks with their size.
+  const auto surface = MakeTwoBumps();
+  const GeneratedMesh generated = surface->Mesh(40000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const CurvatureField field = TruthField(*surface, mesh);
+  double mean[2] = { 0, 0 };
+  double median[2] = { 0, 0 };
+  double spacing[2] = { 0.16, 0.08 };
+  for (int i = 0; i < 2; ++i)
+  {
+    LineTracingOptions options;
+    options.Spacing = spacing[i];
+    const Extracted e = TraceAndExtract(mesh, field, options);
+    SCOPED_TRACE(Describe(e.Quads));
+    ExpectCovers(e.Quads);
+    std::vector<double> quads;
+    for (Index f = 0; f < e.Quads.Mesh.NumPolygons(); ++f)
+    {
+      if (e.Quads.Mesh.Polygons.Row(f).size() == 4)
+      {
+        quads.push_back(e.Quads.Quality.Planarity[static_cast<std::size_t>(f)]);
+      }
+    }
+    std::sort(quads.begin(), quads.end());
+    median[i] = quads[quads.size() / 2];
+    mean[i] = e.Quads.Quality.MeanPlanarity;
+  }
+  // Halving the spacing halves the quads' median planarity (measured 1.3e-4 -> 6.8e-5); the
+  // mean, which the n-gons' sub-quads dominate, drops less (2.9e-3 -> 1.7e-3).
+  EXPECT_LT(median[1], 0.6 * median[0]) << median[0] << " -> " << median[1];
+  EXPECT_LT(mean[1], 0.75 * mean[0]) << mean[0] << " -> " << mean[1];
+}
+
+TEST(QuadExtraction, SplitPolygonsLeavesConvexQuadsAndTriangles)
+{
+  const auto surface = MakeDefaultRoof();
+  const GeneratedMesh generated = surface->Mesh(20000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  QuadExtractionOptions options;
+  options.SplitPolygons = true;
+  const Extracted e = TraceAndExtract(mesh, EstimateCurvature(mesh), {}, options);
+  SCOPED_TRACE(Describe(e.Quads));
+  ExpectCovers(e.Quads);
+  const QuadExtractionResult& q = e.Quads;
+  EXPECT_GT(q.NumPolygonsSplit, 0);
+  EXPECT_LE(q.Quality.FaceSizeCounts.size(), 5u);
+  for (Index f = 0; f < q.Mesh.NumPolygons(); ++f)
+  {
+    const Span<Index> corners = q.Mesh.Polygons.Row(f);
+    if (corners.size() != 4)
+    {
+      continue;
+    }
+    // Convex: the corners turn the same way about the face's normal.
+    const Eigen::Vector3d a = q.Mesh.Coordinates.col(corners[0]);
+    const Eigen::Vector3d b = q.Mesh.Coordinates.col(corners[1]);
+    const Eigen::Vector3d c = q.Mesh.Coordinates.col(corners[2]);
+    const Eigen::Vector3d d = q.Mesh.Coordinates.col(corners[3]);
+    const Eigen::Vector3d n = (c - a).cross(d - b);
+    for (int i = 0; i < 4; ++i)
+    {
+      const Eigen::Vector3d p = q.Mesh.Coordinates.col(corners[i]);
+      const Eigen::Vector3d u = q.Mesh.Coordinates.col(corners[(i + 1) % 4]) - p;
+      const Eigen::Vector3d w = q.Mesh.Coordinates.col(corners[(i + 3) % 4]) - p;
+      EXPECT_GT(u.cross(w).dot(n), 0) << "quad " << f << " corner " << i;
+    }
+  }
+}
+
+TEST(QuadExtraction, BadLinesAreInputErrors)
+{
+  const auto surface = MakeTorus(4, 1);
+  const GeneratedMesh generated = surface->Mesh(3000, 5);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  TracedLine line;
+  line.Points = { Eigen::Vector3d(5, 0, 0), Eigen::Vector3d(5, 0.1, 0) };
+  line.Faces = { 0, 0 };
+  line.Family = 3;
+  EXPECT_THROW(ExtractQuadMesh(mesh, { line }), InputError);
+  line.Family = 1;
+  line.Faces = { 0, mesh.NumFaces() };
+  EXPECT_THROW(ExtractQuadMesh(mesh, { line }), InputError);
+  line.Faces = { 0, 0, 0 };
+  EXPECT_THROW(ExtractQuadMesh(mesh, { line }), InputError);
+  line.Faces = { 0, 0 };
+  line.Points[1].x() = std::nan("");
+  EXPECT_THROW(ExtractQuadMesh(mesh, { line }), InputError);
+  // No lines: nothing to make on a closed surface.
+  EXPECT_EQ(ExtractQuadMesh(mesh, {}).Mesh.NumPolygons(), 0);
+}
+
+TEST(PolygonQuality, MeasuresPlanarityAndTopology)
+{
+  // A unit cube's six faces: planar, closed, χ = 2; lifting one corner makes its three faces
+  // skew by a known amount.
+  PolygonMesh cube;
+  cube.Coordinates.resize(3, 8);
+  for (int i = 0; i < 8; ++i)
+  {
+    cube.Coordinates.col(i) = Eigen::Vector3d(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+  }
+  const std::vector<std::array<Index, 4>> faces{ { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 },
+    { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  for (const auto& f : faces)
+  {
+    cube.Polygons.Values.insert(cube.Polygons.Values.end(), f.begin(), f.end());
+    cube.Polygons.Offsets.push_back(static_cast<Index>(cube.Polygons.Values.size()));
+  }
+  PolygonMeshQuality q = MeasurePolygonMesh(cube);
+  EXPECT_EQ(q.EulerCharacteristic, 2);
+  EXPECT_EQ(q.NumBoundaryLoops, 0);
+  EXPECT_TRUE(q.IsManifold());
+  EXPECT_TRUE(q.IsOriented());
+  EXPECT_EQ(q.QuadFraction, 1.0);
+  EXPECT_LT(q.MaxPlanarity, 1e-15);
+  EXPECT_LT(q.MaxAbsAngleDefect, 1e-12);
+  EXPECT_NEAR(q.Area, 6.0, 1e-12);
+  EXPECT_EQ(q.ValenceCounts[3], 8);
+
+  // Corner 7 up by h: face {4, 5, 7, 6} is skew, its planarity from the definition.
+  const double h = 0.1;
+  cube.Coordinates(2, 7) += h;
+  q = MeasurePolygonMesh(cube);
+  const Eigen::Vector3d a = cube.Coordinates.col(4), b = cube.Coordinates.col(5),
+                        c = cube.Coordinates.col(7), d = cube.Coordinates.col(6);
+  const Eigen::Vector3d n = (c - a).cross(d - b);
+  const double expected =
+    std::abs((b - a).dot(n)) / n.norm() / (0.5 * ((c - a).norm() + (d - b).norm()));
+  EXPECT_NEAR(q.Planarity[1], expected, 1e-12);
+  EXPECT_GT(q.Planarity[1], 0.02);
+  EXPECT_GT(q.AngleDefect[1], 0.0);
+  // Flipping one face breaks the orientation; removing it opens a boundary loop.
+  std::reverse(cube.Polygons.Values.begin(), cube.Polygons.Values.begin() + 4);
+  EXPECT_EQ(MeasurePolygonMesh(cube).NumMisorientedEdges, 4);
+  cube.Polygons.Values.erase(cube.Polygons.Values.begin(), cube.Polygons.Values.begin() + 4);
+  cube.Polygons.Offsets.erase(cube.Polygons.Offsets.begin());
+  for (Index& o : cube.Polygons.Offsets)
+  {
+    o -= 4;
+  }
+  q = MeasurePolygonMesh(cube);
+  EXPECT_EQ(q.NumBoundaryLoops, 1);
+  EXPECT_EQ(q.EulerCharacteristic, 1);
+}
+
+} // namespace
+} // namespace pqmesh
