@@ -105,7 +105,13 @@ std::vector<pqmesh::TracedLine> ToTracedLines(vtkPolyData* lines)
     const vtkIdType* ids = nullptr;
     it->GetCurrentCell(count, ids);
     pqmesh::TracedLine line;
-    line.Family = static_cast<int>(family->GetComponent(i, 0));
+    const double familyValue = family->GetComponent(i, 0);
+    if (familyValue != 1 && familyValue != 2)
+    {
+      throw pqmesh::InputError(
+        "line " + std::to_string(i) + " has Family " + std::to_string(familyValue) + " (1 or 2)");
+    }
+    line.Family = static_cast<int>(familyValue);
     auto termination = [](vtkDataArray* array, vtkIdType cell)
     {
       const double value = array ? array->GetComponent(cell, 0) : 1.0;
@@ -125,12 +131,22 @@ std::vector<pqmesh::TracedLine> ToTracedLines(vtkPolyData* lines)
     const vtkIdType used = line.Closed && repeats ? count - 1 : count;
     for (vtkIdType k = 0; k < used; ++k)
     {
+      if (ids[k] < 0 || ids[k] >= lines->GetNumberOfPoints())
+      {
+        throw pqmesh::InputError("line " + std::to_string(i) + " has point id " +
+                                 std::to_string(ids[k]) + " of " +
+                                 std::to_string(lines->GetNumberOfPoints()) + " points");
+      }
       double p[3];
       lines->GetPoint(ids[k], p);
       line.Points.emplace_back(p[0], p[1], p[2]);
       const double f = face->GetComponent(ids[k], 0);
-      line.Faces.push_back(std::isfinite(f) && std::abs(f) < 2e9 ? static_cast<pqmesh::Index>(f)
-                                                                 : pqmesh::kInvalidIndex);
+      if (!(f >= 0 && f < 2e9 && f == std::floor(f)))
+      {
+        throw pqmesh::InputError("line " + std::to_string(i) + " has FaceId " + std::to_string(f) +
+                                 " (a face index of the surface)");
+      }
+      line.Faces.push_back(static_cast<pqmesh::Index>(f));
     }
     result.push_back(std::move(line));
   }
@@ -250,6 +266,8 @@ int vtkPQQuadExtractor::RequestData(
   pqmesh::convert::AddFieldCount(fd, "NumberOfHoles", result.NumHoles);
   pqmesh::convert::AddFieldCount(fd, "NumberOfTrimmedEnds", result.NumTrimmedEnds);
   pqmesh::convert::AddFieldCount(fd, "NumberOfUmbilicsJoined", result.NumUmbilicsJoined);
+  pqmesh::convert::AddFieldCount(fd, "NumberOfUmbilicsDropped", result.NumUmbilicsDropped);
+  pqmesh::convert::AddFieldCount(fd, "NumberOfPolygonsSplit", result.NumPolygonsSplit);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -26,7 +26,8 @@
  * `MaxPlanarity`, `MeanPlanarity`, `MaxAbsAngleDefect`, `MinimumCrossingAngle`,
  * `MedianCrossingAngle` (degrees), `AreaRatio` (over the surface's), `EulerCharacteristic`,
  * `SurfaceEulerCharacteristic`, `NumberOfBoundaryLoops`, `TopologyMatches`,
- * `NumberOfHoles`, `NumberOfTrimmedEnds`, `NumberOfUmbilicsJoined`.
+ * `NumberOfHoles`, `NumberOfTrimmedEnds`, `NumberOfUmbilicsJoined`, `NumberOfUmbilicsDropped`,
+ * `NumberOfPolygonsSplit`.
  *
  * Sequential; a few milliseconds for a network of a few hundred lines.
  */

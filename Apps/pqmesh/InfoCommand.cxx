@@ -1,6 +1,7 @@
 // pqmesh info MESH: counts, topology, geometry and the validation report of a mesh file.
 #include "Commands.h"
 
+#include "Error.h"
 #include "PolygonQuality.h"
 #include "vtkPQCoreConversion.h"
 #include "vtkPQMeshValidator.h"
@@ -103,12 +104,24 @@ int RunInfo(const InfoOptions& options, const GlobalOptions& global)
   // validation as the triangle mesh pqmesh's stages 1-4 would see.
   const bool polygons = !sizes.empty() && sizes.rbegin()->first > 3;
   PolygonMeshQuality quality;
+  bool measured = false;
   if (polygons)
   {
     PolygonMesh polygonMesh;
     polygonMesh.Coordinates = convert::ToPoints(mesh->GetPoints());
     polygonMesh.Polygons = convert::ToRows(mesh->GetPolys());
-    quality = MeasurePolygonMesh(polygonMesh);
+    try
+    {
+      quality = MeasurePolygonMesh(polygonMesh);
+      measured = true;
+    }
+    catch (const InputError&)
+    {
+      // Out-of-range corners: the validation below names them.
+    }
+  }
+  if (measured)
+  {
     nlohmann::ordered_json valence = nlohmann::ordered_json::object();
     for (std::size_t k = 0; k < quality.ValenceCounts.size(); ++k)
     {
@@ -220,7 +233,7 @@ int RunInfo(const InfoOptions& options, const GlobalOptions& global)
         row(key) << info[key].get<long long>() << " (not used)\n";
       }
     }
-    if (polygons)
+    if (measured)
     {
       row("quad fraction") << 100 * quality.QuadFraction << "%\n";
       row("interior valences");

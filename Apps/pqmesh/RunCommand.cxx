@@ -338,8 +338,9 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     std::ostringstream title;
     title << "quad mesh: " << quads->GetNumberOfPolys() << " faces, " << std::fixed
           << std::setprecision(1) << 100 * FieldValue(quads, "QuadFraction")
-          << "% quads, coloured by planarity";
+          << "% quads, coloured by planarity (1st to 99th percentile)";
     scene->AddView(title.str().c_str());
+    scene->SetColorRangeQuantile(0.01); // a few skew n-gons would take the whole range
     scene->AddSurface(quads, "Planarity", true);
     WritePicture(scene, options, output("quads.png"));
     files.push_back("quads.png");

@@ -1,11 +1,14 @@
 #include "PolygonQuality.h"
 
+#include "Error.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <string>
 
 namespace pqmesh
 {
@@ -104,6 +107,17 @@ PolygonMeshQuality MeasurePolygonMesh(const PolygonMesh& mesh)
   PolygonMeshQuality q;
   const Index nv = mesh.NumPoints();
   const Index nf = mesh.NumPolygons();
+  for (Index f = 0; f < nf; ++f)
+  {
+    for (Index c : mesh.Polygons.Row(f))
+    {
+      if (c < 0 || c >= nv)
+      {
+        throw InputError("polygon " + std::to_string(f) + " has corner " + std::to_string(c) +
+                         " of " + std::to_string(nv) + " points");
+      }
+    }
+  }
   q.NumFaces = nf;
   q.Planarity.assign(static_cast<std::size_t>(nf), 0.0);
   q.AngleDefect.assign(static_cast<std::size_t>(nf), 0.0);

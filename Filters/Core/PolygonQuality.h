@@ -58,8 +58,8 @@ struct PolygonMeshQuality
   bool IsOriented() const { return NumMisorientedEdges == 0; }
 };
 
-/// Measures `mesh` (indices must be valid; faces with repeated corners count as they are).
-/// O(total corners · log).
+/// Measures `mesh` (faces with repeated corners count as they are). Throws InputError for a
+/// corner index out of range. O(total corners · log).
 PolygonMeshQuality MeasurePolygonMesh(const PolygonMesh& mesh);
 
 } // namespace pqmesh

@@ -2,12 +2,14 @@
 
 #include "Error.h"
 #include "PointIndex.h"
+#include "TriangleGeometry.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #include <tuple>
 
@@ -36,6 +38,7 @@ struct GraphEdge
   Index From, To;
   std::vector<PathPoint> Path; ///< From's position first, To's last
   bool Boundary;
+  Index Line = kInvalidIndex; ///< the line it runs along (kInvalidIndex on the boundary)
 };
 
 /// A vertex on a line (or a boundary loop) at a parameter: segment index + fraction.
@@ -364,6 +367,7 @@ private:
   std::vector<std::vector<Station>> Stations;     // per line
   std::vector<std::vector<Station>> LoopStations; // per boundary loop
   std::vector<Index> UmbilicVertices;             // vertex ids
+  std::unique_ptr<PointIndex> UmbilicIndex;       // their positions
   std::vector<std::vector<Index>> Polygons;
   std::vector<Tip> PendingTips;
   std::vector<double> CrossingAngles; // per vertex (crossings only)
@@ -389,6 +393,25 @@ private:
     const std::size_t k = std::min(static_cast<std::size_t>(parameter), segments - 1);
     const double t = parameter - static_cast<double>(k);
     return LinePoint(line, k) + t * (LinePoint(line, k + 1) - LinePoint(line, k));
+  }
+
+  /// The direction of `line` at segment k: the chord over the neighbouring segments as far
+  /// as needed to be a mean edge long (a segment can be a sliver where the line crosses a
+  /// mesh edge next to a vertex, and a closed line's closing segment a sideways step of up to
+  /// half an edge back to its seed).
+  Eigen::Vector3d LineDirection(const TracedLine& line, std::size_t k) const
+  {
+    const std::size_t segments = NumSegments(line);
+    std::size_t first = k;
+    std::size_t last = k + 1;
+    Eigen::Vector3d chord = LinePoint(line, last) - LinePoint(line, first);
+    while (chord.norm() < EdgeLength && (first > 0 || last < segments))
+    {
+      first = first > 0 ? first - 1 : first;
+      last = last < segments ? last + 1 : last;
+      chord = LinePoint(line, last) - LinePoint(line, first);
+    }
+    return chord;
   }
 
   Index FaceAt(const TracedLine& line, double parameter) const
@@ -432,11 +455,28 @@ private:
                            std::to_string(Mesh.NumFaces()) + " faces");
         }
       }
-      for (const Eigen::Vector3d& p : line.Points)
+      // Each point lies on its face (stage 4 puts it there): lines of another mesh, or of
+      // this one with its faces renumbered, would make a mesh of nonsense.
+      const double onFace = 1e-3 * EdgeLength;
+      for (std::size_t k = 0; k < line.Points.size(); ++k)
       {
+        const Eigen::Vector3d& p = line.Points[k];
         if (!p.allFinite())
         {
           throw InputError(name + " has a point that is not finite");
+        }
+        const Index f = line.Faces[std::min(k, line.Faces.size() - 1)];
+        const Face& corners = Mesh.GetFace(f);
+        const Eigen::Vector3d a = Mesh.Point(corners[0]), b = Mesh.Point(corners[1]),
+                              c = Mesh.Point(corners[2]);
+        const Eigen::Vector3d w = ClosestPointBarycentric(p, a, b, c);
+        const double distance = (w[0] * a + w[1] * b + w[2] * c - p).norm();
+        if (!(distance <= onFace))
+        {
+          throw InputError(name + ": point " + std::to_string(k) + " is " +
+                           std::to_string(distance / std::max(EdgeLength, 1e-300)) +
+                           " mean edges from its face " + std::to_string(f) +
+                           " (were the lines traced on this surface?)");
         }
       }
     }
@@ -470,22 +510,40 @@ private:
         add(line.Points.front(), line.Faces.front());
       }
     }
+    if (!UmbilicVertices.empty())
+    {
+      Points positions(3, static_cast<Eigen::Index>(UmbilicVertices.size()));
+      for (std::size_t u = 0; u < UmbilicVertices.size(); ++u)
+      {
+        positions.col(static_cast<Eigen::Index>(u)) =
+          Vertices[static_cast<std::size_t>(UmbilicVertices[u])].Position;
+      }
+      UmbilicIndex = std::make_unique<PointIndex>(std::move(positions));
+    }
+  }
+
+  bool AtLineEnd(Index line, const Eigen::Vector3d& p) const
+  {
+    for (Index v : EndVertices[static_cast<std::size_t>(line)])
+    {
+      if (v >= 0 && (Vertices[static_cast<std::size_t>(v)].Position - p).norm() <= MergeDistance)
+      {
+        return true;
+      }
+    }
+    return false;
   }
 
   Index NearestUmbilic(const Eigen::Vector3d& p, double radius) const
   {
-    Index best = kInvalidIndex;
-    double bestDistance = radius;
-    for (Index v : UmbilicVertices)
+    if (!UmbilicIndex)
     {
-      const double d = (Vertices[static_cast<std::size_t>(v)].Position - p).norm();
-      if (d <= bestDistance)
-      {
-        best = v;
-        bestDistance = d;
-      }
+      return kInvalidIndex;
     }
-    return best;
+    const Neighbor nearest = UmbilicIndex->Nearest(p);
+    return nearest.Id >= 0 && nearest.Distance <= radius
+             ? UmbilicVertices[static_cast<std::size_t>(nearest.Id)]
+             : kInvalidIndex;
   }
 
   /// The boundary loop and parameter (loop edge index + fraction) of a point on the
@@ -494,7 +552,27 @@ private:
   {
     std::pair<Index, double> best{ kInvalidIndex, 0.0 };
     double bestDistance = std::numeric_limits<double>::infinity();
+    // The face's boundary edges, and those of the faces around its boundary corners (a line
+    // that starts at a boundary vertex may leave it through a face with no boundary edge).
+    std::vector<Index> edges;
     for (Index e : Mesh.FaceEdges(face))
+    {
+      edges.push_back(e);
+    }
+    for (Index corner : Mesh.GetFace(face))
+    {
+      if (Mesh.IsBoundaryVertex(corner))
+      {
+        for (Index f : Mesh.VertexFaces(corner))
+        {
+          for (Index e : Mesh.FaceEdges(f))
+          {
+            edges.push_back(e);
+          }
+        }
+      }
+    }
+    for (Index e : edges)
     {
       const EdgeRecord& edge = Mesh.GetEdge(e);
       if (!edge.IsBoundary())
@@ -511,14 +589,20 @@ private:
       {
         bestDistance = d;
         const auto [loop, k] = LoopOf[static_cast<std::size_t>(a)];
-        best = { loop, static_cast<double>(k) + std::min(t, 1.0 - 1e-12) };
+        // At the edge's end: exactly the next loop vertex (k + t would round to it anyway on
+        // long loops, and must not stand for the loop's start).
+        const std::size_t size = Mesh.BoundaryLoops()[static_cast<std::size_t>(loop)].size();
+        best = { loop, t < 1.0 - 1e-9
+                         ? static_cast<double>(k) + t
+                         : static_cast<double>((static_cast<std::size_t>(k) + 1) % size) };
       }
     }
     return best;
   }
 
-  std::vector<std::pair<Index, Index>> LoopOf; // boundary vertex -> (loop, position)
-  std::vector<Index> UmbilicOfLine;            // the umbilic vertex a line ends at, if any
+  std::vector<std::pair<Index, Index>> LoopOf;   // boundary vertex -> (loop, position)
+  std::vector<Index> UmbilicOfLine;              // the umbilic vertex a line ends at, if any
+  std::vector<std::array<Index, 2>> EndVertices; // the vertices a line starts and ends at
 
   void AttachLineEnds()
   {
@@ -534,6 +618,7 @@ private:
       }
     }
     UmbilicOfLine.assign(Lines.size(), kInvalidIndex);
+    EndVertices.assign(Lines.size(), { kInvalidIndex, kInvalidIndex });
     for (std::size_t i = 0; i < Lines.size(); ++i)
     {
       const TracedLine& line = Lines[i];
@@ -555,6 +640,7 @@ private:
         {
           Stations[i].push_back({ parameter, umbilic });
           UmbilicOfLine[i] = umbilic;
+          EndVertices[i][static_cast<std::size_t>(end)] = umbilic;
           continue;
         }
         if (why == kBoundary)
@@ -563,11 +649,28 @@ private:
           const auto [loop, position] = BoundaryPosition(face, p);
           if (loop >= 0)
           {
-            const Index v = AddVertex(p, face, kVertexBoundary);
-            Vertices[static_cast<std::size_t>(v)].Lines[static_cast<std::size_t>(line.Family - 1)] =
-              static_cast<Index>(i);
+            // Lines that reach the boundary at one point (both families from a seed there)
+            // share the vertex.
+            std::vector<Station>& onLoop = LoopStations[static_cast<std::size_t>(loop)];
+            Index v = kInvalidIndex;
+            for (const Station& other : onLoop)
+            {
+              if ((Vertices[static_cast<std::size_t>(other.Vertex)].Position - p).norm() <=
+                  MergeDistance)
+              {
+                v = other.Vertex;
+              }
+            }
+            if (v < 0)
+            {
+              v = AddVertex(p, face, kVertexBoundary);
+              onLoop.push_back({ position, v });
+            }
+            Index& slot = Vertices[static_cast<std::size_t>(v)]
+                            .Lines[static_cast<std::size_t>(line.Family - 1)];
+            slot = slot < 0 ? static_cast<Index>(i) : slot;
             Stations[i].push_back({ parameter, v });
-            LoopStations[static_cast<std::size_t>(loop)].push_back({ position, v });
+            EndVertices[i][static_cast<std::size_t>(end)] = v;
           }
         }
       }
@@ -656,6 +759,10 @@ private:
             const Eigen::Vector3d position = a0 + t * (a1 - a0);
             // Lines that leave (or reach) the same umbilic meet there, and may touch again
             // within half an edge where their first steps still disagree: not a crossing.
+            if (AtLineEnd(a->Line, position) || AtLineEnd(b->Line, position))
+            {
+              continue; // the lines meet at a vertex one of them ends at already
+            }
             const Index umbilic = NearestUmbilic(position, 0.5 * EdgeLength);
             if (umbilic >= 0 &&
                 (UmbilicOfLine[static_cast<std::size_t>(a->Line)] == umbilic ||
@@ -665,7 +772,8 @@ private:
             {
               continue;
             }
-            const double angle = Angle(a1 - a0, b1 - b0);
+            const double angle = Angle(LineDirection(la, static_cast<std::size_t>(a->Index_)),
+              LineDirection(lb, static_cast<std::size_t>(b->Index_)));
             crossings.push_back({ a->Line, b->Line, static_cast<double>(a->Index_) + t,
               static_cast<double>(b->Index_) + w, position, face,
               std::min(angle, M_PI - angle) * 180.0 / M_PI });
@@ -711,16 +819,18 @@ private:
     }
   }
 
-  /// The path of `line` from station a to station b (b after a, or wrapping for closed lines).
-  std::vector<PathPoint> LinePath(const TracedLine& line, const Station& a, const Station& b) const
+  /// The path of `line` from station a to station b: b after a, or, with `wrap` (a closed
+  /// line's last station to its first), through the line's closing segment.
+  std::vector<PathPoint> LinePath(
+    const TracedLine& line, const Station& a, const Station& b, bool wrap) const
   {
     std::vector<PathPoint> path;
     const std::size_t n = line.Points.size();
     path.push_back({ PointAt(line, a.Parameter), FaceAt(line, a.Parameter) });
     double end = b.Parameter;
-    if (end <= a.Parameter)
+    if (wrap)
     {
-      end += static_cast<double>(n); // closed: wrap around
+      end += static_cast<double>(n);
     }
     for (std::size_t j = static_cast<std::size_t>(std::floor(a.Parameter)) + 1;
          static_cast<double>(j) < end; ++j)
@@ -751,7 +861,8 @@ private:
       {
         const Station& a = stations[s];
         const Station& b = stations[(s + 1) % count];
-        Edges.push_back({ a.Vertex, b.Vertex, LinePath(line, a, b), false });
+        Edges.push_back({ a.Vertex, b.Vertex, LinePath(line, a, b, s + 1 == count), false,
+          static_cast<Index>(i) });
       }
       if (!line.Closed)
       {
@@ -788,7 +899,8 @@ private:
     {
       std::nth_element(lengths.begin(),
         lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
-      scale = lengths[lengths.size() / 2];
+      // A sparse network's edges are long: the boundary still follows within 0.5% of the size.
+      scale = std::min(scale, lengths[lengths.size() / 2]);
     }
     const double tolerance = Options.BoundaryTolerance * scale;
     const double cornerAngle = Options.CornerAngle * M_PI / 180.0;
@@ -862,8 +974,9 @@ private:
           const Station& a = stations[s];
           const Station& b = stations[(s + 1) % stations.size()];
           next.push_back(a);
-          double end = b.Parameter;
-          end += end <= a.Parameter ? static_cast<double>(n) : 0.0;
+          // Only the last station wraps around to the first (stations may share a parameter).
+          const double end =
+            b.Parameter + (s + 1 == stations.size() ? static_cast<double>(n) : 0.0);
           const Eigen::Vector3d pa = Vertices[static_cast<std::size_t>(a.Vertex)].Position;
           const Eigen::Vector3d pb = Vertices[static_cast<std::size_t>(b.Vertex)].Position;
           const Eigen::Vector3d chord = pb - pa;
@@ -904,8 +1017,7 @@ private:
           return Mesh.GetEdge(e).Faces[0];
         };
         path.push_back({ Vertices[static_cast<std::size_t>(a.Vertex)].Position, faceOf(ka) });
-        double end = b.Parameter;
-        end += end <= a.Parameter ? static_cast<double>(n) : 0.0;
+        const double end = b.Parameter + (s + 1 == stations.size() ? static_cast<double>(n) : 0.0);
         for (std::size_t k = ka + 1; static_cast<double>(k) < end; ++k)
         {
           path.push_back({ point(k), faceOf(k) });
@@ -955,16 +1067,12 @@ private:
         auto rest = SplitPath(first[1], 0.5);
         parts = { first[0], rest[0], rest[1] };
       }
-      // The split vertices keep the edge's line.
-      const GraphVertex& from = Vertices[static_cast<std::size_t>(edge.From)];
-      const GraphVertex& to = Vertices[static_cast<std::size_t>(edge.To)];
+      // The split vertices are on the edge's line.
       std::array<Index, 2> lines{ kInvalidIndex, kInvalidIndex };
-      for (int f = 0; f < 2; ++f)
+      if (edge.Line >= 0)
       {
-        if (from.Lines[f] >= 0 && from.Lines[f] == to.Lines[f])
-        {
-          lines[f] = from.Lines[f];
-        }
+        lines[static_cast<std::size_t>(Lines[static_cast<std::size_t>(edge.Line)].Family - 1)] =
+          edge.Line;
       }
       Index previous = edge.From;
       for (std::size_t p = 0; p < parts.size(); ++p)
@@ -975,7 +1083,7 @@ private:
           next = AddVertex(parts[p].back().Position, parts[p].back().Face, kVertexSplit);
           Vertices[static_cast<std::size_t>(next)].Lines = lines;
         }
-        GraphEdge piece{ previous, next, parts[p], false };
+        GraphEdge piece{ previous, next, parts[p], false, edge.Line };
         if (p == 0)
         {
           Edges[e] = std::move(piece);
@@ -1114,9 +1222,15 @@ private:
         if (loop[(i + n - 1) % n] == loop[(i + 1) % n])
         {
           const Index tip = loop[i];
+          const Index anchor = loop[(i + n - 1) % n];
+          // Tips that hung from this one hang from its anchor now (a chain of spikes).
+          for (Tip& pending : PendingTips)
+          {
+            pending.Anchor = pending.Anchor == tip ? anchor : pending.Anchor;
+          }
           if (Vertices[static_cast<std::size_t>(tip)].Kind == kVertexUmbilic)
           {
-            PendingTips.push_back({ tip, loop[(i + n - 1) % n] });
+            PendingTips.push_back({ tip, anchor });
           }
           // Remove the tip and the repeated anchor after it.
           const std::size_t j = (i + 1) % n;
@@ -1168,6 +1282,26 @@ private:
         }
       }
     }
+    // A part of the network connected to nothing else runs clockwise around its outline: it
+    // is the inner boundary of the face around it, not a face (counted as a hole).
+    double turning = 0.0;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (Index v : loop)
+    {
+      centroid += Vertices[static_cast<std::size_t>(v)].Position;
+    }
+    centroid /= static_cast<double>(loop.size());
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      const GraphVertex& a = Vertices[static_cast<std::size_t>(loop[i])];
+      const GraphVertex& b = Vertices[static_cast<std::size_t>(loop[(i + 1) % loop.size()])];
+      turning += Mesh.FaceNormal(a.Face).dot((a.Position - centroid).cross(b.Position - centroid));
+    }
+    if (turning < 0.0)
+    {
+      ++NumHoles;
+      return;
+    }
     Polygons.push_back(std::move(loop));
   }
 
@@ -1188,15 +1322,50 @@ private:
     {
       return;
     }
+    // Candidate faces: those of the anchor, or of the vertices nearest to the tip.
+    std::vector<std::vector<std::size_t>> polygonsOf(Vertices.size());
+    auto index = [&polygonsOf, this](std::size_t p)
+    {
+      for (Index v : Polygons[p])
+      {
+        polygonsOf[static_cast<std::size_t>(v)].push_back(p);
+      }
+    };
+    for (std::size_t p = 0; p < Polygons.size(); ++p)
+    {
+      index(p);
+    }
+    Points positions(3, static_cast<Eigen::Index>(Vertices.size()));
+    for (std::size_t v = 0; v < Vertices.size(); ++v)
+    {
+      positions.col(static_cast<Eigen::Index>(v)) = Vertices[v].Position;
+    }
+    const PointIndex vertexIndex(std::move(positions));
+    std::vector<std::size_t> candidates;
     for (const Tip& tip : PendingTips)
     {
       const GraphVertex& t = Vertices[static_cast<std::size_t>(tip.Vertex)];
       const Eigen::Vector3d n = Mesh.FaceNormal(t.Face);
-      // The face containing the tip in its tangent plane, nearest centroid first; else the
-      // face that has its anchor.
+      candidates.clear();
+      if (tip.Anchor >= 0)
+      {
+        candidates = polygonsOf[static_cast<std::size_t>(tip.Anchor)];
+      }
+      else
+      {
+        for (const Neighbor& near : vertexIndex.Nearest(t.Position, 12))
+        {
+          const auto& of = polygonsOf[static_cast<std::size_t>(near.Id)];
+          candidates.insert(candidates.end(), of.begin(), of.end());
+        }
+      }
+      std::sort(candidates.begin(), candidates.end());
+      candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+      // The face containing the tip in its tangent plane (with its anchor), nearest centroid
+      // first.
       std::size_t chosen = Polygons.size();
       double nearest = std::numeric_limits<double>::infinity();
-      for (std::size_t p = 0; p < Polygons.size(); ++p)
+      for (const std::size_t p : candidates)
       {
         const std::vector<Eigen::Vector3d> corners = CornerPositions(Polygons[p]);
         Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -1254,7 +1423,12 @@ private:
         pieces.push_back({ tip.Vertex, polygon[(start + m - 1) % m], polygon[start] });
       }
       Polygons[chosen] = pieces[0];
-      Polygons.insert(Polygons.end(), pieces.begin() + 1, pieces.end());
+      index(chosen);
+      for (std::size_t k = 1; k < pieces.size(); ++k)
+      {
+        Polygons.push_back(pieces[k]);
+        index(Polygons.size() - 1);
+      }
       ++NumJoined;
     }
     PendingTips.clear();

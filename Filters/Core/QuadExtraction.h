@@ -23,8 +23,10 @@
 // 4.2.5 leaves open: an umbilic reached by a single line (a wedge's one separatrix) or by none
 // lies inside a face; it is joined to every second corner of that face, which makes quads
 // (one triangle for an odd corner count). Loops that visit a vertex twice are cut there. A
-// walk that cannot close (edges whose order flipped in the projection) leaves a hole,
-// counted in NumHoles.
+// walk that cannot close (edges whose order flipped in the projection), and a walk that runs
+// clockwise (the outline of a part of the network connected to nothing else: the inner
+// boundary of the face around it, which one polygon cannot represent), leave a hole, counted
+// in NumHoles.
 //
 // n-gons are kept (stage 6 planarizes their consecutive sub-quads) or, with SplitPolygons,
 // cut into convex quads and triangles: concave quads too. The output keeps the orientation
@@ -62,7 +64,8 @@ struct QuadExtractionOptions
   /// Boundary vertices turning by more than this (degrees) are corners.
   double CornerAngle = 30;
   /// The largest distance of a boundary edge from the surface's boundary, as a fraction of
-  /// the network's median edge length (more vertices are put on the boundary until it holds).
+  /// the network's median edge length, or of 5% of the bounding-box diagonal if that is less
+  /// (more vertices are put on the boundary until it holds).
   double BoundaryTolerance = 0.1;
   /// Cut n-gons (n > 4) and concave quads into convex quads and triangles.
   bool SplitPolygons = false;
@@ -80,7 +83,8 @@ struct QuadExtractionResult
   std::vector<std::array<Index, 2>> Lines;
   /// The quality of Mesh (per-face Planarity and AngleDefect included).
   PolygonMeshQuality Quality;
-  /// The smallest and the median angle between the two lines at crossings, in degrees.
+  /// The smallest and the median angle between the two lines at crossings, in degrees (0
+  /// without crossings).
   double MinimumCrossingAngle = 0;
   double MedianCrossingAngle = 0;
   /// The surface's figures, to compare: area, Euler characteristic, boundary loops.
@@ -90,7 +94,7 @@ struct QuadExtractionResult
   Index NumTrimmedEnds = 0;     ///< free line ends cut back to their last vertex
   Index NumUmbilicsJoined = 0;  ///< umbilics joined to the corners of the face around them
   Index NumUmbilicsDropped = 0; ///< umbilics no face could take
-  Index NumHoles = 0;           ///< half-edge walks that did not close
+  Index NumHoles = 0;           ///< half-edge walks that did not close or ran clockwise
   Index NumPolygonsSplit = 0;   ///< with SplitPolygons
   /// Area over the surface's area, and whether the Euler characteristic and the boundary loops
   /// match the surface's while the mesh is manifold and oriented.
@@ -104,9 +108,11 @@ struct QuadExtractionResult
 };
 
 /// Builds the quad-dominant mesh of `lines` (stage 4's network, on `mesh`). `umbilics` may be
-/// empty (the separatrix lines still give theirs). Throws InputError when a line refers to a
-/// face the mesh does not have, has fewer than two points, a family other than 1 or 2, or
-/// mismatched point and face counts; CancelledError when `progress` asks to stop.
+/// empty (the separatrix lines still give theirs). Lines have a face per point (TracedLine)
+/// or, if open, per segment. Throws InputError when a line refers to a face the mesh does
+/// not have, has a point off its face (lines of another mesh), fewer than two points, a
+/// family other than 1 or 2, or mismatched point and face counts; CancelledError when
+/// `progress` asks to stop.
 QuadExtractionResult ExtractQuadMesh(const TriangleMesh& mesh, const std::vector<TracedLine>& lines,
   const std::vector<Umbilic>& umbilics = {}, const QuadExtractionOptions& options = {},
   const ProgressCallback& progress = {});

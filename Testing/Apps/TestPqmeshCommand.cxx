@@ -622,7 +622,9 @@ TEST(PqmeshCommand, ExtractCommand)
   testing::WriteOff(other, testing::MakeCylinder(1, 4)->Mesh(500, 2));
   result = RunPqmesh("extract " + Quote(other) + " " + Quote(lines) + " -o " + Quote(never));
   EXPECT_EQ(result.Code, 3);
-  EXPECT_NE(result.Err.find("refers to face"), std::string::npos) << result.Err;
+  EXPECT_TRUE(result.Err.find("refers to face") != std::string::npos ||
+              result.Err.find("were the lines traced on this surface?") != std::string::npos)
+    << result.Err;
   EXPECT_EQ(RunPqmesh(extract + Quote(folder.File("missing.vtp")) + " -o " + Quote(never)).Code, 3);
   EXPECT_FALSE(fs::exists(never));
 }

@@ -126,8 +126,60 @@ void BM_QuadExtraction(benchmark::State& state)
   state.counters["quads%"] = 100 * result.Quality.QuadFraction;
 }
 
+// Stage 5 on the analytic surfaces of TestQuadExtraction.cxx (irregular meshes, jet-fitted
+// curvature, default network), with the figures of quads.md as counters.
+void BM_QuadExtractionAnalytic(benchmark::State& state)
+{
+  struct Network
+  {
+    std::unique_ptr<TriangleMesh> Mesh;
+    std::vector<Umbilic> Umbilics;
+    LineTracingResult Lines;
+  };
+  static std::map<int, Network> cache;
+  const int which = static_cast<int>(state.range(0));
+  auto it = cache.find(which);
+  if (it == cache.end())
+  {
+    const std::unique_ptr<testing::AnalyticSurface> surface =
+      which == 0   ? testing::MakeTorus(4, 1)
+      : which == 1 ? testing::MakeCylinder(1, 4)
+      : which == 2 ? testing::MakeSaddle(1, 1)
+      : which == 3 ? testing::MakeEllipsoid(3, 2, 1)
+                   : testing::MakeDefaultRoof();
+    const GeneratedMesh generated =
+      surface->Mesh(which == 0 || which == 3 ? 30000 : 20000, which == 0 ? 5 : 3);
+    Network n;
+    n.Mesh = std::make_unique<TriangleMesh>(generated.Coordinates, generated.Faces);
+    const CurvatureField field = EstimateCurvature(*n.Mesh);
+    const PrincipalFieldView view{ field.Normals, field.Curvatures, field.Directions1,
+      field.Directions2, field.Valid };
+    n.Umbilics = DetectUmbilics(*n.Mesh, view).Umbilics;
+    n.Lines = TraceCurvatureLines(*n.Mesh, view, view, n.Umbilics);
+    it = cache.emplace(which, std::move(n)).first;
+  }
+  QuadExtractionResult result;
+  for (auto _ : state)
+  {
+    result = ExtractQuadMesh(*it->second.Mesh, it->second.Lines.Lines, it->second.Umbilics);
+    benchmark::DoNotOptimize(result.Mesh.Coordinates.data());
+  }
+  state.counters["faces"] = static_cast<double>(result.Mesh.NumPolygons());
+  state.counters["quads%"] = 100 * result.Quality.QuadFraction;
+  state.counters["areaRatio"] = result.AreaRatio();
+  state.counters["topologyOK"] = result.TopologyMatches() ? 1 : 0;
+  state.counters["minAngle"] = result.MinimumCrossingAngle;
+  state.counters["meanPlanarity"] = result.Quality.MeanPlanarity;
+}
+
 BENCHMARK(BM_LinesRungeKutta)->Apply(Cases);
 BENCHMARK(BM_LinesFaceSegments)->Apply(Cases);
+// Surface 0 torus, 1 cylinder, 2 saddle, 3 ellipsoid, 4 the default surface's analytic roof.
+BENCHMARK(BM_QuadExtractionAnalytic)
+  ->DenseRange(0, 4)
+  ->ArgName("surface")
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
 BENCHMARK(BM_QuadExtraction)
   ->Arg(0)
   ->Arg(1)

@@ -10,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -270,6 +273,120 @@ TEST(QuadExtraction, SplitPolygonsLeavesConvexQuadsAndTriangles)
   }
 }
 
+// The extraction of a moved, scaled or reordered network is the same mesh, moved: every
+// tolerance is relative to the mesh's size.
+TEST(QuadExtraction, MovesScalesAndReordersWithTheNetwork)
+{
+  const auto surface = MakeDefaultRoof();
+  const GeneratedMesh generated = surface->Mesh(8000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  std::vector<Umbilic> umbilics;
+  const LineTracingResult network = Trace(mesh, EstimateCurvature(mesh), {}, {}, &umbilics);
+  const QuadExtractionResult reference = ExtractQuadMesh(mesh, network.Lines, umbilics);
+  ASSERT_TRUE(reference.TopologyMatches()) << Describe(reference);
+  const Eigen::Matrix3d rotation =
+    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for (const double scale : { 1e-3, 1.0, 1e3 })
+  {
+    SCOPED_TRACE("scale " + std::to_string(scale));
+    const Eigen::Vector3d shift(10 * scale, -3 * scale, 7 * scale);
+    auto move = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d
+    { return scale * (rotation * p) + shift; };
+    Points moved(3, generated.Coordinates.cols());
+    for (Eigen::Index v = 0; v < moved.cols(); ++v)
+    {
+      moved.col(v) = move(generated.Coordinates.col(v));
+    }
+    const TriangleMesh movedMesh(moved, generated.Faces);
+    std::vector<TracedLine> lines = network.Lines;
+    for (TracedLine& line : lines)
+    {
+      for (Eigen::Vector3d& p : line.Points)
+      {
+        p = move(p);
+      }
+    }
+    std::vector<Umbilic> movedUmbilics = umbilics;
+    for (Umbilic& u : movedUmbilics)
+    {
+      u.Position = move(u.Position);
+    }
+    const QuadExtractionResult q = ExtractQuadMesh(movedMesh, lines, movedUmbilics);
+    ASSERT_EQ(q.Mesh.NumPoints(), reference.Mesh.NumPoints());
+    ASSERT_EQ(q.Mesh.Polygons.Values, reference.Mesh.Polygons.Values);
+    EXPECT_EQ(q.Kinds, reference.Kinds);
+    double worst = 0;
+    for (Index v = 0; v < q.Mesh.NumPoints(); ++v)
+    {
+      worst = std::max(
+        worst, (q.Mesh.Coordinates.col(v) - move(reference.Mesh.Coordinates.col(v))).norm());
+    }
+    EXPECT_LT(worst, 1e-9 * scale);
+    EXPECT_NEAR(q.Quality.MeanPlanarity, reference.Quality.MeanPlanarity, 1e-9);
+    EXPECT_NEAR(q.AreaRatio(), reference.AreaRatio(), 1e-9);
+
+    // The lines in reverse order: a valid mesh of the same topology. Not always the same
+    // faces: a face whose loop runs along a bridge of edges twice (an umbilic on a chain of
+    // edges between two lines) is cut where its walk, which starts at the lowest edge id,
+    // first repeats a vertex (measured: 1764 instead of 1768 faces on this mesh).
+    std::reverse(lines.begin(), lines.end());
+    const QuadExtractionResult reversed = ExtractQuadMesh(movedMesh, lines, movedUmbilics);
+    EXPECT_TRUE(reversed.TopologyMatches()) << Describe(reversed);
+    EXPECT_NEAR(
+      reversed.Quality.NumFaces, reference.Quality.NumFaces, 0.005 * reference.Quality.NumFaces);
+    EXPECT_NEAR(reversed.Quality.QuadFraction, reference.Quality.QuadFraction, 0.005);
+  }
+}
+
+// Both families started at one boundary point (a user seed on the boundary): the lines share
+// that boundary vertex, and the extraction ends with the surface's topology.
+TEST(QuadExtraction, LinesStartingAtOneBoundaryPoint)
+{
+  const auto surface = MakeSaddle(1, 1);
+  const GeneratedMesh generated = surface->Mesh(6000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  // At 45°, where both principal directions (x and y) cross the boundary circle.
+  UserSeed seed;
+  double best = 1e9;
+  for (Index v : mesh.BoundaryLoops()[0])
+  {
+    const double d =
+      std::abs(mesh.Point(v).x() - mesh.Point(v).y()) + (mesh.Point(v).x() < 0 ? 9 : 0);
+    if (d < best)
+    {
+      best = d;
+      seed.Position = mesh.Point(v);
+    }
+  }
+  std::vector<Umbilic> umbilics;
+  const LineTracingResult network =
+    Trace(mesh, TruthField(*surface, mesh), {}, { seed }, &umbilics);
+  int atSeed = 0;
+  for (const TracedLine& line : network.Lines)
+  {
+    atSeed += (line.Points.front() - seed.Position).norm() < 1e-9 ||
+                  (line.Points.back() - seed.Position).norm() < 1e-9
+                ? 1
+                : 0;
+  }
+  EXPECT_EQ(atSeed, 2);
+  const QuadExtractionResult q = ExtractQuadMesh(mesh, network.Lines, umbilics);
+  SCOPED_TRACE(Describe(q));
+  ExpectCovers(q);
+  int corners = 0;
+  for (Index v = 0; v < q.Mesh.NumPoints(); ++v)
+  {
+    if ((q.Mesh.Coordinates.col(v) - seed.Position).norm() < 1e-9)
+    {
+      ++corners;
+      EXPECT_EQ(q.Kinds[static_cast<std::size_t>(v)], kVertexBoundary);
+      EXPECT_GE(q.Lines[static_cast<std::size_t>(v)][0], 0);
+      EXPECT_GE(q.Lines[static_cast<std::size_t>(v)][1], 0);
+    }
+  }
+  EXPECT_EQ(corners, 1);
+}
+
 TEST(QuadExtraction, BadLinesAreInputErrors)
 {
   const auto surface = MakeTorus(4, 1);
@@ -288,6 +405,20 @@ TEST(QuadExtraction, BadLinesAreInputErrors)
   line.Faces = { 0, 0 };
   line.Points[1].x() = std::nan("");
   EXPECT_THROW(ExtractQuadMesh(mesh, { line }), InputError);
+  // Points off their faces: lines of another mesh.
+  const Face& f = mesh.GetFace(0);
+  line.Points = { (mesh.Point(f[0]) + mesh.Point(f[1]) + mesh.Point(f[2])) / 3, mesh.Point(f[0]) };
+  EXPECT_NO_THROW(ExtractQuadMesh(mesh, { line }));
+  line.Points[1] += 0.1 * mesh.FaceNormal(0);
+  try
+  {
+    ExtractQuadMesh(mesh, { line });
+    ADD_FAILURE() << "no error";
+  }
+  catch (const InputError& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("from its face 0"), std::string::npos) << error.what();
+  }
   // No lines: nothing to make on a closed surface.
   EXPECT_EQ(ExtractQuadMesh(mesh, {}).Mesh.NumPolygons(), 0);
 }

@@ -127,6 +127,33 @@ TEST(vtkPQQuadExtractor, MissingOrWrongLinesAreBadInput)
   EXPECT_EQ(extractor->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
   EXPECT_NE(messages->GetErrorText().find("polylines"), std::string::npos)
     << messages->GetErrorText();
+
+  // A Family other than 1 or 2, a FaceId that is not a face index.
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputData(mesh);
+  vtkNew<vtkPQCurvatureLineTracer> tracer;
+  tracer->SetInputConnection(curvature->GetOutputPort());
+  tracer->Update();
+  ASSERT_GT(tracer->GetOutput()->GetNumberOfLines(), 0);
+  for (const char* defect : { "Family", "FaceId" })
+  {
+    vtkNew<vtkPolyData> lines;
+    lines->DeepCopy(tracer->GetOutput());
+    if (std::string(defect) == "Family")
+    {
+      lines->GetCellData()->GetArray("Family")->SetComponent(0, 0, 7);
+    }
+    else
+    {
+      lines->GetPointData()->GetArray("FaceId")->SetComponent(0, 0, -3);
+    }
+    extractor->SetInputConnection(curvature->GetOutputPort());
+    extractor->SetLinesData(lines);
+    extractor->Update();
+    EXPECT_EQ(extractor->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
+    EXPECT_NE(messages->GetErrorText().find(std::string("has ") + defect), std::string::npos)
+      << messages->GetErrorText();
+  }
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 // libFuzzer target: mesh validation and construction from arbitrary arrays, then, on the meshes
-// that are accepted, the stages that work on them (normals, curvature, umbilics, line tracing).
+// that are accepted, the stages that work on them (normals, curvature, umbilics, line tracing,
+// quad extraction).
 // The bytes are read as: a vertex count (1 byte, up to 48), that many points as raw doubles
 // (NaN, infinities and huge values included), then faces as triples of 1-byte indices (out of
 // range when they exceed the count). A rejected mesh must be a MeshDefectError / InputError; an
@@ -8,6 +9,7 @@
 #include "CurvatureLineTracing.h"
 #include "Error.h"
 #include "MeshValidation.h"
+#include "QuadExtraction.h"
 #include "TriangleMesh.h"
 #include "UmbilicDetection.h"
 #include "VertexNormals.h"
@@ -82,6 +84,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       {
         Require(
           line.Points[i].allFinite() && line.Faces[i] >= 0 && line.Faces[i] < mesh.NumFaces());
+      }
+    }
+    // Stage 5 on that network, kept and split: finite, valid corner indices, one quality
+    // value per face.
+    for (const bool split : { false, true })
+    {
+      pqmesh::QuadExtractionOptions quadOptions;
+      quadOptions.SplitPolygons = split;
+      const pqmesh::QuadExtractionResult quads =
+        pqmesh::ExtractQuadMesh(mesh, lines.Lines, umbilics.Umbilics, quadOptions);
+      Require(quads.Mesh.Coordinates.allFinite());
+      for (pqmesh::Index c : quads.Mesh.Polygons.Values)
+      {
+        Require(c >= 0 && c < quads.Mesh.NumPoints());
+      }
+      Require(quads.Quality.Planarity.size() == static_cast<std::size_t>(quads.Mesh.NumPolygons()));
+      for (double value : quads.Quality.Planarity)
+      {
+        Require(std::isfinite(value));
       }
     }
   }

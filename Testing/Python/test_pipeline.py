@@ -16,7 +16,7 @@ from vtkmodules.vtkFiltersSources import vtkSphereSource
 import pqmesh
 from pqmesh import (vtkPQCurvatureLineTracer, vtkPQCurvatureTensor, vtkPQDefaultSurfaceSource, vtkPQErrorCode,
                     vtkPQMeshReader, vtkPQMeshValidator, vtkPQMeshWriter, vtkPQMessageCollector,
-                    vtkPQRelativeCurvature, vtkPQRelativeSphere, vtkPQScene,
+                    vtkPQQuadExtractor, vtkPQRelativeCurvature, vtkPQRelativeSphere, vtkPQScene,
                     vtkPQUmbilicDetector)
 
 
@@ -152,6 +152,23 @@ class PipelineTest(unittest.TestCase):
         self.assertGreaterEqual(faces.min(), 0)
         self.assertLess(faces.max(), curvature.GetOutput().GetNumberOfPolys())
         self.assertLess(lines.GetFieldData().GetArray("UncoveredFraction1").GetValue(0), 0.02)
+
+        # Stage 5 on that network: a quad-dominant mesh with the surface's topology.
+        extractor = vtkPQQuadExtractor()
+        extractor.SetInputConnection(curvature.GetOutputPort())
+        extractor.SetLinesConnection(tracer.GetOutputPort())
+        extractor.SetUmbilicsConnection(detector.GetOutputPort(0))
+        extractor.Update()
+        self.assertEqual(extractor.GetErrorCode(), 0)
+        quads = extractor.GetOutput()
+        fd = quads.GetFieldData()
+        self.assertEqual(fd.GetArray("TopologyMatches").GetValue(0), 1)
+        self.assertGreater(fd.GetArray("QuadFraction").GetValue(0), 0.8)
+        planarity = numpy_support.vtk_to_numpy(quads.GetCellData().GetArray("Planarity"))
+        self.assertEqual(len(planarity), quads.GetNumberOfPolys())
+        self.assertTrue(np.isfinite(planarity).all())
+        kinds = numpy_support.vtk_to_numpy(quads.GetPointData().GetArray("VertexKind"))
+        self.assertTrue(((kinds >= 1) & (kinds <= 6)).all())
 
     def test_spherical_harmonic_sphere_from_numpy(self):
         # R as coefficients from numpy: h_0^0 = r sqrt(4 pi) is the sphere of radius r, so the
