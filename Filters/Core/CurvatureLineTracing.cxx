@@ -583,6 +583,23 @@ HalfLine Tracer::Walk(Index face, const Eigen::Vector3d& barycentric, int family
             }
           }
         }
+        if (exitCorner < 0)
+        {
+          // The step ends a rounding error outside the face (l0 / (l0 − l) rounds to 1): it
+          // ends on the edge of its most negative coordinate.
+          for (int i = 0; i < 3; ++i)
+          {
+            if (l[i] < 0 && (exitCorner < 0 || l[i] < l[exitCorner]))
+            {
+              exitCorner = i;
+            }
+          }
+        }
+        if (exitCorner < 0)
+        {
+          half.Termination = kInvalidField; // coordinates that are not numbers
+          return half;
+        }
         // Where a stage falls where the field has no direction, the chord's exit instead.
         double ha = 0, ga = std::max(0.0, l0[exitCorner]);
         double hb = h, gb = l[exitCorner];

@@ -344,6 +344,7 @@ public:
     ReportProgress(Progress, 0.5);
     BuildFaces();
     ReportProgress(Progress, 0.8);
+    JoinFacingTJunctions();
     if (Options.SplitPolygons)
     {
       SplitPolygons();
@@ -376,6 +377,7 @@ private:
   Index NumDropped = 0;
   Index NumHoles = 0;
   Index NumSplit = 0;
+  Index NumFacing = 0;
 
   std::size_t NumSegments(const TracedLine& line) const
   {
@@ -1434,6 +1436,45 @@ private:
     PendingTips.clear();
   }
 
+  /// Two lines of one family that stop short of each other, one from each side of a cell,
+  /// leave a hexagon with a straight corner (a T-junction) on two opposite sides: the edge
+  /// between those corners completes the grid, two quads.
+  void JoinFacingTJunctions()
+  {
+    const double straight = 150.0 * M_PI / 180.0;
+    const std::size_t count = Polygons.size();
+    for (std::size_t p = 0; p < count; ++p)
+    {
+      std::vector<Index>& polygon = Polygons[p];
+      if (polygon.size() != 6)
+      {
+        continue;
+      }
+      std::array<double, 6> angle{};
+      for (std::size_t i = 0; i < 6; ++i)
+      {
+        const Eigen::Vector3d c = Vertices[static_cast<std::size_t>(polygon[i])].Position;
+        angle[i] = Angle(Vertices[static_cast<std::size_t>(polygon[(i + 5) % 6])].Position - c,
+          Vertices[static_cast<std::size_t>(polygon[(i + 1) % 6])].Position - c);
+      }
+      for (std::size_t i = 0; i < 3; ++i)
+      {
+        const Index a = polygon[i];
+        const Index b = polygon[i + 3];
+        if (angle[i] > straight && angle[i + 3] > straight &&
+            Vertices[static_cast<std::size_t>(a)].Kind == kVertexEnd &&
+            Vertices[static_cast<std::size_t>(b)].Kind == kVertexEnd)
+        {
+          const std::vector<Index> second{ b, polygon[(i + 4) % 6], polygon[(i + 5) % 6], a };
+          polygon = { a, polygon[i + 1], polygon[i + 2], b };
+          Polygons.push_back(second);
+          ++NumFacing;
+          break;
+        }
+      }
+    }
+  }
+
   void SplitPolygons()
   {
     std::vector<std::vector<Index>> result;
@@ -1532,6 +1573,7 @@ private:
     result.NumUmbilicsDropped = NumDropped;
     result.NumHoles = NumHoles;
     result.NumPolygonsSplit = NumSplit;
+    result.NumTJunctionsJoined = NumFacing;
   }
 };
 

@@ -22,7 +22,10 @@
 // edges carry one half-edge, the surface on its left, so there is no outer face). Then what
 // 4.2.5 leaves open: an umbilic reached by a single line (a wedge's one separatrix) or by none
 // lies inside a face; it is joined to every second corner of that face, which makes quads
-// (one triangle for an odd corner count). Loops that visit a vertex twice are cut there. A
+// (one triangle for an odd corner count). Two lines of a family that stop short of each
+// other from opposite sides of a cell leave a hexagon with two straight corners (T-junctions)
+// facing each other: it is cut between them into two quads. Loops that visit a vertex twice
+// are cut there. A
 // walk that cannot close (edges whose order flipped in the projection), and a walk that runs
 // clockwise (the outline of a part of the network connected to nothing else: the inner
 // boundary of the face around it, which one polygon cannot represent), leave a hole, counted
@@ -91,11 +94,12 @@ struct QuadExtractionResult
   double SurfaceArea = 0;
   int SurfaceEulerCharacteristic = 0;
   Index SurfaceBoundaryLoops = 0;
-  Index NumTrimmedEnds = 0;     ///< free line ends cut back to their last vertex
-  Index NumUmbilicsJoined = 0;  ///< umbilics joined to the corners of the face around them
-  Index NumUmbilicsDropped = 0; ///< umbilics no face could take
-  Index NumHoles = 0;           ///< half-edge walks that did not close or ran clockwise
-  Index NumPolygonsSplit = 0;   ///< with SplitPolygons
+  Index NumTrimmedEnds = 0;      ///< free line ends cut back to their last vertex
+  Index NumUmbilicsJoined = 0;   ///< umbilics joined to the corners of the face around them
+  Index NumUmbilicsDropped = 0;  ///< umbilics no face could take
+  Index NumHoles = 0;            ///< half-edge walks that did not close or ran clockwise
+  Index NumPolygonsSplit = 0;    ///< with SplitPolygons
+  Index NumTJunctionsJoined = 0; ///< hexagons cut into two quads between facing T-junctions
   /// Area over the surface's area, and whether the Euler characteristic and the boundary loops
   /// match the surface's while the mesh is manifold and oriented.
   double AreaRatio() const { return SurfaceArea > 0 ? Quality.Area / SurfaceArea : 0.0; }

@@ -5,6 +5,8 @@
 #include "vtkPQMeshValidator.h"
 #include "vtkPQMessageCollector.h"
 
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -15,6 +17,13 @@ namespace pqmesh
 {
 namespace testing
 {
+
+/// The first value of the field-data array `name`, or -1 when there is none.
+inline double FieldValue(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : -1;
+}
 
 /// What happened when a file went through vtkPQMeshReader and vtkPQMeshValidator.
 struct Outcome

@@ -1,6 +1,7 @@
 // vtkPQCurvatureLineTracer: DESIGN.md's arrays, closed lines, the umbilics and seeds ports, the
 // relative field, errors and cancellation.
 #include "AnalyticSurfaces.h"
+#include "FilterTestSupport.h"
 #include "VTKFixtures.h"
 
 #include "vtkPQCurvatureLineTracer.h"
@@ -31,11 +32,7 @@ namespace pqmesh
 namespace
 {
 
-double FieldValue(vtkPolyData* data, const char* name)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : -1;
-}
+using testing::FieldValue;
 
 TEST(vtkPQCurvatureLineTracer, TorusArraysAndClosedLines)
 {

@@ -1,6 +1,7 @@
 // vtkPQQuadExtractor: DESIGN.md's arrays, the field data summary, the umbilics port, the line
 // conversion (closed polylines repeat their first id) and errors.
 #include "AnalyticSurfaces.h"
+#include "FilterTestSupport.h"
 #include "VTKFixtures.h"
 
 #include "vtkPQCurvatureLineTracer.h"
@@ -26,11 +27,7 @@ namespace pqmesh
 namespace
 {
 
-double FieldValue(vtkPolyData* data, const char* name)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : -1;
-}
+using testing::FieldValue;
 
 TEST(vtkPQQuadExtractor, TorusArraysAndSummary)
 {

@@ -1,6 +1,7 @@
 // vtkPQUmbilicDetector: DESIGN.md's arrays, the classical and the relative field, manual
 // umbilics on the second port, the regions output, errors and cancellation.
 #include "AnalyticSurfaces.h"
+#include "FilterTestSupport.h"
 #include "VTKFixtures.h"
 
 #include "vtkPQCurvatureTensor.h"
@@ -27,11 +28,7 @@ namespace pqmesh
 namespace
 {
 
-double FieldValue(vtkPolyData* data, const char* name)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : -1;
-}
+using testing::FieldValue;
 
 TEST(vtkPQUmbilicDetector, EllipsoidArraysAndManualUmbilics)
 {
