@@ -320,6 +320,9 @@ public:
     Diagonal = box.isEmpty() ? 1.0 : std::max(box.diagonal().norm(), 1e-300);
     MergeDistance = 1e-7 * Diagonal;
     EdgeLength = mesh.MeanEdgeLength();
+    CoordinateSize = box.isEmpty()
+                       ? 0.0
+                       : std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
     Validate();
     CollectUmbilics(umbilics);
   }
@@ -362,6 +365,7 @@ private:
   double Diagonal = 1;
   double MergeDistance = 0;
   double EdgeLength = 0;
+  double CoordinateSize = 0; ///< the largest |coordinate|
 
   std::vector<GraphVertex> Vertices;
   std::vector<GraphEdge> Edges;
@@ -459,7 +463,8 @@ private:
       }
       // Each point lies on its face (stage 4 puts it there): lines of another mesh, or of
       // this one with its faces renumbered, would make a mesh of nonsense.
-      const double onFace = 1e-3 * EdgeLength;
+      // (and single-precision rounding of coordinates, for lines written by other programs)
+      const double onFace = std::max(1e-3 * EdgeLength, 1e-6 * CoordinateSize);
       for (std::size_t k = 0; k < line.Points.size(); ++k)
       {
         const Eigen::Vector3d& p = line.Points[k];
@@ -942,8 +947,8 @@ private:
         for (std::size_t s = 0; s < stations.size(); ++s)
         {
           const double a = stations[s].Parameter;
-          double b = stations[(s + 1) % stations.size()].Parameter;
-          b += b <= a ? static_cast<double>(n) : 0.0;
+          const double b = stations[(s + 1) % stations.size()].Parameter +
+                           (s + 1 == stations.size() ? static_cast<double>(n) : 0.0);
           if (s == 0 || b - a > gapLength)
           {
             gapStart = a;
@@ -1163,6 +1168,7 @@ private:
     }
     std::vector<char> used(nh, 0);
     std::vector<Index> walk;
+    std::vector<std::vector<Index>> walks;
     for (std::size_t h = 0; h < nh; ++h)
     {
       if (used[h] || origin[h] < 0 || (h % 2 == 1 && Edges[h / 2].Boundary))
@@ -1193,7 +1199,15 @@ private:
         ++NumHoles;
         continue;
       }
-      AddLoop(walk);
+      walks.push_back(walk);
+    }
+    DropInnerOutlines(walks);
+    for (std::vector<Index>& loop : walks)
+    {
+      if (!loop.empty())
+      {
+        AddLoop(std::move(loop));
+      }
     }
     // Umbilics no line reached lie inside some face.
     std::vector<char> reached(Vertices.size(), 0);
@@ -1209,6 +1223,105 @@ private:
       }
     }
     JoinTips();
+  }
+
+  /// Twice the signed area of a walk seen from the surface's normals (positive when it runs
+  /// counter-clockwise).
+  double Turning(const std::vector<Index>& walk) const
+  {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (Index v : walk)
+    {
+      centroid += Vertices[static_cast<std::size_t>(v)].Position;
+    }
+    centroid /= static_cast<double>(walk.size());
+    double turning = 0.0;
+    for (std::size_t i = 0; i < walk.size(); ++i)
+    {
+      const GraphVertex& a = Vertices[static_cast<std::size_t>(walk[i])];
+      const GraphVertex& b = Vertices[static_cast<std::size_t>(walk[(i + 1) % walk.size()])];
+      turning += Mesh.FaceNormal(a.Face).dot((a.Position - centroid).cross(b.Position - centroid));
+    }
+    return turning;
+  }
+
+  /// A part of the network connected to nothing else (lines that reach neither the boundary
+  /// nor the rest, a hole no line reaches) has one walk around its outline, clockwise: the
+  /// inner boundary of the face around it, which one polygon cannot represent. In each surface
+  /// component the part with the most edges is the network; every other part loses its most
+  /// clockwise walk (counted as a hole). Decided by connectivity, not by sign alone: a face of
+  /// the network that spans a strongly curved region can have any turning sign.
+  void DropInnerOutlines(std::vector<std::vector<Index>>& walks)
+  {
+    std::vector<Index> parent(Vertices.size());
+    for (std::size_t v = 0; v < parent.size(); ++v)
+    {
+      parent[v] = static_cast<Index>(v);
+    }
+    auto find = [&parent](Index v)
+    {
+      while (parent[static_cast<std::size_t>(v)] != v)
+      {
+        parent[static_cast<std::size_t>(v)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+        v = parent[static_cast<std::size_t>(v)];
+      }
+      return v;
+    };
+    for (const GraphEdge& e : Edges)
+    {
+      const Index a = find(e.From);
+      const Index b = find(e.To);
+      if (a != b)
+      {
+        parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+      }
+    }
+    std::vector<Index> edgeCount(Vertices.size(), 0);
+    for (const GraphEdge& e : Edges)
+    {
+      ++edgeCount[static_cast<std::size_t>(find(e.From))];
+    }
+    // The part with the most edges (the lowest root on ties) per surface component.
+    std::vector<Index> main(static_cast<std::size_t>(Mesh.NumComponents()), kInvalidIndex);
+    for (std::size_t v = 0; v < Vertices.size(); ++v)
+    {
+      const Index root = find(static_cast<Index>(v));
+      if (root != static_cast<Index>(v) || edgeCount[v] == 0)
+      {
+        continue;
+      }
+      Index& best = main[static_cast<std::size_t>(Mesh.FaceComponent(Vertices[v].Face))];
+      if (best < 0 || edgeCount[v] > edgeCount[static_cast<std::size_t>(best)])
+      {
+        best = root;
+      }
+    }
+    std::vector<std::size_t> worst(Vertices.size(), walks.size());
+    std::vector<double> worstTurning(Vertices.size(), 0.0);
+    for (std::size_t w = 0; w < walks.size(); ++w)
+    {
+      const Index root = find(walks[w].front());
+      const Index surface = Mesh.FaceComponent(Vertices[static_cast<std::size_t>(root)].Face);
+      if (main[static_cast<std::size_t>(surface)] == root)
+      {
+        continue;
+      }
+      const double turning = Turning(walks[w]);
+      if (turning < worstTurning[static_cast<std::size_t>(root)])
+      {
+        worstTurning[static_cast<std::size_t>(root)] = turning;
+        worst[static_cast<std::size_t>(root)] = w;
+      }
+    }
+    for (const std::size_t w : worst)
+    {
+      if (w < walks.size())
+      {
+        walks[w].clear();
+        ++NumHoles;
+      }
+    }
   }
 
   /// A face loop: dangling edges (spikes) removed, their umbilic tips kept to be joined.
@@ -1284,26 +1397,6 @@ private:
         }
       }
     }
-    // A part of the network connected to nothing else runs clockwise around its outline: it
-    // is the inner boundary of the face around it, not a face (counted as a hole).
-    double turning = 0.0;
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (Index v : loop)
-    {
-      centroid += Vertices[static_cast<std::size_t>(v)].Position;
-    }
-    centroid /= static_cast<double>(loop.size());
-    for (std::size_t i = 0; i < loop.size(); ++i)
-    {
-      const GraphVertex& a = Vertices[static_cast<std::size_t>(loop[i])];
-      const GraphVertex& b = Vertices[static_cast<std::size_t>(loop[(i + 1) % loop.size()])];
-      turning += Mesh.FaceNormal(a.Face).dot((a.Position - centroid).cross(b.Position - centroid));
-    }
-    if (turning < 0.0)
-    {
-      ++NumHoles;
-      return;
-    }
     Polygons.push_back(std::move(loop));
   }
 
@@ -1337,10 +1430,20 @@ private:
     {
       index(p);
     }
-    Points positions(3, static_cast<Eigen::Index>(Vertices.size()));
+    // The corners of faces (not unreached umbilics, not corners of dropped walks).
+    std::vector<Index> cornerIds;
     for (std::size_t v = 0; v < Vertices.size(); ++v)
     {
-      positions.col(static_cast<Eigen::Index>(v)) = Vertices[v].Position;
+      if (!polygonsOf[v].empty())
+      {
+        cornerIds.push_back(static_cast<Index>(v));
+      }
+    }
+    Points positions(3, static_cast<Eigen::Index>(cornerIds.size()));
+    for (std::size_t c = 0; c < cornerIds.size(); ++c)
+    {
+      positions.col(static_cast<Eigen::Index>(c)) =
+        Vertices[static_cast<std::size_t>(cornerIds[c])].Position;
     }
     const PointIndex vertexIndex(std::move(positions));
     std::vector<std::size_t> candidates;
@@ -1357,33 +1460,46 @@ private:
       {
         for (const Neighbor& near : vertexIndex.Nearest(t.Position, 12))
         {
-          const auto& of = polygonsOf[static_cast<std::size_t>(near.Id)];
+          const auto& of =
+            polygonsOf[static_cast<std::size_t>(cornerIds[static_cast<std::size_t>(near.Id)])];
           candidates.insert(candidates.end(), of.begin(), of.end());
         }
       }
       std::sort(candidates.begin(), candidates.end());
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
       // The face containing the tip in its tangent plane (with its anchor), nearest centroid
-      // first.
+      // first; every face if none of the candidates does (a face with long sides).
       std::size_t chosen = Polygons.size();
       double nearest = std::numeric_limits<double>::infinity();
-      for (const std::size_t p : candidates)
+      for (int pass = 0; pass < 2 && chosen == Polygons.size(); ++pass)
       {
-        const std::vector<Eigen::Vector3d> corners = CornerPositions(Polygons[p]);
-        Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-        for (const Eigen::Vector3d& c : corners)
+        if (pass == 1)
         {
-          centroid += c;
+          candidates.resize(Polygons.size());
+          for (std::size_t p = 0; p < Polygons.size(); ++p)
+          {
+            candidates[p] = p;
+          }
         }
-        centroid /= static_cast<double>(corners.size());
-        const double d = (centroid - t.Position).norm();
-        const bool hasAnchor = tip.Anchor >= 0 && std::find(Polygons[p].begin(), Polygons[p].end(),
-                                                    tip.Anchor) != Polygons[p].end();
-        if (d < nearest && (hasAnchor || tip.Anchor < 0) && PolygonNormal(corners).dot(n) > 0 &&
-            ContainsProjected(corners, t.Position, n))
+        for (const std::size_t p : candidates)
         {
-          nearest = d;
-          chosen = p;
+          const std::vector<Eigen::Vector3d> corners = CornerPositions(Polygons[p]);
+          Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+          for (const Eigen::Vector3d& c : corners)
+          {
+            centroid += c;
+          }
+          centroid /= static_cast<double>(corners.size());
+          const double d = (centroid - t.Position).norm();
+          const bool hasAnchor =
+            tip.Anchor >= 0 &&
+            std::find(Polygons[p].begin(), Polygons[p].end(), tip.Anchor) != Polygons[p].end();
+          if (d < nearest && (hasAnchor || tip.Anchor < 0) && PolygonNormal(corners).dot(n) > 0 &&
+              ContainsProjected(corners, t.Position, n))
+          {
+            nearest = d;
+            chosen = p;
+          }
         }
       }
       if (chosen == Polygons.size())

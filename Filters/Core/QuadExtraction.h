@@ -25,11 +25,12 @@
 // (one triangle for an odd corner count). Two lines of a family that stop short of each
 // other from opposite sides of a cell leave a hexagon with two straight corners (T-junctions)
 // facing each other: it is cut between them into two quads. Loops that visit a vertex twice
-// are cut there. A
-// walk that cannot close (edges whose order flipped in the projection), and a walk that runs
-// clockwise (the outline of a part of the network connected to nothing else: the inner
-// boundary of the face around it, which one polygon cannot represent), leave a hole, counted
-// in NumHoles.
+// are cut there. A walk that cannot close (edges whose order flipped in the projection)
+// leaves a hole, counted in NumHoles; so does the outline of a part of the network connected
+// to nothing else (a cluster of lines, a hole of the surface no line reaches): in each surface
+// component the part with the most edges is the network, and every other part's most
+// clockwise walk is the inner boundary of a face around it, which one polygon cannot
+// represent.
 //
 // n-gons are kept (stage 6 planarizes their consecutive sub-quads) or, with SplitPolygons,
 // cut into convex quads and triangles: concave quads too. The output keeps the orientation

@@ -387,6 +387,93 @@ TEST(QuadExtraction, LinesStartingAtOneBoundaryPoint)
   EXPECT_EQ(corners, 1);
 }
 
+// A sparse network on a torus (lines 1.5 tube radii apart): faces whose corners' normals turn
+// by up to about 90° are faces like any other (a sign test on their turning alone could drop
+// them).
+TEST(QuadExtraction, SparseNetworkKeepsItsLargeFaces)
+{
+  const auto surface = MakeTorus(4, 1);
+  const GeneratedMesh generated = surface->Mesh(8000, 5);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  LineTracingOptions options;
+  options.Spacing = 1.5;
+  const Extracted e = TraceAndExtract(mesh, TruthField(*surface, mesh), options);
+  SCOPED_TRACE(Describe(e.Quads));
+  EXPECT_EQ(e.Quads.NumHoles, 0);
+  EXPECT_TRUE(e.Quads.TopologyMatches());
+  EXPECT_EQ(e.Quads.Quality.QuadFraction, 1.0);
+  EXPECT_LT(e.Quads.Quality.NumFaces, 80);
+}
+
+// A hole no line reaches is not covered silently: its outline is counted as a hole and the
+// topology is reported as not the surface's.
+TEST(QuadExtraction, HoleNoLineReachesIsReported)
+{
+  const auto surface = MakeSaddle(1, 1);
+  const GeneratedMesh generated = surface->Mesh(20000, 3);
+  const TriangleMesh full(generated.Coordinates, generated.Faces);
+  const LineTracingResult network = Trace(full, TruthField(*surface, full));
+  // The interior vertex farthest from every line: remove its faces.
+  Index hole = kInvalidIndex;
+  double farthest = 0;
+  for (Index v = 0; v < full.NumVertices(); ++v)
+  {
+    if (full.IsBoundaryVertex(v) || full.Point(v).head<2>().norm() > 0.8)
+    {
+      continue;
+    }
+    double nearest = 1e9;
+    for (const TracedLine& line : network.Lines)
+    {
+      for (const Eigen::Vector3d& p : line.Points)
+      {
+        nearest = std::min(nearest, (p - full.Point(v)).norm());
+      }
+    }
+    if (nearest > farthest)
+    {
+      farthest = nearest;
+      hole = v;
+    }
+  }
+  ASSERT_GE(hole, 0);
+  std::vector<Face> faces;
+  for (const Face& f : generated.Faces)
+  {
+    if (f[0] != hole && f[1] != hole && f[2] != hole)
+    {
+      faces.push_back(f);
+    }
+  }
+  const TriangleMesh mesh(generated.Coordinates, faces);
+  ASSERT_EQ(mesh.BoundaryLoops().size(), 2u);
+  std::vector<Umbilic> umbilics;
+  const LineTracingResult lines = Trace(mesh, TruthField(*surface, mesh), {}, {}, &umbilics);
+  const QuadExtractionResult q = ExtractQuadMesh(mesh, lines.Lines, umbilics);
+  SCOPED_TRACE(Describe(q));
+  // Lines end on the hole's loop (then it is a boundary like the other) or none does (then it
+  // is reported).
+  bool reached = false;
+  for (const TracedLine& line : lines.Lines)
+  {
+    for (const Eigen::Vector3d& end : { line.Points.front(), line.Points.back() })
+    {
+      reached = reached || (end - full.Point(hole)).norm() < 3 * mesh.MeanEdgeLength();
+    }
+  }
+  if (reached)
+  {
+    EXPECT_TRUE(q.TopologyMatches());
+  }
+  else
+  {
+    EXPECT_EQ(q.NumHoles, 1);
+    EXPECT_FALSE(q.TopologyMatches());
+    EXPECT_EQ(q.Quality.NumBoundaryLoops, 1);
+  }
+  EXPECT_FALSE(reached) << "the hole was reached: pick another place";
+}
+
 TEST(QuadExtraction, BadLinesAreInputErrors)
 {
   const auto surface = MakeTorus(4, 1);
