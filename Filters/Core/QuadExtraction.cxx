@@ -129,27 +129,6 @@ std::array<std::vector<PathPoint>, 2> SplitPath(const std::vector<PathPoint>& pa
   return parts;
 }
 
-/// Whether `p` lies inside the polygon `corners` projected onto the plane orthogonal to `n`.
-bool ContainsProjected(
-  const std::vector<Eigen::Vector3d>& corners, const Eigen::Vector3d& p, const Eigen::Vector3d& n)
-{
-  const auto basis = TangentBasis(n);
-  const Eigen::Vector2d q(p.dot(basis[0]), p.dot(basis[1]));
-  bool inside = false;
-  const std::size_t count = corners.size();
-  for (std::size_t i = 0, j = count - 1; i < count; j = i++)
-  {
-    const Eigen::Vector2d a(corners[i].dot(basis[0]), corners[i].dot(basis[1]));
-    const Eigen::Vector2d b(corners[j].dot(basis[0]), corners[j].dot(basis[1]));
-    if ((a.y() > q.y()) != (b.y() > q.y()) &&
-        q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x())
-    {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
 /// Newell's normal of a polygon (unnormalised: its length is twice the projected area).
 Eigen::Vector3d PolygonNormal(const std::vector<Eigen::Vector3d>& corners)
 {
@@ -192,6 +171,19 @@ bool Inside2(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q)
     }
   }
   return inside;
+}
+
+/// Whether `p` lies inside the polygon `corners` projected onto the plane orthogonal to `n`.
+bool ContainsProjected(
+  const std::vector<Eigen::Vector3d>& corners, const Eigen::Vector3d& p, const Eigen::Vector3d& n)
+{
+  const auto basis = TangentBasis(n);
+  std::vector<Eigen::Vector2d> flat(corners.size());
+  for (std::size_t i = 0; i < corners.size(); ++i)
+  {
+    flat[i] = Eigen::Vector2d(corners[i].dot(basis[0]), corners[i].dot(basis[1]));
+  }
+  return Inside2(flat, Eigen::Vector2d(p.dot(basis[0]), p.dot(basis[1])));
 }
 
 /// Smallest interior angle of a convex polygon, or -1 if it is not strictly convex.
@@ -252,32 +244,25 @@ void CutConvex(const std::vector<Eigen::Vector2d>& uv, std::vector<Index> corner
     std::size_t best = n;
     std::size_t size = 0;
     double bestAngle = 0.0;
-    if (n > 4)
+    for (const std::size_t pieceSize : { std::size_t{ 4 }, std::size_t{ 3 } })
     {
-      for (std::size_t i = 0; i < n; ++i)
+      if (size != 0 || (pieceSize == 4 && n <= 4))
       {
-        const std::vector<Eigen::Vector2d> quad{ poly[i], poly[(i + 1) % n], poly[(i + 2) % n],
-          poly[(i + 3) % n] };
-        const double angle = ConvexMinimumAngle(quad);
-        if (angle > bestAngle && DiagonalInside(poly, i, (i + 3) % n))
-        {
-          best = i;
-          bestAngle = angle;
-          size = 4;
-        }
+        continue;
       }
-    }
-    if (size == 0)
-    {
       for (std::size_t i = 0; i < n; ++i)
       {
-        const std::vector<Eigen::Vector2d> tri{ poly[i], poly[(i + 1) % n], poly[(i + 2) % n] };
-        const double angle = ConvexMinimumAngle(tri);
-        if (angle > bestAngle && DiagonalInside(poly, i, (i + 2) % n))
+        std::vector<Eigen::Vector2d> piece;
+        for (std::size_t k = 0; k < pieceSize; ++k)
+        {
+          piece.push_back(poly[(i + k) % n]);
+        }
+        const double angle = ConvexMinimumAngle(piece);
+        if (angle > bestAngle && DiagonalInside(poly, i, (i + pieceSize - 1) % n))
         {
           best = i;
           bestAngle = angle;
-          size = 3;
+          size = pieceSize;
         }
       }
     }
