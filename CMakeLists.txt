@@ -52,6 +52,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# CHOLMOD (Debian's libsuitesparse-dev has no CMake package): the planarizer's sparse Cholesky.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 set(PQMESH_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/pqmesh")
 

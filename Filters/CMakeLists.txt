@@ -7,6 +7,7 @@ set(classes
   vtkPQMeshValidator
   vtkPQMeshWriter
   vtkPQMessageCollector
+  vtkPQPlanarizer
   vtkPQQuadExtractor
   vtkPQRelativeCurvature
   vtkPQRelativeSphere

@@ -1,6 +1,8 @@
 #include "vtkPQCoreConversion.h"
 
 #include "TriangleGeometry.h"
+#include "vtkPQMeshValidator.h"
+#include "vtkPQMessageCollector.h"
 
 #include <vtkAlgorithm.h>
 
@@ -403,6 +405,33 @@ std::vector<Umbilic> ToUmbilics(vtkPointSet* points, const TriangleMesh& mesh, s
     umbilics.push_back(u);
   }
   return umbilics;
+}
+
+vtkSmartPointer<vtkPolyData> ValidateSurface(
+  vtkAlgorithm* filter, vtkPolyData* input, unsigned long& errorCode)
+{
+  errorCode = vtkErrorCode::NoError;
+  // The same checks as vtkPQMeshValidator, by running one: its errors become the filter's.
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(input);
+  auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
+  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
+  messages->Watch(validator);
+  validator->SetInputData(copy);
+  validator->Update();
+  for (int i = 0; i < messages->GetNumberOfWarnings(); ++i)
+  {
+    vtkWarningWithObjectMacro(filter, << messages->GetWarning(i));
+  }
+  if (validator->GetErrorCode() != vtkErrorCode::NoError || messages->GetNumberOfErrors() > 0)
+  {
+    vtkErrorWithObjectMacro(filter, << messages->GetErrorText());
+    errorCode = validator->GetErrorCode() != vtkErrorCode::NoError
+                  ? validator->GetErrorCode()
+                  : static_cast<unsigned long>(vtkPQErrorCode::BadInputError);
+    return nullptr;
+  }
+  return validator->GetOutput();
 }
 
 } // namespace convert

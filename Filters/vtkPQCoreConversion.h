@@ -113,6 +113,12 @@ void AddFieldCount(vtkFieldData* data, const char* name, long long value);
 /// AbortExecute is set.
 ProgressCallback ToProgressCallback(vtkAlgorithm* filter, double offset = 0, double scale = 1);
 
+/// `input` checked and triangulated by a vtkPQMeshValidator, whose warnings become `filter`'s
+/// warnings. Null when it fails: its errors are then reported as `filter`'s and `errorCode`
+/// says why (for the filter to set).
+vtkSmartPointer<vtkPolyData> ValidateSurface(
+  vtkAlgorithm* filter, vtkPolyData* input, unsigned long& errorCode);
+
 /// Runs a stage's core computation `work` and maps the core's typed errors to the filter's
 /// error code: 0 when it succeeds, vtkPQErrorCode::CancelledError when the progress callback
 /// stopped it, vtkPQErrorCode::BadInputError with `message` set for an InputError,

@@ -2,8 +2,6 @@
 
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
-#include "vtkPQMeshValidator.h"
-#include "vtkPQMessageCollector.h"
 
 #include "CurvatureEstimation.h"
 
@@ -29,25 +27,14 @@ int vtkPQCurvatureTensor::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->SetErrorCode(vtkErrorCode::NoError);
 
-  // The same checks as vtkPQMeshValidator, by running one: its errors become ours.
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->ShallowCopy(input);
-  auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
-  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
-  messages->Watch(validator);
-  validator->SetInputData(copy);
-  validator->Update();
-  for (int i = 0; i < messages->GetNumberOfWarnings(); ++i)
+  unsigned long validation = vtkErrorCode::NoError;
+  const vtkSmartPointer<vtkPolyData> surface =
+    pqmesh::convert::ValidateSurface(this, input, validation);
+  if (!surface)
   {
-    vtkWarningMacro(<< messages->GetWarning(i));
-  }
-  if (validator->GetErrorCode() != vtkErrorCode::NoError || messages->GetNumberOfErrors() > 0)
-  {
-    vtkErrorMacro(<< messages->GetErrorText());
-    this->SetErrorCode(validator->GetErrorCode());
+    this->SetErrorCode(validation);
     return 0;
   }
-  vtkPolyData* surface = validator->GetOutput();
   this->UpdateProgress(0.05);
 
   pqmesh::CurvatureOptions options;

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
 
@@ -127,6 +128,12 @@ void vtkPQMeshWriter::WriteData()
     obj->SetFileName(temporary);
     writer = obj;
     write = [obj] { return obj->Write(); };
+    if (input->GetNumberOfPoints() == 0)
+    {
+      // vtkOBJWriter refuses empty data; an OBJ file with no elements is valid.
+      const std::string path = temporary;
+      write = [path] { return std::ofstream(path) << "# an empty mesh\n" ? 1 : 0; };
+    }
   }
   else
   {

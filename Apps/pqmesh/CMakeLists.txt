@@ -7,6 +7,7 @@ add_executable(pqmesh
   CurvatureCommand.cxx
   ExtractCommand.cxx
   InfoCommand.cxx
+  PlanarizeCommand.cxx
   RelativeCommand.cxx
   RunCommand.cxx
   TraceCommand.cxx

@@ -11,6 +11,7 @@
 #include <string>
 
 class vtkPQCurvatureLineTracer;
+class vtkPQPlanarizer;
 class vtkPQQuadExtractor;
 class vtkPQCurvatureTensor;
 class vtkPQRelativeSphere;
@@ -130,7 +131,9 @@ struct TraceOptionsForCli
 /// vtkPQCurvatureLineTracer's output.
 std::string LineSummary(vtkPolyData* lines);
 
-/// The quad extraction stage's options, shared by `pqmesh extract` and `pqmesh run`.
+/// The quad extraction stage's options, shared by `pqmesh extract` and `pqmesh run`. Register
+/// offers `--split-ngons` when SplitPolygons is false (extract), `--keep-ngons` when it is
+/// true (run).
 struct ExtractOptionsForCli
 {
   bool SplitPolygons = false;
@@ -144,6 +147,26 @@ struct ExtractOptionsForCli
 /// "1852 faces, 89.6% quads (39×3, 125×5), planarity max 0.42 mean 0.0018, area ratio 0.999,
 /// Euler characteristic 1 (as the surface)" from vtkPQQuadExtractor's output.
 std::string QuadSummary(vtkPolyData* quads);
+
+/// The planarization stage's options, shared by `pqmesh planarize` and `pqmesh run`.
+struct PlanarizeOptionsForCli
+{
+  std::string Solver = "sqp";
+  std::string Constraint = "diagonal";
+  double Tolerance = 1e-3;
+  std::string Fix = "none";
+  double CloseWeight = 1.0;
+  double FairWeight = 0.1;
+  double AnchorWeight = 0.1;
+  double ConvexityWeight = 1e4;
+  int MaxIterations = 100;
+  void Register(CLI::App* sub);
+  void Apply(vtkPQPlanarizer* filter) const;
+};
+
+/// "converged in 5 iterations; planarity max 0.0004 mean 3e-06, |angle defect| max 0.03,
+/// closeness mean 0.032% max 0.22% of the diagonal" from vtkPQPlanarizer's output.
+std::string PlanarizeSummary(vtkPolyData* pq);
 
 /// The points of the mesh file `path` (seeds, manual umbilics); a non-finite coordinate is a
 /// CommandError(kBadInput) naming the file and the point.
@@ -171,6 +194,9 @@ Command AddUmbilicsCommand(CLI::App& app, const GlobalOptions& global);
 Command AddTraceCommand(CLI::App& app, const GlobalOptions& global);
 /// pqmesh extract INPUT LINES -o QUADS [--split-ngons] ...
 Command AddExtractCommand(CLI::App& app, const GlobalOptions& global);
+/// pqmesh planarize QUADS --reference INPUT -o OUT [--solver sqp|penalty] ...
+Command AddPlanarizeCommand(CLI::App& app, const GlobalOptions& global);
+
 /// pqmesh run [INPUT] [-o DIR]
 Command AddRunCommand(CLI::App& app, const GlobalOptions& global);
 

@@ -9,6 +9,7 @@
 #include <vtkPolyData.h>
 
 #include <chrono>
+#include <cstdint>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -20,8 +21,20 @@ namespace cli
 
 void ExtractOptionsForCli::Register(CLI::App* sub)
 {
-  sub->add_flag("--split-ngons", SplitPolygons,
-    "Cut n-gons (n > 4) and concave quads into convex quads and triangles");
+  if (SplitPolygons)
+  {
+    // `pqmesh run`: split unless asked not to (planarizing n-gons leaves the faces stage 5
+    // made folded or concave as they are; split, every bar of stage 6 holds).
+    sub->add_flag_function(
+      "--keep-ngons", [this](std::int64_t) { SplitPolygons = false; },
+      "Keep n-gons (n > 4) and concave quads instead of cutting them into convex quads and "
+      "triangles");
+  }
+  else
+  {
+    sub->add_flag("--split-ngons", SplitPolygons,
+      "Cut n-gons (n > 4) and concave quads into convex quads and triangles");
+  }
   sub
     ->add_option("--corner-angle", CornerAngle,
       "Boundary vertices turning by more than this (degrees) become corners of the quad mesh")

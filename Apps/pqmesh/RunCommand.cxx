@@ -12,6 +12,7 @@
 #include "vtkPQDefaultSurfaceSource.h"
 #include "vtkPQMeshValidator.h"
 #include "vtkPQMessageCollector.h"
+#include "vtkPQPlanarizer.h"
 #include "vtkPQQuadExtractor.h"
 #include "vtkPQRelativeCurvature.h"
 #include "vtkPQRelativeSphere.h"
@@ -49,6 +50,7 @@ struct RunOptions
   UmbilicOptionsForCli Umbilics;
   TraceOptionsForCli Trace;
   ExtractOptionsForCli Extract;
+  PlanarizeOptionsForCli Planarize;
   std::string Input;
   std::string OutputFolder = "pqmesh-out";
   double EdgeLength = 0.2;
@@ -204,6 +206,17 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
   UpdateOrThrow(extractor, subject, global);
   const double quadSeconds = quadTime.Seconds();
   vtkPolyData* quads = extractor->GetOutput();
+
+  // Stage 6: PQ perturbation, near the surface.
+  const Stopwatch pqTime;
+  auto planarizer = vtkSmartPointer<vtkPQPlanarizer>::New();
+  planarizer->SetInputConnection(extractor->GetOutputPort());
+  planarizer->SetReferenceConnection(relative->GetOutputPort());
+  options.Planarize.Apply(planarizer);
+  AttachProgressBar(planarizer, "pq", global);
+  UpdateOrThrow(planarizer, subject, global);
+  const double pqSeconds = pqTime.Seconds();
+  vtkPolyData* pq = planarizer->GetOutput();
 
   fs::create_directories(folder, error);
   if (error)
@@ -366,6 +379,39 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
       { "topologyMatches", FieldValue(quads, "TopologyMatches") == 1 }, { "file", "quads.vtp" } });
   }
 
+  {
+    const Stopwatch writePq;
+    WriteMesh(pq, output("pq.vtp"), inputs);
+    WriteMesh(pq, output("pq.obj"), inputs);
+    files.push_back("pq.vtp");
+    files.push_back("pq.obj");
+    const double writeSeconds = writePq.Seconds();
+    auto scene = vtkSmartPointer<vtkPQScene>::New();
+    std::ostringstream title;
+    title << "PQ mesh: " << pq->GetNumberOfPolys() << " faces, max planarity " << std::scientific
+          << std::setprecision(1) << FieldValue(pq, "MaxPlanarity") << " (before "
+          << FieldValue(quads, "MaxPlanarity") << "), coloured by planarity";
+    scene->AddView(title.str().c_str());
+    scene->AddSurface(pq, "Planarity", true);
+    WritePicture(scene, options, output("pq.png"));
+    files.push_back("pq.png");
+    const double diagonal = FieldValue(pq, "ReferenceDiagonal");
+    stages.push_back({ { "stage", "pq" }, { "seconds", pqSeconds + writeSeconds },
+      { "converged", FieldValue(pq, "Converged") == 1 },
+      { "iterations", static_cast<int>(FieldValue(pq, "Iterations")) },
+      { "solver", options.Planarize.Solver },
+      { "faces", static_cast<long long>(pq->GetNumberOfPolys()) },
+      { "quadFraction", FieldValue(pq, "QuadFraction") },
+      { "maxPlanarity", FieldValue(pq, "MaxPlanarity") },
+      { "meanPlanarity", FieldValue(pq, "MeanPlanarity") },
+      { "maxAbsAngleDefect", FieldValue(pq, "MaxAbsAngleDefect") },
+      { "meanCloseness", FieldValue(pq, "MeanCloseness") },
+      { "maxCloseness", FieldValue(pq, "MaxCloseness") },
+      { "meanClosenessOfDiagonal", FieldValue(pq, "MeanCloseness") / diagonal },
+      { "maxClosenessOfDiagonal", FieldValue(pq, "MaxCloseness") / diagonal },
+      { "file", "pq.vtp" } });
+  }
+
   // The overview: every stage's result side by side.
   {
     auto scene = vtkSmartPointer<vtkPQScene>::New();
@@ -382,6 +428,8 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     scene->AddCurvatureLines(lines, LineTubeRadius(surface));
     scene->AddView("quad mesh (planarity)");
     scene->AddSurface(quads, "Planarity", true);
+    scene->AddView("PQ mesh (planarity)");
+    scene->AddSurface(pq, "Planarity", true);
     WritePicture(scene, options, output("overview.png"));
     files.push_back("overview.png");
   }
@@ -438,7 +486,9 @@ Command AddRunCommand(CLI::App& app, const GlobalOptions& global)
   options->Sphere.Register(sub, false);
   options->Umbilics.Register(sub);
   options->Trace.Register(sub);
+  options->Extract.SplitPolygons = true;
   options->Extract.Register(sub);
+  options->Planarize.Register(sub);
   return { sub, [options, &global] { return RunPipeline(*options, global); } };
 }
 

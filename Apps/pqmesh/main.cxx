@@ -30,6 +30,7 @@ int main(int argc, char** argv)
     AddUmbilicsCommand(app, global),
     AddTraceCommand(app, global),
     AddExtractCommand(app, global),
+    AddPlanarizeCommand(app, global),
     AddRunCommand(app, global),
   };
 

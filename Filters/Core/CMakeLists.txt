@@ -22,6 +22,7 @@ set(headers
   PointIndex.h
   PlyReader.h
   PolygonMesh.h
+  Planarization.h
   PolygonQuality.h
   PrescribedUmbilics.h
   QuadExtraction.h
@@ -59,6 +60,7 @@ set(sources
   PointIndex.cxx
   PlyReader.cxx
   PolygonMesh.cxx
+  Planarization.cxx
   PolygonQuality.cxx
   PrescribedUmbilics.cxx
   QuadExtraction.cxx
@@ -82,7 +84,8 @@ target_include_directories(PQMeshCore PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pqmesh/Core>")
 target_link_libraries(PQMeshCore
   PUBLIC Eigen3::Eigen
-  PRIVATE nanoflann::nanoflann TBB::tbb nlohmann_json::nlohmann_json)
+  PRIVATE nanoflann::nanoflann TBB::tbb nlohmann_json::nlohmann_json "${CHOLMOD_LIBRARY}")
+target_include_directories(PQMeshCore SYSTEM PRIVATE "${CHOLMOD_INCLUDE_DIR}")
 target_compile_options(PQMeshCore PRIVATE ${PQMESH_WARNINGS})
 
 install(TARGETS PQMeshCore EXPORT PQMesh

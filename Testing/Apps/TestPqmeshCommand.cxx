@@ -137,12 +137,28 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   ASSERT_EQ(result.Code, 0) << result.Err;
   for (const char* file : { "surface.vtp", "surface.png", "curvature.png", "relative.png",
          "umbilics.vtp", "umbilic-regions.vtp", "umbilics.png", "lines.vtp", "lines.png",
-         "quads.vtp", "quads.png", "overview.png", "summary.json" })
+         "quads.vtp", "quads.png", "pq.vtp", "pq.obj", "pq.png", "overview.png", "summary.json" })
   {
     EXPECT_TRUE(fs::is_regular_file(out + "/" + file)) << file;
   }
   const nlohmann::json summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
-  ASSERT_EQ(summary["stages"].size(), 6u);
+  ASSERT_EQ(summary["stages"].size(), 7u);
+  const auto& pqStage = summary["stages"][6];
+  EXPECT_EQ(pqStage["stage"], "pq");
+  EXPECT_EQ(pqStage["file"], "pq.vtp");
+  EXPECT_EQ(pqStage["converged"], true);
+  EXPECT_LE(pqStage["maxPlanarity"].get<double>(), 1e-3);
+  EXPECT_LE(pqStage["meanClosenessOfDiagonal"].get<double>(), 1e-3);
+  EXPECT_LE(pqStage["maxClosenessOfDiagonal"].get<double>(), 5e-3);
+  {
+    vtkNew<vtkPQMeshReader> pq;
+    pq->SetFileName((out + "/pq.vtp").c_str());
+    pq->Update();
+    EXPECT_EQ(pqStage["faces"], pq->GetOutput()->GetNumberOfPolys());
+    EXPECT_NE(pq->GetOutput()->GetPointData()->GetArray("Displacement"), nullptr);
+    EXPECT_NE(pq->GetOutput()->GetPointData()->GetArray("Closeness"), nullptr);
+    EXPECT_LE(pq->GetOutput()->GetCellData()->GetArray("Planarity")->GetRange()[1], 1e-3);
+  }
   const auto& quadStage = summary["stages"][5];
   EXPECT_EQ(quadStage["stage"], "quads");
   EXPECT_EQ(quadStage["file"], "quads.vtp");
@@ -626,6 +642,59 @@ TEST(PqmeshCommand, ExtractCommand)
               result.Err.find("were the lines traced on this surface?") != std::string::npos)
     << result.Err;
   EXPECT_EQ(RunPqmesh(extract + Quote(folder.File("missing.vtp")) + " -o " + Quote(never)).Code, 3);
+  EXPECT_FALSE(fs::exists(never));
+}
+
+TEST(PqmeshCommand, PlanarizeCommand)
+{
+  const testing::TemporaryFolder folder;
+  const std::string input = folder.File("cylinder.off");
+  testing::WriteOff(input, testing::MakeCylinder(1, 4)->Mesh(8000, 2));
+  const std::string lines = folder.File("lines.vtp");
+  ASSERT_EQ(RunPqmesh("--quiet trace " + Quote(input) + " -o " + Quote(lines)).Code, 0);
+  const std::string quads = folder.File("quads.vtp");
+  ASSERT_EQ(
+    RunPqmesh("--quiet extract " + Quote(input) + " " + Quote(lines) + " -o " + Quote(quads)).Code,
+    0);
+  const std::string before = testing::ReadBytes(quads);
+  const std::string out = folder.File("pq.vtp");
+  auto result = RunPqmesh("planarize " + Quote(quads) + " --reference " + Quote(input) + " -o " +
+                          Quote(out) + " --solver penalty --w-fair 0.05");
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_NE(result.Out.find("pqmesh planarize: converged"), std::string::npos) << result.Out;
+  EXPECT_EQ(testing::ReadBytes(quads), before);
+  vtkNew<vtkPQMeshReader> reader;
+  reader->SetFileName(out.c_str());
+  reader->Update();
+  vtkPolyData* pq = reader->GetOutput();
+  ASSERT_GT(pq->GetNumberOfPolys(), 50);
+  EXPECT_LE(pq->GetCellData()->GetArray("Planarity")->GetRange()[1], 1e-3);
+  EXPECT_NE(pq->GetPointData()->GetArray("Displacement"), nullptr);
+  EXPECT_NE(pq->GetPointData()->GetArray("Closeness"), nullptr);
+  // OBJ output, the fixed boundary, the thesis' constraint.
+  const std::string obj = folder.File("pq.obj");
+  EXPECT_EQ(RunPqmesh("--quiet planarize " + Quote(quads) + " --reference " + Quote(input) +
+                      " -o " + Quote(obj) + " --fix boundary --constraint angle-sum")
+              .Code,
+    0);
+  EXPECT_TRUE(fs::is_regular_file(obj));
+
+  // Usage errors 2, bad input 3 (no polygons, a missing file); nothing written.
+  const std::string never = folder.File("never.vtp");
+  const std::string planarize = "planarize " + Quote(quads) + " --reference " + Quote(input);
+  EXPECT_EQ(RunPqmesh(planarize + " -o " + Quote(never) + " --solver newton").Code, 2);
+  EXPECT_EQ(RunPqmesh(planarize + " -o " + Quote(never) + " --fix all").Code, 2);
+  EXPECT_EQ(RunPqmesh(planarize + " -o " + Quote(never) + " --tolerance 0").Code, 2);
+  EXPECT_EQ(RunPqmesh(planarize + " -o " + Quote(quads)).Code, 2);
+  EXPECT_EQ(RunPqmesh("planarize " + Quote(quads) + " -o " + Quote(never)).Code, 2);
+  result =
+    RunPqmesh("planarize " + Quote(lines) + " --reference " + Quote(input) + " -o " + Quote(never));
+  EXPECT_EQ(result.Code, 3);
+  EXPECT_NE(result.Err.find("no polygons"), std::string::npos) << result.Err;
+  EXPECT_EQ(RunPqmesh("planarize " + Quote(quads) + " --reference " +
+                      Quote(folder.File("missing.off")) + " -o " + Quote(never))
+              .Code,
+    3);
   EXPECT_FALSE(fs::exists(never));
 }
 

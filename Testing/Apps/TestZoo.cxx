@@ -305,6 +305,9 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
       "l.vtp", { "FaceId" } },
     { "sphere-mesh", "sphere mesh:INPUT --subdivisions 2 -o OUTPUT", "r.vtp",
       { "Normals", "PrincipalRadii" } },
+    // Triangles only are planar already; the polygon meshes reach it through `run`.
+    { "planarize", "planarize INPUT --reference INPUT -o OUTPUT", "p.vtp",
+      { "Displacement", "Closeness" } },
     { "run", "run INPUT -o OUTPUT --image-size 160 120", "run", {} },
   };
   for (const Fixture& fixture : zoo)
@@ -342,6 +345,9 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
           ExpectCompleteAndFinite(output + "/umbilics.vtp", umbilicArrays);
           ExpectCompleteAndFinite(output + "/lines.vtp", { "FaceId" });
           ExpectCompleteAndFinite(output + "/quads.vtp", { "VertexKind", "LineIds", "FaceId" });
+          ExpectCompleteAndFinite(
+            output + "/pq.vtp", { "VertexKind", "Displacement", "Closeness" });
+          EXPECT_TRUE(fs::is_regular_file(output + "/pq.obj"));
         }
         else if (!output.empty())
         {

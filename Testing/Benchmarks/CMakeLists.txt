@@ -31,6 +31,15 @@ add_test(NAME benchmark-lines
   COMMAND PQMeshLineBenchmarks --benchmark_min_time=0.01 "--benchmark_filter=surface:0/threads:2")
 set_tests_properties(benchmark-lines PROPERTIES LABELS benchmark)
 
+add_executable(PQMeshPlanarizationBenchmarks BenchmarkPlanarization.cxx)
+target_link_libraries(PQMeshPlanarizationBenchmarks PRIVATE PQMeshTestSupport
+  benchmark::benchmark_main)
+target_compile_options(PQMeshPlanarizationBenchmarks PRIVATE ${PQMESH_WARNINGS})
+# The smoke test runs the 10k-quad net only.
+add_test(NAME benchmark-planarization
+  COMMAND PQMeshPlanarizationBenchmarks "--benchmark_filter=BM_PlanarizeNet/quads:10000/")
+set_tests_properties(benchmark-planarization PROPERTIES LABELS benchmark)
+
 if (PQMESH_USE_VTK)
   add_executable(PQMeshFiltersBenchmarks BenchmarkFilters.cxx)
   target_link_libraries(PQMeshFiltersBenchmarks PRIVATE PQMeshTestSupportVTK PQMesh::Filters

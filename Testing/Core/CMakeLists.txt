@@ -9,6 +9,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestMetamorphic.cxx
     TestObjReader.cxx
     TestOffReader.cxx
+    TestPlanarization.cxx
     TestPlyReader.cxx
     TestPointIndex.cxx
     TestQuadExtraction.cxx

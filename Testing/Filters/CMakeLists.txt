@@ -5,6 +5,7 @@ set(sources
   TestRelativeCurvature.cxx
   TestMeshValidator.cxx
   TestNormalsPeer.cxx
+  TestPlanarizer.cxx
   TestQuadExtractor.cxx
   TestSources.cxx
   TestUmbilicDetector.cxx)

@@ -1,6 +1,6 @@
 // libFuzzer target: mesh validation and construction from arbitrary arrays, then, on the meshes
 // that are accepted, the stages that work on them (normals, curvature, umbilics, line tracing,
-// quad extraction).
+// quad extraction, planarization).
 // The bytes are read as: a vertex count (1 byte, up to 48), that many points as raw doubles
 // (NaN, infinities and huge values included), then faces as triples of 1-byte indices (out of
 // range when they exceed the count). A rejected mesh must be a MeshDefectError / InputError; an
@@ -9,6 +9,7 @@
 #include "CurvatureLineTracing.h"
 #include "Error.h"
 #include "MeshValidation.h"
+#include "Planarization.h"
 #include "QuadExtraction.h"
 #include "TriangleMesh.h"
 #include "UmbilicDetection.h"
@@ -103,6 +104,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (double value : quads.Quality.Planarity)
       {
         Require(std::isfinite(value));
+      }
+      if (quads.Mesh.NumPolygons() == 0)
+      {
+        continue;
+      }
+      // A few iterations: what matters here is finite output (or a typed error), not
+      // convergence. A numerical failure on a degenerate mesh is allowed.
+      pqmesh::PlanarizationOptions planarOptions;
+      planarOptions.MaxIterations = 3;
+      try
+      {
+        const pqmesh::PlanarizationResult pq =
+          pqmesh::PlanarizeMesh(quads.Mesh, mesh, quads.Lines, planarOptions);
+        Require(pq.Mesh.Coordinates.allFinite());
+        for (double value : pq.Closeness)
+        {
+          Require(std::isfinite(value));
+        }
+      }
+      catch (const pqmesh::NumericalError&)
+      {
       }
     }
   }

@@ -16,7 +16,7 @@ from vtkmodules.vtkFiltersSources import vtkSphereSource
 import pqmesh
 from pqmesh import (vtkPQCurvatureLineTracer, vtkPQCurvatureTensor, vtkPQDefaultSurfaceSource, vtkPQErrorCode,
                     vtkPQMeshReader, vtkPQMeshValidator, vtkPQMeshWriter, vtkPQMessageCollector,
-                    vtkPQQuadExtractor, vtkPQRelativeCurvature, vtkPQRelativeSphere, vtkPQScene,
+                    vtkPQPlanarizer, vtkPQQuadExtractor, vtkPQRelativeCurvature, vtkPQRelativeSphere, vtkPQScene,
                     vtkPQUmbilicDetector)
 
 
@@ -169,6 +169,23 @@ class PipelineTest(unittest.TestCase):
         self.assertTrue(np.isfinite(planarity).all())
         kinds = numpy_support.vtk_to_numpy(quads.GetPointData().GetArray("VertexKind"))
         self.assertTrue(((kinds >= 1) & (kinds <= 6)).all())
+
+        # Stage 6: planar faces near the ellipsoid, the history in field data.
+        planarizer = vtkPQPlanarizer()
+        planarizer.SetInputConnection(extractor.GetOutputPort())
+        planarizer.SetReferenceConnection(curvature.GetOutputPort())
+        planarizer.SetSolverToPenalty()
+        planarizer.Update()
+        self.assertEqual(planarizer.GetErrorCode(), 0)
+        pq = planarizer.GetOutput()
+        fd = pq.GetFieldData()
+        self.assertEqual(fd.GetArray("Converged").GetValue(0), 1)
+        planarity = numpy_support.vtk_to_numpy(pq.GetCellData().GetArray("Planarity"))
+        self.assertLessEqual(planarity.max(), 1e-3)
+        closeness = numpy_support.vtk_to_numpy(pq.GetPointData().GetArray("Closeness"))
+        self.assertLess(closeness.max(), 5e-3 * fd.GetArray("ReferenceDiagonal").GetValue(0))
+        history = numpy_support.vtk_to_numpy(fd.GetArray("HistoryMaxPlanarity"))
+        self.assertEqual(len(history), fd.GetArray("Iterations").GetValue(0) + 1)
 
     def test_spherical_harmonic_sphere_from_numpy(self):
         # R as coefficients from numpy: h_0^0 = r sqrt(4 pi) is the sphere of radius r, so the

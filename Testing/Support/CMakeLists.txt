@@ -10,6 +10,8 @@ add_library(PQMeshTestSupport STATIC
   LineReport.h
   ReaderTestSupport.h
   SharedData.h
+  TranslationalNets.cxx
+  TranslationalNets.h
   UmbilicReport.cxx
   UmbilicReport.h)
 target_include_directories(PQMeshTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,150 @@
+// pqmesh planarize QUADS --reference INPUT -o OUT [--tolerance T] [--fix none|corners|boundary]
+// [--solver sqp|penalty] [--w-close W] [--w-fair W]: PQ perturbation (stage 6).
+#include "Commands.h"
+
+#include "vtkPQPlanarizer.h"
+
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace pqmesh
+{
+namespace cli
+{
+
+void PlanarizeOptionsForCli::Register(CLI::App* sub)
+{
+  sub
+    ->add_option(
+      "--solver", Solver, "SQP (Newton–KKT, thesis 4.29–4.33) or the penalty method (4.34)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "sqp", "penalty" }));
+  sub
+    ->add_option("--constraint", Constraint,
+      "Planarity constraint: the distance between the diagonals, or the thesis' angle sum")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "diagonal", "angle-sum" }));
+  sub->add_option("--tolerance", Tolerance, "Stop when every face's Planarity is at most this")
+    ->capture_default_str()
+    ->check(CLI::PositiveNumber);
+  sub
+    ->add_option("--fix", Fix,
+      "Vertices that stay: none, the boundary's corners (it turns by more than 30°) or the "
+      "whole boundary")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "none", "corners", "boundary" }));
+  sub->add_option("--w-close", CloseWeight, "Weight of closeness to the surface (4.25)")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  sub->add_option("--w-fair", FairWeight, "Weight of fairness along the lines (4.26)")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  sub
+    ->add_option("--w-anchor", AnchorWeight,
+      "Weight of the anchor that keeps vertices from sliding along the surface")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  sub
+    ->add_option("--w-convex", ConvexityWeight,
+      "Weight of the penalty on corners turning reflex (T-junctions folding into their faces)")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-iterations", MaxIterations, "Stop after this many iterations")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+}
+
+void PlanarizeOptionsForCli::Apply(vtkPQPlanarizer* filter) const
+{
+  filter->SetSolver(Solver == "penalty" ? vtkPQPlanarizer::PENALTY : vtkPQPlanarizer::SQP);
+  filter->SetConstraint(
+    Constraint == "angle-sum" ? vtkPQPlanarizer::ANGLE_SUM : vtkPQPlanarizer::DIAGONAL_DISTANCE);
+  filter->SetTolerance(Tolerance);
+  const std::map<std::string, int> fix = { { "none", vtkPQPlanarizer::FIX_NONE },
+    { "corners", vtkPQPlanarizer::FIX_CORNERS }, { "boundary", vtkPQPlanarizer::FIX_BOUNDARY } };
+  filter->SetFixedVertices(fix.at(Fix));
+  filter->SetCloseWeight(CloseWeight);
+  filter->SetFairWeight(FairWeight);
+  filter->SetAnchorWeight(AnchorWeight);
+  filter->SetConvexityWeight(ConvexityWeight);
+  filter->SetMaxIterations(MaxIterations);
+}
+
+std::string PlanarizeSummary(vtkPolyData* pq)
+{
+  std::ostringstream out;
+  const double diagonal = FieldValue(pq, "ReferenceDiagonal");
+  out << (FieldValue(pq, "Converged") == 1 ? "converged" : "NOT converged") << " in "
+      << static_cast<int>(FieldValue(pq, "Iterations")) << " iterations; planarity max "
+      << std::setprecision(3) << FieldValue(pq, "MaxPlanarity") << " mean "
+      << FieldValue(pq, "MeanPlanarity") << ", |angle defect| max "
+      << FieldValue(pq, "MaxAbsAngleDefect") << ", closeness mean " << std::fixed
+      << std::setprecision(3) << 100 * FieldValue(pq, "MeanCloseness") / diagonal << "% max "
+      << 100 * FieldValue(pq, "MaxCloseness") / diagonal << "% of the diagonal";
+  return out.str();
+}
+
+namespace
+{
+
+struct PlanarizeCommandOptions
+{
+  std::string Quads;
+  std::string Reference;
+  std::string Output;
+  PlanarizeOptionsForCli Planarize;
+};
+
+int RunPlanarize(const PlanarizeCommandOptions& options, const GlobalOptions& global)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<std::string> inputs = { options.Quads, options.Reference };
+  CheckOutputPath(options.Output, inputs);
+  const ReadResult quads = ReadMesh(options.Quads, global);
+  const ReadResult reference = ReadMesh(options.Reference, global);
+  if (quads.Mesh->GetNumberOfPolys() == 0)
+  {
+    throw CommandError(kBadInput, options.Quads + ": has no polygons to planarize");
+  }
+  auto planarizer = vtkSmartPointer<vtkPQPlanarizer>::New();
+  planarizer->SetInputData(quads.Mesh);
+  planarizer->SetReferenceData(reference.Mesh);
+  options.Planarize.Apply(planarizer);
+  AttachProgressBar(planarizer, "pq", global);
+  UpdateOrThrow(planarizer, options.Quads + " near " + options.Reference, global);
+  WriteMesh(planarizer->GetOutput(), options.Output, inputs);
+  if (!global.Quiet)
+  {
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "pqmesh planarize: " << PlanarizeSummary(planarizer->GetOutput()) << "; "
+              << std::fixed << std::setprecision(2) << seconds << " s; wrote " << options.Output
+              << "\n";
+  }
+  return kSuccess;
+}
+
+} // namespace
+
+Command AddPlanarizeCommand(CLI::App& app, const GlobalOptions& global)
+{
+  auto options = std::make_shared<PlanarizeCommandOptions>();
+  CLI::App* sub = app.add_subcommand(
+    "planarize", "Move a quad-dominant mesh's vertices until its faces are planar (stage 6)");
+  sub->add_option("QUADS", options->Quads, "The polygon mesh (pqmesh extract's output)")
+    ->required();
+  sub->add_option("--reference", options->Reference, "The surface to stay close to")->required();
+  sub->add_option("-o,--output", options->Output, "Output PQ mesh (.vtp keeps the arrays)")
+    ->required();
+  options->Planarize.Register(sub);
+  return { sub, [options, &global] { return RunPlanarize(*options, global); } };
+}
+
+} // namespace cli
+} // namespace pqmesh

@@ -1,0 +1,245 @@
+#include "vtkPQPlanarizer.h"
+
+#include "vtkPQCoreConversion.h"
+#include "vtkPQErrorCode.h"
+
+#include "Planarization.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <string>
+
+vtkStandardNewMacro(vtkPQPlanarizer);
+
+vtkPQPlanarizer::vtkPQPlanarizer()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkPQPlanarizer::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (!this->Superclass::FillInputPortInformation(port, info))
+  {
+    return 0;
+  }
+  if (port == 1)
+  {
+    // Required, but checked in RequestData so that a missing reference is a BadInputError
+    // with a message rather than a pipeline error.
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+void vtkPQPlanarizer::SetReferenceConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkPQPlanarizer::SetReferenceData(vtkDataObject* reference)
+{
+  this->SetInputData(1, reference);
+}
+
+namespace
+{
+
+/// The integer point array LineIds (2 components) as line pairs; empty when absent. Throws
+/// InputError for non-integer values.
+std::vector<std::array<pqmesh::Index, 2>> ToLineIds(vtkPolyData* mesh)
+{
+  std::vector<std::array<pqmesh::Index, 2>> ids;
+  vtkDataArray* array = mesh->GetPointData()->GetArray("LineIds");
+  if (!array)
+  {
+    return ids;
+  }
+  if (array->GetNumberOfComponents() != 2 ||
+      array->GetNumberOfTuples() != mesh->GetNumberOfPoints())
+  {
+    throw pqmesh::InputError("the point array LineIds must have 2 components per point");
+  }
+  ids.resize(static_cast<std::size_t>(array->GetNumberOfTuples()));
+  for (vtkIdType v = 0; v < array->GetNumberOfTuples(); ++v)
+  {
+    for (int c = 0; c < 2; ++c)
+    {
+      const double value = array->GetComponent(v, c);
+      if (!(value >= -1 && value < 2e9 && value == std::floor(value)))
+      {
+        throw pqmesh::InputError("LineIds of point " + std::to_string(v) + " is " +
+                                 std::to_string(value) + " (a line index or -1)");
+      }
+      ids[static_cast<std::size_t>(v)][static_cast<std::size_t>(c)] =
+        static_cast<pqmesh::Index>(value);
+    }
+  }
+  return ids;
+}
+
+void AddHistory(vtkFieldData* fd, const char* name,
+  const std::vector<pqmesh::PlanarizationStep>& history, double pqmesh::PlanarizationStep::*member)
+{
+  auto array = pqmesh::convert::NewDoubleArray(name, 1, static_cast<vtkIdType>(history.size()));
+  for (std::size_t i = 0; i < history.size(); ++i)
+  {
+    array->SetValue(static_cast<vtkIdType>(i), history[i].*member);
+  }
+  fd->AddArray(array);
+}
+
+} // namespace
+
+int vtkPQPlanarizer::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* reference = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->SetErrorCode(vtkErrorCode::NoError);
+  if (!reference)
+  {
+    vtkErrorMacro(<< "no reference surface (input 1): connect the surface the mesh approximates");
+    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    return 0;
+  }
+
+  // The reference is validated like any surface (and triangulated: a quad mesh may be its
+  // own reference).
+  unsigned long validation = vtkErrorCode::NoError;
+  const vtkSmartPointer<vtkPolyData> surfaceData =
+    pqmesh::convert::ValidateSurface(this, reference, validation);
+  if (!surfaceData)
+  {
+    this->SetErrorCode(validation);
+    return 0;
+  }
+
+  pqmesh::PlanarizationOptions options;
+  options.Solver = this->Solver == PENALTY ? pqmesh::PlanarizationSolver::Penalty
+                                           : pqmesh::PlanarizationSolver::SQP;
+  options.Constraint = this->Constraint == ANGLE_SUM
+                         ? pqmesh::PlanarityConstraint::AngleSum
+                         : pqmesh::PlanarityConstraint::DiagonalDistance;
+  options.CloseWeight = this->CloseWeight;
+  options.FairWeight = this->FairWeight;
+  options.AnchorWeight = this->AnchorWeight;
+  options.ConvexityWeight = this->ConvexityWeight;
+  options.Tolerance = this->Tolerance;
+  options.ConstraintTolerance = this->ConstraintTolerance;
+  options.MaxIterations = this->MaxIterations;
+  options.Fix = this->FixedVertices == FIX_BOUNDARY  ? pqmesh::FixedVertices::Boundary
+                : this->FixedVertices == FIX_CORNERS ? pqmesh::FixedVertices::Corners
+                                                     : pqmesh::FixedVertices::None;
+  options.CornerAngle = this->CornerAngle;
+  pqmesh::PlanarizationResult result;
+  std::string message;
+  if (const unsigned long code = pqmesh::convert::RunCore(
+        [&]
+        {
+          if (input->GetNumberOfStrips() > 0)
+          {
+            throw pqmesh::InputError(
+              "the mesh to planarize (input 0) has triangle strips: polygons only");
+          }
+          pqmesh::PolygonMesh mesh;
+          mesh.Coordinates = pqmesh::convert::ToPoints(input->GetPoints());
+          mesh.Polygons = pqmesh::convert::ToRows(input->GetPolys());
+          if (vtkDataArray* fixed = input->GetPointData()->GetArray(this->FixedArrayName.c_str()))
+          {
+            options.FixedMask.resize(static_cast<std::size_t>(input->GetNumberOfPoints()));
+            for (vtkIdType v = 0; v < input->GetNumberOfPoints(); ++v)
+            {
+              options.FixedMask[static_cast<std::size_t>(v)] = fixed->GetComponent(v, 0) != 0;
+            }
+          }
+          const pqmesh::TriangleMesh surface = pqmesh::convert::ToTriangleMesh(surfaceData);
+          result = pqmesh::PlanarizeMesh(mesh, surface,
+            this->UseLineIds ? ToLineIds(input) : std::vector<std::array<pqmesh::Index, 2>>{},
+            options, pqmesh::convert::ToProgressCallback(this));
+        },
+        message))
+  {
+    if (!message.empty())
+    {
+      vtkErrorMacro(<< message);
+    }
+    this->SetErrorCode(code);
+    return 0;
+  }
+
+  output->CopyStructure(input);
+  output->GetPointData()->PassData(input->GetPointData());
+  output->GetPointData()->RemoveArray("FaceId");
+  output->GetCellData()->PassData(input->GetCellData());
+  output->SetPoints(pqmesh::convert::ToVTKPoints(result.Mesh.Coordinates));
+  const vtkIdType nv = result.Mesh.NumPoints();
+  auto displacement = pqmesh::convert::NewDoubleArray("Displacement", 1, nv);
+  auto closeness = pqmesh::convert::NewDoubleArray("Closeness", 1, nv);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    displacement->SetValue(v, result.Displacement[static_cast<std::size_t>(v)]);
+    closeness->SetValue(v, result.Closeness[static_cast<std::size_t>(v)]);
+  }
+  output->GetPointData()->AddArray(displacement);
+  output->GetPointData()->AddArray(closeness);
+  const pqmesh::PolygonMeshQuality& q = result.Quality;
+  const vtkIdType nf = result.Mesh.NumPolygons();
+  auto planarity = pqmesh::convert::NewDoubleArray("Planarity", 1, nf);
+  auto defect = pqmesh::convert::NewDoubleArray("AngleDefect", 1, nf);
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    planarity->SetValue(f, q.Planarity[static_cast<std::size_t>(f)]);
+    defect->SetValue(f, q.AngleDefect[static_cast<std::size_t>(f)]);
+  }
+  output->GetCellData()->AddArray(planarity);
+  output->GetCellData()->AddArray(defect);
+
+  vtkFieldData* fd = output->GetFieldData();
+  fd->Initialize();
+  pqmesh::convert::AddFieldCount(fd, "Converged", result.Converged ? 1 : 0);
+  pqmesh::convert::AddFieldCount(fd, "Iterations", result.Iterations);
+  pqmesh::convert::AddFieldValue(fd, "QuadFraction", q.QuadFraction);
+  pqmesh::convert::AddFieldValue(fd, "MaxPlanarity", q.MaxPlanarity);
+  pqmesh::convert::AddFieldValue(fd, "MeanPlanarity", q.MeanPlanarity);
+  pqmesh::convert::AddFieldValue(fd, "MaxAbsAngleDefect", q.MaxAbsAngleDefect);
+  pqmesh::convert::AddFieldValue(fd, "MeanCloseness", result.MeanCloseness());
+  pqmesh::convert::AddFieldValue(fd, "MaxCloseness", result.MaxCloseness());
+  pqmesh::convert::AddFieldValue(fd, "ReferenceDiagonal", result.ReferenceDiagonal);
+  pqmesh::convert::AddFieldCount(fd, "NumberOfFixedVertices", result.NumFixed);
+  AddHistory(fd, "HistoryMaxPlanarity", result.History, &pqmesh::PlanarizationStep::MaxPlanarity);
+  AddHistory(fd, "HistoryMeanPlanarity", result.History, &pqmesh::PlanarizationStep::MeanPlanarity);
+  AddHistory(fd, "HistoryCloseness", result.History, &pqmesh::PlanarizationStep::Closeness);
+  AddHistory(fd, "HistoryFairness", result.History, &pqmesh::PlanarizationStep::Fairness);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPQPlanarizer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Solver: " << (this->Solver == PENALTY ? "Penalty" : "SQP") << "\n";
+  os << indent
+     << "Constraint: " << (this->Constraint == ANGLE_SUM ? "AngleSum" : "DiagonalDistance") << "\n";
+  os << indent << "CloseWeight: " << this->CloseWeight << "\n";
+  os << indent << "FairWeight: " << this->FairWeight << "\n";
+  os << indent << "AnchorWeight: " << this->AnchorWeight << "\n";
+  os << indent << "ConvexityWeight: " << this->ConvexityWeight << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "ConstraintTolerance: " << this->ConstraintTolerance << "\n";
+  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "FixedVertices: " << this->FixedVertices << "\n";
+  os << indent << "CornerAngle: " << this->CornerAngle << "\n";
+  os << indent << "FixedArrayName: " << this->FixedArrayName << "\n";
+  os << indent << "UseLineIds: " << (this->UseLineIds ? "On" : "Off") << "\n";
+}

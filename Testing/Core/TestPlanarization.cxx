@@ -1,0 +1,258 @@
+// Stage 6: PQ perturbation. A translational net (v_ij = a_i + b_j, planar quads by
+// construction) with noise goes back to planarity; stage 5's meshes reach the bars
+// near their surface with both solvers; fixed vertices stay; bad input is an InputError.
+#include "AnalyticSurfaces.h"
+#include "CurvatureErrors.h"
+#include "CurvatureEstimation.h"
+#include "Error.h"
+#include "LineReport.h"
+#include "Parallel.h"
+#include "Planarization.h"
+#include "QuadExtraction.h"
+#include "TranslationalNets.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+namespace pqmesh
+{
+namespace
+{
+
+using namespace testing;
+
+TriangleMesh TranslationalReference()
+{
+  return testing::TranslationalReference(20000);
+}
+
+std::string Describe(const PlanarizationResult& r)
+{
+  std::ostringstream out;
+  out << r.Iterations << " iterations" << (r.Converged ? "" : " (not converged)")
+      << ", planarity max " << r.Quality.MaxPlanarity << " mean " << r.Quality.MeanPlanarity
+      << ", |angle defect| max " << r.Quality.MaxAbsAngleDefect << ", closeness mean "
+      << r.MeanCloseness() / r.ReferenceDiagonal << " max "
+      << r.MaxCloseness() / r.ReferenceDiagonal << " of the diagonal; history max planarity:";
+  for (const auto& step : r.History)
+  {
+    out << " " << step.MaxPlanarity;
+  }
+  return out.str();
+}
+
+TEST(Planarization, NoisyTranslationalNetBecomesPlanarAgain)
+{
+  const TriangleMesh reference = TranslationalReference();
+  PolygonMesh net = TranslationalNet(21, 25, 3);
+  ASSERT_LT(MeasurePolygonMesh(net).MaxPlanarity, 1e-12);
+  AddCoordinateNoise(net, 0.01 * 2.0 / 24, 11);
+  ASSERT_GT(MeasurePolygonMesh(net).MaxPlanarity, 1e-3);
+  for (const auto solver : { PlanarizationSolver::SQP, PlanarizationSolver::Penalty })
+  {
+    PlanarizationOptions options;
+    options.Solver = solver;
+    options.Tolerance = 1e-7;
+    options.ConstraintTolerance = 1e-7;
+    const PlanarizationResult r = PlanarizeMesh(net, reference, {}, options);
+    SCOPED_TRACE(
+      std::string(solver == PlanarizationSolver::SQP ? "sqp: " : "penalty: ") + Describe(r));
+    EXPECT_TRUE(r.Converged);
+    EXPECT_LT(r.Quality.MaxPlanarity, 1e-6);
+    EXPECT_LT(r.Quality.MaxAbsAngleDefect, 1e-6);
+    // The noise was 1% of an edge; the result stays that close to the surface.
+    EXPECT_LT(r.MaxCloseness(), 0.05 * 2.0 / 24);
+    EXPECT_EQ(r.NumConstraints, 20 * 24);
+    EXPECT_EQ(r.NumFairnessTriples, 2 * 19 * 23 + 2 * (19 + 23));
+  }
+}
+
+TEST(Planarization, FixedBoundaryStaysWhereItIs)
+{
+  const TriangleMesh reference = TranslationalReference();
+  PolygonMesh net = TranslationalNet(9, 11, 5);
+  std::mt19937_64 random(2);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  for (Index v = 0; v < net.NumPoints(); ++v)
+  {
+    net.Coordinates.col(v).z() += noise(random);
+  }
+  PlanarizationOptions options;
+  options.Fix = FixedVertices::Boundary;
+  const PlanarizationResult r = PlanarizeMesh(net, reference, {}, options);
+  SCOPED_TRACE(Describe(r));
+  EXPECT_TRUE(r.Converged);
+  EXPECT_EQ(r.NumFixed, 2 * (9 + 11) - 4);
+  for (int j = 0; j < 9; ++j)
+  {
+    for (int i = 0; i < 11; ++i)
+    {
+      if (i == 0 || j == 0 || i == 10 || j == 8)
+      {
+        EXPECT_EQ(r.Displacement[static_cast<std::size_t>(j * 11 + i)], 0.0);
+      }
+    }
+  }
+}
+
+TEST(Planarization, AngleSumConstraintConvergesToo)
+{
+  // The thesis' constraint: slower (its gradient vanishes at planarity), but it gets there.
+  const TriangleMesh reference = TranslationalReference();
+  PolygonMesh net = TranslationalNet(11, 13, 3);
+  AddCoordinateNoise(net, 0.005 * 2.0 / 12, 5);
+  for (const auto solver : { PlanarizationSolver::SQP, PlanarizationSolver::Penalty })
+  {
+    PlanarizationOptions options;
+    options.Solver = solver;
+    options.Constraint = PlanarityConstraint::AngleSum;
+    const PlanarizationResult r = PlanarizeMesh(net, reference, {}, options);
+    SCOPED_TRACE(Describe(r));
+    EXPECT_TRUE(r.Converged);
+    EXPECT_LE(r.Quality.MaxPlanarity, 1e-3);
+    EXPECT_LE(r.Quality.MaxAbsAngleDefect, 5e-4);
+  }
+}
+
+TEST(Planarization, FixedCornersAndMask)
+{
+  const TriangleMesh reference = TranslationalReference();
+  PolygonMesh net = TranslationalNet(9, 11, 5);
+  AddCoordinateNoise(net, 0.003, 3);
+  PlanarizationOptions options;
+  options.Fix = FixedVertices::Corners;
+  options.FixedMask.assign(static_cast<std::size_t>(net.NumPoints()), 0);
+  options.FixedMask[50] = 1; // an interior vertex
+  const PlanarizationResult r = PlanarizeMesh(net, reference, {}, options);
+  SCOPED_TRACE(Describe(r));
+  EXPECT_TRUE(r.Converged);
+  EXPECT_EQ(r.NumFixed, 5);
+  for (const Index v : { 0, 10, 88, 98, 50 })
+  {
+    EXPECT_EQ(r.Displacement[static_cast<std::size_t>(v)], 0.0) << v;
+  }
+}
+
+TEST(Planarization, ScaleAndThreadsDoNotChangeTheResult)
+{
+  const TriangleMesh reference = TranslationalReference();
+  PolygonMesh net = TranslationalNet(11, 13, 3);
+  AddCoordinateNoise(net, 0.01 * 2.0 / 12, 7);
+  const PlanarizationResult r = PlanarizeMesh(net, reference);
+  // Scaled by 1000: the same iterations and planarity, lengths scaled.
+  const double s = 1000;
+  PolygonMesh scaledNet = net;
+  scaledNet.Coordinates *= s;
+  const TriangleMesh scaledReference(s * reference.GetPoints(), reference.GetFaces());
+  const PlanarizationResult scaled = PlanarizeMesh(scaledNet, scaledReference);
+  EXPECT_EQ(scaled.Iterations, r.Iterations);
+  EXPECT_NEAR(
+    scaled.Quality.MaxPlanarity, r.Quality.MaxPlanarity, 1e-6 + 1e-3 * r.Quality.MaxPlanarity);
+  EXPECT_NEAR(scaled.MaxCloseness(), s * r.MaxCloseness(), 1e-6 * s);
+  // One thread and two give the same coordinates, bit for bit.
+  SetThreadCount(1);
+  const PlanarizationResult one = PlanarizeMesh(net, reference);
+  SetThreadCount(2);
+  const PlanarizationResult two = PlanarizeMesh(net, reference);
+  SetThreadCount(0);
+  EXPECT_TRUE(one.Mesh.Coordinates == two.Mesh.Coordinates);
+}
+
+TEST(Planarization, StageFiveMeshesReachTheBars)
+{
+  struct Case
+  {
+    std::unique_ptr<AnalyticSurface> Surface;
+    int Vertices;
+  };
+  std::vector<Case> cases;
+  cases.push_back({ MakeDefaultRoof(), 20000 });
+  cases.push_back({ MakeTorus(4, 1), 20000 });
+  for (const Case& c : cases)
+  {
+    const GeneratedMesh generated = c.Surface->Mesh(c.Vertices, 3);
+    const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+    std::vector<Umbilic> umbilics;
+    const LineTracingResult lines = Trace(mesh, EstimateCurvature(mesh), {}, {}, &umbilics);
+    const QuadExtractionResult quads = ExtractQuadMesh(mesh, lines.Lines, umbilics);
+    for (const auto solver : { PlanarizationSolver::SQP, PlanarizationSolver::Penalty })
+    {
+      PlanarizationOptions options;
+      options.Solver = solver;
+      const PlanarizationResult r = PlanarizeMesh(quads.Mesh, mesh, quads.Lines, options);
+      SCOPED_TRACE(c.Surface->Name() +
+                   (solver == PlanarizationSolver::SQP ? " sqp: " : " penalty: ") + Describe(r));
+      EXPECT_TRUE(r.Converged);
+      EXPECT_LE(r.Quality.MaxPlanarity, 1e-3);
+      EXPECT_LE(r.MeanCloseness(), 1e-3 * r.ReferenceDiagonal);
+      EXPECT_LE(r.MaxCloseness(), 5e-3 * r.ReferenceDiagonal);
+    }
+  }
+}
+
+TEST(Planarization, BadInputIsAnInputError)
+{
+  const TriangleMesh reference = TranslationalReference();
+  const PolygonMesh net = TranslationalNet(4, 4, 1);
+  {
+    PolygonMesh bad = net;
+    bad.Polygons.Values[2] = 99;
+    EXPECT_THROW(PlanarizeMesh(bad, reference), InputError);
+  }
+  {
+    // A corner repeated next to itself is one corner; the face stays as it came.
+    PolygonMesh repeated = net;
+    repeated.Polygons.Values.insert(
+      repeated.Polygons.Values.begin() + 1, repeated.Polygons.Values[0]);
+    for (std::size_t f = 1; f < repeated.Polygons.Offsets.size(); ++f)
+    {
+      ++repeated.Polygons.Offsets[f];
+    }
+    const PlanarizationResult r = PlanarizeMesh(repeated, reference);
+    EXPECT_EQ(r.Mesh.Polygons.Row(0).size(), 5u);
+    EXPECT_TRUE(r.Converged);
+  }
+  {
+    PolygonMesh bad = net;
+    bad.Polygons.Offsets[1] = 2; // a face of two corners
+    EXPECT_THROW(PlanarizeMesh(bad, reference), InputError);
+  }
+  {
+    PolygonMesh bad = net;
+    bad.Coordinates(2, 5) = std::nan("");
+    EXPECT_THROW(PlanarizeMesh(bad, reference), InputError);
+  }
+  {
+    PolygonMesh pointsOnly;
+    pointsOnly.Coordinates = net.Coordinates;
+    const PlanarizationResult r = PlanarizeMesh(pointsOnly, reference);
+    EXPECT_TRUE(r.Converged);
+    EXPECT_EQ(r.Closeness.size(), static_cast<std::size_t>(net.NumPoints()));
+  }
+  EXPECT_THROW(PlanarizeMesh(net, reference, { { 0, 0 } }), InputError);
+  PlanarizationOptions options;
+  options.FixedMask = { 1, 0 };
+  EXPECT_THROW(PlanarizeMesh(net, reference, {}, options), InputError);
+  options = {};
+  options.CloseWeight = -1;
+  EXPECT_THROW(PlanarizeMesh(net, reference, {}, options), InputError);
+  options = {};
+  options.Tolerance = 0;
+  EXPECT_THROW(PlanarizeMesh(net, reference, {}, options), InputError);
+  int calls = 0;
+  EXPECT_THROW(PlanarizeMesh(net, reference, {}, {},
+                 [&](double)
+                 {
+                   ++calls;
+                   return false;
+                 }),
+    CancelledError);
+  EXPECT_EQ(calls, 1);
+}
+
+} // namespace
+} // namespace pqmesh
