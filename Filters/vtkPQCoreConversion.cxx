@@ -8,6 +8,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
@@ -405,6 +406,20 @@ std::vector<Umbilic> ToUmbilics(vtkPointSet* points, const TriangleMesh& mesh, s
     umbilics.push_back(u);
   }
   return umbilics;
+}
+
+void AddPolygonQualityArrays(vtkPolyData* mesh, const PolygonMeshQuality& quality)
+{
+  const vtkIdType faces = static_cast<vtkIdType>(quality.Planarity.size());
+  auto planarity = NewDoubleArray("Planarity", 1, faces);
+  auto defect = NewDoubleArray("AngleDefect", 1, faces);
+  for (vtkIdType f = 0; f < faces; ++f)
+  {
+    planarity->SetValue(f, quality.Planarity[static_cast<std::size_t>(f)]);
+    defect->SetValue(f, quality.AngleDefect[static_cast<std::size_t>(f)]);
+  }
+  mesh->GetCellData()->AddArray(planarity);
+  mesh->GetCellData()->AddArray(defect);
 }
 
 vtkSmartPointer<vtkPolyData> ValidateSurface(

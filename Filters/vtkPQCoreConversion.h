@@ -8,6 +8,7 @@
 #include "CurvatureField.h"
 #include "Error.h"
 #include "PolygonMesh.h"
+#include "PolygonQuality.h"
 #include "Progress.h"
 #include "TriangleMesh.h"
 #include "UmbilicDetection.h"
@@ -112,6 +113,10 @@ void AddFieldCount(vtkFieldData* data, const char* name, long long value);
 /// observers expect the thread that runs the filter), and stops the core when the filter's
 /// AbortExecute is set.
 ProgressCallback ToProgressCallback(vtkAlgorithm* filter, double offset = 0, double scale = 1);
+
+/// The per-face `Planarity` and `AngleDefect` of `quality` as cell arrays of `mesh` (whose
+/// cells are the measured polygons).
+void AddPolygonQualityArrays(vtkPolyData* mesh, const PolygonMeshQuality& quality);
 
 /// `input` checked and triangulated by a vtkPQMeshValidator, whose warnings become `filter`'s
 /// warnings. Null when it fails: its errors are then reported as `filter`'s and `errorCode`

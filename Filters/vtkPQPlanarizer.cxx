@@ -147,16 +147,23 @@ int vtkPQPlanarizer::RequestData(
   if (const unsigned long code = pqmesh::convert::RunCore(
         [&]
         {
-          if (input->GetNumberOfStrips() > 0)
+          if (input->GetNumberOfStrips() + input->GetNumberOfLines() + input->GetNumberOfVerts() >
+              0)
           {
-            throw pqmesh::InputError(
-              "the mesh to planarize (input 0) has triangle strips: polygons only");
+            throw pqmesh::InputError("the mesh to planarize (input 0) has vertices, lines or "
+                                     "triangle strips: polygons only");
           }
           pqmesh::PolygonMesh mesh;
           mesh.Coordinates = pqmesh::convert::ToPoints(input->GetPoints());
           mesh.Polygons = pqmesh::convert::ToRows(input->GetPolys());
           if (vtkDataArray* fixed = input->GetPointData()->GetArray(this->FixedArrayName.c_str()))
           {
+            if (fixed->GetNumberOfTuples() != input->GetNumberOfPoints())
+            {
+              throw pqmesh::InputError("the point array " + this->FixedArrayName + " has " +
+                                       std::to_string(fixed->GetNumberOfTuples()) + " values for " +
+                                       std::to_string(input->GetNumberOfPoints()) + " points");
+            }
             options.FixedMask.resize(static_cast<std::size_t>(input->GetNumberOfPoints()));
             for (vtkIdType v = 0; v < input->GetNumberOfPoints(); ++v)
             {
@@ -180,7 +187,9 @@ int vtkPQPlanarizer::RequestData(
 
   output->CopyStructure(input);
   output->GetPointData()->PassData(input->GetPointData());
+  // The vertices moved: the faces they lay on and the normals there no longer apply.
   output->GetPointData()->RemoveArray("FaceId");
+  output->GetPointData()->RemoveArray("Normals");
   output->GetCellData()->PassData(input->GetCellData());
   output->SetPoints(pqmesh::convert::ToVTKPoints(result.Mesh.Coordinates));
   const vtkIdType nv = result.Mesh.NumPoints();
@@ -194,16 +203,7 @@ int vtkPQPlanarizer::RequestData(
   output->GetPointData()->AddArray(displacement);
   output->GetPointData()->AddArray(closeness);
   const pqmesh::PolygonMeshQuality& q = result.Quality;
-  const vtkIdType nf = result.Mesh.NumPolygons();
-  auto planarity = pqmesh::convert::NewDoubleArray("Planarity", 1, nf);
-  auto defect = pqmesh::convert::NewDoubleArray("AngleDefect", 1, nf);
-  for (vtkIdType f = 0; f < nf; ++f)
-  {
-    planarity->SetValue(f, q.Planarity[static_cast<std::size_t>(f)]);
-    defect->SetValue(f, q.AngleDefect[static_cast<std::size_t>(f)]);
-  }
-  output->GetCellData()->AddArray(planarity);
-  output->GetCellData()->AddArray(defect);
+  pqmesh::convert::AddPolygonQualityArrays(output, q);
 
   vtkFieldData* fd = output->GetFieldData();
   fd->Initialize();

@@ -15,14 +15,15 @@
  * (Newton–KKT with a line search) or by the penalty method (Gauss–Newton with
  * Levenberg–Marquardt damping).
  *
- * Output: input 0 with the moved points; its point and cell data are kept except `FaceId`
- * (the vertices left the faces they lay on), cell data `Planarity` and `AngleDefect`
+ * Output: input 0 with the moved points; its point and cell data are kept except `FaceId` and
+ * `Normals` (the vertices left the faces they lay on), cell data `Planarity` and `AngleDefect`
  * recomputed, point data `Displacement` (distance moved) and `Closeness` (distance to the
  * reference); field data `Converged`, `Iterations`, `QuadFraction`, `MaxPlanarity`,
  * `MeanPlanarity`, `MaxAbsAngleDefect`, `MeanCloseness`, `MaxCloseness` (absolute),
  * `ReferenceDiagonal`, `NumberOfFixedVertices`, and the iteration history (one tuple per
  * iteration, the input first): `HistoryMaxPlanarity`, `HistoryMeanPlanarity`,
- * `HistoryCloseness`, `HistoryFairness` (the energies over the mean edge length squared).
+ * `HistoryCloseness`, `HistoryFairness` (closeness, and the rest of the energy: fairness,
+ * anchor, convexity; in units of the mean edge length squared).
  * Not reaching Tolerance within MaxIterations is not an error: see `Converged`. An input
  * without polygons passes through unchanged (with the arrays and the summary).
  *

@@ -235,16 +235,7 @@ int vtkPQQuadExtractor::RequestData(
   pd->AddArray(lineIds);
   pd->AddArray(faceId);
   const pqmesh::PolygonMeshQuality& q = result.Quality;
-  const vtkIdType nf = result.Mesh.NumPolygons();
-  auto planarity = pqmesh::convert::NewDoubleArray("Planarity", 1, nf);
-  auto defect = pqmesh::convert::NewDoubleArray("AngleDefect", 1, nf);
-  for (vtkIdType f = 0; f < nf; ++f)
-  {
-    planarity->SetValue(f, q.Planarity[static_cast<std::size_t>(f)]);
-    defect->SetValue(f, q.AngleDefect[static_cast<std::size_t>(f)]);
-  }
-  output->GetCellData()->AddArray(planarity);
-  output->GetCellData()->AddArray(defect);
+  pqmesh::convert::AddPolygonQualityArrays(output, q);
 
   // The surface's summary (passed down the pipeline) does not describe the quad mesh.
   vtkFieldData* fd = output->GetFieldData();

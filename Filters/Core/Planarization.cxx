@@ -446,6 +446,14 @@ void CheckInput(const PolygonMesh& mesh, const TriangleMesh& reference,
   {
     throw InputError("planarization weights must be finite and non-negative");
   }
+  if (!(options.ConvexityWeight >= 0) || !std::isfinite(options.ConvexityWeight))
+  {
+    throw InputError("the convexity weight must be finite and non-negative");
+  }
+  if (!(options.CornerAngle >= 0 && options.CornerAngle <= 180))
+  {
+    throw InputError("the corner angle must be in [0, 180] degrees");
+  }
   if (!(options.Tolerance > 0) || !(options.ConstraintTolerance > 0))
   {
     throw InputError("planarization tolerances must be positive");
@@ -523,12 +531,14 @@ Problem SetUp(const PolygonMesh& mesh, const std::vector<std::array<Index, 2>>& 
   std::vector<Index> boundaryNext(static_cast<std::size_t>(nv), kInvalidIndex);
   std::vector<Index> boundaryPrev(static_cast<std::size_t>(nv), kInvalidIndex);
   std::vector<int> boundaryDegree(static_cast<std::size_t>(nv), 0);
+  std::vector<int> boundaryOut(static_cast<std::size_t>(nv), 0);
   for (const auto& e : boundary)
   {
     boundaryNext[static_cast<std::size_t>(e[0])] = e[1];
     boundaryPrev[static_cast<std::size_t>(e[1])] = e[0];
     ++boundaryDegree[static_cast<std::size_t>(e[0])];
     ++boundaryDegree[static_cast<std::size_t>(e[1])];
+    ++boundaryOut[static_cast<std::size_t>(e[0])];
   }
   const double cornerCosine = std::cos(options.CornerAngle * M_PI / 180.0);
   auto boundaryTurnIsSmall = [&](Index v)
@@ -541,6 +551,12 @@ Problem SetUp(const PolygonMesh& mesh, const std::vector<std::array<Index, 2>>& 
   for (Index v = 0; v < nv; ++v)
   {
     const std::size_t sv = static_cast<std::size_t>(v);
+    // A vertex the boundary passes once has one edge in and one out; any other count (a
+    // pinched or non-manifold input) gets no rows through it.
+    if (boundaryDegree[sv] == 2 && boundaryOut[sv] != 1)
+    {
+      continue;
+    }
     if (boundaryDegree[sv] == 2)
     {
       if (boundaryTurnIsSmall(v))
@@ -613,7 +629,7 @@ Problem SetUp(const PolygonMesh& mesh, const std::vector<std::array<Index, 2>>& 
       fixed = true;
     }
     if (boundaryDegree[sv] != 0 && options.Fix == FixedVertices::Corners &&
-        (boundaryDegree[sv] != 2 || !boundaryTurnIsSmall(v)))
+        (boundaryDegree[sv] != 2 || boundaryOut[sv] != 1 || !boundaryTurnIsSmall(v)))
     {
       fixed = true;
     }
@@ -691,6 +707,24 @@ public:
       AddCoupling(couplings, t[0], t[1]);
       AddCoupling(couplings, t[0], t[2]);
       AddCoupling(couplings, t[1], t[2]);
+    }
+    // A constraint whose corners are all fixed cannot be met or missed by moving anything: it
+    // is left out, and so are faces without a free corner from the convergence test.
+    Setup.Constraints.erase(std::remove_if(Setup.Constraints.begin(), Setup.Constraints.end(),
+                              [this](const Constraint& c)
+                              {
+                                return std::all_of(c.Corners.begin(), c.Corners.end(),
+                                  [this](Index v)
+                                  { return FreeIndex[static_cast<std::size_t>(v)] < 0; });
+                              }),
+      Setup.Constraints.end());
+    Movable.assign(static_cast<std::size_t>(mesh.NumPolygons()), 0);
+    for (Index f = 0; f < mesh.NumPolygons(); ++f)
+    {
+      for (const Index v : mesh.Polygons.Row(f))
+      {
+        Movable[static_cast<std::size_t>(f)] |= FreeIndex[static_cast<std::size_t>(v)] >= 0;
+      }
     }
     ConstraintFree.resize(Setup.Constraints.size());
     for (std::size_t k = 0; k < Setup.Constraints.size(); ++k)
@@ -784,6 +818,7 @@ public:
         bool accepted = false;
         for (int attempt = 0; attempt < 30 && !accepted; ++attempt)
         {
+          EvaluateConstraints(x); // a rejected trial left its own values behind
           AssembleObjectiveHessian(x);
           for (std::size_t k = 0; k < Values.size(); ++k)
           {
@@ -796,6 +831,10 @@ public:
             continue;
           }
           const Eigen::VectorXd h = -solver.solve(gradient);
+          if (solver.info() != Eigen::Success)
+          {
+            throw NumericalError("planarization: the sparse solve failed");
+          }
           Points trial = Apply(x, h, 1.0);
           if (h.allFinite() && Penalized(trial, rho) < before)
           {
@@ -868,7 +907,7 @@ public:
                                "factorisable (are some faces degenerate?)");
         }
         const Eigen::VectorXd h = solver.solve(rhs);
-        if (!h.allFinite())
+        if (solver.info() != Eigen::Success || !h.allFinite())
         {
           throw NumericalError("planarization: the KKT system is singular");
         }
@@ -1248,7 +1287,7 @@ private:
     for (Index face = 0; face < Mesh.NumPolygons(); ++face)
     {
       const Span<Index> c = Mesh.Polygons.Row(face);
-      if (c.size() < 4)
+      if (c.size() < 4 || !Movable[static_cast<std::size_t>(face)])
       {
         continue;
       }
@@ -1274,6 +1313,7 @@ private:
   std::vector<Index> FreeVertices;
   std::vector<Index> FreeIndex;
   std::vector<std::array<Index, 4>> ConstraintFree;
+  std::vector<char> Movable; ///< per face: has a free corner
   std::unique_ptr<SymmetricSystem> System;
   std::vector<ConstraintValue> Values;
   std::vector<double> Scales;

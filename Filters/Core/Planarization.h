@@ -25,15 +25,18 @@
 //            Levenberg–Marquardt damping (4.34; squared constraints, since Gauss–Newton needs a
 //            sum of squares), raising ρ tenfold whenever a step fails to halve max |c_f|;
 //   SQP      Newton–KKT steps (4.29–4.33) on the Lagrangian with the constraints' exact second
-//            derivatives (DiagonalDistance), a regularised sparse LDLᵀ of the KKT matrix (its
-//            inertia checked, the Hessian shifted until it is right) and a backtracking line
-//            search on the ℓ1 merit function f + ν‖c‖₁.
+//            derivatives (DiagonalDistance). The KKT matrix [H Jᵀ; J −δI] is reduced to the
+//            positive definite (H + JᵀJ/δ) h = −∇f − Jᵀc/δ, λ⁺ = (Jh + c)/δ, solved by a sparse
+//            Cholesky factorisation (it fails exactly when the KKT matrix has the wrong
+//            inertia; H is then shifted until it does not), and a backtracking line search on
+//            the ℓ1 merit function f + ν‖c‖₁ takes the step.
 // Both stop when the largest Planarity is at most Tolerance (and, for AngleSum, the largest
 // |c_f| at most ConstraintTolerance). Fixed vertices (remark 4.3) are left out of the unknowns.
 //
-// Cost per iteration: closest points O(V log V_ref) in parallel, a sparse factorisation of a
-// matrix with 3 rows per free vertex (plus one per constraint for SQP); the symbolic analysis is
-// done once. Results do not depend on the number of threads.
+// Cost per iteration: closest points O(V log V_ref) in parallel, a sparse Cholesky
+// factorisation (CHOLMOD, supernodal) of a matrix with 3 rows per free vertex; the symbolic
+// analysis is done once. Results do not depend on the number of threads (CHOLMOD runs on the
+// serial OpenBLAS build.sh installs).
 #pragma once
 
 #include "PolygonMesh.h"
@@ -95,11 +98,14 @@ struct PlanarizationOptions
   std::vector<char> FixedMask;
 };
 
-/// One iteration's figures (iteration 0: the input).
+/// One iteration's figures (iteration 0: the input). Planarity over the faces with a free
+/// corner (a face whose corners are all fixed cannot change).
 struct PlanarizationStep
 {
-  double Closeness = 0; ///< fclose / L² at the iterate (before its step)
-  double Fairness = 0;  ///< ffair / L²
+  /// ½ wclose fclose / L² at the iterate (before its step).
+  double Closeness = 0;
+  /// The rest of the energy: ½ wfair ffair / L², the anchor and the convexity penalty.
+  double Fairness = 0;
   double MaxPlanarity = 0;
   double MeanPlanarity = 0;
   double MaxConstraint = 0; ///< max |c_f|

@@ -143,6 +143,8 @@ TEST(Planarization, ScaleAndThreadsDoNotChangeTheResult)
   PolygonMesh net = TranslationalNet(11, 13, 3);
   AddCoordinateNoise(net, 0.01 * 2.0 / 12, 7);
   const PlanarizationResult r = PlanarizeMesh(net, reference);
+  ASSERT_TRUE(r.Converged);
+  ASSERT_GT(r.Iterations, 0);
   // Scaled by 1000: the same iterations and planarity, lengths scaled.
   const double s = 1000;
   PolygonMesh scaledNet = net;
@@ -159,7 +161,36 @@ TEST(Planarization, ScaleAndThreadsDoNotChangeTheResult)
   SetThreadCount(2);
   const PlanarizationResult two = PlanarizeMesh(net, reference);
   SetThreadCount(0);
+  EXPECT_TRUE(one.Converged);
   EXPECT_TRUE(one.Mesh.Coordinates == two.Mesh.Coordinates);
+}
+
+TEST(Planarization, FacesWithEveryCornerFixedAreLeftAlone)
+{
+  // A skew quad whose corners are all masked cannot become planar: it is neither a constraint
+  // nor in the convergence test, and the rest still converges with both solvers.
+  const TriangleMesh reference = TranslationalReference();
+  PolygonMesh net = TranslationalNet(9, 11, 5);
+  AddCoordinateNoise(net, 0.003, 3);
+  const Span<Index> corners = net.Polygons.Row(40);
+  net.Coordinates(2, corners[0]) += 0.02; // make it clearly skew
+  for (const auto solver : { PlanarizationSolver::SQP, PlanarizationSolver::Penalty })
+  {
+    PlanarizationOptions options;
+    options.Solver = solver;
+    options.FixedMask.assign(static_cast<std::size_t>(net.NumPoints()), 0);
+    for (const Index v : corners)
+    {
+      options.FixedMask[static_cast<std::size_t>(v)] = 1;
+    }
+    const PlanarizationResult r = PlanarizeMesh(net, reference, {}, options);
+    SCOPED_TRACE(Describe(r));
+    EXPECT_TRUE(r.Converged);
+    EXPECT_LT(r.Iterations, 20);
+    EXPECT_EQ(r.NumConstraints, 8 * 10 - 1);
+    EXPECT_GT(r.Quality.Planarity[40], 1e-3); // the fixed face, as it was
+    EXPECT_LE(r.History.back().MaxPlanarity, 1e-3);
+  }
 }
 
 TEST(Planarization, StageFiveMeshesReachTheBars)
@@ -206,6 +237,7 @@ TEST(Planarization, BadInputIsAnInputError)
   {
     // A corner repeated next to itself is one corner; the face stays as it came.
     PolygonMesh repeated = net;
+    AddCoordinateNoise(repeated, 0.02, 3);
     repeated.Polygons.Values.insert(
       repeated.Polygons.Values.begin() + 1, repeated.Polygons.Values[0]);
     for (std::size_t f = 1; f < repeated.Polygons.Offsets.size(); ++f)
@@ -242,6 +274,12 @@ TEST(Planarization, BadInputIsAnInputError)
   EXPECT_THROW(PlanarizeMesh(net, reference, {}, options), InputError);
   options = {};
   options.Tolerance = 0;
+  EXPECT_THROW(PlanarizeMesh(net, reference, {}, options), InputError);
+  options = {};
+  options.ConvexityWeight = std::nan("");
+  EXPECT_THROW(PlanarizeMesh(net, reference, {}, options), InputError);
+  options = {};
+  options.CornerAngle = 200;
   EXPECT_THROW(PlanarizeMesh(net, reference, {}, options), InputError);
   int calls = 0;
   EXPECT_THROW(PlanarizeMesh(net, reference, {}, {},

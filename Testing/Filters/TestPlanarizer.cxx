@@ -123,11 +123,19 @@ TEST(vtkPQPlanarizer, MaskedVerticesStayAndBadInputIsReported)
     quads->GetPoint(v, before);
     out->GetPoint(v, after);
     EXPECT_EQ(before[0], after[0]);
+    EXPECT_EQ(before[1], after[1]);
     EXPECT_EQ(before[2], after[2]);
   }
 
   vtkNew<vtkPQMessageCollector> messages;
   planarizer->AddObserver(vtkCommand::ErrorEvent, messages);
+  // A mask with the wrong number of values.
+  fixed->SetNumberOfTuples(quads->GetNumberOfPoints() - 1);
+  planarizer->Modified();
+  planarizer->Update();
+  EXPECT_EQ(planarizer->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
+  EXPECT_NE(messages->GetErrorText().find("Fixed"), std::string::npos) << messages->GetErrorText();
+  quads->GetPointData()->RemoveArray("Fixed");
   // No reference; a reference that is not a triangle mesh; a mesh without polygons.
   vtkNew<vtkPQPlanarizer> alone;
   alone->AddObserver(vtkCommand::ErrorEvent, messages);
