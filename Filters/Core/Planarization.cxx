@@ -804,9 +804,8 @@ public:
       {
         break;
       }
-      FreezeScales(x);
+      // Measure froze the scales and evaluated the constraints at x.
       const bool hessian = !penalty && Options.Constraint == PlanarityConstraint::DiagonalDistance;
-      EvaluateConstraints(x);
       Eigen::VectorXd gradient = ObjectiveGradient(x);
       if (penalty)
       {
@@ -1297,8 +1296,7 @@ private:
       ++counted;
     }
     step.MeanPlanarity = counted > 0 ? sum / counted : 0.0;
-    FreezeScales(x);
-    EvaluateConstraints(x);
+    EvaluateConstraints(x); // with the scales frozen at x above: the step starts from these
     for (const auto& v : Values)
     {
       step.MaxConstraint = std::max(step.MaxConstraint, std::abs(v.Value));
