@@ -183,6 +183,7 @@ int vtkPQQuadExtractor::RequestData(
   pqmesh::QuadExtractionOptions options;
   options.CornerAngle = this->CornerAngle;
   options.BoundaryTolerance = this->BoundaryTolerance;
+  options.BoundarySnap = this->BoundarySnap;
   options.SplitPolygons = this->SplitPolygons;
   pqmesh::QuadExtractionResult result;
   std::string message;
@@ -259,6 +260,8 @@ int vtkPQQuadExtractor::RequestData(
   pqmesh::convert::AddFieldCount(fd, "NumberOfUmbilicsJoined", result.NumUmbilicsJoined);
   pqmesh::convert::AddFieldCount(fd, "NumberOfUmbilicsDropped", result.NumUmbilicsDropped);
   pqmesh::convert::AddFieldCount(fd, "NumberOfPolygonsSplit", result.NumPolygonsSplit);
+  pqmesh::convert::AddFieldCount(fd, "NumberOfTJunctionsJoined", result.NumTJunctionsJoined);
+  pqmesh::convert::AddFieldCount(fd, "NumberOfBoundaryEndsSnapped", result.NumBoundaryEndsSnapped);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -268,5 +271,6 @@ void vtkPQQuadExtractor::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CornerAngle: " << this->CornerAngle << "\n";
   os << indent << "BoundaryTolerance: " << this->BoundaryTolerance << "\n";
+  os << indent << "BoundarySnap: " << this->BoundarySnap << "\n";
   os << indent << "SplitPolygons: " << (this->SplitPolygons ? "On" : "Off") << "\n";
 }

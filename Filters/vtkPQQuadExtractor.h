@@ -59,6 +59,14 @@ public:
   ///@}
 
   ///@{
+  /// Two lines of different families that reach the boundary closer than this fraction of the
+  /// median edge length end together in the middle of their boundary edge, where that turns
+  /// pentagons into quads (0: never). Default: 0.3.
+  vtkSetClampMacro(BoundarySnap, double, 0.0, 0.5);
+  vtkGetMacro(BoundarySnap, double);
+  ///@}
+
+  ///@{
   /// Cut n-gons (n > 4) and concave quads into convex quads and triangles. Default: off.
   vtkSetMacro(SplitPolygons, bool);
   vtkGetMacro(SplitPolygons, bool);
@@ -80,6 +88,7 @@ protected:
 
   double CornerAngle = 30.0;
   double BoundaryTolerance = 0.1;
+  double BoundarySnap = 0.3;
   bool SplitPolygons = false;
 
 private:

@@ -139,6 +139,7 @@ struct ExtractOptionsForCli
   bool SplitPolygons = false;
   double CornerAngle = 30;
   double BoundaryTolerance = 0.1;
+  double BoundarySnap = 0.3;
 
   void Register(CLI::App* sub);
   void Apply(vtkPQQuadExtractor* filter) const;

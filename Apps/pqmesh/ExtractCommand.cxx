@@ -46,6 +46,12 @@ void ExtractOptionsForCli::Register(CLI::App* sub)
       "lengths of the network")
     ->capture_default_str()
     ->check(CLI::PositiveNumber);
+  sub
+    ->add_option("--boundary-snap", BoundarySnap,
+      "Lines of the two families reaching the boundary closer than this (in median edge "
+      "lengths) end together, where that turns pentagons into quads (0: never)")
+    ->capture_default_str()
+    ->check(CLI::Range(0.0, 0.5));
 }
 
 void ExtractOptionsForCli::Apply(vtkPQQuadExtractor* filter) const
@@ -53,6 +59,7 @@ void ExtractOptionsForCli::Apply(vtkPQQuadExtractor* filter) const
   filter->SetSplitPolygons(SplitPolygons);
   filter->SetCornerAngle(CornerAngle);
   filter->SetBoundaryTolerance(BoundaryTolerance);
+  filter->SetBoundarySnap(BoundarySnap);
 }
 
 std::string QuadSummary(vtkPolyData* quads)

@@ -333,6 +333,10 @@ public:
     BuildFaces();
     ReportProgress(Progress, 0.8);
     JoinFacingTJunctions();
+    if (Options.BoundarySnap > 0)
+    {
+      SnapBoundaryEnds();
+    }
     if (Options.SplitPolygons)
     {
       SplitPolygons();
@@ -367,6 +371,7 @@ private:
   Index NumHoles = 0;
   Index NumSplit = 0;
   Index NumFacing = 0;
+  Index NumSnapped = 0;
 
   std::size_t NumSegments(const TracedLine& line) const
   {
@@ -775,14 +780,17 @@ private:
       s = e;
     }
     // A crossing next to an edge of the surface can be found in both faces beside it (each
-    // face's projection rounds differently): one vertex per pair of lines there.
+    // face's projection rounds differently), and a closed line that returns to its seed on a
+    // line of the other family crosses that line again where it comes back (its closing step
+    // can run along it for a fraction of an edge): one vertex per pair of lines within half
+    // an edge. Transversal lines cannot cross twice that close otherwise.
     std::sort(crossings.begin(), crossings.end(),
       [](const Crossing& x, const Crossing& y)
       {
         return std::tie(x.Lines[0], x.Lines[1], x.Parameters[0]) <
                std::tie(y.Lines[0], y.Lines[1], y.Parameters[0]);
       });
-    const double duplicate = 1e-3 * EdgeLength;
+    const double duplicate = 0.5 * EdgeLength;
     std::size_t groupStart = 0; // the first crossing of the current pair of lines
     std::vector<Eigen::Vector3d> kept;
     for (std::size_t c = 0; c < crossings.size(); ++c)
@@ -1493,6 +1501,10 @@ private:
         continue;
       }
       std::vector<Index> polygon = Polygons[chosen];
+      if (std::find(polygon.begin(), polygon.end(), tip.Vertex) != polygon.end())
+      {
+        continue; // the walks made it a corner of the face around it already
+      }
       const std::size_t m = polygon.size();
       std::size_t start = 0;
       if (tip.Anchor >= 0)
@@ -1574,6 +1586,178 @@ private:
         }
       }
     }
+  }
+
+  /// Where the boundary passes obliquely next to a crossing, the lines through it reach the
+  /// boundary a short way apart and leave slivers: a short boundary edge in a pentagon (the
+  /// crossing outside), or a small triangle of the crossing and the two boundary vertices
+  /// between two pentagons (the crossing inside). Merging the two boundary vertices (with
+  /// the crossing) into the middle of their boundary edge makes those pentagons quads; the
+  /// two lines then end together on the boundary. Merges that would turn a quad into a
+  /// triangle are not made.
+  void SnapBoundaryEnds()
+  {
+    std::vector<double> lengths;
+    for (const std::vector<Index>& polygon : Polygons)
+    {
+      for (std::size_t i = 0; i < polygon.size(); ++i)
+      {
+        lengths.push_back(
+          (Vertices[static_cast<std::size_t>(polygon[i])].Position -
+            Vertices[static_cast<std::size_t>(polygon[(i + 1) % polygon.size()])].Position)
+            .norm());
+      }
+    }
+    if (lengths.empty())
+    {
+      return;
+    }
+    std::nth_element(lengths.begin(),
+      lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+    const double reach = Options.BoundarySnap * lengths[lengths.size() / 2];
+
+    std::vector<std::vector<std::size_t>> facesOf(Vertices.size());
+    for (std::size_t p = 0; p < Polygons.size(); ++p)
+    {
+      for (const Index v : Polygons[p])
+      {
+        facesOf[static_cast<std::size_t>(v)].push_back(p);
+      }
+    }
+    auto vertex = [&](Index v) -> GraphVertex& { return Vertices[static_cast<std::size_t>(v)]; };
+    auto distance = [&](Index a, Index b)
+    { return (vertex(a).Position - vertex(b).Position).norm(); };
+    // The one family a boundary vertex's line belongs to (0 or 1), -1 for a corner.
+    auto family = [&](Index v)
+    {
+      const GraphVertex& g = vertex(v);
+      if (g.Kind != kVertexBoundary)
+      {
+        return -1;
+      }
+      const bool first = g.Lines[0] != kInvalidIndex;
+      const bool second = g.Lines[1] != kInvalidIndex;
+      return first != second ? (first ? 0 : 1) : -2;
+    };
+    // The faces other than `except` holding both a and b.
+    auto sharedFaces = [&](Index a, Index b, std::size_t except)
+    {
+      std::vector<std::size_t> shared;
+      for (const std::size_t p : facesOf[static_cast<std::size_t>(a)])
+      {
+        const std::vector<Index>& polygon = Polygons[p];
+        if (p != except && std::find(polygon.begin(), polygon.end(), b) != polygon.end())
+        {
+          shared.push_back(p);
+        }
+      }
+      return shared;
+    };
+    std::vector<bool> touched(Vertices.size(), false);
+    for (const GraphEdge& edge : Edges)
+    {
+      const Index a = edge.From;
+      const Index b = edge.To;
+      if (!edge.Boundary || a == b || touched[static_cast<std::size_t>(a)] ||
+          touched[static_cast<std::size_t>(b)] || distance(a, b) > reach)
+      {
+        continue;
+      }
+      const int fa = family(a);
+      const int fb = family(b);
+      // Two lines of different families, or a line and a corner (which stays where it is).
+      if (fa == -2 || fb == -2 || (fa < 0 && fb < 0) || fa == fb)
+      {
+        continue;
+      }
+      const std::vector<std::size_t> holders = sharedFaces(a, b, Polygons.size());
+      if (holders.size() != 1)
+      {
+        continue;
+      }
+      const std::size_t face = holders[0];
+      const std::vector<Index>& polygon = Polygons[face];
+      std::vector<Index> merged{ a, b };
+      if (polygon.size() == 3)
+      {
+        // The triangle's third corner must be the crossing of the two lines, close by.
+        const Index x = polygon[0] != a && polygon[0] != b
+                          ? polygon[0]
+                          : (polygon[1] != a && polygon[1] != b ? polygon[1] : polygon[2]);
+        const GraphVertex& c = vertex(x);
+        if (fa < 0 || fb < 0 || c.Kind != kVertexCrossing || touched[static_cast<std::size_t>(x)] ||
+            c.Lines[static_cast<std::size_t>(fa)] !=
+              vertex(a).Lines[static_cast<std::size_t>(fa)] ||
+            c.Lines[static_cast<std::size_t>(fb)] !=
+              vertex(b).Lines[static_cast<std::size_t>(fb)] ||
+            distance(x, a) > reach || distance(x, b) > reach)
+        {
+          continue;
+        }
+        const std::vector<std::size_t> besideA = sharedFaces(x, a, face);
+        const std::vector<std::size_t> besideB = sharedFaces(x, b, face);
+        if (besideA.size() != 1 || besideB.size() != 1 || Polygons[besideA[0]].size() < 5 ||
+            Polygons[besideB[0]].size() < 5)
+        {
+          continue;
+        }
+        merged.push_back(x);
+      }
+      else if (polygon.size() < 5)
+      {
+        continue;
+      }
+      // The survivor: the corner if there is one, else a at the middle of the boundary edge.
+      const Index keep = fa < 0 ? a : (fb < 0 ? b : a);
+      GraphVertex& survivor = vertex(keep);
+      std::array<Index, 2> lines{ kInvalidIndex, kInvalidIndex };
+      for (const auto& [v, f] : { std::pair{ a, fa }, std::pair{ b, fb } })
+      {
+        if (f >= 0)
+        {
+          lines[static_cast<std::size_t>(f)] = vertex(v).Lines[static_cast<std::size_t>(f)];
+        }
+      }
+      survivor.Lines = lines;
+      if (fa >= 0 && fb >= 0)
+      {
+        const PathPoint middle = PointAlong(edge.Path, 0.5);
+        survivor.Position = middle.Position;
+        survivor.Face = middle.Face;
+      }
+      for (const Index v : merged)
+      {
+        touched[static_cast<std::size_t>(v)] = true;
+        if (v == keep)
+        {
+          continue;
+        }
+        for (const std::size_t p : facesOf[static_cast<std::size_t>(v)])
+        {
+          std::vector<Index>& loop = Polygons[p];
+          std::replace(loop.begin(), loop.end(), v, keep);
+          facesOf[static_cast<std::size_t>(keep)].push_back(p);
+        }
+      }
+      for (const std::size_t p : facesOf[static_cast<std::size_t>(keep)])
+      {
+        // Collapse the repeats the merge left next to each other (cyclically).
+        std::vector<Index>& loop = Polygons[p];
+        std::vector<Index> collapsed;
+        for (std::size_t i = 0; i < loop.size(); ++i)
+        {
+          if (loop[i] != loop[(i + 1) % loop.size()])
+          {
+            collapsed.push_back(loop[i]);
+          }
+        }
+        loop = collapsed.size() >= 3 ? collapsed : std::vector<Index>{};
+      }
+      ++NumSnapped;
+    }
+    Polygons.erase(std::remove_if(Polygons.begin(), Polygons.end(),
+                     [](const std::vector<Index>& polygon) { return polygon.empty(); }),
+      Polygons.end());
   }
 
   void SplitPolygons()
@@ -1675,6 +1859,7 @@ private:
     result.NumHoles = NumHoles;
     result.NumPolygonsSplit = NumSplit;
     result.NumTJunctionsJoined = NumFacing;
+    result.NumBoundaryEndsSnapped = NumSnapped;
   }
 };
 
@@ -1691,6 +1876,10 @@ QuadExtractionResult ExtractQuadMesh(const TriangleMesh& mesh, const std::vector
   if (!(options.BoundaryTolerance > 0) || !std::isfinite(options.BoundaryTolerance))
   {
     throw InputError("the boundary tolerance must be positive");
+  }
+  if (!(options.BoundarySnap >= 0 && options.BoundarySnap <= 0.5))
+  {
+    throw InputError("the boundary snap distance must be in [0, 0.5]");
   }
   Extractor extractor(mesh, lines, umbilics, options, progress);
   return extractor.Run();

@@ -32,6 +32,9 @@
 // clockwise walk is the inner boundary of a face around it, which one polygon cannot
 // represent.
 //
+// Where the boundary passes obliquely next to a crossing, the two lines' boundary vertices are
+// merged (BoundarySnap), which turns the slivers' pentagons into quads.
+//
 // n-gons are kept (stage 6 planarizes their consecutive sub-quads) or, with SplitPolygons,
 // cut into convex quads and triangles: concave quads too. The output keeps the orientation
 // of the surface.
@@ -71,6 +74,10 @@ struct QuadExtractionOptions
   /// the network's median edge length, or of 5% of the bounding-box diagonal if that is less
   /// (more vertices are put on the boundary until it holds).
   double BoundaryTolerance = 0.1;
+  /// Two lines of different families that reach the boundary closer than this fraction of
+  /// the median edge length end together in the middle of their boundary edge, where that
+  /// turns pentagons into quads (0: never).
+  double BoundarySnap = 0.3;
   /// Cut n-gons (n > 4) and concave quads into convex quads and triangles.
   bool SplitPolygons = false;
 };
@@ -81,7 +88,8 @@ struct QuadExtractionResult
   PolygonMesh Mesh;
   /// Per vertex: QuadVertexKind, the surface face it lies on, and the input lines (indices
   /// into `lines`) of family 1 and family 2 through it (kInvalidIndex when none: a boundary
-  /// vertex has its line's family only, an umbilic or corner none).
+  /// vertex has its line's family only, or both where two lines end together (BoundarySnap),
+  /// an umbilic or corner none unless a line was snapped to it).
   std::vector<int> Kinds;
   std::vector<Index> SurfaceFaces;
   std::vector<std::array<Index, 2>> Lines;
@@ -95,12 +103,13 @@ struct QuadExtractionResult
   double SurfaceArea = 0;
   int SurfaceEulerCharacteristic = 0;
   Index SurfaceBoundaryLoops = 0;
-  Index NumTrimmedEnds = 0;      ///< free line ends cut back to their last vertex
-  Index NumUmbilicsJoined = 0;   ///< umbilics joined to the corners of the face around them
-  Index NumUmbilicsDropped = 0;  ///< umbilics no face could take
-  Index NumHoles = 0;            ///< half-edge walks that did not close or ran clockwise
-  Index NumPolygonsSplit = 0;    ///< with SplitPolygons
-  Index NumTJunctionsJoined = 0; ///< hexagons cut into two quads between facing T-junctions
+  Index NumTrimmedEnds = 0;         ///< free line ends cut back to their last vertex
+  Index NumUmbilicsJoined = 0;      ///< umbilics joined to the corners of the face around them
+  Index NumUmbilicsDropped = 0;     ///< umbilics no face could take
+  Index NumHoles = 0;               ///< half-edge walks that did not close or ran clockwise
+  Index NumPolygonsSplit = 0;       ///< with SplitPolygons
+  Index NumTJunctionsJoined = 0;    ///< hexagons cut into two quads between facing T-junctions
+  Index NumBoundaryEndsSnapped = 0; ///< pairs of line ends merged on the boundary
   /// Area over the surface's area, and whether the Euler characteristic and the boundary loops
   /// match the surface's while the mesh is manifold and oriented.
   double AreaRatio() const { return SurfaceArea > 0 ? Quality.Area / SurfaceArea : 0.0; }

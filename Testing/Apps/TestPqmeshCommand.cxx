@@ -630,6 +630,8 @@ TEST(PqmeshCommand, ExtractCommand)
   const std::string extract = "extract " + Quote(input) + " ";
   EXPECT_EQ(
     RunPqmesh(extract + Quote(lines) + " -o " + Quote(never) + " --corner-angle 200").Code, 2);
+  EXPECT_EQ(
+    RunPqmesh(extract + Quote(lines) + " -o " + Quote(never) + " --boundary-snap 0.6").Code, 2);
   EXPECT_EQ(RunPqmesh(extract + Quote(lines) + " -o " + Quote(lines)).Code, 2);
   result = RunPqmesh(extract + Quote(input) + " -o " + Quote(never));
   EXPECT_EQ(result.Code, 3);

@@ -197,8 +197,10 @@ TEST(QuadExtraction, DefaultSurfaceIsQuadDominant)
   const Extracted e = TraceAndExtract(mesh, EstimateCurvature(mesh));
   SCOPED_TRACE(Describe(e.Quads));
   ExpectCovers(e.Quads);
-  // Measured 0.893 (jet), 0.895 (exact field): below the 0.9, see quads.md.
-  EXPECT_GT(e.Quads.Quality.QuadFraction, 0.88);
+  // Measured 0.903 (jet; 0.893 before boundary ends were snapped and closed lines' returns
+  // to their seed merged); `pqmesh run`'s 17,631-vertex mesh of the same roof gives 0.898,
+  // see quads.md.
+  EXPECT_GE(e.Quads.Quality.QuadFraction, 0.9);
   EXPECT_GT(e.Quads.NumTrimmedEnds, 0);
 }
 
@@ -385,6 +387,56 @@ TEST(QuadExtraction, LinesStartingAtOneBoundaryPoint)
     }
   }
   EXPECT_EQ(corners, 1);
+}
+
+// A boundary circle crosses the saddle's lines obliquely everywhere: where it passes next to a
+// crossing, the two lines' boundary vertices merge into one on the boundary (both lines end
+// there), which turns pentagons into quads and never makes new triangles.
+TEST(QuadExtraction, LinesReachingTheBoundaryTogetherEndTogether)
+{
+  const auto surface = MakeSaddle(1, 1);
+  const GeneratedMesh generated = surface->Mesh(8000, 7);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  std::vector<Umbilic> umbilics;
+  LineTracingOptions lineOptions;
+  lineOptions.Spacing = 0.08;
+  const LineTracingResult network =
+    Trace(mesh, TruthField(*surface, mesh), lineOptions, {}, &umbilics);
+  QuadExtractionOptions unsnapped;
+  unsnapped.BoundarySnap = 0;
+  const QuadExtractionResult before = ExtractQuadMesh(mesh, network.Lines, umbilics, unsnapped);
+  const QuadExtractionResult after = ExtractQuadMesh(mesh, network.Lines, umbilics);
+  SCOPED_TRACE("unsnapped: " + Describe(before) + "\nsnapped: " + Describe(after));
+  ExpectCovers(before);
+  ExpectCovers(after);
+  EXPECT_EQ(before.NumBoundaryEndsSnapped, 0);
+  EXPECT_GE(after.NumBoundaryEndsSnapped, 3); // measured 3 (pentagons), 40 → 37 pentagons
+  const auto& b = before.Quality.FaceSizeCounts;
+  const auto& a = after.Quality.FaceSizeCounts;
+  EXPECT_LE(a[3], b[3]);
+  EXPECT_LT(a[5], b[5]);
+  EXPECT_GT(after.Quality.QuadFraction, before.Quality.QuadFraction);
+  // Snapped vertices carry both lines and lie on the boundary circle (radius 1).
+  int both = 0;
+  for (Index v = 0; v < after.Mesh.NumPoints(); ++v)
+  {
+    const auto& lines = after.Lines[static_cast<std::size_t>(v)];
+    if (after.Kinds[static_cast<std::size_t>(v)] == kVertexBoundary && lines[0] >= 0 &&
+        lines[1] >= 0)
+    {
+      ++both;
+      EXPECT_NEAR(after.Mesh.Coordinates.col(v).head<2>().norm(), 1.0, 0.01);
+    }
+  }
+  EXPECT_GE(both, after.NumBoundaryEndsSnapped);
+  // Faces keep distinct corners.
+  for (Index f = 0; f < after.Mesh.NumPolygons(); ++f)
+  {
+    const Span<Index> row = after.Mesh.Polygons.Row(f);
+    std::vector<Index> corners(row.begin(), row.end());
+    std::sort(corners.begin(), corners.end());
+    EXPECT_EQ(std::adjacent_find(corners.begin(), corners.end()), corners.end()) << "face " << f;
+  }
 }
 
 // A sparse network on a torus (lines 1.5 tube radii apart): faces whose corners' normals turn
