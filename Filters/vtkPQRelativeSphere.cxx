@@ -8,6 +8,7 @@
 
 #include <vtkDoubleArray.h>
 #include <vtkObjectFactory.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <algorithm>
@@ -138,6 +139,33 @@ std::unique_ptr<pqmesh::RelativeSphere> vtkPQRelativeSphere::Build()
   sphere->SetRotation(pqmesh::RotationFromDegrees(
     this->RotationAngles[0], this->RotationAngles[1], this->RotationAngles[2]));
   return sphere;
+}
+
+int vtkPQRelativeSphere::Tessellate(vtkPolyData* output, int subdivisions)
+{
+  if (!output)
+  {
+    vtkErrorMacro(<< "Tessellate: no output");
+    return 0;
+  }
+  output->Initialize();
+  try
+  {
+    const std::unique_ptr<pqmesh::RelativeSphere> core = this->Build();
+    const pqmesh::RelativeSphereSurface surface =
+      pqmesh::TessellateRelativeSphere(*core, subdivisions);
+    output->SetPoints(pqmesh::convert::ToVTKPoints(surface.Coordinates));
+    output->SetPolys(pqmesh::convert::ToVTKCells(surface.Faces));
+    output->GetPointData()->SetNormals(pqmesh::convert::ToVTKArray(surface.Normals, "Normals"));
+    output->GetPointData()->AddArray(pqmesh::convert::ToVTKArray(surface.Radii, "PrincipalRadii"));
+  }
+  catch (const pqmesh::Error& error)
+  {
+    vtkErrorMacro(<< this->Describe() << ": " << error.what());
+    output->Initialize();
+    return 0;
+  }
+  return 1;
 }
 
 std::string vtkPQRelativeSphere::Describe() const

@@ -112,6 +112,12 @@ public:
   /// "ellipsoid 2, 1, 1 rotated 0, 0, 30", for messages and field data.
   std::string Describe() const;
 
+  /// Fills `output` with a triangle mesh of R for pictures and files: 20 · 4^`subdivisions`
+  /// faces (0 … 8), oriented outwards, with the point arrays `Normals` (R's normal) and
+  /// `PrincipalRadii` (2 components, ascending). 1 on success; 0 with an error (impossible
+  /// parameters, see Build) and `output` emptied.
+  int Tessellate(vtkPolyData* output, int subdivisions = 5);
+
   /// Modified, or the mesh's or the coefficients' MTime for those representations.
   vtkMTimeType GetMTime() override;
 

@@ -2,6 +2,7 @@
 
 #include "AtomicFile.h"
 #include "Error.h"
+#include "EvenSamples.h"
 #include "LeakCheckExemption.h"
 
 #include <Eigen/Geometry>
@@ -14,6 +15,7 @@
 #include <vtkCellData.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkMath.h>
 #include <vtkObjectFactory.h>
 #include <vtkPNGWriter.h>
@@ -21,6 +23,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -35,7 +38,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
@@ -88,7 +93,7 @@ vtkSmartPointer<vtkColorTransferFunction> MakeColorMap(double& lo, double& hi)
 // clear of the scalar bar, if any).
 void FitParallelCamera(vtkRenderer* renderer,
   const std::vector<vtkSmartPointer<vtkPolyData>>& surfaces, int preset, double aspect,
-  bool scalarBar)
+  bool scalarBar, double titleBand)
 {
   Eigen::Vector3d direction; // from the camera towards the scene
   Eigen::Vector3d up;
@@ -137,9 +142,12 @@ void FitParallelCamera(vtkRenderer* renderer,
   const double diagonal = box.diagonal().norm();
   // A scalar bar takes the right fifth of the view: fit the surfaces into the rest.
   const double usable = scalarBar ? 0.8 : 1.0;
-  const double scale = 0.5 * 1.12 * std::max(extent.y(), extent.x() / (aspect * usable));
+  // The title takes a band at the bottom (`titleBand` of the height): fit above it.
+  const double tall = 1.0 - titleBand;
+  const double scale = 0.5 * 1.12 * std::max(extent.y() / tall, extent.x() / (aspect * usable));
   const double shift = scalarBar ? (1 - usable) * scale * aspect : 0.0;
-  const Eigen::Vector3d focal = center + (middle.x() + shift) * right + middle.y() * up;
+  const Eigen::Vector3d focal =
+    center + (middle.x() + shift) * right + (middle.y() - titleBand * scale) * up;
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->ParallelProjectionOn();
   camera->SetFocalPoint(focal.data());
@@ -161,8 +169,17 @@ struct vtkPQScene::Internals
     std::vector<vtkSmartPointer<vtkPolyData>> Surfaces;
     int Camera = CAMERA_ISOMETRIC;
     bool ScalarBar = false;
+    vtkSmartPointer<vtkTextActor> Annotation;
+    struct
+    {
+      Eigen::Vector3d Position = Eigen::Vector3d::Zero();
+      Eigen::Vector3d FocalPoint = Eigen::Vector3d::Zero();
+      Eigen::Vector3d ViewUp = Eigen::Vector3d::Zero(); // zero until SetViewUserCamera
+      double ParallelScale = 0;
+    } User;
   };
   vtkSmartPointer<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkRenderer> Backdrop; // the background of grid cells no view takes
   std::vector<View> Views;
   // Our connection to the X server, handed to the window: VTK 9.1 aborts the process when it
   // cannot connect itself, and a loaded Xvfb refuses a connection now and then.
@@ -213,6 +230,13 @@ int vtkPQScene::AddView(const char* title)
   view.Title->GetTextProperty()->SetFontFamilyToArial();
   view.Title->SetPosition(12, 12);
   view.Renderer->AddViewProp(view.Title);
+  view.Annotation = vtkSmartPointer<vtkTextActor>::New();
+  view.Annotation->GetTextProperty()->SetFontSize(16);
+  view.Annotation->GetTextProperty()->SetFontFamilyToArial();
+  view.Annotation->GetTextProperty()->SetVerticalJustificationToTop();
+  view.Annotation->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  view.Annotation->SetPosition(0.015, 0.98);
+  view.Renderer->AddViewProp(view.Annotation);
   this->Scene->Views.push_back(view);
   this->Modified();
   return static_cast<int>(this->Scene->Views.size()) - 1;
@@ -230,7 +254,52 @@ void vtkPQScene::SetViewCamera(int view, int preset)
     vtkErrorMacro(<< "SetViewCamera: no view " << view);
     return;
   }
+  if (preset < CAMERA_ISOMETRIC || preset > CAMERA_USER ||
+      (preset == CAMERA_USER && this->Scene->Views[view].User.ViewUp.norm() == 0))
+  {
+    vtkErrorMacro(<< "SetViewCamera: no preset " << preset
+                  << " (CAMERA_USER needs SetViewUserCamera)");
+    return;
+  }
   this->Scene->Views[view].Camera = preset;
+  this->Modified();
+}
+
+void vtkPQScene::SetViewUserCamera(int view, const double position[3], const double focalPoint[3],
+  const double viewUp[3], double parallelScale)
+{
+  if (view < 0 || view >= this->GetNumberOfViews())
+  {
+    vtkErrorMacro(<< "SetViewUserCamera: no view " << view);
+    return;
+  }
+  const Eigen::Vector3d p(position), f(focalPoint), u(viewUp);
+  const Eigen::Vector3d direction = f - p;
+  if (!p.allFinite() || !f.allFinite() || !u.allFinite() || !std::isfinite(parallelScale) ||
+      direction.norm() == 0 || u.norm() == 0 ||
+      direction.normalized().cross(u.normalized()).norm() < 1e-6)
+  {
+    vtkErrorMacro(<< "SetViewUserCamera: the position must differ from the focal point and the "
+                     "view-up direction must not be parallel to the viewing direction");
+    return;
+  }
+  Internals::View& v = this->Scene->Views[view];
+  v.User.Position = p;
+  v.User.FocalPoint = f;
+  v.User.ViewUp = u;
+  v.User.ParallelScale = parallelScale;
+  v.Camera = CAMERA_USER;
+  this->Modified();
+}
+
+void vtkPQScene::SetViewAnnotation(int view, const char* text)
+{
+  if (view < 0 || view >= this->GetNumberOfViews())
+  {
+    vtkErrorMacro(<< "SetViewAnnotation: no view " << view);
+    return;
+  }
+  this->Scene->Views[view].Annotation->SetInput(text ? text : "");
   this->Modified();
 }
 
@@ -264,7 +333,12 @@ void vtkPQScene::AddSurface(
     const int used = scalars->GetNumberOfComponents() == 1 ? 0 : component;
     double range[2];
     scalars->GetRange(range, used);
-    if (this->ColorRangeQuantile > 0 && scalars->GetNumberOfTuples() > 0)
+    if (this->ColorRange[0] < this->ColorRange[1])
+    {
+      range[0] = this->ColorRange[0];
+      range[1] = this->ColorRange[1];
+    }
+    else if (this->ColorRangeQuantile > 0 && scalars->GetNumberOfTuples() > 0)
     {
       std::vector<double> values(static_cast<std::size_t>(scalars->GetNumberOfTuples()));
       for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
@@ -316,9 +390,9 @@ void vtkPQScene::AddSurface(
     bar->GetTitleTextProperty()->ItalicOff();
     bar->GetLabelTextProperty()->ItalicOff();
     bar->GetTitleTextProperty()->BoldOff();
-    bar->SetWidth(0.09);
+    bar->SetWidth(0.08);
     bar->SetHeight(0.55);
-    bar->SetPosition(0.86, 0.22);
+    bar->SetPosition(0.83, 0.22);
     this->Scene->Views.back().ScalarBar = true;
     bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
     bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
@@ -492,6 +566,237 @@ void vtkPQScene::AddCurvatureLines(vtkPolyData* lines, double radius)
   this->Modified();
 }
 
+int vtkPQScene::AddRelativeSphere(vtkPolyData* sphere, vtkPolyData* surface)
+{
+  if (!sphere)
+  {
+    vtkErrorMacro(<< "AddRelativeSphere: no sphere");
+    return 0;
+  }
+  vtkDataArray* radii = sphere->GetPointData()->GetArray("PrincipalRadii");
+  if (!radii || radii->GetNumberOfComponents() != 2 ||
+      radii->GetNumberOfTuples() != sphere->GetNumberOfPoints())
+  {
+    vtkErrorMacro(<< "AddRelativeSphere: the sphere has no point array PrincipalRadii (2 "
+                     "components): vtkPQRelativeSphere's mesh has");
+    return 0;
+  }
+  vtkDataArray* image = nullptr;
+  if (surface)
+  {
+    image = surface->GetPointData()->GetArray("RelativeGaussImage");
+    if (!image || image->GetNumberOfComponents() != 3 ||
+        image->GetNumberOfTuples() != surface->GetNumberOfPoints())
+    {
+      vtkErrorMacro(<< "AddRelativeSphere: the surface has no point array RelativeGaussImage (3 "
+                       "components): vtkPQRelativeCurvature's output has");
+      return 0;
+    }
+  }
+  auto coloured = vtkSmartPointer<vtkPolyData>::New();
+  coloured->ShallowCopy(sphere);
+  auto ratio = vtkSmartPointer<vtkDoubleArray>::New();
+  ratio->SetName("RadiusRatio");
+  ratio->SetNumberOfTuples(sphere->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < sphere->GetNumberOfPoints(); ++i)
+  {
+    const double a = std::abs(radii->GetComponent(i, 0));
+    const double b = std::abs(radii->GetComponent(i, 1));
+    const double small = std::min(a, b);
+    ratio->SetValue(i, small > 0 ? std::max(a, b) / small : 1.0);
+  }
+  coloured->GetPointData()->AddArray(ratio);
+  this->AddSurface(coloured, "RadiusRatio", false);
+  if (image)
+  {
+    double bounds[6];
+    sphere->GetBounds(bounds);
+    const Eigen::Vector3d center(
+      0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
+    const double lift = 0.005 * sphere->GetLength();
+    auto dots = vtkSmartPointer<vtkPolyData>::New();
+    auto dotPoints = vtkSmartPointer<vtkPoints>::New();
+    auto dotCells = vtkSmartPointer<vtkCellArray>::New();
+    for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+    {
+      Eigen::Vector3d q;
+      image->GetTuple(i, q.data());
+      if (!q.allFinite())
+      {
+        continue;
+      }
+      const Eigen::Vector3d out = q - center;
+      if (out.norm() > 0)
+      {
+        q += lift * out.normalized(); // R is convex around its centre: outwards is off it
+      }
+      const vtkIdType id = dotPoints->InsertNextPoint(q.data());
+      dotCells->InsertNextCell(1, &id);
+    }
+    dots->SetPoints(dotPoints);
+    dots->SetVerts(dotCells);
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(dots);
+    mapper->ScalarVisibilityOff();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.15, 0.15, 0.15);
+    actor->GetProperty()->SetPointSize(2.0);
+    actor->GetProperty()->SetLighting(false);
+    this->Scene->Views.back().Renderer->AddActor(actor);
+  }
+  this->Modified();
+  return 1;
+}
+
+int vtkPQScene::AddDirectionGlyphs(
+  vtkPolyData* surface, const char* field, double spacing, int colors, bool scaleByCurvature)
+{
+  if (!surface || !field)
+  {
+    vtkErrorMacro(<< "AddDirectionGlyphs: no surface or no field");
+    return -1;
+  }
+  if (!(spacing > 0) || !std::isfinite(spacing))
+  {
+    vtkErrorMacro(<< "AddDirectionGlyphs: the spacing must be positive (it is " << spacing << ")");
+    return -1;
+  }
+  const std::string name(field);
+  vtkPointData* pd = surface->GetPointData();
+  vtkDataArray* direction[2] = { pd->GetArray((name + "Direction1").c_str()),
+    pd->GetArray((name + "Direction2").c_str()) };
+  vtkDataArray* curvatures = pd->GetArray((name + "Curvatures").c_str());
+  const vtkIdType n = surface->GetNumberOfPoints();
+  const auto fits = [n](vtkDataArray* a, int components)
+  { return a && a->GetNumberOfComponents() == components && a->GetNumberOfTuples() == n; };
+  if (!fits(direction[0], 3) || !fits(direction[1], 3) || !fits(curvatures, 2))
+  {
+    vtkErrorMacro(<< "AddDirectionGlyphs: the surface has no point arrays " << name
+                  << "Direction1, " << name << "Direction2 (3 components) and " << name
+                  << "Curvatures (2 components)");
+    return -1;
+  }
+  if (this->Scene->Views.empty())
+  {
+    this->AddView("");
+  }
+  vtkDataArray* normals = pd->GetArray("Normals");
+  vtkSmartPointer<vtkPolyDataNormals> computed;
+  if (!fits(normals, 3))
+  {
+    computed = vtkSmartPointer<vtkPolyDataNormals>::New();
+    computed->SetInputData(surface);
+    computed->SplittingOff();
+    computed->ConsistencyOff();
+    computed->ComputePointNormalsOn();
+    computed->Update();
+    normals = computed->GetOutput()->GetPointData()->GetNormals();
+    if (!fits(normals, 3))
+    {
+      normals = nullptr;
+    }
+  }
+  vtkDataArray* valid = pd->GetArray("CurvatureValid");
+  if (valid && (valid->GetNumberOfTuples() != n || valid->GetNumberOfComponents() != 1))
+  {
+    valid = nullptr;
+  }
+  pqmesh::Points points(3, n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    surface->GetPoint(i, points.col(i).data());
+    bool usable = !valid || valid->GetComponent(i, 0) != 0;
+    for (int c = 0; c < 3 && usable; ++c)
+    {
+      usable = std::isfinite(direction[0]->GetComponent(i, c)) &&
+               std::isfinite(direction[1]->GetComponent(i, c));
+    }
+    for (int k = 0; k < 2 && usable; ++k)
+    {
+      usable = std::isfinite(curvatures->GetComponent(i, k));
+    }
+    if (!usable)
+    {
+      points.col(i).setConstant(std::numeric_limits<double>::quiet_NaN()); // never sampled
+    }
+  }
+  const std::vector<pqmesh::Index> samples = pqmesh::SampleEvenly(points, spacing);
+  // The scale of |k|: its 95th percentile over the samples (a few spikes, at a relative
+  // sphere's flat spots say, would shrink every other arm to nothing); larger ones are capped.
+  std::vector<double> magnitudes;
+  for (const pqmesh::Index i : samples)
+  {
+    magnitudes.push_back(std::abs(curvatures->GetComponent(i, 0)));
+    magnitudes.push_back(std::abs(curvatures->GetComponent(i, 1)));
+  }
+  double largest = 0;
+  if (!magnitudes.empty())
+  {
+    const auto at = magnitudes.begin() +
+                    static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(magnitudes.size() - 1));
+    std::nth_element(magnitudes.begin(), at, magnitudes.end());
+    largest = *at;
+  }
+  const double lift = 0.002 * surface->GetLength();
+  auto glyphs = vtkSmartPointer<vtkPolyData>::New();
+  auto glyphPoints = vtkSmartPointer<vtkPoints>::New();
+  auto glyphLines = vtkSmartPointer<vtkCellArray>::New();
+  auto glyphColors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  glyphColors->SetName("GlyphColors");
+  glyphColors->SetNumberOfComponents(3);
+  const unsigned char family[2][3] = { { 230, 120, 20 }, { 30, 100, 200 } };
+  const unsigned char sign[3][3] = { { 40, 90, 215 }, { 140, 140, 140 }, { 215, 50, 40 } };
+  for (const pqmesh::Index i : samples)
+  {
+    Eigen::Vector3d center = points.col(i);
+    if (normals)
+    {
+      Eigen::Vector3d normal;
+      normals->GetTuple(i, normal.data());
+      if (normal.norm() > 0 && normal.allFinite())
+      {
+        center += lift * normal.normalized();
+      }
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+      Eigen::Vector3d d;
+      direction[k]->GetTuple(i, d.data());
+      const double kappa = curvatures->GetComponent(i, k);
+      if (d.norm() == 0)
+      {
+        continue;
+      }
+      const double length =
+        0.8 * spacing *
+        (scaleByCurvature ? (largest > 0 ? std::min(1.0, std::abs(kappa) / largest) : 0.0) : 1.0);
+      const Eigen::Vector3d half = 0.5 * length * d.normalized();
+      const Eigen::Vector3d a = center - half, b = center + half;
+      const vtkIdType ids[2] = { glyphPoints->InsertNextPoint(a.data()),
+        glyphPoints->InsertNextPoint(b.data()) };
+      glyphLines->InsertNextCell(2, ids);
+      const int s = std::abs(kappa) <= 1e-6 * largest ? 1 : (kappa > 0 ? 2 : 0);
+      glyphColors->InsertNextTypedTuple(colors == GLYPHS_BY_SIGN ? sign[s] : family[k]);
+    }
+  }
+  glyphs->SetPoints(glyphPoints);
+  glyphs->SetLines(glyphLines);
+  glyphs->GetCellData()->SetScalars(glyphColors);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(glyphs);
+  mapper->SetScalarModeToUseCellData();
+  mapper->SetColorModeToDirectScalars();
+  mapper->ScalarVisibilityOn();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetLineWidth(2.5);
+  actor->GetProperty()->SetLighting(false);
+  this->Scene->Views.back().Renderer->AddActor(actor);
+  this->Modified();
+  return static_cast<int>(samples.size());
+}
+
 vtkRenderWindow* vtkPQScene::GetRenderWindow()
 {
   if (!this->Scene->Window)
@@ -499,6 +804,9 @@ vtkRenderWindow* vtkPQScene::GetRenderWindow()
     this->Scene->Window = vtkSmartPointer<vtkRenderWindow>::New();
     this->Scene->Window->SetOffScreenRendering(1);
     this->Scene->Window->SetMultiSamples(0);
+    this->Scene->Backdrop = vtkSmartPointer<vtkRenderer>::New();
+    this->Scene->Backdrop->InteractiveOff();
+    this->Scene->Window->AddRenderer(this->Scene->Backdrop); // first: the views draw over it
   }
   vtkRenderWindow* window = this->Scene->Window;
   window->SetSize(this->ImageSize[0], this->ImageSize[1]);
@@ -506,6 +814,14 @@ vtkRenderWindow* vtkPQScene::GetRenderWindow()
   const int columns = this->Columns > 0 ? std::min(this->Columns, n) : n;
   const int rows = (n + columns - 1) / columns;
   const bool dark = this->Background == DARK_BACKGROUND;
+  if (dark)
+  {
+    this->Scene->Backdrop->SetBackground(0.12, 0.12, 0.14);
+  }
+  else
+  {
+    this->Scene->Backdrop->SetBackground(1.0, 1.0, 1.0);
+  }
   for (int i = 0; i < this->GetNumberOfViews(); ++i)
   {
     Internals::View& view = this->Scene->Views[i];
@@ -526,7 +842,30 @@ vtkRenderWindow* vtkPQScene::GetRenderWindow()
     }
     const double width = this->ImageSize[0] / static_cast<double>(columns);
     const double height = this->ImageSize[1] / static_cast<double>(rows);
-    FitParallelCamera(view.Renderer, view.Surfaces, view.Camera, width / height, view.ScalarBar);
+    view.Annotation->GetTextProperty()->SetColor(view.Title->GetTextProperty()->GetColor());
+    if (view.Camera == CAMERA_USER)
+    {
+      vtkCamera* camera = view.Renderer->GetActiveCamera();
+      camera->SetPosition(view.User.Position.data());
+      camera->SetFocalPoint(view.User.FocalPoint.data());
+      camera->SetViewUp(view.User.ViewUp.data());
+      camera->SetParallelProjection(view.User.ParallelScale > 0);
+      if (view.User.ParallelScale > 0)
+      {
+        camera->SetParallelScale(view.User.ParallelScale);
+      }
+      else
+      {
+        camera->SetViewAngle(30);
+      }
+      view.Renderer->ResetCameraClippingRange();
+    }
+    else
+    {
+      const bool titled = view.Title->GetInput() && *view.Title->GetInput();
+      FitParallelCamera(view.Renderer, view.Surfaces, view.Camera, width / height, view.ScalarBar,
+        titled ? std::min(0.25, 44.0 / height) : 0.0);
+    }
     if (!window->HasRenderer(view.Renderer))
     {
       window->AddRenderer(view.Renderer);
@@ -598,5 +937,6 @@ void vtkPQScene::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "Columns: " << this->Columns << "\n";
   os << indent << "ColorRangeQuantile: " << this->ColorRangeQuantile << "\n";
+  os << indent << "ColorRange: " << this->ColorRange[0] << ", " << this->ColorRange[1] << "\n";
   os << indent << "Views: " << this->GetNumberOfViews() << "\n";
 }

@@ -73,6 +73,8 @@ public:
     CAMERA_TOP = 1,
     /// Along +y (from −y), z up.
     CAMERA_FRONT = 2,
+    /// The camera given by SetViewUserCamera (it does not fit the surfaces).
+    CAMERA_USER = 3,
   };
 
   /// Starts a new view with a title (may be empty) and returns its index.
@@ -81,6 +83,18 @@ public:
 
   /// Camera preset of a view. Default: CAMERA_ISOMETRIC. The camera fits the view's surfaces.
   void SetViewCamera(int view, int preset);
+
+  /// A camera of one's own for a view (and its preset becomes CAMERA_USER): position, focal
+  /// point and view-up direction in model coordinates; parallel projection with
+  /// `parallelScale` (half the view's height in model units) when it is positive, else
+  /// perspective with a 30° view angle. The up direction must not be parallel to the viewing
+  /// direction, nor the position equal to the focal point (an error, the view keeps its camera).
+  void SetViewUserCamera(int view, const double position[3], const double focalPoint[3],
+    const double viewUp[3], double parallelScale);
+
+  /// Text in the top left corner of a view (several lines allowed; empty: none), e.g. figures
+  /// that go with the picture. The title stays at the bottom.
+  void SetViewAnnotation(int view, const char* text);
 
   /// Adds a surface to the last view: shaded, coloured by the point array `colorArray` (a cell
   /// array of that name when there is no such point array, e.g. a quad mesh's `Planarity`;
@@ -102,12 +116,54 @@ public:
   /// without it).
   void AddCurvatureLines(vtkPolyData* lines, double radius);
 
+  /// Adds the relative sphere R (vtkPQRelativeSphere's mesh, with its `PrincipalRadii`) to the
+  /// last view, coloured by the ratio of its principal radii (1 where R is locally a sphere, the
+  /// larger the more it bends the relative lines away from the classical ones), and, when
+  /// `surface` is given and has `RelativeGaussImage`, the Gauss image of S on it: a dark dot per
+  /// vertex of S at the point of R with S's normal there, lifted by 0.5% of R's size: which part
+  /// of R the design uses, and how densely. Returns 0 with an error when R has no
+  /// `PrincipalRadii` (2 components) or `surface` no `RelativeGaussImage`.
+  int AddRelativeSphere(vtkPolyData* sphere, vtkPolyData* surface = nullptr);
+
+  enum GlyphColors
+  {
+    /// Direction 1 orange, direction 2 blue (as the curvature lines' families).
+    GLYPHS_BY_FAMILY = 0,
+    /// By the sign of the arm's curvature: red positive, blue negative, grey where |k| is below
+    /// 1e-6 of the samples' 95th percentile of |k|.
+    GLYPHS_BY_SIGN = 1,
+  };
+
+  /// Adds crosses of a curvature field's two directions to the last view, the tensor-field
+  /// glyphs of a curvature picture. `field` is "Principal" or "Relative": the point arrays
+  /// `<field>Direction1`, `<field>Direction2` and `<field>Curvatures` (2 components) of
+  /// `surface`. The crosses sit at points `spacing` apart or more, and every point is within
+  /// `spacing` of one (vertices chosen by SampleEvenly, whatever the triangulation). Each arm
+  /// runs along its direction as it is (relative directions are conjugate, not orthogonal:
+  /// the cross shows the angle), 0.8 `spacing` long, or with `scaleByCurvature` in proportion
+  /// to its |k| (the 95th percentile of the samples' |k| gets 0.8 `spacing`, larger ones are
+  /// capped there). The crosses lie on the
+  /// tangent plane lifted by 0.2% of the surface's size along its `Normals` (computed when the
+  /// surface has none) against z-fighting. Vertices whose `CurvatureValid` is 0 or whose
+  /// directions are not finite get none. Returns the number of crosses; -1 with an error when
+  /// an array is missing or `spacing` is not positive.
+  int AddDirectionGlyphs(vtkPolyData* surface, const char* field, double spacing,
+    int colors = GLYPHS_BY_FAMILY, bool scaleByCurvature = false);
+
   ///@{
   /// The colour range of surfaces added from now on: the values between the quantiles q and
   /// 1 − q, so that a few extreme values (a relative sphere's flat spots, a curvature spike) do
   /// not wash out the rest; values outside get the end colours. Default: 0 (the full range).
   vtkSetClampMacro(ColorRangeQuantile, double, 0.0, 0.25);
   vtkGetMacro(ColorRangeQuantile, double);
+  ///@}
+
+  ///@{
+  /// One colour range for the surfaces added from now on (min < max), so that the views of a
+  /// comparison share a scale; values outside get the end colours. It overrides
+  /// ColorRangeQuantile. Default: 0, 0 (each surface its own range).
+  vtkSetVector2Macro(ColorRange, double);
+  vtkGetVector2Macro(ColorRange, double);
   ///@}
 
   /// The render window holding the scene, laid out at ImageSize (for regression tests).
@@ -125,6 +181,7 @@ protected:
   int Background = WHITE_BACKGROUND;
   int Columns = 0;
   double ColorRangeQuantile = 0.0;
+  double ColorRange[2] = { 0.0, 0.0 };
 
 private:
   vtkPQScene(const vtkPQScene&) = delete;

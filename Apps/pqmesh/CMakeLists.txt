@@ -9,6 +9,7 @@ add_executable(pqmesh
   InfoCommand.cxx
   PlanarizeCommand.cxx
   RelativeCommand.cxx
+  RenderCommand.cxx
   RunCommand.cxx
   TraceCommand.cxx
   UmbilicsCommand.cxx)

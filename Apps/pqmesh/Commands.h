@@ -198,6 +198,9 @@ Command AddExtractCommand(CLI::App& app, const GlobalOptions& global);
 /// pqmesh planarize QUADS --reference INPUT -o OUT [--solver sqp|penalty] ...
 Command AddPlanarizeCommand(CLI::App& app, const GlobalOptions& global);
 
+/// pqmesh render VIEW [VIEW ...] -o IMAGE.png [--glyphs principal|relative] ...
+Command AddRenderCommand(CLI::App& app, const GlobalOptions& global);
+
 /// pqmesh run [INPUT] [-o DIR]
 Command AddRunCommand(CLI::App& app, const GlobalOptions& global);
 

@@ -12,10 +12,12 @@
 #include "vtkPQCoreConversion.h"
 #include "vtkPQCurvatureTensor.h"
 #include "vtkPQMeshValidator.h"
+#include "vtkPQMessageCollector.h"
 #include "vtkPQRelativeCurvature.h"
 #include "vtkPQRelativeSphere.h"
 
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -439,25 +441,13 @@ int RunSphere(const SphereCommandOptions& options, const GlobalOptions& global)
   }
   else
   {
-    const RelativeSphereSurface surface = TessellateRelativeSphere(*core, options.Subdivisions);
     auto mesh = vtkSmartPointer<vtkPolyData>::New();
-    auto points = vtkSmartPointer<vtkPoints>::New();
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(surface.Coordinates.cols());
-    for (Index v = 0; v < surface.Coordinates.cols(); ++v)
+    auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
+    sphere->AddObserver(vtkCommand::ErrorEvent, messages);
+    if (!sphere->Tessellate(mesh, options.Subdivisions))
     {
-      points->SetPoint(v, surface.Coordinates.col(v).data());
+      throw CommandError(kBadInput, messages->GetErrorText());
     }
-    mesh->SetPoints(points);
-    auto polys = vtkSmartPointer<vtkCellArray>::New();
-    for (const Face& face : surface.Faces)
-    {
-      const vtkIdType ids[3] = { face[0], face[1], face[2] };
-      polys->InsertNextCell(3, ids);
-    }
-    mesh->SetPolys(polys);
-    mesh->GetPointData()->SetNormals(convert::ToVTKArray(surface.Normals, "Normals"));
-    mesh->GetPointData()->AddArray(convert::ToVTKArray(surface.Radii, "PrincipalRadii"));
     WriteMesh(mesh, options.Output, {});
   }
   if (!global.Quiet)

@@ -274,6 +274,18 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     scene->AddSurface(surface, "RelativeCurvatures", false, 0);
     scene->AddView("angle between the relative directions (degrees)");
     scene->AddSurface(surface, "RelativeAngle", false, 0);
+    scene->SetColumns(2);
+    scene->AddView("relative directions (1 orange, 2 blue)");
+    scene->AddSurface(surface, nullptr, false);
+    scene->AddDirectionGlyphs(surface, "Relative", 0.03 * surface->GetLength());
+    // R itself, with the part of it the surface's normals use.
+    auto tessellation = vtkSmartPointer<vtkPolyData>::New();
+    if (sphere->Tessellate(tessellation, 4))
+    {
+      scene->SetColorRangeQuantile(0.0);
+      scene->AddView(("R (" + sphere->Describe() + ") and the Gauss image of S").c_str());
+      scene->AddRelativeSphere(tessellation, surface);
+    }
     WritePicture(scene, options, output("relative.png"));
     files.push_back("relative.png");
   }

@@ -31,6 +31,7 @@ int main(int argc, char** argv)
     AddTraceCommand(app, global),
     AddExtractCommand(app, global),
     AddPlanarizeCommand(app, global),
+    AddRenderCommand(app, global),
     AddRunCommand(app, global),
   };
 

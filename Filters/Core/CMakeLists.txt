@@ -5,6 +5,7 @@ set(headers
   CurvatureField.h
   CurvatureSmoothing.h
   Error.h
+  EvenSamples.h
   FacePlaneTensors.h
   FaceTensorCurvature.h
   GrowingPointIndex.h
@@ -44,6 +45,7 @@ set(sources
   CurvatureEstimation.cxx
   CurvatureField.cxx
   CurvatureSmoothing.cxx
+  EvenSamples.cxx
   FacePlaneTensors.cxx
   FaceTensorCurvature.cxx
   GrowingPointIndex.cxx

@@ -4,7 +4,8 @@ if (PQMESH_HAVE_SHARED)
 endif ()
 pqmesh_add_gtest(PQMeshAppsTests
   SOURCES ${sources}
-  LIBRARIES PQMeshTestSupportVTK PQMesh::Filters nlohmann_json::nlohmann_json
+  LIBRARIES PQMeshTestSupportVTK PQMesh::Filters nlohmann_json::nlohmann_json VTK::IOImage
+    VTK::CommonDataModel
   LABELS apps)
 target_compile_definitions(PQMeshAppsTests PRIVATE PQMESH_EXECUTABLE="$<TARGET_FILE:pqmesh>")
 add_dependencies(PQMeshAppsTests pqmesh)

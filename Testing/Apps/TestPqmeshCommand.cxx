@@ -6,7 +6,9 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPNGReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
@@ -702,6 +704,88 @@ TEST(PqmeshCommand, PlanarizeCommand)
 
 // SIGINT during a long stage: the stage stops at its next progress report, nothing is written,
 // exit code 130 with one line saying so.
+// pqmesh render: views of any outputs side by side, each file drawn by what it holds; every
+// bad input or option fails before anything is written.
+TEST(PqmeshCommand, RenderCommand)
+{
+  const testing::TemporaryFolder folder;
+  const std::string input = folder.File("ellipsoid.off");
+  testing::WriteOff(input, testing::MakeEllipsoid(3, 2, 1)->Mesh(3000, 2));
+  const std::string surface = folder.File("surface.vtp");
+  const std::string relative = folder.File("relative.vtp");
+  const std::string lines = folder.File("lines.vtp");
+  const std::string umbilics = folder.File("umbilics.vtp");
+  const std::string sphere = folder.File("R.vtp");
+  ASSERT_EQ(RunPqmesh("-q curvature " + Quote(input) + " -o " + Quote(surface)).Code, 0);
+  ASSERT_EQ(RunPqmesh("-q relative " + Quote(surface) + " -o " + Quote(relative) +
+                      " --sphere ellipsoid:1,1.4,0.8")
+              .Code,
+    0);
+  ASSERT_EQ(RunPqmesh("-q trace " + Quote(surface) + " -o " + Quote(lines)).Code, 0);
+  ASSERT_EQ(RunPqmesh("-q umbilics " + Quote(surface) + " -o " + Quote(umbilics)).Code, 0);
+  ASSERT_EQ(RunPqmesh("-q sphere ellipsoid:1,1.4,0.8 -o " + Quote(sphere)).Code, 0);
+  const auto size = [](const std::string& png)
+  {
+    vtkNew<vtkPNGReader> reader;
+    reader->SetFileName(png.c_str());
+    reader->Update();
+    int dimensions[3] = { 0, 0, 0 };
+    reader->GetOutput()->GetDimensions(dimensions);
+    return std::pair{ dimensions[0], dimensions[1] };
+  };
+
+  const std::string picture = folder.File("views.png");
+  auto result = RunPqmesh("render " + Quote(surface + "+" + lines + "+" + umbilics) + " " +
+                          Quote(sphere + "+" + relative) + " " + Quote(relative) + " -o " +
+                          Quote(picture) + " --glyphs relative --title lines --title R");
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_NE(result.Out.find("lines"), std::string::npos) << result.Out;
+  EXPECT_NE(result.Out.find("umbilics"), std::string::npos) << result.Out;
+  EXPECT_NE(result.Out.find("Gauss image of"), std::string::npos) << result.Out;
+  EXPECT_NE(result.Out.find("relative direction crosses"), std::string::npos) << result.Out;
+  EXPECT_EQ(size(picture), std::pair(3 * 800, 650));
+  // A user camera, a size, a colour array and range, rows.
+  const std::string camera = folder.File("camera.json");
+  std::ofstream(camera) << R"({"position": [0, -20, 10], "focalPoint": [0, 0, 0],
+    "viewUp": [0, 0, 1], "parallelScale": 4})";
+  const std::string second = folder.File("second.png");
+  result = RunPqmesh("render " + Quote(surface) + " " + Quote(surface) + " -o " + Quote(second) +
+                     " --camera " + Quote(camera) +
+                     " --image-size 320 400 --columns 1 --color PrincipalCurvatures:0 "
+                     "--color-range -1 1 --dark --annotation 'k1'");
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_EQ(size(second), std::pair(320, 400));
+
+  // Failures: nothing written.
+  const std::string never = folder.File("never.png");
+  const std::string render = "render " + Quote(surface) + " -o ";
+  EXPECT_EQ(RunPqmesh(render + Quote(folder.File("x.obj"))).Code, 2); // not a .png
+  EXPECT_EQ(RunPqmesh("render " + Quote(picture) + " -o " + Quote(picture)).Code, 2);
+  EXPECT_EQ(RunPqmesh(render + Quote(never) + " --title a --title b").Code, 2);
+  EXPECT_EQ(RunPqmesh(render + Quote(never) + " --color-range 1 0").Code, 2);
+  EXPECT_EQ(RunPqmesh(render + Quote(never) + " --glyphs sideways").Code, 2);
+  EXPECT_EQ(RunPqmesh(render + Quote(never) + " --image-size 8 8").Code, 2);
+  EXPECT_EQ(RunPqmesh(render + Quote(never) + " --color 'PrincipalCurvatures:x'").Code, 2);
+  result = RunPqmesh("render " + Quote(folder.File("missing.vtp")) + " -o " + Quote(never));
+  EXPECT_EQ(result.Code, 3);
+  EXPECT_NE(result.Err.find("missing.vtp"), std::string::npos) << result.Err;
+  result = RunPqmesh(render + Quote(never) + " --color NoSuchArray");
+  EXPECT_EQ(result.Code, 3);
+  EXPECT_NE(result.Err.find("NoSuchArray"), std::string::npos) << result.Err;
+  result = RunPqmesh("render " + Quote(input) + " -o " + Quote(never) + " --glyphs principal");
+  EXPECT_EQ(result.Code, 3);
+  EXPECT_NE(result.Err.find("PrincipalDirection1"), std::string::npos) << result.Err;
+  const std::string badCamera = folder.File("bad.json");
+  std::ofstream(badCamera) << R"({"position": [0, 0]})";
+  result = RunPqmesh(render + Quote(never) + " --camera " + Quote(badCamera));
+  EXPECT_EQ(result.Code, 3);
+  EXPECT_NE(result.Err.find("bad.json"), std::string::npos) << result.Err;
+  result = RunPqmesh(render + Quote(never), "env -u DISPLAY");
+  EXPECT_EQ(result.Code, 1);
+  EXPECT_NE(result.Err.find("xvfb-run"), std::string::npos) << result.Err;
+  EXPECT_FALSE(fs::exists(never));
+}
+
 TEST(PqmeshCommand, InterruptStopsPromptlyWithoutOutput)
 {
   const testing::TemporaryFolder folder;

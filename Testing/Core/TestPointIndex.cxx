@@ -1,4 +1,6 @@
-// The k-d tree against brute force.
+// The k-d tree against brute force; even samples (they use it).
+#include "Error.h"
+#include "EvenSamples.h"
 #include "GrowingPointIndex.h"
 #include "PointIndex.h"
 #include "Random.h"
@@ -6,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace pqmesh
 {
@@ -155,6 +158,43 @@ TEST(GrowingPointIndex, AgreesWithBruteForceWhileItGrowsAndShrinks)
         index.AnyWithin(q, 0.2, [&](Index id, double) { return id == expected.back().Id; }));
     }
   }
+}
+
+// A maximal Poisson-disc subset: no two samples closer than the spacing, every point within
+// the spacing of a sample, non-finite points never chosen, the same answer every time.
+TEST(EvenSamples, AreFarApartAndCoverEveryPoint)
+{
+  Points points = RandomPoints(4000, 11);
+  points.col(17).setConstant(std::numeric_limits<double>::quiet_NaN());
+  const double spacing = 0.1;
+  const std::vector<Index> samples = SampleEvenly(points, spacing);
+  ASSERT_GT(samples.size(), 50u);
+  EXPECT_TRUE(std::is_sorted(samples.begin(), samples.end()));
+  EXPECT_EQ(std::find(samples.begin(), samples.end(), 17), samples.end());
+  for (std::size_t a = 0; a < samples.size(); ++a)
+  {
+    for (std::size_t b = a + 1; b < samples.size(); ++b)
+    {
+      ASSERT_GE((points.col(samples[a]) - points.col(samples[b])).norm(), spacing);
+    }
+  }
+  for (Index i = 0; i < points.cols(); ++i)
+  {
+    if (i == 17)
+    {
+      continue;
+    }
+    double nearest = 1e9;
+    for (const Index s : samples)
+    {
+      nearest = std::min(nearest, (points.col(i) - points.col(s)).norm());
+    }
+    ASSERT_LT(nearest, spacing) << "point " << i;
+  }
+  EXPECT_EQ(SampleEvenly(points, spacing), samples);
+  EXPECT_TRUE(SampleEvenly(Points(3, 0), spacing).empty());
+  EXPECT_THROW(SampleEvenly(points, 0.0), InputError);
+  EXPECT_THROW(SampleEvenly(points, std::numeric_limits<double>::infinity()), InputError);
 }
 
 } // namespace

@@ -2,14 +2,21 @@
 #include "BadMeshes.h"
 #include "ImageRegression.h"
 
+#include "vtkPQCurvatureLineTracer.h"
+#include "vtkPQCurvatureTensor.h"
 #include "vtkPQDefaultSurfaceSource.h"
 #include "vtkPQMeshValidator.h"
 #include "vtkPQMessageCollector.h"
+#include "vtkPQRelativeCurvature.h"
+#include "vtkPQRelativeSphere.h"
 #include "vtkPQScene.h"
+#include "vtkPQUmbilicDetector.h"
 
+#include <vtkCommand.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 
@@ -70,6 +77,129 @@ TEST(Scene, MatchesTheBaseline)
     scene->GetRenderWindow(), Baseline("scene-roof-two-views.png"), NewImages());
   EXPECT_TRUE(result.Passed) << result.Report << "\nnew image: " << result.NewImage
                              << " (review it, then copy it to Testing/Baselines)";
+}
+
+/// The coarse roof with its principal and relative curvature (R an ellipsoid 1, 1.4, 0.8).
+vtkSmartPointer<vtkPolyData> RoofWithCurvature()
+{
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputData(CoarseRoof());
+  vtkNew<vtkPQRelativeSphere> sphere;
+  sphere->SetRepresentationToEllipsoid();
+  sphere->SetAxes(1, 1.4, 0.8);
+  vtkNew<vtkPQRelativeCurvature> relative;
+  relative->SetInputConnection(curvature->GetOutputPort());
+  relative->SetRelativeSphere(sphere);
+  relative->Update();
+  return relative->GetOutput();
+}
+
+void ExpectMatches(vtkPQScene* scene, const std::string& baseline)
+{
+  const testing::ImageComparison result =
+    testing::CompareWithBaseline(scene->GetRenderWindow(), Baseline(baseline), NewImages());
+  EXPECT_TRUE(result.Passed) << result.Report << "\nnew image: " << result.NewImage
+                             << " (review it, then copy it to Testing/Baselines)";
+}
+
+// Principal directions (orthogonal) coloured by family beside relative ones (conjugate: the
+// crosses lean) coloured by the sign of their curvature, scaled by |k|.
+TEST(Scene, DirectionGlyphsMatchTheBaseline)
+{
+  ASSERT_TRUE(HaveDisplay()) << "rendering needs an X display: run the tests under xvfb-run";
+  const vtkSmartPointer<vtkPolyData> roof = RoofWithCurvature();
+  vtkNew<vtkPQScene> scene;
+  scene->SetImageSize(800, 360);
+  const double spacing = 0.04 * roof->GetLength();
+  scene->AddView("principal directions");
+  scene->AddSurface(roof, nullptr, false);
+  const int crosses = scene->AddDirectionGlyphs(roof, "Principal", spacing);
+  scene->AddView("relative directions, by sign, scaled");
+  scene->AddSurface(roof, nullptr, false);
+  EXPECT_EQ(scene->AddDirectionGlyphs(
+              roof, "Relative", spacing, vtkPQScene::GLYPHS_BY_SIGN, /*scaleByCurvature=*/true),
+    crosses);
+  // About area / spacing² crosses (a Poisson-disc sample packs at 0.5–0.7 of a square grid).
+  EXPECT_GT(crosses, 50);
+  EXPECT_LT(crosses, 2000);
+  ExpectMatches(scene, "scene-direction-glyphs.png");
+}
+
+TEST(Scene, DirectionGlyphsNeedTheirArrays)
+{
+  vtkNew<vtkPQScene> scene;
+  vtkNew<vtkPQMessageCollector> messages;
+  scene->AddObserver(vtkCommand::ErrorEvent, messages);
+  const vtkSmartPointer<vtkPolyData> roof = CoarseRoof();
+  EXPECT_EQ(scene->AddDirectionGlyphs(roof, "Principal", 0.1), -1);
+  ASSERT_EQ(messages->GetNumberOfErrors(), 1);
+  EXPECT_NE(messages->GetError(0).find("PrincipalDirection1"), std::string::npos)
+    << messages->GetError(0);
+  const vtkSmartPointer<vtkPolyData> curved = RoofWithCurvature();
+  EXPECT_EQ(scene->AddDirectionGlyphs(curved, "Principal", 0.0), -1);
+  EXPECT_EQ(scene->AddDirectionGlyphs(curved, "Principal", std::nan("")), -1);
+  EXPECT_EQ(messages->GetNumberOfErrors(), 3);
+  // Invalid vertices get no cross: all invalid, none.
+  vtkNew<vtkPolyData> invalid;
+  invalid->DeepCopy(curved);
+  vtkDataArray* valid = invalid->GetPointData()->GetArray("CurvatureValid");
+  ASSERT_NE(valid, nullptr);
+  valid->Fill(0);
+  EXPECT_EQ(scene->AddDirectionGlyphs(invalid, "Principal", 0.1), 0);
+}
+
+// Lines, umbilics and a quad-like mesh in a 2 × 2 grid (one cell empty) with one colour range,
+// an annotation, a user camera and the dark background.
+TEST(Scene, ComparisonGridMatchesTheBaseline)
+{
+  ASSERT_TRUE(HaveDisplay()) << "rendering needs an X display: run the tests under xvfb-run";
+  const vtkSmartPointer<vtkPolyData> roof = RoofWithCurvature();
+  vtkNew<vtkPQUmbilicDetector> umbilics;
+  umbilics->SetInputData(roof);
+  vtkNew<vtkPQCurvatureLineTracer> lines;
+  lines->SetInputData(roof);
+  lines->SetUmbilicsConnection(umbilics->GetOutputPort(0));
+  lines->Update();
+  ASSERT_EQ(lines->GetErrorCode(), 0u);
+  vtkNew<vtkPQScene> scene;
+  scene->SetImageSize(800, 600);
+  scene->SetColumns(2);
+  scene->SetBackgroundToDark();
+  scene->SetColorRange(-0.5, 0.5);
+  const double size = roof->GetLength();
+  scene->AddView("relative lines and umbilics");
+  scene->AddSurface(roof, nullptr, false);
+  scene->AddCurvatureLines(lines->GetOutput(), 0.002 * size);
+  scene->AddUmbilics(umbilics->GetOutput(0), umbilics->GetOutput(1), 0.01 * size);
+  scene->SetViewAnnotation(0, "annotation line 1\nline 2");
+  const int second = scene->AddView("k1R, one range for both");
+  scene->AddSurface(roof, "RelativeCurvatures", false, 0);
+  const double position[3] = { 0, -3 * size, 2 * size };
+  const double focal[3] = { 0, 0, 0 };
+  const double up[3] = { 0, 0, 1 };
+  scene->SetViewUserCamera(second, position, focal, up, 0.3 * size);
+  scene->AddView("k2R");
+  scene->AddSurface(roof, "RelativeCurvatures", false, 1);
+  ExpectMatches(scene, "scene-comparison-grid.png");
+}
+
+TEST(Scene, UserCamerasAreChecked)
+{
+  vtkNew<vtkPQScene> scene;
+  vtkNew<vtkPQMessageCollector> messages;
+  scene->AddObserver(vtkCommand::ErrorEvent, messages);
+  const int view = scene->AddView("v");
+  scene->SetViewCamera(view, vtkPQScene::CAMERA_USER); // none given yet
+  const double p[3] = { 0, 0, 5 }, f[3] = { 0, 0, 0 }, alongUp[3] = { 0, 0, 1 };
+  scene->SetViewUserCamera(view, p, f, alongUp, 1.0); // up along the viewing direction
+  scene->SetViewUserCamera(view, f, f, alongUp, 1.0); // position at the focal point
+  scene->SetViewUserCamera(3, p, f, alongUp, 1.0);    // no such view
+  EXPECT_EQ(messages->GetNumberOfErrors(), 4);
+  const double up[3] = { 0, 1, 0 };
+  scene->SetViewUserCamera(view, p, f, up, 1.0);
+  scene->SetViewCamera(view, vtkPQScene::CAMERA_TOP);
+  scene->SetViewCamera(view, vtkPQScene::CAMERA_USER); // now it has one
+  EXPECT_EQ(messages->GetNumberOfErrors(), 4);
 }
 
 TEST(Scene, WritesPNGsAtomically)
