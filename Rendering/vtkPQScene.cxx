@@ -32,6 +32,7 @@
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTriangleFilter.h>
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
@@ -170,6 +171,14 @@ struct vtkPQScene::Internals
     int Camera = CAMERA_ISOMETRIC;
     bool ScalarBar = false;
     vtkSmartPointer<vtkTextActor> Annotation;
+    /// Triangulated surfaces with reflection lines, shaded once the camera is known.
+    struct Reflection
+    {
+      vtkSmartPointer<vtkPolyData> Triangles;
+      vtkSmartPointer<vtkUnsignedCharArray> Colors;
+      int Stripes;
+    };
+    std::vector<Reflection> Reflections;
     struct
     {
       Eigen::Vector3d Position = Eigen::Vector3d::Zero();
@@ -411,6 +420,63 @@ void vtkPQScene::AddSurface(
   actor->GetProperty()->SetDiffuse(0.85);
   actor->GetProperty()->SetSpecular(0.1);
   renderer->AddActor(actor);
+  this->Modified();
+}
+
+void vtkPQScene::AddReflectionLines(vtkPolyData* surface, int stripes, bool showEdges)
+{
+  if (!surface)
+  {
+    vtkErrorMacro(<< "AddReflectionLines: no surface");
+    return;
+  }
+  if (this->Scene->Views.empty())
+  {
+    this->AddView("");
+  }
+  Internals::View& view = this->Scene->Views.back();
+  view.Surfaces.emplace_back(surface);
+  auto triangles = vtkSmartPointer<vtkTriangleFilter>::New();
+  triangles->SetInputData(surface);
+  triangles->PassVertsOff();
+  triangles->PassLinesOff();
+  triangles->Update();
+  Internals::View::Reflection reflection;
+  reflection.Triangles = vtkSmartPointer<vtkPolyData>::New();
+  reflection.Triangles->ShallowCopy(triangles->GetOutput());
+  reflection.Triangles->GetPointData()->Initialize();
+  reflection.Triangles->GetCellData()->Initialize();
+  reflection.Colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  reflection.Colors->SetName("ReflectionLines");
+  reflection.Colors->SetNumberOfComponents(3);
+  reflection.Colors->SetNumberOfTuples(reflection.Triangles->GetNumberOfCells());
+  reflection.Colors->Fill(128);
+  reflection.Triangles->GetCellData()->SetScalars(reflection.Colors);
+  reflection.Stripes = std::max(1, stripes);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(reflection.Triangles);
+  mapper->SetScalarModeToUseCellData();
+  mapper->SetColorModeToDirectScalars();
+  mapper->ScalarVisibilityOn();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetLighting(false); // the shade is the reflection alone
+  view.Renderer->AddActor(actor);
+  if (showEdges)
+  {
+    // The polygons' own edges (not the triangles'), drawn over the shading.
+    auto edges = vtkSmartPointer<vtkPolyDataMapper>::New();
+    edges->SetInputData(surface);
+    edges->ScalarVisibilityOff();
+    edges->SetResolveCoincidentTopologyToPolygonOffset();
+    auto wire = vtkSmartPointer<vtkActor>::New();
+    wire->SetMapper(edges);
+    wire->GetProperty()->SetRepresentationToWireframe();
+    wire->GetProperty()->SetColor(0.85, 0.45, 0.1);
+    wire->GetProperty()->SetLighting(false);
+    view.Renderer->AddActor(wire);
+  }
+  view.Reflections.push_back(reflection);
   this->Modified();
 }
 
@@ -865,6 +931,45 @@ vtkRenderWindow* vtkPQScene::GetRenderWindow()
       const bool titled = view.Title->GetInput() && *view.Title->GetInput();
       FitParallelCamera(view.Renderer, view.Surfaces, view.Camera, width / height, view.ScalarBar,
         titled ? std::min(0.25, 44.0 / height) : 0.0);
+    }
+    if (!view.Reflections.empty())
+    {
+      vtkCamera* camera = view.Renderer->GetActiveCamera();
+      Eigen::Vector3d position, focal, up;
+      camera->GetPosition(position.data());
+      camera->GetFocalPoint(focal.data());
+      camera->GetViewUp(up.data());
+      const Eigen::Vector3d direction = (focal - position).normalized();
+      up = (up - up.dot(direction) * direction).normalized();
+      for (Internals::View::Reflection& reflection : view.Reflections)
+      {
+        vtkPoints* points = reflection.Triangles->GetPoints();
+        vtkCellArray* cells = reflection.Triangles->GetPolys();
+        vtkIdType c = 0;
+        vtkIdType size = 0;
+        const vtkIdType* ids = nullptr;
+        for (cells->InitTraversal(); cells->GetNextCell(size, ids); ++c)
+        {
+          Eigen::Vector3d p[3];
+          for (int k = 0; k < 3 && k < size; ++k)
+          {
+            points->GetPoint(ids[k], p[k].data());
+          }
+          Eigen::Vector3d normal = (p[1] - p[0]).cross(p[2] - p[0]);
+          double shade = 0.5;
+          if (size == 3 && normal.norm() > 0 && normal.allFinite())
+          {
+            normal.normalize();
+            const Eigen::Vector3d reflected = direction - 2 * direction.dot(normal) * normal;
+            const double elevation = std::asin(std::clamp(reflected.dot(up), -1.0, 1.0));
+            shade = 0.5 + 0.5 * std::sin(reflection.Stripes * 2.0 * elevation);
+          }
+          const auto grey = static_cast<unsigned char>(25 + std::lround(215 * shade));
+          const unsigned char rgb[3] = { grey, grey, grey };
+          reflection.Colors->SetTypedTuple(c, rgb);
+        }
+        reflection.Colors->Modified();
+      }
     }
     if (!window->HasRenderer(view.Renderer))
     {

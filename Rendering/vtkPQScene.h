@@ -105,6 +105,16 @@ public:
   /// there is none.
   void AddSurface(vtkPolyData* surface, const char* colorArray, bool showEdges, int component = -1);
 
+  /// Adds a surface to the last view shaded with reflection lines, the way the thesis judges
+  /// planarity: the reflection, in the view's own camera direction, of an environment of
+  /// `stripes` horizontal light bars per half turn (the elevation of the reflected ray above
+  /// the view's up direction, as a sinusoidal grey). Each triangle of the surface (polygons
+  /// are fanned into triangles) takes the shade of its own normal: the triangles of a planar
+  /// face have one shade and the face looks flat, a non-planar face shows a step between its
+  /// triangles, and curved regions show the stripes bending. Edges are drawn when `showEdges`
+  /// is true. The surface is kept by reference.
+  void AddReflectionLines(vtkPolyData* surface, int stripes = 12, bool showEdges = true);
+
   /// Adds umbilic markers (vtkPQUmbilicDetector's outputs) to the last view: a sphere of
   /// `radius` per umbilic, red for wedges, blue for trisectors, grey where not generic, green
   /// for manual ones, with a tick of 4 radii along each of family 1's separatrices; and, if

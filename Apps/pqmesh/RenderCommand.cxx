@@ -49,6 +49,8 @@ struct RenderOptions
   double UmbilicRadius = 0.008;
   double RangeQuantile = 0.0;
   std::vector<double> ColorRange;
+  std::string Shading = "plain";
+  int Stripes = 12;
 };
 
 /// What a file holds, by its cells and arrays.
@@ -367,7 +369,14 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
           }
           const bool edges =
             options.Edges == "on" || (options.Edges == "auto" && HasPolygons(item));
-          scene->AddSurface(item, hasArray ? array.c_str() : nullptr, edges, component);
+          if (options.Shading == "reflection")
+          {
+            scene->AddReflectionLines(item, options.Stripes, edges);
+          }
+          else
+          {
+            scene->AddSurface(item, hasArray ? array.c_str() : nullptr, edges, component);
+          }
           report << " surface " << item->GetNumberOfCells() << " faces";
           const std::string field = options.Glyphs == "relative" ? "Relative" : "Principal";
           if (options.Glyphs != "none" &&
@@ -514,6 +523,17 @@ Command AddRenderCommand(CLI::App& app, const GlobalOptions& global)
     ->add_option("--range-quantile", options->RangeQuantile,
       "Colour range between the quantiles q and 1 - q of the values (0: the full range)")
     ->check(CLI::Range(0.0, 0.25))
+    ->capture_default_str();
+  sub
+    ->add_option("--shading", options->Shading,
+      "plain (lit, coloured by --color) or reflection (reflection lines of horizontal light "
+      "bars: a planar face shows one shade, a kinked one a step)")
+    ->check(CLI::IsMember({ "plain", "reflection" }))
+    ->capture_default_str();
+  sub
+    ->add_option(
+      "--stripes", options->Stripes, "Light bars per half turn with --shading reflection")
+    ->check(CLI::Range(1, 200))
     ->capture_default_str();
   sub
     ->add_option("--color-range", options->ColorRange,

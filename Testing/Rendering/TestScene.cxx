@@ -7,6 +7,7 @@
 #include "vtkPQDefaultSurfaceSource.h"
 #include "vtkPQMeshValidator.h"
 #include "vtkPQMessageCollector.h"
+#include "vtkPQQuadExtractor.h"
 #include "vtkPQRelativeCurvature.h"
 #include "vtkPQRelativeSphere.h"
 #include "vtkPQScene.h"
@@ -181,6 +182,29 @@ TEST(Scene, ComparisonGridMatchesTheBaseline)
   scene->AddView("k2R");
   scene->AddSurface(roof, "RelativeCurvatures", false, 1);
   ExpectMatches(scene, "scene-comparison-grid.png");
+}
+
+// Reflection lines on a quad mesh before planarization: the kinked faces show two shades.
+TEST(Scene, ReflectionLinesMatchTheBaseline)
+{
+  ASSERT_TRUE(HaveDisplay()) << "rendering needs an X display: run the tests under xvfb-run";
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputData(CoarseRoof());
+  vtkNew<vtkPQCurvatureLineTracer> lines;
+  lines->SetInputConnection(curvature->GetOutputPort());
+  vtkNew<vtkPQQuadExtractor> quads;
+  quads->SetInputConnection(curvature->GetOutputPort());
+  quads->SetLinesConnection(lines->GetOutputPort());
+  quads->Update();
+  ASSERT_EQ(quads->GetErrorCode(), 0u);
+  ASSERT_GT(quads->GetOutput()->GetNumberOfPolys(), 20);
+  vtkNew<vtkPQScene> scene;
+  scene->SetImageSize(640, 360);
+  scene->AddView("reflection lines, 4 bars");
+  scene->AddReflectionLines(quads->GetOutput(), 4, true);
+  scene->AddView("12 bars, no edges");
+  scene->AddReflectionLines(quads->GetOutput(), 12, false);
+  ExpectMatches(scene, "scene-reflection-lines.png");
 }
 
 TEST(Scene, UserCamerasAreChecked)
