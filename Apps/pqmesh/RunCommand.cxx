@@ -101,6 +101,39 @@ double LineTubeRadius(vtkPolyData* surface)
   return std::max(0.15 * h, 0.0012 * surface->GetLength());
 }
 
+/// Appends a stage's summary and prints one line for it as it finishes ("pqmesh run: lines
+/// 1.24 s: family1 69, family2 102, ..."): the scalar figures of summary.json's entry.
+void AddStage(
+  nlohmann::ordered_json& stages, const GlobalOptions& global, nlohmann::ordered_json stage)
+{
+  if (!global.Quiet)
+  {
+    std::ostringstream line;
+    line << "pqmesh run: " << stage["stage"].get<std::string>() << " " << std::fixed
+         << std::setprecision(2) << stage["seconds"].get<double>() << " s";
+    const char* separator = ": ";
+    for (const auto& [key, value] : stage.items())
+    {
+      if (key == "stage" || key == "seconds" || key == "file" || !value.is_primitive())
+      {
+        continue;
+      }
+      line << separator << key << " ";
+      if (value.is_number_float())
+      {
+        line << std::defaultfloat << std::setprecision(4) << value.get<double>();
+      }
+      else
+      {
+        line << (value.is_string() ? value.get<std::string>() : value.dump());
+      }
+      separator = ", ";
+    }
+    std::cout << line.str() << std::endl; // as it happens, also into a pipe
+  }
+  stages.push_back(std::move(stage));
+}
+
 int RunPipeline(const RunOptions& options, const GlobalOptions& global)
 {
   namespace fs = std::filesystem;
@@ -243,12 +276,13 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     WritePicture(scene, options, output("surface.png"));
     files.push_back("surface.png");
   }
-  stages.push_back({ { "stage", "surface" }, { "seconds", surfaceSeconds },
-    { "points", surface->GetNumberOfPoints() }, { "triangles", surface->GetNumberOfPolys() },
-    { "components", static_cast<int>(FieldValue(surface, "NumberOfComponents")) },
-    { "boundaryLoops", static_cast<int>(FieldValue(surface, "NumberOfBoundaryLoops")) },
-    { "eulerCharacteristic", static_cast<int>(FieldValue(surface, "EulerCharacteristic")) },
-    { "meanEdgeLength", FieldValue(surface, "MeanEdgeLength") }, { "file", "surface.vtp" } });
+  AddStage(stages, global,
+    { { "stage", "surface" }, { "seconds", surfaceSeconds },
+      { "points", surface->GetNumberOfPoints() }, { "triangles", surface->GetNumberOfPolys() },
+      { "components", static_cast<int>(FieldValue(surface, "NumberOfComponents")) },
+      { "boundaryLoops", static_cast<int>(FieldValue(surface, "NumberOfBoundaryLoops")) },
+      { "eulerCharacteristic", static_cast<int>(FieldValue(surface, "EulerCharacteristic")) },
+      { "meanEdgeLength", FieldValue(surface, "MeanEdgeLength") }, { "file", "surface.vtp" } });
 
   {
     auto scene = vtkSmartPointer<vtkPQScene>::New();
@@ -260,12 +294,13 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     files.push_back("curvature.png");
   }
   vtkDataArray* range = surface->GetFieldData()->GetArray("CurvatureRange");
-  stages.push_back({ { "stage", "curvature" }, { "seconds", curvatureSeconds },
-    { "method", options.Curvature.Method },
-    { "k1", { range->GetComponent(0, 0), range->GetComponent(1, 0) } },
-    { "k2", { range->GetComponent(2, 0), range->GetComponent(3, 0) } },
-    { "invalid", static_cast<long long>(FieldValue(surface, "NumberOfInvalidCurvatures")) },
-    { "file", "surface.vtp" } });
+  AddStage(stages, global,
+    { { "stage", "curvature" }, { "seconds", curvatureSeconds },
+      { "method", options.Curvature.Method },
+      { "k1", { range->GetComponent(0, 0), range->GetComponent(1, 0) } },
+      { "k2", { range->GetComponent(2, 0), range->GetComponent(3, 0) } },
+      { "invalid", static_cast<long long>(FieldValue(surface, "NumberOfInvalidCurvatures")) },
+      { "file", "surface.vtp" } });
 
   {
     auto scene = vtkSmartPointer<vtkPQScene>::New();
@@ -294,13 +329,14 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     double k1[2], k2[2];
     k->GetRange(k1, 0);
     k->GetRange(k2, 1);
-    stages.push_back({ { "stage", "relative" }, { "seconds", relativeSeconds },
-      { "sphere", sphere->Describe() }, { "k1R", { k1[0], k1[1] } }, { "k2R", { k2[0], k2[1] } },
-      { "smallestAngle", FieldValue(surface, "SmallestRelativeAngle") },
-      { "angleBound", FieldValue(surface, "MinimumAngleBound") },
-      { "nonConvexNormals",
-        static_cast<long long>(FieldValue(surface, "NumberOfNonConvexNormals")) },
-      { "file", "surface.vtp" } });
+    AddStage(stages, global,
+      { { "stage", "relative" }, { "seconds", relativeSeconds }, { "sphere", sphere->Describe() },
+        { "k1R", { k1[0], k1[1] } }, { "k2R", { k2[0], k2[1] } },
+        { "smallestAngle", FieldValue(surface, "SmallestRelativeAngle") },
+        { "angleBound", FieldValue(surface, "MinimumAngleBound") },
+        { "nonConvexNormals",
+          static_cast<long long>(FieldValue(surface, "NumberOfNonConvexNormals")) },
+        { "file", "surface.vtp" } });
   }
 
   {
@@ -318,7 +354,7 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     WritePicture(scene, options, output("umbilics.png"));
     files.push_back("umbilics.png");
     vtkPolyData* points = umbilics->GetOutput(0);
-    stages.push_back(
+    AddStage(stages, global,
       { { "stage", "umbilics" }, { "seconds", umbilicSeconds + writeUmbilics.Seconds() },
         { "field",
           points->GetFieldData()->GetAbstractArray("UmbilicField")->GetVariantValue(0).ToString() },
@@ -343,16 +379,17 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     scene->AddUmbilics(umbilics->GetOutput(0), nullptr, UmbilicMarkerRadius(surface));
     WritePicture(scene, options, output("lines.png"));
     files.push_back("lines.png");
-    stages.push_back({ { "stage", "lines" }, { "seconds", lineSeconds + writeLines.Seconds() },
-      { "field",
-        lines->GetFieldData()->GetAbstractArray("LineField")->GetVariantValue(0).ToString() },
-      { "family1", static_cast<int>(FieldValue(lines, "NumberOfFamily1Lines")) },
-      { "family2", static_cast<int>(FieldValue(lines, "NumberOfFamily2Lines")) },
-      { "rejected", static_cast<int>(FieldValue(lines, "NumberOfRejectedLines")) },
-      { "uncovered1", FieldValue(lines, "UncoveredFraction1") },
-      { "uncovered2", FieldValue(lines, "UncoveredFraction2") },
-      { "epsilon", FieldValue(lines, "Epsilon") },
-      { "medianSpacing", FieldValue(lines, "MedianSpacing") }, { "file", "lines.vtp" } });
+    AddStage(stages, global,
+      { { "stage", "lines" }, { "seconds", lineSeconds + writeLines.Seconds() },
+        { "field",
+          lines->GetFieldData()->GetAbstractArray("LineField")->GetVariantValue(0).ToString() },
+        { "family1", static_cast<int>(FieldValue(lines, "NumberOfFamily1Lines")) },
+        { "family2", static_cast<int>(FieldValue(lines, "NumberOfFamily2Lines")) },
+        { "rejected", static_cast<int>(FieldValue(lines, "NumberOfRejectedLines")) },
+        { "uncovered1", FieldValue(lines, "UncoveredFraction1") },
+        { "uncovered2", FieldValue(lines, "UncoveredFraction2") },
+        { "epsilon", FieldValue(lines, "Epsilon") },
+        { "medianSpacing", FieldValue(lines, "MedianSpacing") }, { "file", "lines.vtp" } });
   }
 
   {
@@ -380,15 +417,17 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
         }
       }
     }
-    stages.push_back({ { "stage", "quads" }, { "seconds", quadSeconds + writeQuads.Seconds() },
-      { "faces", static_cast<long long>(quads->GetNumberOfPolys()) },
-      { "quadFraction", FieldValue(quads, "QuadFraction") }, { "faceSizes", sizes },
-      { "maxPlanarity", FieldValue(quads, "MaxPlanarity") },
-      { "meanPlanarity", FieldValue(quads, "MeanPlanarity") },
-      { "minimumCrossingAngle", FieldValue(quads, "MinimumCrossingAngle") },
-      { "areaRatio", FieldValue(quads, "AreaRatio") },
-      { "eulerCharacteristic", static_cast<int>(FieldValue(quads, "EulerCharacteristic")) },
-      { "topologyMatches", FieldValue(quads, "TopologyMatches") == 1 }, { "file", "quads.vtp" } });
+    AddStage(stages, global,
+      { { "stage", "quads" }, { "seconds", quadSeconds + writeQuads.Seconds() },
+        { "faces", static_cast<long long>(quads->GetNumberOfPolys()) },
+        { "quadFraction", FieldValue(quads, "QuadFraction") }, { "faceSizes", sizes },
+        { "maxPlanarity", FieldValue(quads, "MaxPlanarity") },
+        { "meanPlanarity", FieldValue(quads, "MeanPlanarity") },
+        { "minimumCrossingAngle", FieldValue(quads, "MinimumCrossingAngle") },
+        { "areaRatio", FieldValue(quads, "AreaRatio") },
+        { "eulerCharacteristic", static_cast<int>(FieldValue(quads, "EulerCharacteristic")) },
+        { "topologyMatches", FieldValue(quads, "TopologyMatches") == 1 },
+        { "file", "quads.vtp" } });
   }
 
   {
@@ -408,20 +447,21 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     WritePicture(scene, options, output("pq.png"));
     files.push_back("pq.png");
     const double diagonal = FieldValue(pq, "ReferenceDiagonal");
-    stages.push_back({ { "stage", "pq" }, { "seconds", pqSeconds + writeSeconds },
-      { "converged", FieldValue(pq, "Converged") == 1 },
-      { "iterations", static_cast<int>(FieldValue(pq, "Iterations")) },
-      { "solver", options.Planarize.Solver },
-      { "faces", static_cast<long long>(pq->GetNumberOfPolys()) },
-      { "quadFraction", FieldValue(pq, "QuadFraction") },
-      { "maxPlanarity", FieldValue(pq, "MaxPlanarity") },
-      { "meanPlanarity", FieldValue(pq, "MeanPlanarity") },
-      { "maxAbsAngleDefect", FieldValue(pq, "MaxAbsAngleDefect") },
-      { "meanCloseness", FieldValue(pq, "MeanCloseness") },
-      { "maxCloseness", FieldValue(pq, "MaxCloseness") },
-      { "meanClosenessOfDiagonal", FieldValue(pq, "MeanCloseness") / diagonal },
-      { "maxClosenessOfDiagonal", FieldValue(pq, "MaxCloseness") / diagonal },
-      { "file", "pq.vtp" } });
+    AddStage(stages, global,
+      { { "stage", "pq" }, { "seconds", pqSeconds + writeSeconds },
+        { "converged", FieldValue(pq, "Converged") == 1 },
+        { "iterations", static_cast<int>(FieldValue(pq, "Iterations")) },
+        { "solver", options.Planarize.Solver },
+        { "faces", static_cast<long long>(pq->GetNumberOfPolys()) },
+        { "quadFraction", FieldValue(pq, "QuadFraction") },
+        { "maxPlanarity", FieldValue(pq, "MaxPlanarity") },
+        { "meanPlanarity", FieldValue(pq, "MeanPlanarity") },
+        { "maxAbsAngleDefect", FieldValue(pq, "MaxAbsAngleDefect") },
+        { "meanCloseness", FieldValue(pq, "MeanCloseness") },
+        { "maxCloseness", FieldValue(pq, "MaxCloseness") },
+        { "meanClosenessOfDiagonal", FieldValue(pq, "MeanCloseness") / diagonal },
+        { "maxClosenessOfDiagonal", FieldValue(pq, "MaxCloseness") / diagonal },
+        { "file", "pq.vtp" } });
   }
 
   // The overview: every stage's result side by side.

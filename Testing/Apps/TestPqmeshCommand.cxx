@@ -137,6 +137,14 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   const std::string out = folder.File("out");
   const auto result = RunPqmesh("run --edge-length 0.5 --image-size 400 300 -o " + Quote(out));
   ASSERT_EQ(result.Code, 0) << result.Err;
+  // One line per stage as it finishes (stdout is a pipe here: no progress bars), then the files.
+  std::size_t at = 0;
+  for (const char* stage :
+    { "surface", "curvature", "relative", "umbilics", "lines", "quads", "pq", "wrote" })
+  {
+    at = result.Out.find(std::string("pqmesh run: ") + stage + " ", at);
+    EXPECT_NE(at, std::string::npos) << stage << " in\n" << result.Out;
+  }
   for (const char* file : { "surface.vtp", "surface.png", "curvature.png", "relative.png",
          "umbilics.vtp", "umbilic-regions.vtp", "umbilics.png", "lines.vtp", "lines.png",
          "quads.vtp", "quads.png", "pq.vtp", "pq.obj", "pq.png", "overview.png", "summary.json" })

@@ -1,9 +1,13 @@
 // pqmesh info reports every file of ../shared/data as SOURCES.md describes it.
+#include "BadMeshes.h"
 #include "CommandRunner.h"
 #include "SharedData.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
 
 namespace pqmesh
 {
@@ -34,6 +38,52 @@ TEST(PqmeshSharedData, InfoMatchesSources)
   EXPECT_NE(text.Out.find("genus                 1"), std::string::npos) << text.Out;
   EXPECT_NE(text.Out.find("faces                 4608 (4608 triangles)"), std::string::npos)
     << text.Out;
+}
+
+// The end-to-end job on two real meshes: every output, and the stage issues' bars in
+// summary.json (stage 6's: planarity 1e-3, angle defect 5e-4, closeness 0.1% / 0.5% of the
+// diagonal; stage 5's topology and area).
+TEST(PqmeshSharedData, RunMeetsTheStageBars)
+{
+  for (const char* name : { "inspired_mesh.obj", "aqua-center.off" })
+  {
+    SCOPED_TRACE(name);
+    const testing::TemporaryFolder folder;
+    const std::string out = folder.File("out");
+    const auto result = testing::RunPqmesh(
+      "-q run '" + testing::SharedDataPath(name) + "' -o '" + out + "' --image-size 400 300");
+    ASSERT_EQ(result.Code, 0) << result.Err;
+    for (const char* file : { "surface.vtp", "surface.png", "curvature.png", "relative.png",
+           "umbilics.vtp", "umbilics.png", "lines.vtp", "lines.png", "quads.vtp", "quads.png",
+           "pq.vtp", "pq.obj", "pq.png", "overview.png", "summary.json" })
+    {
+      EXPECT_GT(std::filesystem::file_size(out + "/" + file), 100u) << file;
+    }
+    std::ifstream in(out + "/summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    nlohmann::json quads, pq;
+    for (const auto& stage : summary["stages"])
+    {
+      if (stage["stage"] == "quads")
+      {
+        quads = stage;
+      }
+      else if (stage["stage"] == "pq")
+      {
+        pq = stage;
+      }
+    }
+    ASSERT_FALSE(quads.is_null());
+    ASSERT_FALSE(pq.is_null());
+    EXPECT_EQ(quads["topologyMatches"], true);
+    EXPECT_NEAR(quads["areaRatio"].get<double>(), 1.0, 0.02);
+    EXPECT_GT(quads["quadFraction"].get<double>(), 0.85);
+    EXPECT_EQ(pq["converged"], true);
+    EXPECT_LE(pq["maxPlanarity"].get<double>(), 1e-3);
+    EXPECT_LE(pq["maxAbsAngleDefect"].get<double>(), 5e-4);
+    EXPECT_LE(pq["meanClosenessOfDiagonal"].get<double>(), 1e-3);
+    EXPECT_LE(pq["maxClosenessOfDiagonal"].get<double>(), 5e-3);
+  }
 }
 
 } // namespace
