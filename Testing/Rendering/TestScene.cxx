@@ -126,6 +126,36 @@ TEST(Scene, DirectionGlyphsMatchTheBaseline)
   ExpectMatches(scene, "scene-direction-glyphs.png");
 }
 
+// R coloured by its radius ratio with the roof's Gauss image on it (the part of R in use).
+TEST(Scene, RelativeSphereMatchesTheBaseline)
+{
+  ASSERT_TRUE(HaveDisplay()) << "rendering needs an X display: run the tests under xvfb-run";
+  vtkNew<vtkPQRelativeSphere> sphere;
+  sphere->SetRepresentationToEllipsoid();
+  sphere->SetAxes(1, 1.4, 0.8);
+  vtkNew<vtkPolyData> tessellation;
+  ASSERT_EQ(sphere->Tessellate(tessellation, 3), 1);
+  EXPECT_EQ(tessellation->GetNumberOfPolys(), 20 * 64);
+  vtkNew<vtkPQScene> scene;
+  scene->SetImageSize(400, 360);
+  scene->AddView("R and the Gauss image of S");
+  EXPECT_EQ(scene->AddRelativeSphere(tessellation, RoofWithCurvature()), 1);
+  ExpectMatches(scene, "scene-relative-sphere.png");
+  // Without the arrays: errors, nothing added.
+  vtkNew<vtkPQMessageCollector> messages;
+  scene->AddObserver(vtkCommand::ErrorEvent, messages);
+  EXPECT_EQ(scene->AddRelativeSphere(CoarseRoof(), nullptr), 0);
+  EXPECT_EQ(scene->AddRelativeSphere(tessellation, CoarseRoof()), 0);
+  EXPECT_EQ(messages->GetNumberOfErrors(), 2);
+  // Impossible parameters: an error, an empty output.
+  sphere->SetAxes(1, -1, 1);
+  vtkNew<vtkPQMessageCollector> sphereMessages;
+  sphere->AddObserver(vtkCommand::ErrorEvent, sphereMessages);
+  EXPECT_EQ(sphere->Tessellate(tessellation, 3), 0);
+  EXPECT_EQ(tessellation->GetNumberOfPoints(), 0);
+  EXPECT_EQ(sphereMessages->GetNumberOfErrors(), 1);
+}
+
 TEST(Scene, DirectionGlyphsNeedTheirArrays)
 {
   vtkNew<vtkPQScene> scene;
