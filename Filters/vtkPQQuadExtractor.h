@@ -60,8 +60,9 @@ public:
 
   ///@{
   /// Two lines of different families that reach the boundary closer than this fraction of the
-  /// median edge length end together in the middle of their boundary edge, where that turns
-  /// pentagons into quads (0: never). Default: 0.3.
+  /// median edge length end together in the middle of their boundary edge, and a line that
+  /// reaches it that close to a corner ends at the corner, where that turns pentagons into
+  /// quads (0: never). Default: 0.3.
   vtkSetClampMacro(BoundarySnap, double, 0.0, 0.5);
   vtkGetMacro(BoundarySnap, double);
   ///@}

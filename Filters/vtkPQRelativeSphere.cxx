@@ -159,7 +159,7 @@ int vtkPQRelativeSphere::Tessellate(vtkPolyData* output, int subdivisions)
     output->GetPointData()->SetNormals(pqmesh::convert::ToVTKArray(surface.Normals, "Normals"));
     output->GetPointData()->AddArray(pqmesh::convert::ToVTKArray(surface.Radii, "PrincipalRadii"));
   }
-  catch (const pqmesh::Error& error)
+  catch (const std::exception& error) // pqmesh::Error, or out of memory
   {
     vtkErrorMacro(<< this->Describe() << ": " << error.what());
     output->Initialize();

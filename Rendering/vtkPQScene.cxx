@@ -121,7 +121,11 @@ void FitParallelCamera(vtkRenderer* renderer,
   {
     for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
     {
-      box.extend(Eigen::Vector3d(surface->GetPoint(i)));
+      const Eigen::Vector3d p(surface->GetPoint(i));
+      if (p.allFinite())
+      {
+        box.extend(p);
+      }
     }
   }
   if (box.isEmpty() || !box.sizes().allFinite())
@@ -135,7 +139,10 @@ void FitParallelCamera(vtkRenderer* renderer,
     for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
     {
       const Eigen::Vector3d p(surface->GetPoint(i));
-      projected.extend(Eigen::Vector2d(right.dot(p - center), up.dot(p - center)));
+      if (p.allFinite())
+      {
+        projected.extend(Eigen::Vector2d(right.dot(p - center), up.dot(p - center)));
+      }
     }
   }
   const Eigen::Vector2d middle = projected.center();
@@ -168,6 +175,8 @@ struct vtkPQScene::Internals
     vtkSmartPointer<vtkRenderer> Renderer;
     vtkSmartPointer<vtkTextActor> Title;
     std::vector<vtkSmartPointer<vtkPolyData>> Surfaces;
+    /// Lines and umbilics: the camera fits them when the view has no surface.
+    std::vector<vtkSmartPointer<vtkPolyData>> Others;
     int Camera = CAMERA_ISOMETRIC;
     bool ScalarBar = false;
     vtkSmartPointer<vtkTextActor> Annotation;
@@ -492,6 +501,7 @@ void vtkPQScene::AddUmbilics(vtkPolyData* umbilics, vtkPolyData* regions, double
     this->AddView("");
   }
   vtkRenderer* renderer = this->Scene->Views.back().Renderer;
+  this->Scene->Views.back().Others.emplace_back(umbilics);
   if (regions && regions->GetNumberOfPolys() > 0)
   {
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -598,6 +608,7 @@ void vtkPQScene::AddCurvatureLines(vtkPolyData* lines, double radius)
     return;
   }
   vtkRenderer* renderer = this->Scene->Views.back().Renderer;
+  this->Scene->Views.back().Others.emplace_back(lines);
   // Colours per cell from Family, as direct scalars (tubes carry the cell data along).
   vtkDataArray* family = lines->GetCellData()->GetArray("Family");
   if (family && family->GetNumberOfTuples() != lines->GetNumberOfCells())
@@ -669,10 +680,16 @@ int vtkPQScene::AddRelativeSphere(vtkPolyData* sphere, vtkPolyData* surface)
     const double a = std::abs(radii->GetComponent(i, 0));
     const double b = std::abs(radii->GetComponent(i, 1));
     const double small = std::min(a, b);
-    ratio->SetValue(i, small > 0 ? std::max(a, b) / small : 1.0);
+    ratio->SetValue(
+      i, small > 0 ? std::max(a, b) / small : std::numeric_limits<double>::quiet_NaN());
   }
   coloured->GetPointData()->AddArray(ratio);
+  // R's ratio has its own scale, whatever range the views' other surfaces share.
+  const double shared[2] = { this->ColorRange[0], this->ColorRange[1] };
+  this->ColorRange[0] = this->ColorRange[1] = 0.0;
   this->AddSurface(coloured, "RadiusRatio", false);
+  this->ColorRange[0] = shared[0];
+  this->ColorRange[1] = shared[1];
   if (image)
   {
     double bounds[6];
@@ -929,8 +946,8 @@ vtkRenderWindow* vtkPQScene::GetRenderWindow()
     else
     {
       const bool titled = view.Title->GetInput() && *view.Title->GetInput();
-      FitParallelCamera(view.Renderer, view.Surfaces, view.Camera, width / height, view.ScalarBar,
-        titled ? std::min(0.25, 44.0 / height) : 0.0);
+      FitParallelCamera(view.Renderer, view.Surfaces.empty() ? view.Others : view.Surfaces,
+        view.Camera, width / height, view.ScalarBar, titled ? std::min(0.25, 44.0 / height) : 0.0);
     }
     if (!view.Reflections.empty())
     {

@@ -128,7 +128,8 @@ public:
 
   /// Adds the relative sphere R (vtkPQRelativeSphere's mesh, with its `PrincipalRadii`) to the
   /// last view, coloured by the ratio of its principal radii (1 where R is locally a sphere, the
-  /// larger the more it bends the relative lines away from the classical ones), and, when
+  /// larger the more it bends the relative lines away from the classical ones; on its own
+  /// scale, whatever ColorRange says), and, when
   /// `surface` is given and has `RelativeGaussImage`, the Gauss image of S on it: a dark dot per
   /// vertex of S at the point of R with S's normal there, lifted by 0.5% of R's size: which part
   /// of R the design uses, and how densely. Returns 0 with an error when R has no
@@ -171,7 +172,8 @@ public:
   ///@{
   /// One colour range for the surfaces added from now on (min < max), so that the views of a
   /// comparison share a scale; values outside get the end colours. It overrides
-  /// ColorRangeQuantile. Default: 0, 0 (each surface its own range).
+  /// ColorRangeQuantile (not for a relative sphere's radius ratio). Default: 0, 0 (each
+  /// surface its own range).
   vtkSetVector2Macro(ColorRange, double);
   vtkGetVector2Macro(ColorRange, double);
   ///@}

@@ -1,6 +1,8 @@
-# The pqmesh command line program (DESIGN.md's contract).
-add_executable(pqmesh
-  main.cxx
+# The pqmesh command line program (DESIGN.md's contract). The commands are a static library so
+# that the command-line fuzzer (Testing/Fuzz/FuzzCommandLine.cxx) parses the same command line.
+add_library(PQMeshCommandLine STATIC
+  CommandLine.cxx
+  CommandLine.h
   Commands.h
   CommandSupport.cxx
   CommandSupport.h
@@ -13,16 +15,23 @@ add_executable(pqmesh
   RunCommand.cxx
   TraceCommand.cxx
   UmbilicsCommand.cxx)
-target_link_libraries(pqmesh PRIVATE
-  PQMesh::Filters
-  PQMesh::Rendering
-  PQMesh::Core
-  VTK::CommonCore
-  VTK::CommonDataModel
-  VTK::CommonExecutionModel
-  CLI11::CLI11
-  nlohmann_json::nlohmann_json)
+target_include_directories(PQMeshCommandLine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(PQMeshCommandLine
+  PUBLIC
+    CLI11::CLI11
+    PQMesh::Core
+    VTK::CommonCore
+  PRIVATE
+    PQMesh::Filters
+    PQMesh::Rendering
+    VTK::CommonDataModel
+    VTK::CommonExecutionModel
+    nlohmann_json::nlohmann_json)
+target_compile_options(PQMeshCommandLine PRIVATE ${PQMESH_WARNINGS})
+target_compile_definitions(PQMeshCommandLine PRIVATE PQMESH_VERSION="${PROJECT_VERSION}")
+
+add_executable(pqmesh main.cxx)
+target_link_libraries(pqmesh PRIVATE PQMeshCommandLine PQMesh::Core)
 target_compile_options(pqmesh PRIVATE ${PQMESH_WARNINGS})
-target_compile_definitions(pqmesh PRIVATE PQMESH_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS pqmesh MODULES PQMesh::Filters PQMesh::Rendering)
 install(TARGETS pqmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

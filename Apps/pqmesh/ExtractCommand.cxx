@@ -49,7 +49,8 @@ void ExtractOptionsForCli::Register(CLI::App* sub)
   sub
     ->add_option("--boundary-snap", BoundarySnap,
       "Lines of the two families reaching the boundary closer than this (in median edge "
-      "lengths) end together, where that turns pentagons into quads (0: never)")
+      "lengths) end together, a line that close to a corner ends at it, where that turns "
+      "pentagons into quads (0: never)")
     ->capture_default_str()
     ->check(CLI::Range(0.0, 0.5));
 }

@@ -8,13 +8,17 @@
 #include <vtkCellData.h>
 #include <vtkCellTypes.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -65,12 +69,12 @@ enum class Content
 
 Content Classify(vtkPolyData* data, const std::string& path)
 {
+  if (data->GetCellData()->GetArray("RegionId"))
+  {
+    return Content::Regions; // possibly none: pqmesh writes the file without regions too
+  }
   if (data->GetNumberOfPolys() > 0 || data->GetNumberOfStrips() > 0)
   {
-    if (data->GetCellData()->GetArray("RegionId"))
-    {
-      return Content::Regions;
-    }
     return data->GetPointData()->GetArray("PrincipalRadii") ? Content::Sphere : Content::Surface;
   }
   if (data->GetNumberOfLines() > 0)
@@ -91,6 +95,15 @@ Content Classify(vtkPolyData* data, const std::string& path)
 
 std::vector<std::string> SplitView(const std::string& view)
 {
+  std::error_code error;
+  if (view.empty())
+  {
+    throw CommandError(kUsage, "an empty VIEW (a file name, or file names joined by '+')");
+  }
+  if (std::filesystem::exists(view, error))
+  {
+    return { view }; // a file whose name has a '+' in it
+  }
   std::vector<std::string> files;
   std::string::size_type start = 0;
   while (true)
@@ -121,10 +134,12 @@ struct UserCamera
 
 UserCamera ReadCamera(const std::string& path)
 {
+  std::error_code error;
   std::ifstream in(path);
-  if (!in)
+  if (!std::filesystem::is_regular_file(path, error) || !in)
   {
-    throw CommandError(kBadInput, path + ": cannot read the camera file");
+    throw CommandError(kBadInput, path + ": cannot read the camera file (--camera takes isometric, "
+                                         "top, front or a JSON file)");
   }
   UserCamera camera;
   try
@@ -150,12 +165,31 @@ UserCamera ReadCamera(const std::string& path)
       camera.ParallelScale = json.at("parallelScale").get<double>();
     }
   }
-  catch (const nlohmann::json::exception& error)
+  catch (const CommandError&)
+  {
+    throw;
+  }
+  catch (const std::exception& error) // JSON syntax, wrong types, an unreadable file
   {
     throw CommandError(kBadInput, path +
                                     ": not a camera (JSON with position, focalPoint, viewUp "
                                     "and optionally parallelScale): " +
                                     error.what());
+  }
+  const Eigen::Vector3d position(camera.Position), focal(camera.FocalPoint), up(camera.ViewUp);
+  const Eigen::Vector3d direction = focal - position;
+  if (!position.allFinite() || !focal.allFinite() || !up.allFinite() ||
+      !std::isfinite(camera.ParallelScale) || camera.ParallelScale < 0)
+  {
+    throw CommandError(
+      kBadInput, path + ": the camera's numbers must be finite, parallelScale not negative");
+  }
+  if (direction.norm() == 0 || up.norm() == 0 ||
+      direction.normalized().cross(up.normalized()).norm() < 1e-6)
+  {
+    throw CommandError(kBadInput, path +
+                                    ": the camera's position must differ from its focalPoint and "
+                                    "viewUp must not be parallel to the viewing direction");
   }
   return camera;
 }
@@ -209,9 +243,13 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
     views.push_back(SplitView(view));
     inputs.insert(inputs.end(), views.back().begin(), views.back().end());
   }
-  RefuseToOverwrite(options.Output, inputs);
   const bool userCamera =
     options.Camera != "isometric" && options.Camera != "top" && options.Camera != "front";
+  RefuseToOverwrite(options.Output, inputs);
+  if (userCamera)
+  {
+    RefuseToOverwrite(options.Output, { options.Camera });
+  }
   UserCamera camera;
   if (userCamera)
   {
@@ -237,6 +275,10 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
     }
     colorArray.resize(colon);
   }
+  if (colorArray.empty())
+  {
+    throw CommandError(kUsage, "--color " + options.Color + ": no array name");
+  }
 
   // Read everything before drawing: a bad file fails the command before any rendering.
   std::map<std::string, vtkSmartPointer<vtkPolyData>> data;
@@ -244,7 +286,18 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
   {
     if (!data.count(file))
     {
-      data[file] = ReadMesh(file, global).Mesh;
+      vtkSmartPointer<vtkPolyData> mesh = ReadMesh(file, global).Mesh;
+      for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+      {
+        double p[3];
+        mesh->GetPoint(i, p);
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+        {
+          throw CommandError(kBadInput, file + ": non-finite-coordinate: point " +
+                                          std::to_string(i) + " has a NaN or infinite coordinate");
+        }
+      }
+      data[file] = mesh;
     }
   }
 
@@ -321,6 +374,7 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
     vtkPolyData* regions = nullptr;
     std::vector<vtkPolyData*> umbilics;
     vtkPolyData* sphere = nullptr;
+    std::string sphereFile, gaussFile;
     vtkPolyData* gaussImage = nullptr; // the surface whose Gauss image goes on the sphere
     for (const std::string& file : views[v])
     {
@@ -332,6 +386,7 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
             kUsage, "view '" + options.Views[v] + "': one relative sphere per view");
         }
         sphere = data[file];
+        sphereFile = file;
       }
     }
     report << "view " << v + 1 << ":";
@@ -352,6 +407,7 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
                 "view '" + options.Views[v] + "': one surface's Gauss image per relative sphere");
             }
             gaussImage = item;
+            gaussFile = file;
             report << " Gauss image of " << item->GetNumberOfPoints() << " points";
             break;
           }
@@ -360,8 +416,19 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
           {
             array = item->GetCellData()->GetArray("Planarity") ? "Planarity" : "none";
           }
-          const bool hasArray = array != "none" && (item->GetPointData()->GetArray(array.c_str()) ||
-                                                     item->GetCellData()->GetArray(array.c_str()));
+          vtkDataArray* found = nullptr;
+          if (array != "none")
+          {
+            found = item->GetPointData()->GetArray(array.c_str());
+            found = found ? found : item->GetCellData()->GetArray(array.c_str());
+          }
+          const bool hasArray = found != nullptr;
+          if (found && component >= found->GetNumberOfComponents())
+          {
+            throw CommandError(kUsage, "--color " + options.Color + ": " + file + "'s " + array +
+                                         " has " + std::to_string(found->GetNumberOfComponents()) +
+                                         " component(s)");
+          }
           if (array != "none" && !hasArray && options.Color != "auto")
           {
             throw CommandError(kBadInput,
@@ -397,6 +464,11 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
           break;
         }
         case Content::Regions:
+          if (regions)
+          {
+            throw CommandError(
+              kUsage, "view '" + options.Views[v] + "': one umbilic regions file per view");
+          }
           regions = item;
           break;
         case Content::Lines:
@@ -409,7 +481,7 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
           break;
       }
     }
-    if (umbilics.empty() && regions)
+    if (umbilics.empty() && regions && regions->GetNumberOfCells() > 0)
     {
       throw CommandError(kUsage, "view '" + options.Views[v] +
                                    "': umbilic regions are drawn with their umbilics file "
@@ -419,7 +491,8 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
     {
       if (!scene->AddRelativeSphere(sphere, gaussImage))
       {
-        throw CommandError(kBadInput, messages->GetErrorText());
+        throw CommandError(kBadInput,
+          sphereFile + (gaussImage ? " with " + gaussFile : "") + ": " + messages->GetErrorText());
       }
       report << " relative sphere";
     }
@@ -427,7 +500,7 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
     {
       scene->AddUmbilics(umbilics[u], u == 0 ? regions : nullptr, options.UmbilicRadius * size);
     }
-    report << ";";
+    report << "; ";
   }
   if (options.Glyphs != "none" && glyphSurfaces == 0)
   {
@@ -442,7 +515,7 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
   }
   if (!global.Quiet)
   {
-    std::cout << "pqmesh render: " << report.str() << " wrote " << options.Output << "\n";
+    std::cout << "pqmesh render: " << report.str() << "wrote " << options.Output << "\n";
   }
   return kSuccess;
 }
@@ -457,7 +530,8 @@ Command AddRenderCommand(CLI::App& app, const GlobalOptions& global)
     "side by side (needs an X display: xvfb-run)");
   sub
     ->add_option("VIEW", options->Views,
-      "FILE or FILE+FILE+...: what one view draws together; each file by what it holds: "
+      "FILE or FILE+FILE+...: what one view draws together (a VIEW that names an existing file is "
+      "that file, '+' and all); each file by what it holds: "
       "polygons a surface (umbilic regions with their umbilics), polygons with PrincipalRadii "
       "a relative sphere R (pqmesh sphere), coloured by its radius ratio, with the Gauss image "
       "of a surface of the view that has RelativeGaussImage instead of that surface, polylines "
@@ -499,7 +573,7 @@ Command AddRenderCommand(CLI::App& app, const GlobalOptions& global)
   sub
     ->add_option("--camera", options->Camera,
       "isometric | top | front (parallel projections fitted to the view) | FILE.json (position, "
-      "focalPoint, viewUp, optional parallelScale)")
+      "focalPoint, viewUp, optional parallelScale; ./top for a file named top)")
     ->capture_default_str();
   sub
     ->add_option("--image-size", options->ImageSize,

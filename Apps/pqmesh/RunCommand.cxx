@@ -312,14 +312,17 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     scene->SetColumns(2);
     scene->AddView("relative directions (1 orange, 2 blue)");
     scene->AddSurface(surface, nullptr, false);
-    scene->AddDirectionGlyphs(surface, "Relative", 0.03 * surface->GetLength());
-    // R itself, with the part of it the surface's normals use.
+    // R itself, with the part of it the surface's normals use. Stage 2 made the arrays and R
+    // was checked before it: a failure here is ours.
     auto tessellation = vtkSmartPointer<vtkPolyData>::New();
-    if (sphere->Tessellate(tessellation, 4))
+    scene->SetColorRangeQuantile(0.0);
+    const bool glyphs =
+      scene->AddDirectionGlyphs(surface, "Relative", 0.03 * surface->GetLength()) >= 0;
+    const bool tessellated = sphere->Tessellate(tessellation, 4) == 1;
+    scene->AddView(("R (" + sphere->Describe() + ") and the Gauss image of S").c_str());
+    if (!glyphs || !tessellated || !scene->AddRelativeSphere(tessellation, surface))
     {
-      scene->SetColorRangeQuantile(0.0);
-      scene->AddView(("R (" + sphere->Describe() + ") and the Gauss image of S").c_str());
-      scene->AddRelativeSphere(tessellation, surface);
+      throw CommandError(kFailure, "relative.png: cannot draw the relative directions or R");
     }
     WritePicture(scene, options, output("relative.png"));
     files.push_back("relative.png");

@@ -323,6 +323,16 @@ public:
       return result;
     }
     Stations.resize(Lines.size());
+    Arc.resize(Lines.size());
+    for (std::size_t l = 0; l < Lines.size(); ++l)
+    {
+      const TracedLine& line = Lines[l];
+      Arc[l].assign(1, 0.0);
+      for (std::size_t k = 0; k < NumSegments(line); ++k)
+      {
+        Arc[l].push_back(Arc[l].back() + (LinePoint(line, k + 1) - LinePoint(line, k)).norm());
+      }
+    }
     AttachLineEnds();
     FindCrossings();
     ReportProgress(Progress, 0.3);
@@ -359,6 +369,8 @@ private:
   std::vector<GraphVertex> Vertices;
   std::vector<GraphEdge> Edges;
   std::vector<std::vector<Station>> Stations;     // per line
+  std::vector<std::vector<double>> Arc;           // per line: arclength at each point (and
+                                                  // after a closed line's closing segment)
   std::vector<std::vector<Station>> LoopStations; // per boundary loop
   std::vector<Index> UmbilicVertices;             // vertex ids
   std::unique_ptr<PointIndex> UmbilicIndex;       // their positions
@@ -408,6 +420,20 @@ private:
       chord = LinePoint(line, last) - LinePoint(line, first);
     }
     return chord;
+  }
+
+  /// The arclength along line `l` between two parameters (segment index + fraction); the
+  /// shorter way round for a closed line.
+  double ArcGap(Index l, double p, double q) const
+  {
+    const std::vector<double>& arc = Arc[static_cast<std::size_t>(l)];
+    const auto at = [&arc](double t)
+    {
+      const std::size_t k = std::min(static_cast<std::size_t>(t), arc.size() - 2);
+      return arc[k] + (t - static_cast<double>(k)) * (arc[k + 1] - arc[k]);
+    };
+    const double gap = std::abs(at(p) - at(q));
+    return Lines[static_cast<std::size_t>(l)].Closed ? std::min(gap, arc.back() - gap) : gap;
   }
 
   Index FaceAt(const TracedLine& line, double parameter) const
@@ -782,8 +808,10 @@ private:
     // A crossing next to an edge of the surface can be found in both faces beside it (each
     // face's projection rounds differently), and a closed line that returns to its seed on a
     // line of the other family crosses that line again where it comes back (its closing step
-    // can run along it for a fraction of an edge): one vertex per pair of lines within half
-    // an edge. Transversal lines cannot cross twice that close otherwise.
+    // can run along it for a fraction of an edge): one vertex per pair of lines where two
+    // crossings are within half an edge of each other in space and along both lines (so that
+    // lines wrapping a wall thinner than that keep both crossings). Lines crossing twice that
+    // close otherwise turn by twice their crossing angle within half an edge: tracing noise.
     std::sort(crossings.begin(), crossings.end(),
       [](const Crossing& x, const Crossing& y)
       {
@@ -792,7 +820,13 @@ private:
       });
     const double duplicate = 0.5 * EdgeLength;
     std::size_t groupStart = 0; // the first crossing of the current pair of lines
-    std::vector<Eigen::Vector3d> kept;
+    std::vector<const Crossing*> kept;
+    const auto close = [&](const Crossing& a, const Crossing& b)
+    {
+      return (a.Position - b.Position).norm() <= duplicate &&
+             ArcGap(a.Lines[0], a.Parameters[0], b.Parameters[0]) <= duplicate &&
+             ArcGap(a.Lines[1], a.Parameters[1], b.Parameters[1]) <= duplicate;
+    };
     for (std::size_t c = 0; c < crossings.size(); ++c)
     {
       const Crossing& x = crossings[c];
@@ -803,12 +837,11 @@ private:
       }
       // Pairs cross a few times at most: compare with each vertex of the pair made so far
       // (a closed line's crossing at its seed has parameters at both ends).
-      if (std::any_of(kept.begin(), kept.end(),
-            [&](const Eigen::Vector3d& p) { return (p - x.Position).norm() <= duplicate; }))
+      if (std::any_of(kept.begin(), kept.end(), [&](const Crossing* k) { return close(*k, x); }))
       {
         continue;
       }
-      kept.push_back(x.Position);
+      kept.push_back(&x);
       const Index v = AddVertex(x.Position, x.Face, kVertexCrossing);
       Vertices[static_cast<std::size_t>(v)].Lines = x.Lines;
       CrossingAngles[static_cast<std::size_t>(v)] = x.Angle;
@@ -1503,7 +1536,8 @@ private:
       std::vector<Index> polygon = Polygons[chosen];
       if (std::find(polygon.begin(), polygon.end(), tip.Vertex) != polygon.end())
       {
-        continue; // the walks made it a corner of the face around it already
+        ++NumJoined; // the walks made it a corner of the face around it already
+        continue;
       }
       const std::size_t m = polygon.size();
       std::size_t start = 0;
@@ -1677,6 +1711,14 @@ private:
       }
       const std::size_t face = holders[0];
       const std::vector<Index>& polygon = Polygons[face];
+      // The boundary edge must be a side of the face (not two corners of it elsewhere).
+      const auto ia =
+        static_cast<std::size_t>(std::find(polygon.begin(), polygon.end(), a) - polygon.begin());
+      if (polygon[(ia + 1) % polygon.size()] != b &&
+          polygon[(ia + polygon.size() - 1) % polygon.size()] != b)
+      {
+        continue;
+      }
       std::vector<Index> merged{ a, b };
       if (polygon.size() == 3)
       {

@@ -75,8 +75,9 @@ struct QuadExtractionOptions
   /// (more vertices are put on the boundary until it holds).
   double BoundaryTolerance = 0.1;
   /// Two lines of different families that reach the boundary closer than this fraction of
-  /// the median edge length end together in the middle of their boundary edge, where that
-  /// turns pentagons into quads (0: never).
+  /// the median edge length end together in the middle of their boundary edge, and a line
+  /// that reaches it that close to a corner ends at the corner, where that turns pentagons
+  /// into quads (0: never).
   double BoundarySnap = 0.3;
   /// Cut n-gons (n > 4) and concave quads into convex quads and triangles.
   bool SplitPolygons = false;
@@ -109,7 +110,7 @@ struct QuadExtractionResult
   Index NumHoles = 0;               ///< half-edge walks that did not close or ran clockwise
   Index NumPolygonsSplit = 0;       ///< with SplitPolygons
   Index NumTJunctionsJoined = 0;    ///< hexagons cut into two quads between facing T-junctions
-  Index NumBoundaryEndsSnapped = 0; ///< pairs of line ends merged on the boundary
+  Index NumBoundaryEndsSnapped = 0; ///< line ends merged with another's or with a corner
   /// Area over the surface's area, and whether the Euler characteristic and the boundary loops
   /// match the surface's while the mesh is manifold and oriented.
   double AreaRatio() const { return SurfaceArea > 0 ? Quality.Area / SurfaceArea : 0.0; }

@@ -710,8 +710,6 @@ TEST(PqmeshCommand, PlanarizeCommand)
   EXPECT_FALSE(fs::exists(never));
 }
 
-// SIGINT during a long stage: the stage stops at its next progress report, nothing is written,
-// exit code 130 with one line saying so.
 // pqmesh render: views of any outputs side by side, each file drawn by what it holds; every
 // bad input or option fails before anything is written.
 TEST(PqmeshCommand, RenderCommand)
@@ -763,6 +761,32 @@ TEST(PqmeshCommand, RenderCommand)
                      "--color-range -1 1 --dark --annotation 'k1'");
   ASSERT_EQ(result.Code, 0) << result.Err;
   EXPECT_EQ(size(second), std::pair(320, 400));
+  // A view of lines alone is framed on the lines; a file with '+' in its name is one file; an
+  // umbilic regions file without regions draws nothing.
+  const std::string plus = folder.File("lines+copy.vtp");
+  fs::copy_file(lines, plus);
+  const std::string regions = folder.File("regions.vtp");
+  ASSERT_EQ(RunPqmesh("-q umbilics " + Quote(surface) + " -o " + Quote(umbilics) + " --regions " +
+                      Quote(regions))
+              .Code,
+    0);
+  const std::string third = folder.File("third.png");
+  result =
+    RunPqmesh("render " + Quote(plus) + " " + Quote(surface + "+" + umbilics + "+" + regions) +
+              " -o " + Quote(third) + " --image-size 400 200");
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  vtkNew<vtkPNGReader> png;
+  png->SetFileName(third.c_str());
+  png->Update();
+  int dark = 0; // pixels of the tubes in the left view
+  for (int x = 0; x < 200; ++x)
+  {
+    for (int y = 40; y < 200; ++y)
+    {
+      dark += png->GetOutput()->GetScalarComponentAsDouble(x, y, 0, 0) < 200 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(dark, 500);
 
   // Failures: nothing written.
   const std::string never = folder.File("never.png");
@@ -788,12 +812,27 @@ TEST(PqmeshCommand, RenderCommand)
   result = RunPqmesh(render + Quote(never) + " --camera " + Quote(badCamera));
   EXPECT_EQ(result.Code, 3);
   EXPECT_NE(result.Err.find("bad.json"), std::string::npos) << result.Err;
+  std::ofstream(badCamera)
+    << R"({"position": [0, 0, 1], "focalPoint": [0, 0, 1], "viewUp": [0, 1, 0]})";
+  result = RunPqmesh(render + Quote(never) + " --camera " + Quote(badCamera));
+  EXPECT_EQ(result.Code, 3);
+  EXPECT_NE(result.Err.find("focalPoint"), std::string::npos) << result.Err;
+  EXPECT_EQ(RunPqmesh(render + Quote(never) + " --camera " + Quote(folder.Path())).Code, 3);
+  EXPECT_EQ(RunPqmesh(render + Quote(never) + " --color Normals:7").Code, 2);
+  EXPECT_EQ(RunPqmesh(render + Quote(never) + " --color :0").Code, 2);
+  const std::string nan = folder.File("nan.obj");
+  std::ofstream(nan) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv nan 0 0\nf 1 2 3\n";
+  result = RunPqmesh("render " + Quote(nan) + " -o " + Quote(never));
+  EXPECT_EQ(result.Code, 3);
+  EXPECT_NE(result.Err.find("nan.obj"), std::string::npos) << result.Err;
   result = RunPqmesh(render + Quote(never), "env -u DISPLAY");
   EXPECT_EQ(result.Code, 1);
   EXPECT_NE(result.Err.find("xvfb-run"), std::string::npos) << result.Err;
   EXPECT_FALSE(fs::exists(never));
 }
 
+// SIGINT during a long stage: the stage stops at its next progress report, nothing is written,
+// exit code 130 with one line saying so.
 TEST(PqmeshCommand, InterruptStopsPromptlyWithoutOutput)
 {
   const testing::TemporaryFolder folder;
