@@ -25,11 +25,9 @@ import math
 import sys
 import time
 
-import numpy as np
-from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import vtkPolyData
-from vtkmodules.vtkIOImage import vtkPNGReader
 
+from picture_check import CheckError, check_png
 from pqmesh import (vtkPQCurvatureLineTracer, vtkPQCurvatureTensor, vtkPQDefaultSurfaceSource,
                     vtkPQErrorCode, vtkPQMeshReader, vtkPQMeshValidator, vtkPQMessageCollector,
                     vtkPQRelativeCurvature, vtkPQRelativeSphere, vtkPQScene, vtkPQUmbilicDetector)
@@ -63,23 +61,6 @@ def snapshot(data):
     copy = vtkPolyData()
     copy.DeepCopy(data)
     return copy
-
-
-def check_png(path, size):
-    """Fails unless `path` is a PNG of `size` pixels with something drawn on its background."""
-    reader = vtkPNGReader()
-    if not reader.CanReadFile(path):
-        raise PipelineError(f"{path}: not a PNG file", 1)
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    width, height, _ = image.GetDimensions()
-    if (width, height) != tuple(size):
-        raise PipelineError(f"{path}: {width} x {height} pixels, expected {size[0]} x {size[1]}", 1)
-    pixels = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())
-    _, counts = np.unique(pixels, axis=0, return_counts=True)
-    if counts.max() > 0.99 * len(pixels):
-        raise PipelineError(f"{path}: the picture is (nearly) one colour", 1)
 
 
 def design_loop(args):
@@ -182,6 +163,9 @@ def main(argv=None):
     except PipelineError as error:
         print(f"design_loop: {error}", file=sys.stderr)
         return error.exit_code
+    except CheckError as error:
+        print(f"design_loop: {error}", file=sys.stderr)
+        return 1
     print(f"wrote {args.output}")
     return 0
 

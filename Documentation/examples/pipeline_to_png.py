@@ -21,10 +21,8 @@ import os
 import sys
 import time
 
-import numpy as np
-from vtkmodules.util import numpy_support
-from vtkmodules.vtkIOImage import vtkPNGReader
 
+from picture_check import CheckError, check_png
 from pqmesh import (vtkPQCurvatureLineTracer, vtkPQCurvatureTensor, vtkPQErrorCode, vtkPQMeshReader,
                     vtkPQMeshValidator, vtkPQMessageCollector, vtkPQRelativeCurvature, vtkPQRelativeSphere,
                     vtkPQScene, vtkPQUmbilicDetector)
@@ -71,23 +69,6 @@ def summary(umbilics, lines):
     """'74 + 73 lines, 0 wedges, 2 trisectors': lines of family 1 and 2, umbilics by type."""
     return (f"{count(lines, 'NumberOfFamily1Lines')} + {count(lines, 'NumberOfFamily2Lines')} lines, "
             f"{count(umbilics, 'NumberOfWedges')} wedges, {count(umbilics, 'NumberOfTrisectors')} trisectors")
-
-
-def check_png(path, size):
-    """Fails unless `path` is a PNG of `size` pixels with something drawn on its background."""
-    reader = vtkPNGReader()
-    if not reader.CanReadFile(path):
-        raise PipelineError(f"{path}: not a PNG file", 1)
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    width, height, _ = image.GetDimensions()
-    if (width, height) != tuple(size):
-        raise PipelineError(f"{path}: {width} x {height} pixels, expected {size[0]} x {size[1]}", 1)
-    pixels = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())
-    _, counts = np.unique(pixels, axis=0, return_counts=True)
-    if counts.max() > 0.99 * len(pixels):
-        raise PipelineError(f"{path}: the picture is (nearly) one colour", 1)
 
 
 def pipeline_to_png(mesh, axes, output, check):
@@ -149,6 +130,9 @@ def main(argv=None):
     except PipelineError as error:
         print(f"pipeline_to_png: {error}", file=sys.stderr)
         return error.exit_code
+    except CheckError as error:
+        print(f"pipeline_to_png: {error}", file=sys.stderr)
+        return 1
     print(f"{figures} in {time.perf_counter() - start:.2f} s")
     return 0
 

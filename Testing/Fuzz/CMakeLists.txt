@@ -18,6 +18,12 @@ function(pqmesh_add_fuzzer name corpus)
   set_tests_properties(fuzz-${corpus} PROPERTIES LABELS fuzz TIMEOUT 600)
 endfunction()
 
+if (TARGET PQMeshCommandLine)
+  # The command line needs VTK (the fuzz preset builds it): the commands' library, not run.
+  pqmesh_add_fuzzer(FuzzCommandLine cli)
+  target_link_libraries(FuzzCommandLine PRIVATE PQMeshCommandLine)
+  vtk_module_autoinit(TARGETS FuzzCommandLine MODULES PQMesh::Filters PQMesh::Rendering)
+endif ()
 pqmesh_add_fuzzer(FuzzOffReader off)
 pqmesh_add_fuzzer(FuzzObjReader obj)
 pqmesh_add_fuzzer(FuzzPlyReader ply)
