@@ -214,7 +214,8 @@ TEST(Scene, ComparisonGridMatchesTheBaseline)
   ExpectMatches(scene, "scene-comparison-grid.png");
 }
 
-// Reflection lines on a quad mesh before planarization: the kinked faces show two shades.
+// A quad mesh before planarization coloured by Planarity (a cell array, with its scalar bar)
+// and with reflection lines: the kinked faces show two shades.
 TEST(Scene, ReflectionLinesMatchTheBaseline)
 {
   ASSERT_TRUE(HaveDisplay()) << "rendering needs an X display: run the tests under xvfb-run";
@@ -229,7 +230,9 @@ TEST(Scene, ReflectionLinesMatchTheBaseline)
   ASSERT_EQ(quads->GetErrorCode(), 0u);
   ASSERT_GT(quads->GetOutput()->GetNumberOfPolys(), 20);
   vtkNew<vtkPQScene> scene;
-  scene->SetImageSize(640, 360);
+  scene->SetImageSize(960, 360);
+  scene->AddView("Planarity, edges");
+  scene->AddSurface(quads->GetOutput(), "Planarity", true);
   scene->AddView("reflection lines, 4 bars");
   scene->AddReflectionLines(quads->GetOutput(), 4, true);
   scene->AddView("12 bars, no edges");
