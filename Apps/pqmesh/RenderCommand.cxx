@@ -5,6 +5,7 @@
 #include "vtkPQMessageCollector.h"
 #include "vtkPQScene.h"
 
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellTypes.h>
 #include <vtkCommand.h>
@@ -295,6 +296,22 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
         {
           throw CommandError(kBadInput, file + ": non-finite-coordinate: point " +
                                           std::to_string(i) + " has a NaN or infinite coordinate");
+        }
+      }
+      for (vtkCellArray* cells :
+        { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
+      {
+        // VTK draws whatever the indices say: one past the points would read past the end.
+        const vtkIdType n = mesh->GetNumberOfPoints();
+        vtkIdType size = 0;
+        const vtkIdType* ids = nullptr;
+        for (cells->InitTraversal(); cells->GetNextCell(size, ids);)
+        {
+          if (std::any_of(ids, ids + size, [n](vtkIdType id) { return id < 0 || id >= n; }))
+          {
+            throw CommandError(kBadInput,
+              file + ": out-of-range-index: a cell names a point " + "the file does not have");
+          }
         }
       }
       data[file] = mesh;

@@ -309,6 +309,8 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
     { "planarize", "planarize INPUT --reference INPUT -o OUTPUT", "p.vtp",
       { "Displacement", "Closeness" } },
     { "run", "run INPUT -o OUTPUT --image-size 160 120", "run", {} },
+    // Drawing needs no valid mesh: a defective one is drawn as it is, or refused (3).
+    { "render", "render INPUT -o OUTPUT --image-size 160 120", "r.png", {} },
   };
   for (const Fixture& fixture : zoo)
   {
@@ -335,10 +337,21 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
       const int expected = !fixture.Good                   ? 3
                            : command.Name == "sphere-mesh" ? fixture.AsRelativeSphere
                                                            : 0;
-      EXPECT_EQ(result.Code, expected) << result.Err;
+      if (command.Name == "render" && !fixture.Good && result.Code == 0)
+      {
+        EXPECT_TRUE(fs::is_regular_file(output)); // drawn as it is
+      }
+      else
+      {
+        EXPECT_EQ(result.Code, expected) << result.Err;
+      }
       if (result.Code == 0)
       {
-        if (command.Name == "run")
+        if (command.Name == "render")
+        {
+          EXPECT_GT(fs::file_size(output), 100u);
+        }
+        else if (command.Name == "run")
         {
           EXPECT_TRUE(fs::is_regular_file(output + "/summary.json"));
           ExpectCompleteAndFinite(output + "/surface.vtp", relativeArrays);
@@ -349,7 +362,7 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
             output + "/pq.vtp", { "VertexKind", "Displacement", "Closeness" });
           EXPECT_TRUE(fs::is_regular_file(output + "/pq.obj"));
         }
-        else if (!output.empty())
+        else if (!output.empty() && command.Name != "render")
         {
           ExpectCompleteAndFinite(output, command.Arrays);
         }
