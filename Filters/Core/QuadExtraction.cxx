@@ -797,9 +797,9 @@ private:
             }
             const double angle = Angle(LineDirection(la, static_cast<std::size_t>(a->Index_)),
               LineDirection(lb, static_cast<std::size_t>(b->Index_)));
-            crossings.push_back({ a->Line, b->Line, static_cast<double>(a->Index_) + t,
-              static_cast<double>(b->Index_) + w, position, face,
-              std::min(angle, M_PI - angle) * 180.0 / M_PI });
+            crossings.push_back({ { a->Line, b->Line },
+              { static_cast<double>(a->Index_) + t, static_cast<double>(b->Index_) + w }, position,
+              face, std::min(angle, M_PI - angle) * 180.0 / M_PI });
           }
         }
       }
