@@ -39,9 +39,9 @@ install_packages() {
 }
 
 build() { # preset
-  if [ ! -f "build/$1/CMakeCache.txt" ]; then
-    cmake --preset "$1"
-  fi
+  # Configured every time (quick when nothing changed): a build folder made by an older
+  # preset picks up the preset's current cache variables.
+  cmake --preset "$1" > /dev/null
   cmake --build --preset "$1"
 }
 

@@ -356,13 +356,18 @@ void vtkPQScene::AddSurface(
       range[0] = this->ColorRange[0];
       range[1] = this->ColorRange[1];
     }
-    else if (this->ColorRangeQuantile > 0 && scalars->GetNumberOfTuples() > 0)
+    else if (this->ColorRangeQuantile > 0 && scalars->GetNumberOfTuples() > 0 &&
+             std::isfinite(range[0]) && std::isfinite(range[1]))
     {
-      std::vector<double> values(static_cast<std::size_t>(scalars->GetNumberOfTuples()));
+      std::vector<double> values;
       for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
       {
-        values[static_cast<std::size_t>(i)] =
+        const double value =
           used >= 0 ? scalars->GetComponent(i, used) : vtkMath::Norm(scalars->GetTuple3(i));
+        if (std::isfinite(value)) // NaN has no place in an order
+        {
+          values.push_back(value);
+        }
       }
       const auto at = [&values](double q)
       {
@@ -967,8 +972,9 @@ vtkRenderWindow* vtkPQScene::GetRenderWindow()
         const vtkIdType* ids = nullptr;
         for (cells->InitTraversal(); cells->GetNextCell(size, ids); ++c)
         {
-          Eigen::Vector3d p[3];
-          for (int k = 0; k < 3 && k < size; ++k)
+          Eigen::Vector3d p[3] = { Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+            Eigen::Vector3d::Zero() };
+          for (int k = 0; k < 3 && size == 3; ++k)
           {
             points->GetPoint(ids[k], p[k].data());
           }

@@ -109,7 +109,8 @@ public:
   /// planarity: the reflection, in the view's own camera direction, of an environment of
   /// `stripes` horizontal light bars per half turn (the elevation of the reflected ray above
   /// the view's up direction, as a sinusoidal grey). Each triangle of the surface (polygons
-  /// are fanned into triangles) takes the shade of its own normal: the triangles of a planar
+  /// are cut into triangles by vtkTriangleFilter's ear cutting) takes the shade of its own
+  /// normal: the triangles of a planar
   /// face have one shade and the face looks flat, a non-planar face shows a step between its
   /// triangles, and curved regions show the stripes bending. Edges are drawn when `showEdges`
   /// is true. The surface is kept by reference.

@@ -298,19 +298,26 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
                                           std::to_string(i) + " has a NaN or infinite coordinate");
         }
       }
-      for (vtkCellArray* cells :
-        { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
+      // VTK draws whatever the cells say: an index past the points would read past the end,
+      // a polygon of two points or a line of one makes its cell map fail (and crash).
+      const vtkIdType n = mesh->GetNumberOfPoints();
+      const std::pair<vtkCellArray*, vtkIdType> kinds[] = { { mesh->GetVerts(), 1 },
+        { mesh->GetLines(), 2 }, { mesh->GetPolys(), 3 }, { mesh->GetStrips(), 3 } };
+      for (const auto& [cells, smallest] : kinds)
       {
-        // VTK draws whatever the indices say: one past the points would read past the end.
-        const vtkIdType n = mesh->GetNumberOfPoints();
         vtkIdType size = 0;
         const vtkIdType* ids = nullptr;
         for (cells->InitTraversal(); cells->GetNextCell(size, ids);)
         {
+          if (size < smallest)
+          {
+            throw CommandError(kBadInput,
+              file + ": degenerate-cell: a cell of " + std::to_string(size) + " point(s)");
+          }
           if (std::any_of(ids, ids + size, [n](vtkIdType id) { return id < 0 || id >= n; }))
           {
             throw CommandError(kBadInput,
-              file + ": out-of-range-index: a cell names a point " + "the file does not have");
+              file + ": out-of-range-index: a cell names a point the file does not have");
           }
         }
       }
@@ -388,6 +395,7 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
         size = std::max(size, data[file]->GetLength());
       }
     }
+    size = size > 0 ? size : 1.0; // a single point: markers of a fixed size
     vtkPolyData* regions = nullptr;
     std::vector<vtkPolyData*> umbilics;
     vtkPolyData* sphere = nullptr;

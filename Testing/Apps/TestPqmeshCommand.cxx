@@ -825,6 +825,13 @@ TEST(PqmeshCommand, RenderCommand)
   result = RunPqmesh("render " + Quote(nan) + " -o " + Quote(never));
   EXPECT_EQ(result.Code, 3);
   EXPECT_NE(result.Err.find("nan.obj"), std::string::npos) << result.Err;
+  // A polygon of two points (VTK's cell map would fail, and the drawing crash).
+  const std::string twoPoints = folder.File("two-points.vtk");
+  std::ofstream(twoPoints) << "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET POLYDATA\n"
+                              "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 2 7\n3 0 1 2\n2 0 1\n";
+  result = RunPqmesh("render " + Quote(twoPoints) + " -o " + Quote(never));
+  EXPECT_EQ(result.Code, 3);
+  EXPECT_NE(result.Err.find("degenerate-cell"), std::string::npos) << result.Err;
   result = RunPqmesh(render + Quote(never), "env -u DISPLAY");
   EXPECT_EQ(result.Code, 1);
   EXPECT_NE(result.Err.find("xvfb-run"), std::string::npos) << result.Err;

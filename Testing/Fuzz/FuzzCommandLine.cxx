@@ -14,10 +14,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Arguments are separated by NUL bytes; at most 32 of 256 bytes each (longer is no different
   // to the parser, and keeps the runs fast).
   std::vector<std::string> arguments(1);
-  for (std::size_t i = 0; i < size && arguments.size() <= 32; ++i)
+  for (std::size_t i = 0; i < size; ++i)
   {
     if (data[i] == 0)
     {
+      if (arguments.size() == 32)
+      {
+        break;
+      }
       arguments.emplace_back();
     }
     else if (arguments.back().size() < 256)
