@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -163,6 +165,57 @@ TEST(Planarization, ScaleAndThreadsDoNotChangeTheResult)
   SetThreadCount(0);
   EXPECT_TRUE(one.Converged);
   EXPECT_TRUE(one.Mesh.Coordinates == two.Mesh.Coordinates);
+}
+
+// A rigid motion of the net and its reference moves the result with them; renumbering the
+// vertices renumbers it. Round-off may differ (other closest points, another fill-reducing
+// order): measured below 1e-12 of the size, asserted to 1e-9.
+TEST(Planarization, RigidMotionAndRenumberingMoveTheResult)
+{
+  const TriangleMesh reference = TranslationalReference();
+  PolygonMesh net = TranslationalNet(11, 13, 3);
+  AddCoordinateNoise(net, 0.01 * 2.0 / 12, 7);
+  const PlanarizationResult r = PlanarizeMesh(net, reference);
+  ASSERT_TRUE(r.Converged);
+  const double size = r.ReferenceDiagonal;
+
+  const Eigen::Matrix3d rotation =
+    (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())).toRotationMatrix();
+  const Eigen::Vector3d shift(5, -3, 2);
+  const auto move = [&](const Points& points)
+  {
+    Points moved = rotation * points;
+    moved.colwise() += shift;
+    return moved;
+  };
+  PolygonMesh movedNet = net;
+  movedNet.Coordinates = move(net.Coordinates);
+  const TriangleMesh movedReference(move(reference.GetPoints()), reference.GetFaces());
+  const PlanarizationResult moved = PlanarizeMesh(movedNet, movedReference);
+  EXPECT_EQ(moved.Iterations, r.Iterations);
+  EXPECT_LT((moved.Mesh.Coordinates - move(r.Mesh.Coordinates)).cwiseAbs().maxCoeff(), 1e-9 * size);
+  EXPECT_NEAR(moved.Quality.MaxPlanarity, r.Quality.MaxPlanarity, 1e-9);
+
+  // Vertices in reverse order.
+  const Index n = net.NumPoints();
+  PolygonMesh renumbered = net;
+  for (Index v = 0; v < n; ++v)
+  {
+    renumbered.Coordinates.col(n - 1 - v) = net.Coordinates.col(v);
+  }
+  for (Index& v : renumbered.Polygons.Values)
+  {
+    v = n - 1 - v;
+  }
+  const PlanarizationResult again = PlanarizeMesh(renumbered, reference);
+  EXPECT_EQ(again.Iterations, r.Iterations);
+  double largest = 0;
+  for (Index v = 0; v < n; ++v)
+  {
+    largest = std::max(largest,
+      (again.Mesh.Coordinates.col(n - 1 - v) - r.Mesh.Coordinates.col(v)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(largest, 1e-9 * size);
 }
 
 TEST(Planarization, FacesWithEveryCornerFixedAreLeftAlone)
