@@ -89,6 +89,9 @@ vtkSmartPointer<vtkColorTransferFunction> MakeColorMap(double& lo, double& hi)
   return map;
 }
 
+// Family 1 orange, family 2 blue: the lines' tubes and the direction glyphs' arms alike.
+constexpr unsigned char kFamilyColors[2][3] = { { 230, 120, 20 }, { 30, 100, 200 } };
+
 // Parallel projection (axonometric views, as in architectural drawings), fitted to the
 // projected extent of the view's surfaces with a margin, for any viewport aspect ratio (and
 // clear of the scalar bar, if any).
@@ -625,7 +628,7 @@ void vtkPQScene::AddCurvatureLines(vtkPolyData* lines, double radius)
   auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
   colors->SetName("LineColors");
   colors->SetNumberOfComponents(3);
-  const unsigned char palette[2][3] = { { 230, 120, 20 }, { 30, 100, 200 } };
+  const auto& palette = kFamilyColors;
   for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
   {
     const int f = family ? static_cast<int>(family->GetComponent(c, 0)) : 1;
@@ -833,7 +836,7 @@ int vtkPQScene::AddDirectionGlyphs(
   auto glyphColors = vtkSmartPointer<vtkUnsignedCharArray>::New();
   glyphColors->SetName("GlyphColors");
   glyphColors->SetNumberOfComponents(3);
-  const unsigned char family[2][3] = { { 230, 120, 20 }, { 30, 100, 200 } };
+  const auto& family = kFamilyColors;
   const unsigned char sign[3][3] = { { 40, 90, 215 }, { 140, 140, 140 }, { 215, 50, 40 } };
   for (const pqmesh::Index i : samples)
   {

@@ -32,6 +32,15 @@ TriangleMesh TranslationalReference()
   return testing::TranslationalReference(20000);
 }
 
+/// A translational net of 11 × 13 quads with 1% noise (of the spacing): the invariance tests'
+/// input.
+PolygonMesh NoisyNet()
+{
+  PolygonMesh net = TranslationalNet(11, 13, 3);
+  AddCoordinateNoise(net, 0.01 * 2.0 / 12, 7);
+  return net;
+}
+
 std::string Describe(const PlanarizationResult& r)
 {
   std::ostringstream out;
@@ -142,8 +151,7 @@ TEST(Planarization, FixedCornersAndMask)
 TEST(Planarization, ScaleAndThreadsDoNotChangeTheResult)
 {
   const TriangleMesh reference = TranslationalReference();
-  PolygonMesh net = TranslationalNet(11, 13, 3);
-  AddCoordinateNoise(net, 0.01 * 2.0 / 12, 7);
+  const PolygonMesh net = NoisyNet();
   const PlanarizationResult r = PlanarizeMesh(net, reference);
   ASSERT_TRUE(r.Converged);
   ASSERT_GT(r.Iterations, 0);
@@ -173,8 +181,7 @@ TEST(Planarization, ScaleAndThreadsDoNotChangeTheResult)
 TEST(Planarization, RigidMotionAndRenumberingMoveTheResult)
 {
   const TriangleMesh reference = TranslationalReference();
-  PolygonMesh net = TranslationalNet(11, 13, 3);
-  AddCoordinateNoise(net, 0.01 * 2.0 / 12, 7);
+  const PolygonMesh net = NoisyNet();
   const PlanarizationResult r = PlanarizeMesh(net, reference);
   ASSERT_TRUE(r.Converged);
   const double size = r.ReferenceDiagonal;
