@@ -219,6 +219,8 @@ int vtkPQPlanarizer::RequestData(
   pqmesh::convert::AddFieldCount(fd, "NumberOfFixedVertices", result.NumFixed);
   AddHistory(fd, "HistoryMaxPlanarity", result.History, &pqmesh::PlanarizationStep::MaxPlanarity);
   AddHistory(fd, "HistoryMeanPlanarity", result.History, &pqmesh::PlanarizationStep::MeanPlanarity);
+  AddHistory(
+    fd, "HistoryMaxAngleDefect", result.History, &pqmesh::PlanarizationStep::MaxAngleDefect);
   AddHistory(fd, "HistoryCloseness", result.History, &pqmesh::PlanarizationStep::Closeness);
   AddHistory(fd, "HistoryFairness", result.History, &pqmesh::PlanarizationStep::Fairness);
   this->UpdateProgress(1.0);

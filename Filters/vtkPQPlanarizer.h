@@ -22,7 +22,8 @@
  * `MeanPlanarity`, `MaxAbsAngleDefect`, `MeanCloseness`, `MaxCloseness` (absolute),
  * `ReferenceDiagonal`, `NumberOfFixedVertices`, and the iteration history (one tuple per
  * iteration, the input first): `HistoryMaxPlanarity`, `HistoryMeanPlanarity`,
- * `HistoryCloseness`, `HistoryFairness` (closeness, and the rest of the energy: fairness,
+ * `HistoryMaxAngleDefect` (over the faces the input has convex), `HistoryCloseness`,
+ * `HistoryFairness` (closeness, and the rest of the energy: fairness,
  * anchor, convexity; in units of the mean edge length squared).
  * Not reaching Tolerance within MaxIterations is not an error: see `Converged`. An input
  * without polygons passes through unchanged (with the arrays and the summary).
@@ -91,8 +92,9 @@ public:
   ///@}
 
   ///@{
-  /// Stop when the largest Planarity is at most Tolerance (and, for ANGLE_SUM, the largest
-  /// |Σα − 2π| at most ConstraintTolerance). Defaults: 1e-3, 5e-4.
+  /// Stop when the largest Planarity is at most Tolerance and the largest |AngleDefect| of
+  /// the faces the input has convex at most ConstraintTolerance (for ANGLE_SUM also every
+  /// |Σα − 2π|). Defaults: 1e-3, 5e-4.
   vtkSetClampMacro(Tolerance, double, 1e-15, VTK_DOUBLE_MAX);
   vtkGetMacro(Tolerance, double);
   vtkSetClampMacro(ConstraintTolerance, double, 1e-15, VTK_DOUBLE_MAX);

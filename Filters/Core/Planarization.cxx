@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <numeric>
@@ -26,8 +27,13 @@ using Matrix3 = Eigen::Matrix3d;
 // faster than Eigen's simplicial one on these matrices (planarization.md).
 using SparseCholesky = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
 
-/// Corners turning reflex by less than this (the sine of 1°) count as straight.
-constexpr double kStraightSine = 0.0175;
+/// The edges of faces of four or more corners are kept from shrinking below this fraction of
+/// their input length (see Shortfall).
+constexpr double kShortestEdge = 0.25;
+/// Planar iterates without a tenth off the largest angle defect after which the run stops.
+constexpr int kStalledSteps = 3;
+/// The largest weight a reflex corner's penalty is raised to.
+constexpr double kMaxTurnWeight = 1e12;
 
 /// The KKT regularisation δ (constraints are dimensionless, the Hessian is in 1/L²).
 constexpr double kDelta = 1e-7;
@@ -157,22 +163,36 @@ void EvaluateAngleSum(const std::array<Vector3, 4>& x, ConstraintValue& out)
   }
 }
 
-// Convexity of a corner (a, t, b) of a face with normal n: s = n·((t − a) × (b − t)) / l², with
-// n and l² = |t − a||b − t| frozen: the sine of its turning angle, negative where it is reflex.
+// Convexity of a corner (a, t, b) of a face with normal n (frozen): s = n·(u × w) / (|u| |w|)
+// with u = t − a, w = b − t, the sine of its turning angle, negative where it is reflex. It does
+// not depend on the edges' lengths, so shortening an edge never looks like a repair; 0 (and no
+// gradient) for a collapsed edge.
 double CornerTurn(const Vector3& a, const Vector3& t, const Vector3& b, const Vector3& normal,
-  double scale, std::array<Vector3, 3>* gradient)
+  std::array<Vector3, 3>* gradient)
 {
   const Vector3 u = t - a;
   const Vector3 w = b - t;
+  const double lu2 = u.squaredNorm();
+  const double lw2 = w.squaredNorm();
+  if (!(lu2 > 0 && lw2 > 0))
+  {
+    if (gradient)
+    {
+      gradient->fill(Vector3::Zero());
+    }
+    return 0.0;
+  }
+  const double scale = std::sqrt(lu2 * lw2);
+  const double turn = normal.dot(u.cross(w)) / scale;
   if (gradient)
   {
-    const Vector3 du = w.cross(normal) / scale;
-    const Vector3 dw = normal.cross(u) / scale;
+    const Vector3 du = w.cross(normal) / scale - turn * u / lu2;
+    const Vector3 dw = normal.cross(u) / scale - turn * w / lw2;
     (*gradient)[0] = -du;
     (*gradient)[1] = du - dw;
     (*gradient)[2] = dw;
   }
-  return normal.dot(u.cross(w)) / scale;
+  return turn;
 }
 
 /// The lower triangle of a symmetric matrix with 3×3 blocks per free vertex, in Eigen's
@@ -741,9 +761,14 @@ public:
     // The faces' orientation is the input's (Newell's normal): a normal taken from the iterate
     // would flip with a face that folds over, and its corners would look convex again.
     TurnNormals.resize(Setup.Corners.size(), Vector3::Zero());
-    TurnScales.resize(Setup.Corners.size(), 0.0);
+    TurnWeights.assign(Setup.Corners.size(), Options.ConvexityWeight);
+    ConvexInInput.assign(static_cast<std::size_t>(mesh.NumPolygons()), 1);
+    EdgeFloors.resize(Setup.Corners.size());
     for (std::size_t k = 0; k < Setup.Corners.size(); ++k)
     {
+      EdgeFloors[k] = kShortestEdge * (mesh.Coordinates.col(Setup.Corners[k].Corners[2]) -
+                                        mesh.Coordinates.col(Setup.Corners[k].Corners[1]))
+                                        .norm();
       const Span<Index> face = mesh.Polygons.Row(Setup.Corners[k].Face);
       Vector3 normal = Vector3::Zero();
       for (std::size_t i = 0; i < face.size(); ++i)
@@ -758,9 +783,13 @@ public:
       const auto& c = Setup.Corners[k].Corners;
       const Vector3 u = mesh.Coordinates.col(c[1]) - mesh.Coordinates.col(c[0]);
       const Vector3 w = mesh.Coordinates.col(c[2]) - mesh.Coordinates.col(c[1]);
-      if (TurnNormals[k].dot(u.cross(w)) < -kStraightSine * u.norm() * w.norm())
+      if (TurnNormals[k].dot(u.cross(w)) < -kStraightCornerSine * u.norm() * w.norm())
       {
         TurnNormals[k].setZero();
+      }
+      if (TurnNormals[k].squaredNorm() == 0)
+      {
+        ConvexInInput[static_cast<std::size_t>(Setup.Corners[k].Face)] = 0;
       }
     }
   }
@@ -782,6 +811,8 @@ public:
     solver.cholmod().method[0].ordering = CHOLMOD_AMD;
     bool analysed = false;
     double lastStep = 0;
+    double smallestDefect = std::numeric_limits<double>::infinity(); // over planar iterates
+    int stalled = 0; // planar iterates since the angle defect last fell by a tenth
     for (int iteration = 0;; ++iteration)
     {
       ReportProgress(
@@ -792,13 +823,31 @@ public:
       step.Weight = penalty ? rho : nu;
       result.History.push_back(step);
       result.Iterations = iteration;
-      // DiagonalDistance constraints are the signed Planarity: Tolerance covers them.
+      // DiagonalDistance constraints are the signed Planarity: Tolerance covers them. The
+      // angle defect too: a planar face bent at a straight corner (a T-junction) has a tiny
+      // Planarity but a defect of the order of the bend, which more steps remove.
       if (step.MaxPlanarity <= Options.Tolerance &&
           (Options.Constraint != PlanarityConstraint::AngleSum ||
             step.MaxConstraint <= Options.ConstraintTolerance))
       {
-        result.Converged = true;
-        break;
+        if (StiffenReflexCorners(x))
+        {
+          stalled = 0;
+        }
+        else if (step.MaxAngleDefect <= Options.ConstraintTolerance)
+        {
+          result.Converged = true;
+          break;
+        }
+        else if (step.MaxAngleDefect < 0.9 * smallestDefect)
+        {
+          smallestDefect = step.MaxAngleDefect;
+          stalled = 0;
+        }
+        else if (++stalled >= kStalledSteps)
+        {
+          break; // planar, but faces the input's net cannot keep convex (planarization.md)
+        }
       }
       if (iteration >= Options.MaxIterations || numFree == 0)
       {
@@ -1011,11 +1060,6 @@ private:
     {
       Scales[k] = DiagonalScale(CornersOf(x, k));
     }
-    for (std::size_t k = 0; k < Setup.Corners.size(); ++k)
-    {
-      const auto& c = Setup.Corners[k].Corners;
-      TurnScales[k] = (x.col(c[1]) - x.col(c[0])).norm() * (x.col(c[2]) - x.col(c[1])).norm();
-    }
   }
 
   void EvaluateConstraints(const Points& x)
@@ -1071,17 +1115,18 @@ private:
     double reflex = 0;
     for (std::size_t k = 0; k < Setup.Corners.size(); ++k)
     {
-      reflex += std::pow(std::min(0.0, Turn(x, k, nullptr)), 2);
+      reflex += TurnWeights[k] * std::pow(std::min(0.0, Turn(x, k, nullptr)), 2) +
+                Options.ConvexityWeight * std::pow(std::min(0.0, Shortfall(x, k, nullptr)), 2);
     }
     return { 0.5 * Options.CloseWeight * close * InvLength2,
       0.5 * Options.FairWeight * fair * InvLength2 + 0.5 * Options.AnchorWeight * anchor +
-        0.5 * Options.ConvexityWeight * reflex };
+        0.5 * reflex };
   }
 
   /// The turn of straight corner k (see CornerTurn); 0 while its face is degenerate.
   double Turn(const Points& x, std::size_t k, std::array<Vector3, 3>* gradient) const
   {
-    if (!(TurnScales[k] > 0) || TurnNormals[k].squaredNorm() == 0)
+    if (TurnNormals[k].squaredNorm() == 0)
     {
       if (gradient)
       {
@@ -1090,8 +1135,43 @@ private:
       return 0.0;
     }
     const auto& c = Setup.Corners[k].Corners;
-    return CornerTurn(
-      x.col(c[0]), x.col(c[1]), x.col(c[2]), TurnNormals[k], TurnScales[k], gradient);
+    return CornerTurn(x.col(c[0]), x.col(c[1]), x.col(c[2]), TurnNormals[k], gradient);
+  }
+
+  /// How much shorter than kShortestEdge of its input length the edge (t, b) of corner k is,
+  /// relative to that length; non-negative when it is not. Planarity alone is met by
+  /// collapsing the short edge of a quad with a straight corner (its diagonals then meet), so
+  /// the edges of guarded faces are kept from shrinking to nothing.
+  double Shortfall(const Points& x, std::size_t k, std::array<Vector3, 3>* gradient) const
+  {
+    const auto& c = Setup.Corners[k].Corners;
+    const Vector3 w = x.col(c[2]) - x.col(c[1]);
+    const double length = w.norm();
+    const double floor = EdgeFloors[k];
+    if (gradient)
+    {
+      (*gradient)[0].setZero();
+      (*gradient)[2] = length > 0 && floor > 0 ? Vector3(w / (length * floor)) : Vector3::Zero();
+      (*gradient)[1] = -(*gradient)[2];
+    }
+    return floor > 0 ? (length - floor) / floor : 0.0;
+  }
+
+  /// Adds weight · ∇r ∇rᵀ of a guard r over the corner's vertices (Gauss–Newton).
+  void AddGuardOuter(std::size_t k, double weight, const std::array<Vector3, 3>& dr)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const Index i = FreeIndex[static_cast<std::size_t>(Setup.Corners[k].Corners[a])];
+      for (int b = 0; b <= a && i >= 0; ++b)
+      {
+        const Index j = FreeIndex[static_cast<std::size_t>(Setup.Corners[k].Corners[b])];
+        if (j >= 0)
+        {
+          System->AddBlock(i, j, weight * dr[a] * dr[b].transpose());
+        }
+      }
+    }
   }
 
   Eigen::VectorXd ObjectiveGradient(const Points& x) const
@@ -1115,7 +1195,16 @@ private:
         const Index j = FreeIndex[static_cast<std::size_t>(Setup.Corners[k].Corners[a])];
         if (j >= 0)
         {
-          g.segment<3>(3 * j) += Options.ConvexityWeight * turn * dt[a];
+          g.segment<3>(3 * j) += TurnWeights[k] * turn * dt[a];
+        }
+      }
+      const double shortfall = Shortfall(x, k, &dt);
+      for (int a = 1; a < 3 && shortfall < 0; ++a)
+      {
+        const Index j = FreeIndex[static_cast<std::size_t>(Setup.Corners[k].Corners[a])];
+        if (j >= 0)
+        {
+          g.segment<3>(3 * j) += Options.ConvexityWeight * shortfall * dt[a];
         }
       }
     }
@@ -1144,21 +1233,13 @@ private:
     for (std::size_t k = 0; k < Setup.Corners.size(); ++k)
     {
       std::array<Vector3, 3> dt;
-      if (Turn(x, k, &dt) > 0.05)
+      if (Turn(x, k, &dt) <= 0.05)
       {
-        continue;
+        AddGuardOuter(k, TurnWeights[k], dt);
       }
-      for (int a = 0; a < 3; ++a)
+      if (Shortfall(x, k, &dt) <= 0.05)
       {
-        const Index i = FreeIndex[static_cast<std::size_t>(Setup.Corners[k].Corners[a])];
-        for (int b = 0; b <= a && i >= 0; ++b)
-        {
-          const Index j = FreeIndex[static_cast<std::size_t>(Setup.Corners[k].Corners[b])];
-          if (j >= 0)
-          {
-            System->AddBlock(i, j, Options.ConvexityWeight * dt[a] * dt[b].transpose());
-          }
-        }
+        AddGuardOuter(k, Options.ConvexityWeight, dt);
       }
     }
     const double wc = Options.CloseWeight * InvLength2;
@@ -1274,6 +1355,26 @@ private:
     return f[0] + f[1] + nu * ConstraintNorm(x, false);
   }
 
+  /// A quadratic penalty leaves a corner reflex by about force / weight, and a planar face
+  /// with a reflex corner keeps an angle defect of twice its turn: at a planar iterate, the
+  /// weight of every guarded corner still reflex by more than a quarter of the angle-defect
+  /// tolerance is raised a hundredfold (up to kMaxTurnWeight), so the penalty tends to the
+  /// hard constraint where it is needed and nowhere else. False when nothing was raised.
+  bool StiffenReflexCorners(const Points& x)
+  {
+    bool raised = false;
+    for (std::size_t k = 0; k < Setup.Corners.size(); ++k)
+    {
+      if (TurnWeights[k] > 0 && TurnWeights[k] < kMaxTurnWeight &&
+          Turn(x, k, nullptr) < -0.25 * Options.ConstraintTolerance)
+      {
+        TurnWeights[k] = std::min(100.0 * TurnWeights[k], kMaxTurnWeight);
+        raised = true;
+      }
+    }
+    return raised;
+  }
+
   PlanarizationStep Measure(const Points& x)
   {
     PlanarizationStep step;
@@ -1294,6 +1395,10 @@ private:
       step.MaxPlanarity = std::max(step.MaxPlanarity, p);
       sum += p;
       ++counted;
+      if (ConvexInInput[static_cast<std::size_t>(face)])
+      {
+        step.MaxAngleDefect = std::max(step.MaxAngleDefect, std::abs(PolygonAngleDefect(x, c)));
+      }
     }
     step.MeanPlanarity = counted > 0 ? sum / counted : 0.0;
     EvaluateConstraints(x); // with the scales frozen at x above: the step starts from these
@@ -1312,11 +1417,14 @@ private:
   std::vector<Index> FreeIndex;
   std::vector<std::array<Index, 4>> ConstraintFree;
   std::vector<char> Movable; ///< per face: has a free corner
+  /// Per face: every corner convex or straight in the input (see TurnNormals).
+  std::vector<char> ConvexInInput;
   std::unique_ptr<SymmetricSystem> System;
   std::vector<ConstraintValue> Values;
   std::vector<double> Scales;
   std::vector<Vector3> TurnNormals; ///< the straight corners' frozen face normals
-  std::vector<double> TurnScales;
+  std::vector<double> EdgeFloors;   ///< kShortestEdge of the input length of each corner's edge
+  std::vector<double> TurnWeights;  ///< their convexity weights (see StiffenReflexCorners)
   std::vector<ReferenceProjector::Foot> Feet;
   double InvLength2 = 1;
   std::vector<double> AnchorScale; ///< 1 / (shortest edge)² per free vertex

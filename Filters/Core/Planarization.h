@@ -84,7 +84,9 @@ struct PlanarizationOptions
   double AnchorWeight = 0.1;
   /// Stop when the largest Planarity is at most this ...
   double Tolerance = 1e-3;
-  /// ... and, with AngleSum, the largest |Σα − 2π| at most this (the thesis' 5e-4).
+  /// ... and the largest |AngleDefect| at most this (the thesis' 5e-4), over the faces of four
+  /// or more corners none of which the input has reflex (those are left as they come); with
+  /// AngleSum, the largest |c_f| too.
   double ConstraintTolerance = 5e-4;
   int MaxIterations = 100;
   FixedVertices Fix = FixedVertices::None;
@@ -109,8 +111,10 @@ struct PlanarizationStep
   double MaxPlanarity = 0;
   double MeanPlanarity = 0;
   double MaxConstraint = 0; ///< max |c_f|
-  double StepLength = 0;    ///< the line-search factor (SQP) or 1 (penalty) of the step taken
-  double Weight = 0;        ///< ρ (penalty) or ν (SQP merit)
+  /// max |AngleDefect| over the faces of four or more corners with none reflex in the input.
+  double MaxAngleDefect = 0;
+  double StepLength = 0; ///< the line-search factor (SQP) or 1 (penalty) of the step taken
+  double Weight = 0;     ///< ρ (penalty) or ν (SQP merit)
 };
 
 struct PlanarizationResult

@@ -16,6 +16,11 @@
 namespace pqmesh
 {
 
+/// A corner that turns against its face by less than this sine of its turning angle (1°) is
+/// straight, not reflex: the corner of a T-junction. Stage 5 cuts faces with reflex corners;
+/// stage 6 keeps straight ones from turning reflex.
+constexpr double kStraightCornerSine = 0.0175;
+
 /// Planarity of the polygon `corners` of `points` (see above); 0 for fewer than 4 corners.
 double PolygonPlanarity(const Points& points, Span<Index> corners);
 

@@ -204,6 +204,23 @@ double ConvexMinimumAngle(const std::vector<Eigen::Vector2d>& poly)
   return smallest;
 }
 
+/// Whether no corner of `poly` turns against it by more than kStraightCornerSine: corners that are
+/// straight but for a little (T-junctions) stage 6 keeps convex, reflex ones it cannot.
+bool NearlyConvex(const std::vector<Eigen::Vector2d>& poly)
+{
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Eigen::Vector2d u = poly[i] - poly[(i + n - 1) % n];
+    const Eigen::Vector2d w = poly[(i + 1) % n] - poly[i];
+    if (!(Cross2(u, w) >= -kStraightCornerSine * u.norm() * w.norm()))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 /// Whether the diagonal (i, j) of `poly` runs inside it.
 bool DiagonalInside(const std::vector<Eigen::Vector2d>& poly, std::size_t i, std::size_t j)
 {
@@ -347,10 +364,7 @@ public:
     {
       SnapBoundaryEnds();
     }
-    if (Options.SplitPolygons)
-    {
-      SplitPolygons();
-    }
+    CutPolygons(Options.SplitPolygons);
     Finish(result);
     ReportProgress(Progress, 1.0);
     return result;
@@ -1802,7 +1816,11 @@ private:
       Polygons.end());
   }
 
-  void SplitPolygons()
+  /// Cuts faces into convex quads and triangles: every n-gon and concave quad when
+  /// `allPolygons`, else only the faces with a reflex corner (NearlyConvex). A concave or folded
+  /// face cannot become a planar convex panel (its angle sum stays short of (n - 2) pi), so
+  /// stage 6 could never meet its angle-defect bar on it.
+  void CutPolygons(bool allPolygons)
   {
     std::vector<std::vector<Index>> result;
     for (const std::vector<Index>& polygon : Polygons)
@@ -1816,7 +1834,9 @@ private:
       {
         uv[i] = Eigen::Vector2d(corners[i].dot(basis[0]), corners[i].dot(basis[1]));
       }
-      if (polygon.size() == 3 || (polygon.size() == 4 && ConvexMinimumAngle(uv) > 0.0))
+      const bool keep =
+        allPolygons ? polygon.size() == 4 && ConvexMinimumAngle(uv) > 0.0 : NearlyConvex(uv);
+      if (polygon.size() == 3 || keep)
       {
         result.push_back(polygon);
         continue;

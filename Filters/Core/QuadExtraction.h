@@ -35,9 +35,11 @@
 // Where the boundary passes obliquely next to a crossing, the two lines' boundary vertices are
 // merged (BoundarySnap), which turns the slivers' pentagons into quads.
 //
-// n-gons are kept (stage 6 planarizes their consecutive sub-quads) or, with SplitPolygons,
-// cut into convex quads and triangles: concave quads too. The output keeps the orientation
-// of the surface.
+// Convex n-gons are kept (stage 6 planarizes their consecutive sub-quads) or, with
+// SplitPolygons, cut into convex quads and triangles. Faces that are not strictly convex in
+// their own plane (concave, or folded at an umbilic or a run of T-junctions) are cut in both
+// modes: no planar panel has their corners' order, so stage 6 could not make them planar and
+// convex. The output keeps the orientation of the surface.
 //
 // Cost: O(segments + crossings · log) and O(V log V) for the face loops; sequential (the
 // stage takes a few milliseconds for the default surface's network, see lines.md).
@@ -79,7 +81,8 @@ struct QuadExtractionOptions
   /// that reaches it that close to a corner ends at the corner, where that turns pentagons
   /// into quads (0: never).
   double BoundarySnap = 0.3;
-  /// Cut n-gons (n > 4) and concave quads into convex quads and triangles.
+  /// Cut every n-gon (n > 4) into convex quads and triangles, not only the faces that are
+  /// not convex (those are always cut).
   bool SplitPolygons = false;
 };
 
@@ -104,12 +107,12 @@ struct QuadExtractionResult
   double SurfaceArea = 0;
   int SurfaceEulerCharacteristic = 0;
   Index SurfaceBoundaryLoops = 0;
-  Index NumTrimmedEnds = 0;         ///< free line ends cut back to their last vertex
-  Index NumUmbilicsJoined = 0;      ///< umbilics joined to the corners of the face around them
-  Index NumUmbilicsDropped = 0;     ///< umbilics no face could take
-  Index NumHoles = 0;               ///< half-edge walks that did not close or ran clockwise
-  Index NumPolygonsSplit = 0;       ///< with SplitPolygons
-  Index NumTJunctionsJoined = 0;    ///< hexagons cut into two quads between facing T-junctions
+  Index NumTrimmedEnds = 0;      ///< free line ends cut back to their last vertex
+  Index NumUmbilicsJoined = 0;   ///< umbilics joined to the corners of the face around them
+  Index NumUmbilicsDropped = 0;  ///< umbilics no face could take
+  Index NumHoles = 0;            ///< half-edge walks that did not close or ran clockwise
+  Index NumPolygonsSplit = 0;    ///< faces cut (all n-gons with SplitPolygons, else the non-convex)
+  Index NumTJunctionsJoined = 0; ///< hexagons cut into two quads between facing T-junctions
   Index NumBoundaryEndsSnapped = 0; ///< line ends merged with another's or with a corner
   /// Area over the surface's area, and whether the Euler characteristic and the boundary loops
   /// match the surface's while the mesh is manifold and oriented.

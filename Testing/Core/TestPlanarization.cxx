@@ -281,6 +281,9 @@ TEST(Planarization, StageFiveMeshesReachTheBars)
       EXPECT_LE(r.Quality.MaxPlanarity, 1e-3);
       EXPECT_LE(r.MeanCloseness(), 1e-3 * r.ReferenceDiagonal);
       EXPECT_LE(r.MaxCloseness(), 5e-3 * r.ReferenceDiagonal);
+      // n-gons kept: stage 5 leaves no face with a reflex corner, and stage 6 keeps the
+      // straight corners of T-junctions from turning reflex or their edges from collapsing.
+      EXPECT_LE(r.Quality.MaxAbsAngleDefect, 5e-4);
     }
   }
 }

@@ -69,6 +69,39 @@ std::string Describe(const QuadExtractionResult& q)
   return out.str();
 }
 
+/// Faces of four or more corners with a corner that turns against the face about its Newell
+/// normal by more than the sine `straight` (0: reflex or straight corners count).
+int NumNonConvexFaces(const QuadExtractionResult& q, double straight)
+{
+  int count = 0;
+  for (Index f = 0; f < q.Mesh.NumPolygons(); ++f)
+  {
+    const Span<Index> corners = q.Mesh.Polygons.Row(f);
+    const std::size_t n = corners.size();
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      normal +=
+        q.Mesh.Coordinates.col(corners[i]).cross(q.Mesh.Coordinates.col(corners[(i + 1) % n]));
+    }
+    for (std::size_t i = 0; i < n && n >= 4; ++i)
+    {
+      const Eigen::Vector3d p = q.Mesh.Coordinates.col(corners[i]);
+      const Eigen::Vector3d u = q.Mesh.Coordinates.col(corners[(i + 1) % n]) - p;
+      const Eigen::Vector3d w = q.Mesh.Coordinates.col(corners[(i + n - 1) % n]) - p;
+      if (!(u.cross(w).dot(normal.normalized()) > -straight * u.norm() * w.norm()) ||
+          (straight == 0 && !(u.cross(w).dot(normal) > 0)))
+      {
+        ADD_FAILURE() << "face " << f << " of " << n << " corners: corner " << i
+                      << " is not convex";
+        ++count;
+        break;
+      }
+    }
+  }
+  return count;
+}
+
 void ExpectCovers(const QuadExtractionResult& q)
 {
   EXPECT_TRUE(q.TopologyMatches());
@@ -252,27 +285,23 @@ TEST(QuadExtraction, SplitPolygonsLeavesConvexQuadsAndTriangles)
   const QuadExtractionResult& q = e.Quads;
   EXPECT_GT(q.NumPolygonsSplit, 0);
   EXPECT_LE(q.Quality.FaceSizeCounts.size(), 5u);
-  for (Index f = 0; f < q.Mesh.NumPolygons(); ++f)
-  {
-    const Span<Index> corners = q.Mesh.Polygons.Row(f);
-    if (corners.size() != 4)
-    {
-      continue;
-    }
-    // Convex: the corners turn the same way about the face's normal.
-    const Eigen::Vector3d a = q.Mesh.Coordinates.col(corners[0]);
-    const Eigen::Vector3d b = q.Mesh.Coordinates.col(corners[1]);
-    const Eigen::Vector3d c = q.Mesh.Coordinates.col(corners[2]);
-    const Eigen::Vector3d d = q.Mesh.Coordinates.col(corners[3]);
-    const Eigen::Vector3d n = (c - a).cross(d - b);
-    for (int i = 0; i < 4; ++i)
-    {
-      const Eigen::Vector3d p = q.Mesh.Coordinates.col(corners[i]);
-      const Eigen::Vector3d u = q.Mesh.Coordinates.col(corners[(i + 1) % 4]) - p;
-      const Eigen::Vector3d w = q.Mesh.Coordinates.col(corners[(i + 3) % 4]) - p;
-      EXPECT_GT(u.cross(w).dot(n), 0) << "quad " << f << " corner " << i;
-    }
-  }
+  EXPECT_EQ(NumNonConvexFaces(q, 0.0), 0);
+}
+
+TEST(QuadExtraction, KeptPolygonsAreConvex)
+{
+  // n-gons kept for stage 6, but no face that no planar convex panel could replace: the
+  // folded faces at umbilics and runs of T-junctions are cut; the corners of T-junctions may
+  // be straight to within 1°.
+  const auto surface = MakeDefaultRoof();
+  const GeneratedMesh generated = surface->Mesh(20000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const Extracted e = TraceAndExtract(mesh, EstimateCurvature(mesh));
+  SCOPED_TRACE(Describe(e.Quads));
+  ExpectCovers(e.Quads);
+  EXPECT_GT(e.Quads.NumPolygonsSplit, 0);
+  EXPECT_GT(e.Quads.Quality.FaceSizeCounts.size(), 5u); // n-gons are still there
+  EXPECT_EQ(NumNonConvexFaces(e.Quads, kStraightCornerSine), 0);
 }
 
 // The extraction of a moved, scaled or reordered network is the same mesh, moved: every
