@@ -24,8 +24,9 @@
  * iteration, the input first): `HistoryMaxPlanarity`, `HistoryMeanPlanarity`,
  * `HistoryMaxAngleDefect` (over the faces the input has convex), `HistoryCloseness`,
  * `HistoryFairness` (closeness, and the rest of the energy: fairness,
- * anchor, convexity; in units of the mean edge length squared).
- * Not reaching Tolerance within MaxIterations is not an error: see `Converged`. An input
+ * anchor, convexity, edge length; in units of the mean edge length squared).
+ * Not reaching Tolerance within MaxIterations, or an angle defect that stops falling, is not an
+ * error: see `Converged`. An input
  * without polygons passes through unchanged (with the arrays and the summary).
  *
  * Threads: closest points and constraints in parallel; results do not depend on their number.
@@ -80,7 +81,8 @@ public:
   ///@{
   /// Weights of closeness (4.25), fairness (4.26), of the anchor that keeps vertices from
   /// sliding along the surface (relative to each vertex's shortest edge) and of the penalty on
-  /// reflex corners. Defaults: 1, 0.1, 0.1, 1e4.
+  /// reflex corners (its starting value: raised where a corner stays reflex; it also keeps edges
+  /// from collapsing; 0 turns both off). Defaults: 1, 0.1, 0.1, 1e4.
   vtkSetClampMacro(CloseWeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(CloseWeight, double);
   vtkSetClampMacro(FairWeight, double, 0.0, VTK_DOUBLE_MAX);

@@ -13,8 +13,8 @@
  * boundary, at the boundary's corners and at the umbilics; edges along the lines and the
  * boundary; faces from the half-edge loops of 4.2.5 (each vertex's edges in angular order in
  * its tangent plane), with free line ends trimmed to T-junctions and umbilics inside a face
- * joined to its corners. n-gons are kept, or cut into convex quads and triangles with
- * SplitPolygons.
+ * joined to its corners. Convex n-gons are kept, or cut into convex quads and triangles with
+ * SplitPolygons; faces with a corner reflex by more than 1° are cut either way.
  *
  * Output: polygons, counter-clockwise seen from the surface's normals; point data
  * `VertexKind` (1 crossing, 2 line end on the boundary, 3 boundary corner, 4 umbilic,
@@ -68,7 +68,8 @@ public:
   ///@}
 
   ///@{
-  /// Cut n-gons (n > 4) and concave quads into convex quads and triangles. Default: off.
+  /// Cut every n-gon (n > 4) and concave quad into convex quads and triangles; without it
+  /// only faces with a reflex corner are cut. Default: off.
   vtkSetMacro(SplitPolygons, bool);
   vtkGetMacro(SplitPolygons, bool);
   vtkBooleanMacro(SplitPolygons, bool);

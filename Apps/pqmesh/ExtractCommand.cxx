@@ -23,17 +23,18 @@ void ExtractOptionsForCli::Register(CLI::App* sub)
 {
   if (SplitPolygons)
   {
-    // `pqmesh run`: split unless asked not to (planarizing n-gons leaves the faces stage 5
-    // made folded or concave as they are; split, every bar of stage 6 holds).
+    // `pqmesh run`: split unless asked not to (fewer n-gons for panels; stage 6 meets its
+    // bars on both, planarization.md).
     sub->add_flag_function(
       "--keep-ngons", [this](std::int64_t) { SplitPolygons = false; },
-      "Keep n-gons (n > 4) and concave quads instead of cutting them into convex quads and "
-      "triangles");
+      "Keep convex n-gons (n > 4) instead of cutting them into convex quads and triangles "
+      "(faces with a reflex corner are cut either way)");
   }
   else
   {
     sub->add_flag("--split-ngons", SplitPolygons,
-      "Cut n-gons (n > 4) and concave quads into convex quads and triangles");
+      "Cut every n-gon (n > 4) and concave quad into convex quads and triangles (faces with a "
+      "reflex corner are cut either way)");
   }
   sub
     ->add_option("--corner-angle", CornerAngle,

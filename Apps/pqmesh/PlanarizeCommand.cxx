@@ -2,6 +2,8 @@
 // [--solver sqp|penalty] [--w-close W] [--w-fair W]: PQ perturbation (stage 6).
 #include "Commands.h"
 
+#include "ProcessMemory.h"
+
 #include "vtkPQPlanarizer.h"
 
 #include <vtkFieldData.h>
@@ -30,7 +32,9 @@ void PlanarizeOptionsForCli::Register(CLI::App* sub)
       "Planarity constraint: the distance between the diagonals, or the thesis' angle sum")
     ->capture_default_str()
     ->check(CLI::IsMember({ "diagonal", "angle-sum" }));
-  sub->add_option("--tolerance", Tolerance, "Stop when every face's Planarity is at most this")
+  sub
+    ->add_option("--tolerance", Tolerance,
+      "Stop when every face's Planarity is at most this (and every |AngleDefect| at most 5e-4)")
     ->capture_default_str()
     ->check(CLI::PositiveNumber);
   sub
@@ -52,7 +56,8 @@ void PlanarizeOptionsForCli::Register(CLI::App* sub)
     ->check(CLI::NonNegativeNumber);
   sub
     ->add_option("--w-convex", ConvexityWeight,
-      "Weight of the penalty on corners turning reflex (T-junctions folding into their faces)")
+      "Starting weight of the penalty on corners turning reflex (T-junctions folding into their "
+      "faces) and of the guard on edges collapsing; 0: off, stop on planarity alone")
     ->capture_default_str()
     ->check(CLI::NonNegativeNumber);
   sub->add_option("--max-iterations", MaxIterations, "Stop after this many iterations")
@@ -104,6 +109,9 @@ struct PlanarizeCommandOptions
 int RunPlanarize(const PlanarizeCommandOptions& options, const GlobalOptions& global)
 {
   const auto start = std::chrono::steady_clock::now();
+  // Stage 6's factorisations reuse freed memory instead of mapping it afresh
+  // (planarization.md: a sixth of the time at 100k quads).
+  pqmesh::RetainFreedMemory();
   const std::vector<std::string> inputs = { options.Quads, options.Reference };
   CheckOutputPath(options.Output, inputs);
   const ReadResult quads = ReadMesh(options.Quads, global);

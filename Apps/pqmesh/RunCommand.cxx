@@ -3,6 +3,8 @@
 // is implemented, and summary.json (written last) records every stage's time and figures.
 #include "Commands.h"
 
+#include "ProcessMemory.h"
+
 #include "AtomicFile.h"
 #include "Error.h"
 #include "RelativeSphere.h"
@@ -137,6 +139,9 @@ void AddStage(
 int RunPipeline(const RunOptions& options, const GlobalOptions& global)
 {
   namespace fs = std::filesystem;
+  // Stage 6's factorisations reuse freed memory instead of mapping it afresh
+  // (planarization.md: a sixth of the time at 100k quads).
+  pqmesh::RetainFreedMemory();
   const Stopwatch total;
   const fs::path folder = options.OutputFolder;
   std::error_code error;

@@ -20,6 +20,7 @@ set(headers
   ObjReader.h
   OffReader.h
   Parallel.h
+  ProcessMemory.h
   PointIndex.h
   PlyReader.h
   PolygonMesh.h
@@ -59,6 +60,7 @@ set(sources
   ObjReader.cxx
   OffReader.cxx
   Parallel.cxx
+  ProcessMemory.cxx
   PointIndex.cxx
   PlyReader.cxx
   PolygonMesh.cxx

@@ -509,8 +509,8 @@ Problem SetUp(const PolygonMesh& mesh, const std::vector<std::array<Index, 2>>& 
       } // else a polygon pinched at a vertex: that 4-tuple is planar by itself
     }
   }
-  // Every corner of a polygon is kept from turning reflex: planarity alone lets the straight
-  // corners of T-junctions fold into their faces.
+  // Every corner of a polygon is a candidate for the convexity guard (the planarizer leaves out
+  // those reflex in the input): planarity alone lets T-junctions fold into their faces.
   for (Index f = 0; f < mesh.NumPolygons(); ++f)
   {
     const Span<Index> c = mesh.Polygons.Row(f);
@@ -780,16 +780,35 @@ public:
       // Only corners that are convex (or straight) in the input are guarded: unfolding a face
       // the input has folded is a repair this stage cannot make, and the penalty of trying
       // would dominate the energy.
+      // A corner that cannot move is not guarded either; if it is reflex at all, its face's
+      // defect cannot be removed.
       const auto& c = Setup.Corners[k].Corners;
       const Vector3 u = mesh.Coordinates.col(c[1]) - mesh.Coordinates.col(c[0]);
       const Vector3 w = mesh.Coordinates.col(c[2]) - mesh.Coordinates.col(c[1]);
-      if (TurnNormals[k].dot(u.cross(w)) < -kStraightCornerSine * u.norm() * w.norm())
+      const double cross = TurnNormals[k].dot(u.cross(w));
+      const bool movable = FreeIndex[static_cast<std::size_t>(c[0])] >= 0 ||
+                           FreeIndex[static_cast<std::size_t>(c[1])] >= 0 ||
+                           FreeIndex[static_cast<std::size_t>(c[2])] >= 0;
+      // Straight means nearly going on: a corner that turns back on itself is no T-junction.
+      const bool reflex =
+        cross < -kStraightCornerSine * u.norm() * w.norm() || (cross < 0 && !(u.dot(w) > 0));
+      if (reflex || !movable)
       {
         TurnNormals[k].setZero();
       }
-      if (TurnNormals[k].squaredNorm() == 0)
+      if (reflex || (!movable && cross < 0) || !(normal.norm() > 0))
       {
         ConvexInInput[static_cast<std::size_t>(Setup.Corners[k].Face)] = 0;
+      }
+    }
+    // A face through one vertex twice has no convex shape: its defect is left as it comes.
+    for (Index f = 0; f < mesh.NumPolygons(); ++f)
+    {
+      std::vector<Index> corners(mesh.Polygons.Row(f).begin(), mesh.Polygons.Row(f).end());
+      std::sort(corners.begin(), corners.end());
+      if (std::adjacent_find(corners.begin(), corners.end()) != corners.end())
+      {
+        ConvexInInput[static_cast<std::size_t>(f)] = 0;
       }
     }
   }
@@ -830,14 +849,16 @@ public:
           (Options.Constraint != PlanarityConstraint::AngleSum ||
             step.MaxConstraint <= Options.ConstraintTolerance))
       {
-        if (StiffenReflexCorners(x))
-        {
-          stalled = 0;
-        }
-        else if (step.MaxAngleDefect <= Options.ConstraintTolerance)
+        // Without the convexity penalty nothing keeps a T-junction's corner from folding: the
+        // stop is on planarity alone then, as the thesis' is.
+        if (step.MaxAngleDefect <= Options.ConstraintTolerance || Options.ConvexityWeight == 0)
         {
           result.Converged = true;
           break;
+        }
+        if (StiffenReflexCorners(x))
+        {
+          stalled = 0;
         }
         else if (step.MaxAngleDefect < 0.9 * smallestDefect)
         {
@@ -1123,7 +1144,7 @@ private:
         0.5 * reflex };
   }
 
-  /// The turn of straight corner k (see CornerTurn); 0 while its face is degenerate.
+  /// The turn of guarded corner k (see CornerTurn); 0 for an unguarded one or a collapsed edge.
   double Turn(const Points& x, std::size_t k, std::array<Vector3, 3>* gradient) const
   {
     if (TurnNormals[k].squaredNorm() == 0)
@@ -1233,9 +1254,11 @@ private:
     for (std::size_t k = 0; k < Setup.Corners.size(); ++k)
     {
       std::array<Vector3, 3> dt;
-      if (Turn(x, k, &dt) <= 0.05)
+      const double turn = TurnNormals[k].squaredNorm() > 0 ? Turn(x, k, &dt) : 1.0;
+      if (turn <= 0.05)
       {
-        AddGuardOuter(k, TurnWeights[k], dt);
+        // The stiffened weight only where the penalty acts; ahead of the hinge the initial.
+        AddGuardOuter(k, turn <= 0 ? TurnWeights[k] : Options.ConvexityWeight, dt);
       }
       if (Shortfall(x, k, &dt) <= 0.05)
       {
@@ -1357,16 +1380,26 @@ private:
 
   /// A quadratic penalty leaves a corner reflex by about force / weight, and a planar face
   /// with a reflex corner keeps an angle defect of twice its turn: at a planar iterate, the
-  /// weight of every guarded corner still reflex by more than a quarter of the angle-defect
-  /// tolerance is raised a hundredfold (up to kMaxTurnWeight), so the penalty tends to the
-  /// hard constraint where it is needed and nowhere else. False when nothing was raised.
+  /// weight of every reflex guarded corner of a face still over the angle-defect tolerance is
+  /// raised a hundredfold (up to kMaxTurnWeight), so the penalty tends to the hard constraint
+  /// where it is needed and nowhere else. False when nothing was raised.
   bool StiffenReflexCorners(const Points& x)
   {
     bool raised = false;
+    std::vector<double> defects(static_cast<std::size_t>(Mesh.NumPolygons()), -1.0);
     for (std::size_t k = 0; k < Setup.Corners.size(); ++k)
     {
-      if (TurnWeights[k] > 0 && TurnWeights[k] < kMaxTurnWeight &&
-          Turn(x, k, nullptr) < -0.25 * Options.ConstraintTolerance)
+      const std::size_t face = static_cast<std::size_t>(Setup.Corners[k].Face);
+      if (!(TurnWeights[k] > 0 && TurnWeights[k] < kMaxTurnWeight) || !ConvexInInput[face] ||
+          !Movable[face] || !(Turn(x, k, nullptr) < 0))
+      {
+        continue;
+      }
+      if (defects[face] < 0)
+      {
+        defects[face] = std::abs(PolygonAngleDefect(x, Mesh.Polygons.Row(Setup.Corners[k].Face)));
+      }
+      if (defects[face] > Options.ConstraintTolerance)
       {
         TurnWeights[k] = std::min(100.0 * TurnWeights[k], kMaxTurnWeight);
         raised = true;
@@ -1422,7 +1455,7 @@ private:
   std::unique_ptr<SymmetricSystem> System;
   std::vector<ConstraintValue> Values;
   std::vector<double> Scales;
-  std::vector<Vector3> TurnNormals; ///< the straight corners' frozen face normals
+  std::vector<Vector3> TurnNormals; ///< the guarded corners' frozen face normals (0: unguarded)
   std::vector<double> EdgeFloors;   ///< kShortestEdge of the input length of each corner's edge
   std::vector<double> TurnWeights;  ///< their convexity weights (see StiffenReflexCorners)
   std::vector<ReferenceProjector::Foot> Feet;

@@ -30,8 +30,10 @@
 //            Cholesky factorisation (it fails exactly when the KKT matrix has the wrong
 //            inertia; H is then shifted until it does not), and a backtracking line search on
 //            the ℓ1 merit function f + ν‖c‖₁ takes the step.
-// Both stop when the largest Planarity is at most Tolerance (and, for AngleSum, the largest
-// |c_f| at most ConstraintTolerance). Fixed vertices (remark 4.3) are left out of the unknowns.
+// Both stop when the largest Planarity is at most Tolerance and the largest |AngleDefect| at
+// most ConstraintTolerance (over the faces with a free corner and no reflex corner in the
+// input; for AngleSum also every |c_f|), or, unconverged, when three planar iterates take no
+// tenth off that defect. Fixed vertices (remark 4.3) are left out of the unknowns.
 //
 // Cost per iteration: closest points O(V log V_ref) in parallel, a sparse Cholesky
 // factorisation (CHOLMOD, supernodal) of a matrix with 3 rows per free vertex; the symbolic
@@ -92,9 +94,12 @@ struct PlanarizationOptions
   FixedVertices Fix = FixedVertices::None;
   /// With Fix = Corners.
   double CornerAngle = 30.0;
-  /// Corners of faces with four or more corners are kept from turning reflex by the penalty
-  /// ½ ConvexityWeight · min(0, sin turn)²: planarity alone lets the straight corners of
-  /// T-junctions fold into their faces.
+  /// Corners of faces with four or more corners that are convex or straight (within 1°) in
+  /// the input are kept from turning reflex by the penalty ½ w · min(0, sin turn)²: planarity
+  /// alone lets the straight corners of T-junctions fold into their faces. w starts at this
+  /// and is raised a hundredfold (up to 1e12) for a corner still reflex at a planar iterate;
+  /// the same weight keeps those faces' edges above a quarter of their length. 0 turns both
+  /// off, and the stop is then on planarity alone.
   double ConvexityWeight = 1e4;
   /// Optional, one entry per vertex: non-zero keeps that vertex fixed (on top of Fix).
   std::vector<char> FixedMask;
@@ -106,12 +111,13 @@ struct PlanarizationStep
 {
   /// ½ wclose fclose / L² at the iterate (before its step).
   double Closeness = 0;
-  /// The rest of the energy: ½ wfair ffair / L², the anchor and the convexity penalty.
+  /// The rest of the energy: ½ wfair ffair / L², the anchor, convexity and edge-length terms.
   double Fairness = 0;
   double MaxPlanarity = 0;
   double MeanPlanarity = 0;
   double MaxConstraint = 0; ///< max |c_f|
-  /// max |AngleDefect| over the faces of four or more corners with none reflex in the input.
+  /// max |AngleDefect| over the faces of four or more corners with a free corner and none
+  /// reflex in the input.
   double MaxAngleDefect = 0;
   double StepLength = 0; ///< the line-search factor (SQP) or 1 (penalty) of the step taken
   double Weight = 0;     ///< ρ (penalty) or ν (SQP merit)

@@ -213,7 +213,9 @@ bool NearlyConvex(const std::vector<Eigen::Vector2d>& poly)
   {
     const Eigen::Vector2d u = poly[i] - poly[(i + n - 1) % n];
     const Eigen::Vector2d w = poly[(i + 1) % n] - poly[i];
-    if (!(Cross2(u, w) >= -kStraightCornerSine * u.norm() * w.norm()))
+    const double cross = Cross2(u, w);
+    // Straight means nearly going on: a corner that turns back on itself (a spike) is reflex.
+    if (!(cross >= -kStraightCornerSine * u.norm() * w.norm()) || (cross <= 0 && !(u.dot(w) > 0)))
     {
       return false;
     }

@@ -36,9 +36,9 @@
 // merged (BoundarySnap), which turns the slivers' pentagons into quads.
 //
 // Convex n-gons are kept (stage 6 planarizes their consecutive sub-quads) or, with
-// SplitPolygons, cut into convex quads and triangles. Faces that are not strictly convex in
-// their own plane (concave, or folded at an umbilic or a run of T-junctions) are cut in both
-// modes: no planar panel has their corners' order, so stage 6 could not make them planar and
+// SplitPolygons, cut into convex quads and triangles. Faces with a corner reflex by more than
+// 1° in their own plane (concave, or folded at an umbilic or a run of T-junctions) are cut in
+// both modes: no planar panel has their corners' order, so stage 6 could not make them planar and
 // convex. The output keeps the orientation of the surface.
 //
 // Cost: O(segments + crossings · log) and O(V log V) for the face loops; sequential (the

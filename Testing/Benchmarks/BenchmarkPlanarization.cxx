@@ -3,9 +3,11 @@
 // BM_PlanarizeNet: a translational net of N quads with noise of 1% of an edge, near an
 // irregular mesh of its surface. BM_PlanarizeStageFive: stage 5's mesh of the default surface's
 // analytic roof (20k-vertex irregular mesh, default network), n-gons kept (0) or split (1).
+// Freed memory is kept for reuse, as the pqmesh command line does (ProcessMemory.h).
 #include "CurvatureEstimation.h"
 #include "LineReport.h"
 #include "Planarization.h"
+#include "ProcessMemory.h"
 #include "QuadExtraction.h"
 #include "TranslationalNets.h"
 
@@ -41,6 +43,7 @@ PlanarizationOptions OptionsFor(benchmark::State& state, int solverArgument)
 
 void BM_PlanarizeNet(benchmark::State& state)
 {
+  RetainFreedMemory();
   struct Case
   {
     PolygonMesh Net;
@@ -70,6 +73,7 @@ void BM_PlanarizeNet(benchmark::State& state)
 
 void BM_PlanarizeStageFive(benchmark::State& state)
 {
+  RetainFreedMemory();
   struct Case
   {
     std::unique_ptr<TriangleMesh> Mesh;

@@ -8,6 +8,7 @@
 #include "LineReport.h"
 #include "Parallel.h"
 #include "Planarization.h"
+#include "ProcessMemory.h"
 #include "QuadExtraction.h"
 #include "TranslationalNets.h"
 
@@ -286,6 +287,33 @@ TEST(Planarization, StageFiveMeshesReachTheBars)
       EXPECT_LE(r.Quality.MaxAbsAngleDefect, 5e-4);
     }
   }
+}
+
+// Only glibc's own allocator takes the settings; the sanitizers' replace it.
+#if !defined(__GLIBC__) || defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_HWADDRESS__)
+constexpr bool kGlibcAllocator = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) ||                         \
+  __has_feature(hwaddress_sanitizer)
+constexpr bool kGlibcAllocator = false;
+#else
+constexpr bool kGlibcAllocator = true;
+#endif
+#else
+constexpr bool kGlibcAllocator = true;
+#endif
+
+// The command line keeps freed memory for reuse (a sixth of a 100k-quad run, planarization.md);
+// glibc must accept both settings, and the result must not depend on the allocator.
+TEST(Planarization, RetainingFreedMemoryChangesNothingButSpeed)
+{
+  const TriangleMesh reference = TranslationalReference();
+  const PolygonMesh net = NoisyNet();
+  const PlanarizationResult before = PlanarizeMesh(net, reference);
+  EXPECT_EQ(RetainFreedMemory(), kGlibcAllocator);
+  const PlanarizationResult after = PlanarizeMesh(net, reference);
+  EXPECT_EQ(before.Iterations, after.Iterations);
+  EXPECT_EQ((before.Mesh.Coordinates - after.Mesh.Coordinates).cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(Planarization, BadInputIsAnInputError)
