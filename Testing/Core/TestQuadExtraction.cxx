@@ -230,10 +230,16 @@ TEST(QuadExtraction, DefaultSurfaceIsQuadDominant)
   const Extracted e = TraceAndExtract(mesh, EstimateCurvature(mesh));
   SCOPED_TRACE(Describe(e.Quads));
   ExpectCovers(e.Quads);
-  // Measured 0.903 (jet; 0.893 before boundary ends were snapped and closed lines' returns
-  // to their seed merged); `pqmesh run`'s 17,631-vertex mesh of the same roof gives 0.898,
-  // see quads.md.
+  // Measured 0.9001 (jet; 0.903 before faces with reflex corners were cut, 0.893 before
+  // boundary ends were snapped and closed lines' returns to their seed merged); `pqmesh run`'s
+  // 17,631-vertex mesh of the same roof gives 0.897, see quads.md.
   EXPECT_GE(e.Quads.Quality.QuadFraction, 0.9);
+  // n-gons kept for stage 6, but no face that no planar convex panel could replace: the
+  // folded faces at umbilics and runs of T-junctions are cut; the corners of T-junctions may
+  // be straight to within 1°.
+  EXPECT_GT(e.Quads.NumPolygonsSplit, 0);
+  EXPECT_GT(e.Quads.Quality.FaceSizeCounts.size(), 5u); // n-gons are still there
+  EXPECT_EQ(NumNonConvexFaces(e.Quads, kStraightCornerSine), 0);
   EXPECT_GT(e.Quads.NumTrimmedEnds, 0);
 }
 
@@ -286,22 +292,6 @@ TEST(QuadExtraction, SplitPolygonsLeavesConvexQuadsAndTriangles)
   EXPECT_GT(q.NumPolygonsSplit, 0);
   EXPECT_LE(q.Quality.FaceSizeCounts.size(), 5u);
   EXPECT_EQ(NumNonConvexFaces(q, 0.0), 0);
-}
-
-TEST(QuadExtraction, KeptPolygonsAreConvex)
-{
-  // n-gons kept for stage 6, but no face that no planar convex panel could replace: the
-  // folded faces at umbilics and runs of T-junctions are cut; the corners of T-junctions may
-  // be straight to within 1°.
-  const auto surface = MakeDefaultRoof();
-  const GeneratedMesh generated = surface->Mesh(20000, 3);
-  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
-  const Extracted e = TraceAndExtract(mesh, EstimateCurvature(mesh));
-  SCOPED_TRACE(Describe(e.Quads));
-  ExpectCovers(e.Quads);
-  EXPECT_GT(e.Quads.NumPolygonsSplit, 0);
-  EXPECT_GT(e.Quads.Quality.FaceSizeCounts.size(), 5u); // n-gons are still there
-  EXPECT_EQ(NumNonConvexFaces(e.Quads, kStraightCornerSine), 0);
 }
 
 // The extraction of a moved, scaled or reordered network is the same mesh, moved: every
