@@ -573,6 +573,12 @@ private:
     return false;
   }
 
+  bool EndsAt(Index line, Index vertex) const
+  {
+    const auto& ends = EndVertices[static_cast<std::size_t>(line)];
+    return ends[0] == vertex || ends[1] == vertex;
+  }
+
   Index NearestUmbilic(const Eigen::Vector3d& p, double radius) const
   {
     if (!UmbilicIndex)
@@ -640,7 +646,6 @@ private:
   }
 
   std::vector<std::pair<Index, Index>> LoopOf;   // boundary vertex -> (loop, position)
-  std::vector<Index> UmbilicOfLine;              // the umbilic vertex a line ends at, if any
   std::vector<std::array<Index, 2>> EndVertices; // the vertices a line starts and ends at
 
   void AttachLineEnds()
@@ -656,7 +661,6 @@ private:
           static_cast<Index>(k) };
       }
     }
-    UmbilicOfLine.assign(Lines.size(), kInvalidIndex);
     EndVertices.assign(Lines.size(), { kInvalidIndex, kInvalidIndex });
     for (std::size_t i = 0; i < Lines.size(); ++i)
     {
@@ -678,7 +682,6 @@ private:
         if (umbilic >= 0)
         {
           Stations[i].push_back({ parameter, umbilic });
-          UmbilicOfLine[i] = umbilic;
           EndVertices[i][static_cast<std::size_t>(end)] = umbilic;
           continue;
         }
@@ -796,16 +799,18 @@ private:
             t = std::clamp(t, 0.0, 1.0);
             w = std::clamp(w, 0.0, 1.0);
             const Eigen::Vector3d position = a0 + t * (a1 - a0);
-            // Lines that leave (or reach) the same umbilic meet there, and may touch again
-            // within half an edge where their first steps still disagree: not a crossing.
             if (AtLineEnd(a->Line, position) || AtLineEnd(b->Line, position))
             {
               continue; // the lines meet at a vertex one of them ends at already
             }
+            // Lines that leave (or reach) the same umbilic meet there, and may touch again
+            // within half an edge where their first steps still disagree: not a crossing. A
+            // line that passes the umbilic crosses its separatrices there like anywhere else
+            // (skipped, the separatrix ran through that line's edge without a vertex and
+            // pinched the faces around: lilium.obj).
             const Index umbilic = NearestUmbilic(position, 0.5 * EdgeLength);
             if (umbilic >= 0 &&
-                (UmbilicOfLine[static_cast<std::size_t>(a->Line)] == umbilic ||
-                  UmbilicOfLine[static_cast<std::size_t>(b->Line)] == umbilic ||
+                ((EndsAt(a->Line, umbilic) && EndsAt(b->Line, umbilic)) ||
                   (position - Vertices[static_cast<std::size_t>(umbilic)].Position).norm() <=
                     MergeDistance))
             {

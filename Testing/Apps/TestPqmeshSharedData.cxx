@@ -40,12 +40,13 @@ TEST(PqmeshSharedData, InfoMatchesSources)
     << text.Out;
 }
 
-// The end-to-end job on two real meshes: every output, and the stage issues' bars in
+// The end-to-end job on three real meshes: every output, and the stage issues' bars in
 // summary.json (stage 6's: planarity 1e-3, angle defect 5e-4, closeness 0.1% / 0.5% of the
-// diagonal; stage 5's topology and area).
+// diagonal; stage 5's topology and area). On lilium.obj lines pass within half an edge of
+// umbilics and cross their separatrices there.
 TEST(PqmeshSharedData, RunMeetsTheStageBars)
 {
-  for (const char* name : { "inspired_mesh.obj", "aqua-center.off" })
+  for (const char* name : { "inspired_mesh.obj", "aqua-center.off", "lilium.obj" })
   {
     SCOPED_TRACE(name);
     const testing::TemporaryFolder folder;

@@ -232,7 +232,7 @@ TEST(QuadExtraction, DefaultSurfaceIsQuadDominant)
   ExpectCovers(e.Quads);
   // Measured 0.9001 (jet; 0.903 before faces with reflex corners were cut, 0.893 before
   // boundary ends were snapped and closed lines' returns to their seed merged); `pqmesh run`'s
-  // 17,631-vertex mesh of the same roof gives 0.897, see quads.md.
+  // 17,631-vertex mesh of the same roof gives 0.895, see quads.md.
   EXPECT_GE(e.Quads.Quality.QuadFraction, 0.9);
   // n-gons kept for stage 6, but no face that no planar convex panel could replace: the
   // folded faces at umbilics and runs of T-junctions are cut; the corners of T-junctions may
