@@ -9,10 +9,14 @@ add_library(PQMeshCommandLine STATIC
   CurvatureCommand.cxx
   ExtractCommand.cxx
   InfoCommand.cxx
+  Pipeline.cxx
+  Pipeline.h
   PlanarizeCommand.cxx
   RelativeCommand.cxx
   RenderCommand.cxx
   RunCommand.cxx
+  RunConfig.cxx
+  RunConfig.h
   TraceCommand.cxx
   UmbilicsCommand.cxx)
 target_include_directories(PQMeshCommandLine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -21,12 +25,12 @@ target_link_libraries(PQMeshCommandLine
     CLI11::CLI11
     PQMesh::Core
     VTK::CommonCore
+    nlohmann_json::nlohmann_json
   PRIVATE
     PQMesh::Filters
     PQMesh::Rendering
     VTK::CommonDataModel
-    VTK::CommonExecutionModel
-    nlohmann_json::nlohmann_json)
+    VTK::CommonExecutionModel)
 target_compile_options(PQMeshCommandLine PRIVATE ${PQMESH_WARNINGS})
 target_compile_definitions(PQMeshCommandLine PRIVATE PQMESH_VERSION="${PROJECT_VERSION}")
 

@@ -2,6 +2,8 @@
 // input is given. Grows with the stages: each writes its file and picture into DIR as soon as it
 // is implemented, and summary.json (written last) records every stage's time and figures.
 #include "Commands.h"
+#include "Pipeline.h"
+#include "RunConfig.h"
 
 #include "ProcessMemory.h"
 
@@ -44,23 +46,6 @@ namespace cli
 
 namespace
 {
-
-struct RunOptions
-{
-  CurvatureOptionsForCli Curvature;
-  RelativeSphereOptionsForCli Sphere;
-  UmbilicOptionsForCli Umbilics;
-  TraceOptionsForCli Trace;
-  ExtractOptionsForCli Extract;
-  PlanarizeOptionsForCli Planarize;
-  std::string Input;
-  std::string OutputFolder = "pqmesh-out";
-  double EdgeLength = 0.2;
-  unsigned Seed = 20261214;
-  bool RepairOrientation = false;
-  std::vector<int> ImageSize{ 1200, 900 };
-  bool Dark = false;
-};
 
 class Stopwatch
 {
@@ -167,94 +152,31 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
   summary["input"] = options.Input.empty() ? "embedded default surface" : options.Input;
   nlohmann::ordered_json stages = nlohmann::ordered_json::array();
 
-  // The relative sphere first: a SPEC that cannot be used stops the run before any file.
-  vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Sphere.Build(global);
-  RequireConvex(*options.Sphere.BuildCore(sphere), options.Sphere.Spec);
-
-  // Stage: the surface (read or generated, validated, with normals).
-  const Stopwatch surfaceTime;
-  vtkSmartPointer<vtkPolyData> input;
-  if (options.Input.empty())
+  // Configure builds R first: a SPEC that cannot be used stops the run before any file.
+  Pipeline pipeline;
+  pipeline.Configure(options, global);
+  for (int s = 0; s < Pipeline::kNumberOfStages; ++s)
   {
-    auto source = vtkSmartPointer<vtkPQDefaultSurfaceSource>::New();
-    source->SetEdgeLength(options.EdgeLength);
-    source->SetSeed(options.Seed);
-    UpdateOrThrow(source, "default surface", global);
-    input = source->GetOutput();
+    const auto stage = static_cast<Pipeline::Stage>(s);
+    AttachProgressBar(pipeline.Filter(stage),
+      s == Pipeline::kRelative  ? "relative curvature"
+      : s == Pipeline::kSurface ? "surface"
+                                : Pipeline::StageName(stage),
+      global);
   }
-  else
-  {
-    input = ReadMesh(options.Input, global).Mesh;
-  }
-  auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
-  validator->SetInputData(input);
-  validator->SetRepairOrientation(options.RepairOrientation);
-  const std::string subject = options.Input.empty() ? "default surface" : options.Input;
-  UpdateOrThrow(validator, subject, global);
-  const double validationSeconds = surfaceTime.Seconds();
-
-  // Stage 1: curvature tensors; surface.vtp carries their arrays.
-  const Stopwatch curvatureTime;
-  auto curvature = vtkSmartPointer<vtkPQCurvatureTensor>::New();
-  curvature->SetInputConnection(validator->GetOutputPort());
-  options.Curvature.Apply(curvature);
-  AttachProgressBar(curvature, "curvature", global);
-  UpdateOrThrow(curvature, subject, global);
-  const double curvatureSeconds = curvatureTime.Seconds();
-
-  // Stage 2: relative curvature tensors (R the unit sphere by default: the classical ones);
-  // surface.vtp carries both.
-  const Stopwatch relativeTime;
-  auto relative = vtkSmartPointer<vtkPQRelativeCurvature>::New();
-  relative->SetInputConnection(curvature->GetOutputPort());
-  relative->SetRelativeSphere(sphere);
-  AttachProgressBar(relative, "relative curvature", global);
-  UpdateOrThrow(relative, subject, global);
-  const double relativeSeconds = relativeTime.Seconds();
-  vtkPolyData* surface = relative->GetOutput();
-
-  // Stage 3: umbilics of the relative field (classical for the unit sphere).
-  const Stopwatch umbilicTime;
-  auto umbilics = vtkSmartPointer<vtkPQUmbilicDetector>::New();
-  umbilics->SetInputConnection(relative->GetOutputPort());
-  options.Umbilics.Apply(umbilics);
-  AttachProgressBar(umbilics, "umbilics", global);
-  UpdateOrThrow(umbilics, subject, global);
-  const double umbilicSeconds = umbilicTime.Seconds();
-
-  // Stage 4: the network of (relative) curvature lines, started on the umbilics' separatrices.
-  const Stopwatch lineTime;
-  auto tracer = vtkSmartPointer<vtkPQCurvatureLineTracer>::New();
-  tracer->SetInputConnection(relative->GetOutputPort());
-  tracer->SetUmbilicsConnection(umbilics->GetOutputPort(0));
-  options.Trace.Apply(tracer);
-  AttachProgressBar(tracer, "lines", global);
-  UpdateOrThrow(tracer, subject, global);
-  const double lineSeconds = lineTime.Seconds();
-  vtkPolyData* lines = tracer->GetOutput();
-
-  // Stage 5: the quad-dominant mesh of the network.
-  const Stopwatch quadTime;
-  auto extractor = vtkSmartPointer<vtkPQQuadExtractor>::New();
-  extractor->SetInputConnection(relative->GetOutputPort());
-  extractor->SetLinesConnection(tracer->GetOutputPort());
-  extractor->SetUmbilicsConnection(umbilics->GetOutputPort(0));
-  options.Extract.Apply(extractor);
-  AttachProgressBar(extractor, "quads", global);
-  UpdateOrThrow(extractor, subject, global);
-  const double quadSeconds = quadTime.Seconds();
-  vtkPolyData* quads = extractor->GetOutput();
-
-  // Stage 6: PQ perturbation, near the surface.
-  const Stopwatch pqTime;
-  auto planarizer = vtkSmartPointer<vtkPQPlanarizer>::New();
-  planarizer->SetInputConnection(extractor->GetOutputPort());
-  planarizer->SetReferenceConnection(relative->GetOutputPort());
-  options.Planarize.Apply(planarizer);
-  AttachProgressBar(planarizer, "pq", global);
-  UpdateOrThrow(planarizer, subject, global);
-  const double pqSeconds = pqTime.Seconds();
-  vtkPolyData* pq = planarizer->GetOutput();
+  pipeline.Update(Pipeline::kPQ, global);
+  vtkPolyData* surface = pipeline.Surface();
+  vtkPolyData* lines = pipeline.Lines();
+  vtkPolyData* quads = pipeline.Quads();
+  vtkPolyData* pq = pipeline.PQMesh();
+  vtkPQRelativeSphere* sphere = pipeline.Sphere();
+  const double validationSeconds = pipeline.Seconds(Pipeline::kSurface);
+  const double curvatureSeconds = pipeline.Seconds(Pipeline::kCurvature);
+  const double relativeSeconds = pipeline.Seconds(Pipeline::kRelative);
+  const double umbilicSeconds = pipeline.Seconds(Pipeline::kUmbilics);
+  const double lineSeconds = pipeline.Seconds(Pipeline::kLines);
+  const double quadSeconds = pipeline.Seconds(Pipeline::kQuads);
+  const double pqSeconds = pipeline.Seconds(Pipeline::kPQ);
 
   fs::create_directories(folder, error);
   if (error)
@@ -349,19 +271,19 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
 
   {
     const Stopwatch writeUmbilics;
-    WriteMesh(umbilics->GetOutput(0), output("umbilics.vtp"), inputs);
-    WriteMesh(umbilics->GetOutput(1), output("umbilic-regions.vtp"), inputs);
+    WriteMesh(pipeline.Umbilics(), output("umbilics.vtp"), inputs);
+    WriteMesh(pipeline.UmbilicRegions(), output("umbilic-regions.vtp"), inputs);
     files.push_back("umbilics.vtp");
     files.push_back("umbilic-regions.vtp");
     auto scene = vtkSmartPointer<vtkPQScene>::New();
-    const std::string title = "umbilics: " + UmbilicSummary(umbilics->GetOutput(0));
+    const std::string title = "umbilics: " + UmbilicSummary(pipeline.Umbilics());
     scene->AddView(title.c_str());
     scene->AddSurface(surface, nullptr, false);
     scene->AddUmbilics(
-      umbilics->GetOutput(0), umbilics->GetOutput(1), UmbilicMarkerRadius(surface));
+      pipeline.Umbilics(), pipeline.UmbilicRegions(), UmbilicMarkerRadius(surface));
     WritePicture(scene, options, output("umbilics.png"));
     files.push_back("umbilics.png");
-    vtkPolyData* points = umbilics->GetOutput(0);
+    vtkPolyData* points = pipeline.Umbilics();
     AddStage(stages, global,
       { { "stage", "umbilics" }, { "seconds", umbilicSeconds + writeUmbilics.Seconds() },
         { "field",
@@ -384,7 +306,7 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     scene->AddView(title.c_str());
     scene->AddSurface(surface, nullptr, false);
     scene->AddCurvatureLines(lines, LineTubeRadius(surface));
-    scene->AddUmbilics(umbilics->GetOutput(0), nullptr, UmbilicMarkerRadius(surface));
+    scene->AddUmbilics(pipeline.Umbilics(), nullptr, UmbilicMarkerRadius(surface));
     WritePicture(scene, options, output("lines.png"));
     files.push_back("lines.png");
     AddStage(stages, global,
@@ -482,7 +404,7 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     scene->AddView("umbilics");
     scene->AddSurface(surface, nullptr, false);
     scene->AddUmbilics(
-      umbilics->GetOutput(0), umbilics->GetOutput(1), UmbilicMarkerRadius(surface));
+      pipeline.Umbilics(), pipeline.UmbilicRegions(), UmbilicMarkerRadius(surface));
     scene->AddView("curvature lines");
     scene->AddSurface(surface, nullptr, false);
     scene->AddCurvatureLines(lines, LineTubeRadius(surface));
@@ -527,29 +449,15 @@ Command AddRunCommand(CLI::App& app, const GlobalOptions& global)
   CLI::App* sub = app.add_subcommand("run",
     "Run the whole pipeline on INPUT (the embedded default surface without one) and write "
     "every stage's result, pictures and summary.json into a folder");
-  sub->add_option("INPUT", options->Input, "Input surface (.vtp .vtk .obj .ply .stl .off)");
-  sub->add_option("-o,--output", options->OutputFolder, "Output folder")->capture_default_str();
-  sub
-    ->add_option("--edge-length", options->EdgeLength,
-      "Edge length of the default surface's triangulation, in metres")
-    ->capture_default_str()
-    ->check(CLI::Range(0.02, 10.0));
-  sub->add_option("--seed", options->Seed, "Seed of the default surface's triangulation")
-    ->capture_default_str();
-  sub->add_flag("--repair-orientation", options->RepairOrientation,
-    "Re-orient faces that disagree with their neighbours instead of rejecting the input");
-  sub->add_option("--image-size", options->ImageSize, "Width and height of the pictures in pixels")
-    ->expected(2)
-    ->capture_default_str();
-  sub->add_flag("--dark", options->Dark, "Dark background in the pictures");
-  options->Curvature.Register(sub);
-  options->Sphere.Register(sub, false);
-  options->Umbilics.Register(sub);
-  options->Trace.Register(sub);
-  options->Extract.SplitPolygons = true;
-  options->Extract.Register(sub);
-  options->Planarize.Register(sub);
-  return { sub, [options, &global] { return RunPipeline(*options, global); } };
+  RegisterRunOptions(sub, *options);
+  return { sub, [sub, options, &global]
+    {
+      if (!options->Config.empty())
+      {
+        ApplyRunConfig(sub, ReadRunConfig(options->Config), options->Config);
+      }
+      return RunPipeline(*options, global);
+    } };
 }
 
 } // namespace cli

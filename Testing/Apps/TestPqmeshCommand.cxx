@@ -18,6 +18,8 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
+#include <vector>
 
 namespace pqmesh
 {
@@ -299,6 +301,78 @@ TEST(PqmeshCommand, RunOnAnInputFileAndItsFailures)
   EXPECT_EQ(result.Code, 1);
   EXPECT_NE(result.Err.find("xvfb-run"), std::string::npos) << result.Err;
   EXPECT_FALSE(fs::exists(out + "/summary.json"));
+}
+
+// `run --config`: a JSON object of run's options (what pqmesh-studio saves as a session); the
+// command line wins over it; a bad file or key is an error naming both, before any output.
+TEST(PqmeshCommand, RunReadsItsOptionsFromAConfigFile)
+{
+  const testing::TemporaryFolder folder;
+  const std::string input = folder.File("grid.off");
+  testing::WriteOff(input, testing::MakeGrid(6));
+  auto write = [&folder](const std::string& name, const std::string& text)
+  {
+    const std::string path = folder.File(name);
+    std::ofstream(path) << text;
+    return path;
+  };
+  const std::string config = write("session.json",
+    "{\"input\": \"" + input +
+      "\", \"keep-ngons\": true, \"dark\": false, \"image-size\": [64, 48], "
+      "\"solver\": \"penalty\", \"sphere\": \"ellipsoid:1,1,0.8\", \"w-fair\": 0.2}");
+  const std::string out = folder.File("out");
+  auto result = RunPqmesh("-q run --config " + Quote(config) + " -o " + Quote(out));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  auto stage = [](const nlohmann::json& summary, const std::string& name)
+  {
+    for (const auto& s : summary["stages"])
+    {
+      if (s["stage"] == name)
+      {
+        return s;
+      }
+    }
+    return nlohmann::json();
+  };
+  nlohmann::json summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
+  EXPECT_EQ(summary["input"], input);
+  EXPECT_EQ(stage(summary, "pq")["solver"], "penalty");
+  EXPECT_EQ(stage(summary, "relative")["sphere"], "ellipsoid 1, 1, 0.8");
+  vtkNew<vtkPNGReader> png;
+  png->SetFileName((out + "/overview.png").c_str());
+  png->Update();
+  EXPECT_EQ(png->GetOutput()->GetDimensions()[0], 64);
+  EXPECT_EQ(png->GetOutput()->GetDimensions()[1], 48);
+
+  // The command line wins.
+  result = RunPqmesh("-q run --config " + Quote(config) + " --solver sqp -o " + Quote(out));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
+  EXPECT_EQ(stage(summary, "pq")["solver"], "sqp");
+
+  // Bad files and keys: the file and the key named, nothing written.
+  const std::string none = folder.File("none");
+  for (const auto& [text, code, words] :
+    std::vector<std::tuple<std::string, int, std::string>>{
+      { "{\"bogus\": 1}", 2, "\"bogus\": no such option" },
+      { "{\"config\": \"x.json\"}", 2, "\"config\": no such option" },
+      { "{\"spacing\": -1}", 2, "\"spacing\": --spacing" },
+      { "{\"solver\": \"newton\"}", 2, "\"solver\"" },
+      { "{\"keep-ngons\": 1}", 2, "a flag takes true or false" },
+      { "{\"image-size\": [64]}", 2, "\"image-size\": takes 2 values" },
+      { "{\"method\": {\"a\": 1}}", 2, "takes a number, a string or a boolean" },
+      { "[1, 2]", 3, "a config is a JSON object" }, { "{\"method\": ", 3, "not a JSON config" } })
+  {
+    const std::string bad = write("bad.json", text);
+    result = RunPqmesh("run --config " + Quote(bad) + " -o " + Quote(none));
+    EXPECT_EQ(result.Code, code) << text << ": " << result.Err;
+    EXPECT_NE(result.Err.find(bad), std::string::npos) << result.Err;
+    EXPECT_NE(result.Err.find(words), std::string::npos) << text << ": " << result.Err;
+    EXPECT_FALSE(fs::exists(none)) << text;
+  }
+  result = RunPqmesh("run --config " + Quote(folder.File("missing.json")) + " -o " + Quote(none));
+  EXPECT_EQ(result.Code, 2) << result.Err;
+  EXPECT_FALSE(fs::exists(none));
 }
 
 TEST(PqmeshCommand, CurvatureWritesTheArraysAndRejectsBadInput)

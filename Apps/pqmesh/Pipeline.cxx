@@ -1,0 +1,200 @@
+#include "Pipeline.h"
+
+#include "RelativeSphere.h"
+
+#include "vtkPQCurvatureLineTracer.h"
+#include "vtkPQCurvatureTensor.h"
+#include "vtkPQDefaultSurfaceSource.h"
+#include "vtkPQMeshValidator.h"
+#include "vtkPQPlanarizer.h"
+#include "vtkPQQuadExtractor.h"
+#include "vtkPQRelativeCurvature.h"
+#include "vtkPQRelativeSphere.h"
+#include "vtkPQUmbilicDetector.h"
+
+#include <vtkPolyData.h>
+
+#include <chrono>
+
+namespace pqmesh
+{
+namespace cli
+{
+
+void RegisterRunOptions(CLI::App* sub, RunOptions& options)
+{
+  sub->add_option("INPUT", options.Input, "Input surface (.vtp .vtk .obj .ply .stl .off)");
+  sub->add_option("-o,--output", options.OutputFolder, "Output folder")->capture_default_str();
+  sub
+    ->add_option("--config", options.Config,
+      "JSON object of run's options (keys: option names without the dashes, \"input\" for "
+      "INPUT); the command line wins over it. pqmesh-studio saves its sessions so")
+    ->check(CLI::ExistingFile);
+  sub
+    ->add_option("--edge-length", options.EdgeLength,
+      "Edge length of the default surface's triangulation, in metres")
+    ->capture_default_str()
+    ->check(CLI::Range(0.02, 10.0));
+  sub->add_option("--seed", options.Seed, "Seed of the default surface's triangulation")
+    ->capture_default_str();
+  sub->add_flag("--repair-orientation", options.RepairOrientation,
+    "Re-orient faces that disagree with their neighbours instead of rejecting the input");
+  sub->add_option("--image-size", options.ImageSize, "Width and height of the pictures in pixels")
+    ->expected(2)
+    ->capture_default_str();
+  sub->add_flag("--dark", options.Dark, "Dark background in the pictures");
+  // One option group per stage: `--help` lists them so, pqmesh-studio makes its panels of them.
+  options.Curvature.Register(sub->add_option_group(kCurvatureGroup, "Stage 1: curvature"));
+  options.Sphere.Register(
+    sub->add_option_group(kRelativeGroup, "Stage 2: the relative sphere R"), false);
+  options.Umbilics.Register(sub->add_option_group(kUmbilicGroup, "Stage 3: umbilics"));
+  options.Trace.Register(sub->add_option_group(kLineGroup, "Stage 4: curvature lines"));
+  options.Extract.SplitPolygons = true;
+  options.Extract.Register(sub->add_option_group(kQuadGroup, "Stage 5: quad extraction"));
+  options.Planarize.Register(sub->add_option_group(kPlanarizeGroup, "Stage 6: planarization"));
+}
+
+const char* Pipeline::StageName(Stage stage)
+{
+  static const char* const names[] = { "surface", "curvature", "relative", "umbilics", "lines",
+    "quads", "pq" };
+  return stage >= 0 && stage < kNumberOfStages ? names[stage] : "";
+}
+
+Pipeline::Pipeline()
+  : DefaultSurface(vtkSmartPointer<vtkPQDefaultSurfaceSource>::New())
+  , Validator(vtkSmartPointer<vtkPQMeshValidator>::New())
+  , Curvature(vtkSmartPointer<vtkPQCurvatureTensor>::New())
+  , Relative(vtkSmartPointer<vtkPQRelativeCurvature>::New())
+  , UmbilicDetector(vtkSmartPointer<vtkPQUmbilicDetector>::New())
+  , Tracer(vtkSmartPointer<vtkPQCurvatureLineTracer>::New())
+  , Extractor(vtkSmartPointer<vtkPQQuadExtractor>::New())
+  , Planarizer(vtkSmartPointer<vtkPQPlanarizer>::New())
+{
+  Curvature->SetInputConnection(Validator->GetOutputPort());
+  Relative->SetInputConnection(Curvature->GetOutputPort());
+  UmbilicDetector->SetInputConnection(Relative->GetOutputPort());
+  // Stage 4 starts on the umbilics' separatrices; stage 5 joins the umbilics no line reached.
+  Tracer->SetInputConnection(Relative->GetOutputPort());
+  Tracer->SetUmbilicsConnection(UmbilicDetector->GetOutputPort(0));
+  Extractor->SetInputConnection(Relative->GetOutputPort());
+  Extractor->SetLinesConnection(Tracer->GetOutputPort());
+  Extractor->SetUmbilicsConnection(UmbilicDetector->GetOutputPort(0));
+  // PQ perturbation stays near the surface.
+  Planarizer->SetInputConnection(Extractor->GetOutputPort());
+  Planarizer->SetReferenceConnection(Relative->GetOutputPort());
+}
+
+Pipeline::~Pipeline() = default;
+
+void Pipeline::Configure(const RunOptions& options, const GlobalOptions& global)
+{
+  // R first: a SPEC that cannot be used stops before any work.
+  const std::array<std::string, 3> sphereOptions = { options.Sphere.Spec,
+    std::to_string(options.Sphere.FitDegree), options.Sphere.Rotation };
+  if (!RelativeSphere || sphereOptions != SphereOptions)
+  {
+    vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Sphere.Build(global);
+    RequireConvex(*options.Sphere.BuildCore(sphere), options.Sphere.Spec);
+    RelativeSphere = sphere;
+    SphereOptions = sphereOptions;
+    Relative->SetRelativeSphere(RelativeSphere);
+  }
+  if (options.Input.empty())
+  {
+    DefaultSurface->SetEdgeLength(options.EdgeLength);
+    DefaultSurface->SetSeed(options.Seed);
+    if (Validator->GetInputAlgorithm() != DefaultSurface.GetPointer())
+    {
+      Validator->SetInputConnection(DefaultSurface->GetOutputPort());
+    }
+    InputMesh = nullptr;
+    ReadPath.clear();
+    SubjectName = "default surface";
+  }
+  else if (!Configured || options.Input != ReadPath)
+  {
+    InputMesh = ReadMesh(options.Input, global).Mesh;
+    ReadPath = options.Input;
+    SubjectName = options.Input;
+    Validator->SetInputData(InputMesh);
+  }
+  Validator->SetRepairOrientation(options.RepairOrientation);
+  options.Curvature.Apply(Curvature);
+  options.Umbilics.Apply(UmbilicDetector);
+  options.Trace.Apply(Tracer);
+  options.Extract.Apply(Extractor);
+  options.Planarize.Apply(Planarizer);
+  Configured = true;
+}
+
+vtkAlgorithm* Pipeline::Filter(Stage stage) const
+{
+  switch (stage)
+  {
+    case kSurface:
+      return Validator;
+    case kCurvature:
+      return Curvature;
+    case kRelative:
+      return Relative;
+    case kUmbilics:
+      return UmbilicDetector;
+    case kLines:
+      return Tracer;
+    case kQuads:
+      return Extractor;
+    case kPQ:
+      return Planarizer;
+    default:
+      return nullptr;
+  }
+}
+
+void Pipeline::Update(Stage last, const GlobalOptions& global)
+{
+  if (!Configured)
+  {
+    throw CommandError(kFailure, "the pipeline was updated before it was configured");
+  }
+  for (int s = 0; s <= last && s < kNumberOfStages; ++s)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    UpdateOrThrow(Filter(static_cast<Stage>(s)), SubjectName, global);
+    StageSeconds[static_cast<std::size_t>(s)] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+}
+
+vtkPolyData* Pipeline::Surface() const
+{
+  return Relative->GetOutput();
+}
+
+vtkPolyData* Pipeline::Umbilics() const
+{
+  return UmbilicDetector->GetOutput(0);
+}
+
+vtkPolyData* Pipeline::UmbilicRegions() const
+{
+  return UmbilicDetector->GetOutput(1);
+}
+
+vtkPolyData* Pipeline::Lines() const
+{
+  return Tracer->GetOutput();
+}
+
+vtkPolyData* Pipeline::Quads() const
+{
+  return Extractor->GetOutput();
+}
+
+vtkPolyData* Pipeline::PQMesh() const
+{
+  return Planarizer->GetOutput();
+}
+
+} // namespace cli
+} // namespace pqmesh

@@ -1,0 +1,125 @@
+// The whole pipeline as one object: `pqmesh run`'s options, and the connected filters they set
+// (surface → validator → curvature → relative curvature → umbilics → lines → quads → PQ mesh).
+// `pqmesh run` updates it once and writes every result; pqmesh-studio keeps one and updates
+// the stages its views show after each change (VTK re-executes only what a change affects).
+#pragma once
+
+#include "Commands.h"
+
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkPolyData;
+class vtkPQCurvatureLineTracer;
+class vtkPQCurvatureTensor;
+class vtkPQDefaultSurfaceSource;
+class vtkPQMeshValidator;
+class vtkPQPlanarizer;
+class vtkPQQuadExtractor;
+class vtkPQRelativeCurvature;
+class vtkPQRelativeSphere;
+class vtkPQUmbilicDetector;
+
+namespace pqmesh
+{
+namespace cli
+{
+
+/// `pqmesh run`'s option groups, one per stage (the names pqmesh-studio shows).
+inline constexpr const char* kCurvatureGroup = "curvature";
+inline constexpr const char* kRelativeGroup = "relative sphere";
+inline constexpr const char* kUmbilicGroup = "umbilics";
+inline constexpr const char* kLineGroup = "lines";
+inline constexpr const char* kQuadGroup = "quads";
+inline constexpr const char* kPlanarizeGroup = "planarization";
+
+struct RunOptions
+{
+  CurvatureOptionsForCli Curvature;
+  RelativeSphereOptionsForCli Sphere;
+  UmbilicOptionsForCli Umbilics;
+  TraceOptionsForCli Trace;
+  ExtractOptionsForCli Extract;
+  PlanarizeOptionsForCli Planarize;
+  std::string Input;
+  std::string Config;
+  std::string OutputFolder = "pqmesh-out";
+  double EdgeLength = 0.2;
+  unsigned Seed = 20261214;
+  bool RepairOrientation = false;
+  std::vector<int> ImageSize{ 1200, 900 };
+  bool Dark = false;
+};
+
+/// Registers `pqmesh run`'s arguments and options on `run`, bound to `options` (which must
+/// outlive it): the input and output ones first, then one option group per stage.
+void RegisterRunOptions(CLI::App* run, RunOptions& options);
+
+class Pipeline
+{
+public:
+  enum Stage : int
+  {
+    kSurface = 0, ///< the input, validated (with normals)
+    kCurvature,   ///< stage 1's tensors
+    kRelative,    ///< stage 2's relative tensors: the surface every later stage reads
+    kUmbilics,
+    kLines,
+    kQuads,
+    kPQ,
+    kNumberOfStages
+  };
+  static const char* StageName(Stage stage);
+
+  Pipeline();
+  ~Pipeline();
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  /// Sets every filter from `options`. The input is read again and R rebuilt only when their
+  /// options changed. Errors (an unreadable input, a SPEC R cannot be made of, R not strictly
+  /// convex) are CommandErrors.
+  void Configure(const RunOptions& options, const GlobalOptions& global);
+
+  /// Brings the stages up to `last` up to date, one after the other; each stage's errors are a
+  /// CommandError naming the input. Seconds(stage) is the time its update took (near 0 when
+  /// nothing changed).
+  void Update(Stage last, const GlobalOptions& global);
+
+  double Seconds(Stage stage) const { return StageSeconds[static_cast<std::size_t>(stage)]; }
+  vtkAlgorithm* Filter(Stage stage) const;
+  /// "default surface" or the input's path: the subject of error messages.
+  const std::string& Subject() const { return SubjectName; }
+
+  vtkPolyData* Surface() const; ///< stage 2's output: the validated surface with all tensors
+  vtkPolyData* Umbilics() const;
+  vtkPolyData* UmbilicRegions() const;
+  vtkPolyData* Lines() const;
+  vtkPolyData* Quads() const;
+  vtkPolyData* PQMesh() const;
+  vtkPQRelativeSphere* Sphere() const { return RelativeSphere; }
+
+private:
+  vtkSmartPointer<vtkPQDefaultSurfaceSource> DefaultSurface;
+  vtkSmartPointer<vtkPolyData> InputMesh;
+  vtkSmartPointer<vtkPQMeshValidator> Validator;
+  vtkSmartPointer<vtkPQCurvatureTensor> Curvature;
+  vtkSmartPointer<vtkPQRelativeSphere> RelativeSphere;
+  vtkSmartPointer<vtkPQRelativeCurvature> Relative;
+  vtkSmartPointer<vtkPQUmbilicDetector> UmbilicDetector;
+  vtkSmartPointer<vtkPQCurvatureLineTracer> Tracer;
+  vtkSmartPointer<vtkPQQuadExtractor> Extractor;
+  vtkSmartPointer<vtkPQPlanarizer> Planarizer;
+  std::array<double, kNumberOfStages> StageSeconds{};
+  std::string SubjectName;
+  std::string ReadPath;                     ///< the input InputMesh was read from
+  std::array<std::string, 3> SphereOptions; ///< Spec, FitDegree, Rotation R was built with
+  bool Configured = false;
+};
+
+} // namespace cli
+} // namespace pqmesh
