@@ -14,6 +14,7 @@ option(PQMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(PQMESH_FUZZ "Build the libFuzzer targets (Clang only; with ASan and UBSan)" OFF)
 option(BUILD_TESTING "Build the tests" ON)
 option(PQMESH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PQMESH_BUILD_STUDIO "Build pqmesh-studio, the Qt 5 app (needs PQMESH_USE_VTK)" ON)
 set(PQMESH_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
   "The shared folder with the test meshes (data/) and the contract check (checks/)")
 
@@ -62,7 +63,14 @@ add_subdirectory(Filters/Core)
 add_subdirectory(Data)
 
 if (PQMESH_USE_VTK)
-  find_package(VTK 9.1 REQUIRED COMPONENTS
+  set(pqmesh_studio_components)
+  if (PQMESH_BUILD_STUDIO)
+    # Here, not in Apps/studio: VTK's imported targets live in this scope, and
+    # VTK::GUISupportQt's link interface names Qt's targets.
+    find_package(Qt5 5.12 REQUIRED COMPONENTS Widgets Concurrent OpenGL)
+    set(pqmesh_studio_components GUISupportQt)
+  endif ()
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${pqmesh_studio_components}
     CommonCore CommonDataModel CommonExecutionModel CommonMisc
     FiltersCore FiltersGeneral FiltersSources
     IOCore IOGeometry IOLegacy IOPLY IOXML IOImage

@@ -1,1 +1,4 @@
 add_subdirectory(pqmesh)
+if (PQMESH_BUILD_STUDIO)
+  add_subdirectory(studio)
+endif ()

@@ -268,6 +268,12 @@ int vtkPQScene::GetNumberOfViews() const
   return static_cast<int>(this->Scene->Views.size());
 }
 
+vtkRenderer* vtkPQScene::GetViewRenderer(int view)
+{
+  return view >= 0 && view < this->GetNumberOfViews() ? this->Scene->Views[view].Renderer.Get()
+                                                      : nullptr;
+}
+
 void vtkPQScene::SetViewCamera(int view, int preset)
 {
   if (view < 0 || view >= this->GetNumberOfViews())

@@ -81,6 +81,10 @@ public:
   int AddView(const char* title);
   int GetNumberOfViews() const;
 
+  /// The renderer of a view (null for a view that does not exist): for applications that show
+  /// a view's props in their own window (pqmesh-studio), with the scene's colours and shapes.
+  vtkRenderer* GetViewRenderer(int view);
+
   /// Camera preset of a view. Default: CAMERA_ISOMETRIC. The camera fits the view's surfaces.
   void SetViewCamera(int view, int preset);
 

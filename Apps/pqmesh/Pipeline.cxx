@@ -12,8 +12,10 @@
 #include "vtkPQRelativeSphere.h"
 #include "vtkPQUmbilicDetector.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <chrono>
 
 namespace pqmesh
@@ -52,6 +54,18 @@ void RegisterRunOptions(CLI::App* sub, RunOptions& options)
   options.Extract.SplitPolygons = true;
   options.Extract.Register(sub->add_option_group(kQuadGroup, "Stage 5: quad extraction"));
   options.Planarize.Register(sub->add_option_group(kPlanarizeGroup, "Stage 6: planarization"));
+}
+
+double UmbilicMarkerRadius(vtkPolyData* surface)
+{
+  const double h = FieldValue(surface, "MeanEdgeLength");
+  return std::max(0.8 * h, 0.006 * surface->GetLength());
+}
+
+double LineTubeRadius(vtkPolyData* surface)
+{
+  const double h = FieldValue(surface, "MeanEdgeLength");
+  return std::max(0.15 * h, 0.0012 * surface->GetLength());
 }
 
 const char* Pipeline::StageName(Stage stage)
@@ -157,12 +171,23 @@ void Pipeline::Update(Stage last, const GlobalOptions& global)
   {
     throw CommandError(kFailure, "the pipeline was updated before it was configured");
   }
+  Completed = -1;
   for (int s = 0; s <= last && s < kNumberOfStages; ++s)
   {
     const auto start = std::chrono::steady_clock::now();
-    UpdateOrThrow(Filter(static_cast<Stage>(s)), SubjectName, global);
+    try
+    {
+      UpdateOrThrow(Filter(static_cast<Stage>(s)), SubjectName, global);
+    }
+    catch (const CommandError&)
+    {
+      // Cancelled or failed: the stage runs again at the next update, whatever VTK recorded.
+      Filter(static_cast<Stage>(s))->Modified();
+      throw;
+    }
     StageSeconds[static_cast<std::size_t>(s)] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    Completed = s;
   }
 }
 
@@ -189,6 +214,11 @@ vtkPolyData* Pipeline::Lines() const
 vtkPolyData* Pipeline::Quads() const
 {
   return Extractor->GetOutput();
+}
+
+vtkPQRelativeSphere* Pipeline::Sphere() const
+{
+  return RelativeSphere;
 }
 
 vtkPolyData* Pipeline::PQMesh() const

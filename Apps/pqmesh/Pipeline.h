@@ -59,6 +59,13 @@ struct RunOptions
 /// outlive it): the input and output ones first, then one option group per stage.
 void RegisterRunOptions(CLI::App* run, RunOptions& options);
 
+/// The radius of umbilic markers in pictures of `surface` (a stage-1 output with
+/// MeanEdgeLength): a little over a mean edge, and visible on coarse views.
+double UmbilicMarkerRadius(vtkPolyData* surface);
+/// The radius of curvature-line tubes in pictures of `surface`: thin enough for lines a few
+/// edges apart, visible on coarse views.
+double LineTubeRadius(vtkPolyData* surface);
+
 class Pipeline
 {
 public:
@@ -90,6 +97,9 @@ public:
   /// nothing changed).
   void Update(Stage last, const GlobalOptions& global);
 
+  /// The last stage the latest Update brought up to date (-1: none; below `last` when a
+  /// stage failed or was cancelled).
+  int LastCompleted() const { return Completed; }
   double Seconds(Stage stage) const { return StageSeconds[static_cast<std::size_t>(stage)]; }
   vtkAlgorithm* Filter(Stage stage) const;
   /// "default surface" or the input's path: the subject of error messages.
@@ -101,7 +111,7 @@ public:
   vtkPolyData* Lines() const;
   vtkPolyData* Quads() const;
   vtkPolyData* PQMesh() const;
-  vtkPQRelativeSphere* Sphere() const { return RelativeSphere; }
+  vtkPQRelativeSphere* Sphere() const; ///< R as last configured
 
 private:
   vtkSmartPointer<vtkPQDefaultSurfaceSource> DefaultSurface;
@@ -119,6 +129,7 @@ private:
   std::string ReadPath;                     ///< the input InputMesh was read from
   std::array<std::string, 3> SphereOptions; ///< Spec, FitDegree, Rotation R was built with
   bool Configured = false;
+  int Completed = -1;
 };
 
 } // namespace cli

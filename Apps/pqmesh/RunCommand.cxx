@@ -74,20 +74,6 @@ void WritePicture(vtkPQScene* scene, const RunOptions& options, const std::strin
   }
 }
 
-/// Umbilic markers a little over a mean edge across, and visible on coarse views.
-double UmbilicMarkerRadius(vtkPolyData* surface)
-{
-  const double h = FieldValue(surface, "MeanEdgeLength");
-  return std::max(0.8 * h, 0.006 * surface->GetLength());
-}
-
-/// Tubes thin enough for lines a few edges apart, visible on coarse views.
-double LineTubeRadius(vtkPolyData* surface)
-{
-  const double h = FieldValue(surface, "MeanEdgeLength");
-  return std::max(0.15 * h, 0.0012 * surface->GetLength());
-}
-
 /// Appends a stage's summary and prints one line for it as it finishes ("pqmesh run: lines
 /// 1.24 s: family1 69, family2 102, ..."): the scalar figures of summary.json's entry.
 void AddStage(

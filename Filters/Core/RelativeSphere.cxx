@@ -432,4 +432,23 @@ Eigen::Matrix3d RotationFromDegrees(double rx, double ry, double rz)
     .toRotationMatrix();
 }
 
+Eigen::Vector3d DegreesFromRotation(const Eigen::Matrix3d& rotation)
+{
+  // rotation = Rz(a) Ry(b) Rx(c); Eigen's eulerAngles(2, 1, 0) gives (a, b, c) with a in
+  // [0, pi], which is the same rotation as another triple: take the one with |b| <= pi / 2.
+  Eigen::Vector3d zyx = rotation.eulerAngles(2, 1, 0);
+  const double pi = std::acos(-1.0);
+  if (std::abs(zyx[1]) > pi / 2)
+  {
+    zyx = Eigen::Vector3d(zyx[0] - pi, pi - zyx[1], zyx[2] - pi);
+  }
+  auto wrap = [pi](double angle)
+  {
+    angle = std::remainder(angle, 2 * pi);
+    return angle <= -pi ? angle + 2 * pi : angle;
+  };
+  const double toDegrees = 180 / pi;
+  return Eigen::Vector3d(wrap(zyx[2]), wrap(zyx[1]), wrap(zyx[0])) * toDegrees;
+}
+
 } // namespace pqmesh

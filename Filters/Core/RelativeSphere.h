@@ -121,4 +121,8 @@ Eigen::Vector3d FibonacciSphereNormal(std::size_t i, std::size_t count);
 /// (`--sphere-rotate RX,RY,RZ`).
 Eigen::Matrix3d RotationFromDegrees(double rx, double ry, double rz);
 
+/// The angles (rx, ry, rz) in degrees with RotationFromDegrees(rx, ry, rz) == `rotation` (a
+/// rotation matrix); ry in [-90, 90], rx and rz in (-180, 180].
+Eigen::Vector3d DegreesFromRotation(const Eigen::Matrix3d& rotation);
+
 } // namespace pqmesh

@@ -10,6 +10,16 @@ pqmesh_add_gtest(PQMeshAppsTests
 target_compile_definitions(PQMeshAppsTests PRIVATE PQMESH_EXECUTABLE="$<TARGET_FILE:pqmesh>")
 add_dependencies(PQMeshAppsTests pqmesh)
 
+if (TARGET pqmesh-studio)
+  pqmesh_add_gtest(PQMeshStudioTests
+    SOURCES TestStudio.cxx
+    LIBRARIES PQMeshTestSupportVTK nlohmann_json::nlohmann_json VTK::IOImage VTK::CommonDataModel
+    LABELS apps)
+  target_compile_definitions(PQMeshStudioTests PRIVATE PQMESH_EXECUTABLE="$<TARGET_FILE:pqmesh>"
+    PQMESH_STUDIO_EXECUTABLE="$<TARGET_FILE:pqmesh-studio>")
+  add_dependencies(PQMeshStudioTests pqmesh pqmesh-studio)
+endif ()
+
 if (PQMESH_HAVE_SHARED)
   # DESIGN.md's command-line and array contract, checked by the shared script.
   add_test(NAME contract

@@ -132,6 +132,32 @@ TEST(RelativeSphere, RotationRotatesEverything)
   EXPECT_THROW(ellipsoid->SetRotation(-Eigen::Matrix3d::Identity()), InputError);
 }
 
+// The studio turns R with the mouse and writes the result as --sphere-rotate angles: the
+// angles give back the rotation, and angles in range give back themselves.
+TEST(RelativeSphere, DegreesFromRotationInvertsRotationFromDegrees)
+{
+  for (const Eigen::Vector3d& angles : { Eigen::Vector3d(30, -50, 115), Eigen::Vector3d(0, 0, 0),
+         Eigen::Vector3d(-170, 80, -10), Eigen::Vector3d(180, 0, 0), Eigen::Vector3d(10, 89.9, 20),
+         Eigen::Vector3d(0, -90, 0), Eigen::Vector3d(0, 0, -179) })
+  {
+    const Eigen::Matrix3d q = RotationFromDegrees(angles[0], angles[1], angles[2]);
+    const Eigen::Vector3d back = DegreesFromRotation(q);
+    EXPECT_LT((RotationFromDegrees(back[0], back[1], back[2]) - q).norm(), 1e-12) << angles;
+    EXPECT_LE(std::abs(back[1]), 90.0 + 1e-9);
+    if (std::abs(angles[1]) < 89 && angles[0] > -180 && angles[2] > -180)
+    {
+      EXPECT_LT((back - angles).norm(), 1e-9) << angles << " gave " << back;
+    }
+  }
+  // Random rotations, uniformly.
+  for (int i = 0; i < 200; ++i)
+  {
+    const Eigen::Matrix3d q = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    const Eigen::Vector3d back = DegreesFromRotation(q);
+    EXPECT_LT((RotationFromDegrees(back[0], back[1], back[2]) - q).norm(), 1e-12);
+  }
+}
+
 TEST(RelativeSphere, BadParametersAreInputErrors)
 {
   EXPECT_THROW(RelativeSphere::Sphere(0), InputError);

@@ -1,0 +1,206 @@
+// pqmesh-studio's main window: the pipeline browser (one checkable item per stage: its layer in
+// the 3D view), the selected stage's options (Apply, or auto-apply), the 3D view, a view of R
+// with the Gauss image of the surface, and a status line with the stages' times and figures.
+// The pipeline runs off the GUI thread, with a progress bar and Cancel; the views show copies
+// of its results.
+#pragma once
+
+#include "Pipeline.h"
+
+#include <QFutureWatcher>
+#include <QMainWindow>
+
+#include <vtkSmartPointer.h>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QCheckBox;
+class QStackedWidget;
+class QTimer;
+class QTreeWidget;
+class QTreeWidgetItem;
+class QVTKOpenGLNativeWidget;
+class vtkGenericOpenGLRenderWindow;
+class vtkPolyData;
+class vtkPQRelativeSphere;
+class vtkProp;
+class vtkCommand;
+class vtkRenderer;
+
+namespace pqmesh
+{
+namespace studio
+{
+
+class OptionPanel;
+class SphereEditor;
+
+/// What one pipeline update produced: copies of the outputs the views need.
+struct PipelineOutcome
+{
+  bool Succeeded = false;
+  bool Cancelled = false;
+  int Code = 0; ///< the CommandError's exit code on failure
+  std::string Error;
+  int LastStage = -1; ///< the last stage brought up to date
+  std::array<double, cli::Pipeline::kNumberOfStages> Seconds{};
+  std::array<vtkSmartPointer<vtkPolyData>, cli::Pipeline::kNumberOfStages> Outputs;
+  vtkSmartPointer<vtkPolyData> UmbilicRegions;
+  vtkSmartPointer<vtkPolyData> SphereShape; ///< R tessellated, with PrincipalRadii
+  std::string SphereDescription;
+  double WorkerSeconds = 0; ///< R, the stages and the copies, in the worker
+};
+
+/// The worker's copies of the pipeline's outputs, made again only when an output changed.
+struct OutputCache
+{
+  struct Entry
+  {
+    unsigned long Time = 0; ///< the output's MTime when copied
+    vtkSmartPointer<vtkPolyData> Copy;
+  };
+  std::array<Entry, cli::Pipeline::kNumberOfStages> Stages;
+  Entry Regions;
+  vtkPQRelativeSphere* Sphere = nullptr; ///< the R SphereShape was tessellated from
+  vtkSmartPointer<vtkPolyData> SphereShape;
+};
+
+class StudioWindow : public QMainWindow
+{
+  Q_OBJECT
+
+public:
+  StudioWindow();
+  ~StudioWindow() override;
+
+  /// The session: every option of every panel as `pqmesh run --config` reads it.
+  nlohmann::json Session() const;
+  /// Sets the panels from a session or config object (unknown keys are an error naming
+  /// `source`, as in pqmesh run) without applying it; with `replace` the options it does not
+  /// name go back to their defaults, else they keep their values.
+  void SetSession(const nlohmann::json& session, const std::string& source, bool replace);
+
+  /// Runs the pipeline with the panels' options up to the last stage a visible layer shows
+  /// (at least stage 2, for R's view). Asked while an update runs, it runs again after it.
+  void Apply();
+  void Cancel();
+  bool Busy() const;
+
+  void SetLayerVisible(const std::string& stage, bool visible);
+
+  /// Turning R with the mouse in R's view (left button): while dragging, each move turns R
+  /// about the view's axes (half a degree per pixel) and updates stages 2 and 3 only (relative
+  /// tensors, their glyphs, umbilics); the release updates everything shown.
+  void BeginRotateR();
+  void RotateRBy(double dx, double dy);
+  void EndRotateR();
+  /// Writes the 3D view (`which` 0), R's view (1) or the whole window (2) as a PNG, atomically;
+  /// throws
+  /// cli::CommandError naming the file.
+  void WriteViewPng(const std::string& path, int which);
+  /// Writes the lines, the quad mesh and the PQ mesh (those computed) side by side with the 3D
+  /// view's camera (vtkPQScene, 1800 × 640); throws cli::CommandError naming the file.
+  void WriteComparisonPng(const std::string& path);
+  void SaveSession(const std::string& path) const;
+  void LoadSession(const std::string& path);
+
+  /// Runs a script (a JSON array of steps, Documentation/studio.md) and quits with its exit
+  /// code: 0 when every step succeeded.
+  void RunScript(const std::string& path);
+
+  const PipelineOutcome& LastOutcome() const { return Outcome; }
+
+signals:
+  void UpdateFinished();
+
+private:
+  void BuildPanels();
+  void BuildMenus();
+  void Start(cli::Pipeline::Stage last);
+  void Finished();
+  void ShowOutcome();
+  void RebuildLayers();
+  void RebuildSphereView();
+  void UpdateStatus();
+  void ReportProgress(int stage, double fraction);
+  cli::Pipeline::Stage NeededStage() const;
+  void ScriptStep();
+  void ScriptFailed(int code, const std::string& message);
+  nlohmann::json Figures() const;
+
+  // The parser whose options make the panels (never parsed: it describes run's options).
+  CLI::App Parser;
+  cli::RunOptions ParserOptions;
+  std::vector<OptionPanel*> Panels;
+  SphereEditor* RelativeSphereEditor = nullptr; ///< above the relative sphere's panel
+  std::unique_ptr<cli::Pipeline> Engine;
+  cli::GlobalOptions Global;
+
+  struct Layer
+  {
+    std::string Name;  ///< the stage name as in summary.json ("surface", "lines", ...)
+    std::string Title; ///< what the browser shows
+    int Stage = 0;
+    bool Visible = false;
+    QTreeWidgetItem* Item = nullptr;
+    std::vector<vtkSmartPointer<vtkProp>> Props;
+    vtkSmartPointer<vtkPolyData> BuiltFrom; ///< the data Props show
+  };
+  std::vector<Layer> Layers;
+
+  QTreeWidget* Browser = nullptr;
+  QStackedWidget* PanelStack = nullptr;
+  QCheckBox* AutoApply = nullptr;
+  QPushButton* ApplyButton = nullptr;
+  QPushButton* CancelButton = nullptr;
+  QProgressBar* Progress = nullptr;
+  QLabel* Status = nullptr;
+  QTimer* AutoApplyTimer = nullptr;
+  QVTKOpenGLNativeWidget* View = nullptr;
+  QVTKOpenGLNativeWidget* SphereView = nullptr;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> ViewWindow;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> SphereWindow;
+  vtkSmartPointer<vtkRenderer> ViewRenderer;
+  vtkSmartPointer<vtkRenderer> SphereRenderer;
+
+  vtkSmartPointer<vtkCommand> SphereTurn; ///< the mouse observer that turns R
+  QFutureWatcher<PipelineOutcome> Watcher;
+  OutputCache Copies;
+  vtkSmartPointer<vtkPolyData> SphereBuiltFrom; ///< the surface whose Gauss image R's view shows
+  PipelineOutcome Outcome;
+  /// Set by Cancel(); the progress observers (in the worker) then abort the running filter
+  /// (VTK clears an algorithm's AbortExecute when it starts executing).
+  std::atomic<bool> CancelRequested{ false };
+  bool Running = false;
+  bool Dragging = false;
+  bool PendingLive = false;     ///< a drag moved while an update ran
+  double StartedAt = 0;         ///< when the running update started (steady clock, seconds)
+  double LastUpdateSeconds = 0; ///< wall time of the latest update, from Apply to the views
+  double DisplaySeconds = 0;    ///< of which rebuilding and rendering the views
+  int LastUpdateStage = -1;     ///< the stage it was asked to reach ///< from Start() to Finished()
+                                ///< (the future may not have started yet)
+  bool Pending = false;
+  bool CameraFitted = false;
+  bool LastCancelled = false; ///< the latest update was cancelled (the views keep the one before)
+
+  nlohmann::json Script;
+  std::size_t ScriptNext = 0;
+  bool ScriptWaiting = false;
+  std::string ScriptWhere; ///< "script.json: step 3", for the errors of the update it waits for
+  bool ScriptCancels = false;
+  bool ScriptAfterDrag =
+    false; ///< the step waited for is "drag-r": release after the live update ///< the step waited
+           ///< for is "cancel": a cancelled update is its aim
+};
+
+} // namespace studio
+} // namespace pqmesh

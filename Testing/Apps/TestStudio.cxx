@@ -1,0 +1,228 @@
+// pqmesh-studio in its scripted mode (under Xvfb, as every rendering test): it starts, runs
+// the pipeline on the default surface, applies a rotation of R, cancels an update, writes
+// screenshots and a session, and the session reloads to the same result, in the studio and
+// in `pqmesh run --config`.
+#include "CommandRunner.h"
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPointData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+namespace pqmesh
+{
+namespace
+{
+
+namespace fs = std::filesystem;
+
+std::string Quote(const std::string& path)
+{
+  return "'" + path + "'";
+}
+
+testing::CommandResult RunStudio(const std::string& arguments, const std::string& environment = "")
+{
+  return testing::RunProgram(PQMESH_STUDIO_EXECUTABLE, arguments, environment);
+}
+
+std::string WriteText(
+  const testing::TemporaryFolder& folder, const std::string& name, const std::string& text)
+{
+  const std::string path = folder.File(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+/// The JSON lines a script's "print" steps wrote.
+std::vector<nlohmann::json> Printed(const std::string& out)
+{
+  std::vector<nlohmann::json> lines;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (!line.empty() && line.front() == '{')
+    {
+      lines.push_back(nlohmann::json::parse(line));
+    }
+  }
+  return lines;
+}
+
+/// The number of distinct colours of a PNG (a blank or failed capture has one or two).
+std::size_t DistinctColours(const std::string& path, int* width = nullptr)
+{
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  if (width)
+  {
+    *width = image->GetDimensions()[0];
+  }
+  auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  std::set<long> colours;
+  for (vtkIdType i = 0; pixels && i < pixels->GetNumberOfTuples(); ++i)
+  {
+    long key = 0;
+    for (int c = 0; c < std::min(3, pixels->GetNumberOfComponents()); ++c)
+    {
+      key = key * 256 + pixels->GetValue(i * pixels->GetNumberOfComponents() + c);
+    }
+    colours.insert(key);
+  }
+  return colours.size();
+}
+
+/// The figures a session reproduces (not the seconds, nor whether the update was cancelled).
+nlohmann::json Result(nlohmann::json figures)
+{
+  for (const char* timing : { "seconds", "updateSeconds", "workerSeconds", "displaySeconds" })
+  {
+    figures.erase(timing);
+  }
+  figures.erase("cancelled");
+  return figures;
+}
+
+TEST(Studio, ScriptRunsThePipelineRotatesRAndItsSessionReloads)
+{
+  const testing::TemporaryFolder folder;
+  const std::string view = folder.File("view.png");
+  const std::string sphereView = folder.File("sphere.png");
+  const std::string comparison = folder.File("comparison.png");
+  const std::string session = folder.File("session.json");
+  // Coarse (0.5 m edges) to be quick; quads and PQ mesh shown, so every stage runs.
+  const std::string script = WriteText(folder, "script.json",
+    "[{\"set\": {\"edge-length\": 0.5}}, {\"show\": [\"quads\", \"pq\"]}, {\"apply\": true},"
+    " {\"print\": true}, {\"set\": {\"sphere\": \"ellipsoid:1,1,0.7\"}}, {\"rotate-r\": [0, 0, "
+    "30]},"
+    " {\"print\": true}, {\"set\": {\"sphere-rotate\": \"0,0,60\"}}, {\"cancel\": true},"
+    " {\"print\": true}, {\"set\": {\"sphere-rotate\": \"0,0,30\"}}, {\"apply\": true},"
+    " {\"print\": true}, {\"screenshot\": \"" +
+      view + "\"}, {\"sphere-screenshot\": \"" + sphereView +
+      "\"}, {\"comparison-screenshot\": \"" + comparison + "\"}, {\"save-session\": \"" + session +
+      "\"}]");
+  auto result = RunStudio("--script " + Quote(script));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  const std::vector<nlohmann::json> printed = Printed(result.Out);
+  ASSERT_EQ(printed.size(), 4u) << result.Out;
+  const nlohmann::json& classical = printed[0];
+  const nlohmann::json& rotated = printed[1];
+  EXPECT_EQ(classical["lastStage"], "pq");
+  EXPECT_EQ(classical["sphere"], "sphere 1");
+  EXPECT_GT(classical["faces"].get<int>(), 500);
+  EXPECT_GT(classical["quadFraction"].get<double>(), 0.85);
+  EXPECT_LE(classical["pqMaxPlanarity"].get<double>(), 1e-3);
+  EXPECT_EQ(rotated["sphere"], "ellipsoid 1, 1, 0.7 rotated 0, 0, 30");
+  EXPECT_NE(rotated["lines"], classical["lines"]); // another R, other lines
+  EXPECT_LE(rotated["pqMaxPlanarity"].get<double>(), 1e-3);
+  // Cancelled at once: the views keep the result before; the next update is complete again.
+  EXPECT_TRUE(printed[2]["cancelled"].get<bool>());
+  EXPECT_EQ(Result(printed[2]), Result(rotated));
+  EXPECT_FALSE(printed[3]["cancelled"].get<bool>());
+  EXPECT_EQ(Result(printed[3]), Result(rotated));
+  int width = 0;
+  EXPECT_GT(DistinctColours(view, &width), 50u) << view; // shaded surface, lines, umbilics
+  EXPECT_GT(width, 300);
+  EXPECT_GT(DistinctColours(sphereView), 50u) << sphereView;
+  EXPECT_GT(DistinctColours(comparison, &width), 50u) << comparison;
+  EXPECT_EQ(width, 1800); // lines | quad mesh | PQ mesh
+
+  // The session names what differs from run's defaults, and reloads to the same result.
+  const nlohmann::json saved = nlohmann::json::parse(testing::ReadBytes(session));
+  EXPECT_EQ(
+    saved, nlohmann::json::parse("{\"edge-length\": 0.5, \"sphere\": \"ellipsoid:1,1,0.7\", "
+                                 "\"sphere-rotate\": \"0,0,30\"}"));
+  const std::string reload = WriteText(folder, "reload.json",
+    "[{\"session\": \"" + session +
+      "\"}, {\"show\": [\"quads\", \"pq\"]}, {\"apply\": true}, {\"print\": true},"
+      " {\"drag-r\": [20, 0]}, {\"print\": true}]");
+  result = RunStudio("--script " + Quote(reload));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  const std::vector<nlohmann::json> reloaded = Printed(result.Out);
+  ASSERT_EQ(reloaded.size(), 3u) << result.Out;
+  EXPECT_EQ(Result(reloaded[0]), Result(rotated));
+  // Dragging R: the live update stops after the umbilics (the lines follow on release) and
+  // turns R about the view's up axis.
+  const nlohmann::json& live = reloaded[1];
+  EXPECT_EQ(live["lastStage"], "umbilics");
+  EXPECT_FALSE(live.contains("lines"));
+  EXPECT_NE(live["sphere"], rotated["sphere"]);
+  EXPECT_GT(live["workerSeconds"].get<double>(), 0.0);
+  EXPECT_EQ(reloaded[2]["lastStage"], "pq");
+  EXPECT_EQ(reloaded[2]["sphere"], live["sphere"]);
+  EXPECT_LE(reloaded[2]["pqMaxPlanarity"].get<double>(), 1e-3);
+
+  // `pqmesh run --config` reproduces it.
+  const std::string out = folder.File("run");
+  result = testing::RunPqmesh(
+    "-q run --config " + Quote(session) + " --image-size 64 48 -o " + Quote(out));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  const nlohmann::json summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
+  for (const auto& stage : summary["stages"])
+  {
+    if (stage["stage"] == "quads")
+    {
+      EXPECT_EQ(stage["faces"], rotated["faces"]);
+      EXPECT_EQ(stage["quadFraction"], rotated["quadFraction"]);
+    }
+    if (stage["stage"] == "pq")
+    {
+      EXPECT_EQ(stage["maxPlanarity"], rotated["pqMaxPlanarity"]);
+    }
+    if (stage["stage"] == "relative")
+    {
+      EXPECT_EQ(stage["sphere"], rotated["sphere"]);
+    }
+  }
+}
+
+TEST(Studio, BadScriptsSessionsAndNoDisplayAreClearErrors)
+{
+  const testing::TemporaryFolder folder;
+  const std::string missing = folder.File("missing.json");
+  auto result = RunStudio("--script " + Quote(missing));
+  EXPECT_EQ(result.Code, 3);
+  EXPECT_NE(result.Err.find(missing), std::string::npos) << result.Err;
+
+  for (const auto& [text, code, words] : std::vector<std::tuple<std::string, int, std::string>>{
+         { "{\"apply\": true}", 3, "a script is a JSON array" },
+         { "[{\"fly\": true}]", 2, "step 1: no step \"fly\"" },
+         { "[{\"set\": {\"spacing\": -2}}]", 2, "step 1: \"spacing\"" },
+         { "[{\"set\": {\"bogus\": 1}}]", 2, "\"bogus\": no such option" },
+         { "[{\"show\": [\"clouds\"]}]", 2, "no layer \"clouds\"" },
+         { "[{\"rotate-r\": [1, 2]}]", 2, "takes [RX, RY, RZ]" },
+         { "[{\"set\": {\"sphere\": \"ellipsoid:1,1,-1\"}}, {\"apply\": true}]", 3,
+           "step 2: --sphere ellipsoid:1,1,-1: the relative ellipsoid's axes must be positive" } })
+  {
+    const std::string script = WriteText(folder, "bad.json", text);
+    result = RunStudio("--script " + Quote(script));
+    EXPECT_EQ(result.Code, code) << text << ": " << result.Err;
+    EXPECT_NE(result.Err.find(words), std::string::npos) << text << ": " << result.Err;
+  }
+
+  // A session with a key pqmesh run does not know.
+  const std::string session = WriteText(folder, "session.json", "{\"colour\": \"red\"}");
+  result = RunStudio("--config " + Quote(session) + " --script " + Quote(missing));
+  EXPECT_EQ(result.Code, 2);
+  EXPECT_NE(result.Err.find("\"colour\": no such option"), std::string::npos) << result.Err;
+
+  result = RunStudio("--script " + Quote(missing), "env -u DISPLAY -u QT_QPA_PLATFORM");
+  EXPECT_EQ(result.Code, 1);
+  EXPECT_NE(result.Err.find("no X display"), std::string::npos) << result.Err;
+}
+
+} // namespace
+} // namespace pqmesh
