@@ -103,6 +103,7 @@ Pipeline::~Pipeline() = default;
 
 void Pipeline::Configure(const RunOptions& options, const GlobalOptions& global)
 {
+  Completed = -1;
   // R first: a SPEC that cannot be used stops before any work.
   const std::array<std::string, 3> sphereOptions = { options.Sphere.Spec,
     std::to_string(options.Sphere.FitDegree), options.Sphere.Rotation };
@@ -128,7 +129,9 @@ void Pipeline::Configure(const RunOptions& options, const GlobalOptions& global)
   }
   else if (!Configured || options.Input != ReadPath)
   {
+    const auto start = std::chrono::steady_clock::now();
     InputMesh = ReadMesh(options.Input, global).Mesh;
+    ReadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ReadPath = options.Input;
     SubjectName = options.Input;
     Validator->SetInputData(InputMesh);
@@ -177,16 +180,24 @@ void Pipeline::Update(Stage last, const GlobalOptions& global)
     const auto start = std::chrono::steady_clock::now();
     try
     {
+      if (s == kSurface && !InputMesh)
+      {
+        // The generated surface first, so that its errors name it.
+        UpdateOrThrow(DefaultSurface, SubjectName, global);
+      }
       UpdateOrThrow(Filter(static_cast<Stage>(s)), SubjectName, global);
     }
-    catch (const CommandError&)
+    catch (...)
     {
       // Cancelled or failed: the stage runs again at the next update, whatever VTK recorded.
       Filter(static_cast<Stage>(s))->Modified();
       throw;
     }
+    // The surface stage's time includes reading the input, when Configure read it.
     StageSeconds[static_cast<std::size_t>(s)] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() +
+      (s == kSurface ? ReadSeconds : 0.0);
+    ReadSeconds = s == kSurface ? 0.0 : ReadSeconds;
     Completed = s;
   }
 }

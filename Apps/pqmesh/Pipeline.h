@@ -94,11 +94,11 @@ public:
 
   /// Brings the stages up to `last` up to date, one after the other; each stage's errors are a
   /// CommandError naming the input. Seconds(stage) is the time its update took (near 0 when
-  /// nothing changed).
+  /// nothing changed; the surface's includes reading the input).
   void Update(Stage last, const GlobalOptions& global);
 
-  /// The last stage the latest Update brought up to date (-1: none; below `last` when a
-  /// stage failed or was cancelled).
+  /// The last stage the latest Update brought up to date (-1: none, also after Configure;
+  /// below `last` when a stage failed or was cancelled).
   int LastCompleted() const { return Completed; }
   double Seconds(Stage stage) const { return StageSeconds[static_cast<std::size_t>(stage)]; }
   vtkAlgorithm* Filter(Stage stage) const;
@@ -130,6 +130,7 @@ private:
   std::array<std::string, 3> SphereOptions; ///< Spec, FitDegree, Rotation R was built with
   bool Configured = false;
   int Completed = -1;
+  double ReadSeconds = 0; ///< reading the input in the latest Configure, until Update counts it
 };
 
 } // namespace cli

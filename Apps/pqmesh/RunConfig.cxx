@@ -2,6 +2,7 @@
 
 #include "CommandSupport.h"
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <sstream>
@@ -102,6 +103,7 @@ std::string Spelling(const nlohmann::json& value, const std::string& where)
 
 void ApplyRunConfig(CLI::App* run, const nlohmann::json& config, const std::string& source)
 {
+  std::vector<const CLI::Option*> applied; // by this file (two keys naming one option: error)
   for (const auto& [key, value] : config.items())
   {
     const std::string where = source + ": \"" + key + "\"";
@@ -110,6 +112,11 @@ void ApplyRunConfig(CLI::App* run, const nlohmann::json& config, const std::stri
     {
       throw CommandError(kUsage, where + ": no such option of pqmesh run (pqmesh run --help)");
     }
+    if (std::find(applied.begin(), applied.end(), option) != applied.end())
+    {
+      throw CommandError(kUsage, where + ": names " + option->get_name() + " again");
+    }
+    applied.push_back(option);
     if (option->count() > 0)
     {
       continue; // the command line wins

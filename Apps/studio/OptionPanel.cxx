@@ -7,6 +7,8 @@
 #include <QFormLayout>
 #include <QLineEdit>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace pqmesh
@@ -60,10 +62,11 @@ nlohmann::json Typed(const std::string& text, bool numeric)
     {
       std::size_t used = 0;
       const double value = std::stod(text, &used);
-      if (used == text.size())
+      // Integers as integers (2^53 and below are exact); nan and inf stay text for CLI11.
+      if (used == text.size() && std::isfinite(value))
       {
         return text.find_first_of(".eE") == std::string::npos &&
-                   value == static_cast<long long>(value)
+                   std::abs(value) <= 9007199254740992.0
                  ? nlohmann::json(static_cast<long long>(value))
                  : nlohmann::json(value);
       }
@@ -206,6 +209,12 @@ void OptionPanel::SetValues(const nlohmann::json& config, bool reset)
       field.Text->setText(QString::fromStdString(given ? Spelled(*value) : field.Default));
     }
   }
+}
+
+bool OptionPanel::Has(const std::string& key) const
+{
+  return std::any_of(
+    Fields.begin(), Fields.end(), [&key](const Field& field) { return field.Key == key; });
 }
 
 QLineEdit* OptionPanel::LineEdit(const std::string& key) const

@@ -37,6 +37,9 @@ public:
   /// Sets the options `config` names; with `reset`, the others go back to their defaults.
   void SetValues(const nlohmann::json& config, bool reset);
 
+  /// Whether the panel has the option of config key `key`.
+  bool Has(const std::string& key) const;
+
   /// The line edit of a path option, to attach a file chooser (null for other options).
   QLineEdit* LineEdit(const std::string& key) const;
 

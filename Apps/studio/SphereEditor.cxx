@@ -39,6 +39,7 @@ constexpr Representation kRepresentations[] = {
 std::string Number(double value)
 {
   std::ostringstream out;
+  out.precision(10); // the spin boxes' 6 decimals, at any magnitude
   out << value;
   return out.str();
 }
@@ -61,7 +62,7 @@ SphereEditor::SphereEditor(QWidget* parent)
   for (QDoubleSpinBox*& value : Values)
   {
     value = new QDoubleSpinBox(this);
-    value->setDecimals(4);
+    value->setDecimals(6);
     value->setRange(1e-4, 1e4);
     value->setSingleStep(0.05);
     value->setValue(1.0);

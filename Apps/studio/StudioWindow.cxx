@@ -149,7 +149,7 @@ PipelineOutcome UpdatePipeline(Pipeline& engine, const cli::RunOptions& options,
   }
   if (outcome.LastStage >= Pipeline::kRelative)
   {
-    if (!cache.SphereShape || cache.Sphere != engine.Sphere())
+    if (!cache.SphereShape || cache.Sphere.Get() != engine.Sphere())
     {
       auto shape = vtkSmartPointer<vtkPolyData>::New();
       cache.SphereShape = engine.Sphere()->Tessellate(shape, 4) ? shape : nullptr;
@@ -545,7 +545,7 @@ void StudioWindow::BuildMenus()
 
 nlohmann::json StudioWindow::Session() const
 {
-  nlohmann::json session = nlohmann::json::object();
+  nlohmann::json session = HiddenSession;
   for (const OptionPanel* panel : Panels)
   {
     session.update(panel->Values());
@@ -561,9 +561,28 @@ void StudioWindow::SetSession(
   CLI::App parser;
   cli::RegisterRunOptions(&parser, options);
   cli::ApplyRunConfig(&parser, session, source);
+  // Keys as the panels name them ("lmax" is "sphere-lmax"); those no panel shows are kept.
+  nlohmann::json named = nlohmann::json::object();
+  for (const auto& [key, value] : session.items())
+  {
+    named[cli::RunConfigKey(cli::RunConfigOption(&parser, key))] = value;
+  }
+  if (replace)
+  {
+    HiddenSession = nlohmann::json::object();
+  }
+  for (const auto& [key, value] : named.items())
+  {
+    const bool shown = std::any_of(
+      Panels.begin(), Panels.end(), [&key](const OptionPanel* panel) { return panel->Has(key); });
+    if (!shown)
+    {
+      HiddenSession[key] = value;
+    }
+  }
   for (OptionPanel* panel : Panels)
   {
-    panel->SetValues(session, replace);
+    panel->SetValues(named, replace);
   }
   if (QLineEdit* spec = Panels[Pipeline::kRelative]->LineEdit("sphere"))
   {
@@ -624,9 +643,7 @@ void StudioWindow::Start(Pipeline::Stage last)
   }
   catch (const cli::CommandError& error)
   {
-    Outcome = PipelineOutcome();
-    Outcome.Code = error.Code;
-    Outcome.Error = error.what();
+    // The views keep the last result; the status says why nothing ran.
     Status->setText(QString::fromStdString(error.what()));
     emit UpdateFinished();
     if (ScriptWaiting)
@@ -715,7 +732,13 @@ void StudioWindow::Finished()
     ScriptAfterDrag = false;
     const bool cancels = ScriptCancels;
     ScriptCancels = false;
-    if (!(cancels && LastCancelled) && (LastCancelled || !Outcome.Succeeded))
+    if (cancels && !LastCancelled)
+    {
+      ScriptFailed(cli::kFailure,
+        ScriptWhere + ": the update ended before it was cancelled (nothing to recompute?)");
+      return;
+    }
+    if (!cancels && (LastCancelled || !Outcome.Succeeded))
     {
       ScriptFailed(LastCancelled ? cli::kFailure : Outcome.Code,
         ScriptWhere + ": " + (LastCancelled ? "the update was cancelled" : Outcome.Error));
@@ -864,6 +887,12 @@ nlohmann::json StudioWindow::Figures() const
     figures["triangles"] = surface->GetNumberOfPolys();
     figures["sphere"] = Outcome.SphereDescription;
   }
+  if (Outcome.SphereShape)
+  {
+    // What R's view shows, in six numbers.
+    const double* bounds = Outcome.SphereShape->GetBounds();
+    figures["sphereBounds"] = std::vector<double>(bounds, bounds + 6);
+  }
   if (vtkPolyData* umbilics = Outcome.Outputs[Pipeline::kUmbilics])
   {
     figures["umbilics"] = umbilics->GetNumberOfPoints();
@@ -939,11 +968,11 @@ void StudioWindow::BeginRotateR()
   Dragging = true;
 }
 
-void StudioWindow::RotateRBy(double dx, double dy)
+bool StudioWindow::RotateRBy(double dx, double dy)
 {
   if (dx == 0 && dy == 0)
   {
-    return;
+    return false;
   }
   // About the view's up axis for horizontal moves, its right axis for vertical ones.
   vtkCamera* camera = SphereRenderer->GetActiveCamera();
@@ -965,9 +994,10 @@ void StudioWindow::RotateRBy(double dx, double dy)
   if (Busy())
   {
     PendingLive = true; // moves coalesce: one update at a time, the latest rotation
-    return;
+    return true;
   }
   Start(Pipeline::kUmbilics);
+  return true;
 }
 
 void StudioWindow::EndRotateR()
@@ -1154,15 +1184,16 @@ void StudioWindow::ScriptStep()
         {
           throw cli::CommandError(cli::kUsage, "\"" + action + "\" takes an array of layers");
         }
+        ScriptWaiting = true; // showing a stage not computed yet updates: wait for it
         for (const nlohmann::json& layer : value)
         {
           SetLayerVisible(layer.is_string() ? layer.get<std::string>() : "", action == "show");
         }
-        if (Busy())
+        if (Busy() || Script.is_null())
         {
-          ScriptWaiting = true;
-          return;
+          return; // Finished() continues, or the update failed to start and ended the script
         }
+        ScriptWaiting = false;
       }
       else if (action == "apply" || action == "rotate-r")
       {
@@ -1191,10 +1222,14 @@ void StudioWindow::ScriptStep()
         {
           throw cli::CommandError(cli::kUsage, "\"drag-r\" takes [DX, DY] in pixels");
         }
+        if (value[0].get<double>() == 0 && value[1].get<double>() == 0)
+        {
+          throw cli::CommandError(cli::kUsage, "\"drag-r\" takes a move other than [0, 0]");
+        }
+        ScriptWaiting = true; // before the update starts: its errors end the script
+        ScriptAfterDrag = true;
         BeginRotateR();
         RotateRBy(value[0].get<double>(), value[1].get<double>());
-        ScriptWaiting = true;
-        ScriptAfterDrag = true;
         return; // Finished() prints the live figures and releases
       }
       else if (action == "cancel")

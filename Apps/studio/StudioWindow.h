@@ -70,7 +70,9 @@ struct OutputCache
   };
   std::array<Entry, cli::Pipeline::kNumberOfStages> Stages;
   Entry Regions;
-  vtkPQRelativeSphere* Sphere = nullptr; ///< the R SphereShape was tessellated from
+  /// The R SphereShape was tessellated from, held: a new R can never look like the old one
+  /// by having its address.
+  vtkSmartPointer<vtkPQRelativeSphere> Sphere;
   vtkSmartPointer<vtkPolyData> SphereShape;
 };
 
@@ -101,7 +103,8 @@ public:
   /// about the view's axes (half a degree per pixel) and updates stages 2 and 3 only (relative
   /// tensors, their glyphs, umbilics); the release updates everything shown.
   void BeginRotateR();
-  void RotateRBy(double dx, double dy);
+  /// Returns whether an update was started or queued (false for no move).
+  bool RotateRBy(double dx, double dy);
   void EndRotateR();
   /// Writes the 3D view (`which` 0), R's view (1) or the whole window (2) as a PNG, atomically;
   /// throws
@@ -142,6 +145,8 @@ private:
   cli::RunOptions ParserOptions;
   std::vector<OptionPanel*> Panels;
   SphereEditor* RelativeSphereEditor = nullptr; ///< above the relative sphere's panel
+  /// Session keys no panel shows (run's picture options): kept, and saved again.
+  nlohmann::json HiddenSession = nlohmann::json::object();
   std::unique_ptr<cli::Pipeline> Engine;
   cli::GlobalOptions Global;
 

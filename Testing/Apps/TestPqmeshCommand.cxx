@@ -359,6 +359,7 @@ TEST(PqmeshCommand, RunReadsItsOptionsFromAConfigFile)
       { "{\"spacing\": -1}", 2, "\"spacing\": --spacing" },
       { "{\"solver\": \"newton\"}", 2, "\"solver\"" },
       { "{\"keep-ngons\": 1}", 2, "a flag takes true or false" },
+      { "{\"lmax\": 2, \"sphere-lmax\": 3}", 2, "names --sphere-lmax again" },
       { "{\"image-size\": [64]}", 2, "\"image-size\": takes 2 values" },
       { "{\"method\": {\"a\": 1}}", 2, "takes a number, a string or a boolean" },
       { "[1, 2]", 3, "a config is a JSON object" }, { "{\"method\": ", 3, "not a JSON config" } })

@@ -31,9 +31,10 @@ std::string Quote(const std::string& path)
   return "'" + path + "'";
 }
 
+/// The studio with a time limit: a script that waits forever fails instead of hanging.
 testing::CommandResult RunStudio(const std::string& arguments, const std::string& environment = "")
 {
-  return testing::RunProgram(PQMESH_STUDIO_EXECUTABLE, arguments, environment);
+  return testing::RunProgram(PQMESH_STUDIO_EXECUTABLE, arguments, environment + " timeout 300");
 }
 
 std::string WriteText(
@@ -103,14 +104,15 @@ TEST(Studio, ScriptRunsThePipelineRotatesRAndItsSessionReloads)
   const std::string sphereView = folder.File("sphere.png");
   const std::string comparison = folder.File("comparison.png");
   const std::string session = folder.File("session.json");
-  // Coarse (0.5 m edges) to be quick; quads and PQ mesh shown, so every stage runs.
+  // Coarse (0.5 m edges) to be quick; quads and PQ mesh shown, so every stage runs. R has
+  // three different axes, so that turning it about x changes it.
   const std::string script = WriteText(folder, "script.json",
     "[{\"set\": {\"edge-length\": 0.5}}, {\"show\": [\"quads\", \"pq\"]}, {\"apply\": true},"
-    " {\"print\": true}, {\"set\": {\"sphere\": \"ellipsoid:1,1,0.7\"}}, {\"rotate-r\": [0, 0, "
-    "30]},"
-    " {\"print\": true}, {\"set\": {\"sphere-rotate\": \"0,0,60\"}}, {\"cancel\": true},"
-    " {\"print\": true}, {\"set\": {\"sphere-rotate\": \"0,0,30\"}}, {\"apply\": true},"
-    " {\"print\": true}, {\"screenshot\": \"" +
+    " {\"print\": true}, {\"set\": {\"sphere\": \"ellipsoid:1,0.8,0.6\"}},"
+    " {\"rotate-r\": [20, 0, 0]}, {\"print\": true},"
+    " {\"set\": {\"sphere-rotate\": \"40,0,0\"}}, {\"cancel\": true}, {\"print\": true},"
+    " {\"set\": {\"sphere-rotate\": \"30,0,0\"}}, {\"apply\": true}, {\"print\": true},"
+    " {\"screenshot\": \"" +
       view + "\"}, {\"sphere-screenshot\": \"" + sphereView +
       "\"}, {\"comparison-screenshot\": \"" + comparison + "\"}, {\"save-session\": \"" + session +
       "\"}]");
@@ -120,19 +122,23 @@ TEST(Studio, ScriptRunsThePipelineRotatesRAndItsSessionReloads)
   ASSERT_EQ(printed.size(), 4u) << result.Out;
   const nlohmann::json& classical = printed[0];
   const nlohmann::json& rotated = printed[1];
+  const nlohmann::json& final = printed[3];
   EXPECT_EQ(classical["lastStage"], "pq");
   EXPECT_EQ(classical["sphere"], "sphere 1");
   EXPECT_GT(classical["faces"].get<int>(), 500);
   EXPECT_GT(classical["quadFraction"].get<double>(), 0.85);
   EXPECT_LE(classical["pqMaxPlanarity"].get<double>(), 1e-3);
-  EXPECT_EQ(rotated["sphere"], "ellipsoid 1, 1, 0.7 rotated 0, 0, 30");
+  EXPECT_EQ(rotated["sphere"], "ellipsoid 1, 0.8, 0.6 rotated 20, 0, 0");
   EXPECT_NE(rotated["lines"], classical["lines"]); // another R, other lines
   EXPECT_LE(rotated["pqMaxPlanarity"].get<double>(), 1e-3);
-  // Cancelled at once: the views keep the result before; the next update is complete again.
+  // Cancelled at once: the views keep the result before. The next update is complete, for
+  // the R it names (R's view too: its bounds are those of R turned by 30°, not 20° or 40°).
   EXPECT_TRUE(printed[2]["cancelled"].get<bool>());
   EXPECT_EQ(Result(printed[2]), Result(rotated));
-  EXPECT_FALSE(printed[3]["cancelled"].get<bool>());
-  EXPECT_EQ(Result(printed[3]), Result(rotated));
+  EXPECT_FALSE(final["cancelled"].get<bool>());
+  EXPECT_EQ(final["sphere"], "ellipsoid 1, 0.8, 0.6 rotated 30, 0, 0");
+  EXPECT_NE(final["sphereBounds"], rotated["sphereBounds"]);
+  EXPECT_LE(final["pqMaxPlanarity"].get<double>(), 1e-3);
   int width = 0;
   EXPECT_GT(DistinctColours(view, &width), 50u) << view; // shaded surface, lines, umbilics
   EXPECT_GT(width, 300);
@@ -143,8 +149,8 @@ TEST(Studio, ScriptRunsThePipelineRotatesRAndItsSessionReloads)
   // The session names what differs from run's defaults, and reloads to the same result.
   const nlohmann::json saved = nlohmann::json::parse(testing::ReadBytes(session));
   EXPECT_EQ(
-    saved, nlohmann::json::parse("{\"edge-length\": 0.5, \"sphere\": \"ellipsoid:1,1,0.7\", "
-                                 "\"sphere-rotate\": \"0,0,30\"}"));
+    saved, nlohmann::json::parse("{\"edge-length\": 0.5, \"sphere\": "
+                                 "\"ellipsoid:1,0.8,0.6\", \"sphere-rotate\": \"30,0,0\"}"));
   const std::string reload = WriteText(folder, "reload.json",
     "[{\"session\": \"" + session +
       "\"}, {\"show\": [\"quads\", \"pq\"]}, {\"apply\": true}, {\"print\": true},"
@@ -153,14 +159,14 @@ TEST(Studio, ScriptRunsThePipelineRotatesRAndItsSessionReloads)
   ASSERT_EQ(result.Code, 0) << result.Err;
   const std::vector<nlohmann::json> reloaded = Printed(result.Out);
   ASSERT_EQ(reloaded.size(), 3u) << result.Out;
-  EXPECT_EQ(Result(reloaded[0]), Result(rotated));
+  EXPECT_EQ(Result(reloaded[0]), Result(final)); // a fresh process: R's view included
   // Dragging R: the live update stops after the umbilics (the lines follow on release) and
   // turns R about the view's up axis.
   const nlohmann::json& live = reloaded[1];
   EXPECT_EQ(live["lastStage"], "umbilics");
   EXPECT_FALSE(live.contains("lines"));
-  EXPECT_NE(live["sphere"], rotated["sphere"]);
-  EXPECT_GT(live["workerSeconds"].get<double>(), 0.0);
+  EXPECT_NE(live["sphere"], final["sphere"]);
+  EXPECT_NE(live["sphereBounds"], final["sphereBounds"]);
   EXPECT_EQ(reloaded[2]["lastStage"], "pq");
   EXPECT_EQ(reloaded[2]["sphere"], live["sphere"]);
   EXPECT_LE(reloaded[2]["pqMaxPlanarity"].get<double>(), 1e-3);
@@ -171,22 +177,44 @@ TEST(Studio, ScriptRunsThePipelineRotatesRAndItsSessionReloads)
     "-q run --config " + Quote(session) + " --image-size 64 48 -o " + Quote(out));
   ASSERT_EQ(result.Code, 0) << result.Err;
   const nlohmann::json summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
+  int compared = 0;
   for (const auto& stage : summary["stages"])
   {
     if (stage["stage"] == "quads")
     {
-      EXPECT_EQ(stage["faces"], rotated["faces"]);
-      EXPECT_EQ(stage["quadFraction"], rotated["quadFraction"]);
+      EXPECT_EQ(stage["faces"], final["faces"]);
+      EXPECT_EQ(stage["quadFraction"], final["quadFraction"]);
+      ++compared;
     }
     if (stage["stage"] == "pq")
     {
-      EXPECT_EQ(stage["maxPlanarity"], rotated["pqMaxPlanarity"]);
+      EXPECT_EQ(stage["maxPlanarity"], final["pqMaxPlanarity"]);
+      ++compared;
     }
     if (stage["stage"] == "relative")
     {
-      EXPECT_EQ(stage["sphere"], rotated["sphere"]);
+      EXPECT_EQ(stage["sphere"], final["sphere"]);
+      ++compared;
     }
   }
+  EXPECT_EQ(compared, 3);
+}
+
+// A session keeps what pqmesh run reads from it: aliases under the panels' names, and run's
+// picture options that no panel shows.
+TEST(Studio, SessionKeepsEveryOptionItWasGiven)
+{
+  const testing::TemporaryFolder folder;
+  const std::string given = WriteText(folder, "given.json",
+    "{\"lmax\": 2, \"image-size\": [800, 600], \"dark\": true, \"keep-ngons\": true}");
+  const std::string saved = folder.File("saved.json");
+  const std::string script = WriteText(folder, "script.json",
+    "[{\"session\": \"" + given + "\"}, {\"save-session\": \"" + saved + "\"}]");
+  const auto result = RunStudio("--script " + Quote(script));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_EQ(nlohmann::json::parse(testing::ReadBytes(saved)),
+    nlohmann::json::parse(
+      "{\"sphere-lmax\": 2, \"image-size\": [800, 600], \"dark\": true, \"keep-ngons\": true}"));
 }
 
 TEST(Studio, BadScriptsSessionsAndNoDisplayAreClearErrors)
@@ -204,6 +232,8 @@ TEST(Studio, BadScriptsSessionsAndNoDisplayAreClearErrors)
          { "[{\"set\": {\"bogus\": 1}}]", 2, "\"bogus\": no such option" },
          { "[{\"show\": [\"clouds\"]}]", 2, "no layer \"clouds\"" },
          { "[{\"rotate-r\": [1, 2]}]", 2, "takes [RX, RY, RZ]" },
+         { "[{\"drag-r\": [0, 0]}]", 2, "takes a move other than [0, 0]" },
+         { "[{\"apply\": true}, {\"cancel\": true}]", 1, "step 2: the update ended before" },
          { "[{\"set\": {\"sphere\": \"ellipsoid:1,1,-1\"}}, {\"apply\": true}]", 3,
            "step 2: --sphere ellipsoid:1,1,-1: the relative ellipsoid's axes must be positive" } })
   {
