@@ -45,15 +45,24 @@ void RegisterRunOptions(CLI::App* sub, RunOptions& options)
     ->expected(2)
     ->capture_default_str();
   sub->add_flag("--dark", options.Dark, "Dark background in the pictures");
-  // One option group per stage: `--help` lists them so, pqmesh-studio makes its panels of them.
-  options.Curvature.Register(sub->add_option_group(kCurvatureGroup, "Stage 1: curvature"));
-  options.Sphere.Register(
-    sub->add_option_group(kRelativeGroup, "Stage 2: the relative sphere R"), false);
-  options.Umbilics.Register(sub->add_option_group(kUmbilicGroup, "Stage 3: umbilics"));
-  options.Trace.Register(sub->add_option_group(kLineGroup, "Stage 4: curvature lines"));
+  // One group per stage: `--help` lists them so, pqmesh-studio makes its panels of them.
+  const auto grouped = [sub](const char* group, const auto& registerOptions)
+  {
+    const std::size_t before = sub->get_options().size();
+    registerOptions();
+    const std::vector<CLI::Option*> all = sub->get_options();
+    for (std::size_t i = before; i < all.size(); ++i)
+    {
+      all[i]->group(group);
+    }
+  };
+  grouped(kCurvatureGroup, [&] { options.Curvature.Register(sub); });
+  grouped(kRelativeGroup, [&] { options.Sphere.Register(sub, false); });
+  grouped(kUmbilicGroup, [&] { options.Umbilics.Register(sub); });
+  grouped(kLineGroup, [&] { options.Trace.Register(sub); });
   options.Extract.SplitPolygons = true;
-  options.Extract.Register(sub->add_option_group(kQuadGroup, "Stage 5: quad extraction"));
-  options.Planarize.Register(sub->add_option_group(kPlanarizeGroup, "Stage 6: planarization"));
+  grouped(kQuadGroup, [&] { options.Extract.Register(sub); });
+  grouped(kPlanarizeGroup, [&] { options.Planarize.Register(sub); });
 }
 
 double UmbilicMarkerRadius(vtkPolyData* surface)

@@ -29,13 +29,16 @@ namespace pqmesh
 namespace cli
 {
 
-/// `pqmesh run`'s option groups, one per stage (the names pqmesh-studio shows).
-inline constexpr const char* kCurvatureGroup = "curvature";
-inline constexpr const char* kRelativeGroup = "relative sphere";
-inline constexpr const char* kUmbilicGroup = "umbilics";
-inline constexpr const char* kLineGroup = "lines";
-inline constexpr const char* kQuadGroup = "quads";
-inline constexpr const char* kPlanarizeGroup = "planarization";
+/// `pqmesh run`'s option groups, one per stage: the headings `--help` lists the options under
+/// (CLI11's Option::group), and the panels pqmesh-studio makes of them. Groups, not CLI11
+/// option-group subcommands: those have empty names, and CLI11 2.1 takes an empty argument
+/// for such a subcommand and loops forever (found by the command-line fuzzer).
+inline constexpr const char* kCurvatureGroup = "Stage 1: curvature";
+inline constexpr const char* kRelativeGroup = "Stage 2: the relative sphere R";
+inline constexpr const char* kUmbilicGroup = "Stage 3: umbilics";
+inline constexpr const char* kLineGroup = "Stage 4: curvature lines";
+inline constexpr const char* kQuadGroup = "Stage 5: quad extraction";
+inline constexpr const char* kPlanarizeGroup = "Stage 6: planarization";
 
 struct RunOptions
 {

@@ -1,6 +1,6 @@
-// pqmesh run [INPUT] [-o DIR]: the whole pipeline, on the embedded default surface when no
-// input is given. Grows with the stages: each writes its file and picture into DIR as soon as it
-// is implemented, and summary.json (written last) records every stage's time and figures.
+// pqmesh run [INPUT] [-o DIR] [--config FILE]: the whole pipeline (Pipeline.h), on the embedded
+// default surface when no input is given. Each stage writes its file and picture into DIR, and
+// summary.json (written last) records every stage's time and figures.
 #include "Commands.h"
 #include "Pipeline.h"
 #include "RunConfig.h"
@@ -9,19 +9,10 @@
 
 #include "AtomicFile.h"
 #include "Error.h"
-#include "RelativeSphere.h"
 
-#include "vtkPQCurvatureLineTracer.h"
-#include "vtkPQCurvatureTensor.h"
-#include "vtkPQDefaultSurfaceSource.h"
-#include "vtkPQMeshValidator.h"
 #include "vtkPQMessageCollector.h"
-#include "vtkPQPlanarizer.h"
-#include "vtkPQQuadExtractor.h"
-#include "vtkPQRelativeCurvature.h"
 #include "vtkPQRelativeSphere.h"
 #include "vtkPQScene.h"
-#include "vtkPQUmbilicDetector.h"
 
 #include <vtkCommand.h>
 #include <vtkDataArray.h>

@@ -65,33 +65,26 @@ using cli::Pipeline;
 namespace
 {
 
-/// The options of `parser`'s option group `group`, or its own options (but those that only
-/// concern `pqmesh run`'s files) for an empty `group`.
+/// The options of `parser` in the group `group` (run's stage groups, Pipeline.h), or for an
+/// empty `group` those in none of them (but those that only concern `pqmesh run`'s files).
 std::vector<CLI::Option*> OptionsOf(CLI::App& parser, const std::string& group)
 {
-  if (group.empty())
+  const std::vector<std::string> stages = { cli::kCurvatureGroup, cli::kRelativeGroup,
+    cli::kUmbilicGroup, cli::kLineGroup, cli::kQuadGroup, cli::kPlanarizeGroup };
+  std::vector<CLI::Option*> options;
+  for (CLI::Option* option : parser.get_options())
   {
-    std::vector<CLI::Option*> own;
-    for (CLI::Option* option : parser.get_options())
+    const std::string key = cli::RunConfigKey(option);
+    const bool staged =
+      std::find(stages.begin(), stages.end(), option->get_group()) != stages.end();
+    if (group.empty() ? !staged && key != "help" && key != "output" && key != "config" &&
+                          key != "image-size" && key != "dark"
+                      : option->get_group() == group)
     {
-      const std::string key = cli::RunConfigKey(option);
-      if (key != "help" && key != "output" && key != "config" && key != "image-size" &&
-          key != "dark")
-      {
-        own.push_back(option);
-      }
-    }
-    return own;
-  }
-  for (CLI::App* sub : parser.get_subcommands([](CLI::App*) { return true; }))
-  {
-    if (sub->get_name().empty() && sub->get_group() == group)
-    {
-      // A group lists its parent's --help too.
-      return sub->get_options([](CLI::Option* option) { return option->get_name() != "--help"; });
+      options.push_back(option);
     }
   }
-  return {};
+  return options;
 }
 
 double Now()

@@ -49,6 +49,21 @@ TEST(PqmeshCommand, HelpAndUsageErrors)
   EXPECT_EQ(RunPqmesh("info").Code, 2) << "MESH is required";
   EXPECT_EQ(RunPqmesh("info a.off --no-such-option").Code, 2);
   EXPECT_EQ(RunPqmesh("run --image-size 4 4").Code, 2);
+  // Empty arguments are arguments (CLI11 2.1 took one for an option-group subcommand, whose
+  // name is empty, and looped forever: the command-line fuzzer's find). Under timeout, so
+  // that a hang fails.
+  const auto empty = RunPqmesh("run '' '' --fix none", "timeout 60");
+  EXPECT_EQ(empty.Code, 2) << empty.Err;
+  EXPECT_NE(empty.Err.find("not expected"), std::string::npos) << empty.Err;
+  EXPECT_EQ(RunPqmesh("run --stage-6 ''", "timeout 60").Code, 2);
+  // --help lists the options under one heading per stage.
+  const auto runHelp = RunPqmesh("run --help");
+  for (const char* heading :
+    { "Stage 1: curvature:", "Stage 2: the relative sphere R:", "Stage 3: umbilics:",
+      "Stage 4: curvature lines:", "Stage 5: quad extraction:", "Stage 6: planarization:" })
+  {
+    EXPECT_NE(runHelp.Out.find(heading), std::string::npos) << heading;
+  }
 }
 
 // Every defect fixture, as OFF and as OBJ: exit code 3, a message naming the file and the defect.
