@@ -73,6 +73,20 @@ struct RelativeSphereOptionsForCli
 vtkSmartPointer<vtkPolyData> WithRelativeCurvature(vtkPolyData* surface,
   vtkPQRelativeSphere* sphere, const std::string& subject, const GlobalOptions& global);
 
+/// A relative sphere prescribed by umbilics (thesis 5.3) and what `pqmesh sphere` reports of it.
+struct PrescribedSphere
+{
+  vtkSmartPointer<vtkPQRelativeSphere> Sphere;
+  std::string Summary; ///< "2 prescribed umbilics at degree 3: 5 free directions, …"
+};
+
+/// The spherical-harmonic R of degree `degree` (0: 3) with the largest convexity margin for
+/// which `points` (projected onto `surface`, a stage-1 output) are relative umbilics. Errors
+/// (no points, a degree out of range, no convex R: kNumerical) are CommandErrors naming
+/// `subject`; a point far from the surface gets a warning.
+PrescribedSphere PrescribeSphere(vtkPolyData* surface, vtkPolyData* points,
+  const std::string& subject, int degree, const GlobalOptions& global);
+
 /// R's survey (20,000 normals); throws CommandError(kNumerical) naming where R is not
 /// strictly convex.
 RelativeSphereSurvey RequireConvex(const RelativeSphere& sphere, const std::string& spec);
@@ -169,9 +183,35 @@ struct PlanarizeOptionsForCli
 /// closeness mean 0.032% max 0.22% of the diagonal" from vtkPQPlanarizer's output.
 std::string PlanarizeSummary(vtkPolyData* pq);
 
+/// The number of lines of stage 4's output traced from the user's seeds (SeedType kSeedUser).
+int UserSeededLines(vtkPolyData* lines);
+
 /// The points of the mesh file `path` (seeds, manual umbilics); a non-finite coordinate is a
 /// CommandError(kBadInput) naming the file and the point.
 vtkSmartPointer<vtkPolyData> ReadPoints(const std::string& path, const GlobalOptions& global);
+
+/// Adds a POINTS option `name` bound to `items`: repeatable, one item per repetition (so that a
+/// positional argument after it stays positional).
+CLI::Option* AddPointsOption(
+  CLI::App* sub, const std::string& name, std::vector<std::string>& items, const std::string& help);
+/// Whether `option` is a POINTS option (AddPointsOption).
+bool IsPointsOption(const CLI::Option* option);
+
+/// True when `item` of a POINTS option spells one point ("X,Y,Z" or "X,Y,Z,FAMILY": digits,
+/// signs, points, exponents and commas only), false when it names a file.
+bool IsInlinePoint(const std::string& item);
+/// The items of a POINTS option that name files (the inputs an output must not overwrite).
+std::vector<std::string> PointListFiles(const std::vector<std::string>& items);
+/// One point as an item of a POINTS option: "X,Y,Z", or "X,Y,Z,FAMILY" for `family` ≥ 0
+/// (9 significant digits: far below any mesh's edge length).
+std::string SpellPoint(const double point[3], int family = -1);
+/// The points of a POINTS option (`--seeds`, `--manual-umbilics`, `--prescribe`): each item
+/// is one point (IsInlinePoint) or a mesh file whose points are used (ReadPoints). With
+/// `families` (seeds) the result has the int point array Family: an inline point's fourth
+/// number (1, 2, or 0 for both; both when absent), a file's own Family array or 0. A malformed
+/// item is a CommandError(kUsage) naming `option` and the item.
+vtkSmartPointer<vtkPolyData> ReadPointList(const std::vector<std::string>& items,
+  const std::string& option, bool families, const GlobalOptions& global);
 
 struct Command
 {

@@ -57,9 +57,32 @@ void RegisterRunOptions(CLI::App* sub, RunOptions& options)
     }
   };
   grouped(kCurvatureGroup, [&] { options.Curvature.Register(sub); });
-  grouped(kRelativeGroup, [&] { options.Sphere.Register(sub, false); });
-  grouped(kUmbilicGroup, [&] { options.Umbilics.Register(sub); });
-  grouped(kLineGroup, [&] { options.Trace.Register(sub); });
+  grouped(kRelativeGroup,
+    [&]
+    {
+      options.Sphere.Register(sub, false);
+      AddPointsOption(sub, "--prescribe", options.Prescribe,
+        "Make R a spherical-harmonic support function (degree --sphere-lmax, default 3) for "
+        "which these points are relative umbilics (thesis 5.3), instead of --sphere "
+        "(repeatable): X,Y,Z, or any mesh file whose points are them");
+    });
+  grouped(kUmbilicGroup,
+    [&]
+    {
+      options.Umbilics.Register(sub);
+      AddPointsOption(sub, "--manual-umbilics", options.ManualUmbilics,
+        "Umbilics to add by hand (thesis remark 6.4; repeatable): X,Y,Z, or any mesh file "
+        "whose points are them");
+    });
+  grouped(kLineGroup,
+    [&]
+    {
+      options.Trace.Register(sub);
+      AddPointsOption(sub, "--seeds", options.Seeds,
+        "Seed points of curvature lines (repeatable): X,Y,Z or X,Y,Z,FAMILY (1, 2, 0 = both), "
+        "or any mesh file whose points are them (a .vtp int point array Family picks the "
+        "families)");
+    });
   options.Extract.SplitPolygons = true;
   grouped(kQuadGroup, [&] { options.Extract.Register(sub); });
   grouped(kPlanarizeGroup, [&] { options.Planarize.Register(sub); });
@@ -114,10 +137,49 @@ void Pipeline::Configure(const RunOptions& options, const GlobalOptions& global)
 {
   Completed = -1;
   // R first: a SPEC that cannot be used stops before any work.
-  const std::array<std::string, 3> sphereOptions = { options.Sphere.Spec,
-    std::to_string(options.Sphere.FitDegree), options.Sphere.Rotation };
-  if (!RelativeSphere || sphereOptions != SphereOptions)
+  const bool prescribed = !options.Prescribe.empty();
+  if (prescribed && (options.Sphere.Spec != RelativeSphereOptionsForCli().Spec ||
+                      !options.Sphere.Rotation.empty()))
   {
+    throw CommandError(kUsage, "--prescribe makes R: give no --sphere and no --sphere-rotate");
+  }
+  const std::array<std::string, 3> sphereOptions = { prescribed ? "prescribed"
+                                                                : options.Sphere.Spec,
+    std::to_string(options.Sphere.FitDegree), options.Sphere.Rotation };
+  // The points, read again only when their items change.
+  const auto readPoints = [&global](const std::vector<std::string>& items,
+                            std::vector<std::string>& lastItems,
+                            vtkSmartPointer<vtkPolyData>& points, const char* option, bool families)
+  {
+    if (items != lastItems || (!items.empty() && !points))
+    {
+      points = items.empty() ? nullptr : ReadPointList(items, option, families, global);
+      lastItems = items;
+      return true;
+    }
+    return false;
+  };
+  if (readPoints(options.Prescribe, PrescribeItems, PrescribePoints, "--prescribe", false))
+  {
+    PrescribedFor = {};
+  }
+  if (readPoints(options.ManualUmbilics, ManualItems, ManualPoints, "--manual-umbilics", false))
+  {
+    UmbilicDetector->SetManualUmbilicsData(ManualPoints);
+  }
+  if (readPoints(options.Seeds, SeedItems, SeedPointData, "--seeds", true))
+  {
+    Tracer->SetSeedsData(SeedPointData);
+  }
+  PrescribeDegree = options.Sphere.FitDegree;
+  if (prescribed && sphereOptions != SphereOptions)
+  {
+    PrescribedFor = {};
+    SphereOptions = sphereOptions;
+  }
+  else if (!prescribed && (!RelativeSphere || sphereOptions != SphereOptions))
+  {
+    Prescription = {};
     vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Sphere.Build(global);
     RequireConvex(*options.Sphere.BuildCore(sphere), options.Sphere.Spec);
     RelativeSphere = sphere;
@@ -194,6 +256,10 @@ void Pipeline::Update(Stage last, const GlobalOptions& global)
         // The generated surface first, so that its errors name it.
         UpdateOrThrow(DefaultSurface, SubjectName, global);
       }
+      if (s == kRelative && PrescribePoints)
+      {
+        PrescribeSphereIfNeeded(global);
+      }
       UpdateOrThrow(Filter(static_cast<Stage>(s)), SubjectName, global);
     }
     catch (...)
@@ -209,6 +275,21 @@ void Pipeline::Update(Stage last, const GlobalOptions& global)
     ReadSeconds = s == kSurface ? 0.0 : ReadSeconds;
     Completed = s;
   }
+}
+
+void Pipeline::PrescribeSphereIfNeeded(const GlobalOptions& global)
+{
+  const std::array<vtkMTimeType, 2> madeFor = { Curvature->GetOutput()->GetMTime(),
+    static_cast<vtkMTimeType>(PrescribeDegree) };
+  if (madeFor == PrescribedFor && RelativeSphere)
+  {
+    return;
+  }
+  Prescription = PrescribeSphere(Curvature->GetOutput(), PrescribePoints,
+    SubjectName + ": --prescribe", PrescribeDegree, global);
+  RelativeSphere = Prescription.Sphere;
+  Relative->SetRelativeSphere(RelativeSphere);
+  PrescribedFor = madeFor;
 }
 
 vtkPolyData* Pipeline::Surface() const

@@ -48,6 +48,11 @@ struct RunOptions
   TraceOptionsForCli Trace;
   ExtractOptionsForCli Extract;
   PlanarizeOptionsForCli Planarize;
+  /// POINTS options (ReadPointList): R prescribed by umbilics (stage 2, thesis 5.3), umbilics
+  /// added by hand (stage 3, remark 6.4), seeds of curvature lines (stage 4).
+  std::vector<std::string> Prescribe;
+  std::vector<std::string> ManualUmbilics;
+  std::vector<std::string> Seeds;
   std::string Input;
   std::string Config;
   std::string OutputFolder = "pqmesh-out";
@@ -91,8 +96,10 @@ public:
   Pipeline& operator=(const Pipeline&) = delete;
 
   /// Sets every filter from `options`. The input is read again and R rebuilt only when their
-  /// options changed. Errors (an unreadable input, a SPEC R cannot be made of, R not strictly
-  /// convex) are CommandErrors.
+  /// options changed, and so are the POINTS options' points. Errors (an unreadable input, a
+  /// SPEC R cannot be made of, R not strictly convex, a malformed point, --prescribe with
+  /// --sphere) are CommandErrors. A prescribed R needs stage 1's curvature, so Update makes it
+  /// (as part of stage 2) when the points, --sphere-lmax or the curvature changed.
   void Configure(const RunOptions& options, const GlobalOptions& global);
 
   /// Brings the stages up to `last` up to date, one after the other; each stage's errors are a
@@ -114,9 +121,16 @@ public:
   vtkPolyData* Lines() const;
   vtkPolyData* Quads() const;
   vtkPolyData* PQMesh() const;
-  vtkPQRelativeSphere* Sphere() const; ///< R as last configured
+  /// R as last configured, or (--prescribe) as last prescribed by Update.
+  vtkPQRelativeSphere* Sphere() const;
+  /// The prescribed R's summary ("2 prescribed umbilics at degree 3: …"); empty without
+  /// --prescribe or before Update made it.
+  const std::string& PrescriptionSummary() const { return Prescription.Summary; }
 
 private:
+  /// Makes R from the prescribed points unless it was made for this curvature and degree.
+  void PrescribeSphereIfNeeded(const GlobalOptions& global);
+
   vtkSmartPointer<vtkPQDefaultSurfaceSource> DefaultSurface;
   vtkSmartPointer<vtkPolyData> InputMesh;
   vtkSmartPointer<vtkPQMeshValidator> Validator;
@@ -129,8 +143,16 @@ private:
   vtkSmartPointer<vtkPQPlanarizer> Planarizer;
   std::array<double, kNumberOfStages> StageSeconds{};
   std::string SubjectName;
-  std::string ReadPath;                     ///< the input InputMesh was read from
-  std::array<std::string, 3> SphereOptions; ///< Spec, FitDegree, Rotation R was built with
+  std::string ReadPath; ///< the input InputMesh was read from
+  /// Spec, FitDegree, Rotation R was built with ("prescribed" as Spec for --prescribe).
+  std::array<std::string, 3> SphereOptions;
+  std::vector<std::string> PrescribeItems, ManualItems, SeedItems; ///< as last configured
+  vtkSmartPointer<vtkPolyData> PrescribePoints, ManualPoints, SeedPointData;
+  int PrescribeDegree = 0;
+  /// What the prescribed R was made for: the curvature output's MTime and --sphere-lmax
+  /// (0: not made yet).
+  std::array<vtkMTimeType, 2> PrescribedFor{};
+  PrescribedSphere Prescription;
   bool Configured = false;
   int Completed = -1;
   double ReadSeconds = 0; ///< reading the input in the latest Configure, until Update counts it

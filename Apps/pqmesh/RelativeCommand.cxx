@@ -310,15 +310,104 @@ struct SphereCommandOptions
 {
   std::string Output;
   int Subdivisions = 5;
-  std::string Prescribe;
+  std::vector<std::string> Prescribe;
   std::string Surface;
   RelativeSphereOptionsForCli Sphere;
   CurvatureOptionsForCli Curvature;
 };
 
+} // namespace
+
+PrescribedSphere PrescribeSphere(vtkPolyData* surface, vtkPolyData* points,
+  const std::string& subject, int degree, const GlobalOptions& global)
+{
+  if (points->GetNumberOfPoints() == 0)
+  {
+    throw CommandError(kBadInput, subject + ": no points to prescribe");
+  }
+  const TriangleMesh mesh = convert::ToTriangleMesh(surface);
+  CurvatureField field;
+  convert::ToCurvatureField(surface, field);
+  const PointIndex index(mesh.GetPoints());
+  const double size = mesh.BoundingBox().diagonal().norm();
+  std::vector<UmbilicTarget> targets;
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    if (!Eigen::Vector3d(p).allFinite())
+    {
+      throw CommandError(kBadInput,
+        subject + ": point " + std::to_string(i) + " has a coordinate that is not a finite number");
+    }
+    double distance = 0;
+    targets.push_back(UmbilicTargetAt(mesh, field, index, Eigen::Vector3d(p), &distance));
+    if (distance > 1e-3 * size && !global.Quiet)
+    {
+      std::cerr << "pqmesh: warning: " << subject << ": point " << i << " is " << distance
+                << " from the surface; its projection is used\n";
+    }
+  }
+  UmbilicPrescriptionOptions prescription;
+  prescription.Degree = degree > 0 ? degree : 3;
+  if (prescription.Degree < 2 || prescription.Degree > kMaxPrescribedDegree)
+  {
+    throw CommandError(
+      kUsage, subject + ": --sphere-lmax must be 2 to " + std::to_string(kMaxPrescribedDegree));
+  }
+  UmbilicPrescriptionResult result;
+  try
+  {
+    result = PrescribeUmbilics(targets, prescription);
+  }
+  catch (const NumericalError& error)
+  {
+    throw CommandError(kNumerical, subject + ": " + error.what());
+  }
+  catch (const InputError& error)
+  {
+    throw CommandError(kBadInput, subject + ": " + error.what());
+  }
+  if (!result.Convex())
+  {
+    const Eigen::Vector3d& n = result.MinimumRadiusNormal;
+    std::ostringstream message;
+    message << subject << ": no strictly convex relative sphere of degree " << prescription.Degree
+            << " was found that makes "
+            << (targets.size() == 1
+                   ? std::string("this point a relative umbilic")
+                   : "these " + std::to_string(targets.size()) + " points relative umbilics")
+            << ": the best has principal radius " << result.MinimumRadius << " at the normal ("
+            << n.x() << ", " << n.y() << ", " << n.z()
+            << "); raise --sphere-lmax, or move the points (a saddle point can never be one)";
+    throw CommandError(kNumerical, message.str());
+  }
+  PrescribedSphere prescribed;
+  std::ostringstream summary;
+  summary << targets.size() << " prescribed umbilic" << (targets.size() == 1 ? "" : "s")
+          << " at degree " << prescription.Degree << ": " << result.Kernel.cols()
+          << " free directions, smallest principal radius " << std::setprecision(4)
+          << result.MinimumNormRadius << " (minimum-norm solution) raised to "
+          << result.MinimumRadius << " (mean radius 1), residual " << result.Residual;
+  prescribed.Summary = summary.str();
+  auto values = vtkSmartPointer<vtkDoubleArray>::New();
+  values->SetNumberOfValues(result.Coefficients.Values.size());
+  for (Eigen::Index i = 0; i < result.Coefficients.Values.size(); ++i)
+  {
+    values->SetValue(i, result.Coefficients.Values(i));
+  }
+  prescribed.Sphere = vtkSmartPointer<vtkPQRelativeSphere>::New();
+  prescribed.Sphere->SetRepresentationToSphericalHarmonics();
+  prescribed.Sphere->SetCoefficients(values);
+  return prescribed;
+}
+
+namespace
+{
+
 /// `pqmesh sphere --prescribe POINTS --surface S`: the spherical-harmonic R of degree --lmax
 /// (default 3) for which the points are relative umbilics, with the largest convexity margin.
-vtkSmartPointer<vtkPQRelativeSphere> PrescribedSphere(
+vtkSmartPointer<vtkPQRelativeSphere> SphereFromPrescription(
   const SphereCommandOptions& options, const GlobalOptions& global)
 {
   if (options.Surface.empty())
@@ -329,85 +418,17 @@ vtkSmartPointer<vtkPQRelativeSphere> PrescribedSphere(
   {
     throw CommandError(kUsage, "--prescribe makes R: give no SPEC and no --sphere-rotate");
   }
-  const ReadResult points = ReadMesh(options.Prescribe, global);
-  if (points.Mesh->GetNumberOfPoints() == 0)
-  {
-    throw CommandError(kBadInput, options.Prescribe + ": no points to prescribe");
-  }
-  vtkSmartPointer<vtkPolyData> surface =
+  const vtkSmartPointer<vtkPolyData> points =
+    ReadPointList(options.Prescribe, "--prescribe", false, global);
+  const vtkSmartPointer<vtkPolyData> surface =
     SurfaceWithTensor(options.Surface, options.Curvature, global);
-  const TriangleMesh mesh = convert::ToTriangleMesh(surface);
-  CurvatureField field;
-  convert::ToCurvatureField(surface, field);
-  const PointIndex index(mesh.GetPoints());
-  const double size = mesh.BoundingBox().diagonal().norm();
-  std::vector<UmbilicTarget> targets;
-  for (vtkIdType i = 0; i < points.Mesh->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    points.Mesh->GetPoint(i, p);
-    if (!Eigen::Vector3d(p).allFinite())
-    {
-      throw CommandError(kBadInput, options.Prescribe + ": point " + std::to_string(i) +
-                                      " has a coordinate that is not a finite number");
-    }
-    double distance = 0;
-    targets.push_back(UmbilicTargetAt(mesh, field, index, Eigen::Vector3d(p), &distance));
-    if (distance > 1e-3 * size && !global.Quiet)
-    {
-      std::cerr << "pqmesh: warning: " << options.Prescribe << ": point " << i << " is " << distance
-                << " from the surface; its projection is used\n";
-    }
-  }
-  UmbilicPrescriptionOptions prescription;
-  prescription.Degree = options.Sphere.FitDegree > 0 ? options.Sphere.FitDegree : 3;
-  if (prescription.Degree < 2 || prescription.Degree > kMaxPrescribedDegree)
-  {
-    throw CommandError(
-      kUsage, "--prescribe: --lmax must be 2 to " + std::to_string(kMaxPrescribedDegree));
-  }
-  UmbilicPrescriptionResult result;
-  try
-  {
-    result = PrescribeUmbilics(targets, prescription);
-  }
-  catch (const NumericalError& error)
-  {
-    throw CommandError(kNumerical, error.what());
-  }
-  catch (const InputError& error)
-  {
-    throw CommandError(kBadInput, options.Prescribe + ": " + error.what());
-  }
-  if (!result.Convex())
-  {
-    const Eigen::Vector3d& n = result.MinimumRadiusNormal;
-    std::ostringstream message;
-    message << "no strictly convex relative sphere of degree " << prescription.Degree
-            << " was found that makes these " << targets.size()
-            << " points relative umbilics: the best has principal radius " << result.MinimumRadius
-            << " at the normal (" << n.x() << ", " << n.y() << ", " << n.z()
-            << "); raise --lmax, or move the points (a saddle point can never be one)";
-    throw CommandError(kNumerical, message.str());
-  }
+  const PrescribedSphere prescribed =
+    PrescribeSphere(surface, points, "--prescribe", options.Sphere.FitDegree, global);
   if (!global.Quiet)
   {
-    std::cout << "pqmesh sphere: " << targets.size() << " prescribed umbilics at degree "
-              << prescription.Degree << ": " << result.Kernel.cols()
-              << " free directions, smallest principal radius " << std::setprecision(4)
-              << result.MinimumNormRadius << " (minimum-norm solution) raised to "
-              << result.MinimumRadius << " (mean radius 1), residual " << result.Residual << "\n";
+    std::cout << "pqmesh sphere: " << prescribed.Summary << "\n";
   }
-  auto values = vtkSmartPointer<vtkDoubleArray>::New();
-  values->SetNumberOfValues(result.Coefficients.Values.size());
-  for (Eigen::Index i = 0; i < result.Coefficients.Values.size(); ++i)
-  {
-    values->SetValue(i, result.Coefficients.Values(i));
-  }
-  auto sphere = vtkSmartPointer<vtkPQRelativeSphere>::New();
-  sphere->SetRepresentationToSphericalHarmonics();
-  sphere->SetCoefficients(values);
-  return sphere;
+  return prescribed.Sphere;
 }
 
 int RunSphere(const SphereCommandOptions& options, const GlobalOptions& global)
@@ -416,8 +437,9 @@ int RunSphere(const SphereCommandOptions& options, const GlobalOptions& global)
   {
     throw CommandError(kUsage, "give SPEC (the relative sphere) or --prescribe POINTS");
   }
-  vtkSmartPointer<vtkPQRelativeSphere> sphere =
-    options.Prescribe.empty() ? options.Sphere.Build(global) : PrescribedSphere(options, global);
+  vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Prescribe.empty()
+                                                  ? options.Sphere.Build(global)
+                                                  : SphereFromPrescription(options, global);
   const std::unique_ptr<RelativeSphere> core = options.Sphere.BuildCore(sphere);
   // Nothing is written for a non-convex R.
   const RelativeSphereSurvey survey = RequireConvex(*core, options.Sphere.Spec);
@@ -548,9 +570,10 @@ Command AddSphereCommand(CLI::App& app, const GlobalOptions& global)
       "Mesh output: icosahedron subdivisions of the normals (20·4^S faces)")
     ->capture_default_str()
     ->check(CLI::Range(0, 8));
-  sub->add_option("--prescribe", options->Prescribe,
+  AddPointsOption(sub, "--prescribe", options->Prescribe,
     "Make R a spherical-harmonic support function (degree --lmax, default 3) for which these "
-    "points (any mesh file; its points are used) are relative umbilics of --surface (thesis 5.3)");
+    "points are relative umbilics of --surface (thesis 5.3; repeatable): X,Y,Z, or any mesh "
+    "file whose points are them");
   sub->add_option("--surface", options->Surface,
     "The surface of --prescribe: stage 1's output or any mesh (its curvature is estimated)");
   options->Curvature.Register(sub);

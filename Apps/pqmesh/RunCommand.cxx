@@ -116,7 +116,13 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
   {
     throw CommandError(kUsage, "--image-size takes two sizes between 16 and 8192 pixels");
   }
-  const std::vector<std::string> inputs = { options.Input };
+  std::vector<std::string> inputs = { options.Input };
+  for (const std::vector<std::string>* items :
+    { &options.Prescribe, &options.ManualUmbilics, &options.Seeds })
+  {
+    const std::vector<std::string> files = PointListFiles(*items);
+    inputs.insert(inputs.end(), files.begin(), files.end());
+  }
   auto output = [&folder, &inputs](const char* name)
   {
     const std::string path = (folder / name).string();
@@ -237,7 +243,10 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     k->GetRange(k1, 0);
     k->GetRange(k2, 1);
     AddStage(stages, global,
-      { { "stage", "relative" }, { "seconds", relativeSeconds }, { "sphere", sphere->Describe() },
+      { { "stage", "relative" }, { "seconds", relativeSeconds },
+        { "sphere", pipeline.PrescriptionSummary().empty()
+                      ? sphere->Describe()
+                      : sphere->Describe() + " of " + pipeline.PrescriptionSummary() },
         { "k1R", { k1[0], k1[1] } }, { "k2R", { k2[0], k2[1] } },
         { "smallestAngle", FieldValue(surface, "SmallestRelativeAngle") },
         { "angleBound", FieldValue(surface, "MinimumAngleBound") },
@@ -269,6 +278,7 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
         { "wedges", static_cast<int>(FieldValue(points, "NumberOfWedges")) },
         { "trisectors", static_cast<int>(FieldValue(points, "NumberOfTrisectors")) },
         { "notGeneric", static_cast<int>(FieldValue(points, "NumberOfNotGeneric")) },
+        { "manual", static_cast<int>(FieldValue(points, "NumberOfManual")) },
         { "regions", static_cast<int>(FieldValue(points, "NumberOfRegions")) },
         { "cancelledPairs", static_cast<int>(FieldValue(points, "NumberOfCancelledPairs")) },
         { "indexSum", FieldValue(points, "IndexSum") }, { "file", "umbilics.vtp" } });
@@ -293,6 +303,7 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
         { "family1", static_cast<int>(FieldValue(lines, "NumberOfFamily1Lines")) },
         { "family2", static_cast<int>(FieldValue(lines, "NumberOfFamily2Lines")) },
         { "rejected", static_cast<int>(FieldValue(lines, "NumberOfRejectedLines")) },
+        { "userSeeded", UserSeededLines(lines) },
         { "uncovered1", FieldValue(lines, "UncoveredFraction1") },
         { "uncovered2", FieldValue(lines, "UncoveredFraction2") },
         { "epsilon", FieldValue(lines, "Epsilon") },

@@ -1,6 +1,7 @@
 #include "RunConfig.h"
 
 #include "CommandSupport.h"
+#include "Commands.h"
 
 #include <algorithm>
 #include <cctype>
@@ -74,9 +75,21 @@ CLI::Option* RunConfigOption(CLI::App* run, const std::string& key)
 namespace
 {
 
-/// A JSON scalar as the command line would spell it.
+/// A JSON scalar as the command line would spell it; an array of numbers is one point of a
+/// POINTS option, "X,Y,Z".
 std::string Spelling(const nlohmann::json& value, const std::string& where)
 {
+  if (value.is_array() && !value.empty() &&
+      std::all_of(
+        value.begin(), value.end(), [](const nlohmann::json& x) { return x.is_number(); }))
+  {
+    std::string point;
+    for (const nlohmann::json& x : value)
+    {
+      point += (point.empty() ? "" : ",") + Spelling(x, where);
+    }
+    return point;
+  }
   if (value.is_string())
   {
     return value.get<std::string>();
@@ -130,8 +143,14 @@ void ApplyRunConfig(CLI::App* run, const nlohmann::json& config, const std::stri
     {
       continue; // flags are off unless given
     }
+    // A repeatable option (POINTS) takes any number of values, one per repetition.
+    const bool repeatable = IsPointsOption(option);
     std::vector<std::string> inputs;
-    if (value.is_array())
+    if (repeatable && value.is_array() && !value.empty() && value[0].is_number())
+    {
+      inputs.push_back(Spelling(value, where)); // one point, [X, Y, Z]
+    }
+    else if (value.is_array())
     {
       for (const nlohmann::json& item : value)
       {
@@ -143,7 +162,7 @@ void ApplyRunConfig(CLI::App* run, const nlohmann::json& config, const std::stri
       inputs.push_back(Spelling(value, where));
     }
     if (!flag && (static_cast<int>(inputs.size()) < option->get_expected_min() ||
-                   static_cast<int>(inputs.size()) > option->get_expected_max()))
+                   (!repeatable && static_cast<int>(inputs.size()) > option->get_expected_max())))
     {
       throw CommandError(kUsage, where + ": takes " + std::to_string(option->get_expected_min()) +
                                    " value" + (option->get_expected_min() == 1 ? "" : "s"));

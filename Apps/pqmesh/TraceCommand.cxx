@@ -1,19 +1,27 @@
-// pqmesh trace INPUT -o LINES [--sphere SPEC] [--epsilon E] [--spacing S] [--seeds FILE]: an
+// pqmesh trace INPUT -o LINES [--sphere SPEC] [--epsilon E] [--spacing S] [--seeds POINTS]: an
 // evenly spaced network of (relative) principal curvature lines (stage 4).
 #include "Commands.h"
 
+#include "CurvatureLineTracing.h"
 #include "RelativeSphere.h"
 #include "vtkPQCurvatureLineTracer.h"
 #include "vtkPQRelativeSphere.h"
 #include "vtkPQUmbilicDetector.h"
 
+#include <vtkCellData.h>
 #include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 namespace pqmesh
@@ -129,6 +137,130 @@ vtkSmartPointer<vtkPolyData> ReadPoints(const std::string& path, const GlobalOpt
   return seeds;
 }
 
+int UserSeededLines(vtkPolyData* lines)
+{
+  vtkDataArray* type = lines->GetCellData()->GetArray("SeedType");
+  int count = 0;
+  for (vtkIdType i = 0; type && i < type->GetNumberOfTuples(); ++i)
+  {
+    count += type->GetComponent(i, 0) == kSeedUser;
+  }
+  return count;
+}
+
+CLI::Option* AddPointsOption(
+  CLI::App* sub, const std::string& name, std::vector<std::string>& items, const std::string& help)
+{
+  return sub->add_option(name, items, help)
+    ->expected(1)
+    ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+bool IsPointsOption(const CLI::Option* option)
+{
+  return option->get_multi_option_policy() == CLI::MultiOptionPolicy::TakeAll;
+}
+
+bool IsInlinePoint(const std::string& item)
+{
+  return item.find(',') != std::string::npos &&
+         item.find_first_not_of("0123456789+-.eE, ") == std::string::npos;
+}
+
+std::vector<std::string> PointListFiles(const std::vector<std::string>& items)
+{
+  std::vector<std::string> files;
+  std::copy_if(items.begin(), items.end(), std::back_inserter(files),
+    [](const std::string& item) { return !IsInlinePoint(item); });
+  return files;
+}
+
+std::string SpellPoint(const double point[3], int family)
+{
+  std::ostringstream out;
+  out.precision(9);
+  out << point[0] << "," << point[1] << "," << point[2];
+  if (family >= 0)
+  {
+    out << "," << family;
+  }
+  return out.str();
+}
+
+namespace
+{
+
+/// The numbers of an inline point, each wholly a finite number.
+std::vector<double> InlineNumbers(const std::string& item, const std::string& option)
+{
+  std::vector<double> numbers;
+  std::istringstream in(item);
+  std::string word;
+  while (std::getline(in, word, ','))
+  {
+    const std::size_t first = word.find_first_not_of(' ');
+    const std::size_t last = word.find_last_not_of(' ');
+    word = first == std::string::npos ? std::string() : word.substr(first, last - first + 1);
+    char* end = nullptr;
+    const double value = std::strtod(word.c_str(), &end);
+    if (word.empty() || *end != '\0' || !std::isfinite(value))
+    {
+      throw CommandError(kUsage, option + " " + item + ": \"" + word + "\" is not a finite number");
+    }
+    numbers.push_back(value);
+  }
+  if (!item.empty() && item.back() == ',')
+  {
+    throw CommandError(kUsage, option + " " + item + ": ends with a comma");
+  }
+  return numbers;
+}
+
+} // namespace
+
+vtkSmartPointer<vtkPolyData> ReadPointList(const std::vector<std::string>& items,
+  const std::string& option, bool families, const GlobalOptions& global)
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  auto family = vtkSmartPointer<vtkIntArray>::New();
+  family->SetName("Family");
+  for (const std::string& item : items)
+  {
+    if (IsInlinePoint(item))
+    {
+      const std::vector<double> numbers = InlineNumbers(item, option);
+      const bool withFamily = families && numbers.size() == 4;
+      if (numbers.size() != 3 && !withFamily)
+      {
+        throw CommandError(kUsage, option + " " + item + ": a point is X,Y,Z" +
+                                     (families ? std::string(" or X,Y,Z,FAMILY") : std::string()));
+      }
+      if (withFamily && numbers[3] != 0 && numbers[3] != 1 && numbers[3] != 2)
+      {
+        throw CommandError(kUsage, option + " " + item + ": FAMILY is 1, 2 or 0 (both)");
+      }
+      points->InsertNextPoint(numbers.data());
+      family->InsertNextValue(withFamily ? static_cast<int>(numbers[3]) : 0);
+      continue;
+    }
+    const vtkSmartPointer<vtkPolyData> file = ReadPoints(item, global);
+    vtkDataArray* fileFamily = file->GetPointData()->GetArray("Family");
+    for (vtkIdType i = 0; i < file->GetNumberOfPoints(); ++i)
+    {
+      points->InsertNextPoint(file->GetPoint(i));
+      family->InsertNextValue(fileFamily ? static_cast<int>(fileFamily->GetComponent(i, 0)) : 0);
+    }
+  }
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->SetPoints(points);
+  if (families)
+  {
+    result->GetPointData()->AddArray(family);
+  }
+  return result;
+}
+
 namespace
 {
 
@@ -136,7 +268,7 @@ struct TraceCommandOptions
 {
   std::string Input;
   std::string Output;
-  std::string Seeds;
+  std::vector<std::string> Seeds;
   RelativeSphereOptionsForCli Sphere;
   CurvatureOptionsForCli Curvature;
   UmbilicOptionsForCli Umbilics;
@@ -146,17 +278,14 @@ struct TraceCommandOptions
 int RunTrace(const TraceCommandOptions& options, const GlobalOptions& global)
 {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::string> inputs = { options.Input };
-  if (!options.Seeds.empty())
-  {
-    inputs.push_back(options.Seeds);
-  }
+  std::vector<std::string> inputs = PointListFiles(options.Seeds);
+  inputs.insert(inputs.begin(), options.Input);
   CheckOutputPath(options.Output, inputs);
   const vtkSmartPointer<vtkPQRelativeSphere> sphere = options.Sphere.BuildIfGiven(global);
   vtkSmartPointer<vtkPolyData> seeds;
   if (!options.Seeds.empty())
   {
-    seeds = ReadPoints(options.Seeds, global);
+    seeds = ReadPointList(options.Seeds, "--seeds", true, global);
   }
 
   bool estimated = false;
@@ -218,9 +347,9 @@ Command AddTraceCommand(CLI::App& app, const GlobalOptions& global)
     ->required();
   sub->add_option("-o,--output", options->Output, "Output polylines (.vtp keeps the arrays)")
     ->required();
-  sub->add_option("--seeds", options->Seeds,
-    "Seed points: any mesh file whose points are them (a .vtp int point array Family "
-    "(1, 2, 0 = both) picks the families)");
+  AddPointsOption(sub, "--seeds", options->Seeds,
+    "Seed points (repeatable): X,Y,Z or X,Y,Z,FAMILY (1, 2, 0 = both), or any mesh file "
+    "whose points are them (a .vtp int point array Family picks the families)");
   options->Sphere.Register(sub, false);
   options->Trace.Register(sub);
   options->Umbilics.Register(sub);

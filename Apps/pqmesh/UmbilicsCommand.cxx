@@ -93,7 +93,7 @@ struct UmbilicsCommandOptions
   std::string Input;
   std::string Output;
   std::string Regions;
-  std::string Manual;
+  std::vector<std::string> Manual;
   RelativeSphereOptionsForCli Sphere;
   CurvatureOptionsForCli Curvature;
   UmbilicOptionsForCli Umbilics;
@@ -102,11 +102,8 @@ struct UmbilicsCommandOptions
 int RunUmbilics(const UmbilicsCommandOptions& options, const GlobalOptions& global)
 {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::string> inputs = { options.Input };
-  if (!options.Manual.empty())
-  {
-    inputs.push_back(options.Manual);
-  }
+  std::vector<std::string> inputs = PointListFiles(options.Manual);
+  inputs.insert(inputs.begin(), options.Input);
   CheckOutputPath(options.Output, inputs);
   if (!options.Regions.empty())
   {
@@ -125,7 +122,7 @@ int RunUmbilics(const UmbilicsCommandOptions& options, const GlobalOptions& glob
   vtkSmartPointer<vtkPolyData> manual;
   if (!options.Manual.empty())
   {
-    manual = ReadPoints(options.Manual, global);
+    manual = ReadPointList(options.Manual, "--manual", false, global);
   }
 
   bool estimated = false;
@@ -205,8 +202,9 @@ Command AddUmbilicsCommand(CLI::App& app, const GlobalOptions& global)
     ->required();
   sub->add_option("--regions", options->Regions,
     "Also write the umbilic regions (the faces in them, cell data RegionId, FaceId)");
-  sub->add_option("--manual", options->Manual,
-    "Umbilics to add by hand: any mesh file whose points are them (thesis remark 6.4)");
+  AddPointsOption(sub, "--manual", options->Manual,
+    "Umbilics to add by hand (thesis remark 6.4; repeatable): X,Y,Z, or any mesh file whose "
+    "points are them");
   options->Sphere.Register(sub, false);
   options->Umbilics.Register(sub);
   options->Curvature.Register(sub);

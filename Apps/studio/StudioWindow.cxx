@@ -14,12 +14,14 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QImage>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
@@ -33,16 +35,22 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QtConcurrent/QtConcurrent>
 
+#include <vtkActor.h>
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCellPicker.h>
 #include <vtkFieldData.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGlyph3D.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkProp3D.h>
 #include <vtkPropCollection.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
+#include <vtkSphereSource.h>
 
 #include <Eigen/Geometry>
 
@@ -77,6 +85,11 @@ std::vector<CLI::Option*> OptionsOf(CLI::App& parser, const std::string& group)
     const std::string key = cli::RunConfigKey(option);
     const bool staged =
       std::find(stages.begin(), stages.end(), option->get_group()) != stages.end();
+    // POINTS options (repeatable) are the Points panel's: clicks on the surface.
+    if (cli::IsPointsOption(option))
+    {
+      continue;
+    }
     if (group.empty() ? !staged && key != "help" && key != "output" && key != "config" &&
                           key != "image-size" && key != "dark"
                       : option->get_group() == group)
@@ -122,6 +135,7 @@ PipelineOutcome UpdatePipeline(Pipeline& engine, const cli::RunOptions& options,
     outcome.Seconds[static_cast<std::size_t>(s)] = engine.Seconds(static_cast<Pipeline::Stage>(s));
   }
   outcome.LastStage = engine.LastCompleted();
+  outcome.Prescription = engine.PrescriptionSummary();
   // Copies of what changed only: the views rebuild the layers whose data is new.
   auto copy = [](vtkPolyData* data, OutputCache::Entry& entry)
   {
@@ -190,6 +204,56 @@ Eigen::Matrix3d RotationOf(const std::string& text)
     }
   }
   return RotationFromDegrees(angles[0], angles[1], angles[2]);
+}
+
+/// The POINTS options and what a pick adds to each.
+struct PointKind
+{
+  StudioWindow::PickMode Mode;
+  const char* Key;   ///< run's option, as a config key
+  int Family;        ///< the seed's family (-1: not a seed)
+  const char* Title; ///< in the Points panel's choice
+  const char* Name;  ///< in scripts ("pick")
+};
+const PointKind kPointKinds[] = {
+  { StudioWindow::PickMode::None, "", -1, "Click: turn the camera only", "none" },
+  { StudioWindow::PickMode::Seed, "seeds", 0, "Click: add a seed (both families)", "seed" },
+  { StudioWindow::PickMode::Seed1, "seeds", 1, "Click: add a seed of family 1", "seed-1" },
+  { StudioWindow::PickMode::Seed2, "seeds", 2, "Click: add a seed of family 2", "seed-2" },
+  { StudioWindow::PickMode::ManualUmbilic, "manual-umbilics", -1, "Click: add an umbilic by hand",
+    "umbilic" },
+  { StudioWindow::PickMode::Prescribe, "prescribe", -1,
+    "Click: prescribe a relative umbilic (R is made for them)", "prescribe" },
+};
+const char* const kPointKeys[] = { "seeds", "manual-umbilics", "prescribe" };
+
+const PointKind& KindOf(StudioWindow::PickMode mode)
+{
+  for (const PointKind& kind : kPointKinds)
+  {
+    if (kind.Mode == mode)
+    {
+      return kind;
+    }
+  }
+  return kPointKinds[0];
+}
+
+/// A config item of a POINTS option as the command line spells it: a string stays, an array
+/// of numbers is "X,Y,Z".
+std::string PointItem(const nlohmann::json& item)
+{
+  if (item.is_string())
+  {
+    return item.get<std::string>();
+  }
+  std::ostringstream out;
+  out.precision(17);
+  for (std::size_t i = 0; item.is_array() && i < item.size(); ++i)
+  {
+    out << (i ? "," : "") << (item[i].is_number() ? item[i].get<double>() : 0.0);
+  }
+  return out.str();
 }
 
 std::string Fixed(double value, int digits)
@@ -270,7 +334,38 @@ StudioWindow::StudioWindow()
     SphereView->interactor()->AddObserver(event, turn, 1.0);
   }
 
+  // A left click (no drag) on the surface in the 3D view adds a point when the Points panel
+  // asks for one; a drag turns the camera as ever (the observer lets the events through).
+  auto pick = vtkSmartPointer<vtkCallbackCommand>::New();
+  pick->SetClientData(this);
+  pick->SetCallback(
+    [](vtkObject* caller, unsigned long event, void* clientData, void*)
+    {
+      auto* window = static_cast<StudioWindow*>(clientData);
+      const int* position = static_cast<vtkRenderWindowInteractor*>(caller)->GetEventPosition();
+      if (event == vtkCommand::LeftButtonPressEvent)
+      {
+        window->PressPosition[0] = position[0];
+        window->PressPosition[1] = position[1];
+        return;
+      }
+      const auto mode = static_cast<PickMode>(window->PickChoice->currentIndex());
+      if (mode != PickMode::None && std::abs(position[0] - window->PressPosition[0]) <= 3 &&
+          std::abs(position[1] - window->PressPosition[1]) <= 3 &&
+          !window->PickAt(position[0], position[1], mode))
+      {
+        window->Status->setText("no surface under the click");
+      }
+    });
+  SurfacePick = pick;
+  for (unsigned long event :
+    { vtkCommand::LeftButtonPressEvent, vtkCommand::LeftButtonReleaseEvent })
+  {
+    View->interactor()->AddObserver(event, pick, 1.0);
+  }
+
   BuildPanels();
+  BuildPointPanel();
   BuildMenus();
 
   // The status line: figures, progress, Cancel.
@@ -435,6 +530,239 @@ void StudioWindow::BuildPanels()
   addDockWidget(Qt::LeftDockWidgetArea, propertiesDock);
 }
 
+void StudioWindow::BuildPointPanel()
+{
+  auto* panel = new QWidget(this);
+  auto* layout = new QVBoxLayout(panel);
+  PickChoice = new QComboBox(panel);
+  for (const PointKind& kind : kPointKinds)
+  {
+    PickChoice->addItem(kind.Title);
+  }
+  PickChoice->setToolTip("What a click on the surface in the 3D view adds (a drag still turns "
+                         "the camera). The points are pqmesh run's --seeds, --manual-umbilics "
+                         "and --prescribe: a saved session keeps them.");
+  layout->addWidget(PickChoice);
+  PointList = new QListWidget(panel);
+  PointList->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  layout->addWidget(PointList, 1);
+  auto* buttons = new QHBoxLayout();
+  auto* remove = new QPushButton("Remove", panel);
+  auto* clear = new QPushButton("Clear all", panel);
+  buttons->addStretch(1);
+  buttons->addWidget(remove);
+  buttons->addWidget(clear);
+  layout->addLayout(buttons);
+  connect(remove, &QPushButton::clicked, this,
+    [this]
+    {
+      // Highest index first, so that the others keep theirs.
+      std::vector<std::pair<std::string, int>> chosen;
+      for (const QListWidgetItem* item : PointList->selectedItems())
+      {
+        chosen.emplace_back(
+          item->data(Qt::UserRole).toString().toStdString(), item->data(Qt::UserRole + 1).toInt());
+      }
+      if (chosen.empty())
+      {
+        return;
+      }
+      std::sort(chosen.rbegin(), chosen.rend());
+      for (const auto& [key, index] : chosen)
+      {
+        std::vector<std::string> items = Points(key);
+        items.erase(items.begin() + index);
+        if (items.empty())
+        {
+          HiddenSession.erase(key);
+        }
+        else
+        {
+          HiddenSession[key] = items;
+        }
+      }
+      PointsChanged();
+      Apply();
+    });
+  connect(clear, &QPushButton::clicked, this, [this] { ClearPoints(""); });
+  auto* dock = new QDockWidget("Points", this);
+  dock->setObjectName("points");
+  dock->setWidget(panel);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+}
+
+std::vector<std::string> StudioWindow::Points(const std::string& key) const
+{
+  const auto found = HiddenSession.find(key);
+  std::vector<std::string> items;
+  if (found == HiddenSession.end())
+  {
+    return items;
+  }
+  // One item, or an array of them; an array of numbers is one point.
+  if (!found->is_array() || (!found->empty() && (*found)[0].is_number()))
+  {
+    items.push_back(PointItem(*found));
+    return items;
+  }
+  for (const nlohmann::json& item : *found)
+  {
+    items.push_back(PointItem(item));
+  }
+  return items;
+}
+
+bool StudioWindow::PickAt(int x, int y, PickMode mode)
+{
+  const PointKind& kind = KindOf(mode);
+  if (mode == PickMode::None)
+  {
+    return false;
+  }
+  // The surface as shown (plain or coloured by k1), not the lines or markers on it.
+  auto picker = vtkSmartPointer<vtkCellPicker>::New();
+  picker->SetTolerance(0.0005);
+  picker->PickFromListOn();
+  int pickable = 0;
+  for (const Layer& layer : Layers)
+  {
+    for (vtkProp* prop : layer.Props)
+    {
+      if ((layer.Name == "surface" || layer.Name == "curvature") && prop->GetVisibility())
+      {
+        picker->AddPickList(prop);
+        ++pickable;
+      }
+    }
+  }
+  if (pickable == 0 || !picker->Pick(x, y, 0, ViewRenderer))
+  {
+    return false;
+  }
+  double point[3];
+  picker->GetPickPosition(point);
+  std::vector<std::string> items = Points(kind.Key);
+  items.push_back(cli::SpellPoint(point, kind.Family));
+  HiddenSession[kind.Key] = items;
+  if (mode == PickMode::Prescribe)
+  {
+    // R is made for the points: the form's R and its rotation give way (run refuses both).
+    for (OptionPanel* panel : Panels)
+    {
+      if (panel->Has("sphere"))
+      {
+        panel->SetValues({ { "sphere", "sphere" }, { "sphere-rotate", "" } }, false);
+      }
+    }
+    RelativeSphereEditor->SetSpec("sphere");
+  }
+  PointsChanged();
+  Apply();
+  return true;
+}
+
+void StudioWindow::ClearPoints(const std::string& key)
+{
+  for (const char* each : kPointKeys)
+  {
+    if (key.empty() || key == each)
+    {
+      HiddenSession.erase(each);
+    }
+  }
+  PointsChanged();
+  Apply();
+}
+
+void StudioWindow::PointsChanged()
+{
+  PointList->clear();
+  for (const char* key : kPointKeys)
+  {
+    const std::vector<std::string> items = Points(key);
+    for (std::size_t i = 0; i < items.size(); ++i)
+    {
+      const std::string title = std::string(key == std::string("seeds")       ? "seed"
+                                            : key == std::string("prescribe") ? "prescribed umbilic"
+                                                                              : "manual umbilic") +
+                                " " + items[i];
+      auto* item = new QListWidgetItem(QString::fromStdString(title), PointList);
+      item->setData(Qt::UserRole, QString(key));
+      item->setData(Qt::UserRole + 1, static_cast<int>(i));
+    }
+  }
+  const bool prescribed = !Points("prescribe").empty();
+  RelativeSphereEditor->setEnabled(!prescribed);
+  RelativeSphereEditor->setToolTip(prescribed ? "R is prescribed by points (the Points panel): "
+                                                "clear them to design R by hand"
+                                              : "");
+  RebuildPointMarkers();
+  ViewWindow->Render();
+}
+
+void StudioWindow::RebuildPointMarkers()
+{
+  // Made again only for other points or another surface (not at every drag of R).
+  vtkPolyData* surface = Outcome.Outputs[Pipeline::kSurface];
+  nlohmann::json items = nlohmann::json::array();
+  for (const char* key : kPointKeys)
+  {
+    items.push_back(Points(key));
+  }
+  if (surface == MarkersBuiltFor.first && items == MarkersBuiltFor.second)
+  {
+    return;
+  }
+  MarkersBuiltFor = { surface, items };
+  for (vtkProp* prop : PointMarkers)
+  {
+    ViewRenderer->RemoveViewProp(prop);
+  }
+  PointMarkers.clear();
+  if (!surface)
+  {
+    return;
+  }
+  // Seeds green, umbilics added by hand magenta, prescribed umbilics gold: a little larger
+  // than the umbilics' markers, so that they show around a detected one.
+  const double colours[3][3] = { { 0.1, 0.7, 0.2 }, { 0.85, 0.1, 0.75 }, { 0.95, 0.7, 0.05 } };
+  const double radius = 1.3 * cli::UmbilicMarkerRadius(surface);
+  for (int k = 0; k < 3; ++k)
+  {
+    vtkSmartPointer<vtkPolyData> points;
+    try
+    {
+      const std::vector<std::string> items = Points(kPointKeys[k]);
+      points = items.empty() ? nullptr : cli::ReadPointList(items, kPointKeys[k], k == 0, Global);
+    }
+    catch (const cli::CommandError&)
+    {
+      continue; // shown when the update reads them
+    }
+    if (!points || points->GetNumberOfPoints() == 0)
+    {
+      continue;
+    }
+    auto ball = vtkSmartPointer<vtkSphereSource>::New();
+    ball->SetRadius(radius);
+    ball->SetThetaResolution(16);
+    ball->SetPhiResolution(12);
+    auto glyphs = vtkSmartPointer<vtkGlyph3D>::New();
+    glyphs->SetInputData(points);
+    glyphs->SetSourceConnection(ball->GetOutputPort());
+    glyphs->SetScaleModeToDataScalingOff();
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputConnection(glyphs->GetOutputPort());
+    mapper->ScalarVisibilityOff();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(colours[k][0], colours[k][1], colours[k][2]);
+    actor->PickableOff();
+    ViewRenderer->AddViewProp(actor);
+    PointMarkers.emplace_back(actor);
+  }
+}
+
 void StudioWindow::BuildMenus()
 {
   QMenu* file = menuBar()->addMenu("&File");
@@ -507,6 +835,17 @@ void StudioWindow::BuildMenus()
         guarded([this, path] { WriteComparisonPng(path.toStdString()); });
       }
     });
+  file->addAction("Export c&lassical vs relative lines as PNG...", this,
+    [this, guarded]
+    {
+      const QString path = QFileDialog::getSaveFileName(this,
+        "Export the classical and the relative curvature lines side by side", "classical.png",
+        "PNG (*.png)");
+      if (!path.isEmpty())
+      {
+        guarded([this, path] { WriteClassicalComparisonPng(path.toStdString()); });
+      }
+    });
   file->addAction("Save &outputs...", this,
     [this, guarded]
     {
@@ -576,6 +915,10 @@ void StudioWindow::SetSession(
   for (OptionPanel* panel : Panels)
   {
     panel->SetValues(named, replace);
+  }
+  if (PointList) // not while the panels are built
+  {
+    PointsChanged();
   }
   if (QLineEdit* spec = Panels[Pipeline::kRelative]->LineEdit("sphere"))
   {
@@ -744,7 +1087,8 @@ void StudioWindow::Finished()
 void StudioWindow::ShowOutcome()
 {
   const double start = Now();
-  RebuildLayers();
+  RebuildPointMarkers(); // their size follows the surface's
+  RebuildLayers();       // and renders
   RebuildSphereView();
   DisplaySeconds = Now() - start;
   UpdateStatus();
@@ -886,14 +1230,26 @@ nlohmann::json StudioWindow::Figures() const
     const double* bounds = Outcome.SphereShape->GetBounds();
     figures["sphereBounds"] = std::vector<double>(bounds, bounds + 6);
   }
+  if (!Outcome.Prescription.empty())
+  {
+    figures["prescribed"] = Outcome.Prescription;
+  }
   if (vtkPolyData* umbilics = Outcome.Outputs[Pipeline::kUmbilics])
   {
     figures["umbilics"] = umbilics->GetNumberOfPoints();
+    figures["manualUmbilics"] = static_cast<int>(cli::FieldValue(umbilics, "NumberOfManual"));
   }
   if (vtkPolyData* lines = Outcome.Outputs[Pipeline::kLines])
   {
     figures["lines"] = lines->GetNumberOfLines();
+    figures["userSeededLines"] = cli::UserSeededLines(lines);
   }
+  nlohmann::json points = nlohmann::json::object();
+  for (const char* key : kPointKeys)
+  {
+    points[key] = Points(key);
+  }
+  figures["points"] = points;
   if (vtkPolyData* quads = Outcome.Outputs[Pipeline::kQuads])
   {
     figures["faces"] = quads->GetNumberOfPolys();
@@ -958,12 +1314,17 @@ void StudioWindow::UpdateStatus()
 
 void StudioWindow::BeginRotateR()
 {
+  if (!Points("prescribe").empty())
+  {
+    Status->setText("R is prescribed by points: clear them (Points) to turn R by hand");
+    return;
+  }
   Dragging = true;
 }
 
 bool StudioWindow::RotateRBy(double dx, double dy)
 {
-  if (dx == 0 && dy == 0)
+  if ((dx == 0 && dy == 0) || !Dragging)
   {
     return false;
   }
@@ -1041,6 +1402,37 @@ void StudioWindow::WriteViewPng(const std::string& path, int which)
   }
 }
 
+void StudioWindow::AddComparisonView(vtkPQScene* scene, const std::string& title) const
+{
+  // The 3D view's camera; the scene's perspective views have a 30° view angle, so the
+  // position moves to keep what the view shows (its zoom narrows the angle).
+  vtkCamera* camera = ViewRenderer->GetActiveCamera();
+  Eigen::Vector3d position, focal;
+  camera->GetPosition(position.data());
+  camera->GetFocalPoint(focal.data());
+  const double degrees = std::acos(-1.0) / 180;
+  position = focal + (position - focal) * std::tan(0.5 * camera->GetViewAngle() * degrees) /
+                       std::tan(15 * degrees);
+  const int index = scene->AddView(title.c_str());
+  scene->SetViewUserCamera(index, position.data(), focal.data(), camera->GetViewUp(),
+    camera->GetParallelProjection() ? camera->GetParallelScale() : 0);
+}
+
+namespace
+{
+
+void WriteScene(vtkPQScene* scene, const std::string& path)
+{
+  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
+  scene->AddObserver(vtkCommand::ErrorEvent, messages);
+  if (!scene->WritePNG(path.c_str()))
+  {
+    throw cli::CommandError(cli::kFailure, messages->GetErrorText());
+  }
+}
+
+} // namespace
+
 void StudioWindow::WriteComparisonPng(const std::string& path)
 {
   vtkPolyData* surface = Outcome.Outputs[Pipeline::kRelative];
@@ -1051,22 +1443,7 @@ void StudioWindow::WriteComparisonPng(const std::string& path)
   }
   auto scene = vtkSmartPointer<vtkPQScene>::New();
   scene->SetImageSize(1800, 640);
-  // The 3D view's camera; the scene's perspective views have a 30° view angle, so the
-  // position moves to keep what the view shows (its zoom narrows the angle).
-  vtkCamera* camera = ViewRenderer->GetActiveCamera();
-  Eigen::Vector3d position, focal;
-  camera->GetPosition(position.data());
-  camera->GetFocalPoint(focal.data());
-  const double degrees = std::acos(-1.0) / 180;
-  position = focal + (position - focal) * std::tan(0.5 * camera->GetViewAngle() * degrees) /
-                       std::tan(15 * degrees);
-  const auto view = [&scene, camera, &position, &focal](const std::string& title)
-  {
-    const int index = scene->AddView(title.c_str());
-    scene->SetViewUserCamera(index, position.data(), focal.data(), camera->GetViewUp(),
-      camera->GetParallelProjection() ? camera->GetParallelScale() : 0);
-  };
-  view("curvature lines, R " + Outcome.SphereDescription);
+  AddComparisonView(scene, "curvature lines, R " + Outcome.SphereDescription);
   scene->AddSurface(surface, nullptr, false);
   scene->AddCurvatureLines(lines, cli::LineTubeRadius(surface));
   if (vtkPolyData* umbilics = Outcome.Outputs[Pipeline::kUmbilics])
@@ -1076,20 +1453,70 @@ void StudioWindow::WriteComparisonPng(const std::string& path)
   scene->SetColorRangeQuantile(0.01);
   if (vtkPolyData* quads = Outcome.Outputs[Pipeline::kQuads])
   {
-    view("quad mesh, planarity max " + Scientific(cli::FieldValue(quads, "MaxPlanarity")));
+    AddComparisonView(
+      scene, "quad mesh, planarity max " + Scientific(cli::FieldValue(quads, "MaxPlanarity")));
     scene->AddSurface(quads, "Planarity", true);
   }
   if (vtkPolyData* pq = Outcome.Outputs[Pipeline::kPQ])
   {
-    view("PQ mesh, planarity max " + Scientific(cli::FieldValue(pq, "MaxPlanarity")));
+    AddComparisonView(
+      scene, "PQ mesh, planarity max " + Scientific(cli::FieldValue(pq, "MaxPlanarity")));
     scene->AddSurface(pq, "Planarity", true);
   }
-  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
-  scene->AddObserver(vtkCommand::ErrorEvent, messages);
-  if (!scene->WritePNG(path.c_str()))
+  WriteScene(scene, path);
+}
+
+void StudioWindow::WriteClassicalComparisonPng(const std::string& path)
+{
+  vtkPolyData* surface = Outcome.Outputs[Pipeline::kRelative];
+  vtkPolyData* lines = Outcome.Outputs[Pipeline::kLines];
+  if (!surface || !lines)
   {
-    throw cli::CommandError(cli::kFailure, messages->GetErrorText());
+    throw cli::CommandError(cli::kUsage, path + ": no lines to compare yet (apply first)");
   }
+  // The same options but R: the unit sphere (a prescribed R and R's rotation go with it).
+  nlohmann::json session = Session();
+  for (const char* key : { "sphere", "sphere-rotate", "sphere-lmax", "prescribe" })
+  {
+    session.erase(key);
+  }
+  cli::RunOptions options;
+  CLI::App parser;
+  cli::RegisterRunOptions(&parser, options);
+  cli::ApplyRunConfig(&parser, session, path);
+  if (!Classical)
+  {
+    Classical = std::make_unique<Pipeline>();
+  }
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  try
+  {
+    Classical->Configure(options, Global);
+    Classical->Update(Pipeline::kLines, Global);
+  }
+  catch (...)
+  {
+    QApplication::restoreOverrideCursor();
+    throw;
+  }
+  QApplication::restoreOverrideCursor();
+  vtkPolyData* classical = Classical->Lines();
+  auto scene = vtkSmartPointer<vtkPQScene>::New();
+  scene->SetImageSize(1400, 640);
+  AddComparisonView(scene, "classical principal curvature lines: " +
+                             std::to_string(classical->GetNumberOfLines()) + " lines");
+  scene->AddSurface(Classical->Surface(), nullptr, false);
+  scene->AddCurvatureLines(classical, cli::LineTubeRadius(surface));
+  scene->AddUmbilics(Classical->Umbilics(), nullptr, cli::UmbilicMarkerRadius(surface));
+  AddComparisonView(scene, "relative lines, R " + Outcome.SphereDescription + ": " +
+                             std::to_string(lines->GetNumberOfLines()) + " lines");
+  scene->AddSurface(surface, nullptr, false);
+  scene->AddCurvatureLines(lines, cli::LineTubeRadius(surface));
+  if (vtkPolyData* umbilics = Outcome.Outputs[Pipeline::kUmbilics])
+  {
+    scene->AddUmbilics(umbilics, nullptr, cli::UmbilicMarkerRadius(surface));
+  }
+  WriteScene(scene, path);
 }
 
 // ---- scripts
@@ -1219,11 +1646,75 @@ void StudioWindow::ScriptStep()
         {
           throw cli::CommandError(cli::kUsage, "\"drag-r\" takes a move other than [0, 0]");
         }
+        BeginRotateR();
+        if (!Dragging)
+        {
+          throw cli::CommandError(cli::kUsage, "R is prescribed by points: it cannot be turned");
+        }
         ScriptWaiting = true; // before the update starts: its errors end the script
         ScriptAfterDrag = true;
-        BeginRotateR();
         RotateRBy(value[0].get<double>(), value[1].get<double>());
         return; // Finished() prints the live figures and releases
+      }
+      else if (action == "pick")
+      {
+        // A click in the 3D view: at the pixel "at" [X, Y], or where "point" [X, Y, Z] shows.
+        const auto numbers = [&value](const char* key, std::size_t size)
+        {
+          const auto found = value.find(key);
+          return found != value.end() && found->is_array() && found->size() == size &&
+                 std::all_of(
+                   found->begin(), found->end(), [](const auto& v) { return v.is_number(); });
+        };
+        const PointKind* kind = nullptr;
+        for (const PointKind& each : kPointKinds)
+        {
+          kind = value.is_object() && value.value("mode", "") == each.Name ? &each : kind;
+        }
+        if (!kind || kind->Mode == PickMode::None || (numbers("at", 2) == numbers("point", 3)))
+        {
+          throw cli::CommandError(cli::kUsage,
+            "\"pick\" takes {\"mode\": seed | seed-1 | seed-2 | umbilic | prescribe, and "
+            "\"at\": [X, Y] (pixels) or \"point\": [X, Y, Z]}");
+        }
+        double pixel[2] = { 0, 0 };
+        if (numbers("at", 2))
+        {
+          pixel[0] = value["at"][0].get<double>();
+          pixel[1] = value["at"][1].get<double>();
+        }
+        else
+        {
+          ViewRenderer->SetWorldPoint(value["point"][0].get<double>(),
+            value["point"][1].get<double>(), value["point"][2].get<double>(), 1.0);
+          ViewRenderer->WorldToDisplay();
+          const double* display = ViewRenderer->GetDisplayPoint();
+          pixel[0] = display[0];
+          pixel[1] = display[1];
+        }
+        PickChoice->setCurrentIndex(static_cast<int>(kind->Mode));
+        ScriptWaiting = true; // before the update starts: its errors end the script
+        if (!PickAt(static_cast<int>(std::lround(pixel[0])),
+              static_cast<int>(std::lround(pixel[1])), kind->Mode))
+        {
+          ScriptWaiting = false;
+          throw cli::CommandError(cli::kFailure, "no surface at pixel (" + Fixed(pixel[0], 1) +
+                                                   ", " + Fixed(pixel[1], 1) + ") of the 3D view");
+        }
+        return; // Finished() continues
+      }
+      else if (action == "clear-points")
+      {
+        const std::string key = text();
+        if (key != "all" &&
+            std::find(std::begin(kPointKeys), std::end(kPointKeys), key) == std::end(kPointKeys))
+        {
+          throw cli::CommandError(cli::kUsage,
+            "\"clear-points\" takes \"seeds\", \"manual-umbilics\", \"prescribe\" or \"all\"");
+        }
+        ScriptWaiting = true;
+        ClearPoints(key == "all" ? "" : key);
+        return;
       }
       else if (action == "cancel")
       {
@@ -1243,6 +1734,10 @@ void StudioWindow::ScriptStep()
       {
         WriteComparisonPng(text());
       }
+      else if (action == "classical-comparison-screenshot")
+      {
+        WriteClassicalComparisonPng(text());
+      }
       else if (action == "save-session")
       {
         SaveSession(text());
@@ -1253,12 +1748,13 @@ void StudioWindow::ScriptStep()
       }
       else
       {
-        throw cli::CommandError(cli::kUsage, "no step \"" + action +
-                                               "\" (open, session, set, show, hide, apply, "
-                                               "rotate-r, drag-r, cancel, screenshot, "
-                                               "sphere-screenshot, window-screenshot, "
-                                               "comparison-screenshot, "
-                                               "save-session, print)");
+        throw cli::CommandError(
+          cli::kUsage, "no step \"" + action +
+                         "\" (open, session, set, show, hide, apply, "
+                         "rotate-r, drag-r, pick, clear-points, cancel, screenshot, "
+                         "sphere-screenshot, window-screenshot, "
+                         "comparison-screenshot, classical-comparison-screenshot, "
+                         "save-session, print)");
       }
     }
     catch (const cli::CommandError& error)

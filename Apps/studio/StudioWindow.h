@@ -18,12 +18,15 @@
 #include <atomic>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 class QLabel;
 class QProgressBar;
 class QPushButton;
 class QCheckBox;
+class QComboBox;
+class QListWidget;
 class QStackedWidget;
 class QTimer;
 class QTreeWidget;
@@ -32,6 +35,7 @@ class QVTKOpenGLNativeWidget;
 class vtkGenericOpenGLRenderWindow;
 class vtkPolyData;
 class vtkPQRelativeSphere;
+class vtkPQScene;
 class vtkProp;
 class vtkCommand;
 class vtkRenderer;
@@ -58,6 +62,7 @@ struct PipelineOutcome
   vtkSmartPointer<vtkPolyData> SphereShape; ///< R tessellated, with PrincipalRadii
   std::string SphereDescription;
   double WorkerSeconds = 0; ///< R, the stages and the copies, in the worker
+  std::string Prescription; ///< the prescribed R's summary (Pipeline::PrescriptionSummary)
 };
 
 /// The worker's copies of the pipeline's outputs, made again only when an output changed.
@@ -99,6 +104,28 @@ public:
 
   void SetLayerVisible(const std::string& stage, bool visible);
 
+  /// What a click on the surface in the 3D view adds (the Points panel's choice): the points
+  /// are run's POINTS options (--seeds, --manual-umbilics, --prescribe), so a session keeps them.
+  enum class PickMode : int
+  {
+    None = 0,      ///< the click only turns the camera
+    Seed,          ///< a seed of both families
+    Seed1,         ///< a seed of family 1
+    Seed2,         ///< a seed of family 2
+    ManualUmbilic, ///< an umbilic added by hand (remark 6.4)
+    Prescribe      ///< a point R is made to have as a relative umbilic (5.3)
+  };
+  /// Picks the surface shown in the 3D view at pixel (x, y) (VTK's display coordinates, from
+  /// the bottom left), adds the point for `mode` and updates. With a prescribed point R's form
+  /// goes back to the unit sphere and is disabled until the prescribed points are cleared.
+  /// Returns false (and adds nothing) when no surface is under the pixel.
+  bool PickAt(int x, int y, PickMode mode);
+  /// Removes the points of run's option `key` ("seeds", "manual-umbilics", "prescribe"; empty:
+  /// all of them) and updates.
+  void ClearPoints(const std::string& key);
+  /// The points of run's option `key` (its config items).
+  std::vector<std::string> Points(const std::string& key) const;
+
   /// Turning R with the mouse in R's view (left button): while dragging, each move turns R
   /// about the view's axes (half a degree per pixel) and updates stages 2 and 3 only (relative
   /// tensors, their glyphs, umbilics); the release updates everything shown.
@@ -113,6 +140,10 @@ public:
   /// Writes the lines, the quad mesh and the PQ mesh (those computed) side by side with the 3D
   /// view's camera (vtkPQScene, 1800 × 640); throws cli::CommandError naming the file.
   void WriteComparisonPng(const std::string& path);
+  /// Writes the classical principal curvature lines (R the unit sphere, every other option as
+  /// set) beside the relative ones, with the 3D view's camera (1400 × 640); the classical ones
+  /// are traced here, by a pipeline of their own. Throws cli::CommandError naming the file.
+  void WriteClassicalComparisonPng(const std::string& path);
   void SaveSession(const std::string& path) const;
   void LoadSession(const std::string& path);
 
@@ -127,7 +158,14 @@ signals:
 
 private:
   void BuildPanels();
+  void BuildPointPanel();
   void BuildMenus();
+  /// After the points changed: the list, the markers, R's form enabled or not.
+  void PointsChanged();
+  /// The markers of the points placed (no render: the caller renders).
+  void RebuildPointMarkers();
+  /// Adds a view titled `title` with the 3D view's camera to `scene`.
+  void AddComparisonView(vtkPQScene* scene, const std::string& title) const;
   void Start(cli::Pipeline::Stage last);
   void Finished();
   void ShowOutcome();
@@ -148,6 +186,7 @@ private:
   /// Session keys no panel shows (run's picture options): kept, and saved again.
   nlohmann::json HiddenSession = nlohmann::json::object();
   std::unique_ptr<cli::Pipeline> Engine;
+  std::unique_ptr<cli::Pipeline> Classical; ///< the classical comparison's (made when asked)
   cli::GlobalOptions Global;
 
   struct Layer
@@ -177,7 +216,14 @@ private:
   vtkSmartPointer<vtkRenderer> ViewRenderer;
   vtkSmartPointer<vtkRenderer> SphereRenderer;
 
-  vtkSmartPointer<vtkCommand> SphereTurn; ///< the mouse observer that turns R
+  vtkSmartPointer<vtkCommand> SphereTurn;  ///< the mouse observer that turns R
+  vtkSmartPointer<vtkCommand> SurfacePick; ///< the 3D view's click observer that adds points
+  int PressPosition[2] = { 0, 0 };         ///< where the left button went down in the 3D view
+  QComboBox* PickChoice = nullptr;
+  QListWidget* PointList = nullptr;
+  std::vector<vtkSmartPointer<vtkProp>> PointMarkers;
+  /// The surface and points (their config items) PointMarkers show.
+  std::pair<vtkSmartPointer<vtkPolyData>, nlohmann::json> MarkersBuiltFor;
   QFutureWatcher<PipelineOutcome> Watcher;
   OutputCache Copies;
   vtkSmartPointer<vtkPolyData> SphereBuiltFrom; ///< the surface whose Gauss image R's view shows

@@ -13,7 +13,7 @@ add_dependencies(PQMeshAppsTests pqmesh)
 if (TARGET pqmesh-studio)
   pqmesh_add_gtest(PQMeshStudioTests
     SOURCES TestStudio.cxx
-    LIBRARIES PQMeshTestSupportVTK nlohmann_json::nlohmann_json VTK::IOImage VTK::CommonDataModel
+    LIBRARIES PQMeshTestSupportVTK PQMesh::Filters nlohmann_json::nlohmann_json VTK::IOImage VTK::CommonDataModel
     LABELS apps)
   target_compile_definitions(PQMeshStudioTests PRIVATE PQMESH_EXECUTABLE="$<TARGET_FILE:pqmesh>"
     PQMESH_STUDIO_EXECUTABLE="$<TARGET_FILE:pqmesh-studio>")

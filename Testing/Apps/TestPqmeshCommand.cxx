@@ -15,9 +15,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <tuple>
 #include <vector>
 
@@ -32,6 +33,19 @@ using testing::RunPqmesh;
 std::string Quote(const std::string& path)
 {
   return "'" + path + "'";
+}
+
+/// The entry of `pqmesh run`'s summary.json for stage `name` (null when there is none).
+nlohmann::json StageOf(const nlohmann::json& summary, const std::string& name)
+{
+  for (const auto& stage : summary["stages"])
+  {
+    if (stage["stage"] == name)
+    {
+      return stage;
+    }
+  }
+  return nlohmann::json();
 }
 
 TEST(PqmeshCommand, HelpAndUsageErrors)
@@ -338,21 +352,10 @@ TEST(PqmeshCommand, RunReadsItsOptionsFromAConfigFile)
   const std::string out = folder.File("out");
   auto result = RunPqmesh("-q run --config " + Quote(config) + " -o " + Quote(out));
   ASSERT_EQ(result.Code, 0) << result.Err;
-  auto stage = [](const nlohmann::json& summary, const std::string& name)
-  {
-    for (const auto& s : summary["stages"])
-    {
-      if (s["stage"] == name)
-      {
-        return s;
-      }
-    }
-    return nlohmann::json();
-  };
   nlohmann::json summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
   EXPECT_EQ(summary["input"], input);
-  EXPECT_EQ(stage(summary, "pq")["solver"], "penalty");
-  EXPECT_EQ(stage(summary, "relative")["sphere"], "ellipsoid 1, 1, 0.8");
+  EXPECT_EQ(StageOf(summary, "pq")["solver"], "penalty");
+  EXPECT_EQ(StageOf(summary, "relative")["sphere"], "ellipsoid 1, 1, 0.8");
   vtkNew<vtkPNGReader> png;
   png->SetFileName((out + "/overview.png").c_str());
   png->Update();
@@ -363,7 +366,7 @@ TEST(PqmeshCommand, RunReadsItsOptionsFromAConfigFile)
   result = RunPqmesh("-q run --config " + Quote(config) + " --solver sqp -o " + Quote(out));
   ASSERT_EQ(result.Code, 0) << result.Err;
   summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
-  EXPECT_EQ(stage(summary, "pq")["solver"], "sqp");
+  EXPECT_EQ(StageOf(summary, "pq")["solver"], "sqp");
 
   // Bad files and keys: the file and the key named, nothing written.
   const std::string none = folder.File("none");
@@ -936,19 +939,16 @@ TEST(PqmeshCommand, InterruptStopsPromptlyWithoutOutput)
   const std::string input = folder.File("ellipsoid.off");
   testing::WriteOff(input, testing::MakeEllipsoid(3, 2, 1)->Mesh(60000, 2));
   const std::string out = folder.File("never.vtp");
-  const auto start = std::chrono::steady_clock::now();
-  // Integral invariants over 12 mean edge lengths: far longer than the 3 s before the signal.
-  // (3 s, not less: on a loaded machine loading VTK's libraries can take over a second, and a
-  // signal before the handler is installed ends the program without its message.)
-  const auto result =
-    RunPqmesh("curvature " + Quote(input) + " -o " + Quote(out) + " --method ii --radius-factor 12",
-      "timeout --preserve-status -s INT 3");
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Integral invariants over 12 mean edge lengths take far longer than the half second the
+  // signal comes after the handler is installed (found in /proc, not guessed: on a loaded
+  // machine loading VTK's libraries alone can take seconds).
+  const auto result = testing::InterruptWhenReady(PQMESH_EXECUTABLE,
+    { "curvature", input, "-o", out, "--method", "ii", "--radius-factor", "12" });
+  ASSERT_TRUE(result.Ready) << result.Err;
   EXPECT_EQ(result.Code, 130) << result.Err;
   EXPECT_EQ(result.Err, "pqmesh: interrupted: nothing more was written\n");
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_LT(seconds, 7.5) << "stops promptly";
+  EXPECT_LT(result.SecondsToStop, 3.0) << "stops promptly";
   for (const auto& entry : fs::directory_iterator(folder.File("")))
   {
     EXPECT_EQ(entry.path().filename(), "ellipsoid.off") << "no temporary file left";
@@ -1024,6 +1024,110 @@ TEST(PqmeshCommand, SpherePrescribesUmbilics)
   EXPECT_EQ(result.Code, 4) << result.Err;
   EXPECT_NE(result.Err.find("no strictly convex relative sphere"), std::string::npos) << result.Err;
   EXPECT_FALSE(fs::exists(none));
+}
+
+TEST(PqmeshCommand, RunTakesPrescribedUmbilicsManualUmbilicsAndSeeds)
+{
+  const testing::TemporaryFolder folder;
+  const std::string surface = folder.File("ellipsoid.off");
+  const GeneratedMesh mesh = testing::MakeEllipsoid(3, 2, 1)->Mesh(3000, 4);
+  testing::WriteOff(surface, mesh);
+  const auto at = [&mesh](Index v, int family = -1)
+  {
+    std::ostringstream point;
+    point.precision(17);
+    point << mesh.Coordinates(0, v) << "," << mesh.Coordinates(1, v) << ","
+          << mesh.Coordinates(2, v);
+    if (family >= 0)
+    {
+      point << "," << family;
+    }
+    return point.str();
+  };
+  // R prescribed at vertices 10 (a file) and 1200 (inline), an umbilic added at vertex 500,
+  // lines seeded at 700 (family 1) and 900 (both).
+  const std::string file = folder.File("prescribed.obj");
+  std::ofstream(file) << std::setprecision(17) << "v " << mesh.Coordinates(0, 10) << " "
+                      << mesh.Coordinates(1, 10) << " " << mesh.Coordinates(2, 10) << "\n";
+  const std::string out = folder.File("out");
+  const std::string points = " --prescribe " + Quote(file) + " --prescribe " + at(1200) +
+                             " --sphere-lmax 6 --manual-umbilics " + at(500) + " --seeds " +
+                             at(700, 1) + " --seeds " + at(900);
+  auto result =
+    RunPqmesh("run " + Quote(surface) + points + " --image-size 64 48 -o " + Quote(out));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  const nlohmann::json summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
+  const std::string sphere = StageOf(summary, "relative")["sphere"];
+  EXPECT_NE(sphere.find("of 2 prescribed umbilics at degree 6"), std::string::npos) << sphere;
+  EXPECT_NE(result.Out.find("2 prescribed umbilics"), std::string::npos) << result.Out;
+  EXPECT_EQ(StageOf(summary, "umbilics")["manual"], 1);
+  EXPECT_GE(StageOf(summary, "lines")["userSeeded"], 1);
+
+  vtkNew<vtkPQMeshReader> reader;
+  reader->SetFileName((out + "/surface.vtp").c_str());
+  reader->Update();
+  vtkDataArray* k = reader->GetOutput()->GetPointData()->GetArray("RelativeCurvatures");
+  for (const vtkIdType v : { 10, 1200 })
+  {
+    EXPECT_NEAR(
+      k->GetComponent(v, 0), k->GetComponent(v, 1), 1e-9 * std::abs(k->GetComponent(v, 0)))
+      << "vertex " << v << " is a relative umbilic";
+  }
+  vtkNew<vtkPQMeshReader> umbilics;
+  umbilics->SetFileName((out + "/umbilics.vtp").c_str());
+  umbilics->Update();
+  vtkDataArray* manual = umbilics->GetOutput()->GetPointData()->GetArray("Manual");
+  ASSERT_NE(manual, nullptr);
+  double nearest = 1e300;
+  for (vtkIdType i = 0; i < umbilics->GetOutput()->GetNumberOfPoints(); ++i)
+  {
+    if (manual->GetComponent(i, 0) == 1)
+    {
+      const Eigen::Vector3d p(umbilics->GetOutput()->GetPoint(i));
+      nearest = std::min(nearest, (p - mesh.Coordinates.col(500)).norm());
+    }
+  }
+  EXPECT_LT(nearest, 0.5 * testing::MeanEdgeLength(mesh)) << "the manual umbilic is where given";
+
+  // The same points from a config file (a point as [X, Y, Z(, FAMILY)] or "X,Y,Z"): the same
+  // network.
+  const auto coordinates = [&mesh](Index v)
+  {
+    return nlohmann::json{ mesh.Coordinates(0, v), mesh.Coordinates(1, v), mesh.Coordinates(2, v) };
+  };
+  nlohmann::json config = { { "input", surface }, { "prescribe", { file, at(1200) } },
+    { "sphere-lmax", 6 }, { "manual-umbilics", coordinates(500) },
+    { "seeds", { at(700, 1), coordinates(900) } }, { "image-size", { 64, 48 } } };
+  const std::string configPath = folder.File("points.json");
+  std::ofstream(configPath) << config.dump();
+  const std::string again = folder.File("again");
+  result = RunPqmesh("-q run --config " + Quote(configPath) + " -o " + Quote(again));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  const nlohmann::json summary2 =
+    nlohmann::json::parse(testing::ReadBytes(again + "/summary.json"));
+  for (const char* key : { "family1", "family2", "userSeeded" })
+  {
+    EXPECT_EQ(StageOf(summary2, "lines")[key], StageOf(summary, "lines")[key]) << key;
+  }
+  EXPECT_EQ(StageOf(summary2, "umbilics")["umbilics"], StageOf(summary, "umbilics")["umbilics"]);
+
+  // Bad points: named, exit 2 or 3, nothing written.
+  const std::string none = folder.File("none");
+  for (const auto& [arguments, code, words] :
+    std::vector<std::tuple<std::string, int, std::string>>{
+      { "--seeds 1,2", 2, "--seeds 1,2: a point is X,Y,Z or X,Y,Z,FAMILY" },
+      { "--seeds 1,2,3,7", 2, "FAMILY is 1, 2 or 0" },
+      { "--manual-umbilics 1,2,3,1", 2, "--manual-umbilics 1,2,3,1: a point is X,Y,Z" },
+      { "--seeds 1,,3", 2, "\"\" is not a finite number" },
+      { "--seeds 1e999,0,0", 2, "is not a finite number" },
+      { "--prescribe " + at(10) + " --sphere ellipsoid:1,1,2", 2, "--prescribe makes R" },
+      { "--prescribe " + Quote(folder.File("missing.obj")), 3, "missing.obj" } })
+  {
+    result = RunPqmesh("run " + Quote(surface) + " " + arguments + " -o " + Quote(none));
+    EXPECT_EQ(result.Code, code) << arguments << ": " << result.Err;
+    EXPECT_NE(result.Err.find(words), std::string::npos) << arguments << ": " << result.Err;
+    EXPECT_FALSE(fs::exists(none)) << arguments;
+  }
 }
 
 } // namespace

@@ -3,6 +3,11 @@
 // screenshots and a session, and the session reloads to the same result, in the studio and
 // in `pqmesh run --config`.
 #include "CommandRunner.h"
+#include "vtkPQCurvatureTensor.h"
+#include "vtkPQDefaultSurfaceSource.h"
+
+#include <vtkDataArray.h>
+#include <vtkPolyData.h>
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -10,6 +15,7 @@
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -200,6 +206,171 @@ TEST(Studio, ScriptRunsThePipelineRotatesRAndItsSessionReloads)
   EXPECT_EQ(compared, 3);
 }
 
+// Points placed by clicking on the surface: a seed, an umbilic added by hand, two prescribed
+// umbilics. Each changes what it should, the markers show, the session keeps the points, and
+// `pqmesh run --config` reproduces the result.
+TEST(Studio, ClicksOnTheSurfacePlaceSeedsUmbilicsAndPrescribedUmbilics)
+{
+  // The studio's surface (the default one at 0.5 m edges) with its curvature, to choose
+  // points that face the view's camera (1, -1, 1): elliptic ones for the prescription (a
+  // saddle can never be a relative umbilic of a convex R).
+  vtkNew<vtkPQDefaultSurfaceSource> source;
+  source->SetEdgeLength(0.5);
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputConnection(source->GetOutputPort());
+  curvature->Update();
+  vtkPolyData* surface = curvature->GetOutput();
+  vtkDataArray* k = surface->GetPointData()->GetArray("PrincipalCurvatures");
+  vtkDataArray* normals = surface->GetPointData()->GetArray("Normals");
+  ASSERT_NE(k, nullptr);
+  ASSERT_NE(normals, nullptr);
+  const Eigen::Vector3d toCamera = Eigen::Vector3d(1, -1, 1).normalized();
+  std::vector<Eigen::Vector3d> elliptic, facing;
+  double bounds[6];
+  surface->GetBounds(bounds);
+  const Eigen::Vector3d centre(
+    0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
+  for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
+  {
+    const Eigen::Vector3d p(surface->GetPoint(v));
+    Eigen::Vector3d n;
+    normals->GetTuple(v, n.data());
+    // Inner points that face the camera well, nearest the centre first (nothing in front).
+    if (std::abs(n.dot(toCamera)) > 0.8 && (p - centre).head<2>().norm() < 4)
+    {
+      facing.push_back(p);
+      if (k->GetComponent(v, 0) * k->GetComponent(v, 1) > 1e-4)
+      {
+        elliptic.push_back(p);
+      }
+    }
+  }
+  ASSERT_GE(facing.size(), 2u);
+  ASSERT_GE(elliptic.size(), 2u) << "the default surface has elliptic parts";
+  // Two prescribed points about 5 m apart. (On this roof, whose normals are all near the
+  // vertical, no convex R of degree 3 has two such umbilics; one of degree 4 does.)
+  std::size_t far = 1;
+  for (std::size_t i = 1; i < elliptic.size(); ++i)
+  {
+    const auto offFive = [&elliptic](std::size_t j)
+    { return std::abs((elliptic[j] - elliptic[0]).norm() - 5); };
+    far = offFive(i) < offFive(far) ? i : far;
+  }
+  const auto json = [](const Eigen::Vector3d& p) { return nlohmann::json{ p.x(), p.y(), p.z() }; };
+  const auto pick = [&json](const char* mode, const Eigen::Vector3d& p) {
+    return nlohmann::json{ { "pick", { { "mode", mode }, { "point", json(p) } } } };
+  };
+
+  const testing::TemporaryFolder folder;
+  const std::string view = folder.File("points.png");
+  const std::string classical = folder.File("classical.png");
+  const std::string session = folder.File("session.json");
+  nlohmann::json steps = nlohmann::json::array();
+  steps.push_back({ { "set", { { "edge-length", 0.5 } } } });
+  steps.push_back({ { "apply", true } });
+  steps.push_back({ { "print", true } });
+  steps.push_back(pick("seed-1", facing[0]));
+  steps.push_back({ { "print", true } });
+  steps.push_back(pick("umbilic", facing[1]));
+  steps.push_back({ { "print", true } });
+  steps.push_back({ { "set", { { "sphere-lmax", 4 } } } });
+  steps.push_back(pick("prescribe", elliptic[0]));
+  steps.push_back(pick("prescribe", elliptic[far]));
+  steps.push_back({ { "print", true } });
+  steps.push_back({ { "screenshot", view } });
+  steps.push_back({ { "classical-comparison-screenshot", classical } });
+  steps.push_back({ { "save-session", session } });
+  steps.push_back({ { "set", { { "sphere-lmax", 0 } } } });
+  steps.push_back({ { "clear-points", "all" } });
+  steps.push_back({ { "print", true } });
+  const std::string script = WriteText(folder, "script.json", steps.dump());
+  const auto result = RunStudio("--script " + Quote(script));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  const std::vector<nlohmann::json> printed = Printed(result.Out);
+  ASSERT_EQ(printed.size(), 5u) << result.Out;
+  const auto point = [](const nlohmann::json& item)
+  {
+    std::vector<double> numbers;
+    std::stringstream in(item.get<std::string>());
+    std::string word;
+    while (std::getline(in, word, ','))
+    {
+      numbers.push_back(std::stod(word));
+    }
+    return numbers;
+  };
+  const auto near = [&point](const nlohmann::json& item, const Eigen::Vector3d& p)
+  {
+    const std::vector<double> q = point(item);
+    return q.size() >= 3 && (Eigen::Vector3d(q[0], q[1], q[2]) - p).norm() < 0.05;
+  };
+
+  const nlohmann::json& before = printed[0];
+  EXPECT_EQ(before["userSeededLines"], 0);
+  EXPECT_EQ(before["manualUmbilics"], 0);
+  // A seed of family 1 where the click was: a line starts there.
+  const nlohmann::json& seeded = printed[1];
+  ASSERT_EQ(seeded["points"]["seeds"].size(), 1u) << seeded;
+  EXPECT_TRUE(near(seeded["points"]["seeds"][0], facing[0])) << seeded["points"];
+  EXPECT_EQ(point(seeded["points"]["seeds"][0]).back(), 1.0) << "family 1";
+  EXPECT_GE(seeded["userSeededLines"].get<int>(), 1);
+  // An umbilic added by hand.
+  const nlohmann::json& manual = printed[2];
+  ASSERT_EQ(manual["points"]["manual-umbilics"].size(), 1u);
+  EXPECT_TRUE(near(manual["points"]["manual-umbilics"][0], facing[1]));
+  EXPECT_EQ(manual["manualUmbilics"], 1);
+  EXPECT_EQ(manual["umbilics"].get<int>(), before["umbilics"].get<int>() + 1);
+  // Two prescribed umbilics: R is made for them.
+  const nlohmann::json& prescribed = printed[3];
+  ASSERT_EQ(prescribed["points"]["prescribe"].size(), 2u);
+  EXPECT_TRUE(near(prescribed["points"]["prescribe"][0], elliptic[0]));
+  EXPECT_TRUE(near(prescribed["points"]["prescribe"][1], elliptic[far]));
+  EXPECT_NE(
+    prescribed.value("prescribed", "").find("2 prescribed umbilics at degree 4"), std::string::npos)
+    << prescribed;
+  EXPECT_EQ(prescribed["sphere"].get<std::string>().rfind("spherical harmonics", 0), 0u)
+    << prescribed["sphere"];
+  EXPECT_NE(prescribed["lines"], manual["lines"]);
+  EXPECT_GT(DistinctColours(view), 50u) << view;
+  int width = 0;
+  EXPECT_GT(DistinctColours(classical, &width), 50u) << classical;
+  EXPECT_EQ(width, 1400); // classical | relative
+  // Cleared: back to the unit sphere and no manual umbilic or user seed.
+  const nlohmann::json& cleared = printed[4];
+  EXPECT_EQ(cleared["sphere"], "sphere 1");
+  EXPECT_EQ(cleared["manualUmbilics"], 0);
+  EXPECT_EQ(cleared["userSeededLines"], 0);
+  EXPECT_EQ(cleared["lines"], before["lines"]);
+
+  // The session keeps the points; pqmesh run reproduces the network.
+  const nlohmann::json saved = nlohmann::json::parse(testing::ReadBytes(session));
+  EXPECT_EQ(saved["seeds"], prescribed["points"]["seeds"]);
+  EXPECT_EQ(saved["manual-umbilics"], prescribed["points"]["manual-umbilics"]);
+  EXPECT_EQ(saved["prescribe"], prescribed["points"]["prescribe"]);
+  const std::string out = folder.File("run");
+  const auto run = testing::RunPqmesh(
+    "-q run --config " + Quote(session) + " --image-size 64 48 -o " + Quote(out));
+  ASSERT_EQ(run.Code, 0) << run.Err;
+  const nlohmann::json summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
+  int compared = 0;
+  for (const auto& stage : summary["stages"])
+  {
+    if (stage["stage"] == "lines")
+    {
+      EXPECT_EQ(stage["family1"].get<int>() + stage["family2"].get<int>(), prescribed["lines"]);
+      EXPECT_EQ(stage["userSeeded"], prescribed["userSeededLines"]);
+      ++compared;
+    }
+    if (stage["stage"] == "umbilics")
+    {
+      EXPECT_EQ(stage["umbilics"], prescribed["umbilics"]);
+      EXPECT_EQ(stage["manual"], 1);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 2);
+}
+
 // A session keeps what pqmesh run reads from it: aliases under the panels' names, and run's
 // picture options that no panel shows.
 TEST(Studio, SessionKeepsEveryOptionItWasGiven)
@@ -233,6 +404,11 @@ TEST(Studio, BadScriptsSessionsAndNoDisplayAreClearErrors)
          { "[{\"show\": [\"clouds\"]}]", 2, "no layer \"clouds\"" },
          { "[{\"rotate-r\": [1, 2]}]", 2, "takes [RX, RY, RZ]" },
          { "[{\"drag-r\": [0, 0]}]", 2, "takes a move other than [0, 0]" },
+         { "[{\"pick\": {\"mode\": \"seed\", \"at\": [5, 5]}}]", 1,
+           "step 1: no surface at pixel (5.0, 5.0)" },
+         { "[{\"pick\": {\"mode\": \"tree\", \"at\": [5, 5]}}]", 2, "\"pick\" takes" },
+         { "[{\"pick\": {\"mode\": \"seed\"}}]", 2, "\"pick\" takes" },
+         { "[{\"clear-points\": \"trees\"}]", 2, "\"clear-points\" takes" },
          { "[{\"apply\": true}, {\"cancel\": true}]", 1, "step 2: the update ended before" },
          { "[{\"set\": {\"sphere\": \"ellipsoid:1,1,-1\"}}, {\"apply\": true}]", 3,
            "step 2: --sphere ellipsoid:1,1,-1: the relative ellipsoid's axes must be positive" } })
