@@ -641,17 +641,26 @@ void vtkPQScene::AddCurvatureLines(vtkPolyData* lines, double radius)
     colors->InsertNextTypedTuple(palette[f == 2 ? 1 : 0]);
   }
   coloured->GetCellData()->SetScalars(colors);
-  auto tubes = vtkSmartPointer<vtkTubeFilter>::New();
-  tubes->SetInputData(coloured);
-  tubes->SetRadius(radius);
-  tubes->SetNumberOfSides(8);
-  tubes->CappingOn();
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputConnection(tubes->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  if (this->LineTubes)
+  {
+    auto tubes = vtkSmartPointer<vtkTubeFilter>::New();
+    tubes->SetInputData(coloured);
+    tubes->SetRadius(radius);
+    tubes->SetNumberOfSides(8);
+    tubes->CappingOn();
+    mapper->SetInputConnection(tubes->GetOutputPort());
+  }
+  else
+  {
+    mapper->SetInputData(coloured);
+    actor->GetProperty()->SetLineWidth(static_cast<float>(this->LineWidthInPixels));
+    actor->GetProperty()->RenderLinesAsTubesOn();
+  }
   mapper->SetScalarModeToUseCellData();
   mapper->SetColorModeToDirectScalars();
   mapper->ScalarVisibilityOn();
-  auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   renderer->AddActor(actor);
   this->Modified();
@@ -1075,5 +1084,7 @@ void vtkPQScene::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Columns: " << this->Columns << "\n";
   os << indent << "ColorRangeQuantile: " << this->ColorRangeQuantile << "\n";
   os << indent << "ColorRange: " << this->ColorRange[0] << ", " << this->ColorRange[1] << "\n";
+  os << indent << "LineTubes: " << (this->LineTubes ? "on" : "off") << "\n";
+  os << indent << "LineWidthInPixels: " << this->LineWidthInPixels << "\n";
   os << indent << "Views: " << this->GetNumberOfViews() << "\n";
 }

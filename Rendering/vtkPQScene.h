@@ -127,9 +127,21 @@ public:
   void AddUmbilics(vtkPolyData* umbilics, vtkPolyData* regions, double radius);
 
   /// Adds curvature lines (vtkPQCurvatureLineTracer's output) to the last view as tubes of
-  /// `radius`, coloured by the cell array `Family`: family 1 orange, family 2 blue (one colour
-  /// without it).
+  /// `radius` (or, with LineTubes off, as lines LineWidthInPixels wide), coloured by the cell
+  /// array `Family`: family 1 orange, family 2 blue (one colour without it).
   void AddCurvatureLines(vtkPolyData* lines, double radius);
+
+  ///@{
+  /// Whether AddCurvatureLines makes tubes of the lines' geometry (for pictures) or draws them
+  /// as lines shaded like tubes, LineWidthInPixels wide, whatever the zoom (for interactive
+  /// views: the default surface's 178 lines of 52,697 points are 840,000 tube triangles, and
+  /// llvmpipe takes 0.3 s to draw them). Default: on, 3 pixels.
+  vtkSetMacro(LineTubes, vtkTypeBool);
+  vtkGetMacro(LineTubes, vtkTypeBool);
+  vtkBooleanMacro(LineTubes, vtkTypeBool);
+  vtkSetClampMacro(LineWidthInPixels, double, 1.0, 20.0);
+  vtkGetMacro(LineWidthInPixels, double);
+  ///@}
 
   /// Adds the relative sphere R (vtkPQRelativeSphere's mesh, with its `PrincipalRadii`) to the
   /// last view, coloured by the ratio of its principal radii (1 where R is locally a sphere, the
@@ -199,6 +211,8 @@ protected:
   int Columns = 0;
   double ColorRangeQuantile = 0.0;
   double ColorRange[2] = { 0.0, 0.0 };
+  vtkTypeBool LineTubes = 1;
+  double LineWidthInPixels = 3.0;
 
 private:
   vtkPQScene(const vtkPQScene&) = delete;

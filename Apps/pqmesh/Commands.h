@@ -191,9 +191,10 @@ int UserSeededLines(vtkPolyData* lines);
 vtkSmartPointer<vtkPolyData> ReadPoints(const std::string& path, const GlobalOptions& global);
 
 /// Adds a POINTS option `name` bound to `items`: repeatable, one item per repetition (so that a
-/// positional argument after it stays positional).
-CLI::Option* AddPointsOption(
-  CLI::App* sub, const std::string& name, std::vector<std::string>& items, const std::string& help);
+/// positional argument after it stays positional), inline points checked as they are parsed
+/// (`families`: a seed's fourth number is allowed).
+CLI::Option* AddPointsOption(CLI::App* sub, const std::string& name,
+  std::vector<std::string>& items, const std::string& help, bool families = false);
 /// Whether `option` is a POINTS option (AddPointsOption).
 bool IsPointsOption(const CLI::Option* option);
 

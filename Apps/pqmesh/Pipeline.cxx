@@ -1,5 +1,6 @@
 #include "Pipeline.h"
 
+#include "PrescribedUmbilics.h"
 #include "RelativeSphere.h"
 
 #include "vtkPQCurvatureLineTracer.h"
@@ -81,7 +82,8 @@ void RegisterRunOptions(CLI::App* sub, RunOptions& options)
       AddPointsOption(sub, "--seeds", options.Seeds,
         "Seed points of curvature lines (repeatable): X,Y,Z or X,Y,Z,FAMILY (1, 2, 0 = both), "
         "or any mesh file whose points are them (a .vtp int point array Family picks the "
-        "families)");
+        "families)",
+        true);
     });
   options.Extract.SplitPolygons = true;
   grouped(kQuadGroup, [&] { options.Extract.Register(sub); });
@@ -142,6 +144,12 @@ void Pipeline::Configure(const RunOptions& options, const GlobalOptions& global)
                       !options.Sphere.Rotation.empty()))
   {
     throw CommandError(kUsage, "--prescribe makes R: give no --sphere and no --sphere-rotate");
+  }
+  if (prescribed && options.Sphere.FitDegree != 0 &&
+      (options.Sphere.FitDegree < 2 || options.Sphere.FitDegree > kMaxPrescribedDegree))
+  {
+    throw CommandError(kUsage, "--prescribe: --sphere-lmax must be 2 to " +
+                                 std::to_string(kMaxPrescribedDegree) + " (0: 3)");
   }
   const std::array<std::string, 3> sphereOptions = { prescribed ? "prescribed"
                                                                 : options.Sphere.Spec,

@@ -72,12 +72,7 @@ CLI::Option* RunConfigOption(CLI::App* run, const std::string& key)
   return option;
 }
 
-namespace
-{
-
-/// A JSON scalar as the command line would spell it; an array of numbers is one point of a
-/// POINTS option, "X,Y,Z".
-std::string Spelling(const nlohmann::json& value, const std::string& where)
+std::string RunConfigSpelling(const nlohmann::json& value, const std::string& where)
 {
   if (value.is_array() && !value.empty() &&
       std::all_of(
@@ -86,7 +81,7 @@ std::string Spelling(const nlohmann::json& value, const std::string& where)
     std::string point;
     for (const nlohmann::json& x : value)
     {
-      point += (point.empty() ? "" : ",") + Spelling(x, where);
+      point += (point.empty() ? "" : ",") + RunConfigSpelling(x, where);
     }
     return point;
   }
@@ -111,8 +106,6 @@ std::string Spelling(const nlohmann::json& value, const std::string& where)
   }
   throw CommandError(kUsage, where + ": takes a number, a string or a boolean");
 }
-
-} // namespace
 
 void ApplyRunConfig(CLI::App* run, const nlohmann::json& config, const std::string& source)
 {
@@ -145,21 +138,26 @@ void ApplyRunConfig(CLI::App* run, const nlohmann::json& config, const std::stri
     }
     // A repeatable option (POINTS) takes any number of values, one per repetition.
     const bool repeatable = IsPointsOption(option);
+    if (repeatable && value.is_array() && value.empty())
+    {
+      option->clear(); // no points
+      continue;
+    }
     std::vector<std::string> inputs;
     if (repeatable && value.is_array() && !value.empty() && value[0].is_number())
     {
-      inputs.push_back(Spelling(value, where)); // one point, [X, Y, Z]
+      inputs.push_back(RunConfigSpelling(value, where)); // one point, [X, Y, Z]
     }
     else if (value.is_array())
     {
       for (const nlohmann::json& item : value)
       {
-        inputs.push_back(Spelling(item, where));
+        inputs.push_back(RunConfigSpelling(item, where));
       }
     }
     else
     {
-      inputs.push_back(Spelling(value, where));
+      inputs.push_back(RunConfigSpelling(value, where));
     }
     if (!flag && (static_cast<int>(inputs.size()) < option->get_expected_min() ||
                    (!repeatable && static_cast<int>(inputs.size()) > option->get_expected_max())))

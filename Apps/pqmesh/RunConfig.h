@@ -31,6 +31,11 @@ void ApplyRunConfig(CLI::App* run, const nlohmann::json& config, const std::stri
 /// "help" and unknown keys have none).
 CLI::Option* RunConfigOption(CLI::App* run, const std::string& key);
 
+/// A config value as the command line spells it: a string as it is, a number or boolean as
+/// text, an array of numbers as one point of a POINTS option ("X,Y,Z"); anything else is a
+/// CommandError(kUsage) naming `where`.
+std::string RunConfigSpelling(const nlohmann::json& value, const std::string& where);
+
 /// The config key of `option` ("--spacing" → "spacing", INPUT → "input").
 std::string RunConfigKey(const CLI::Option* option);
 

@@ -148,12 +148,71 @@ int UserSeededLines(vtkPolyData* lines)
   return count;
 }
 
-CLI::Option* AddPointsOption(
-  CLI::App* sub, const std::string& name, std::vector<std::string>& items, const std::string& help)
+namespace
 {
+
+/// Why `item`, an inline point (IsInlinePoint), is not a point of a POINTS option: "" when it is
+/// one, then `numbers` (if given) receives its numbers.
+std::string InlinePointDefect(
+  const std::string& item, bool families, std::vector<double>* numbers = nullptr)
+{
+  std::vector<double> values;
+  std::istringstream in(item);
+  std::string word;
+  while (std::getline(in, word, ','))
+  {
+    const std::size_t first = word.find_first_not_of(' ');
+    const std::size_t last = word.find_last_not_of(' ');
+    word = first == std::string::npos ? std::string() : word.substr(first, last - first + 1);
+    char* end = nullptr;
+    const double value = std::strtod(word.c_str(), &end);
+    if (word.empty() || *end != '\0' || !std::isfinite(value))
+    {
+      return item + ": \"" + word + "\" is not a finite number";
+    }
+    values.push_back(value);
+  }
+  if (item.back() == ',')
+  {
+    return item + ": ends with a comma";
+  }
+  const bool withFamily = families && values.size() == 4;
+  if (values.size() != 3 && !withFamily)
+  {
+    return item + ": a point is X,Y,Z" + (families ? std::string(" or X,Y,Z,FAMILY") : "");
+  }
+  if (withFamily && values[3] != 0 && values[3] != 1 && values[3] != 2)
+  {
+    return item + ": FAMILY is 1, 2 or 0 (both)";
+  }
+  if (numbers)
+  {
+    *numbers = values;
+  }
+  return "";
+}
+
+const char* const kEmptyPointItem = "an empty item (give a point X,Y,Z or a file)";
+
+} // namespace
+
+CLI::Option* AddPointsOption(CLI::App* sub, const std::string& name,
+  std::vector<std::string>& items, const std::string& help, bool families)
+{
+  // Inline points are checked as the command line (or a config file) is read, so that the
+  // error names the option (and the file and key).
+  const CLI::Validator points(
+    [families](std::string& item)
+    {
+      return item.empty()          ? std::string(kEmptyPointItem)
+             : IsInlinePoint(item) ? InlinePointDefect(item, families)
+                                   : std::string();
+    },
+    families ? "X,Y,Z[,FAMILY]|FILE" : "X,Y,Z|FILE");
   return sub->add_option(name, items, help)
     ->expected(1)
-    ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+    ->check(points);
 }
 
 bool IsPointsOption(const CLI::Option* option)
@@ -187,37 +246,6 @@ std::string SpellPoint(const double point[3], int family)
   return out.str();
 }
 
-namespace
-{
-
-/// The numbers of an inline point, each wholly a finite number.
-std::vector<double> InlineNumbers(const std::string& item, const std::string& option)
-{
-  std::vector<double> numbers;
-  std::istringstream in(item);
-  std::string word;
-  while (std::getline(in, word, ','))
-  {
-    const std::size_t first = word.find_first_not_of(' ');
-    const std::size_t last = word.find_last_not_of(' ');
-    word = first == std::string::npos ? std::string() : word.substr(first, last - first + 1);
-    char* end = nullptr;
-    const double value = std::strtod(word.c_str(), &end);
-    if (word.empty() || *end != '\0' || !std::isfinite(value))
-    {
-      throw CommandError(kUsage, option + " " + item + ": \"" + word + "\" is not a finite number");
-    }
-    numbers.push_back(value);
-  }
-  if (!item.empty() && item.back() == ',')
-  {
-    throw CommandError(kUsage, option + " " + item + ": ends with a comma");
-  }
-  return numbers;
-}
-
-} // namespace
-
 vtkSmartPointer<vtkPolyData> ReadPointList(const std::vector<std::string>& items,
   const std::string& option, bool families, const GlobalOptions& global)
 {
@@ -227,29 +255,47 @@ vtkSmartPointer<vtkPolyData> ReadPointList(const std::vector<std::string>& items
   family->SetName("Family");
   for (const std::string& item : items)
   {
+    if (item.empty())
+    {
+      throw CommandError(kUsage, option + ": " + kEmptyPointItem);
+    }
     if (IsInlinePoint(item))
     {
-      const std::vector<double> numbers = InlineNumbers(item, option);
-      const bool withFamily = families && numbers.size() == 4;
-      if (numbers.size() != 3 && !withFamily)
+      std::vector<double> numbers;
+      const std::string defect = InlinePointDefect(item, families, &numbers);
+      if (!defect.empty())
       {
-        throw CommandError(kUsage, option + " " + item + ": a point is X,Y,Z" +
-                                     (families ? std::string(" or X,Y,Z,FAMILY") : std::string()));
-      }
-      if (withFamily && numbers[3] != 0 && numbers[3] != 1 && numbers[3] != 2)
-      {
-        throw CommandError(kUsage, option + " " + item + ": FAMILY is 1, 2 or 0 (both)");
+        throw CommandError(kUsage, option + ": " + defect);
       }
       points->InsertNextPoint(numbers.data());
-      family->InsertNextValue(withFamily ? static_cast<int>(numbers[3]) : 0);
+      family->InsertNextValue(numbers.size() == 4 ? static_cast<int>(numbers[3]) : 0);
       continue;
     }
-    const vtkSmartPointer<vtkPolyData> file = ReadPoints(item, global);
+    std::error_code error;
+    if (item.find(',') != std::string::npos && !std::filesystem::exists(item, error))
+    {
+      throw CommandError(
+        kUsage, option + ": " + item + ": neither a point X,Y,Z of finite numbers nor a file");
+    }
+    vtkSmartPointer<vtkPolyData> file;
+    try
+    {
+      file = ReadPoints(item, global);
+    }
+    catch (const CommandError& failure)
+    {
+      throw CommandError(failure.Code, option + ": " + failure.what());
+    }
+    // A Family array of another length than the points is not theirs; other values: both.
     vtkDataArray* fileFamily = file->GetPointData()->GetArray("Family");
+    fileFamily = fileFamily && fileFamily->GetNumberOfTuples() == file->GetNumberOfPoints()
+                   ? fileFamily
+                   : nullptr;
     for (vtkIdType i = 0; i < file->GetNumberOfPoints(); ++i)
     {
       points->InsertNextPoint(file->GetPoint(i));
-      family->InsertNextValue(fileFamily ? static_cast<int>(fileFamily->GetComponent(i, 0)) : 0);
+      const double value = fileFamily ? fileFamily->GetComponent(i, 0) : 0;
+      family->InsertNextValue(value == 1 || value == 2 ? static_cast<int>(value) : 0);
     }
   }
   auto result = vtkSmartPointer<vtkPolyData>::New();
@@ -349,7 +395,8 @@ Command AddTraceCommand(CLI::App& app, const GlobalOptions& global)
     ->required();
   AddPointsOption(sub, "--seeds", options->Seeds,
     "Seed points (repeatable): X,Y,Z or X,Y,Z,FAMILY (1, 2, 0 = both), or any mesh file "
-    "whose points are them (a .vtp int point array Family picks the families)");
+    "whose points are them (a .vtp int point array Family picks the families)",
+    true);
   options->Sphere.Register(sub, false);
   options->Trace.Register(sub);
   options->Umbilics.Register(sub);

@@ -16,6 +16,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QEventLoop>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QImage>
@@ -25,6 +26,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QStackedWidget>
@@ -237,23 +239,6 @@ const PointKind& KindOf(StudioWindow::PickMode mode)
     }
   }
   return kPointKinds[0];
-}
-
-/// A config item of a POINTS option as the command line spells it: a string stays, an array
-/// of numbers is "X,Y,Z".
-std::string PointItem(const nlohmann::json& item)
-{
-  if (item.is_string())
-  {
-    return item.get<std::string>();
-  }
-  std::ostringstream out;
-  out.precision(17);
-  for (std::size_t i = 0; item.is_array() && i < item.size(); ++i)
-  {
-    out << (i ? "," : "") << (item[i].is_number() ? item[i].get<double>() : 0.0);
-  }
-  return out.str();
 }
 
 std::string Fixed(double value, int digits)
@@ -602,12 +587,12 @@ std::vector<std::string> StudioWindow::Points(const std::string& key) const
   // One item, or an array of them; an array of numbers is one point.
   if (!found->is_array() || (!found->empty() && (*found)[0].is_number()))
   {
-    items.push_back(PointItem(*found));
+    items.push_back(cli::RunConfigSpelling(*found, "the points"));
     return items;
   }
   for (const nlohmann::json& item : *found)
   {
-    items.push_back(PointItem(item));
+    items.push_back(cli::RunConfigSpelling(item, "the points"));
   }
   return items;
 }
@@ -696,11 +681,13 @@ void StudioWindow::PointsChanged()
   RelativeSphereEditor->setToolTip(prescribed ? "R is prescribed by points (the Points panel): "
                                                 "clear them to design R by hand"
                                               : "");
-  RebuildPointMarkers();
-  ViewWindow->Render();
+  if (RebuildPointMarkers())
+  {
+    ViewWindow->Render();
+  }
 }
 
-void StudioWindow::RebuildPointMarkers()
+bool StudioWindow::RebuildPointMarkers()
 {
   // Made again only for other points or another surface (not at every drag of R).
   vtkPolyData* surface = Outcome.Outputs[Pipeline::kSurface];
@@ -711,7 +698,7 @@ void StudioWindow::RebuildPointMarkers()
   }
   if (surface == MarkersBuiltFor.first && items == MarkersBuiltFor.second)
   {
-    return;
+    return false;
   }
   MarkersBuiltFor = { surface, items };
   for (vtkProp* prop : PointMarkers)
@@ -721,7 +708,7 @@ void StudioWindow::RebuildPointMarkers()
   PointMarkers.clear();
   if (!surface)
   {
-    return;
+    return true;
   }
   // Seeds green, umbilics added by hand magenta, prescribed umbilics gold: a little larger
   // than the umbilics' markers, so that they show around a detected one.
@@ -761,6 +748,7 @@ void StudioWindow::RebuildPointMarkers()
     ViewRenderer->AddViewProp(actor);
     PointMarkers.emplace_back(actor);
   }
+  return true;
 }
 
 void StudioWindow::BuildMenus()
@@ -772,7 +760,7 @@ void StudioWindow::BuildMenus()
     {
       action();
     }
-    catch (const cli::CommandError& error)
+    catch (const std::exception& error) // CommandErrors, and what no action may let escape
     {
       QMessageBox::warning(this, "pqmesh-studio", QString::fromStdString(error.what()));
     }
@@ -916,7 +904,9 @@ void StudioWindow::SetSession(
   {
     panel->SetValues(named, replace);
   }
-  if (PointList) // not while the panels are built
+  const bool pointsGiven = std::any_of(std::begin(kPointKeys), std::end(kPointKeys),
+    [&named](const char* key) { return named.contains(key); });
+  if (PointList && (replace || pointsGiven)) // not while the panels are built
   {
     PointsChanged();
   }
@@ -975,7 +965,8 @@ void StudioWindow::Start(Pipeline::Stage last)
   cli::RegisterRunOptions(&parser, options);
   try
   {
-    cli::ApplyRunConfig(&parser, Session(), "the properties");
+    StartedSession = Session();
+    cli::ApplyRunConfig(&parser, StartedSession, "the properties");
   }
   catch (const cli::CommandError& error)
   {
@@ -1032,6 +1023,7 @@ void StudioWindow::Finished()
   if (!LastCancelled)
   {
     Outcome = std::move(result);
+    OutcomeSession = StartedSession;
     Progress->setValue(Outcome.Succeeded ? 1000 : 0);
     ShowOutcome();
   }
@@ -1134,6 +1126,7 @@ void StudioWindow::RebuildLayers()
       }
       else if (layer.Name == "lines")
       {
+        scene->LineTubesOff(); // drawn 3 to 4 times faster: the camera turns without a wait
         scene->AddCurvatureLines(data, cli::LineTubeRadius(surface));
       }
       else
@@ -1474,8 +1467,9 @@ void StudioWindow::WriteClassicalComparisonPng(const std::string& path)
   {
     throw cli::CommandError(cli::kUsage, path + ": no lines to compare yet (apply first)");
   }
-  // The same options but R: the unit sphere (a prescribed R and R's rotation go with it).
-  nlohmann::json session = Session();
+  // The options of the result shown but R: the unit sphere (a prescribed R and R's rotation
+  // go with it).
+  nlohmann::json session = OutcomeSession;
   for (const char* key : { "sphere", "sphere-rotate", "sphere-lmax", "prescribe" })
   {
     session.erase(key);
@@ -1483,23 +1477,71 @@ void StudioWindow::WriteClassicalComparisonPng(const std::string& path)
   cli::RunOptions options;
   CLI::App parser;
   cli::RegisterRunOptions(&parser, options);
-  cli::ApplyRunConfig(&parser, session, path);
+  cli::ApplyRunConfig(&parser, session, "the latest update's options");
   if (!Classical)
   {
     Classical = std::make_unique<Pipeline>();
+    auto abort = vtkSmartPointer<vtkCallbackCommand>::New();
+    abort->SetClientData(&ClassicalCancel);
+    abort->SetCallback(
+      [](vtkObject* caller, unsigned long, void* clientData, void*)
+      {
+        if (*static_cast<std::atomic<bool>*>(clientData))
+        {
+          static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+        }
+      });
+    for (int s = 0; s <= Pipeline::kLines; ++s)
+    {
+      Classical->Filter(static_cast<Pipeline::Stage>(s))
+        ->AddObserver(vtkCommand::ProgressEvent, abort);
+    }
   }
-  QApplication::setOverrideCursor(Qt::WaitCursor);
-  try
+  // Traced off the GUI thread: the window stays drawn, and the dialog's Cancel stops it.
+  ClassicalCancel = false;
+  QProgressDialog dialog("Tracing the classical curvature lines...", "Cancel", 0, 0, this);
+  dialog.setWindowModality(Qt::WindowModal);
+  dialog.setMinimumDuration(300);
+  connect(&dialog, &QProgressDialog::canceled, this, [this] { ClassicalCancel = true; });
+  QFutureWatcher<std::pair<int, std::string>> watcher;
+  QEventLoop wait;
+  connect(
+    &watcher, &QFutureWatcher<std::pair<int, std::string>>::finished, &wait, &QEventLoop::quit);
+  Pipeline* engine = Classical.get();
+  const cli::GlobalOptions global = Global;
+  watcher.setFuture(QtConcurrent::run(
+    [engine, options, global]() -> std::pair<int, std::string>
+    {
+      try
+      {
+        engine->Configure(options, global);
+        engine->Update(Pipeline::kLines, global);
+        return { cli::kSuccess, "" };
+      }
+      catch (const cli::CommandError& error)
+      {
+        return { error.Code, error.what() };
+      }
+      catch (const std::exception& error)
+      {
+        return { cli::kFailure, std::string("internal error: ") + error.what() };
+      }
+    }));
+  wait.exec();
+  dialog.reset();
+  for (int s = 0; s <= Pipeline::kLines; ++s)
   {
-    Classical->Configure(options, Global);
-    Classical->Update(Pipeline::kLines, Global);
+    Classical->Filter(static_cast<Pipeline::Stage>(s))->SetAbortExecute(0);
   }
-  catch (...)
+  const auto [code, message] = watcher.result();
+  if (ClassicalCancel)
   {
-    QApplication::restoreOverrideCursor();
-    throw;
+    throw cli::CommandError(cli::kFailure, path + ": cancelled; nothing was written");
   }
-  QApplication::restoreOverrideCursor();
+  if (code != cli::kSuccess)
+  {
+    throw cli::CommandError(code, path + ": the classical lines: " + message);
+  }
   vtkPolyData* classical = Classical->Lines();
   auto scene = vtkSmartPointer<vtkPQScene>::New();
   scene->SetImageSize(1400, 640);
@@ -1669,7 +1711,10 @@ void StudioWindow::ScriptStep()
         const PointKind* kind = nullptr;
         for (const PointKind& each : kPointKinds)
         {
-          kind = value.is_object() && value.value("mode", "") == each.Name ? &each : kind;
+          kind = value.is_object() && value.contains("mode") && value["mode"].is_string() &&
+                     value["mode"] == each.Name
+                   ? &each
+                   : kind;
         }
         if (!kind || kind->Mode == PickMode::None || (numbers("at", 2) == numbers("point", 3)))
         {
@@ -1760,6 +1805,11 @@ void StudioWindow::ScriptStep()
     catch (const cli::CommandError& error)
     {
       ScriptFailed(error.Code, where + ": " + error.what());
+      return;
+    }
+    catch (const std::exception& error) // a JSON value of the wrong type, for one
+    {
+      ScriptFailed(cli::kFailure, where + ": " + error.what());
       return;
     }
   }

@@ -141,8 +141,9 @@ public:
   /// view's camera (vtkPQScene, 1800 × 640); throws cli::CommandError naming the file.
   void WriteComparisonPng(const std::string& path);
   /// Writes the classical principal curvature lines (R the unit sphere, every other option as
-  /// set) beside the relative ones, with the 3D view's camera (1400 × 640); the classical ones
-  /// are traced here, by a pipeline of their own. Throws cli::CommandError naming the file.
+  /// the result shown had them) beside the relative ones, with the 3D view's camera (1400 ×
+  /// 640). The classical ones are traced by a pipeline of their own in a worker, with a
+  /// progress dialog whose Cancel stops it. Throws cli::CommandError naming the file.
   void WriteClassicalComparisonPng(const std::string& path);
   void SaveSession(const std::string& path) const;
   void LoadSession(const std::string& path);
@@ -162,8 +163,9 @@ private:
   void BuildMenus();
   /// After the points changed: the list, the markers, R's form enabled or not.
   void PointsChanged();
-  /// The markers of the points placed (no render: the caller renders).
-  void RebuildPointMarkers();
+  /// The markers of the points placed; false when they are already those (no render: the
+  /// caller renders).
+  bool RebuildPointMarkers();
   /// Adds a view titled `title` with the 3D view's camera to `scene`.
   void AddComparisonView(vtkPQScene* scene, const std::string& title) const;
   void Start(cli::Pipeline::Stage last);
@@ -186,7 +188,10 @@ private:
   /// Session keys no panel shows (run's picture options): kept, and saved again.
   nlohmann::json HiddenSession = nlohmann::json::object();
   std::unique_ptr<cli::Pipeline> Engine;
-  std::unique_ptr<cli::Pipeline> Classical; ///< the classical comparison's (made when asked)
+  std::unique_ptr<cli::Pipeline> Classical;   ///< the classical comparison's (made when asked)
+  std::atomic<bool> ClassicalCancel{ false }; ///< set by its progress dialog's Cancel
+  nlohmann::json StartedSession;              ///< the options of the running update
+  nlohmann::json OutcomeSession;              ///< the options of Outcome
   cli::GlobalOptions Global;
 
   struct Layer

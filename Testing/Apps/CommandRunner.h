@@ -3,6 +3,7 @@
 
 #include "BadMeshes.h"
 
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -107,7 +108,8 @@ inline InterruptResult InterruptWhenReady(const std::string& program,
     const auto end = Clock::now() + std::chrono::duration<double>(seconds);
     while (Clock::now() < end)
     {
-      if (waitpid(pid, status, WNOHANG) == pid)
+      const pid_t reaped = waitpid(pid, status, WNOHANG);
+      if (reaped == pid || (reaped < 0 && errno != EINTR)) // reaped, or no such child any more
       {
         return true;
       }

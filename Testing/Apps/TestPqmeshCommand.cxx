@@ -1053,8 +1053,9 @@ TEST(PqmeshCommand, RunTakesPrescribedUmbilicsManualUmbilicsAndSeeds)
   const std::string points = " --prescribe " + Quote(file) + " --prescribe " + at(1200) +
                              " --sphere-lmax 6 --manual-umbilics " + at(500) + " --seeds " +
                              at(700, 1) + " --seeds " + at(900);
+  // INPUT after the points: each POINTS option takes one item.
   auto result =
-    RunPqmesh("run " + Quote(surface) + points + " --image-size 64 48 -o " + Quote(out));
+    RunPqmesh("run" + points + " --image-size 64 48 -o " + Quote(out) + " " + Quote(surface));
   ASSERT_EQ(result.Code, 0) << result.Err;
   const nlohmann::json summary = nlohmann::json::parse(testing::ReadBytes(out + "/summary.json"));
   const std::string sphere = StageOf(summary, "relative")["sphere"];
@@ -1111,17 +1112,34 @@ TEST(PqmeshCommand, RunTakesPrescribedUmbilicsManualUmbilicsAndSeeds)
   }
   EXPECT_EQ(StageOf(summary2, "umbilics")["umbilics"], StageOf(summary, "umbilics")["umbilics"]);
 
+  // In a config file a bad point names the file and the key; an empty array is no points.
+  const std::string badConfig = folder.File("bad-points.json");
+  std::ofstream(badConfig) << "{\"seeds\": [\"1,2\"]}";
+  result = RunPqmesh("run " + Quote(surface) + " --config " + Quote(badConfig) + " -o " +
+                     Quote(folder.File("none")));
+  EXPECT_EQ(result.Code, 2) << result.Err;
+  EXPECT_NE(result.Err.find(badConfig + ": \"seeds\": --seeds: 1,2: a point is"), std::string::npos)
+    << result.Err;
+  std::ofstream(badConfig) << "{\"seeds\": [], \"image-size\": [64, 48]}";
+  result = RunPqmesh("-q run " + Quote(surface) + " --config " + Quote(badConfig) + " -o " +
+                     Quote(folder.File("no-points")));
+  EXPECT_EQ(result.Code, 0) << result.Err;
+
   // Bad points: named, exit 2 or 3, nothing written.
   const std::string none = folder.File("none");
   for (const auto& [arguments, code, words] :
     std::vector<std::tuple<std::string, int, std::string>>{
-      { "--seeds 1,2", 2, "--seeds 1,2: a point is X,Y,Z or X,Y,Z,FAMILY" },
+      { "--seeds 1,2", 2, "--seeds: 1,2: a point is X,Y,Z or X,Y,Z,FAMILY" },
       { "--seeds 1,2,3,7", 2, "FAMILY is 1, 2 or 0" },
-      { "--manual-umbilics 1,2,3,1", 2, "--manual-umbilics 1,2,3,1: a point is X,Y,Z" },
+      { "--manual-umbilics 1,2,3,1", 2, "--manual-umbilics: 1,2,3,1: a point is X,Y,Z" },
+      { "--seeds ''", 2, "--seeds: an empty item" },
+      { "--seeds nan,1,2", 2,
+        "--seeds: nan,1,2: neither a point X,Y,Z of finite numbers nor a file" },
+      { "--sphere-lmax 1 --prescribe " + at(10), 2, "--sphere-lmax must be 2 to 12" },
       { "--seeds 1,,3", 2, "\"\" is not a finite number" },
       { "--seeds 1e999,0,0", 2, "is not a finite number" },
       { "--prescribe " + at(10) + " --sphere ellipsoid:1,1,2", 2, "--prescribe makes R" },
-      { "--prescribe " + Quote(folder.File("missing.obj")), 3, "missing.obj" } })
+      { "--prescribe " + Quote(folder.File("missing.obj")), 3, "--prescribe: " } })
   {
     result = RunPqmesh("run " + Quote(surface) + " " + arguments + " -o " + Quote(none));
     EXPECT_EQ(result.Code, code) << arguments << ": " << result.Err;

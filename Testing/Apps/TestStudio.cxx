@@ -408,6 +408,10 @@ TEST(Studio, BadScriptsSessionsAndNoDisplayAreClearErrors)
            "step 1: no surface at pixel (5.0, 5.0)" },
          { "[{\"pick\": {\"mode\": \"tree\", \"at\": [5, 5]}}]", 2, "\"pick\" takes" },
          { "[{\"pick\": {\"mode\": \"seed\"}}]", 2, "\"pick\" takes" },
+         { "[{\"pick\": {\"mode\": 5, \"at\": [5, 5]}}]", 2, "\"pick\" takes" },
+         { "[{\"set\": {\"edge-length\": 1}}, {\"apply\": true},"
+           " {\"pick\": {\"mode\": \"seed\", \"at\": [2, 2]}}]",
+           1, "step 3: no surface at pixel (2.0, 2.0)" },
          { "[{\"clear-points\": \"trees\"}]", 2, "\"clear-points\" takes" },
          { "[{\"apply\": true}, {\"cancel\": true}]", 1, "step 2: the update ended before" },
          { "[{\"set\": {\"sphere\": \"ellipsoid:1,1,-1\"}}, {\"apply\": true}]", 3,

@@ -13,13 +13,18 @@
 #include "vtkPQScene.h"
 #include "vtkPQUmbilicDetector.h"
 
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkCommand.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 
 #include <gtest/gtest.h>
 
@@ -212,6 +217,39 @@ TEST(Scene, ComparisonGridMatchesTheBaseline)
   scene->AddView("k2R");
   scene->AddSurface(roof, "RelativeCurvatures", false, 1);
   ExpectMatches(scene, "scene-comparison-grid.png");
+}
+
+// With LineTubes off the lines stay lines, shaded as tubes by the renderer (interactive views);
+// on, the default, they become tube geometry (pictures).
+TEST(Scene, LinesAreTubesOrShadedLines)
+{
+  ASSERT_TRUE(HaveDisplay()) << "rendering needs an X display: run the tests under xvfb-run";
+  const vtkSmartPointer<vtkPolyData> roof = RoofWithCurvature();
+  vtkNew<vtkPQCurvatureLineTracer> lines;
+  lines->SetInputData(roof);
+  lines->Update();
+  ASSERT_GT(lines->GetOutput()->GetNumberOfLines(), 0);
+  for (const bool tubes : { true, false })
+  {
+    vtkNew<vtkPQScene> scene;
+    scene->SetImageSize(200, 150);
+    EXPECT_TRUE(scene->GetLineTubes()) << "tubes by default";
+    scene->SetLineTubes(tubes);
+    scene->AddView("");
+    scene->AddCurvatureLines(lines->GetOutput(), 0.002 * roof->GetLength());
+    scene->GetRenderWindow()->Render();
+    vtkActor* actor = scene->GetViewRenderer(0)->GetActors()->GetLastActor();
+    ASSERT_NE(actor, nullptr);
+    auto* drawn = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
+    ASSERT_NE(drawn, nullptr);
+    EXPECT_EQ(drawn->GetNumberOfLines() > 0, !tubes);
+    EXPECT_EQ(drawn->GetNumberOfStrips() + drawn->GetNumberOfPolys() > 0, tubes);
+    EXPECT_EQ(actor->GetProperty()->GetRenderLinesAsTubes() != 0, !tubes);
+    if (!tubes)
+    {
+      EXPECT_EQ(actor->GetProperty()->GetLineWidth(), 3.0f);
+    }
+  }
 }
 
 // A quad mesh before planarization coloured by Planarity (a cell array, with its scalar bar)
