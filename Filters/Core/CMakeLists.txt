@@ -31,6 +31,7 @@ set(headers
   Progress.h
   RelativeCurvature.h
   RelativeSphere.h
+  SmoothLineField.h
   SphericalHarmonicRotation.h
   SphericalHarmonics.h
   SphericalHarmonicsFile.h
@@ -70,6 +71,7 @@ set(sources
   QuadExtraction.cxx
   RelativeCurvature.cxx
   RelativeSphere.cxx
+  SmoothLineField.cxx
   SphericalHarmonicRotation.cxx
   SphericalHarmonics.cxx
   SphericalHarmonicsFile.cxx

@@ -31,6 +31,13 @@ add_test(NAME benchmark-lines
   COMMAND PQMeshLineBenchmarks --benchmark_min_time=0.01 "--benchmark_filter=surface:0/threads:2")
 set_tests_properties(benchmark-lines PROPERTIES LABELS benchmark)
 
+add_executable(PQMeshLineFieldBenchmarks BenchmarkLineFields.cxx)
+target_link_libraries(PQMeshLineFieldBenchmarks PRIVATE PQMeshTestSupport benchmark::benchmark_main)
+target_compile_options(PQMeshLineFieldBenchmarks PRIVATE ${PQMESH_WARNINGS})
+add_test(NAME benchmark-line-fields
+  COMMAND PQMeshLineFieldBenchmarks --benchmark_min_time=0.01 "--benchmark_filter=vertices:10000$")
+set_tests_properties(benchmark-line-fields PROPERTIES LABELS benchmark)
+
 add_executable(PQMeshPlanarizationBenchmarks BenchmarkPlanarization.cxx)
 target_link_libraries(PQMeshPlanarizationBenchmarks PRIVATE PQMeshTestSupport
   benchmark::benchmark_main)

@@ -14,6 +14,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestPointIndex.cxx
     TestQuadExtraction.cxx
     TestRelativeSphere.cxx
+    TestSmoothLineField.cxx
     TestSphericalHarmonics.cxx
     TestTriangleMesh.cxx
     TestUmbilics.cxx

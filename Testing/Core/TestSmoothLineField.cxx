@@ -1,0 +1,339 @@
+// Globally smoothest line fields (SmoothLineField.h) on irregular meshes: a flat disc, the
+// ellipsoid's principal directions, and the local smoothing of 4.21 beside them.
+#include "AnalyticSurfaces.h"
+#include "CurvatureErrors.h"
+#include "CurvatureEstimation.h"
+#include "CurvatureSmoothing.h"
+#include "Error.h"
+#include "SmoothLineField.h"
+#include "UmbilicDetection.h"
+#include "VertexNormals.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace pqmesh
+{
+namespace
+{
+
+constexpr double kDegrees = 180 / 3.14159265358979323846;
+
+/// The angle in degrees between two lines (0 to 90).
+double LineAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * kDegrees;
+}
+
+double Median(std::vector<double> values)
+{
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+Points TruthNormals(const testing::AnalyticSurface& surface, const TriangleMesh& mesh)
+{
+  Points normals(3, mesh.NumVertices());
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    normals.col(v) = surface.TruthAt(mesh.Point(v)).Normal;
+  }
+  return normals;
+}
+
+// The smoothest field of a flat disc is a constant line (energy 0, the discrete minimum, no
+// singularity); pulled to the boundary's tangent it must turn once around the disc, with two
+// singularities of index +1/2 inside (Poincaré–Hopf: their sum is the disc's χ = 1).
+TEST(SmoothLineField, FlatDisc)
+{
+  const auto disc = testing::MakeHeightField(
+    "plane", [](double, double) { return HeightSample(); }, StarDomain());
+  const GeneratedMesh generated = disc->Mesh(3000, 5);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const Points normals = TruthNormals(*disc, mesh);
+
+  const SmoothLineFieldResult smoothest = ComputeSmoothLineField(mesh, normals);
+  EXPECT_LT(std::abs(smoothest.SmallestEigenvalue), 1e-8);
+  EXPECT_LT(smoothest.Energy, 1e-8);
+  EXPECT_TRUE(smoothest.SingularFaces.empty());
+  double worst = 0;
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    worst = std::max(worst, LineAngle(smoothest.Directions.col(v), smoothest.Directions.col(0)));
+  }
+  EXPECT_LT(worst, 1e-4) << "one line everywhere";
+
+  SmoothLineFieldOptions boundary;
+  boundary.Alignment = 1;
+  boundary.AlignToBoundary = true;
+  const SmoothLineFieldResult tangent = ComputeSmoothLineField(mesh, normals, {}, boundary);
+  ASSERT_EQ(tangent.SingularFaces.size(), 2u);
+  for (const double index : tangent.SingularIndices)
+  {
+    EXPECT_EQ(index, 0.5);
+  }
+  EXPECT_EQ(tangent.IndexSum, 1.0);
+  EXPECT_GT(tangent.Energy, smoothest.Energy);
+  // The boundary follows its tangent.
+  std::vector<double> off;
+  for (const std::vector<Index>& loop : mesh.BoundaryLoops())
+  {
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      const Eigen::Vector3d t = mesh.Point(loop[(k + 1) % loop.size()]) -
+                                mesh.Point(loop[(k + loop.size() - 1) % loop.size()]);
+      off.push_back(LineAngle(tangent.Directions.col(loop[k]), t));
+    }
+  }
+  EXPECT_LT(Median(off), 5.0);
+}
+
+// On an ellipsoid with three axes, a field pulled hard towards the exact principal directions
+// (weighted by their anisotropy) follows them away from the four umbilics and has exactly four
+// singularities of index +1/2, where the umbilics are. From a noisy mesh's estimated field, a
+// lightly pulled one keeps four singularities and is far closer to the truth than the estimate
+// or the local smoothing of 4.21 (the figures are recorded as test properties).
+TEST(SmoothLineField, EllipsoidFollowsThePrincipalDirections)
+{
+  const auto ellipsoid = testing::MakeEllipsoid(3, 2, 1);
+  const GeneratedMesh generated = ellipsoid->Mesh(8000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const CurvatureField truth = testing::TruthField(*ellipsoid, mesh);
+  SmoothLineFieldOptions strong;
+  strong.Alignment = 10;
+  const SmoothLineFieldResult field =
+    ComputeSmoothLineField(mesh, truth.Normals, PrincipalDirectionGuide(truth), strong);
+  ASSERT_EQ(field.SingularFaces.size(), 4u);
+  for (const double index : field.SingularIndices)
+  {
+    EXPECT_EQ(index, 0.5);
+  }
+  EXPECT_EQ(field.IndexSum, 2.0);
+  const double h = mesh.MeanEdgeLength();
+  for (const Index f : field.SingularFaces)
+  {
+    const Face& face = mesh.GetFace(f);
+    const Eigen::Vector3d centre =
+      (mesh.Point(face[0]) + mesh.Point(face[1]) + mesh.Point(face[2])) / 3;
+    double nearest = 1e300;
+    for (const testing::KnownUmbilic& u : ellipsoid->Umbilics())
+    {
+      nearest = std::min(nearest, (u.Position - centre).norm());
+    }
+    EXPECT_LT(nearest, 3 * h) << "a singularity at an umbilic";
+  }
+  // Away from the umbilics (farther than 0.3 of the middle semi-axis).
+  std::vector<double> angles;
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    double nearest = 1e300;
+    for (const testing::KnownUmbilic& u : ellipsoid->Umbilics())
+    {
+      nearest = std::min(nearest, (u.Position - mesh.Point(v)).norm());
+    }
+    if (nearest > 0.6)
+    {
+      angles.push_back(LineAngle(field.Directions.col(v), truth.Directions1.col(v)));
+    }
+  }
+  ASSERT_GT(angles.size(), 1000u);
+  const double median = Median(angles);
+  EXPECT_LT(median, 1.0);
+
+  // The smoothest field (no guide) is smoother still and keeps the index sum.
+  const SmoothLineFieldResult smoothest = ComputeSmoothLineField(mesh, truth.Normals);
+  EXPECT_LE(smoothest.Energy, field.Energy);
+  EXPECT_NEAR(smoothest.Energy, smoothest.SmallestEigenvalue, 1e-6 * field.Energy);
+  EXPECT_EQ(smoothest.IndexSum, 2.0);
+  EXPECT_GT(smoothest.Iterations, 0);
+
+  // 4.21's local smoothing of the same field: recorded beside (the test states the figures).
+  CurvatureField local = truth;
+  SmoothCurvatureField(mesh, local, 10);
+  std::vector<double> localAngles;
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    localAngles.push_back(LineAngle(local.Directions1.col(v), truth.Directions1.col(v)));
+  }
+  // With noise (normal displacements of 0.05 mean edge lengths) and estimated curvature: the
+  // raw estimate, 4.21's smoothing of it and the aligned field, against the exact directions.
+  GeneratedMesh noisy = generated;
+  testing::AddNormalNoise(noisy, *ellipsoid, 0.05, 11);
+  const TriangleMesh noisyMesh(noisy.Coordinates, noisy.Faces);
+  const CurvatureField estimated = EstimateCurvature(noisyMesh);
+  CurvatureField smoothed = estimated;
+  SmoothCurvatureField(noisyMesh, smoothed, 10);
+  // A light pull: the smoothness averages the noise out (alignment 10 would follow it: 762
+  // singularities; 0.001 to 0.1 all keep four and a median error of 1.9–2.5°).
+  SmoothLineFieldOptions light;
+  light.Alignment = 0.01;
+  const SmoothLineFieldResult fromNoise =
+    ComputeSmoothLineField(noisyMesh, estimated.Normals, PrincipalDirectionGuide(estimated), light);
+  const auto medianError = [&](const Points& directions)
+  {
+    std::vector<double> errors;
+    for (Index v = 0; v < noisyMesh.NumVertices(); ++v)
+    {
+      double nearest = 1e300;
+      for (const testing::KnownUmbilic& u : ellipsoid->Umbilics())
+      {
+        nearest = std::min(nearest, (u.Position - mesh.Point(v)).norm());
+      }
+      if (nearest > 0.6)
+      {
+        errors.push_back(LineAngle(directions.col(v), truth.Directions1.col(v)));
+      }
+    }
+    return Median(errors);
+  };
+  const auto singularities = [&](const CurvatureField& field)
+  {
+    const PrincipalFieldView view{ field.Normals, field.Curvatures, field.Directions1,
+      field.Directions2, field.Valid };
+    const std::vector<double> indices = FaceLineFieldIndices(noisyMesh, view);
+    return std::count_if(
+      indices.begin(), indices.end(), [](double index) { return std::abs(index) > 0.25; });
+  };
+  const double rawError = medianError(estimated.Directions1);
+  const double smoothedError = medianError(smoothed.Directions1);
+  const double alignedError = medianError(fromNoise.Directions);
+  EXPECT_EQ(fromNoise.SingularFaces.size(), 4u) << "the noise makes no singularity";
+  EXPECT_LT(alignedError, 0.5 * smoothedError) << "better than the local smoothing of 4.21";
+  EXPECT_LT(alignedError, 0.25 * rawError);
+  EXPECT_GT(singularities(smoothed), 4) << "4.21 keeps some of the noise's singularities";
+  RecordProperty("NoisyRawMedianDegrees", std::to_string(rawError));
+  RecordProperty("NoisyLocalSmoothingMedianDegrees", std::to_string(smoothedError));
+  RecordProperty("NoisyAlignedMedianDegrees", std::to_string(alignedError));
+  RecordProperty("NoisyRawSingularities", std::to_string(singularities(estimated)));
+  RecordProperty("NoisyLocalSmoothingSingularities", std::to_string(singularities(smoothed)));
+  RecordProperty("NoisyAlignedSingularities", std::to_string(fromNoise.SingularFaces.size()));
+  RecordProperty("AlignedMedianDegrees", std::to_string(median));
+  RecordProperty("AlignedEnergy", std::to_string(field.Energy));
+  RecordProperty("SmoothestEnergy", std::to_string(smoothest.Energy));
+  RecordProperty("LocalSmoothingMedianDegrees", std::to_string(Median(localAngles)));
+}
+
+// A sphere's smoothest line field has four singularities of index +1/2 (their sum its χ),
+// spread out: a wrong connection would smooth the frames' coordinates instead and keep the
+// frames' own singularities (two of them in one place).
+TEST(SmoothLineField, SphereHasFourSpreadSingularities)
+{
+  const auto sphere = testing::MakeSphere(1);
+  const GeneratedMesh generated = sphere->Mesh(2000, 4);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const Points normals = TruthNormals(*sphere, mesh);
+  const SmoothLineFieldResult result = ComputeSmoothLineField(mesh, normals);
+  EXPECT_EQ(result.IndexSum, 2.0);
+  ASSERT_EQ(result.SingularFaces.size(), 4u);
+  for (const double index : result.SingularIndices)
+  {
+    EXPECT_EQ(index, 0.5);
+  }
+  double closest = 1e300;
+  for (std::size_t a = 0; a < 4; ++a)
+  {
+    for (std::size_t b = a + 1; b < 4; ++b)
+    {
+      closest = std::min(closest, (mesh.Point(mesh.GetFace(result.SingularFaces[a])[0]) -
+                                    mesh.Point(mesh.GetFace(result.SingularFaces[b])[0]))
+                                    .norm());
+    }
+  }
+  EXPECT_GT(closest, 1.0) << "the four are spread (a regular tetrahedron's are 1.63 apart)";
+}
+
+// Rough input: an ellipsoid with normal noise of a whole edge length (obtuse triangles, 12% of
+// the cotangent weights negative: clamped, or the energy would be indefinite and no Cholesky
+// factorisation would exist), a vertex of no face, a guide with the boundary pull.
+TEST(SmoothLineField, RoughMeshesAndStrayVertices)
+{
+  const auto ellipsoid = testing::MakeEllipsoid(3, 2, 1);
+  for (const std::uint64_t seed : { 1, 2 })
+  {
+    GeneratedMesh generated = ellipsoid->Mesh(600, seed);
+    testing::AddNormalNoise(generated, *ellipsoid, 1.0, seed);
+    const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+    const Points normals = ComputeVertexNormals(mesh);
+    const SmoothLineFieldResult smoothest = ComputeSmoothLineField(mesh, normals);
+    EXPECT_GE(smoothest.SmallestEigenvalue, -1e-9);
+    EXPECT_TRUE(smoothest.Directions.allFinite());
+    const CurvatureField estimated = EstimateCurvature(mesh);
+    for (const double alignment : { 0.01, 0.1, 1.0 })
+    {
+      SmoothLineFieldOptions options;
+      options.Alignment = alignment;
+      EXPECT_NO_THROW(
+        ComputeSmoothLineField(mesh, normals, PrincipalDirectionGuide(estimated), options))
+        << "seed " << seed << ", alignment " << alignment;
+    }
+  }
+
+  // A disc with a stray vertex, and a guide (a constant line) with the boundary pull too.
+  const auto disc = testing::MakeHeightField(
+    "plane", [](double, double) { return HeightSample(); }, StarDomain());
+  GeneratedMesh generated = disc->Mesh(1500, 2);
+  const Index stray = static_cast<Index>(generated.Coordinates.cols());
+  generated.Coordinates.conservativeResize(3, stray + 1);
+  generated.Coordinates.col(stray) = Eigen::Vector3d(5, 5, 5);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  Points normals = ComputeVertexNormals(mesh);
+  ASSERT_EQ(normals.col(stray).norm(), 0.0);
+  const SmoothLineFieldResult smoothest = ComputeSmoothLineField(mesh, normals);
+  EXPECT_EQ(smoothest.Magnitudes[static_cast<std::size_t>(stray)], 0.0);
+  EXPECT_LT(smoothest.Energy, 1e-8);
+  LineFieldGuide constant;
+  constant.Directions = Points::Zero(3, mesh.NumVertices());
+  constant.Directions.row(0).setOnes();
+  constant.Weights.assign(static_cast<std::size_t>(mesh.NumVertices()), 1.0);
+  SmoothLineFieldOptions both;
+  both.Alignment = 1;
+  both.AlignToBoundary = true;
+  const SmoothLineFieldResult pulled = ComputeSmoothLineField(mesh, normals, constant, both);
+  // The boundary pull turns the field towards the boundary's tangent there.
+  SmoothLineFieldOptions guideOnly = both;
+  guideOnly.AlignToBoundary = false;
+  const SmoothLineFieldResult unpulled = ComputeSmoothLineField(mesh, normals, constant, guideOnly);
+  const auto offTangent = [&mesh](const SmoothLineFieldResult& field)
+  {
+    std::vector<double> off;
+    const std::vector<Index>& loop = mesh.BoundaryLoops().front();
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      const Eigen::Vector3d t = mesh.Point(loop[(k + 1) % loop.size()]) -
+                                mesh.Point(loop[(k + loop.size() - 1) % loop.size()]);
+      off.push_back(LineAngle(field.Directions.col(loop[k]), t));
+    }
+    return Median(off);
+  };
+  EXPECT_LT(offTangent(pulled), offTangent(unpulled) - 10)
+    << "the pull is felt (the guide pulls too)";
+  constant.Weights.pop_back();
+  EXPECT_THROW(ComputeSmoothLineField(mesh, normals, constant, both), InputError)
+    << "a guide of the wrong size, even with the boundary pull";
+  normals.col(0).setZero();
+  EXPECT_THROW(ComputeSmoothLineField(mesh, normals), InputError) << "a zero normal";
+}
+
+TEST(SmoothLineField, BadInputIsAnError)
+{
+  const auto sphere = testing::MakeSphere(1);
+  const GeneratedMesh generated = sphere->Mesh(500, 1);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const Points normals = TruthNormals(*sphere, mesh);
+  EXPECT_THROW(ComputeSmoothLineField(mesh, Points(3, 2)), InputError);
+  SmoothLineFieldOptions options;
+  options.Alignment = -1;
+  EXPECT_THROW(ComputeSmoothLineField(mesh, normals, {}, options), InputError);
+  options.Alignment = 1;
+  EXPECT_THROW(ComputeSmoothLineField(mesh, normals, {}, options), InputError) << "no guide";
+  LineFieldGuide nothing;
+  nothing.Directions = Points::Zero(3, mesh.NumVertices());
+  nothing.Weights.assign(static_cast<std::size_t>(mesh.NumVertices()), 0.0);
+  EXPECT_THROW(ComputeSmoothLineField(mesh, normals, nothing, options), NumericalError);
+}
+
+} // namespace
+} // namespace pqmesh
