@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace pqmesh
@@ -32,6 +33,17 @@ double Median(std::vector<double> values)
 {
   std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
   return values[values.size() / 2];
+}
+
+/// The distance from `p` to the nearest of the surface's known umbilics.
+double DistanceToUmbilics(const testing::AnalyticSurface& surface, const Eigen::Vector3d& p)
+{
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const testing::KnownUmbilic& u : surface.Umbilics())
+  {
+    nearest = std::min(nearest, (u.Position - p).norm());
+  }
+  return nearest;
 }
 
 Points TruthNormals(const testing::AnalyticSurface& surface, const TriangleMesh& mesh)
@@ -118,23 +130,13 @@ TEST(SmoothLineField, EllipsoidFollowsThePrincipalDirections)
     const Face& face = mesh.GetFace(f);
     const Eigen::Vector3d centre =
       (mesh.Point(face[0]) + mesh.Point(face[1]) + mesh.Point(face[2])) / 3;
-    double nearest = 1e300;
-    for (const testing::KnownUmbilic& u : ellipsoid->Umbilics())
-    {
-      nearest = std::min(nearest, (u.Position - centre).norm());
-    }
-    EXPECT_LT(nearest, 3 * h) << "a singularity at an umbilic";
+    EXPECT_LT(DistanceToUmbilics(*ellipsoid, centre), 3 * h) << "a singularity at an umbilic";
   }
   // Away from the umbilics (farther than 0.3 of the middle semi-axis).
   std::vector<double> angles;
   for (Index v = 0; v < mesh.NumVertices(); ++v)
   {
-    double nearest = 1e300;
-    for (const testing::KnownUmbilic& u : ellipsoid->Umbilics())
-    {
-      nearest = std::min(nearest, (u.Position - mesh.Point(v)).norm());
-    }
-    if (nearest > 0.6)
+    if (DistanceToUmbilics(*ellipsoid, mesh.Point(v)) > 0.6)
     {
       angles.push_back(LineAngle(field.Directions.col(v), truth.Directions1.col(v)));
     }
@@ -177,12 +179,7 @@ TEST(SmoothLineField, EllipsoidFollowsThePrincipalDirections)
     std::vector<double> errors;
     for (Index v = 0; v < noisyMesh.NumVertices(); ++v)
     {
-      double nearest = 1e300;
-      for (const testing::KnownUmbilic& u : ellipsoid->Umbilics())
-      {
-        nearest = std::min(nearest, (u.Position - mesh.Point(v)).norm());
-      }
-      if (nearest > 0.6)
+      if (DistanceToUmbilics(*ellipsoid, mesh.Point(v)) > 0.6)
       {
         errors.push_back(LineAngle(directions.col(v), truth.Directions1.col(v)));
       }
