@@ -310,6 +310,52 @@ bool ToStageFields(vtkPolyData* surface, int mode, StageFields& fields, std::str
   return true;
 }
 
+void ToUmbilicPoints(const std::vector<Umbilic>& umbilics, vtkPolyData* output)
+{
+  const vtkIdType n = static_cast<vtkIdType>(umbilics.size());
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  auto vertices = vtkSmartPointer<vtkCellArray>::New();
+  auto type = NewIntArray("UmbilicType", n);
+  auto index = NewDoubleArray("UmbilicIndex", 1, n);
+  auto face = NewIntArray("FaceId", n);
+  auto count = NewIntArray("Separatrices", n);
+  auto directions = NewDoubleArray("SeparatrixDirections", 9, n);
+  auto barycentric = NewDoubleArray("Barycentric", 3, n);
+  auto manual = NewIntArray("Manual", n);
+  auto delta = NewDoubleArray("RelativeDelta", 1, n);
+  auto residual = NewDoubleArray("Residual", 1, n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const Umbilic& u = umbilics[static_cast<std::size_t>(i)];
+    points->SetPoint(i, u.Position.data());
+    vertices->InsertNextCell(1, &i);
+    type->SetValue(i, u.Type);
+    index->SetValue(i, u.IndexValue);
+    face->SetValue(i, static_cast<int>(u.Face));
+    count->SetValue(i, u.NumSeparatrices);
+    double d[9] = {};
+    for (int s = 0; s < u.NumSeparatrices; ++s)
+    {
+      std::copy(u.Separatrices[s].data(), u.Separatrices[s].data() + 3, d + 3 * s);
+    }
+    directions->SetTypedTuple(i, d);
+    barycentric->SetTypedTuple(i, u.Barycentric.data());
+    manual->SetValue(i, u.Manual ? 1 : 0);
+    delta->SetValue(i, u.RelativeDelta);
+    residual->SetValue(i, u.Residual);
+  }
+  output->SetPoints(points);
+  output->SetVerts(vertices);
+  vtkPointData* out = output->GetPointData();
+  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{
+         type, index, face, count, directions, barycentric, manual, delta, residual })
+  {
+    out->AddArray(array);
+  }
+}
+
 vtkSmartPointer<vtkIntArray> NewIntArray(const char* name, vtkIdType values)
 {
   auto array = vtkSmartPointer<vtkIntArray>::New();

@@ -101,6 +101,10 @@ bool ToStageFields(vtkPolyData* surface, int mode, StageFields& fields, std::str
 /// the defect when they do not fit (then the result is empty).
 std::vector<Umbilic> ToUmbilics(
   vtkPointSet* points, const TriangleMesh& mesh, std::string& message);
+/// `umbilics` as vtkPQUmbilicDetector's output 0 in `output`: a vertex per umbilic with point
+/// data `UmbilicType`, `UmbilicIndex`, `FaceId`, `Separatrices`, `SeparatrixDirections` (3 × 3),
+/// `Barycentric`, `Manual`, `RelativeDelta`, `Residual`.
+void ToUmbilicPoints(const std::vector<Umbilic>& umbilics, vtkPolyData* output);
 /// A named int array of `values` values (0: to be filled with InsertNextValue).
 vtkSmartPointer<vtkIntArray> NewIntArray(const char* name, vtkIdType values = 0);
 /// A named double array of `tuples` tuples of `components`.

@@ -3,6 +3,7 @@
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
+#include "ConjugateLineField.h"
 #include "CurvatureLineTracing.h"
 #include "UmbilicDetection.h"
 
@@ -30,6 +31,7 @@ vtkStandardNewMacro(vtkPQCurvatureLineTracer);
 vtkPQCurvatureLineTracer::vtkPQCurvatureLineTracer()
 {
   this->SetNumberOfInputPorts(3);
+  this->SetNumberOfOutputPorts(3);
 }
 
 int vtkPQCurvatureLineTracer::FillInputPortInformation(int port, vtkInformation* info)
@@ -73,7 +75,12 @@ int vtkPQCurvatureLineTracer::RequestData(
   vtkPointSet* seedInput = vtkPointSet::GetData(inputVector[1]);
   vtkPointSet* umbilicInput = vtkPointSet::GetData(inputVector[2]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* fieldOutput = vtkPolyData::GetData(outputVector, 1);
+  vtkPolyData* singularityOutput = vtkPolyData::GetData(outputVector, 2);
+  fieldOutput->Initialize();
+  singularityOutput->Initialize();
   this->SetErrorCode(vtkErrorCode::NoError);
+  const bool smooth = this->DirectionField == SMOOTH;
 
   pqmesh::convert::StageFields fields;
   std::string defect;
@@ -125,17 +132,46 @@ int vtkPQCurvatureLineTracer::RequestData(
   options.MaximumLines = this->MaximumLines;
 
   pqmesh::LineTracingResult result;
+  pqmesh::ConjugateLineFieldResult pair;
+  std::vector<pqmesh::Umbilic> umbilics;
   std::string message;
   if (const unsigned long code = pqmesh::convert::RunCore(
         [&]
         {
           const pqmesh::TriangleMesh mesh = pqmesh::convert::ToTriangleMesh(input);
-          const pqmesh::PrincipalFieldView view{ field.Normals, field.Curvatures, field.Directions1,
-            field.Directions2, field.Valid, unit };
+          const pqmesh::CurvatureField* lines = &field;
+          double lineUnit = unit;
+          if (smooth)
+          {
+            pqmesh::ConjugateLineFieldOptions pairOptions;
+            pairOptions.Smooth.Alignment = this->FieldAlignment;
+            pairOptions.Smooth.AlignToBoundary = this->FieldBoundaryAlignment != 0;
+            pairOptions.CurvatureUnit = unit;
+            pair = pqmesh::ComputeConjugateLineField(mesh, field, classical, pairOptions);
+            lines = &pair.Field;
+            // The pair's ±1 are numbers, not curvatures: a unit of 1/100 of the diagonal makes
+            // the isotropy floor κ0 = unit / diagonal the same 0.01 at any scale.
+            lineUnit = 0.01 * mesh.BoundingBox().diagonal().norm();
+          }
+          this->UpdateProgress(0.05);
+          const pqmesh::PrincipalFieldView view{ lines->Normals, lines->Curvatures,
+            lines->Directions1, lines->Directions2, lines->Valid, lineUnit };
           const pqmesh::PrincipalFieldView surface{ classical.Normals, classical.Curvatures,
             classical.Directions1, classical.Directions2, classical.Valid };
-          std::vector<pqmesh::Umbilic> umbilics;
-          if (umbilicInput)
+          if (smooth && umbilicInput && umbilicInput->GetPointData()->GetArray("Manual"))
+          {
+            vtkDataArray* manual = umbilicInput->GetPointData()->GetArray("Manual");
+            for (vtkIdType i = 0; i < manual->GetNumberOfTuples(); ++i)
+            {
+              if (manual->GetComponent(i, 0) != 0)
+              {
+                vtkWarningMacro(<< "DirectionField SMOOTH: the manual umbilics of input 2 are "
+                                   "not used (the smooth field's singularities seed the lines)");
+                break;
+              }
+            }
+          }
+          if (umbilicInput && !smooth)
           {
             std::string defect;
             umbilics = pqmesh::convert::ToUmbilics(umbilicInput, mesh, defect);
@@ -147,7 +183,7 @@ int vtkPQCurvatureLineTracer::RequestData(
           else
           {
             umbilics = pqmesh::DetectUmbilics(
-              mesh, view, {}, {}, pqmesh::convert::ToProgressCallback(this, 0.0, 0.1))
+              mesh, view, {}, {}, pqmesh::convert::ToProgressCallback(this, 0.05, 0.05))
                          .Umbilics;
           }
           result = pqmesh::TraceCurvatureLines(mesh, view, surface, umbilics, options, seeds,
@@ -219,6 +255,40 @@ int vtkPQCurvatureLineTracer::RequestData(
   pqmesh::convert::AddFieldValue(fd, "FlatCurvature", result.FlatCurvature);
   pqmesh::convert::AddFieldValue(fd, "MaximumLength", result.MaximumLength);
   pqmesh::convert::AddFieldValue(fd, "MedianSpacing", result.MedianSpacing);
+  auto directionField = vtkSmartPointer<vtkStringArray>::New();
+  directionField->SetName("DirectionField");
+  directionField->InsertNextValue(smooth ? "smooth" : "tensor");
+  fd->AddArray(directionField);
+  if (smooth)
+  {
+    pqmesh::convert::AddFieldValue(fd, "FieldEnergy", pair.Smooth.Energy);
+    pqmesh::convert::AddFieldCount(
+      fd, "NumberOfFieldSingularities", static_cast<long long>(pair.Smooth.SingularFaces.size()));
+    pqmesh::convert::AddFieldValue(fd, "FieldIndexSum", pair.Smooth.IndexSum);
+    pqmesh::convert::AddFieldValue(fd, "MinimumPairAngle", pair.MinimumPairAngle);
+    pqmesh::convert::AddFieldValue(fd, "MedianPairAngle", pair.MedianPairAngle);
+    pqmesh::convert::AddFieldCount(fd, "NumberOfDegeneratePairs", pair.NumDegeneratePairs);
+
+    fieldOutput->ShallowCopy(input);
+    const vtkIdType n = input->GetNumberOfPoints();
+    auto d1 = pqmesh::convert::NewDoubleArray("LineDirection1", 3, n);
+    auto d2 = pqmesh::convert::NewDoubleArray("LineDirection2", 3, n);
+    auto magnitude = pqmesh::convert::NewDoubleArray("LineFieldMagnitude", 1, n);
+    auto valid = pqmesh::convert::NewIntArray("LineFieldValid", n);
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      d1->SetTuple(v, pair.Field.Directions1.col(v).data());
+      d2->SetTuple(v, pair.Field.Directions2.col(v).data());
+      magnitude->SetValue(v, pair.Smooth.Magnitudes[static_cast<std::size_t>(v)]);
+      valid->SetValue(v, pair.Field.Valid[static_cast<std::size_t>(v)]);
+    }
+    vtkPointData* pd = fieldOutput->GetPointData();
+    for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ d1, d2, magnitude, valid })
+    {
+      pd->AddArray(array);
+    }
+    pqmesh::convert::ToUmbilicPoints(umbilics, singularityOutput);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -228,6 +298,11 @@ void vtkPQCurvatureLineTracer::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   const char* fields[] = { "AUTOMATIC", "CLASSICAL", "RELATIVE" };
   os << indent << "Field: " << fields[this->Field] << "\n";
+  os << indent << "DirectionField: " << (this->DirectionField == SMOOTH ? "SMOOTH" : "TENSOR")
+     << "\n";
+  os << indent << "FieldAlignment: " << this->FieldAlignment << "\n";
+  os << indent << "FieldBoundaryAlignment: " << (this->FieldBoundaryAlignment ? "On" : "Off")
+     << "\n";
   os << indent
      << "Integration: " << (this->Integration == FACE_SEGMENTS ? "FACE_SEGMENTS" : "RUNGE_KUTTA")
      << "\n";

@@ -30,6 +30,20 @@
  * `UncoveredFraction1`, `UncoveredFraction2` (share of the area farther than 1.5 d from the
  * family's lines), `LineField` ("classical" / "relative") and the resolved `Epsilon`,
  * `FlatCurvature`, `MaximumLength`, `MedianSpacing`.
+ *
+ * DirectionField chooses the lines' directions. TENSOR (default): the field's own principal
+ * directions. SMOOTH (thesis 4.2.2; Filters/Core/ConjugateLineField.h, Documentation/fields.md):
+ * family 1 is the globally smoothest line field pulled towards the field's first directions
+ * with weight FieldAlignment (weighted by their anisotropy, so umbilic regions are filled in
+ * smoothly), family 2 its conjugate direction w.r.t. S (2.11). Its singularities are then the
+ * umbilics (input 2 is not used), and the field data adds `DirectionField` ("smooth"),
+ * `FieldEnergy` (E / |z|² of the smooth family), `NumberOfFieldSingularities`, `FieldIndexSum`
+ * (χ on a closed surface), `MinimumPairAngle`, `MedianPairAngle` (degrees between the two
+ * lines) and `NumberOfDegeneratePairs` (vertices where they are closer than 5°: lines stop
+ * there). Output 1 is then the input surface with point data `LineDirection1`,
+ * `LineDirection2` (3 components), `LineFieldMagnitude` (|z| over its RMS: small near
+ * singularities) and `LineFieldValid`, and output 2 the singularities the lines started from,
+ * as vtkPQUmbilicDetector's output 0; with TENSOR both are empty.
  * Termination codes: 1 boundary, 2 too close to a line of the same family, 3 too close to
  * itself, 4 entered a face with an umbilic, 5 isotropic, 6 closed loop, 7 maximum length,
  * 8 invalid field.
@@ -56,6 +70,11 @@ public:
     CLASSICAL = 1,
     RELATIVE = 2,
   };
+  enum DirectionFields
+  {
+    TENSOR = 0,
+    SMOOTH = 1,
+  };
   enum Integrations
   {
     RUNGE_KUTTA = 0,
@@ -72,6 +91,27 @@ public:
   /// `RelativeCurvatures`, else CLASSICAL).
   vtkSetClampMacro(Field, int, AUTOMATIC, RELATIVE);
   vtkGetMacro(Field, int);
+  ///@}
+
+  ///@{
+  /// The lines' directions: the field's own principal directions (TENSOR) or a smooth
+  /// conjugate pair guided by them (SMOOTH). Default: TENSOR.
+  vtkSetClampMacro(DirectionField, int, TENSOR, SMOOTH);
+  vtkGetMacro(DirectionField, int);
+  ///@}
+
+  ///@{
+  /// SMOOTH: the pull towards the field's directions, in units of 1 / (mean edge length)²
+  /// (SmoothLineFieldOptions::Alignment); small values smooth more. Default: 0.1.
+  vtkSetClampMacro(FieldAlignment, double, 1e-12, VTK_DOUBLE_MAX);
+  vtkGetMacro(FieldAlignment, double);
+  ///@}
+
+  ///@{
+  /// SMOOTH: also pull the smooth family towards the boundary's tangent. Default: off.
+  vtkSetMacro(FieldBoundaryAlignment, vtkTypeBool);
+  vtkGetMacro(FieldBoundaryAlignment, vtkTypeBool);
+  vtkBooleanMacro(FieldBoundaryAlignment, vtkTypeBool);
   ///@}
 
   ///@{
@@ -172,6 +212,9 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Field = AUTOMATIC;
+  int DirectionField = TENSOR;
+  double FieldAlignment = 0.1;
+  vtkTypeBool FieldBoundaryAlignment = false;
   int Integration = RUNGE_KUTTA;
   int InitialSeeds = SEPARATRICES;
   double Epsilon = 0.0;

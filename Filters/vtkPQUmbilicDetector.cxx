@@ -142,52 +142,14 @@ int vtkPQUmbilicDetector::RequestData(
   }
 
   // Output 0: the umbilics.
-  const vtkIdType n = static_cast<vtkIdType>(result.Umbilics.size());
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  auto vertices = vtkSmartPointer<vtkCellArray>::New();
-  auto type = pqmesh::convert::NewIntArray("UmbilicType", n);
-  auto index = pqmesh::convert::NewDoubleArray("UmbilicIndex", 1, n);
-  auto face = pqmesh::convert::NewIntArray("FaceId", n);
-  auto count = pqmesh::convert::NewIntArray("Separatrices", n);
-  auto directions = pqmesh::convert::NewDoubleArray("SeparatrixDirections", 9, n);
-  auto barycentric = pqmesh::convert::NewDoubleArray("Barycentric", 3, n);
-  auto manualFlag = pqmesh::convert::NewIntArray("Manual", n);
-  auto delta = pqmesh::convert::NewDoubleArray("RelativeDelta", 1, n);
-  auto residual = pqmesh::convert::NewDoubleArray("Residual", 1, n);
+  pqmesh::convert::ToUmbilicPoints(result.Umbilics, output);
   int wedges = 0, trisectors = 0, notGeneric = 0, manualCount = 0;
-  for (vtkIdType i = 0; i < n; ++i)
+  for (const pqmesh::Umbilic& u : result.Umbilics)
   {
-    const pqmesh::Umbilic& u = result.Umbilics[static_cast<std::size_t>(i)];
-    points->SetPoint(i, u.Position.data());
-    vertices->InsertNextCell(1, &i);
-    type->SetValue(i, u.Type);
-    index->SetValue(i, u.IndexValue);
-    face->SetValue(i, u.Face);
-    count->SetValue(i, u.NumSeparatrices);
-    double d[9] = {};
-    for (int s = 0; s < u.NumSeparatrices; ++s)
-    {
-      std::copy(u.Separatrices[s].data(), u.Separatrices[s].data() + 3, d + 3 * s);
-    }
-    directions->SetTypedTuple(i, d);
-    barycentric->SetTypedTuple(i, u.Barycentric.data());
-    manualFlag->SetValue(i, u.Manual ? 1 : 0);
-    delta->SetValue(i, u.RelativeDelta);
-    residual->SetValue(i, u.Residual);
     manualCount += u.Manual;
     wedges += !u.Manual && u.Type == pqmesh::kWedge;
     trisectors += !u.Manual && u.Type == pqmesh::kTrisector;
     notGeneric += !u.Manual && u.Type == pqmesh::kNotGeneric;
-  }
-  output->SetPoints(points);
-  output->SetVerts(vertices);
-  vtkPointData* out = output->GetPointData();
-  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{
-         type, index, face, count, directions, barycentric, manualFlag, delta, residual })
-  {
-    out->AddArray(array);
   }
 
   vtkFieldData* fd = output->GetFieldData();

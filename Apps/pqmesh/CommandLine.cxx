@@ -1,9 +1,45 @@
 #include "CommandLine.h"
 
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
 namespace pqmesh
 {
 namespace cli
 {
+
+void RequireFiniteNumbers(CLI::App* app)
+{
+  static const char* const name = "finite";
+  for (CLI::Option* option : app->get_options())
+  {
+    if (option->get_type_name().rfind("FLOAT", 0) != 0)
+    {
+      continue;
+    }
+    try
+    {
+      option->get_validator(name);
+      continue; // checked already
+    }
+    catch (const CLI::OptionNotFound&)
+    {
+    }
+    CLI::Validator finite(
+      [](std::string& value)
+      {
+        const double number = std::strtod(value.c_str(), nullptr);
+        return std::isfinite(number) ? std::string() : "must be a finite number, not " + value;
+      },
+      "");
+    option->check(finite.name(name));
+  }
+  for (CLI::App* sub : app->get_subcommands({}))
+  {
+    RequireFiniteNumbers(sub);
+  }
+}
 
 std::vector<Command> BuildCommandLine(CLI::App& app, ProgramOptions& options)
 {
@@ -19,7 +55,7 @@ std::vector<Command> BuildCommandLine(CLI::App& app, ProgramOptions& options)
              "Per-command help: pqmesh COMMAND --help. Manual: Documentation/cli.md");
   // DESIGN.md's commands, each registered here once it is implemented.
   GlobalOptions& global = options.Global;
-  return {
+  std::vector<Command> commands{
     AddInfoCommand(app, global),
     AddCurvatureCommand(app, global),
     AddRelativeCommand(app, global),
@@ -31,6 +67,8 @@ std::vector<Command> BuildCommandLine(CLI::App& app, ProgramOptions& options)
     AddRenderCommand(app, global),
     AddRunCommand(app, global),
   };
+  RequireFiniteNumbers(&app);
+  return commands;
 }
 
 } // namespace cli

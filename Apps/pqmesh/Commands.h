@@ -136,6 +136,9 @@ struct TraceOptionsForCli
   double IsotropyThreshold = 0.01;
   int Families = 0;
   int MaximumLines = 0;
+  std::string Field = "tensor";
+  double FieldAlignment = 0.1;
+  bool FieldBoundary = false;
 
   void Register(CLI::App* sub);
   void Apply(vtkPQCurvatureLineTracer* filter) const;
@@ -219,6 +222,11 @@ struct Command
   CLI::App* Parser = nullptr;
   std::function<int()> Run;
 };
+
+/// Adds to every floating-point option of `app` and its subcommands a check that its value is a
+/// finite number (CLI11's range checks let "nan" through: NaN compares false with every
+/// bound). Applying it twice adds the check once.
+void RequireFiniteNumbers(CLI::App* app);
 
 /// pqmesh info MESH [--json]
 Command AddInfoCommand(CLI::App& app, const GlobalOptions& global);

@@ -88,6 +88,7 @@ void RegisterRunOptions(CLI::App* sub, RunOptions& options)
   options.Extract.SplitPolygons = true;
   grouped(kQuadGroup, [&] { options.Extract.Register(sub); });
   grouped(kPlanarizeGroup, [&] { options.Planarize.Register(sub); });
+  RequireFiniteNumbers(sub); // pqmesh-studio's parsers too
 }
 
 double UmbilicMarkerRadius(vtkPolyData* surface)
@@ -150,6 +151,12 @@ void Pipeline::Configure(const RunOptions& options, const GlobalOptions& global)
   {
     throw CommandError(kUsage, "--prescribe: --sphere-lmax must be 2 to " +
                                  std::to_string(kMaxPrescribedDegree) + " (0: 3)");
+  }
+  if (options.Trace.Field == "smooth" && !options.ManualUmbilics.empty())
+  {
+    throw CommandError(kUsage, "--manual-umbilics does not reach the lines with --field smooth "
+                               "(the smooth field's singularities seed them): give one or the "
+                               "other");
   }
   const std::array<std::string, 3> sphereOptions = { prescribed ? "prescribed"
                                                                 : options.Sphere.Spec,
@@ -313,6 +320,12 @@ vtkPolyData* Pipeline::Umbilics() const
 vtkPolyData* Pipeline::UmbilicRegions() const
 {
   return UmbilicDetector->GetOutput(1);
+}
+
+vtkPolyData* Pipeline::LineUmbilics() const
+{
+  return Tracer->GetDirectionField() == vtkPQCurvatureLineTracer::SMOOTH ? Tracer->GetOutput(2)
+                                                                         : Umbilics();
 }
 
 vtkPolyData* Pipeline::Lines() const

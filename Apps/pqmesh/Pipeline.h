@@ -119,6 +119,9 @@ public:
   vtkPolyData* Umbilics() const;
   vtkPolyData* UmbilicRegions() const;
   vtkPolyData* Lines() const;
+  /// The umbilics the lines started from: stage 3's, or with `--field smooth` the smooth
+  /// field's singularities (the tracer's output 2).
+  vtkPolyData* LineUmbilics() const;
   vtkPolyData* Quads() const;
   vtkPolyData* PQMesh() const;
   /// R as last configured, or (--prescribe) as last prescribed by Update.

@@ -293,21 +293,34 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     scene->AddView(title.c_str());
     scene->AddSurface(surface, nullptr, false);
     scene->AddCurvatureLines(lines, LineTubeRadius(surface));
-    scene->AddUmbilics(pipeline.Umbilics(), nullptr, UmbilicMarkerRadius(surface));
+    scene->AddUmbilics(pipeline.LineUmbilics(), nullptr, UmbilicMarkerRadius(surface));
     WritePicture(scene, options, output("lines.png"));
     files.push_back("lines.png");
-    AddStage(stages, global,
-      { { "stage", "lines" }, { "seconds", lineSeconds + writeLines.Seconds() },
-        { "field",
-          lines->GetFieldData()->GetAbstractArray("LineField")->GetVariantValue(0).ToString() },
-        { "family1", static_cast<int>(FieldValue(lines, "NumberOfFamily1Lines")) },
-        { "family2", static_cast<int>(FieldValue(lines, "NumberOfFamily2Lines")) },
-        { "rejected", static_cast<int>(FieldValue(lines, "NumberOfRejectedLines")) },
-        { "userSeeded", UserSeededLines(lines) },
-        { "uncovered1", FieldValue(lines, "UncoveredFraction1") },
-        { "uncovered2", FieldValue(lines, "UncoveredFraction2") },
-        { "epsilon", FieldValue(lines, "Epsilon") },
-        { "medianSpacing", FieldValue(lines, "MedianSpacing") }, { "file", "lines.vtp" } });
+    nlohmann::ordered_json stage = { { "stage", "lines" },
+      { "seconds", lineSeconds + writeLines.Seconds() },
+      { "field",
+        lines->GetFieldData()->GetAbstractArray("LineField")->GetVariantValue(0).ToString() },
+      { "family1", static_cast<int>(FieldValue(lines, "NumberOfFamily1Lines")) },
+      { "family2", static_cast<int>(FieldValue(lines, "NumberOfFamily2Lines")) },
+      { "rejected", static_cast<int>(FieldValue(lines, "NumberOfRejectedLines")) },
+      { "userSeeded", UserSeededLines(lines) },
+      { "uncovered1", FieldValue(lines, "UncoveredFraction1") },
+      { "uncovered2", FieldValue(lines, "UncoveredFraction2") },
+      { "epsilon", FieldValue(lines, "Epsilon") },
+      { "medianSpacing", FieldValue(lines, "MedianSpacing") }, { "file", "lines.vtp" } };
+    if (lines->GetFieldData()->GetArray("FieldEnergy"))
+    {
+      // --field smooth: the smooth field's figures.
+      stage["directionField"] = "smooth";
+      stage["fieldEnergy"] = FieldValue(lines, "FieldEnergy");
+      stage["fieldSingularities"] =
+        static_cast<int>(FieldValue(lines, "NumberOfFieldSingularities"));
+      stage["fieldIndexSum"] = FieldValue(lines, "FieldIndexSum");
+      stage["minimumPairAngle"] = FieldValue(lines, "MinimumPairAngle");
+      stage["medianPairAngle"] = FieldValue(lines, "MedianPairAngle");
+      stage["degeneratePairs"] = static_cast<int>(FieldValue(lines, "NumberOfDegeneratePairs"));
+    }
+    AddStage(stages, global, stage);
   }
 
   {

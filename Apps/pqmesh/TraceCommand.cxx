@@ -89,6 +89,20 @@ void TraceOptionsForCli::Register(CLI::App* sub)
   sub->add_option("--max-lines", MaximumLines, "At most this many lines (0: no limit)")
     ->capture_default_str()
     ->check(CLI::NonNegativeNumber);
+  sub
+    ->add_option("--field", Field,
+      "Line directions: tensor (the field's principal directions) | smooth (the globally "
+      "smoothest line field pulled towards them, and its conjugate directions; 4.2.2)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "tensor", "smooth" }));
+  sub
+    ->add_option("--field-alignment", FieldAlignment,
+      "--field smooth: the pull towards the principal directions, per (mean edge length)^2 "
+      "(smaller: smoother)")
+    ->capture_default_str()
+    ->check(CLI::PositiveNumber);
+  sub->add_flag("--field-boundary", FieldBoundary,
+    "--field smooth: also pull the smooth family towards the boundary's tangent");
 }
 
 void TraceOptionsForCli::Apply(vtkPQCurvatureLineTracer* filter) const
@@ -105,6 +119,10 @@ void TraceOptionsForCli::Apply(vtkPQCurvatureLineTracer* filter) const
   filter->SetMinimumLengthFactor(MinimumLengthFactor);
   filter->SetMaximumLength(MaximumLength);
   filter->SetIsotropyThreshold(IsotropyThreshold);
+  filter->SetDirectionField(
+    Field == "smooth" ? vtkPQCurvatureLineTracer::SMOOTH : vtkPQCurvatureLineTracer::TENSOR);
+  filter->SetFieldAlignment(FieldAlignment);
+  filter->SetFieldBoundaryAlignment(FieldBoundary);
   filter->SetFamilies(Families);
   filter->SetMaximumLines(MaximumLines);
 }
@@ -118,6 +136,12 @@ std::string LineSummary(vtkPolyData* lines)
       << std::setprecision(2) << 100 * FieldValue(lines, "UncoveredFraction1") << "% / "
       << 100 * FieldValue(lines, "UncoveredFraction2") << "%, median spacing " << std::defaultfloat
       << std::setprecision(4) << FieldValue(lines, "MedianSpacing");
+  if (lines->GetFieldData()->GetArray("FieldEnergy"))
+  {
+    out << "; smooth field: " << FieldValue(lines, "NumberOfFieldSingularities")
+        << " singularities, energy " << std::setprecision(3) << FieldValue(lines, "FieldEnergy")
+        << ", pair angles >= " << FieldValue(lines, "MinimumPairAngle") << " deg";
+  }
   return out.str();
 }
 

@@ -171,6 +171,10 @@ PipelineOutcome UpdatePipeline(Pipeline& engine, const cli::RunOptions& options,
   {
     outcome.UmbilicRegions = copy(engine.UmbilicRegions(), cache.Regions);
   }
+  if (outcome.LastStage >= Pipeline::kLines)
+  {
+    outcome.LineUmbilics = copy(engine.LineUmbilics(), cache.LineUmbilics);
+  }
   outcome.WorkerSeconds = Now() - start;
   return outcome;
 }
@@ -1439,7 +1443,7 @@ void StudioWindow::WriteComparisonPng(const std::string& path)
   AddComparisonView(scene, "curvature lines, R " + Outcome.SphereDescription);
   scene->AddSurface(surface, nullptr, false);
   scene->AddCurvatureLines(lines, cli::LineTubeRadius(surface));
-  if (vtkPolyData* umbilics = Outcome.Outputs[Pipeline::kUmbilics])
+  if (vtkPolyData* umbilics = Outcome.LineUmbilics)
   {
     scene->AddUmbilics(umbilics, nullptr, cli::UmbilicMarkerRadius(surface));
   }
@@ -1549,12 +1553,12 @@ void StudioWindow::WriteClassicalComparisonPng(const std::string& path)
                              std::to_string(classical->GetNumberOfLines()) + " lines");
   scene->AddSurface(Classical->Surface(), nullptr, false);
   scene->AddCurvatureLines(classical, cli::LineTubeRadius(surface));
-  scene->AddUmbilics(Classical->Umbilics(), nullptr, cli::UmbilicMarkerRadius(surface));
+  scene->AddUmbilics(Classical->LineUmbilics(), nullptr, cli::UmbilicMarkerRadius(surface));
   AddComparisonView(scene, "relative lines, R " + Outcome.SphereDescription + ": " +
                              std::to_string(lines->GetNumberOfLines()) + " lines");
   scene->AddSurface(surface, nullptr, false);
   scene->AddCurvatureLines(lines, cli::LineTubeRadius(surface));
-  if (vtkPolyData* umbilics = Outcome.Outputs[Pipeline::kUmbilics])
+  if (vtkPolyData* umbilics = Outcome.LineUmbilics)
   {
     scene->AddUmbilics(umbilics, nullptr, cli::UmbilicMarkerRadius(surface));
   }

@@ -59,6 +59,9 @@ struct PipelineOutcome
   std::array<double, cli::Pipeline::kNumberOfStages> Seconds{};
   std::array<vtkSmartPointer<vtkPolyData>, cli::Pipeline::kNumberOfStages> Outputs;
   vtkSmartPointer<vtkPolyData> UmbilicRegions;
+  /// The umbilics the lines started from (Pipeline::LineUmbilics: stage 3's, or with
+  /// `--field smooth` the smooth field's singularities).
+  vtkSmartPointer<vtkPolyData> LineUmbilics;
   vtkSmartPointer<vtkPolyData> SphereShape; ///< R tessellated, with PrincipalRadii
   std::string SphereDescription;
   double WorkerSeconds = 0; ///< R, the stages and the copies, in the worker
@@ -75,6 +78,7 @@ struct OutputCache
   };
   std::array<Entry, cli::Pipeline::kNumberOfStages> Stages;
   Entry Regions;
+  Entry LineUmbilics;
   /// The R SphereShape was tessellated from, held: a new R can never look like the old one
   /// by having its address.
   vtkSmartPointer<vtkPQRelativeSphere> Sphere;

@@ -32,6 +32,9 @@ set(headers
   RelativeCurvature.h
   RelativeSphere.h
   SmoothLineField.h
+  ConformalParameterization.h
+  SpectralSolvers.h
+  ConjugateLineField.h
   SphericalHarmonicRotation.h
   SphericalHarmonics.h
   SphericalHarmonicsFile.h
@@ -72,6 +75,9 @@ set(sources
   RelativeCurvature.cxx
   RelativeSphere.cxx
   SmoothLineField.cxx
+  ConformalParameterization.cxx
+  SpectralSolvers.cxx
+  ConjugateLineField.cxx
   SphericalHarmonicRotation.cxx
   SphericalHarmonics.cxx
   SphericalHarmonicsFile.cxx

@@ -2,9 +2,9 @@
 
 #include "Error.h"
 #include "FacePlaneTensors.h"
+#include "SpectralSolvers.h"
 #include "UmbilicDetection.h"
 
-#include <Eigen/CholmodSupport>
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 
@@ -21,21 +21,7 @@ namespace
 {
 
 using Complex = std::complex<double>;
-using SparseMatrix = Eigen::SparseMatrix<double>;
 using Triplets = std::vector<Eigen::Triplet<double>>;
-/// CHOLMOD's supernodal Cholesky (as the planarizer's): on 200k unknowns several times faster
-/// than Eigen's simplicial LDLᵀ. Every matrix factorised here is positive definite.
-class Cholesky : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>
-{
-public:
-  Cholesky()
-  {
-    cholmod().print = 0; // failures are reported as NumericalErrors
-    cholmod().nmethods = 1;
-    cholmod().method[0].ordering = CHOLMOD_AMD;
-  }
-};
-
 /// Adds the complex entry c at (row, column) of a Hermitian matrix to the triplets of its real
 /// form (2 × 2 blocks [[Re, −Im], [Im, Re]]).
 void AddComplex(Triplets& triplets, Index row, Index column, Complex c)
@@ -52,105 +38,24 @@ double AngleIn(const Eigen::Vector3d& vector, const Eigen::Vector3d& t1, const E
   return std::atan2(vector.dot(t2), vector.dot(t1));
 }
 
-/// cot of the angle at corner `c` of face f (the corner opposite the edge of the other two).
-double CornerCotangent(const TriangleMesh& mesh, Index f, int c)
+/// The energy's real form A (Hermitian z^H A z written for 2 real unknowns per vertex) and the
+/// lumped mass M over the vertices of a face, with each vertex's tangent frame.
+struct LineFieldSystem
 {
-  const Face& face = mesh.GetFace(f);
-  const Eigen::Vector3d p = mesh.Point(face[static_cast<std::size_t>(c)]);
-  const Eigen::Vector3d a = mesh.Point(face[static_cast<std::size_t>((c + 1) % 3)]) - p;
-  const Eigen::Vector3d b = mesh.Point(face[static_cast<std::size_t>((c + 2) % 3)]) - p;
-  const double sine = a.cross(b).norm();
-  return sine > 0 ? a.dot(b) / sine : 0.0;
-}
-
-/// The corner of face f that is neither a nor b.
-int OppositeCorner(const Face& face, Index a, Index b)
-{
-  for (int c = 0; c < 3; ++c)
-  {
-    if (face[static_cast<std::size_t>(c)] != a && face[static_cast<std::size_t>(c)] != b)
-    {
-      return c;
-    }
-  }
-  return 0;
-}
-
-/// Spectra's shift-invert operator y = (A − σB)⁻¹ x with a sparse Cholesky factorisation
-/// (A − σB is positive definite for σ below the spectrum).
-class ShiftInvert
-{
-public:
-  using Scalar = double;
-  ShiftInvert(const SparseMatrix& a, const SparseMatrix& b)
-    : A(a)
-    , B(b)
-  {
-  }
-  Eigen::Index rows() const { return A.rows(); }
-  Eigen::Index cols() const { return A.cols(); }
-  void set_shift(double sigma)
-  {
-    Factorisation.compute(A - sigma * B);
-    if (Factorisation.info() != Eigen::Success)
-    {
-      throw NumericalError("smooth line field: the shifted energy matrix cannot be factorised");
-    }
-  }
-  void perform_op(const double* in, double* out) const
-  {
-    Eigen::Map<const Eigen::VectorXd> x(in, A.rows());
-    Eigen::Map<Eigen::VectorXd> y(out, A.rows());
-    y = Factorisation.solve(x);
-  }
-
-private:
-  const SparseMatrix& A;
-  const SparseMatrix& B;
-  Cholesky Factorisation;
+  std::vector<Index> Unknown; ///< per vertex: its unknown, kInvalidIndex for no face
+  Index NumUnknowns = 0;
+  Points T1, T2;
+  Eigen::VectorXd Area; ///< lumped, per unknown
+  SparseMatrix A, M;
 };
 
-} // namespace
-
-LineFieldGuide PrincipalDirectionGuide(const CurvatureField& field)
-{
-  LineFieldGuide guide;
-  guide.Directions = field.Directions1;
-  guide.Weights.assign(static_cast<std::size_t>(field.NumVertices()), 0.0);
-  for (Index v = 0; v < field.NumVertices(); ++v)
-  {
-    const double k1 = field.Curvatures(0, v);
-    const double k2 = field.Curvatures(1, v);
-    const double scale = std::abs(k1) + std::abs(k2);
-    guide.Weights[static_cast<std::size_t>(v)] =
-      field.Valid[static_cast<std::size_t>(v)] && scale > 0 ? std::abs(k1 - k2) / scale : 0.0;
-  }
-  return guide;
-}
-
-SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Points& normals,
-  const LineFieldGuide& guide, const SmoothLineFieldOptions& options)
+LineFieldSystem BuildLineFieldSystem(const TriangleMesh& mesh, const Points& normals)
 {
   const Index n = mesh.NumVertices();
   if (normals.cols() != n)
   {
     throw InputError("smooth line field: " + std::to_string(normals.cols()) + " normals for " +
                      std::to_string(n) + " vertices");
-  }
-  if (!(options.Alignment >= 0) || !std::isfinite(options.Alignment))
-  {
-    throw InputError("smooth line field: the alignment weight must be a number >= 0");
-  }
-  if (options.KrylovDimension < 4 || options.MaximumIterations < 1 || !(options.Tolerance > 0))
-  {
-    throw InputError("smooth line field: Krylov dimension >= 4, iterations >= 1, tolerance > 0");
-  }
-  const bool aligned = options.Alignment > 0;
-  const bool guided = guide.Directions.cols() > 0 || !guide.Weights.empty();
-  if ((guided || (aligned && !options.AlignToBoundary)) &&
-      (guide.Directions.cols() != n || static_cast<Index>(guide.Weights.size()) != n))
-  {
-    throw InputError("smooth line field: the guide must have a direction and a weight per vertex");
   }
   if (n == 0 || mesh.NumFaces() == 0)
   {
@@ -161,7 +66,9 @@ SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Poi
     throw InputError("smooth line field: the mesh has too many vertices for 32-bit sparse indices");
   }
   // Vertices of no face (the validator only warns of them) are left out of the system.
-  std::vector<Index> unknown(static_cast<std::size_t>(n), kInvalidIndex);
+  LineFieldSystem system;
+  std::vector<Index>& unknown = system.Unknown;
+  unknown.assign(static_cast<std::size_t>(n), kInvalidIndex);
   Index m = 0;
   for (Index v = 0; v < n; ++v)
   {
@@ -176,8 +83,12 @@ SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Poi
     }
   }
 
+  system.NumUnknowns = m;
   // Tangent frames, lumped areas.
-  Points t1(3, n), t2(3, n);
+  Points& t1 = system.T1;
+  Points& t2 = system.T2;
+  t1.resize(3, n);
+  t2.resize(3, n);
   for (Index v = 0; v < n; ++v)
   {
     Eigen::Vector3d a, b;
@@ -188,7 +99,8 @@ SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Poi
     t1.col(v) = a;
     t2.col(v) = b;
   }
-  Eigen::VectorXd area = Eigen::VectorXd::Zero(m); // lumped, per unknown
+  Eigen::VectorXd& area = system.Area;
+  area = Eigen::VectorXd::Zero(m);
   for (Index f = 0; f < mesh.NumFaces(); ++f)
   {
     for (const Index v : mesh.GetFace(f))
@@ -205,14 +117,7 @@ SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Poi
     const EdgeRecord& edge = mesh.GetEdge(e);
     const Index i = edge.Vertices[0];
     const Index j = edge.Vertices[1];
-    double w = 0;
-    for (const Index f : edge.Faces)
-    {
-      if (f != kInvalidIndex)
-      {
-        w += 0.5 * CornerCotangent(mesh, f, OppositeCorner(mesh.GetFace(f), i, j));
-      }
-    }
+    double w = EdgeCotangentWeight(mesh, e);
     // Negative weights (an obtuse-angled, noisy mesh) would make the energy indefinite, with no
     // smallest field to find: clamped, A is a sum of positive semi-definite terms.
     w = std::max(w, 0.0);
@@ -227,9 +132,11 @@ SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Poi
     AddComplex(energy, b, a, -w * r);
     AddComplex(energy, a, b, -w * std::conj(r));
   }
-  SparseMatrix A(2 * m, 2 * m);
+  SparseMatrix& A = system.A;
+  A.resize(2 * m, 2 * m);
   A.setFromTriplets(energy.begin(), energy.end());
-  SparseMatrix M(2 * m, 2 * m);
+  SparseMatrix& M = system.M;
+  M.resize(2 * m, 2 * m);
   {
     Triplets mass;
     for (Index k = 0; k < m; ++k)
@@ -240,6 +147,55 @@ SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Poi
     M.setFromTriplets(mass.begin(), mass.end());
   }
 
+  return system;
+}
+
+} // namespace
+
+LineFieldGuide PrincipalDirectionGuide(const CurvatureField& field, double floor)
+{
+  LineFieldGuide guide;
+  guide.Directions = field.Directions1;
+  guide.Weights.assign(static_cast<std::size_t>(field.NumVertices()), 0.0);
+  for (Index v = 0; v < field.NumVertices(); ++v)
+  {
+    const double k1 = field.Curvatures(0, v);
+    const double k2 = field.Curvatures(1, v);
+    const double scale = std::abs(k1) + std::abs(k2) + std::max(floor, 0.0);
+    guide.Weights[static_cast<std::size_t>(v)] =
+      field.Valid[static_cast<std::size_t>(v)] && scale > 0 ? std::abs(k1 - k2) / scale : 0.0;
+  }
+  return guide;
+}
+
+SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Points& normals,
+  const LineFieldGuide& guide, const SmoothLineFieldOptions& options)
+{
+  const Index n = mesh.NumVertices();
+  if (!(options.Alignment >= 0) || !std::isfinite(options.Alignment))
+  {
+    throw InputError("smooth line field: the alignment weight must be a number >= 0");
+  }
+  if (options.KrylovDimension < 4 || options.MaximumIterations < 1 || !(options.Tolerance > 0))
+  {
+    throw InputError("smooth line field: Krylov dimension >= 4, iterations >= 1, tolerance > 0");
+  }
+  const bool aligned = options.Alignment > 0;
+  const bool guided = guide.Directions.cols() > 0 || !guide.Weights.empty();
+  if ((guided || (aligned && !options.AlignToBoundary)) &&
+      (guide.Directions.cols() != n || static_cast<Index>(guide.Weights.size()) != n))
+  {
+    throw InputError("smooth line field: the guide must have a direction and a weight per vertex");
+  }
+  const LineFieldSystem system = BuildLineFieldSystem(mesh, normals);
+  const Index m = system.NumUnknowns;
+  const std::vector<Index>& unknown = system.Unknown;
+  const Points& t1 = system.T1;
+  const Points& t2 = system.T2;
+  const Eigen::VectorXd& area = system.Area;
+  const SparseMatrix& A = system.A;
+  const SparseMatrix& M = system.M;
+
   SmoothLineFieldResult result;
   Eigen::VectorXd z(2 * m);
   if (!aligned)
@@ -247,10 +203,10 @@ SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Poi
     // The eigenvalues nearest a shift just below 0 (A is positive semi-definite), the smallest
     // first.
     const double scale = A.diagonal().maxCoeff() / std::max(area.maxCoeff(), 1e-300);
-    ShiftInvert op(A, M);
+    ShiftInvertOperator op(A, M, "smooth line field");
     Spectra::SparseSymMatProd<double> massProduct(M);
     const int ncv = std::min<int>(options.KrylovDimension, static_cast<int>(2 * m));
-    Spectra::SymGEigsShiftSolver<ShiftInvert, Spectra::SparseSymMatProd<double>,
+    Spectra::SymGEigsShiftSolver<ShiftInvertOperator, Spectra::SparseSymMatProd<double>,
       Spectra::GEigsMode::ShiftInvert>
       solver(op, massProduct, std::min(2, ncv - 1), ncv, -1e-6 * scale);
     solver.init();
@@ -314,7 +270,7 @@ SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Poi
     }
     SparseMatrix P(2 * m, 2 * m);
     P.setFromTriplets(pulls.begin(), pulls.end());
-    Cholesky solver;
+    SparseCholesky solver;
     solver.compute(A + P);
     if (solver.info() != Eigen::Success)
     {
@@ -369,6 +325,31 @@ SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Poi
     }
   }
   return result;
+}
+
+double LineFieldEnergy(const TriangleMesh& mesh, const Points& normals, const Points& directions)
+{
+  if (directions.cols() != mesh.NumVertices())
+  {
+    throw InputError("line field energy: " + std::to_string(directions.cols()) +
+                     " directions for " + std::to_string(mesh.NumVertices()) + " vertices");
+  }
+  const LineFieldSystem system = BuildLineFieldSystem(mesh, normals);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(2 * system.NumUnknowns);
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    const Index k = system.Unknown[static_cast<std::size_t>(v)];
+    const Eigen::Vector3d d = directions.col(v);
+    if (k == kInvalidIndex || !d.allFinite())
+    {
+      continue;
+    }
+    const Complex c = std::polar(1.0, 2 * AngleIn(d, system.T1.col(v), system.T2.col(v)));
+    z(2 * k) = c.real();
+    z(2 * k + 1) = c.imag();
+  }
+  const double norm = z.dot(system.M * z);
+  return norm > 0 ? z.dot(system.A * z) / norm : 0.0;
 }
 
 } // namespace pqmesh

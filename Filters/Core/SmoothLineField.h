@@ -56,8 +56,9 @@ struct LineFieldGuide
 };
 
 /// The guide of a curvature field: its first principal directions weighted by the anisotropy
-/// |k1 − k2| / (|k1| + |k2|) (0 at umbilics and invalid vertices, 1 where one curvature is 0).
-LineFieldGuide PrincipalDirectionGuide(const CurvatureField& field);
+/// |k1 − k2| / (|k1| + |k2| + floor) (0 at umbilics and invalid vertices, near 1 where one
+/// curvature is 0); `floor` (a curvature, e.g. 1 / diagonal) keeps nearly flat noise light.
+LineFieldGuide PrincipalDirectionGuide(const CurvatureField& field, double floor = 0);
 
 struct SmoothLineFieldResult
 {
@@ -88,5 +89,11 @@ struct SmoothLineFieldResult
 /// factorisation fails.
 SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Points& normals,
   const LineFieldGuide& guide = {}, const SmoothLineFieldOptions& options = {});
+
+/// E(z) / |z|²_M (the Result's Energy) of the unit field z_i = e^{2iφ_i} of `directions` (one
+/// tangent direction per vertex, projected onto the tangent plane of `normals`): the measure by
+/// which other fields (4.21's smoothing, a curvature estimate) compare with a smooth one.
+/// Throws InputError as ComputeSmoothLineField does for sizes and normals.
+double LineFieldEnergy(const TriangleMesh& mesh, const Points& normals, const Points& directions);
 
 } // namespace pqmesh

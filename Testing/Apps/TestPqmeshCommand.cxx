@@ -6,6 +6,7 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
@@ -330,6 +331,58 @@ TEST(PqmeshCommand, RunOnAnInputFileAndItsFailures)
   EXPECT_EQ(result.Code, 1);
   EXPECT_NE(result.Err.find("xvfb-run"), std::string::npos) << result.Err;
   EXPECT_FALSE(fs::exists(out + "/summary.json"));
+}
+
+// `run --field smooth` (also from a config): on the thesis' figure 4.7 surface the lines
+// follow the smooth conjugate field into the cap; summary.json has its figures and the lines'
+// picture its singularities.
+TEST(PqmeshCommand, RunWithTheSmoothField)
+{
+  const testing::TemporaryFolder folder;
+  const std::string input = folder.File("capsule.off");
+  testing::WriteOff(input, testing::MakeCapsule(1, 3)->Mesh(5000, 5));
+  const std::string config = folder.File("smooth.json");
+  std::ofstream(config) << R"({"field": "smooth", "field-alignment": 0.1})";
+  for (const std::string& how : { std::string("--field smooth"), "--config " + Quote(config) })
+  {
+    SCOPED_TRACE(how);
+    const std::string out = folder.File("out");
+    const auto result =
+      RunPqmesh("run " + Quote(input) + " " + how + " --image-size 300 200 -o " + Quote(out));
+    ASSERT_EQ(result.Code, 0) << result.Err;
+    EXPECT_NE(result.Out.find("directionField smooth"), std::string::npos) << result.Out;
+    std::ifstream in(out + "/summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    nlohmann::json lines, quads;
+    for (const nlohmann::json& stage : summary["stages"])
+    {
+      if (stage["stage"] == "lines")
+      {
+        lines = stage;
+      }
+      else if (stage["stage"] == "quads")
+      {
+        quads = stage;
+      }
+    }
+    ASSERT_TRUE(lines.is_object());
+    EXPECT_EQ(lines["directionField"], "smooth");
+    EXPECT_EQ(lines["fieldIndexSum"], 1.0);
+    EXPECT_LE(lines["fieldSingularities"].get<int>(), 2);
+    EXPECT_EQ(lines["degeneratePairs"], 0);
+    EXPECT_GT(lines["medianPairAngle"].get<double>(), 89.0);
+    EXPECT_LT(lines["uncovered1"].get<double>() + lines["uncovered2"].get<double>(), 0.02);
+    ASSERT_TRUE(quads.is_object());
+    EXPECT_EQ(quads["topologyMatches"], true);
+    EXPECT_GT(quads["quadFraction"].get<double>(), 0.85);
+  }
+  // Manual umbilics would not reach the smooth field's lines: a usage error, nothing written.
+  const std::string never = folder.File("never");
+  const auto result =
+    RunPqmesh("run " + Quote(input) + " --field smooth --manual-umbilics 0,0,1 -o " + Quote(never));
+  EXPECT_EQ(result.Code, 2);
+  EXPECT_NE(result.Err.find("--manual-umbilics"), std::string::npos) << result.Err;
+  EXPECT_FALSE(fs::exists(never));
 }
 
 // `run --config`: a JSON object of run's options (what pqmesh-studio saves as a session); the
@@ -675,8 +728,29 @@ TEST(PqmeshCommand, TraceCommand)
   ASSERT_EQ(result.Code, 0) << result.Err;
   EXPECT_EQ(read(out)->GetNumberOfLines(), 1);
 
+  // The smooth conjugate field: a torus (χ = 0) has no singularity; the summary says so.
+  result = RunPqmesh("trace " + Quote(input) + " -o " + Quote(out) + " --field smooth");
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_NE(result.Out.find("; smooth field: 0 singularities, energy "), std::string::npos)
+    << result.Out;
+  lines = read(out);
+  ASSERT_GT(lines->GetNumberOfLines(), 10);
+  EXPECT_EQ(
+    lines->GetFieldData()->GetAbstractArray("DirectionField")->GetVariantValue(0).ToString(),
+    "smooth");
+  vtkFieldData* figures = lines->GetFieldData();
+  ASSERT_NE(figures->GetArray("FieldIndexSum"), nullptr);
+  EXPECT_EQ(figures->GetArray("FieldIndexSum")->GetComponent(0, 0), 0.0);
+  EXPECT_GT(figures->GetArray("MinimumPairAngle")->GetComponent(0, 0), 80.0);
+
   // Usage errors 2, bad input 3; nothing written.
   const std::string never = folder.File("never.vtp");
+  for (const char* bad :
+    { "--field curvature", "--field-alignment 0", "--field-alignment -1", "--field-alignment nan" })
+  {
+    EXPECT_EQ(RunPqmesh("trace " + Quote(input) + " -o " + Quote(never) + " " + bad).Code, 2)
+      << bad;
+  }
   EXPECT_EQ(
     RunPqmesh("trace " + Quote(input) + " -o " + Quote(never) + " --integration euler").Code, 2);
   EXPECT_EQ(

@@ -2,10 +2,12 @@
 // Spectra's shift-invert Lanczos on CHOLMOD's Cholesky) and the field aligned to the principal
 // directions (one sparse Cholesky solve) on irregular ellipsoids of 10k to 100k vertices; the
 // mesh and its exact tensor field are made once, outside the timing. Counters: Spectra's
-// restarts and the singularities.
+// restarts and the singularities. And the spectral conformal parameterization
+// (ConformalParameterization.h, the other eigenproblem of issue 12) of the default roof.
 //
 //   build/release/bin/PQMeshLineFieldBenchmarks --benchmark_repetitions=3
 #include "AnalyticSurfaces.h"
+#include "ConformalParameterization.h"
 #include "CurvatureErrors.h"
 #include "ProcessMemory.h"
 #include "SmoothLineField.h"
@@ -78,6 +80,33 @@ BENCHMARK(BM_SmoothestLineField)
   ->Arg(100000)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AlignedLineField)
+  ->ArgName("vertices")
+  ->Arg(10000)
+  ->Arg(100000)
+  ->Unit(benchmark::kMillisecond);
+
+void BM_ConformalParameterization(benchmark::State& state)
+{
+  RetainFreedMemory();
+  static std::map<int, std::unique_ptr<TriangleMesh>> cache;
+  const int vertices = static_cast<int>(state.range(0));
+  std::unique_ptr<TriangleMesh>& mesh = cache[vertices];
+  if (!mesh)
+  {
+    const GeneratedMesh generated = testing::MakeDefaultRoof()->Mesh(vertices, 7);
+    mesh = std::make_unique<TriangleMesh>(generated.Coordinates, generated.Faces);
+  }
+  ConformalParameterizationResult result;
+  for (auto _ : state)
+  {
+    result = ComputeConformalParameterization(*mesh);
+    benchmark::DoNotOptimize(result.Eigenvalue);
+  }
+  state.counters["restarts"] = result.Iterations;
+  state.counters["meanAngleDistortion"] = result.MeanAngleDistortion;
+}
+
+BENCHMARK(BM_ConformalParameterization)
   ->ArgName("vertices")
   ->Arg(10000)
   ->Arg(100000)

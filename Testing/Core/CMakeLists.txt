@@ -2,6 +2,7 @@ pqmesh_add_gtest(PQMeshCoreTests
   SOURCES
     TestAnalyticSurfaces.cxx
     TestAtomicFile.cxx
+    TestConformalParameterization.cxx
     TestCurvature.cxx
     TestCurvatureLines.cxx
     TestDefaultSurface.cxx

@@ -1,10 +1,12 @@
 // Globally smoothest line fields (SmoothLineField.h) on irregular meshes: a flat disc, the
 // ellipsoid's principal directions, and the local smoothing of 4.21 beside them.
 #include "AnalyticSurfaces.h"
+#include "ConjugateLineField.h"
 #include "CurvatureErrors.h"
 #include "CurvatureEstimation.h"
 #include "CurvatureSmoothing.h"
 #include "Error.h"
+#include "RelativeCurvature.h"
 #include "SmoothLineField.h"
 #include "UmbilicDetection.h"
 #include "VertexNormals.h"
@@ -330,6 +332,245 @@ TEST(SmoothLineField, BadInputIsAnError)
   nothing.Directions = Points::Zero(3, mesh.NumVertices());
   nothing.Weights.assign(static_cast<std::size_t>(mesh.NumVertices()), 0.0);
   EXPECT_THROW(ComputeSmoothLineField(mesh, normals, nothing, options), NumericalError);
+}
+
+/// II(a, b) / |S| at vertex v of a classical field: 0 for a conjugate pair.
+double RelativeSecondForm(
+  const CurvatureField& surface, Index v, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const double largest =
+    std::max(std::abs(surface.Curvatures(0, v)), std::abs(surface.Curvatures(1, v)));
+  return std::abs(a.dot(surface.Tensor(v) * b)) / largest;
+}
+
+// The thesis' figure 4.7: a cylinder closed by a hemisphere. On the cap every point is umbilic,
+// so an estimated tensor field has no reliable direction there (noise, many singularities). The
+// smooth conjugate field follows the cylinder's circles and lines exactly and carries the
+// circles on into the cap, where the pole's index +1 is all it has (Poincaré–Hopf for a disc
+// with the field tangent to the boundary); compared with the estimate and 4.21's smoothing of
+// it: energy, singularities, angle to the curvature directions (recorded as properties).
+TEST(ConjugateLineField, CapsuleFieldFollowsTheCylinderIntoTheCap)
+{
+  const double r = 1;
+  const auto capsule = testing::MakeCapsule(r, 3);
+  const GeneratedMesh generated = capsule->Mesh(6000, 5);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const CurvatureField estimated = EstimateCurvature(mesh);
+  CurvatureField smoothed = estimated;
+  SmoothCurvatureField(mesh, smoothed, 10);
+  const ConjugateLineFieldResult pair = ComputeConjugateLineField(mesh, estimated, estimated);
+  const Points& d1 = pair.Field.Directions1;
+  const Points& d2 = pair.Field.Directions2;
+
+  // The circles: z × p; on the cylinder (below z = −r/2, clear of the join and one ring clear of
+  // the open end) family 1 follows them and family 2 the axis.
+  const double h = mesh.MeanEdgeLength();
+  std::vector<double> cylinder1, cylinder2, cap, local, raw;
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    const Eigen::Vector3d p = mesh.Point(v);
+    const Eigen::Vector3d circle = Eigen::Vector3d::UnitZ().cross(p);
+    if (p.z() < -0.5 * r && p.z() > -3 + 2 * h)
+    {
+      cylinder1.push_back(LineAngle(d1.col(v), circle));
+      cylinder2.push_back(LineAngle(d2.col(v), Eigen::Vector3d::UnitZ()));
+      raw.push_back(LineAngle(estimated.Directions1.col(v), circle));
+      local.push_back(LineAngle(smoothed.Directions1.col(v), circle));
+    }
+    else if (p.z() > 0 && p.z() < std::cos(M_PI / 4) * r)
+    {
+      cap.push_back(LineAngle(d1.col(v), circle)); // the cap below 45° from the pole
+    }
+  }
+  ASSERT_GT(cylinder1.size(), 1000u);
+  ASSERT_GT(cap.size(), 300u);
+  EXPECT_LT(Median(cylinder1), 1.0);
+  EXPECT_LT(Median(cylinder2), 1.0);
+  EXPECT_LT(Median(cap), 5.0) << "the circles carried on into the cap";
+  EXPECT_EQ(pair.NumDegeneratePairs, 0);
+  EXPECT_GT(pair.MedianPairAngle, 89.0);
+
+  // Singularities: only in the cap, near the pole, with the disc's index sum 1.
+  EXPECT_EQ(pair.Smooth.IndexSum, 1.0);
+  EXPECT_LE(pair.Smooth.SingularFaces.size(), 2u);
+  for (const Index f : pair.Smooth.SingularFaces)
+  {
+    EXPECT_GT(mesh.Point(mesh.GetFace(f)[0]).z(), 0.8 * r);
+  }
+  const auto singularities = [&](const CurvatureField& field)
+  {
+    const PrincipalFieldView view{ field.Normals, field.Curvatures, field.Directions1,
+      field.Directions2, field.Valid };
+    const std::vector<double> indices = FaceLineFieldIndices(mesh, view);
+    return static_cast<std::size_t>(std::count_if(
+      indices.begin(), indices.end(), [](double index) { return std::abs(index) > 0.25; }));
+  };
+  const std::size_t rawSingular = singularities(estimated);
+  const std::size_t localSingular = singularities(smoothed);
+  EXPECT_GT(localSingular, 2 * pair.Smooth.SingularFaces.size())
+    << "4.21 keeps singularities of the cap's noise";
+  const double smoothEnergy = LineFieldEnergy(mesh, estimated.Normals, d1);
+  const double localEnergy = LineFieldEnergy(mesh, estimated.Normals, smoothed.Directions1);
+  const double rawEnergy = LineFieldEnergy(mesh, estimated.Normals, estimated.Directions1);
+  EXPECT_LT(smoothEnergy, localEnergy);
+  EXPECT_LT(localEnergy, rawEnergy);
+  RecordProperty("SmoothEnergy", std::to_string(smoothEnergy));
+  RecordProperty("LocalSmoothingEnergy", std::to_string(localEnergy));
+  RecordProperty("RawEnergy", std::to_string(rawEnergy));
+  RecordProperty("SmoothSingularFaces", std::to_string(pair.Smooth.SingularFaces.size()));
+  RecordProperty("LocalSmoothingSingularFaces", std::to_string(localSingular));
+  RecordProperty("RawSingularFaces", std::to_string(rawSingular));
+  RecordProperty("SmoothCylinderMedianDegrees", std::to_string(Median(cylinder1)));
+  RecordProperty("LocalSmoothingCylinderMedianDegrees", std::to_string(Median(local)));
+  RecordProperty("RawCylinderMedianDegrees", std::to_string(Median(raw)));
+  RecordProperty("SmoothCapMedianDegrees", std::to_string(Median(cap)));
+}
+
+// Family 2 is conjugate to family 1 w.r.t. S (2.11), for the classical and the relative field:
+// with the exact tensors of an ellipsoid and a strong pull the pair is the principal pair, with
+// an ellipsoidal R the relative pair (not orthogonal); where the blend towards n × d1 does not
+// act (|S d1| > 0.5 |S|) II(d1, d2) vanishes to round-off everywhere, umbilic regions included.
+TEST(ConjugateLineField, PairIsConjugateForClassicalAndRelativeFields)
+{
+  const auto ellipsoid = testing::MakeEllipsoid(3, 2, 1);
+  const GeneratedMesh generated = ellipsoid->Mesh(8000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const CurvatureField truth = testing::TruthField(*ellipsoid, mesh);
+  const auto sphere = RelativeSphere::Ellipsoid(1, 1.6, 0.7);
+  const RelativeCurvatureField relative = ComputeRelativeCurvature(truth, *sphere);
+  CurvatureField relativeField(mesh.NumVertices());
+  relativeField.Normals = truth.Normals;
+  relativeField.Curvatures = relative.Curvatures;
+  relativeField.Directions1 = relative.Directions1;
+  relativeField.Directions2 = relative.Directions2;
+  relativeField.Valid = relative.Valid;
+
+  ConjugateLineFieldOptions strong;
+  strong.Smooth.Alignment = 10;
+  for (const bool isRelative : { false, true })
+  {
+    SCOPED_TRACE(isRelative ? "relative" : "classical");
+    const CurvatureField& field = isRelative ? relativeField : truth;
+    const ConjugateLineFieldResult pair = ComputeConjugateLineField(mesh, field, truth, strong);
+    std::vector<double> toE1, toE2;
+    double worstConjugacy = 0;
+    for (Index v = 0; v < mesh.NumVertices(); ++v)
+    {
+      const Eigen::Vector3d d1 = pair.Field.Directions1.col(v);
+      const Eigen::Vector3d d2 = pair.Field.Directions2.col(v);
+      ASSERT_TRUE(pair.Field.Valid[static_cast<std::size_t>(v)]);
+      const double largest =
+        std::max(std::abs(truth.Curvatures(0, v)), std::abs(truth.Curvatures(1, v)));
+      if ((truth.Tensor(v) * d1).norm() > 0.5 * largest)
+      {
+        worstConjugacy = std::max(worstConjugacy, RelativeSecondForm(truth, v, d1, d2));
+      }
+      // Away from the (relative) umbilics: the field's own pair.
+      const double anisotropy =
+        std::abs(field.Curvatures(0, v) - field.Curvatures(1, v)) /
+        (std::abs(field.Curvatures(0, v)) + std::abs(field.Curvatures(1, v)));
+      if (anisotropy > 0.2)
+      {
+        toE1.push_back(LineAngle(d1, field.Directions1.col(v)));
+        toE2.push_back(LineAngle(d2, field.Directions2.col(v)));
+      }
+    }
+    ASSERT_GT(toE1.size(), 4000u);
+    EXPECT_LT(worstConjugacy, 1e-12);
+    EXPECT_LT(Median(toE1), 0.1);
+    EXPECT_LT(Median(toE2), 0.1);
+    EXPECT_EQ(pair.Smooth.SingularFaces.size(), 4u);
+    EXPECT_EQ(pair.Smooth.IndexSum, 2.0);
+    if (isRelative)
+    {
+      std::vector<double> truthAngles;
+      for (Index v = 0; v < mesh.NumVertices(); ++v)
+      {
+        truthAngles.push_back(relative.Angles[static_cast<std::size_t>(v)]);
+      }
+      EXPECT_NEAR(pair.MedianPairAngle, Median(truthAngles), 0.5);
+      EXPECT_LT(pair.MedianPairAngle, 88.0) << "the relative pair is not orthogonal";
+    }
+    else
+    {
+      EXPECT_GT(pair.MedianPairAngle, 89.9);
+    }
+  }
+
+  // Options out of range and mismatched fields are errors.
+  ConjugateLineFieldOptions bad;
+  bad.Smooth.Alignment = 0;
+  EXPECT_THROW(ComputeConjugateLineField(mesh, truth, truth, bad), InputError);
+  bad = {};
+  bad.MinimumAngle = 90;
+  EXPECT_THROW(ComputeConjugateLineField(mesh, truth, truth, bad), InputError);
+  bad = {};
+  bad.FlatCurvature = -1;
+  EXPECT_THROW(ComputeConjugateLineField(mesh, truth, truth, bad), InputError);
+  EXPECT_THROW(ComputeConjugateLineField(mesh, CurvatureField(3), truth), InputError);
+  EXPECT_THROW(LineFieldEnergy(mesh, truth.Normals, Points(3, 2)), InputError);
+}
+
+// Where S is flat along d1 (a plane; a parabolic point's asymptotic direction) the conjugate is
+// n × d1, continuously: the blend, and a saddle's asymptotic direction is its own conjugate.
+TEST(ConjugateLineField, ConjugateDirectionAtFlatParabolicAndHyperbolicPoints)
+{
+  CurvatureField field(1);
+  field.Normals.col(0) = Eigen::Vector3d::UnitZ();
+  field.Directions1.col(0) = Eigen::Vector3d::UnitX();
+  field.Directions2.col(0) = Eigen::Vector3d::UnitY();
+  field.Valid[0] = 1;
+  const Eigen::Vector3d diagonal = Eigen::Vector3d(1, 1, 0).normalized();
+  // Flat: n × d1.
+  EXPECT_LT(
+    LineAngle(ConjugateDirection(field, 0, diagonal, 0).Direction, Eigen::Vector3d(-1, 1, 0)),
+    1e-9);
+  // A cylinder (k1 = 1 along x, k2 = 0): the conjugate of any direction but y is y.
+  field.Curvatures(0, 0) = 1;
+  const Eigen::Vector3d tilted = Eigen::Vector3d(1, 0.3, 0).normalized();
+  EXPECT_LT(
+    LineAngle(ConjugateDirection(field, 0, tilted, 0).Direction, Eigen::Vector3d::UnitY()), 1e-9);
+  // Along the asymptotic direction y itself S y = 0: n × y, the principal pair.
+  EXPECT_LT(LineAngle(ConjugateDirection(field, 0, Eigen::Vector3d::UnitY(), 0).Direction,
+              Eigen::Vector3d::UnitX()),
+    1e-9);
+  // Near it the conjugate turns continuously from x (not a jump to y).
+  const Eigen::Vector3d nearY = Eigen::Vector3d(0.01, 1, 0).normalized();
+  EXPECT_LT(
+    LineAngle(ConjugateDirection(field, 0, nearY, 0).Direction, Eigen::Vector3d::UnitX()), 1.0);
+  // A saddle k = ±1: the conjugate of a direction at θ from e1 is at 90° − θ; the asymptotic
+  // direction (45°) is self-conjugate.
+  field.Curvatures(1, 0) = -1;
+  const double theta = 20 * M_PI / 180;
+  const Eigen::Vector3d d(std::cos(theta), std::sin(theta), 0);
+  const Eigen::Vector3d c = ConjugateDirection(field, 0, d, 0).Direction;
+  EXPECT_NEAR(std::atan2(c.y(), c.x()) * kDegrees, 70.0, 1e-9);
+  const ConjugateDirectionResult self = ConjugateDirection(field, 0, diagonal, 0);
+  EXPECT_LT(LineAngle(self.Direction, diagonal), 1e-6);
+  EXPECT_TRUE(self.NearlySelfConjugate);
+  EXPECT_FALSE(ConjugateDirection(field, 0, d, 0).NearlySelfConjugate);
+  // A near-parabolic saddle (k = 1, −0.02): as d1 passes the asymptotic direction inside the
+  // blend band, the conjugate's sign flips; those vertices are the nearly self-conjugate ones.
+  field.Curvatures(1, 0) = -0.02;
+  const double asymptotic = std::atan(std::sqrt(1 / 0.02));
+  int flagged = 0;
+  Eigen::Vector3d previous = ConjugateDirection(field, 0, Eigen::Vector3d::UnitX(), 0).Direction;
+  for (int k = 1; k <= 2000; ++k)
+  {
+    const double angle = asymptotic * 2 * k / 2000;
+    const ConjugateDirectionResult r =
+      ConjugateDirection(field, 0, Eigen::Vector3d(std::cos(angle), std::sin(angle), 0), 0);
+    if (r.NearlySelfConjugate)
+    {
+      ++flagged;
+    }
+    else
+    {
+      EXPECT_LT(LineAngle(r.Direction, previous), 2.0) << "a jump at " << angle * kDegrees;
+    }
+    previous = r.Direction;
+  }
+  EXPECT_GT(flagged, 0);
 }
 
 } // namespace

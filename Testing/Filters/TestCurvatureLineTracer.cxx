@@ -13,6 +13,7 @@
 #include "vtkPQUmbilicDetector.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCell.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -139,6 +140,79 @@ TEST(vtkPQCurvatureLineTracer, RelativeLinesFromTheDetectorsUmbilicsAndUserSeeds
   EXPECT_EQ(tracer->GetOutput()->GetCellData()->GetArray("SeedType")->GetComponent(0, 0), 2);
 }
 
+// DirectionField SMOOTH on the thesis' figure 4.7 (a cylinder closed by a hemisphere): the
+// smooth conjugate pair's lines, its singularities (output 2) and the field on the surface
+// (output 1); the tensor field's lines beside it.
+TEST(vtkPQCurvatureLineTracer, SmoothFieldCarriesTheCylindersLinesIntoTheCap)
+{
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputData(testing::ToPolyData(testing::MakeCapsule(1, 3)->Mesh(6000, 5)));
+  vtkNew<vtkPQCurvatureLineTracer> tracer;
+  tracer->SetInputConnection(curvature->GetOutputPort());
+  tracer->SetSpacing(0.25);
+  tracer->Update();
+  ASSERT_EQ(tracer->GetErrorCode(), 0u);
+  EXPECT_EQ(tracer->GetOutput(1)->GetNumberOfPoints(), 0) << "TENSOR: no field output";
+  EXPECT_EQ(tracer->GetOutput(2)->GetNumberOfPoints(), 0);
+  const auto coverage = [](vtkPolyData* lines)
+  { return FieldValue(lines, "UncoveredFraction1") + FieldValue(lines, "UncoveredFraction2"); };
+  const auto capLines = [](vtkPolyData* lines)
+  {
+    int crossing = 0; // lines of family 1 that are circles in the cap: closed, above z = 0.3
+    vtkDataArray* family = lines->GetCellData()->GetArray("Family");
+    vtkDataArray* closed = lines->GetCellData()->GetArray("Closed");
+    for (vtkIdType c = 0; c < lines->GetNumberOfLines(); ++c)
+    {
+      double p[3];
+      lines->GetPoint(lines->GetCell(c)->GetPointId(0), p);
+      crossing += family->GetComponent(c, 0) == 1 && closed->GetComponent(c, 0) == 1 && p[2] > 0.3;
+    }
+    return crossing;
+  };
+  vtkSmartPointer<vtkPolyData> tensorLines = vtkSmartPointer<vtkPolyData>::New();
+  tensorLines->DeepCopy(tracer->GetOutput());
+
+  tracer->SetDirectionField(vtkPQCurvatureLineTracer::SMOOTH);
+  tracer->Update();
+  ASSERT_EQ(tracer->GetErrorCode(), 0u);
+  vtkPolyData* out = tracer->GetOutput();
+  EXPECT_EQ(out->GetFieldData()->GetAbstractArray("DirectionField")->GetVariantValue(0).ToString(),
+    "smooth");
+  EXPECT_EQ(FieldValue(out, "FieldIndexSum"), 1.0);
+  EXPECT_LE(FieldValue(out, "NumberOfFieldSingularities"), 2);
+  EXPECT_GT(FieldValue(out, "FieldEnergy"), 0);
+  EXPECT_GT(FieldValue(out, "MedianPairAngle"), 89);
+  EXPECT_EQ(FieldValue(out, "NumberOfDegeneratePairs"), 0);
+  vtkPolyData* field = tracer->GetOutput(1);
+  const vtkIdType n = curvature->GetOutput()->GetNumberOfPoints();
+  for (const char* name : { "LineDirection1", "LineDirection2", "LineFieldMagnitude",
+         "LineFieldValid", "PrincipalCurvatures" })
+  {
+    vtkDataArray* array = field->GetPointData()->GetArray(name);
+    ASSERT_NE(array, nullptr) << name;
+    EXPECT_EQ(array->GetNumberOfTuples(), n) << name;
+  }
+  vtkPolyData* singularities = tracer->GetOutput(2);
+  ASSERT_GE(singularities->GetNumberOfPoints(), 1);
+  ASSERT_LE(singularities->GetNumberOfPoints(), 2);
+  for (vtkIdType i = 0; i < singularities->GetNumberOfPoints(); ++i)
+  {
+    EXPECT_GT(singularities->GetPoint(i)[2], 0.8) << "near the pole";
+  }
+  EXPECT_NE(singularities->GetPointData()->GetArray("SeparatrixDirections"), nullptr);
+  // The circles go on into the cap; the tensor field's noise there breaks them up.
+  EXPECT_GT(capLines(out), capLines(tensorLines) + 3)
+    << capLines(out) << " vs " << capLines(tensorLines);
+  EXPECT_LT(coverage(out), 0.02) << "the smooth field covers the cap";
+  EXPECT_GT(coverage(tensorLines), 0.1) << "the tensor field's lines stop in the cap";
+  RecordProperty("SmoothCapCircles", capLines(out));
+  RecordProperty("TensorCapCircles", capLines(tensorLines));
+  RecordProperty("SmoothUncovered", std::to_string(coverage(out)));
+  RecordProperty("TensorUncovered", std::to_string(coverage(tensorLines)));
+  // The curvature's own arrays are not changed (output 1 is a copy with the field added).
+  EXPECT_EQ(curvature->GetOutput()->GetPointData()->GetArray("LineDirection1"), nullptr);
+}
+
 TEST(vtkPQCurvatureLineTracer, ErrorsAndCancellation)
 {
   vtkNew<vtkPQMessageCollector> messages;
@@ -186,6 +260,11 @@ TEST(vtkPQCurvatureLineTracer, ErrorsAndCancellation)
   tracer->Update();
   EXPECT_EQ(tracer->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::CancelledError));
   EXPECT_EQ(tracer->GetOutput()->GetNumberOfLines(), 0);
+  tracer->SetDirectionField(vtkPQCurvatureLineTracer::SMOOTH);
+  tracer->Update();
+  EXPECT_EQ(tracer->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::CancelledError));
+  EXPECT_EQ(tracer->GetOutput()->GetNumberOfLines(), 0);
+  EXPECT_EQ(tracer->GetOutput(1)->GetNumberOfPoints(), 0);
 }
 
 } // namespace

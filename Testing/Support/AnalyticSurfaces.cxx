@@ -261,6 +261,61 @@ private:
   double Length;
 };
 
+class Capsule final : public AnalyticSurface
+{
+public:
+  Capsule(double r, double length)
+    : R(r)
+    , Length(length)
+  {
+  }
+  std::string Name() const override { return "capsule"; }
+  void Implicit(const Eigen::Vector3d& p, double& value, Eigen::Vector3d& gradient,
+    Eigen::Matrix3d& hessian) const override
+  {
+    // F = distance to the half-line {z <= 0} of the axis − r: |p| − r above, ρ − r below.
+    Eigen::Vector3d q = p;
+    if (q.z() < 0)
+    {
+      q.z() = 0;
+    }
+    const double d = std::max(q.norm(), 1e-300);
+    value = d - R;
+    gradient = q / d;
+    Eigen::Matrix3d projector = Eigen::Matrix3d::Identity();
+    if (p.z() < 0)
+    {
+      projector(2, 2) = 0;
+    }
+    hessian = (projector - gradient * gradient.transpose()) / d;
+  }
+  bool IsOpen() const override { return true; }
+  RingSurface Rings() const override
+  {
+    RingSurface s;
+    s.StartsAtPoint = true;
+    const double r = R, length = Length;
+    const double arc = 0.5 * M_PI * r;
+    s.Point = [r, length, arc](double t, double theta)
+    {
+      // t runs in arc length from the pole down the cap and the cylinder.
+      const double along = t * (arc + length);
+      if (along <= arc)
+      {
+        const double phi = along / r;
+        return Eigen::Vector3d(r * std::sin(phi) * std::cos(theta),
+          r * std::sin(phi) * std::sin(theta), r * std::cos(phi));
+      }
+      return Eigen::Vector3d(r * std::cos(theta), r * std::sin(theta), arc - along);
+    };
+    return s;
+  }
+
+private:
+  double R;
+  double Length;
+};
+
 class HeightFieldSurface final : public AnalyticSurface
 {
 public:
@@ -332,6 +387,11 @@ std::unique_ptr<AnalyticSurface> MakeTorus(
 std::unique_ptr<AnalyticSurface> MakeCylinder(double radius, double length)
 {
   return std::make_unique<Cylinder>(radius, length);
+}
+
+std::unique_ptr<AnalyticSurface> MakeCapsule(double radius, double length)
+{
+  return std::make_unique<Capsule>(radius, length);
 }
 
 std::unique_ptr<AnalyticSurface> MakeHeightField(

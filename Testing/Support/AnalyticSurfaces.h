@@ -76,6 +76,11 @@ std::unique_ptr<AnalyticSurface> MakeTorus(
   double majorRadius, double minorRadius, const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ());
 /// Open cylinder of radius r around the z axis, from z = -length/2 to length/2.
 std::unique_ptr<AnalyticSurface> MakeCylinder(double radius, double length);
+/// A cylinder of radius r around the z axis from z = −length to 0, closed at z = 0 by a
+/// hemisphere (the surface of the thesis' figure 4.7): umbilic everywhere on the cap, k1 = 1/r
+/// along the circles and k2 = 0 along the axis on the cylinder; normals outward, one boundary
+/// circle (a disc).
+std::unique_ptr<AnalyticSurface> MakeCapsule(double radius, double length);
 /// z = f(x, y) over a star-shaped domain, normals up.
 std::unique_ptr<AnalyticSurface> MakeHeightField(
   std::string name, HeightFunction height, StarDomain domain);
