@@ -1,5 +1,6 @@
 # PQMesh::Filters: the pqmesh stages as VTK filters (thin wrappers over PQMesh::Core), and I/O.
 set(classes
+  vtkPQConformalParameterization
   vtkPQCurvatureLineTracer
   vtkPQCurvatureTensor
   vtkPQDefaultSurfaceSource

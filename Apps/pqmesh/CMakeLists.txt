@@ -9,6 +9,7 @@ add_library(PQMeshCommandLine STATIC
   CurvatureCommand.cxx
   ExtractCommand.cxx
   InfoCommand.cxx
+  ParameterizeCommand.cxx
   Pipeline.cxx
   Pipeline.h
   PlanarizeCommand.cxx

@@ -64,6 +64,7 @@ std::vector<Command> BuildCommandLine(CLI::App& app, ProgramOptions& options)
     AddTraceCommand(app, global),
     AddExtractCommand(app, global),
     AddPlanarizeCommand(app, global),
+    AddParameterizeCommand(app, global),
     AddRenderCommand(app, global),
     AddRunCommand(app, global),
   };

@@ -228,6 +228,9 @@ struct Command
 /// bound). Applying it twice adds the check once.
 void RequireFiniteNumbers(CLI::App* app);
 
+/// pqmesh parameterize INPUT -o OUT [--plane]
+Command AddParameterizeCommand(CLI::App& app, const GlobalOptions& global);
+
 /// pqmesh info MESH [--json]
 Command AddInfoCommand(CLI::App& app, const GlobalOptions& global);
 

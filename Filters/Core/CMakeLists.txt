@@ -32,6 +32,7 @@ set(headers
   RelativeCurvature.h
   RelativeSphere.h
   SmoothLineField.h
+  ParameterSpaceTracing.h
   ConformalParameterization.h
   SpectralSolvers.h
   ConjugateLineField.h
@@ -75,6 +76,7 @@ set(sources
   RelativeCurvature.cxx
   RelativeSphere.cxx
   SmoothLineField.cxx
+  ParameterSpaceTracing.cxx
   ConformalParameterization.cxx
   SpectralSolvers.cxx
   ConjugateLineField.cxx

@@ -765,6 +765,45 @@ TEST(PqmeshCommand, TraceCommand)
   EXPECT_FALSE(fs::exists(never));
 }
 
+// `pqmesh parameterize`: the conformal map's arrays, the plane, and surfaces that are not discs
+// (exit 3, the reason named, nothing written).
+TEST(PqmeshCommand, ParameterizeCommand)
+{
+  const testing::TemporaryFolder folder;
+  const std::string input = folder.File("saddle.off");
+  testing::WriteOff(input, testing::MakeSaddle(1, 1)->Mesh(3000, 2));
+  const std::string out = folder.File("map.vtp");
+  auto result = RunPqmesh("parameterize " + Quote(input) + " -o " + Quote(out));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_NE(result.Out.find("pqmesh parameterize: angle distortion mean 1.0"), std::string::npos)
+    << result.Out;
+  EXPECT_NE(result.Out.find(", 0 flipped faces;"), std::string::npos) << result.Out;
+  vtkNew<vtkPQMeshReader> reader;
+  reader->SetFileName(out.c_str());
+  reader->Update();
+  EXPECT_NE(reader->GetOutput()->GetPointData()->GetArray("ConformalCoordinates"), nullptr);
+  EXPECT_NE(reader->GetOutput()->GetCellData()->GetArray("AngleDistortion"), nullptr);
+  result = RunPqmesh("--quiet parameterize " + Quote(input) + " -o " + Quote(out) + " --plane");
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  reader->Modified();
+  reader->Update();
+  double bounds[6];
+  reader->GetOutput()->GetBounds(bounds);
+  EXPECT_EQ(bounds[4], 0.0);
+  EXPECT_EQ(bounds[5], 0.0);
+
+  const std::string sphere = folder.File("sphere.off");
+  testing::WriteOff(sphere, testing::MakeSphere(1)->Mesh(500, 1));
+  const std::string never = folder.File("never.vtp");
+  result = RunPqmesh("parameterize " + Quote(sphere) + " -o " + Quote(never));
+  EXPECT_EQ(result.Code, 3);
+  EXPECT_NE(result.Err.find(sphere), std::string::npos) << result.Err;
+  EXPECT_NE(result.Err.find("needs a disc"), std::string::npos) << result.Err;
+  EXPECT_NE(result.Err.find("closed"), std::string::npos) << result.Err;
+  EXPECT_FALSE(fs::exists(never));
+  EXPECT_EQ(RunPqmesh("parameterize " + Quote(input) + " -o " + Quote(input)).Code, 2);
+}
+
 TEST(PqmeshCommand, ExtractCommand)
 {
   const testing::TemporaryFolder folder;

@@ -3,12 +3,14 @@
 // directions (one sparse Cholesky solve) on irregular ellipsoids of 10k to 100k vertices; the
 // mesh and its exact tensor field are made once, outside the timing. Counters: Spectra's
 // restarts and the singularities. And the spectral conformal parameterization
-// (ConformalParameterization.h, the other eigenproblem of issue 12) of the default roof.
+// (ConformalParameterization.h, the other eigenproblem of issue 12) of the default roof, and
+// tracing 100 lines in its parameter domain (ParameterSpaceTracing.h; the map made once).
 //
 //   build/release/bin/PQMeshLineFieldBenchmarks --benchmark_repetitions=3
 #include "AnalyticSurfaces.h"
 #include "ConformalParameterization.h"
 #include "CurvatureErrors.h"
+#include "ParameterSpaceTracing.h"
 #include "ProcessMemory.h"
 #include "SmoothLineField.h"
 
@@ -106,6 +108,54 @@ void BM_ConformalParameterization(benchmark::State& state)
   state.counters["meanAngleDistortion"] = result.MeanAngleDistortion;
 }
 
+void BM_ParameterSpaceTracing(benchmark::State& state)
+{
+  static std::map<int, std::unique_ptr<TriangleMesh>> meshes;
+  static std::map<int, CurvatureField> fields;
+  static std::map<int, Eigen::Matrix2Xd> maps;
+  const int vertices = static_cast<int>(state.range(0));
+  std::unique_ptr<TriangleMesh>& mesh = meshes[vertices];
+  const auto roof = testing::MakeDefaultRoof();
+  if (!mesh)
+  {
+    const GeneratedMesh generated = roof->Mesh(vertices, 7);
+    mesh = std::make_unique<TriangleMesh>(generated.Coordinates, generated.Faces);
+    fields.emplace(vertices, testing::TruthField(*roof, *mesh));
+    maps[vertices] = ComputeConformalParameterization(*mesh).Coordinates;
+  }
+  const CurvatureField& field = fields.at(vertices);
+  const PrincipalFieldView view{ field.Normals, field.Curvatures, field.Directions1,
+    field.Directions2, field.Valid };
+  // 50 seeds on a line across the roof, both families.
+  std::vector<UserSeed> seeds;
+  const Eigen::AlignedBox3d box = mesh->BoundingBox();
+  for (int i = 0; i < 50; ++i)
+  {
+    const double t = (i + 0.5) / 50;
+    seeds.push_back({ box.min() + t * (box.max() - box.min()), 0 });
+  }
+  std::vector<ParameterSpaceLine> lines;
+  for (auto _ : state)
+  {
+    lines = TraceInParameterSpace(*mesh, maps.at(vertices), view, seeds);
+    benchmark::DoNotOptimize(lines.data());
+  }
+  double steps = 0, points = 0;
+  for (const ParameterSpaceLine& line : lines)
+  {
+    steps += static_cast<double>(line.NumSteps);
+    points += static_cast<double>(line.Points.size());
+  }
+  state.counters["lines"] = static_cast<double>(lines.size());
+  state.counters["steps"] = steps;
+  state.counters["points"] = points;
+}
+
+BENCHMARK(BM_ParameterSpaceTracing)
+  ->ArgName("vertices")
+  ->Arg(20000)
+  ->Arg(100000)
+  ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ConformalParameterization)
   ->ArgName("vertices")
   ->Arg(10000)

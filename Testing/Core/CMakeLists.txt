@@ -10,6 +10,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestMetamorphic.cxx
     TestObjReader.cxx
     TestOffReader.cxx
+    TestParameterSpaceTracing.cxx
     TestPlanarization.cxx
     TestPlyReader.cxx
     TestPointIndex.cxx

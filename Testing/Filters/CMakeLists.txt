@@ -1,5 +1,6 @@
 set(sources
   TestMeshReaderWriter.cxx
+  TestConformalParameterizationFilter.cxx
   TestCurvatureLineTracer.cxx
   TestCurvatureTensor.cxx
   TestRelativeCurvature.cxx

@@ -1,0 +1,628 @@
+#include "ParameterSpaceTracing.h"
+
+#include "CurvatureField.h"
+#include "Error.h"
+#include "Parallel.h"
+#include "PointIndex.h"
+#include "SurfaceLocator.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <unordered_map>
+
+namespace pqmesh
+{
+
+namespace
+{
+
+/// Dormand–Prince 5(4) coefficients.
+constexpr double kA[7][6] = { {}, { 1.0 / 5 }, { 3.0 / 40, 9.0 / 40 },
+  { 44.0 / 45, -56.0 / 15, 32.0 / 9 },
+  { 19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729 },
+  { 9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656 },
+  { 35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84 } };
+constexpr double kB5[7] = { 35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84,
+  0 };
+constexpr double kB4[7] = { 5179.0 / 57600, 0, 7571.0 / 16695, 393.0 / 640, -92097.0 / 339200,
+  187.0 / 2100, 1.0 / 40 };
+
+/// A point of the parameter domain located in a face.
+struct Location
+{
+  Index Face = kInvalidIndex;
+  Eigen::Vector3d Barycentric = Eigen::Vector3d::Zero();
+};
+
+/// The field's direction at a point of the plane.
+struct Sample
+{
+  bool Inside = false;
+  bool Anisotropic = false;
+  /// No usable tensor here (too few valid vertices near, or complex eigenvalues).
+  bool Invalid = false;
+  Eigen::Vector2d Direction = Eigen::Vector2d::Zero();
+  Location Where;
+};
+
+class PlaneField
+{
+public:
+  PlaneField(const TriangleMesh& mesh, const Eigen::Matrix2Xd& parameters,
+    const PrincipalFieldView& field, const ParameterSpaceTracingOptions& options)
+    : Mesh(mesh)
+    , Uv(parameters)
+    , Options(options)
+    , VertexIndex(Points(3, 0))
+    , FaceIndex(Points(3, 0))
+  {
+    double sum = 0;
+    for (Index e = 0; e < mesh.NumEdges(); ++e)
+    {
+      const EdgeRecord& edge = mesh.GetEdge(e);
+      sum += (Uv.col(edge.Vertices[0]) - Uv.col(edge.Vertices[1])).norm();
+    }
+    EdgeLength = mesh.NumEdges() > 0 ? sum / static_cast<double>(mesh.NumEdges()) : 0.0;
+    SurfaceEdgeLength = mesh.MeanEdgeLength();
+    Kappa0 = field.CurvatureUnit / std::max(mesh.BoundingBox().diagonal().norm(), 1e-300);
+
+    // T_uv at the vertices: J T J⁻¹, J fitted over the one-ring.
+    std::vector<Index> kept;
+    for (Index v = 0; v < mesh.NumVertices(); ++v)
+    {
+      if (!mesh.IsReferenced(v) || !field.Valid[static_cast<std::size_t>(v)])
+      {
+        continue;
+      }
+      Eigen::Vector3d w1, w2;
+      const Eigen::Vector3d n = field.Normals.col(v);
+      TangentFrame(n, w1, w2);
+      Eigen::Matrix2d aa = Eigen::Matrix2d::Zero(), ba = Eigen::Matrix2d::Zero();
+      for (const Index j : mesh.VertexNeighbors(v))
+      {
+        const Eigen::Vector3d d = mesh.Point(j) - mesh.Point(v);
+        const Eigen::Vector2d a(d.dot(w1), d.dot(w2));
+        const Eigen::Vector2d b = Uv.col(j) - Uv.col(v);
+        aa += a * a.transpose();
+        ba += b * a.transpose();
+      }
+      if (!(std::abs(aa.determinant()) > 1e-12 * aa.squaredNorm()))
+      {
+        continue;
+      }
+      const Eigen::Matrix2d jacobian = ba * aa.inverse();
+      if (!(std::abs(jacobian.determinant()) > 1e-12 * jacobian.squaredNorm()))
+      {
+        continue;
+      }
+      const Eigen::Matrix2d tensor =
+        jacobian * TensorInBasis(field, v, w1, w2) * jacobian.inverse();
+      if (!tensor.allFinite())
+      {
+        continue;
+      }
+      kept.push_back(v);
+      Tensors.push_back(tensor);
+    }
+    Points where(3, static_cast<Index>(kept.size()));
+    VertexPoints.resize(2, static_cast<Index>(kept.size()));
+    for (std::size_t k = 0; k < kept.size(); ++k)
+    {
+      VertexPoints.col(static_cast<Index>(k)) = Uv.col(kept[k]);
+      where.col(static_cast<Index>(k)) << Uv.col(kept[k]), 0;
+    }
+    VertexIndex = PointIndex(std::move(where));
+    Points centres(3, mesh.NumFaces());
+    for (Index f = 0; f < mesh.NumFaces(); ++f)
+    {
+      const Face& face = mesh.GetFace(f);
+      centres.col(f) << (Uv.col(face[0]) + Uv.col(face[1]) + Uv.col(face[2])) / 3, 0;
+    }
+    FaceIndex = PointIndex(std::move(centres));
+  }
+
+  double MeanEdgeLength() const { return EdgeLength; }
+  double MeanSurfaceEdgeLength() const { return SurfaceEdgeLength; }
+
+  /// Barycentric coordinates of q in face f's parameter triangle.
+  Eigen::Vector3d Barycentric(Index f, const Eigen::Vector2d& q) const
+  {
+    const Face& face = Mesh.GetFace(f);
+    const Eigen::Vector2d a = Uv.col(face[0]), b = Uv.col(face[1]), c = Uv.col(face[2]);
+    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (!(std::abs(area) > 0))
+    {
+      return Eigen::Vector3d::Constant(-1);
+    }
+    const auto cross = [](const Eigen::Vector2d& p, const Eigen::Vector2d& r)
+    { return p.x() * r.y() - p.y() * r.x(); };
+    const double l0 = cross(b - q, c - q) / area;
+    const double l1 = cross(c - q, a - q) / area;
+    return { l0, l1, 1 - l0 - l1 };
+  }
+
+  /// The face holding q: a walk from `hint`, then the faces of the nearest centres.
+  Location Locate(const Eigen::Vector2d& q, Index hint) const
+  {
+    constexpr double slack = -1e-12;
+    Index f = hint;
+    for (int step = 0; f != kInvalidIndex && step < 64; ++step)
+    {
+      const Eigen::Vector3d l = Barycentric(f, q);
+      int worst = 0;
+      l.minCoeff(&worst);
+      if (l[worst] >= slack)
+      {
+        return { f, l.cwiseMax(0.0) / l.cwiseMax(0.0).sum() };
+      }
+      const Face& face = Mesh.GetFace(f);
+      const Index e = Mesh.FindEdge(face[static_cast<std::size_t>((worst + 1) % 3)],
+        face[static_cast<std::size_t>((worst + 2) % 3)]);
+      if (e == kInvalidIndex)
+      {
+        break;
+      }
+      const EdgeRecord& edge = Mesh.GetEdge(e);
+      f = edge.Faces[0] == f ? edge.Faces[1] : edge.Faces[0];
+    }
+    for (const Neighbor& near : FaceIndex.Nearest(Eigen::Vector3d(q.x(), q.y(), 0), 16))
+    {
+      const Eigen::Vector3d l = Barycentric(near.Id, q);
+      if (l.minCoeff() >= slack)
+      {
+        return { near.Id, l.cwiseMax(0.0) / l.cwiseMax(0.0).sum() };
+      }
+    }
+    return {};
+  }
+
+  Eigen::Vector3d ToSurface(const Location& where) const
+  {
+    const Face& face = Mesh.GetFace(where.Face);
+    return where.Barycentric[0] * Mesh.Point(face[0]) + where.Barycentric[1] * Mesh.Point(face[1]) +
+           where.Barycentric[2] * Mesh.Point(face[2]);
+  }
+
+  /// The moving-least-squares tensor at q (false if there are too few vertices near).
+  bool TensorAt(const Eigen::Vector2d& q, Eigen::Matrix2d& tensor) const
+  {
+    const Eigen::Vector3d query(q.x(), q.y(), 0);
+    double radius = Options.FitRadius * EdgeLength;
+    std::vector<Neighbor> near = VertexIndex.WithinRadius(query, radius);
+    if (near.size() < 12)
+    {
+      near = VertexIndex.Nearest(query, 12);
+      if (near.size() < 3)
+      {
+        return false;
+      }
+      radius = 1.01 * near.back().Distance;
+    }
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Matrix<double, 3, 4> rhs = Eigen::Matrix<double, 3, 4>::Zero();
+    for (const Neighbor& n : near)
+    {
+      const double t = 1 - (n.Distance * n.Distance) / (radius * radius);
+      const double w = t * t * t * t;
+      const Eigen::Vector2d d = (VertexPoints.col(n.Id) - q) / radius; // O(1): well conditioned
+      const Eigen::Vector3d phi(1, d.x(), d.y());
+      const Eigen::Matrix2d& m = Tensors[static_cast<std::size_t>(n.Id)];
+      normal += w * phi * phi.transpose();
+      rhs += w * phi * Eigen::RowVector4d(m(0, 0), m(0, 1), m(1, 0), m(1, 1));
+    }
+    const Eigen::LDLT<Eigen::Matrix3d> solve(normal);
+    Eigen::RowVector4d value;
+    if (solve.info() == Eigen::Success && solve.rcond() > 1e-10)
+    {
+      value = solve.solve(rhs).row(0);
+    }
+    else
+    {
+      value = rhs.row(0) / normal(0, 0); // collinear neighbours: the weighted mean
+    }
+    tensor << value(0), value(1), value(2), value(3);
+    return tensor.allFinite();
+  }
+
+  /// The direction of `family` at q, its sign towards `heading`.
+  Sample At(const Eigen::Vector2d& q, int family, const Eigen::Vector2d& heading, Index hint) const
+  {
+    Sample s;
+    s.Where = Locate(q, hint);
+    if (s.Where.Face == kInvalidIndex)
+    {
+      return s;
+    }
+    s.Inside = true;
+    Eigen::Matrix2d t;
+    if (!TensorAt(q, t))
+    {
+      s.Invalid = true;
+      return s;
+    }
+    const double half = 0.5 * t.trace();
+    const double discriminant = half * half - t.determinant();
+    if (!(discriminant > 0))
+    {
+      return s;
+    }
+    const double root = std::sqrt(discriminant);
+    const double k1 = half + root, k2 = half - root;
+    if ((k1 - k2) / (std::abs(k1) + std::abs(k2) + Kappa0) < Options.IsotropyThreshold)
+    {
+      return s;
+    }
+    const double lambda = family == 1 ? k1 : k2;
+    const Eigen::Vector2d a(t(0, 1), lambda - t(0, 0));
+    const Eigen::Vector2d b(lambda - t(1, 1), t(1, 0));
+    Eigen::Vector2d d = a.squaredNorm() > b.squaredNorm() ? a : b;
+    if (!(d.squaredNorm() > 0))
+    {
+      return s;
+    }
+    d.normalize();
+    s.Direction = d.dot(heading) < 0 ? -d : d;
+    s.Anisotropic = true;
+    return s;
+  }
+
+private:
+  const TriangleMesh& Mesh;
+  const Eigen::Matrix2Xd& Uv;
+  ParameterSpaceTracingOptions Options;
+  double EdgeLength = 0;        ///< in the plane
+  double SurfaceEdgeLength = 0; ///< on the surface
+  double Kappa0 = 0;
+  std::vector<Eigen::Matrix2d> Tensors; ///< per kept vertex
+  Eigen::Matrix2Xd VertexPoints;        ///< the kept vertices' parameters
+  PointIndex VertexIndex;
+  PointIndex FaceIndex;
+};
+
+/// The points of one line in the plane, hashed in cells of a mean edge length, with their arc
+/// length along the line: "does the line come back near itself?" in O(1) per step.
+class SelfProximity
+{
+public:
+  explicit SelfProximity(double cell)
+    : Cell(cell)
+  {
+  }
+  void Add(const Eigen::Vector2d& p, double arc)
+  {
+    Cells[Key(Floor(p.x()), Floor(p.y()))].push_back({ p, arc });
+  }
+  /// Whether a point farther than `gap` along the line lies within `distance` of p.
+  bool Near(const Eigen::Vector2d& p, double arc, double distance, double gap) const
+  {
+    const long long cx = Floor(p.x()), cy = Floor(p.y());
+    for (long long dx = -1; dx <= 1; ++dx)
+    {
+      for (long long dy = -1; dy <= 1; ++dy)
+      {
+        const auto it = Cells.find(Key(cx + dx, cy + dy));
+        if (it == Cells.end())
+        {
+          continue;
+        }
+        for (const Entry& e : it->second)
+        {
+          if (std::abs(e.Arc - arc) > gap && (e.Point - p).squaredNorm() < distance * distance)
+          {
+            return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+private:
+  struct Entry
+  {
+    Eigen::Vector2d Point;
+    double Arc;
+  };
+  long long Floor(double x) const { return static_cast<long long>(std::floor(x / Cell)); }
+  static long long Key(long long x, long long y)
+  {
+    // Unsigned: wrapping is defined.
+    return static_cast<long long>(static_cast<unsigned long long>(x) * 73856093ULL ^
+                                  static_cast<unsigned long long>(y) * 19349663ULL);
+  }
+  double Cell;
+  std::unordered_map<long long, std::vector<Entry>> Cells;
+};
+
+/// One direction of a line from `start` (inside, anisotropic) along `heading`: the accepted
+/// points after the start, why it stopped, and whether it closed on `seed`.
+struct HalfLine
+{
+  std::vector<Eigen::Vector2d> Parameters;
+  std::vector<Location> Where;
+  LineTermination Termination = kMaximumLength;
+  bool Closed = false;
+  double Length = 0; ///< on the surface
+  Index Steps = 0;
+  Index Rejected = 0;
+};
+
+HalfLine TraceHalf(const PlaneField& field, const Sample& start, const Eigen::Vector2d& seed,
+  int family, const Eigen::Vector2d& heading, double maximumLength,
+  const ParameterSpaceTracingOptions& options, SelfProximity& proximity, double sign)
+{
+  HalfLine half;
+  const double h0 = field.MeanEdgeLength();
+  const double tolerance = options.Tolerance * h0;
+  // At most one mean edge length per step: the points are the line's polyline, sampled about as
+  // densely as the on-mesh tracer's edge crossings.
+  const double hMin = 1e-3 * h0, hMax = h0;
+  double h = 0.5 * h0;
+  Eigen::Vector2d y = seed;
+  Eigen::Vector2d direction = heading;
+  Location where = start.Where;
+  Eigen::Vector3d previous = field.ToSurface(where);
+  double length = 0, planeLength = 0;
+  // A bound on the work: 64 steps per mean edge of the longest line.
+  const Index maximumSteps =
+    static_cast<Index>(64 * (maximumLength / std::max(field.MeanSurfaceEdgeLength(), 1e-300))) +
+    1000;
+  while (half.Steps + half.Rejected < 4 * maximumSteps)
+  {
+    std::array<Eigen::Vector2d, 7> k;
+    k[0] = direction;
+    bool outside = false, isotropic = false, invalid = false;
+    Location last = where;
+    Sample next; // the last stage's: at the 5th-order end point (first same as last)
+    for (int i = 1; i < 7 && !outside && !isotropic && !invalid; ++i)
+    {
+      Eigen::Vector2d q = y;
+      for (int j = 0; j < i; ++j)
+      {
+        q += h * kA[i][j] * k[static_cast<std::size_t>(j)];
+      }
+      next = field.At(q, family, direction, last.Face);
+      outside = !next.Inside;
+      invalid = next.Inside && next.Invalid;
+      isotropic = next.Inside && !next.Invalid && !next.Anisotropic;
+      if (next.Inside)
+      {
+        last = next.Where;
+      }
+      k[static_cast<std::size_t>(i)] = next.Direction;
+    }
+    if (outside || isotropic || invalid)
+    {
+      if (h > hMin)
+      {
+        h = std::max(0.5 * h, hMin);
+        ++half.Rejected;
+        continue;
+      }
+      if (outside)
+      {
+        // Onto the boundary: bisect the chord along the direction.
+        double inside = 0, out = h;
+        Location found = where;
+        for (int i = 0; i < 40; ++i)
+        {
+          const double mid = 0.5 * (inside + out);
+          const Location l = field.Locate(y + mid * direction, found.Face);
+          if (l.Face != kInvalidIndex)
+          {
+            inside = mid;
+            found = l;
+          }
+          else
+          {
+            out = mid;
+          }
+        }
+        if (inside > 0)
+        {
+          half.Parameters.push_back(y + inside * direction);
+          half.Where.push_back(found);
+        }
+        half.Termination = kBoundary;
+      }
+      else
+      {
+        half.Termination = invalid ? kInvalidField : kIsotropic;
+      }
+      return half;
+    }
+    Eigen::Vector2d high = y, low = y;
+    for (int i = 0; i < 7; ++i)
+    {
+      high += h * kB5[i] * k[static_cast<std::size_t>(i)];
+      low += h * kB4[i] * k[static_cast<std::size_t>(i)];
+    }
+    const double error = (high - low).norm();
+    if (error > tolerance && h > hMin)
+    {
+      h = std::max(hMin, h * std::max(0.2, 0.9 * std::pow(tolerance / error, 0.2)));
+      ++half.Rejected;
+      continue;
+    }
+    ++half.Steps;
+    planeLength += (high - y).norm();
+    // The distance from the seed to this step's chord: a step may be longer than the closing
+    // distance.
+    const Eigen::Vector2d chord = high - y;
+    const double along =
+      std::clamp((seed - y).dot(chord) / std::max(chord.squaredNorm(), 1e-300), 0.0, 1.0);
+    const double toSeed = (y + along * chord - seed).norm();
+    y = high;
+    direction = next.Direction;
+    where = next.Where;
+    half.Parameters.push_back(y);
+    half.Where.push_back(where);
+    const Eigen::Vector3d point = field.ToSurface(where);
+    length += (point - previous).norm();
+    previous = point;
+    half.Length = length;
+    if (sign > 0 && planeLength > 4 * h0 && toSeed < 0.5 * h0 && direction.dot(heading) > 0.5)
+    {
+      // Closed: end exactly at the seed.
+      half.Parameters.back() = seed;
+      half.Where.back() = start.Where;
+      half.Closed = true;
+      half.Termination = kClosedLoop;
+      return half;
+    }
+    if (length > maximumLength)
+    {
+      half.Termination = kMaximumLength;
+      return half;
+    }
+    // Back near itself (a line winding around an umbilic never closes): within half an edge of
+    // a part of itself more than four edges away along it.
+    if (proximity.Near(y, sign * planeLength, 0.5 * h0, 4 * h0))
+    {
+      half.Termination = kSelfClose;
+      return half;
+    }
+    proximity.Add(y, sign * planeLength);
+    h = std::clamp(
+      error > 0 ? h * std::min(5.0, 0.9 * std::pow(tolerance / error, 0.2)) : 5 * h, hMin, hMax);
+  }
+  half.Termination = kMaximumLength;
+  return half;
+}
+
+} // namespace
+
+std::vector<ParameterSpaceLine> TraceInParameterSpace(const TriangleMesh& mesh,
+  const Eigen::Matrix2Xd& parameters, const PrincipalFieldView& field,
+  const std::vector<UserSeed>& seeds, const ParameterSpaceTracingOptions& options)
+{
+  const Index n = mesh.NumVertices();
+  if (parameters.cols() != n || field.Normals.cols() != n || field.Curvatures.cols() != n ||
+      field.Directions1.cols() != n || field.Directions2.cols() != n ||
+      static_cast<Index>(field.Valid.size()) != n)
+  {
+    throw InputError("parameter-space tracing: the parameters or the field do not have one "
+                     "entry per vertex");
+  }
+  if (!parameters.allFinite())
+  {
+    throw InputError("parameter-space tracing: the parameters are not finite");
+  }
+  if (!(options.Tolerance > 0) || !(options.FitRadius >= 1) || !std::isfinite(options.FitRadius) ||
+      !(options.IsotropyThreshold >= 0 && options.IsotropyThreshold < 1) ||
+      !(options.MaximumLength >= 0) || !std::isfinite(options.MaximumLength))
+  {
+    throw InputError("parameter-space tracing: tolerance > 0, fit radius >= 1, isotropy "
+                     "threshold in [0, 1), maximum length >= 0");
+  }
+  for (const UserSeed& seed : seeds)
+  {
+    if (seed.Family < 0 || seed.Family > 2 || !seed.Position.allFinite())
+    {
+      throw InputError("parameter-space tracing: a seed's family is 0, 1 or 2 and its position "
+                       "finite");
+    }
+  }
+  const PlaneField plane(mesh, parameters, field, options);
+  const SurfaceLocator locator(mesh);
+  const double maximumLength =
+    options.MaximumLength > 0 ? options.MaximumLength : 10 * mesh.BoundingBox().diagonal().norm();
+  // One line per (seed, family): family 1 first for a seed of both.
+  std::vector<std::pair<std::size_t, int>> jobs;
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+  {
+    for (int family = 1; family <= 2; ++family)
+    {
+      if (seeds[i].Family == 0 || seeds[i].Family == family)
+      {
+        jobs.emplace_back(i, family);
+      }
+    }
+  }
+  // Located here, in order: a SurfaceLocator is one thread's (its scratch space is its own).
+  std::vector<SurfacePoint> located;
+  located.reserve(seeds.size());
+  for (const UserSeed& seed : seeds)
+  {
+    located.push_back(locator.Locate(seed.Position));
+  }
+  std::vector<ParameterSpaceLine> lines(jobs.size());
+  ParallelFor(
+    static_cast<Index>(jobs.size()),
+    [&](Index begin, Index end)
+    {
+      for (Index j = begin; j < end; ++j)
+      {
+        const auto [seedIndex, family] = jobs[static_cast<std::size_t>(j)];
+        ParameterSpaceLine& line = lines[static_cast<std::size_t>(j)];
+        line.Family = family;
+        const SurfacePoint& on = located[seedIndex];
+        if (on.Face == kInvalidIndex)
+        {
+          continue;
+        }
+        const Face& face = mesh.GetFace(on.Face);
+        const Eigen::Vector2d seed = on.Barycentric[0] * parameters.col(face[0]) +
+                                     on.Barycentric[1] * parameters.col(face[1]) +
+                                     on.Barycentric[2] * parameters.col(face[2]);
+        const Sample start = plane.At(seed, family, Eigen::Vector2d::UnitX(), on.Face);
+        if (!start.Anisotropic)
+        {
+          line.StartTermination = line.EndTermination = !start.Inside   ? kBoundary
+                                                        : start.Invalid ? kInvalidField
+                                                                        : kIsotropic;
+          line.Parameters.push_back(seed);
+          line.Faces.push_back(on.Face);
+          line.Points.push_back(on.Position);
+          continue;
+        }
+        SelfProximity proximity(plane.MeanEdgeLength());
+        proximity.Add(seed, 0);
+        const HalfLine forward = TraceHalf(
+          plane, start, seed, family, start.Direction, maximumLength, options, proximity, 1);
+        HalfLine backward;
+        if (!forward.Closed && forward.Length < maximumLength)
+        {
+          backward = TraceHalf(plane, start, seed, family, -start.Direction,
+            maximumLength - forward.Length, options, proximity, -1);
+        }
+        for (std::size_t i = backward.Parameters.size(); i-- > 0;)
+        {
+          line.Parameters.push_back(backward.Parameters[i]);
+          line.Faces.push_back(backward.Where[i].Face);
+          line.Points.push_back(plane.ToSurface(backward.Where[i]));
+        }
+        line.Parameters.push_back(seed);
+        line.Faces.push_back(start.Where.Face);
+        line.Points.push_back(plane.ToSurface(start.Where));
+        const std::size_t forwardPoints = forward.Parameters.size() - (forward.Closed ? 1 : 0);
+        for (std::size_t i = 0; i < forwardPoints; ++i)
+        {
+          line.Parameters.push_back(forward.Parameters[i]);
+          line.Faces.push_back(forward.Where[i].Face);
+          line.Points.push_back(plane.ToSurface(forward.Where[i]));
+        }
+        line.Closed = forward.Closed;
+        line.StartTermination = forward.Closed ? kClosedLoop : backward.Termination;
+        line.EndTermination = forward.Termination;
+        line.NumSteps = forward.Steps + backward.Steps;
+        line.NumRejectedSteps = forward.Rejected + backward.Rejected;
+        for (std::size_t i = 1; i < line.Points.size(); ++i)
+        {
+          line.Length += (line.Points[i] - line.Points[i - 1]).norm();
+        }
+        if (line.Closed)
+        {
+          line.Length += (line.Points.front() - line.Points.back()).norm();
+        }
+      }
+    },
+    1);
+  return lines;
+}
+
+} // namespace pqmesh

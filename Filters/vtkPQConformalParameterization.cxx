@@ -1,0 +1,101 @@
+#include "vtkPQConformalParameterization.h"
+
+#include "vtkPQCoreConversion.h"
+#include "vtkPQErrorCode.h"
+
+#include "ConformalParameterization.h"
+
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkPQConformalParameterization);
+
+int vtkPQConformalParameterization::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->SetErrorCode(vtkErrorCode::NoError);
+
+  pqmesh::ConformalParameterizationResult result;
+  std::string message;
+  this->UpdateProgress(0.0);
+  if (const unsigned long code = pqmesh::convert::RunCore(
+        [&]
+        {
+          pqmesh::ConformalParameterizationOptions options;
+          options.Tolerance = this->Tolerance;
+          options.MaximumIterations = this->MaximumIterations;
+          result = pqmesh::ComputeConformalParameterization(
+            pqmesh::convert::ToTriangleMesh(input), options);
+        },
+        message))
+  {
+    if (!message.empty())
+    {
+      vtkErrorMacro(<< message);
+    }
+    this->SetErrorCode(code);
+    return 0;
+  }
+
+  output->ShallowCopy(input);
+  const vtkIdType n = input->GetNumberOfPoints();
+  const vtkIdType faces = input->GetNumberOfPolys();
+  auto coordinates = pqmesh::convert::NewDoubleArray("ConformalCoordinates", 2, n);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    coordinates->SetTuple(v, result.Coordinates.col(v).data());
+  }
+  output->GetPointData()->AddArray(coordinates);
+  auto angle = pqmesh::convert::NewDoubleArray("AngleDistortion", 1, faces);
+  auto area = pqmesh::convert::NewDoubleArray("AreaDistortion", 1, faces);
+  for (vtkIdType f = 0; f < faces; ++f)
+  {
+    angle->SetValue(f, result.AngleDistortion[static_cast<std::size_t>(f)]);
+    area->SetValue(f, result.AreaDistortion[static_cast<std::size_t>(f)]);
+  }
+  output->GetCellData()->AddArray(angle);
+  output->GetCellData()->AddArray(area);
+  if (this->OutputPlane)
+  {
+    // The surface's points move to point data; the points become the plane's.
+    auto surface = vtkSmartPointer<vtkDoubleArray>::New();
+    surface->DeepCopy(input->GetPoints()->GetData());
+    surface->SetName("SurfacePoints");
+    output->GetPointData()->AddArray(surface);
+    auto plane = vtkSmartPointer<vtkPoints>::New();
+    plane->SetDataTypeToDouble();
+    plane->SetNumberOfPoints(n);
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      plane->SetPoint(v, result.Coordinates(0, v), result.Coordinates(1, v), 0.0);
+    }
+    output->SetPoints(plane);
+    output->GetPointData()->RemoveArray("Normals"); // the surface's, not the plane's
+  }
+  vtkFieldData* fd = output->GetFieldData();
+  pqmesh::convert::AddFieldValue(fd, "MeanAngleDistortion", result.MeanAngleDistortion);
+  pqmesh::convert::AddFieldValue(fd, "MaximumAngleDistortion", result.MaximumAngleDistortion);
+  pqmesh::convert::AddFieldValue(fd, "MeanLogAreaDistortion", result.MeanLogAreaDistortion);
+  pqmesh::convert::AddFieldCount(fd, "NumberOfFlippedFaces", result.NumFlippedFaces);
+  pqmesh::convert::AddFieldValue(fd, "ConformalEigenvalue", result.Eigenvalue);
+  pqmesh::convert::AddFieldCount(fd, "ConformalIterations", result.Iterations);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPQConformalParameterization::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "OutputPlane: " << (this->OutputPlane ? "On" : "Off") << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+}
