@@ -5,6 +5,7 @@
 
 #include "ConjugateLineField.h"
 #include "CurvatureLineTracing.h"
+#include "TriangleGeometry.h"
 #include "UmbilicDetection.h"
 
 #include <vtkCellArray.h>
@@ -117,6 +118,9 @@ int vtkPQCurvatureLineTracer::RequestData(
   pqmesh::LineTracingOptions options;
   options.Integration = this->Integration == FACE_SEGMENTS ? pqmesh::LineIntegration::FaceSegments
                                                            : pqmesh::LineIntegration::RungeKutta;
+  options.Domain =
+    this->Domain == CONFORMAL ? pqmesh::LineDomain::Conformal : pqmesh::LineDomain::Surface;
+  options.DomainTolerance = this->DomainTolerance;
   options.Initial = this->InitialSeeds == ANISOTROPIC ? pqmesh::InitialSeeds::Anisotropic
                                                       : pqmesh::InitialSeeds::Separatrices;
   options.Epsilon = this->Epsilon;
@@ -135,6 +139,7 @@ int vtkPQCurvatureLineTracer::RequestData(
   pqmesh::ConjugateLineFieldResult pair;
   std::vector<pqmesh::Umbilic> umbilics;
   std::string message;
+  vtkSmartPointer<vtkDoubleArray> conformal;
   if (const unsigned long code = pqmesh::convert::RunCore(
         [&]
         {
@@ -188,6 +193,24 @@ int vtkPQCurvatureLineTracer::RequestData(
           }
           result = pqmesh::TraceCurvatureLines(mesh, view, surface, umbilics, options, seeds,
             pqmesh::convert::ToProgressCallback(this, 0.1, 0.9));
+          if (result.Domain == pqmesh::LineDomain::Conformal)
+          {
+            // Each point's (u, v), from its face's corners.
+            conformal = pqmesh::convert::NewDoubleArray("ConformalCoordinates", 2, 0);
+            for (const pqmesh::TracedLine& line : result.Lines)
+            {
+              for (std::size_t i = 0; i < line.Points.size(); ++i)
+              {
+                const pqmesh::Face& face = mesh.GetFace(line.Faces[i]);
+                const Eigen::Vector3d w = pqmesh::ClosestPointBarycentric(
+                  line.Points[i], mesh.Point(face[0]), mesh.Point(face[1]), mesh.Point(face[2]));
+                const Eigen::Vector2d uv = w[0] * result.Parameters.col(face[0]) +
+                                           w[1] * result.Parameters.col(face[1]) +
+                                           w[2] * result.Parameters.col(face[2]);
+                conformal->InsertNextTuple(uv.data());
+              }
+            }
+          }
         },
         message))
   {
@@ -235,6 +258,10 @@ int vtkPQCurvatureLineTracer::RequestData(
   output->SetPoints(points);
   output->SetLines(lines);
   output->GetPointData()->AddArray(faceId);
+  if (conformal)
+  {
+    output->GetPointData()->AddArray(conformal);
+  }
   vtkCellData* cd = output->GetCellData();
   for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{
          family, level, termination, startTermination, closed, seedType, length })
@@ -259,6 +286,22 @@ int vtkPQCurvatureLineTracer::RequestData(
   directionField->SetName("DirectionField");
   directionField->InsertNextValue(smooth ? "smooth" : "tensor");
   fd->AddArray(directionField);
+  const bool inPlane = result.Domain == pqmesh::LineDomain::Conformal;
+  auto domain = vtkSmartPointer<vtkStringArray>::New();
+  domain->SetName("Domain");
+  domain->InsertNextValue(inPlane ? "conformal" : "surface");
+  fd->AddArray(domain);
+  if (inPlane)
+  {
+    pqmesh::convert::AddFieldValue(fd, "MeanAngleDistortion", result.MeanAngleDistortion);
+    pqmesh::convert::AddFieldCount(fd, "NumberOfSteps", result.NumSteps);
+    pqmesh::convert::AddFieldCount(fd, "NumberOfRejectedSteps", result.NumRejectedSteps);
+  }
+  if (!result.DomainFallback.empty())
+  {
+    vtkWarningMacro(<< "Domain CONFORMAL: " << result.DomainFallback
+                    << "; the lines are traced on the mesh");
+  }
   if (smooth)
   {
     pqmesh::convert::AddFieldValue(fd, "FieldEnergy", pair.Smooth.Energy);
@@ -306,6 +349,8 @@ void vtkPQCurvatureLineTracer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "Integration: " << (this->Integration == FACE_SEGMENTS ? "FACE_SEGMENTS" : "RUNGE_KUTTA")
      << "\n";
+  os << indent << "Domain: " << (this->Domain == CONFORMAL ? "CONFORMAL" : "SURFACE") << "\n";
+  os << indent << "DomainTolerance: " << this->DomainTolerance << "\n";
   os << indent
      << "InitialSeeds: " << (this->InitialSeeds == ANISOTROPIC ? "ANISOTROPIC" : "SEPARATRICES")
      << "\n";

@@ -44,6 +44,15 @@
  * `LineDirection2` (3 components), `LineFieldMagnitude` (|z| over its RMS: small near
  * singularities) and `LineFieldValid`, and output 2 the singularities the lines started from,
  * as vtkPQUmbilicDetector's output 0; with TENSOR both are empty.
+ * Domain chooses where lines are integrated. SURFACE (default): across the mesh's faces, as
+ * above. CONFORMAL (issue 12; Documentation/fields.md): in the spectral conformal parameter
+ * plane of a disc (vtkPQConformalParameterization's map), with Dormand–Prince RK5(4) steps of
+ * local error DomainTolerance on a smooth fit of the field there, mapped back onto the mesh
+ * (Integration and StepFactor do not apply); the point data adds `ConformalCoordinates` (2
+ * components: each point's (u, v)) and the field data `MeanAngleDistortion` of the map and
+ * `NumberOfSteps`, `NumberOfRejectedSteps`. A surface that is not a disc is traced on the mesh
+ * with a warning that says why. The field data `Domain` ("surface" / "conformal") is the
+ * domain used.
  * Termination codes: 1 boundary, 2 too close to a line of the same family, 3 too close to
  * itself, 4 entered a face with an umbilic, 5 isotropic, 6 closed loop, 7 maximum length,
  * 8 invalid field.
@@ -79,6 +88,11 @@ public:
   {
     RUNGE_KUTTA = 0,
     FACE_SEGMENTS = 1,
+  };
+  enum Domains
+  {
+    SURFACE = 0,
+    CONFORMAL = 1,
   };
   enum InitialSeedings
   {
@@ -118,6 +132,20 @@ public:
   /// The integration inside faces. Default: RUNGE_KUTTA.
   vtkSetClampMacro(Integration, int, RUNGE_KUTTA, FACE_SEGMENTS);
   vtkGetMacro(Integration, int);
+  ///@}
+
+  ///@{
+  /// Where lines are integrated: across the faces (SURFACE) or in the conformal parameter plane
+  /// of a disc (CONFORMAL; other surfaces fall back to SURFACE with a warning). Default: SURFACE.
+  vtkSetClampMacro(Domain, int, SURFACE, CONFORMAL);
+  vtkGetMacro(Domain, int);
+  ///@}
+
+  ///@{
+  /// CONFORMAL: the local error per Runge–Kutta step, in mean parameter edge lengths.
+  /// Default: 1e-4.
+  vtkSetClampMacro(DomainTolerance, double, 1e-12, 0.1);
+  vtkGetMacro(DomainTolerance, double);
   ///@}
 
   ///@{
@@ -216,6 +244,8 @@ protected:
   double FieldAlignment = 0.1;
   vtkTypeBool FieldBoundaryAlignment = false;
   int Integration = RUNGE_KUTTA;
+  int Domain = SURFACE;
+  double DomainTolerance = 1e-4;
   int InitialSeeds = SEPARATRICES;
   double Epsilon = 0.0;
   double FlatCurvature = 0.0;

@@ -3,6 +3,7 @@
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
+#include "ConformalParameterization.h"
 #include "QuadExtraction.h"
 
 #include <vtkCellArray.h>
@@ -18,6 +19,7 @@
 #include <vtkPointData.h>
 #include <vtkPointSet.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 
 #include <cmath>
 #include <string>
@@ -186,7 +188,13 @@ int vtkPQQuadExtractor::RequestData(
   options.BoundarySnap = this->BoundarySnap;
   options.SplitPolygons = this->SplitPolygons;
   pqmesh::QuadExtractionResult result;
-  std::string message;
+  std::string message, fallback;
+  bool inPlane = false;
+  vtkAbstractArray* linesDomain = lineInput->GetFieldData()->GetAbstractArray("Domain");
+  const bool plane =
+    this->Domain == CONFORMAL ||
+    (this->Domain == AUTOMATIC && linesDomain && linesDomain->GetNumberOfValues() > 0 &&
+      linesDomain->GetVariantValue(0).ToString() == "conformal");
   if (const unsigned long code = pqmesh::convert::RunCore(
         [&]
         {
@@ -199,6 +207,38 @@ int vtkPQQuadExtractor::RequestData(
             if (!defect.empty())
             {
               throw pqmesh::InputError(defect);
+            }
+          }
+          if (plane)
+          {
+            // The tracer's map: the solve is deterministic.
+            pqmesh::ConformalParameterizationResult map;
+            try
+            {
+              map = pqmesh::ComputeConformalParameterization(mesh);
+            }
+            catch (const pqmesh::InputError& e)
+            {
+              fallback = e.what();
+            }
+            catch (const pqmesh::NumericalError& e)
+            {
+              fallback = e.what();
+            }
+            if (fallback.empty())
+            {
+              try
+              {
+                result =
+                  pqmesh::ExtractQuadMeshInPlane(mesh, map.Coordinates, ToTracedLines(lineInput),
+                    umbilics, options, pqmesh::convert::ToProgressCallback(this));
+                inPlane = true;
+                return;
+              }
+              catch (const pqmesh::PlaneDomainError& e)
+              {
+                fallback = e.what(); // a folded map: on the surface instead
+              }
             }
           }
           result = pqmesh::ExtractQuadMesh(mesh, ToTracedLines(lineInput), umbilics, options,
@@ -262,6 +302,14 @@ int vtkPQQuadExtractor::RequestData(
   pqmesh::convert::AddFieldCount(fd, "NumberOfPolygonsSplit", result.NumPolygonsSplit);
   pqmesh::convert::AddFieldCount(fd, "NumberOfTJunctionsJoined", result.NumTJunctionsJoined);
   pqmesh::convert::AddFieldCount(fd, "NumberOfBoundaryEndsSnapped", result.NumBoundaryEndsSnapped);
+  auto domain = vtkSmartPointer<vtkStringArray>::New();
+  domain->SetName("Domain");
+  domain->InsertNextValue(inPlane ? "conformal" : "surface");
+  fd->AddArray(domain);
+  if (!fallback.empty())
+  {
+    vtkWarningMacro(<< "Domain CONFORMAL: " << fallback << "; the mesh is built on the surface");
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -273,4 +321,6 @@ void vtkPQQuadExtractor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BoundaryTolerance: " << this->BoundaryTolerance << "\n";
   os << indent << "BoundarySnap: " << this->BoundarySnap << "\n";
   os << indent << "SplitPolygons: " << (this->SplitPolygons ? "On" : "Off") << "\n";
+  const char* domains[] = { "AUTOMATIC", "SURFACE", "CONFORMAL" };
+  os << indent << "Domain: " << domains[this->Domain] << "\n";
 }

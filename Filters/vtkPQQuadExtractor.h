@@ -29,6 +29,15 @@
  * `NumberOfHoles`, `NumberOfTrimmedEnds`, `NumberOfUmbilicsJoined`, `NumberOfUmbilicsDropped`,
  * `NumberOfPolygonsSplit`.
  *
+ * Domain CONFORMAL (issue 12) builds the mesh in the surface's spectral conformal parameter
+ * plane (Filters/Core/ConformalParameterization.h: the map vtkPQCurvatureLineTracer's CONFORMAL
+ * domain traces in), where crossings and the edges' order around a vertex are those of flat
+ * triangles, and carries its vertices back onto the surface; the quality, area and topology are
+ * measured on the surface. A surface that is not a disc is extracted on the surface with a
+ * warning. AUTOMATIC (the default) follows the lines: CONFORMAL for lines whose field data
+ * `Domain` is "conformal" (traced in that plane), else SURFACE. Field data `Domain` ("surface" /
+ * "conformal") is the domain used.
+ *
  * Sequential; a few milliseconds for a network of a few hundred lines.
  */
 #ifndef vtkPQQuadExtractor_h
@@ -67,6 +76,21 @@ public:
   vtkGetMacro(BoundarySnap, double);
   ///@}
 
+  enum Domains
+  {
+    AUTOMATIC = 0,
+    SURFACE = 1,
+    CONFORMAL = 2,
+  };
+
+  ///@{
+  /// Where the mesh is built: on the surface or in its conformal parameter plane (discs only;
+  /// others fall back to SURFACE with a warning); AUTOMATIC: where the lines were traced.
+  /// Default: AUTOMATIC.
+  vtkSetClampMacro(Domain, int, AUTOMATIC, CONFORMAL);
+  vtkGetMacro(Domain, int);
+  ///@}
+
   ///@{
   /// Cut every n-gon (n > 4) and concave quad into convex quads and triangles; without it
   /// only faces with a reflex corner are cut. Default: off.
@@ -92,6 +116,7 @@ protected:
   double BoundaryTolerance = 0.1;
   double BoundarySnap = 0.3;
   bool SplitPolygons = false;
+  int Domain = AUTOMATIC;
 
 private:
   vtkPQQuadExtractor(const vtkPQQuadExtractor&) = delete;

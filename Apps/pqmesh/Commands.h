@@ -139,6 +139,7 @@ struct TraceOptionsForCli
   std::string Field = "tensor";
   double FieldAlignment = 0.1;
   bool FieldBoundary = false;
+  std::string Domain = "surface";
 
   void Register(CLI::App* sub);
   void Apply(vtkPQCurvatureLineTracer* filter) const;
@@ -157,6 +158,7 @@ struct ExtractOptionsForCli
   double CornerAngle = 30;
   double BoundaryTolerance = 0.1;
   double BoundarySnap = 0.3;
+  std::string Domain = "auto";
 
   void Register(CLI::App* sub);
   void Apply(vtkPQQuadExtractor* filter) const;

@@ -54,6 +54,13 @@ void ExtractOptionsForCli::Register(CLI::App* sub)
       "pentagons into quads (0: never)")
     ->capture_default_str()
     ->check(CLI::Range(0.0, 0.5));
+  sub
+    ->add_option("--quad-domain", Domain,
+      "Where the mesh is built: auto (where the lines were traced) | surface | conformal (in "
+      "the surface's conformal parameter plane, carried back; discs only, other surfaces fall "
+      "back to surface with a warning)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "auto", "surface", "conformal" }));
 }
 
 void ExtractOptionsForCli::Apply(vtkPQQuadExtractor* filter) const
@@ -62,6 +69,9 @@ void ExtractOptionsForCli::Apply(vtkPQQuadExtractor* filter) const
   filter->SetCornerAngle(CornerAngle);
   filter->SetBoundaryTolerance(BoundaryTolerance);
   filter->SetBoundarySnap(BoundarySnap);
+  filter->SetDomain(Domain == "surface"     ? vtkPQQuadExtractor::SURFACE
+                    : Domain == "conformal" ? vtkPQQuadExtractor::CONFORMAL
+                                            : vtkPQQuadExtractor::AUTOMATIC);
 }
 
 std::string QuadSummary(vtkPolyData* quads)

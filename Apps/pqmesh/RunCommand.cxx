@@ -320,6 +320,16 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
       stage["medianPairAngle"] = FieldValue(lines, "MedianPairAngle");
       stage["degeneratePairs"] = static_cast<int>(FieldValue(lines, "NumberOfDegeneratePairs"));
     }
+    if (vtkAbstractArray* domain = lines->GetFieldData()->GetAbstractArray("Domain"))
+    {
+      stage["domain"] = domain->GetVariantValue(0).ToString();
+    }
+    if (lines->GetFieldData()->GetArray("MeanAngleDistortion"))
+    {
+      stage["meanAngleDistortion"] = FieldValue(lines, "MeanAngleDistortion");
+      stage["steps"] = static_cast<long long>(FieldValue(lines, "NumberOfSteps"));
+      stage["rejectedSteps"] = static_cast<long long>(FieldValue(lines, "NumberOfRejectedSteps"));
+    }
     AddStage(stages, global, stage);
   }
 
@@ -358,6 +368,10 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
         { "areaRatio", FieldValue(quads, "AreaRatio") },
         { "eulerCharacteristic", static_cast<int>(FieldValue(quads, "EulerCharacteristic")) },
         { "topologyMatches", FieldValue(quads, "TopologyMatches") == 1 },
+        { "domain",
+          quads->GetFieldData()->GetAbstractArray("Domain")
+            ? quads->GetFieldData()->GetAbstractArray("Domain")->GetVariantValue(0).ToString()
+            : std::string("surface") },
         { "file", "quads.vtp" } });
   }
 

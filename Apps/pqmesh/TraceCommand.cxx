@@ -103,6 +103,13 @@ void TraceOptionsForCli::Register(CLI::App* sub)
     ->check(CLI::PositiveNumber);
   sub->add_flag("--field-boundary", FieldBoundary,
     "--field smooth: also pull the smooth family towards the boundary's tangent");
+  sub
+    ->add_option("--line-domain", Domain,
+      "Where lines are integrated: surface (across the mesh's faces) | conformal (RK5(4) in "
+      "the surface's conformal parameter plane, mapped back; discs only, other surfaces are "
+      "traced on the mesh with a warning)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "surface", "conformal" }));
 }
 
 void TraceOptionsForCli::Apply(vtkPQCurvatureLineTracer* filter) const
@@ -123,6 +130,8 @@ void TraceOptionsForCli::Apply(vtkPQCurvatureLineTracer* filter) const
     Field == "smooth" ? vtkPQCurvatureLineTracer::SMOOTH : vtkPQCurvatureLineTracer::TENSOR);
   filter->SetFieldAlignment(FieldAlignment);
   filter->SetFieldBoundaryAlignment(FieldBoundary);
+  filter->SetDomain(Domain == "conformal" ? vtkPQCurvatureLineTracer::CONFORMAL
+                                          : vtkPQCurvatureLineTracer::SURFACE);
   filter->SetFamilies(Families);
   filter->SetMaximumLines(MaximumLines);
 }
@@ -141,6 +150,10 @@ std::string LineSummary(vtkPolyData* lines)
     out << "; smooth field: " << FieldValue(lines, "NumberOfFieldSingularities")
         << " singularities, energy " << std::setprecision(3) << FieldValue(lines, "FieldEnergy")
         << ", pair angles >= " << FieldValue(lines, "MinimumPairAngle") << " deg";
+  }
+  if (lines->GetFieldData()->GetArray("MeanAngleDistortion"))
+  {
+    out << "; in the conformal plane";
   }
   return out.str();
 }
@@ -365,16 +378,20 @@ int RunTrace(const TraceCommandOptions& options, const GlobalOptions& global)
   {
     surface = WithRelativeCurvature(surface, sphere, options.Input, global);
   }
-  auto detector = vtkSmartPointer<vtkPQUmbilicDetector>::New();
-  detector->SetInputData(surface);
-  detector->SetField(sphere ? vtkPQUmbilicDetector::RELATIVE : vtkPQUmbilicDetector::AUTOMATIC);
-  options.Umbilics.Apply(detector);
-  AttachProgressBar(detector, "umbilics", global);
-  UpdateOrThrow(detector, options.Input, global);
-
   auto tracer = vtkSmartPointer<vtkPQCurvatureLineTracer>::New();
   tracer->SetInputData(surface);
-  tracer->SetUmbilicsData(detector->GetOutput(0));
+  if (options.Trace.Field != "smooth")
+  {
+    // The tensor field's umbilics seed the lines (the smooth field's singularities are found by
+    // the tracer itself).
+    auto detector = vtkSmartPointer<vtkPQUmbilicDetector>::New();
+    detector->SetInputData(surface);
+    detector->SetField(sphere ? vtkPQUmbilicDetector::RELATIVE : vtkPQUmbilicDetector::AUTOMATIC);
+    options.Umbilics.Apply(detector);
+    AttachProgressBar(detector, "umbilics", global);
+    UpdateOrThrow(detector, options.Input, global);
+    tracer->SetUmbilicsData(detector->GetOutput(0));
+  }
   if (seeds)
   {
     tracer->SetSeedsData(seeds);

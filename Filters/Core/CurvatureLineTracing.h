@@ -75,6 +75,18 @@
 // Coverage. Afterwards, for each family, the share of the surface's area (vertex areas: a third
 // of the adjacent faces') whose distance to the nearest line of that family exceeds 1.5 × d.
 //
+// Domain. With LineDomain::Conformal the lines are integrated in the surface's spectral conformal
+// parameter plane (ConformalParameterization.h) instead of across its faces: the field carried
+// there and made smooth by a moving-least-squares fit, Dormand–Prince RK5(4) steps with the local
+// error held below DomainTolerance mean parameter edges (ParameterSpaceTracing.h), each step cut
+// where it crosses the parameter triangles' edges so that every piece lies in one face, and mapped
+// back through the piecewise linear map: the points lie on the mesh as above and the network is
+// extracted the same way (or in the plane: QuadExtraction.h). Seeding, spacing, the stopping rules
+// and coverage are those above, measured on the surface; Integration, StepFactor and MaximumTurn
+// do not apply (the step is adaptive), and a line closes when a step passes within half a mean
+// parameter edge of its seed. A surface that is not a disc (or whose map cannot be computed, or
+// folds faces over others) is traced on the mesh, and DomainFallback says why.
+//
 // Cost: O(total samples × log² samples); the tracing is sequential (a greedy construction;
 // each face's tensors are set up when a line enters it), the coverage is parallel; the result
 // does not depend on the number of threads.
@@ -86,6 +98,7 @@
 #include "UmbilicDetection.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace pqmesh
@@ -135,9 +148,19 @@ struct UserSeed
   int Family = 0;
 };
 
+/// Where lines are integrated (see Domain above).
+enum class LineDomain
+{
+  Surface,  ///< across the mesh's faces (default)
+  Conformal ///< in the conformal parameter plane of a disc
+};
+
 struct LineTracingOptions
 {
   LineIntegration Integration = LineIntegration::RungeKutta;
+  LineDomain Domain = LineDomain::Surface;
+  /// LineDomain::Conformal: the local error per RK5(4) step, in mean parameter edge lengths.
+  double DomainTolerance = 1e-4;
   InitialSeeds Initial = InitialSeeds::Separatrices;
   /// ε of 4.23 in model units; 0: automatic, 1e-3 of the bounding-box diagonal.
   double Epsilon = 0;
@@ -209,6 +232,15 @@ struct LineTracingResult
   double MinimumSpacing = 0;
   double MedianSpacing = 0;
   double MaximumSpacing = 0;
+  /// The domain the lines were integrated in, and why not the one asked for ("" when it was).
+  LineDomain Domain = LineDomain::Surface;
+  std::string DomainFallback;
+  /// LineDomain::Conformal: the map (per vertex (u, v)), its area-weighted mean angle distortion
+  /// σ1 / σ2, and the Runge–Kutta steps accepted and rejected over all walks.
+  Eigen::Matrix2Xd Parameters;
+  double MeanAngleDistortion = 1;
+  Index NumSteps = 0;
+  Index NumRejectedSteps = 0;
 };
 
 /// Traces a network of lines of `field` on `mesh`. `surface` is S's classical curvature (its

@@ -36,6 +36,7 @@
 
 #include "CurvatureLineTracing.h"
 #include "FacePlaneTensors.h"
+#include "PointIndex.h"
 #include "TriangleMesh.h"
 
 #include <vector>
@@ -53,6 +54,116 @@ struct ParameterSpaceTracingOptions
   double MaximumLength = 0;
   /// The moving-least-squares radius in mean parameter edge lengths.
   double FitRadius = 1.5;
+};
+
+/// A point of the parameter domain in one of its faces (barycentric in the face's corner order).
+struct PlaneLocation
+{
+  Index Face = kInvalidIndex;
+  Eigen::Vector3d Barycentric = Eigen::Vector3d::Zero();
+};
+
+/// The field's direction at a point of the plane.
+struct PlaneSample
+{
+  bool Inside = false;
+  bool Anisotropic = false;
+  /// No usable tensor here (too few valid vertices near, or complex eigenvalues).
+  bool Invalid = false;
+  Eigen::Vector2d Direction = Eigen::Vector2d::Zero();
+  PlaneLocation Where;
+};
+
+/// How an adaptive step ended.
+enum class PlaneStepStatus
+{
+  Accepted,
+  Boundary,  ///< the line left the domain; the walk ends on its boundary
+  Isotropic, ///< the field has no direction ahead
+  Invalid    ///< no usable tensor ahead
+};
+
+/// A straight segment of the plane cut at the parameter triangles' edges.
+struct PlaneCrossings
+{
+  enum Ends
+  {
+    Reached,  ///< the last piece ends at the segment's end
+    Boundary, ///< the segment leaves the domain (a reflex boundary between two stage points):
+              ///< the last piece ends on the boundary edge it leaves by
+    Lost      ///< rounding left the walk without an exit: the pieces stop short
+  };
+  /// Each piece's end, located in the face the piece lies in (an edge point: in the face entered).
+  std::vector<PlaneLocation> Pieces;
+  Ends End = Reached;
+};
+
+/// The state of one line's integration in the plane.
+struct PlaneWalk
+{
+  Eigen::Vector2d Point = Eigen::Vector2d::Zero();
+  Eigen::Vector2d Direction = Eigen::Vector2d::Zero(); ///< unit
+  PlaneLocation Where;
+  double Step = 0; ///< the next step's length in the plane
+  Index Steps = 0; ///< accepted
+  Index Rejected = 0;
+};
+
+/// The (relative) line field carried into the parameter plane and made smooth there (see the
+/// top of this header): the field evaluation, the Dormand–Prince step and the point location
+/// that TraceInParameterSpace and the network tracer's conformal domain (CurvatureLineTracing.h)
+/// share. Read-only after construction: one object serves all threads.
+class ConformalPlaneField
+{
+public:
+  /// `mesh`, `parameters` and `field` must outlive the object.
+  ConformalPlaneField(const TriangleMesh& mesh, const Eigen::Matrix2Xd& parameters,
+    const PrincipalFieldView& field, const ParameterSpaceTracingOptions& options);
+
+  double MeanEdgeLength() const { return EdgeLength; } ///< in the plane
+  /// The mean length of face f's edges in the plane.
+  double FaceEdgeLength(Index f) const;
+  double MeanSurfaceEdgeLength() const { return SurfaceEdgeLength; } ///< on the surface
+
+  /// Barycentric coordinates of q in face f's parameter triangle.
+  Eigen::Vector3d Barycentric(Index f, const Eigen::Vector2d& q) const;
+  /// The face holding q: a walk from `hint`, then the faces of the nearest centres (Face
+  /// kInvalidIndex outside the domain).
+  PlaneLocation Locate(const Eigen::Vector2d& q, Index hint) const;
+  Eigen::Vector2d ToPlane(const PlaneLocation& where) const;
+  Eigen::Vector3d ToSurface(const PlaneLocation& where) const;
+  /// A tangent vector of face f carried into the plane by the face's affine map.
+  Eigen::Vector2d TangentToPlane(Index f, const Eigen::Vector3d& tangent) const;
+
+  /// The direction of `family` at q, its sign towards `heading`.
+  PlaneSample At(
+    const Eigen::Vector2d& q, int family, const Eigen::Vector2d& heading, Index hint) const;
+  /// Starts `walk` at `where` along `family`, its sign towards `heading` (a plane direction);
+  /// Accepted, or why the line cannot start there (Invalid for a zero heading).
+  PlaneStepStatus Start(
+    const PlaneLocation& where, int family, const Eigen::Vector2d& heading, PlaneWalk& walk) const;
+  /// One accepted step (rejected ones retried with a smaller step). On Boundary the walk has
+  /// moved onto the boundary (by bisection) if it could; on Isotropic and Invalid it has not
+  /// moved.
+  PlaneStepStatus Advance(PlaneWalk& walk, int family) const;
+  /// The points where the segment from `from` (its start, in from.Face) to b crosses the edges
+  /// of the parameter triangulation, each located in the face the segment enters, then b in the
+  /// last face: so that each piece lies in one face (see PlaneCrossings).
+  PlaneCrossings Crossings(const PlaneLocation& from, const Eigen::Vector2d& b) const;
+
+private:
+  bool TensorAt(const Eigen::Vector2d& q, Eigen::Matrix2d& tensor) const;
+
+  const TriangleMesh& Mesh;
+  const Eigen::Matrix2Xd& Uv;
+  ParameterSpaceTracingOptions Options;
+  double EdgeLength = 0;
+  double SurfaceEdgeLength = 0;
+  double Kappa0 = 0;
+  std::vector<Eigen::Matrix2d> Tensors; ///< per kept vertex
+  Eigen::Matrix2Xd VertexPoints;        ///< the kept vertices' parameters
+  PointIndex VertexIndex;
+  PointIndex FaceIndex;
 };
 
 /// One line: its points on the surface and in the plane, and the faces they lie on.

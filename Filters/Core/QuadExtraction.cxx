@@ -309,6 +309,97 @@ void CutConvex(const std::vector<Eigen::Vector2d>& uv, std::vector<Index> corner
   }
 }
 
+std::size_t NumSegments(const TracedLine& line)
+{
+  return line.Closed ? line.Points.size() : line.Points.size() - 1;
+}
+
+Eigen::Vector3d LinePoint(const TracedLine& line, std::size_t i)
+{
+  return line.Points[i % line.Points.size()];
+}
+
+/// The direction of `line` at segment k: the chord over the neighbouring segments as far as
+/// needed to be `length` (a mean edge) long (a segment can be a sliver where the line crosses a
+/// mesh edge next to a vertex, and a closed line's closing segment a sideways step of up to half
+/// an edge back to its seed).
+Eigen::Vector3d WidenedChord(const TracedLine& line, std::size_t k, double length)
+{
+  const std::size_t segments = NumSegments(line);
+  std::size_t first = k;
+  std::size_t last = k + 1;
+  Eigen::Vector3d chord = LinePoint(line, last) - LinePoint(line, first);
+  while (chord.norm() < length && (first > 0 || last < segments))
+  {
+    first = first > 0 ? first - 1 : first;
+    last = last < segments ? last + 1 : last;
+    chord = LinePoint(line, last) - LinePoint(line, first);
+  }
+  return chord;
+}
+
+/// Throws InputError naming the first line that is not a stage-4 line of `mesh`.
+void ValidateLines(const TriangleMesh& mesh, const std::vector<TracedLine>& lines)
+{
+  const Eigen::AlignedBox3d box = mesh.BoundingBox();
+  const double edgeLength = mesh.MeanEdgeLength();
+  const double coordinateSize =
+    box.isEmpty() ? 0.0
+                  : std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
+  for (std::size_t i = 0; i < lines.size(); ++i)
+  {
+    const TracedLine& line = lines[i];
+    const std::string name = "line " + std::to_string(i);
+    if (line.Family != 1 && line.Family != 2)
+    {
+      throw InputError(name + " has family " + std::to_string(line.Family) + " (1 or 2)");
+    }
+    if (line.Points.size() < 2)
+    {
+      throw InputError(name + " has fewer than two points");
+    }
+    if (line.Faces.size() != line.Points.size() &&
+        !(line.Faces.size() + 1 == line.Points.size() && !line.Closed))
+    {
+      throw InputError(name + " has " + std::to_string(line.Points.size()) + " points but " +
+                       std::to_string(line.Faces.size()) + " faces");
+    }
+    for (Index f : line.Faces)
+    {
+      if (f < 0 || f >= mesh.NumFaces())
+      {
+        throw InputError(name + " refers to face " + std::to_string(f) + " of a mesh with " +
+                         std::to_string(mesh.NumFaces()) + " faces");
+      }
+    }
+    // Each point lies on its face (stage 4 puts it there): lines of another mesh, or of
+    // this one with its faces renumbered, would make a mesh of nonsense.
+    // (and single-precision rounding of coordinates, for lines written by other programs)
+    const double onFace = std::max(1e-3 * edgeLength, 1e-6 * coordinateSize);
+    for (std::size_t k = 0; k < line.Points.size(); ++k)
+    {
+      const Eigen::Vector3d& p = line.Points[k];
+      if (!p.allFinite())
+      {
+        throw InputError(name + " has a point that is not finite");
+      }
+      const Index f = line.Faces[std::min(k, line.Faces.size() - 1)];
+      const Face& corners = mesh.GetFace(f);
+      const Eigen::Vector3d a = mesh.Point(corners[0]), b = mesh.Point(corners[1]),
+                            c = mesh.Point(corners[2]);
+      const Eigen::Vector3d w = ClosestPointBarycentric(p, a, b, c);
+      const double distance = (w[0] * a + w[1] * b + w[2] * c - p).norm();
+      if (!(distance <= onFace))
+      {
+        throw InputError(name + ": point " + std::to_string(k) + " is " +
+                         std::to_string(distance / std::max(edgeLength, 1e-300)) +
+                         " mean edges from its face " + std::to_string(f) +
+                         " (were the lines traced on this surface?)");
+      }
+    }
+  }
+}
+
 class Extractor
 {
 public:
@@ -324,10 +415,7 @@ public:
     Diagonal = box.isEmpty() ? 1.0 : std::max(box.diagonal().norm(), 1e-300);
     MergeDistance = 1e-7 * Diagonal;
     EdgeLength = mesh.MeanEdgeLength();
-    CoordinateSize = box.isEmpty()
-                       ? 0.0
-                       : std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
-    Validate();
+    ValidateLines(mesh, lines);
     CollectUmbilics(umbilics);
   }
 
@@ -380,7 +468,6 @@ private:
   double Diagonal = 1;
   double MergeDistance = 0;
   double EdgeLength = 0;
-  double CoordinateSize = 0; ///< the largest |coordinate|
 
   std::vector<GraphVertex> Vertices;
   std::vector<GraphEdge> Edges;
@@ -401,41 +488,12 @@ private:
   Index NumFacing = 0;
   Index NumSnapped = 0;
 
-  std::size_t NumSegments(const TracedLine& line) const
-  {
-    return line.Closed ? line.Points.size() : line.Points.size() - 1;
-  }
-
-  Eigen::Vector3d LinePoint(const TracedLine& line, std::size_t i) const
-  {
-    return line.Points[i % line.Points.size()];
-  }
-
   Eigen::Vector3d PointAt(const TracedLine& line, double parameter) const
   {
     const std::size_t segments = NumSegments(line);
     const std::size_t k = std::min(static_cast<std::size_t>(parameter), segments - 1);
     const double t = parameter - static_cast<double>(k);
     return LinePoint(line, k) + t * (LinePoint(line, k + 1) - LinePoint(line, k));
-  }
-
-  /// The direction of `line` at segment k: the chord over the neighbouring segments as far
-  /// as needed to be a mean edge long (a segment can be a sliver where the line crosses a
-  /// mesh edge next to a vertex, and a closed line's closing segment a sideways step of up to
-  /// half an edge back to its seed).
-  Eigen::Vector3d LineDirection(const TracedLine& line, std::size_t k) const
-  {
-    const std::size_t segments = NumSegments(line);
-    std::size_t first = k;
-    std::size_t last = k + 1;
-    Eigen::Vector3d chord = LinePoint(line, last) - LinePoint(line, first);
-    while (chord.norm() < EdgeLength && (first > 0 || last < segments))
-    {
-      first = first > 0 ? first - 1 : first;
-      last = last < segments ? last + 1 : last;
-      chord = LinePoint(line, last) - LinePoint(line, first);
-    }
-    return chord;
   }
 
   /// The arclength along line `l` between two parameters (segment index + fraction); the
@@ -463,62 +521,6 @@ private:
     Vertices.push_back({ p, face, kind, { kInvalidIndex, kInvalidIndex } });
     CrossingAngles.push_back(0.0);
     return static_cast<Index>(Vertices.size() - 1);
-  }
-
-  void Validate() const
-  {
-    for (std::size_t i = 0; i < Lines.size(); ++i)
-    {
-      const TracedLine& line = Lines[i];
-      const std::string name = "line " + std::to_string(i);
-      if (line.Family != 1 && line.Family != 2)
-      {
-        throw InputError(name + " has family " + std::to_string(line.Family) + " (1 or 2)");
-      }
-      if (line.Points.size() < 2)
-      {
-        throw InputError(name + " has fewer than two points");
-      }
-      if (line.Faces.size() != line.Points.size() &&
-          !(line.Faces.size() + 1 == line.Points.size() && !line.Closed))
-      {
-        throw InputError(name + " has " + std::to_string(line.Points.size()) + " points but " +
-                         std::to_string(line.Faces.size()) + " faces");
-      }
-      for (Index f : line.Faces)
-      {
-        if (f < 0 || f >= Mesh.NumFaces())
-        {
-          throw InputError(name + " refers to face " + std::to_string(f) + " of a mesh with " +
-                           std::to_string(Mesh.NumFaces()) + " faces");
-        }
-      }
-      // Each point lies on its face (stage 4 puts it there): lines of another mesh, or of
-      // this one with its faces renumbered, would make a mesh of nonsense.
-      // (and single-precision rounding of coordinates, for lines written by other programs)
-      const double onFace = std::max(1e-3 * EdgeLength, 1e-6 * CoordinateSize);
-      for (std::size_t k = 0; k < line.Points.size(); ++k)
-      {
-        const Eigen::Vector3d& p = line.Points[k];
-        if (!p.allFinite())
-        {
-          throw InputError(name + " has a point that is not finite");
-        }
-        const Index f = line.Faces[std::min(k, line.Faces.size() - 1)];
-        const Face& corners = Mesh.GetFace(f);
-        const Eigen::Vector3d a = Mesh.Point(corners[0]), b = Mesh.Point(corners[1]),
-                              c = Mesh.Point(corners[2]);
-        const Eigen::Vector3d w = ClosestPointBarycentric(p, a, b, c);
-        const double distance = (w[0] * a + w[1] * b + w[2] * c - p).norm();
-        if (!(distance <= onFace))
-        {
-          throw InputError(name + ": point " + std::to_string(k) + " is " +
-                           std::to_string(distance / std::max(EdgeLength, 1e-300)) +
-                           " mean edges from its face " + std::to_string(f) +
-                           " (were the lines traced on this surface?)");
-        }
-      }
-    }
   }
 
   void CollectUmbilics(const std::vector<Umbilic>& umbilics)
@@ -816,8 +818,9 @@ private:
             {
               continue;
             }
-            const double angle = Angle(LineDirection(la, static_cast<std::size_t>(a->Index_)),
-              LineDirection(lb, static_cast<std::size_t>(b->Index_)));
+            const double angle =
+              Angle(WidenedChord(la, static_cast<std::size_t>(a->Index_), EdgeLength),
+                WidenedChord(lb, static_cast<std::size_t>(b->Index_), EdgeLength));
             crossings.push_back({ { a->Line, b->Line },
               { static_cast<double>(a->Index_) + t, static_cast<double>(b->Index_) + w }, position,
               face, std::min(angle, M_PI - angle) * 180.0 / M_PI });
@@ -1952,6 +1955,144 @@ QuadExtractionResult ExtractQuadMesh(const TriangleMesh& mesh, const std::vector
   }
   Extractor extractor(mesh, lines, umbilics, options, progress);
   return extractor.Run();
+}
+
+QuadExtractionResult ExtractQuadMeshInPlane(const TriangleMesh& mesh,
+  const Eigen::Matrix2Xd& parameters, const std::vector<TracedLine>& lines,
+  const std::vector<Umbilic>& umbilics, const QuadExtractionOptions& options,
+  const ProgressCallback& progress)
+{
+  if (parameters.cols() != mesh.NumVertices() || !parameters.allFinite())
+  {
+    throw InputError("quad extraction in the plane: the parameters do not have one finite (u, v) "
+                     "per vertex");
+  }
+  Points flat = Points::Zero(3, mesh.NumVertices());
+  flat.topRows(2) = parameters;
+  const auto barycentric = [](const TriangleMesh& m, Index f, const Eigen::Vector3d& p)
+  {
+    const Face& face = m.GetFace(f);
+    return ClosestPointBarycentric(p, m.Point(face[0]), m.Point(face[1]), m.Point(face[2]));
+  };
+  const auto carry = [](const TriangleMesh& to, Index f, const Eigen::Vector3d& w)
+  {
+    const Face& face = to.GetFace(f);
+    return Eigen::Vector3d(
+      w[0] * to.Point(face[0]) + w[1] * to.Point(face[1]) + w[2] * to.Point(face[2]));
+  };
+  ValidateLines(mesh, lines); // on the surface: carried into the plane, any point is on its face
+  // One orientation for all faces: a folded map would put two parts of the surface on one point.
+  Index positive = 0, negative = 0;
+  for (const Face& face : mesh.GetFaces())
+  {
+    const Eigen::Vector2d e1 = parameters.col(face[1]) - parameters.col(face[0]);
+    const Eigen::Vector2d e2 = parameters.col(face[2]) - parameters.col(face[0]);
+    const double area = e1.x() * e2.y() - e1.y() * e2.x();
+    positive += area > 0;
+    negative += area < 0;
+  }
+  if (positive != mesh.NumFaces() && negative != mesh.NumFaces())
+  {
+    throw PlaneDomainError("quad extraction in the plane: the map folds or degenerates " +
+                           std::to_string(mesh.NumFaces() - std::max(positive, negative)) + " of " +
+                           std::to_string(mesh.NumFaces()) + " faces");
+  }
+  std::unique_ptr<TriangleMesh> planeMesh;
+  try
+  {
+    // The surface's faces as they are: same indices, same corner order.
+    planeMesh = std::make_unique<TriangleMesh>(flat, mesh.GetFaces());
+  }
+  catch (const InputError& e)
+  {
+    throw PlaneDomainError(std::string("quad extraction in the plane: the map's image is not a "
+                                       "valid mesh (") +
+                           e.what() + ")");
+  }
+  const TriangleMesh& plane = *planeMesh;
+  std::vector<TracedLine> planeLines = lines;
+  for (TracedLine& line : planeLines)
+  {
+    for (std::size_t i = 0; i < line.Points.size() && !line.Faces.empty(); ++i)
+    {
+      const Index f = line.Faces[std::min(i, line.Faces.size() - 1)];
+      if (f < 0 || f >= mesh.NumFaces())
+      {
+        break; // ExtractQuadMesh names the defect
+      }
+      line.Points[i] = carry(plane, f, barycentric(mesh, f, line.Points[i]));
+    }
+  }
+  std::vector<Umbilic> planeUmbilics = umbilics;
+  for (Umbilic& u : planeUmbilics)
+  {
+    if (u.Face >= 0 && u.Face < mesh.NumFaces())
+    {
+      u.Position = carry(plane, u.Face, barycentric(mesh, u.Face, u.Position));
+    }
+  }
+  QuadExtractionResult result =
+    ExtractQuadMesh(plane, planeLines, planeUmbilics, options, progress);
+  for (Index v = 0; v < result.Mesh.Coordinates.cols(); ++v)
+  {
+    const Index f = result.SurfaceFaces[static_cast<std::size_t>(v)];
+    result.Mesh.Coordinates.col(v) =
+      carry(mesh, f, barycentric(plane, f, result.Mesh.Coordinates.col(v)));
+  }
+  // The crossing angles on the surface, as ExtractQuadMesh measures them: between the two lines'
+  // chords over about an edge around their segments in the vertex's face (the segment nearest
+  // the vertex).
+  const double edgeLength = mesh.MeanEdgeLength();
+  const auto direction = [&](Index lineId, Index f, const Eigen::Vector3d& p)
+  {
+    const TracedLine& line = lines[static_cast<std::size_t>(lineId)];
+    double nearest = std::numeric_limits<double>::infinity();
+    std::size_t best = 0;
+    for (std::size_t k = 0; k < NumSegments(line); ++k)
+    {
+      if (line.Faces[std::min(k, line.Faces.size() - 1)] != f)
+      {
+        continue;
+      }
+      const Eigen::Vector3d a = LinePoint(line, k), d = LinePoint(line, k + 1) - a;
+      const double t = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+      const double distance = (a + t * d - p).norm();
+      if (distance < nearest)
+      {
+        nearest = distance;
+        best = k;
+      }
+    }
+    return std::isfinite(nearest) ? WidenedChord(line, best, edgeLength)
+                                  : Eigen::Vector3d(Eigen::Vector3d::Zero());
+  };
+  std::vector<double> angles;
+  for (Index v = 0; v < result.Mesh.Coordinates.cols(); ++v)
+  {
+    const std::size_t i = static_cast<std::size_t>(v);
+    const std::array<Index, 2>& through = result.Lines[i];
+    if ((result.Kinds[i] != kVertexCrossing && result.Kinds[i] != kVertexEnd) || through[0] < 0 ||
+        through[1] < 0)
+    {
+      continue;
+    }
+    const Eigen::Vector3d p = result.Mesh.Coordinates.col(v);
+    const Eigen::Vector3d d1 = direction(through[0], result.SurfaceFaces[i], p);
+    const Eigen::Vector3d d2 = direction(through[1], result.SurfaceFaces[i], p);
+    if (d1.squaredNorm() > 0 && d2.squaredNorm() > 0)
+    {
+      const double angle = Angle(d1, d2);
+      angles.push_back(std::min(angle, M_PI - angle) * 180.0 / M_PI);
+    }
+  }
+  std::sort(angles.begin(), angles.end());
+  result.MinimumCrossingAngle = angles.empty() ? 0.0 : angles.front();
+  result.MedianCrossingAngle = angles.empty() ? 0.0 : angles[angles.size() / 2];
+  result.Quality = MeasurePolygonMesh(result.Mesh);
+  result.SurfaceArea = mesh.TotalArea();
+  result.SurfaceEulerCharacteristic = mesh.EulerCharacteristic();
+  result.SurfaceBoundaryLoops = static_cast<Index>(mesh.BoundaryLoops().size());
+  return result;
 }
 
 } // namespace pqmesh

@@ -135,4 +135,28 @@ QuadExtractionResult ExtractQuadMesh(const TriangleMesh& mesh, const std::vector
   const std::vector<Umbilic>& umbilics = {}, const QuadExtractionOptions& options = {},
   const ProgressCallback& progress = {});
 
+/// Thrown by ExtractQuadMeshInPlane when the parameters cannot carry the construction: they fold
+/// faces over others or make one degenerate (callers may build the mesh on the surface instead).
+class PlaneDomainError : public InputError
+{
+public:
+  using InputError::InputError;
+};
+
+/// The same construction in a parameter domain of `mesh` (issue 12): `parameters` holds one
+/// (u, v) per vertex (ConformalParameterizationResult::Coordinates), the lines and umbilics are
+/// carried into the plane through their faces' barycentric coordinates, the mesh is built
+/// there, where crossings and the edges' order around a vertex are those of flat triangles,
+/// and its vertices are carried back onto the surface the same way. Kinds, SurfaceFaces, Lines
+/// and the counts are those of the plane's construction; Quality, the area, the topology and the
+/// crossing angles (as ExtractQuadMesh measures them) are measured on the
+/// surface; the options' thresholds (corners, boundary tolerance, reflex cuts) are judged in the
+/// plane. Throws as ExtractQuadMesh (the lines are checked on the surface), InputError when
+/// `parameters` does not have one finite column per vertex, PlaneDomainError when it folds or
+/// degenerates a face.
+QuadExtractionResult ExtractQuadMeshInPlane(const TriangleMesh& mesh,
+  const Eigen::Matrix2Xd& parameters, const std::vector<TracedLine>& lines,
+  const std::vector<Umbilic>& umbilics = {}, const QuadExtractionOptions& options = {},
+  const ProgressCallback& progress = {});
+
 } // namespace pqmesh

@@ -353,18 +353,7 @@ TEST(PqmeshCommand, RunWithTheSmoothField)
     EXPECT_NE(result.Out.find("directionField smooth"), std::string::npos) << result.Out;
     std::ifstream in(out + "/summary.json");
     const nlohmann::json summary = nlohmann::json::parse(in);
-    nlohmann::json lines, quads;
-    for (const nlohmann::json& stage : summary["stages"])
-    {
-      if (stage["stage"] == "lines")
-      {
-        lines = stage;
-      }
-      else if (stage["stage"] == "quads")
-      {
-        quads = stage;
-      }
-    }
+    const nlohmann::json lines = StageOf(summary, "lines"), quads = StageOf(summary, "quads");
     ASSERT_TRUE(lines.is_object());
     EXPECT_EQ(lines["directionField"], "smooth");
     EXPECT_EQ(lines["fieldIndexSum"], 1.0);
@@ -383,6 +372,58 @@ TEST(PqmeshCommand, RunWithTheSmoothField)
   EXPECT_EQ(result.Code, 2);
   EXPECT_NE(result.Err.find("--manual-umbilics"), std::string::npos) << result.Err;
   EXPECT_FALSE(fs::exists(never));
+}
+
+// --line-domain conformal: lines in the disc's conformal plane, and (by default) the quad mesh
+// built there; a surface that is not a disc is traced on the mesh with a warning that says why.
+TEST(PqmeshCommand, RunInTheConformalDomain)
+{
+  const testing::TemporaryFolder folder;
+  const std::string input = folder.File("saddle.off");
+  testing::WriteOff(input, testing::MakeSaddle(2, 1)->Mesh(3000, 4));
+  const std::string out = folder.File("out");
+  const auto result = RunPqmesh(
+    "run " + Quote(input) + " --line-domain conformal --image-size 300 200 -o " + Quote(out));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  std::ifstream in(out + "/summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  const nlohmann::json lines = StageOf(summary, "lines"), quads = StageOf(summary, "quads");
+  ASSERT_TRUE(lines.is_object());
+  EXPECT_EQ(lines["domain"], "conformal");
+  EXPECT_GT(lines["steps"].get<long long>(), 100);
+  EXPECT_LT(lines["meanAngleDistortion"].get<double>(), 1.05);
+  EXPECT_LT(lines["uncovered1"].get<double>() + lines["uncovered2"].get<double>(), 0.02);
+  ASSERT_TRUE(quads.is_object());
+  EXPECT_EQ(quads["domain"], "conformal");
+  EXPECT_EQ(quads["topologyMatches"], true);
+  EXPECT_GT(quads["quadFraction"].get<double>(), 0.85);
+
+  // The same lines, extracted on the surface by `extract --quad-domain surface`.
+  const std::string onSurface = folder.File("quads.vtp");
+  const auto extracted =
+    RunPqmesh("extract " + Quote(out + "/surface.vtp") + " " + Quote(out + "/lines.vtp") +
+              " --quad-domain surface -o " + Quote(onSurface));
+  EXPECT_EQ(extracted.Code, 0) << extracted.Err;
+  vtkNew<vtkPQMeshReader> read;
+  read->SetFileName(onSurface.c_str());
+  read->Update();
+  vtkAbstractArray* domain = read->GetOutput()->GetFieldData()->GetAbstractArray("Domain");
+  ASSERT_NE(domain, nullptr);
+  EXPECT_EQ(domain->GetVariantValue(0).ToString(), "surface");
+  const auto bogus =
+    RunPqmesh("extract " + Quote(out + "/surface.vtp") + " " + Quote(out + "/lines.vtp") +
+              " --quad-domain plane -o " + Quote(folder.File("never.vtp")));
+  EXPECT_EQ(bogus.Code, 2);
+  EXPECT_FALSE(fs::exists(folder.File("never.vtp")));
+
+  // A closed surface: traced on the mesh, with the reason.
+  const std::string ellipsoid = folder.File("ellipsoid.off");
+  testing::WriteOff(ellipsoid, testing::MakeEllipsoid(1, 0.8, 0.6)->Mesh(2000, 5));
+  const auto closed = RunPqmesh(
+    "trace " + Quote(ellipsoid) + " --line-domain conformal -o " + Quote(folder.File("e.vtp")));
+  ASSERT_EQ(closed.Code, 0) << closed.Err;
+  EXPECT_NE(closed.Err.find("closed"), std::string::npos) << closed.Err;
+  EXPECT_NE(closed.Err.find("traced on the mesh"), std::string::npos) << closed.Err;
 }
 
 // `run --config`: a JSON object of run's options (what pqmesh-studio saves as a session); the

@@ -108,22 +108,35 @@ void BM_ConformalParameterization(benchmark::State& state)
   state.counters["meanAngleDistortion"] = result.MeanAngleDistortion;
 }
 
+/// The default roof meshed with `vertices` vertices, its exact field and its conformal map, made
+/// once per size (outside the timed loops).
+struct RoofCase
+{
+  std::unique_ptr<TriangleMesh> Mesh;
+  CurvatureField Field;
+  Eigen::Matrix2Xd Map;
+};
+
+const RoofCase& Roof(int vertices)
+{
+  static std::map<int, RoofCase> cases;
+  RoofCase& c = cases[vertices];
+  if (!c.Mesh)
+  {
+    const auto roof = testing::MakeDefaultRoof();
+    const GeneratedMesh generated = roof->Mesh(vertices, 7);
+    c.Mesh = std::make_unique<TriangleMesh>(generated.Coordinates, generated.Faces);
+    c.Field = testing::TruthField(*roof, *c.Mesh);
+    c.Map = ComputeConformalParameterization(*c.Mesh).Coordinates;
+  }
+  return c;
+}
+
 void BM_ParameterSpaceTracing(benchmark::State& state)
 {
-  static std::map<int, std::unique_ptr<TriangleMesh>> meshes;
-  static std::map<int, CurvatureField> fields;
-  static std::map<int, Eigen::Matrix2Xd> maps;
-  const int vertices = static_cast<int>(state.range(0));
-  std::unique_ptr<TriangleMesh>& mesh = meshes[vertices];
-  const auto roof = testing::MakeDefaultRoof();
-  if (!mesh)
-  {
-    const GeneratedMesh generated = roof->Mesh(vertices, 7);
-    mesh = std::make_unique<TriangleMesh>(generated.Coordinates, generated.Faces);
-    fields.emplace(vertices, testing::TruthField(*roof, *mesh));
-    maps[vertices] = ComputeConformalParameterization(*mesh).Coordinates;
-  }
-  const CurvatureField& field = fields.at(vertices);
+  const RoofCase& roof = Roof(static_cast<int>(state.range(0)));
+  const TriangleMesh* mesh = roof.Mesh.get();
+  const CurvatureField& field = roof.Field;
   const PrincipalFieldView view{ field.Normals, field.Curvatures, field.Directions1,
     field.Directions2, field.Valid };
   // 50 seeds on a line across the roof, both families.
@@ -137,7 +150,7 @@ void BM_ParameterSpaceTracing(benchmark::State& state)
   std::vector<ParameterSpaceLine> lines;
   for (auto _ : state)
   {
-    lines = TraceInParameterSpace(*mesh, maps.at(vertices), view, seeds);
+    lines = TraceInParameterSpace(*mesh, roof.Map, view, seeds);
     benchmark::DoNotOptimize(lines.data());
   }
   double steps = 0, points = 0;
@@ -151,6 +164,34 @@ void BM_ParameterSpaceTracing(benchmark::State& state)
   state.counters["points"] = points;
 }
 
+/// The whole network (seeding, spacing, stopping, coverage) of the default roof's exact field,
+/// on the mesh (domain 0) or in the conformal plane (domain 1, the map included).
+void BM_LineNetwork(benchmark::State& state)
+{
+  const RoofCase& roof = Roof(static_cast<int>(state.range(0)));
+  const TriangleMesh* mesh = roof.Mesh.get();
+  const CurvatureField& field = roof.Field;
+  const PrincipalFieldView view{ field.Normals, field.Curvatures, field.Directions1,
+    field.Directions2, field.Valid };
+  LineTracingOptions options;
+  options.Domain = state.range(1) == 1 ? LineDomain::Conformal : LineDomain::Surface;
+  LineTracingResult result;
+  for (auto _ : state)
+  {
+    result = TraceCurvatureLines(*mesh, view, view, {}, options);
+    benchmark::DoNotOptimize(result.Lines.data());
+  }
+  state.counters["lines"] = static_cast<double>(result.Lines.size());
+  state.counters["steps"] = static_cast<double>(result.NumSteps);
+}
+
+BENCHMARK(BM_LineNetwork)
+  ->ArgNames({ "vertices", "conformal" })
+  ->Args({ 20000, 0 })
+  ->Args({ 20000, 1 })
+  ->Args({ 100000, 0 })
+  ->Args({ 100000, 1 })
+  ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParameterSpaceTracing)
   ->ArgName("vertices")
   ->Arg(20000)

@@ -11,12 +11,15 @@
 #include "Error.h"
 #include "Parallel.h"
 #include "ParameterSpaceTracing.h"
+#include "QuadExtraction.h"
+#include "TriangleGeometry.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -56,19 +59,18 @@ double Apart(const Polyline& a, const Polyline& b)
 /// The paraboloid z = (x² + y²) / 2 over the unit disc: its curvature lines are the meridians
 /// and the circles. With the normals up, k = −1 / (1 + r²)^{3/2} along the meridians is the
 /// larger (family 1), −1 / sqrt(1 + r²) along the circles family 2.
+HeightSample ParaboloidHeight(double x, double y)
+{
+  HeightSample s;
+  s.Value = 0.5 * (x * x + y * y);
+  s.Gradient = { x, y };
+  s.Hessian = Eigen::Matrix2d::Identity();
+  return s;
+}
+
 std::unique_ptr<testing::AnalyticSurface> MakeParaboloid()
 {
-  return testing::MakeHeightField(
-    "paraboloid",
-    [](double x, double y)
-    {
-      HeightSample s;
-      s.Value = 0.5 * (x * x + y * y);
-      s.Gradient = { x, y };
-      s.Hessian = Eigen::Matrix2d::Identity();
-      return s;
-    },
-    StarDomain{});
+  return testing::MakeHeightField("paraboloid", ParaboloidHeight, StarDomain{});
 }
 
 /// A line of the exact field of a height field through (x, y), integrated in the plane with
@@ -370,6 +372,365 @@ TEST(ParameterSpaceTracing, BadInputIsAnError)
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0].Family, 1);
   EXPECT_EQ(lines[1].Family, 2);
+}
+
+/// The network of a paraboloid's exact field with a constant spacing, on the mesh or in the
+/// conformal plane.
+LineTracingResult ParaboloidNetwork(
+  const TriangleMesh& mesh, const CurvatureField& truth, LineDomain domain)
+{
+  const PrincipalFieldView view{ truth.Normals, truth.Curvatures, truth.Directions1,
+    truth.Directions2, truth.Valid };
+  LineTracingOptions options;
+  options.Domain = domain;
+  options.Spacing = 0.12;
+  return TraceCurvatureLines(mesh, view, view, {}, options);
+}
+
+/// The farthest any line of the network strays from the exact line through its first point
+/// (circles: the radius; meridians: the distance from the meridian's plane), in edge lengths.
+double ParaboloidNetworkError(const LineTracingResult& network, double edge)
+{
+  double largest = 0;
+  for (const TracedLine& line : network.Lines)
+  {
+    const Eigen::Vector3d& first = line.Points.front();
+    const double radius = std::hypot(first.x(), first.y());
+    const Eigen::Vector2d normal = Eigen::Vector2d(-first.y(), first.x()).normalized();
+    for (const Eigen::Vector3d& p : line.Points)
+    {
+      largest = std::max(largest, line.Family == 2 ? std::abs(std::hypot(p.x(), p.y()) - radius)
+                                                   : std::abs(normal.dot(p.head<2>())));
+    }
+  }
+  return largest / edge;
+}
+
+/// The farthest a line's point, or the middle of its segment, is from the face the line says
+/// holds it (each piece of a conformal line must lie in one face for stage 5), in edge lengths.
+double LargestOffFace(const TriangleMesh& mesh, const LineTracingResult& network)
+{
+  double largest = 0;
+  const auto off = [&](const Eigen::Vector3d& p, Index f)
+  {
+    const Face& face = mesh.GetFace(f);
+    const Eigen::Vector3d a = mesh.Point(face[0]), b = mesh.Point(face[1]), c = mesh.Point(face[2]);
+    const Eigen::Vector3d w = ClosestPointBarycentric(p, a, b, c);
+    return (w[0] * a + w[1] * b + w[2] * c - p).norm();
+  };
+  for (const TracedLine& line : network.Lines)
+  {
+    const std::size_t n = line.Points.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      largest = std::max(largest, off(line.Points[i], line.Faces[i]));
+      if (i + 1 < n || line.Closed) // a closed line's last segment goes back to its first point
+      {
+        largest =
+          std::max(largest, off(0.5 * (line.Points[i] + line.Points[(i + 1) % n]), line.Faces[i]));
+      }
+    }
+  }
+  return largest / mesh.MeanEdgeLength();
+}
+
+// The whole network (seeding, spacing, stopping) in the conformal plane: every line close to
+// its exact circle or meridian on two triangulations, beside the on-mesh network; every piece
+// in one face; the quad mesh built in the plane has the surface's topology.
+TEST(ConformalNetwork, ParaboloidNetworkFollowsTheExactLines)
+{
+  const auto paraboloid = MakeParaboloid();
+  for (const std::uint64_t meshSeed : { 1u, 2u })
+  {
+    SCOPED_TRACE("mesh " + std::to_string(meshSeed));
+    const GeneratedMesh generated = paraboloid->Mesh(4000, meshSeed);
+    const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+    const CurvatureField truth = testing::TruthField(*paraboloid, mesh);
+    const LineTracingResult plane = ParaboloidNetwork(mesh, truth, LineDomain::Conformal);
+    const LineTracingResult onMesh = ParaboloidNetwork(mesh, truth, LineDomain::Surface);
+    EXPECT_EQ(plane.Domain, LineDomain::Conformal);
+    EXPECT_TRUE(plane.DomainFallback.empty());
+    EXPECT_EQ(plane.Parameters.cols(), mesh.NumVertices());
+    EXPECT_EQ(onMesh.Domain, LineDomain::Surface);
+    EXPECT_EQ(onMesh.Parameters.cols(), 0);
+    EXPECT_GT(plane.NumSteps, 1000);
+    EXPECT_LT(plane.MeanAngleDistortion, 1.02);
+    // About as many lines, covering as much.
+    for (int f = 0; f < 2; ++f)
+    {
+      EXPECT_GT(plane.NumLines[f], 5);
+      EXPECT_NEAR(plane.NumLines[f], onMesh.NumLines[f], 0.25 * onMesh.NumLines[f] + 2);
+      EXPECT_LT(plane.UncoveredFraction[f], 0.02);
+    }
+    const double h = mesh.MeanEdgeLength();
+    const double planeError = ParaboloidNetworkError(plane, h);
+    const double meshError = ParaboloidNetworkError(onMesh, h);
+    EXPECT_LT(planeError, 0.1);
+    EXPECT_LT(LargestOffFace(mesh, plane), 1e-9);
+    const std::string key = "Mesh" + std::to_string(meshSeed);
+    RecordProperty(key + "PlaneNetworkErrorEdges", std::to_string(planeError));
+    RecordProperty(key + "OnMeshNetworkErrorEdges", std::to_string(meshError));
+
+    // Stage 5 on the surface and in the plane, for the same lines.
+    const QuadExtractionResult quads = ExtractQuadMesh(mesh, plane.Lines);
+    const QuadExtractionResult flat = ExtractQuadMeshInPlane(mesh, plane.Parameters, plane.Lines);
+    for (const QuadExtractionResult* q : { &quads, &flat })
+    {
+      EXPECT_TRUE(q->TopologyMatches());
+      EXPECT_GT(q->AreaRatio(), 0.99);
+      EXPECT_GT(q->Quality.QuadFraction, 0.85);
+      EXPECT_GT(q->MinimumCrossingAngle, 60); // circles and meridians cross at 90°
+    }
+    EXPECT_NEAR(static_cast<double>(flat.Mesh.NumPolygons()),
+      static_cast<double>(quads.Mesh.NumPolygons()), 0.05 * quads.Mesh.NumPolygons());
+    // Each piece of a line is the image of a straight piece of the plane in one face, so a
+    // crossing found in the plane and carried back is the crossing found on the surface.
+    std::map<std::array<Index, 2>, std::vector<Eigen::Vector3d>> onSurface;
+    for (Index v = 0; v < quads.Mesh.NumPoints(); ++v)
+    {
+      if (quads.Kinds[static_cast<std::size_t>(v)] == kVertexCrossing)
+      {
+        onSurface[quads.Lines[static_cast<std::size_t>(v)]].push_back(
+          quads.Mesh.Coordinates.col(v));
+      }
+    }
+    int matched = 0;
+    for (Index v = 0; v < flat.Mesh.NumPoints(); ++v)
+    {
+      const auto it = onSurface.find(flat.Lines[static_cast<std::size_t>(v)]);
+      if (flat.Kinds[static_cast<std::size_t>(v)] != kVertexCrossing || it == onSurface.end())
+      {
+        continue;
+      }
+      double nearest = 1e300;
+      for (const Eigen::Vector3d& p : it->second)
+      {
+        nearest = std::min(nearest, (p - flat.Mesh.Coordinates.col(v)).norm());
+      }
+      EXPECT_LT(nearest, 1e-9 * h);
+      ++matched;
+    }
+    EXPECT_GT(matched, 100);
+    // The circles close (the plane's closing rule), about as many as on the mesh.
+    const auto closedCircles = [](const LineTracingResult& r)
+    {
+      return std::count_if(r.Lines.begin(), r.Lines.end(),
+        [](const TracedLine& l) { return l.Family == 2 && l.Closed; });
+    };
+    EXPECT_GE(closedCircles(plane), 3);
+    EXPECT_GE(closedCircles(plane), closedCircles(onMesh) / 2);
+    RecordProperty(key + "ClosedCirclesPlane", static_cast<int>(closedCircles(plane)));
+    RecordProperty(key + "ClosedCirclesOnMesh", static_cast<int>(closedCircles(onMesh)));
+    RecordProperty(key + "QuadsOnSurface", std::to_string(quads.Mesh.NumPolygons()));
+    RecordProperty(key + "QuadsInPlane", std::to_string(flat.Mesh.NumPolygons()));
+  }
+}
+
+// A non-convex domain: the paraboloid over a four-petal flower, whose circles leave and re-enter
+// the surface between the petals. Every piece still lies in one face (a step whose chord cuts
+// across the boundary ends there), and the network and its quads in the plane hold together.
+TEST(ConformalNetwork, FlowerDomainKeepsEveryPieceOnTheSurface)
+{
+  StarDomain flower;
+  flower.Shape = [](double theta) { return 0.7 + 0.3 * std::cos(4 * theta); };
+  const auto surface =
+    testing::MakeHeightField("paraboloid over a flower", ParaboloidHeight, flower);
+  const GeneratedMesh generated = surface->Mesh(5000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const CurvatureField truth = testing::TruthField(*surface, mesh);
+  const LineTracingResult plane = ParaboloidNetwork(mesh, truth, LineDomain::Conformal);
+  ASSERT_EQ(plane.Domain, LineDomain::Conformal) << plane.DomainFallback;
+  EXPECT_GT(plane.Lines.size(), 20u);
+  EXPECT_LT(LargestOffFace(mesh, plane), 1e-9);
+  Index boundaryEnds = 0;
+  for (const TracedLine& line : plane.Lines)
+  {
+    boundaryEnds += (line.StartTermination == kBoundary) + (line.EndTermination == kBoundary);
+  }
+  EXPECT_GT(boundaryEnds, 20);
+  const double error = ParaboloidNetworkError(plane, mesh.MeanEdgeLength());
+  EXPECT_LT(error, 0.2);
+  RecordProperty("PlaneNetworkErrorEdges", std::to_string(error));
+  const QuadExtractionResult flat = ExtractQuadMeshInPlane(mesh, plane.Parameters, plane.Lines);
+  EXPECT_TRUE(flat.TopologyMatches());
+  EXPECT_GT(flat.AreaRatio(), 0.98);
+  // A map that folds a face over its neighbours cannot carry the construction.
+  Eigen::Matrix2Xd folded = plane.Parameters;
+  const Face& face = mesh.GetFace(mesh.NumFaces() / 2);
+  {
+    // Corner 0 mirrored across the opposite edge: the face turns over.
+    const Eigen::Vector2d b = folded.col(face[1]), e = (folded.col(face[2]) - b).normalized();
+    const Eigen::Vector2d a = folded.col(face[0]) - b;
+    folded.col(face[0]) = b + 2 * a.dot(e) * e - a;
+  }
+  EXPECT_THROW(ExtractQuadMeshInPlane(mesh, folded, plane.Lines), PlaneDomainError);
+  // Lines of another surface are named as such, not carried into the plane.
+  std::vector<TracedLine> moved = plane.Lines;
+  moved.front().Points.front().z() += 1;
+  EXPECT_THROW(ExtractQuadMeshInPlane(mesh, plane.Parameters, moved), InputError);
+}
+
+/// An L-shaped planar mesh of 0.5 squares (the square [1, 2]² cut out), as its own parameters,
+/// with a flat field.
+struct PlanarL
+{
+  std::unique_ptr<TriangleMesh> Mesh;
+  CurvatureField Field;
+  Eigen::Matrix2Xd Uv;
+};
+
+PlanarL MakePlanarL()
+{
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Face> faces;
+  const auto id = [](int i, int j) { return static_cast<Index>(j * 5 + i); };
+  for (int j = 0; j <= 4; ++j)
+  {
+    for (int i = 0; i <= 4; ++i)
+    {
+      points.emplace_back(0.5 * i, 0.5 * j, 0); // (2, 2)'s corner vertices stay, unused
+    }
+  }
+  for (int j = 0; j < 4; ++j)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      if (i >= 2 && j >= 2)
+      {
+        continue;
+      }
+      faces.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      faces.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  // Only referenced vertices: drop the notch's interior corners.
+  std::vector<Index> used(points.size(), -1);
+  Points kept(3, 0);
+  std::vector<Eigen::Vector3d> keptPoints;
+  for (Face& f : faces)
+  {
+    for (Index& v : f)
+    {
+      if (used[static_cast<std::size_t>(v)] < 0)
+      {
+        used[static_cast<std::size_t>(v)] = static_cast<Index>(keptPoints.size());
+        keptPoints.push_back(points[static_cast<std::size_t>(v)]);
+      }
+      v = used[static_cast<std::size_t>(v)];
+    }
+  }
+  kept.resize(3, static_cast<Index>(keptPoints.size()));
+  for (std::size_t k = 0; k < keptPoints.size(); ++k)
+  {
+    kept.col(static_cast<Index>(k)) = keptPoints[k];
+  }
+  PlanarL l;
+  l.Mesh = std::make_unique<TriangleMesh>(kept, faces);
+  const Index n = l.Mesh->NumVertices();
+  l.Field.Normals = Points::Zero(3, n);
+  l.Field.Normals.row(2).setOnes();
+  l.Field.Curvatures = Eigen::Matrix2Xd::Zero(2, n);
+  l.Field.Curvatures.row(0).setOnes(); // an anisotropic constant field: lines along x and y
+  l.Field.Directions1 = Points::Zero(3, n);
+  l.Field.Directions1.row(0).setOnes();
+  l.Field.Directions2 = Points::Zero(3, n);
+  l.Field.Directions2.row(1).setOnes();
+  l.Field.Valid.assign(static_cast<std::size_t>(n), 1);
+  l.Uv = kept.topRows(2);
+  return l;
+}
+
+// Crossings: through an interior vertex each piece lies in its face; across the notch the walk
+// stops on the boundary edge it leaves by.
+TEST(ConformalNetwork, CrossingsCutSegmentsAtEdgesAndTheBoundary)
+{
+  const PlanarL l = MakePlanarL();
+  const PrincipalFieldView view{ l.Field.Normals, l.Field.Curvatures, l.Field.Directions1,
+    l.Field.Directions2, l.Field.Valid };
+  const ConformalPlaneField plane(*l.Mesh, l.Uv, view, {});
+  const auto inFace = [&](const Eigen::Vector2d& q, Index f)
+  { return plane.Barycentric(f, q).minCoeff() >= -1e-9; };
+  const auto check = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+  {
+    const PlaneLocation from = plane.Locate(a, 0);
+    EXPECT_NE(from.Face, kInvalidIndex);
+    const PlaneCrossings c = plane.Crossings(from, b);
+    Eigen::Vector2d previous = a;
+    Index face = from.Face;
+    for (const PlaneLocation& piece : c.Pieces)
+    {
+      const Eigen::Vector2d end = plane.ToPlane(piece);
+      EXPECT_TRUE(inFace(0.5 * (previous + end), face)) << end.transpose();
+      EXPECT_TRUE(inFace(end, piece.Face));
+      // On the segment.
+      const Eigen::Vector2d d = (b - a).normalized();
+      EXPECT_NEAR(d.x() * (end - a).y() - d.y() * (end - a).x(), 0, 1e-12);
+      previous = end;
+      face = piece.Face;
+    }
+    return c;
+  };
+  // Through the interior vertex (0.5, 0.5), across the diagonals.
+  const PlaneCrossings through = check({ 0.25, 0.75 }, { 0.75, 0.25 });
+  EXPECT_EQ(through.End, PlaneCrossings::Reached);
+  EXPECT_TRUE(plane.ToPlane(through.Pieces.back()).isApprox(Eigen::Vector2d(0.75, 0.25)));
+  // From one arm to the other across the cut-out square: out at x = 1 or y = 1 beyond (1, 1).
+  const PlaneCrossings across = check({ 1.8, 0.9 }, { 0.9, 1.8 });
+  EXPECT_EQ(across.End, PlaneCrossings::Boundary);
+  const Eigen::Vector2d out = plane.ToPlane(across.Pieces.back());
+  EXPECT_NEAR(out.y(), 1.0, 1e-12);
+  EXPECT_NEAR(out.x(), 1.7, 1e-12);
+  // Inside one face: the end itself.
+  const PlaneCrossings inside = check({ 0.1, 0.05 }, { 0.2, 0.06 });
+  EXPECT_EQ(inside.End, PlaneCrossings::Reached);
+  EXPECT_EQ(inside.Pieces.size(), 1u);
+  // A zero heading cannot start a walk (both halves would go the same way).
+  PlaneWalk walk;
+  EXPECT_EQ(plane.Start(plane.Locate({ 0.3, 0.3 }, 0), 1, Eigen::Vector2d::Zero(), walk),
+    PlaneStepStatus::Invalid);
+  EXPECT_EQ(plane.Start(plane.Locate({ 0.3, 0.3 }, 0), 1, Eigen::Vector2d(0, -1), walk),
+    PlaneStepStatus::Accepted);
+  EXPECT_NEAR(std::abs(walk.Direction.x()), 1, 1e-9); // family 1: along x
+}
+
+TEST(ConformalNetwork, ResultDoesNotDependOnThreads)
+{
+  const auto paraboloid = MakeParaboloid();
+  const GeneratedMesh generated = paraboloid->Mesh(2000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const CurvatureField truth = testing::TruthField(*paraboloid, mesh);
+  SetThreadCount(1);
+  const LineTracingResult one = ParaboloidNetwork(mesh, truth, LineDomain::Conformal);
+  SetThreadCount(0);
+  const LineTracingResult all = ParaboloidNetwork(mesh, truth, LineDomain::Conformal);
+  ASSERT_EQ(one.Lines.size(), all.Lines.size());
+  for (std::size_t i = 0; i < one.Lines.size(); ++i)
+  {
+    ASSERT_EQ(one.Lines[i].Points, all.Lines[i].Points);
+  }
+  EXPECT_EQ(one.Parameters, all.Parameters);
+}
+
+// Not a disc: traced on the mesh, and the result says why.
+TEST(ConformalNetwork, ClosedSurfaceFallsBackToTheMesh)
+{
+  const auto ellipsoid = testing::MakeEllipsoid(1.0, 0.8, 0.6);
+  const GeneratedMesh generated = ellipsoid->Mesh(2000, 1);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const CurvatureField truth = testing::TruthField(*ellipsoid, mesh);
+  const LineTracingResult result = ParaboloidNetwork(mesh, truth, LineDomain::Conformal);
+  EXPECT_EQ(result.Domain, LineDomain::Surface);
+  EXPECT_NE(result.DomainFallback.find("closed"), std::string::npos) << result.DomainFallback;
+  EXPECT_GT(result.Lines.size(), 4u);
+  EXPECT_EQ(result.Parameters.cols(), 0);
+  EXPECT_EQ(result.NumSteps, 0);
+  // The extraction in a plane needs one: wrong sizes are an input error.
+  EXPECT_THROW(ExtractQuadMeshInPlane(mesh, Eigen::Matrix2Xd(2, 3), result.Lines), InputError);
+  LineTracingOptions bad;
+  bad.DomainTolerance = 0;
+  const PrincipalFieldView view{ truth.Normals, truth.Curvatures, truth.Directions1,
+    truth.Directions2, truth.Valid };
+  EXPECT_THROW(TraceCurvatureLines(mesh, view, view, {}, bad), InputError);
 }
 
 } // namespace

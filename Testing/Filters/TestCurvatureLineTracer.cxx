@@ -8,6 +8,7 @@
 #include "vtkPQCurvatureTensor.h"
 #include "vtkPQErrorCode.h"
 #include "vtkPQMessageCollector.h"
+#include "vtkPQQuadExtractor.h"
 #include "vtkPQRelativeCurvature.h"
 #include "vtkPQRelativeSphere.h"
 #include "vtkPQUmbilicDetector.h"
@@ -211,6 +212,67 @@ TEST(vtkPQCurvatureLineTracer, SmoothFieldCarriesTheCylindersLinesIntoTheCap)
   RecordProperty("TensorUncovered", std::to_string(coverage(tensorLines)));
   // The curvature's own arrays are not changed (output 1 is a copy with the field added).
   EXPECT_EQ(curvature->GetOutput()->GetPointData()->GetArray("LineDirection1"), nullptr);
+}
+
+// Domain CONFORMAL: the disc's lines traced in its conformal plane, with their (u, v); the quad
+// extractor follows them into the plane by default; a closed surface falls back with a warning.
+TEST(vtkPQCurvatureLineTracer, ConformalDomainAndTheExtractorFollowingIt)
+{
+  vtkNew<vtkPQCurvatureTensor> curvature;
+  curvature->SetInputData(testing::ToPolyData(testing::MakeSaddle(2, 1)->Mesh(3000, 4)));
+  vtkNew<vtkPQCurvatureLineTracer> tracer;
+  tracer->SetInputConnection(curvature->GetOutputPort());
+  EXPECT_EQ(tracer->GetDomain(), vtkPQCurvatureLineTracer::SURFACE);
+  tracer->SetDomain(vtkPQCurvatureLineTracer::CONFORMAL);
+  tracer->Update();
+  ASSERT_EQ(tracer->GetErrorCode(), 0u);
+  vtkPolyData* lines = tracer->GetOutput();
+  EXPECT_EQ(
+    lines->GetFieldData()->GetAbstractArray("Domain")->GetVariantValue(0).ToString(), "conformal");
+  ASSERT_GT(lines->GetNumberOfLines(), 10);
+  vtkDataArray* uv = lines->GetPointData()->GetArray("ConformalCoordinates");
+  ASSERT_NE(uv, nullptr);
+  EXPECT_EQ(uv->GetNumberOfComponents(), 2);
+  EXPECT_EQ(uv->GetNumberOfTuples(), lines->GetNumberOfPoints());
+  EXPECT_LT(FieldValue(lines, "MeanAngleDistortion"), 1.05);
+  EXPECT_GT(FieldValue(lines, "NumberOfSteps"), 100);
+
+  vtkNew<vtkPQQuadExtractor> extractor;
+  extractor->SetInputConnection(curvature->GetOutputPort());
+  extractor->SetLinesConnection(tracer->GetOutputPort());
+  EXPECT_EQ(extractor->GetDomain(), vtkPQQuadExtractor::AUTOMATIC);
+  const auto domainOf = [](vtkPolyData* quads)
+  { return quads->GetFieldData()->GetAbstractArray("Domain")->GetVariantValue(0).ToString(); };
+  extractor->Update();
+  ASSERT_EQ(extractor->GetErrorCode(), 0u);
+  EXPECT_EQ(domainOf(extractor->GetOutput()), "conformal");
+  EXPECT_EQ(FieldValue(extractor->GetOutput(), "TopologyMatches"), 1);
+  const vtkIdType inPlane = extractor->GetOutput()->GetNumberOfPolys();
+  extractor->SetDomain(vtkPQQuadExtractor::SURFACE);
+  extractor->Update();
+  EXPECT_EQ(domainOf(extractor->GetOutput()), "surface");
+  EXPECT_NEAR(static_cast<double>(extractor->GetOutput()->GetNumberOfPolys()),
+    static_cast<double>(inPlane), 0.05 * static_cast<double>(inPlane));
+
+  // Not a disc: on the mesh, with a warning naming why.
+  vtkNew<vtkPQMessageCollector> messages;
+  messages->Watch(tracer);
+  curvature->SetInputData(testing::ToPolyData(testing::MakeEllipsoid(1, 0.8, 0.6)->Mesh(2000, 1)));
+  tracer->Update();
+  ASSERT_EQ(tracer->GetErrorCode(), 0u);
+  EXPECT_EQ(
+    tracer->GetOutput()->GetFieldData()->GetAbstractArray("Domain")->GetVariantValue(0).ToString(),
+    "surface");
+  EXPECT_EQ(tracer->GetOutput()->GetPointData()->GetArray("ConformalCoordinates"), nullptr);
+  ASSERT_EQ(messages->GetNumberOfWarnings(), 1);
+  EXPECT_NE(messages->GetWarning(0).find("closed"), std::string::npos) << messages->GetWarning(0);
+  // The extractor asked for the plane falls back the same way.
+  messages->Watch(extractor);
+  extractor->SetDomain(vtkPQQuadExtractor::CONFORMAL);
+  extractor->Update();
+  ASSERT_EQ(extractor->GetErrorCode(), 0u);
+  EXPECT_EQ(domainOf(extractor->GetOutput()), "surface");
+  EXPECT_EQ(messages->GetNumberOfWarnings(), 2);
 }
 
 TEST(vtkPQCurvatureLineTracer, ErrorsAndCancellation)
