@@ -17,6 +17,7 @@
 #include <vtkPointSet.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -379,6 +380,21 @@ void AddFieldValue(vtkFieldData* data, const char* name, double value)
   array->SetName(name);
   array->InsertNextValue(value);
   data->AddArray(array);
+}
+
+void AddFieldString(vtkFieldData* data, const char* name, const std::string& value)
+{
+  auto array = vtkSmartPointer<vtkStringArray>::New();
+  array->SetName(name);
+  array->InsertNextValue(value);
+  data->AddArray(array);
+}
+
+std::string FieldString(vtkFieldData* data, const char* name)
+{
+  vtkAbstractArray* array = data ? data->GetAbstractArray(name) : nullptr;
+  return array && array->GetNumberOfValues() > 0 ? array->GetVariantValue(0).ToString()
+                                                 : std::string();
 }
 
 void AddFieldCount(vtkFieldData* data, const char* name, long long value)

@@ -112,6 +112,10 @@ vtkSmartPointer<vtkDoubleArray> NewDoubleArray(const char* name, int components,
 /// Adds a one-value double / int array `name` to `data` (a stage's summary figures).
 void AddFieldValue(vtkFieldData* data, const char* name, double value);
 void AddFieldCount(vtkFieldData* data, const char* name, long long value);
+/// Adds a one-value string array `name` to `data` (which field, method or domain a stage used).
+void AddFieldString(vtkFieldData* data, const char* name, const std::string& value);
+/// The first value of `data`'s array `name` as a string; "" when there is none.
+std::string FieldString(vtkFieldData* data, const char* name);
 /// The core's progress callback for `filter`: reports offset + scale × fraction through
 /// UpdateProgress, from the calling thread only (the core calls it from its workers, VTK
 /// observers expect the thread that runs the filter), and stops the core when the filter's

@@ -21,7 +21,6 @@
 #include <vtkPointSet.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkStringArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -269,10 +268,7 @@ int vtkPQCurvatureLineTracer::RequestData(
     cd->AddArray(array);
   }
   vtkFieldData* fd = output->GetFieldData();
-  auto fieldName = vtkSmartPointer<vtkStringArray>::New();
-  fieldName->SetName("LineField");
-  fieldName->InsertNextValue(relative ? "relative" : "classical");
-  fd->AddArray(fieldName);
+  pqmesh::convert::AddFieldString(fd, "LineField", relative ? "relative" : "classical");
   pqmesh::convert::AddFieldCount(fd, "NumberOfFamily1Lines", result.NumLines[0]);
   pqmesh::convert::AddFieldCount(fd, "NumberOfFamily2Lines", result.NumLines[1]);
   pqmesh::convert::AddFieldCount(fd, "NumberOfRejectedLines", result.NumRejected);
@@ -282,15 +278,9 @@ int vtkPQCurvatureLineTracer::RequestData(
   pqmesh::convert::AddFieldValue(fd, "FlatCurvature", result.FlatCurvature);
   pqmesh::convert::AddFieldValue(fd, "MaximumLength", result.MaximumLength);
   pqmesh::convert::AddFieldValue(fd, "MedianSpacing", result.MedianSpacing);
-  auto directionField = vtkSmartPointer<vtkStringArray>::New();
-  directionField->SetName("DirectionField");
-  directionField->InsertNextValue(smooth ? "smooth" : "tensor");
-  fd->AddArray(directionField);
+  pqmesh::convert::AddFieldString(fd, "DirectionField", smooth ? "smooth" : "tensor");
   const bool inPlane = result.Domain == pqmesh::LineDomain::Conformal;
-  auto domain = vtkSmartPointer<vtkStringArray>::New();
-  domain->SetName("Domain");
-  domain->InsertNextValue(inPlane ? "conformal" : "surface");
-  fd->AddArray(domain);
+  pqmesh::convert::AddFieldString(fd, "Domain", inPlane ? "conformal" : "surface");
   if (inPlane)
   {
     pqmesh::convert::AddFieldValue(fd, "MeanAngleDistortion", result.MeanAngleDistortion);

@@ -13,7 +13,6 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkStringArray.h>
 
 #include <algorithm>
 #include <limits>
@@ -115,10 +114,7 @@ int vtkPQCurvatureTensor::RequestData(
     std::fill(range, range + 4, 0.0);
   }
   vtkFieldData* fd = output->GetFieldData();
-  auto method = vtkSmartPointer<vtkStringArray>::New();
-  method->SetName("CurvatureMethod");
-  method->InsertNextValue(pqmesh::ToString(options.Method));
-  fd->AddArray(method);
+  pqmesh::convert::AddFieldString(fd, "CurvatureMethod", pqmesh::ToString(options.Method));
   auto rangeArray = vtkSmartPointer<vtkDoubleArray>::New();
   rangeArray->SetName("CurvatureRange");
   for (double value : range)

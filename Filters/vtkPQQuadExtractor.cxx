@@ -19,7 +19,6 @@
 #include <vtkPointData.h>
 #include <vtkPointSet.h>
 #include <vtkPolyData.h>
-#include <vtkStringArray.h>
 
 #include <cmath>
 #include <string>
@@ -190,11 +189,10 @@ int vtkPQQuadExtractor::RequestData(
   pqmesh::QuadExtractionResult result;
   std::string message, fallback;
   bool inPlane = false;
-  vtkAbstractArray* linesDomain = lineInput->GetFieldData()->GetAbstractArray("Domain");
   const bool plane =
     this->Domain == CONFORMAL ||
-    (this->Domain == AUTOMATIC && linesDomain && linesDomain->GetNumberOfValues() > 0 &&
-      linesDomain->GetVariantValue(0).ToString() == "conformal");
+    (this->Domain == AUTOMATIC &&
+      pqmesh::convert::FieldString(lineInput->GetFieldData(), "Domain") == "conformal");
   if (const unsigned long code = pqmesh::convert::RunCore(
         [&]
         {
@@ -302,10 +300,7 @@ int vtkPQQuadExtractor::RequestData(
   pqmesh::convert::AddFieldCount(fd, "NumberOfPolygonsSplit", result.NumPolygonsSplit);
   pqmesh::convert::AddFieldCount(fd, "NumberOfTJunctionsJoined", result.NumTJunctionsJoined);
   pqmesh::convert::AddFieldCount(fd, "NumberOfBoundaryEndsSnapped", result.NumBoundaryEndsSnapped);
-  auto domain = vtkSmartPointer<vtkStringArray>::New();
-  domain->SetName("Domain");
-  domain->InsertNextValue(inPlane ? "conformal" : "surface");
-  fd->AddArray(domain);
+  pqmesh::convert::AddFieldString(fd, "Domain", inPlane ? "conformal" : "surface");
   if (!fallback.empty())
   {
     vtkWarningMacro(<< "Domain CONFORMAL: " << fallback << "; the mesh is built on the surface");

@@ -15,7 +15,6 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkStringArray.h>
 
 #include <algorithm>
 
@@ -98,10 +97,7 @@ int vtkPQRelativeCurvature::RequestData(
     }
   }
   vtkFieldData* fd = output->GetFieldData();
-  auto name = vtkSmartPointer<vtkStringArray>::New();
-  name->SetName("RelativeSphere");
-  name->InsertNextValue(description);
-  fd->AddArray(name);
+  pqmesh::convert::AddFieldString(fd, "RelativeSphere", description);
   auto nonConvex = vtkSmartPointer<vtkIntArray>::New();
   nonConvex->SetName("NumberOfNonConvexNormals");
   nonConvex->InsertNextValue(static_cast<int>(relative.NumNonConvex));

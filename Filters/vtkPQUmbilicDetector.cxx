@@ -18,7 +18,6 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkStringArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -153,10 +152,7 @@ int vtkPQUmbilicDetector::RequestData(
   }
 
   vtkFieldData* fd = output->GetFieldData();
-  auto fieldName = vtkSmartPointer<vtkStringArray>::New();
-  fieldName->SetName("UmbilicField");
-  fieldName->InsertNextValue(relative ? "relative" : "classical");
-  fd->AddArray(fieldName);
+  pqmesh::convert::AddFieldString(fd, "UmbilicField", relative ? "relative" : "classical");
   pqmesh::convert::AddFieldCount(fd, "NumberOfWedges", static_cast<std::size_t>(wedges));
   pqmesh::convert::AddFieldCount(fd, "NumberOfTrisectors", static_cast<std::size_t>(trisectors));
   pqmesh::convert::AddFieldCount(fd, "NumberOfNotGeneric", static_cast<std::size_t>(notGeneric));

@@ -2,8 +2,10 @@
 // default surface when no input is given. Each stage writes its file and picture into DIR, and
 // summary.json (written last) records every stage's time and figures.
 #include "Commands.h"
+
 #include "Pipeline.h"
 #include "RunConfig.h"
+#include "vtkPQCoreConversion.h"
 
 #include "ProcessMemory.h"
 
@@ -272,8 +274,7 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     vtkPolyData* points = pipeline.Umbilics();
     AddStage(stages, global,
       { { "stage", "umbilics" }, { "seconds", umbilicSeconds + writeUmbilics.Seconds() },
-        { "field",
-          points->GetFieldData()->GetAbstractArray("UmbilicField")->GetVariantValue(0).ToString() },
+        { "field", convert::FieldString(points->GetFieldData(), "UmbilicField") },
         { "umbilics", points->GetNumberOfPoints() },
         { "wedges", static_cast<int>(FieldValue(points, "NumberOfWedges")) },
         { "trisectors", static_cast<int>(FieldValue(points, "NumberOfTrisectors")) },
@@ -298,8 +299,7 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     files.push_back("lines.png");
     nlohmann::ordered_json stage = { { "stage", "lines" },
       { "seconds", lineSeconds + writeLines.Seconds() },
-      { "field",
-        lines->GetFieldData()->GetAbstractArray("LineField")->GetVariantValue(0).ToString() },
+      { "field", convert::FieldString(lines->GetFieldData(), "LineField") },
       { "family1", static_cast<int>(FieldValue(lines, "NumberOfFamily1Lines")) },
       { "family2", static_cast<int>(FieldValue(lines, "NumberOfFamily2Lines")) },
       { "rejected", static_cast<int>(FieldValue(lines, "NumberOfRejectedLines")) },
@@ -320,10 +320,7 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
       stage["medianPairAngle"] = FieldValue(lines, "MedianPairAngle");
       stage["degeneratePairs"] = static_cast<int>(FieldValue(lines, "NumberOfDegeneratePairs"));
     }
-    if (vtkAbstractArray* domain = lines->GetFieldData()->GetAbstractArray("Domain"))
-    {
-      stage["domain"] = domain->GetVariantValue(0).ToString();
-    }
+    stage["domain"] = convert::FieldString(lines->GetFieldData(), "Domain");
     if (lines->GetFieldData()->GetArray("MeanAngleDistortion"))
     {
       stage["meanAngleDistortion"] = FieldValue(lines, "MeanAngleDistortion");
@@ -368,10 +365,7 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
         { "areaRatio", FieldValue(quads, "AreaRatio") },
         { "eulerCharacteristic", static_cast<int>(FieldValue(quads, "EulerCharacteristic")) },
         { "topologyMatches", FieldValue(quads, "TopologyMatches") == 1 },
-        { "domain",
-          quads->GetFieldData()->GetAbstractArray("Domain")
-            ? quads->GetFieldData()->GetAbstractArray("Domain")->GetVariantValue(0).ToString()
-            : std::string("surface") },
+        { "domain", convert::FieldString(quads->GetFieldData(), "Domain") },
         { "file", "quads.vtp" } });
   }
 

@@ -2,6 +2,8 @@
 // evenly spaced network of (relative) principal curvature lines (stage 4).
 #include "Commands.h"
 
+#include "vtkPQCoreConversion.h"
+
 #include "CurvatureLineTracing.h"
 #include "RelativeSphere.h"
 #include "vtkPQCurvatureLineTracer.h"
@@ -407,11 +409,7 @@ int RunTrace(const TraceCommandOptions& options, const GlobalOptions& global)
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     vtkPolyData* out = tracer->GetOutput();
-    std::string field = "classical";
-    if (auto* name = out->GetFieldData()->GetAbstractArray("LineField"))
-    {
-      field = name->GetVariantValue(0).ToString();
-    }
+    const std::string field = convert::FieldString(out->GetFieldData(), "LineField");
     std::cout << "pqmesh trace (" << field << (sphere ? ", " + sphere->Describe() : std::string())
               << (estimated ? ", curvature " + options.Curvature.Method : std::string())
               << "): " << LineSummary(out) << "; " << std::fixed << std::setprecision(2) << seconds

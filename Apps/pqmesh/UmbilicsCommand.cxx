@@ -2,6 +2,8 @@
 // separatrices, and umbilic regions (stage 3).
 #include "Commands.h"
 
+#include "vtkPQCoreConversion.h"
+
 #include "RelativeSphere.h"
 #include "vtkPQRelativeSphere.h"
 #include "vtkPQUmbilicDetector.h"
@@ -166,11 +168,7 @@ int RunUmbilics(const UmbilicsCommandOptions& options, const GlobalOptions& glob
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     vtkPolyData* out = detector->GetOutput(0);
-    const char* field = sphere ? "relative" : "classical";
-    if (auto* name = out->GetFieldData()->GetAbstractArray("UmbilicField"))
-    {
-      field = name->GetVariantValue(0).ToString() == "relative" ? "relative" : "classical";
-    }
+    const std::string field = convert::FieldString(out->GetFieldData(), "UmbilicField");
     std::cout << "pqmesh umbilics (" << field
               << (sphere ? ", " + sphere->Describe() : std::string())
               << (estimated ? ", curvature " + options.Curvature.Method : std::string())

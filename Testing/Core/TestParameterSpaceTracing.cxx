@@ -693,6 +693,8 @@ TEST(ConformalNetwork, CrossingsCutSegmentsAtEdgesAndTheBoundary)
   EXPECT_NEAR(std::abs(walk.Direction.x()), 1, 1e-9); // family 1: along x
 }
 
+// The map's solve (CHOLMOD, BLAS) and the coverage run on threads; the lines are traced in
+// order: one thread or all give the same map and the same lines.
 TEST(ConformalNetwork, ResultDoesNotDependOnThreads)
 {
   const auto paraboloid = MakeParaboloid();
