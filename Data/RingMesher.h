@@ -7,7 +7,7 @@
 // let errors cancel.
 #pragma once
 
-#include "TriangleMesh.h"
+#include "Mesh/TriangleMesh.h"
 
 #include <cstdint>
 #include <functional>

@@ -3,7 +3,7 @@
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
-#include "ConformalParameterization.h"
+#include "Fields/ConformalParameterization.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>

@@ -4,8 +4,8 @@
  *
  * Input: a triangle surface of disc topology (one component, one boundary loop, no handles),
  * e.g. vtkPQMeshValidator's output. Mullen, Tong, Alliez and Desbrun 2008
- * (Filters/Core/ConformalParameterization.h, Documentation/fields.md): the map into the plane
- * that minimises the conformal energy with a free boundary, the eigenvector of the smallest
+ * (Filters/Core/Fields/ConformalParameterization.h, Documentation/fields.md): the map into the
+ * plane that minimises the conformal energy with a free boundary, the eigenvector of the smallest
  * non-trivial eigenvalue, solved with Spectra and CHOLMOD. The map preserves orientation, is
  * centred and scaled to the surface's area.
  *

@@ -1,6 +1,6 @@
 #include "vtkPQCoreConversion.h"
 
-#include "TriangleGeometry.h"
+#include "Mesh/TriangleGeometry.h"
 #include "vtkPQMeshValidator.h"
 #include "vtkPQMessageCollector.h"
 

@@ -5,13 +5,13 @@
 
 #include "vtkPQErrorCode.h"
 
-#include "CurvatureField.h"
-#include "Error.h"
-#include "PolygonMesh.h"
-#include "PolygonQuality.h"
-#include "Progress.h"
-#include "TriangleMesh.h"
-#include "UmbilicDetection.h"
+#include "Curvature/CurvatureField.h"
+#include "Mesh/PolygonMesh.h"
+#include "Mesh/PolygonQuality.h"
+#include "Mesh/TriangleMesh.h"
+#include "Support/Error.h"
+#include "Support/Progress.h"
+#include "Umbilics/UmbilicDetection.h"
 
 #include <vtkSmartPointer.h>
 

@@ -3,10 +3,10 @@
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
-#include "ConjugateLineField.h"
-#include "CurvatureLineTracing.h"
-#include "TriangleGeometry.h"
-#include "UmbilicDetection.h"
+#include "Fields/ConjugateLineField.h"
+#include "Lines/CurvatureLineTracing.h"
+#include "Mesh/TriangleGeometry.h"
+#include "Umbilics/UmbilicDetection.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

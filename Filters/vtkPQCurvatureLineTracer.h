@@ -13,7 +13,7 @@
  * `FaceId`, `Separatrices`, `SeparatrixDirections`); without it the tracer detects them itself
  * with vtkPQUmbilicDetector's defaults.
  *
- * The tracing (Filters/Core/CurvatureLineTracing.h, Documentation/lines.md): 4th-order
+ * The tracing (Filters/Core/Lines/CurvatureLineTracing.h, Documentation/lines.md): 4th-order
  * Runge–Kutta steps inside faces on the linearly interpolated field with exact edge crossings
  * (RUNGE_KUTTA, the default) or the thesis' one straight segment per face (FACE_SEGMENTS);
  * lines stop at the boundary, near lines of their family (StopFactor × d), in umbilic faces,
@@ -32,17 +32,17 @@
  * `FlatCurvature`, `MaximumLength`, `MedianSpacing`.
  *
  * DirectionField chooses the lines' directions. TENSOR (default): the field's own principal
- * directions. SMOOTH (thesis 4.2.2; Filters/Core/ConjugateLineField.h, Documentation/fields.md):
- * family 1 is the globally smoothest line field pulled towards the field's first directions
- * with weight FieldAlignment (weighted by their anisotropy, so umbilic regions are filled in
- * smoothly), family 2 its conjugate direction w.r.t. S (2.11). Its singularities are then the
- * umbilics (input 2 is not used), and the field data adds `DirectionField` ("smooth"),
- * `FieldEnergy` (E / |z|² of the smooth family), `NumberOfFieldSingularities`, `FieldIndexSum`
- * (χ on a closed surface), `MinimumPairAngle`, `MedianPairAngle` (degrees between the two
- * lines) and `NumberOfDegeneratePairs` (vertices where they are closer than 5°: lines stop
- * there). Output 1 is then the input surface with point data `LineDirection1`,
- * `LineDirection2` (3 components), `LineFieldMagnitude` (|z| over its RMS: small near
- * singularities) and `LineFieldValid`, and output 2 the singularities the lines started from,
+ * directions. SMOOTH (thesis 4.2.2; Filters/Core/Fields/ConjugateLineField.h,
+ * Documentation/fields.md): family 1 is the globally smoothest line field pulled towards the
+ * field's first directions with weight FieldAlignment (weighted by their anisotropy, so umbilic
+ * regions are filled in smoothly), family 2 its conjugate direction w.r.t. S (2.11). Its
+ * singularities are then the umbilics (input 2 is not used), and the field data adds
+ * `DirectionField` ("smooth"), `FieldEnergy` (E / |z|² of the smooth family),
+ * `NumberOfFieldSingularities`, `FieldIndexSum` (χ on a closed surface), `MinimumPairAngle`,
+ * `MedianPairAngle` (degrees between the two lines) and `NumberOfDegeneratePairs` (vertices where
+ * they are closer than 5°: lines stop there). Output 1 is then the input surface with point data
+ * `LineDirection1`, `LineDirection2` (3 components), `LineFieldMagnitude` (|z| over its RMS: small
+ * near singularities) and `LineFieldValid`, and output 2 the singularities the lines started from,
  * as vtkPQUmbilicDetector's output 0; with TENSOR both are empty.
  * Domain chooses where lines are integrated. SURFACE (default): across the mesh's faces, as
  * above. CONFORMAL (issue 12; Documentation/fields.md): in the spectral conformal parameter

@@ -3,7 +3,7 @@
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
-#include "CurvatureEstimation.h"
+#include "Curvature/CurvatureEstimation.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>

@@ -4,9 +4,9 @@
 #include "vtkPQErrorCode.h"
 #include "vtkPQMessageCollector.h"
 
-#include "ObjReader.h"
-#include "OffReader.h"
-#include "PlyReader.h"
+#include "IO/ObjReader.h"
+#include "IO/OffReader.h"
+#include "IO/PlyReader.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>

@@ -3,8 +3,8 @@
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
-#include "TriangleMesh.h"
-#include "VertexNormals.h"
+#include "Mesh/TriangleMesh.h"
+#include "Mesh/VertexNormals.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

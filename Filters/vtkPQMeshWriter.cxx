@@ -3,8 +3,8 @@
 #include "vtkPQCoreConversion.h"
 #include "vtkPQMessageCollector.h"
 
-#include "AtomicFile.h"
-#include "Error.h"
+#include "Support/AtomicFile.h"
+#include "Support/Error.h"
 
 #include <vtkErrorCode.h>
 #include <vtkInformation.h>

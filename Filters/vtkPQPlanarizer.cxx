@@ -3,7 +3,7 @@
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
-#include "Planarization.h"
+#include "Planarization/Planarization.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

@@ -6,10 +6,10 @@
  * Input 1: the reference surface, a triangle mesh (the surface stage 5 was extracted from).
  *
  * Moves the vertices as little as possible so that every face becomes planar (thesis 4.3;
- * Filters/Core/Planarization.h, Documentation/planarization.md): closeness to the reference
- * (the tangent-plane linearisation of the squared distance at the closest point, recomputed
- * every iteration), fairness along the two polyline families (from the point data `LineIds`
- * when present, else from the mesh's rows and columns) and the boundary, planarity
+ * Filters/Core/Planarization/Planarization.h, Documentation/planarization.md): closeness to the
+ * reference (the tangent-plane linearisation of the squared distance at the closest point,
+ * recomputed every iteration), fairness along the two polyline families (from the point data
+ * `LineIds` when present, else from the mesh's rows and columns) and the boundary, planarity
  * constraints per quad and per consecutive 4-tuple of an n-gon, and penalties that keep
  * vertices from sliding onto their neighbours and corners from turning reflex. Solved by SQP
  * (Newton–KKT with a line search) or by the penalty method (Gauss–Newton with

@@ -3,8 +3,8 @@
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
-#include "ConformalParameterization.h"
-#include "QuadExtraction.h"
+#include "Fields/ConformalParameterization.h"
+#include "Quads/QuadExtraction.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>

@@ -8,7 +8,7 @@
  * (optional): the umbilics (vtkPQUmbilicDetector's output 0); separatrix lines give theirs
  * without it.
  *
- * The construction (Filters/Core/QuadExtraction.h, Documentation/quads.md): vertices where
+ * The construction (Filters/Core/Quads/QuadExtraction.h, Documentation/quads.md): vertices where
  * family-1 lines cross family-2 lines (per face of the surface), where lines reach the
  * boundary, at the boundary's corners and at the umbilics; edges along the lines and the
  * boundary; faces from the half-edge loops of 4.2.5 (each vertex's edges in angular order in
@@ -30,10 +30,10 @@
  * `NumberOfPolygonsSplit`.
  *
  * Domain CONFORMAL (issue 12) builds the mesh in the surface's spectral conformal parameter
- * plane (Filters/Core/ConformalParameterization.h: the map vtkPQCurvatureLineTracer's CONFORMAL
- * domain traces in), where crossings and the edges' order around a vertex are those of flat
- * triangles, and carries its vertices back onto the surface; the quality, area and topology are
- * measured on the surface. A surface that is not a disc is extracted on the surface with a
+ * plane (Filters/Core/Fields/ConformalParameterization.h: the map vtkPQCurvatureLineTracer's
+ * CONFORMAL domain traces in), where crossings and the edges' order around a vertex are those of
+ * flat triangles, and carries its vertices back onto the surface; the quality, area and topology
+ * are measured on the surface. A surface that is not a disc is extracted on the surface with a
  * warning. AUTOMATIC (the default) follows the lines: CONFORMAL for lines whose field data
  * `Domain` is "conformal" (traced in that plane), else SURFACE. Field data `Domain` ("surface" /
  * "conformal") is the domain used.

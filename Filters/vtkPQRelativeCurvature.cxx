@@ -4,7 +4,7 @@
 #include "vtkPQErrorCode.h"
 #include "vtkPQRelativeSphere.h"
 
-#include "RelativeCurvature.h"
+#include "Relative/RelativeCurvature.h"
 
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>

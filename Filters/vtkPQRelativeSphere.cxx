@@ -1,9 +1,9 @@
 #include "vtkPQRelativeSphere.h"
 
-#include "Error.h"
-#include "MeshRelativeSphere.h"
-#include "RelativeSphere.h"
-#include "SphericalHarmonics.h"
+#include "Relative/MeshRelativeSphere.h"
+#include "Relative/RelativeSphere.h"
+#include "Relative/SphericalHarmonics.h"
+#include "Support/Error.h"
 #include "vtkPQCoreConversion.h"
 
 #include <vtkDoubleArray.h>

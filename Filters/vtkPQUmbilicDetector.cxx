@@ -3,7 +3,7 @@
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
-#include "UmbilicDetection.h"
+#include "Umbilics/UmbilicDetection.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

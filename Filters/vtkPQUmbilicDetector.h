@@ -10,9 +10,9 @@
  * Input 1 (optional): points the user adds as umbilics (thesis remark 6.4: linear interpolation
  * can miss some); each is put on the nearest face, classified there and marked `Manual`.
  *
- * The search (Filters/Core/UmbilicDetection.h, Documentation/umbilics.md): per face, the index
- * of the direction field (LINE_FIELD_INDEX, the default: the indices of a closed surface add up
- * to its Euler characteristic) or the thesis' barycentric solve (BARYCENTRIC_SOLVE, 6.4); the
+ * The search (Filters/Core/Umbilics/UmbilicDetection.h, Documentation/umbilics.md): per face, the
+ * index of the direction field (LINE_FIELD_INDEX, the default: the indices of a closed surface add
+ * up to its Euler characteristic) or the thesis' barycentric solve (BARYCENTRIC_SOLVE, 6.4); the
  * position from the linear solve of the interpolated deviator, the type from δ (4.12) and the
  * separatrices from the cubic 4.10/4.16. Wedge–trisector pairs closer than
  * CancellationDistance are cancelled (noise makes them); connected isotropic faces (anisotropy

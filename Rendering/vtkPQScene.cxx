@@ -1,9 +1,9 @@
 #include "vtkPQScene.h"
 
-#include "AtomicFile.h"
-#include "Error.h"
-#include "EvenSamples.h"
-#include "LeakCheckExemption.h"
+#include "Mesh/EvenSamples.h"
+#include "Support/AtomicFile.h"
+#include "Support/Error.h"
+#include "Support/LeakCheckExemption.h"
 
 #include <Eigen/Geometry>
 

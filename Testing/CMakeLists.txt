@@ -27,6 +27,7 @@ endfunction ()
 
 add_subdirectory(Support)
 add_subdirectory(Core)
+add_subdirectory(Layering)
 if (PQMESH_USE_VTK)
   add_subdirectory(Filters)
   add_subdirectory(Rendering)

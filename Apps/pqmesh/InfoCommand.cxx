@@ -1,8 +1,8 @@
 // pqmesh info MESH: counts, topology, geometry and the validation report of a mesh file.
 #include "Commands.h"
 
-#include "Error.h"
-#include "PolygonQuality.h"
+#include "Mesh/PolygonQuality.h"
+#include "Support/Error.h"
 #include "vtkPQCoreConversion.h"
 #include "vtkPQMeshValidator.h"
 

@@ -1,7 +1,7 @@
 #include "Pipeline.h"
 
-#include "PrescribedUmbilics.h"
-#include "RelativeSphere.h"
+#include "Relative/PrescribedUmbilics.h"
+#include "Relative/RelativeSphere.h"
 
 #include "vtkPQCurvatureLineTracer.h"
 #include "vtkPQCurvatureTensor.h"

@@ -2,7 +2,7 @@
 // [--solver sqp|penalty] [--w-close W] [--w-fair W]: PQ perturbation (stage 6).
 #include "Commands.h"
 
-#include "ProcessMemory.h"
+#include "Support/ProcessMemory.h"
 
 #include "vtkPQPlanarizer.h"
 

@@ -3,12 +3,12 @@
 // spherical-harmonic coefficients.
 #include "Commands.h"
 
-#include "Error.h"
-#include "PointIndex.h"
-#include "PrescribedUmbilics.h"
-#include "RelativeSphere.h"
-#include "SphericalHarmonics.h"
-#include "SphericalHarmonicsFile.h"
+#include "Mesh/PointIndex.h"
+#include "Relative/PrescribedUmbilics.h"
+#include "Relative/RelativeSphere.h"
+#include "Relative/SphericalHarmonics.h"
+#include "Relative/SphericalHarmonicsFile.h"
+#include "Support/Error.h"
 #include "vtkPQCoreConversion.h"
 #include "vtkPQCurvatureTensor.h"
 #include "vtkPQMeshValidator.h"

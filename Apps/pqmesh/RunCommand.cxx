@@ -7,10 +7,10 @@
 #include "RunConfig.h"
 #include "vtkPQCoreConversion.h"
 
-#include "ProcessMemory.h"
+#include "Support/ProcessMemory.h"
 
-#include "AtomicFile.h"
-#include "Error.h"
+#include "Support/AtomicFile.h"
+#include "Support/Error.h"
 
 #include "vtkPQMessageCollector.h"
 #include "vtkPQRelativeSphere.h"

@@ -4,8 +4,8 @@
 
 #include "vtkPQCoreConversion.h"
 
-#include "CurvatureLineTracing.h"
-#include "RelativeSphere.h"
+#include "Lines/CurvatureLineTracing.h"
+#include "Relative/RelativeSphere.h"
 #include "vtkPQCurvatureLineTracer.h"
 #include "vtkPQRelativeSphere.h"
 #include "vtkPQUmbilicDetector.h"

@@ -4,7 +4,7 @@
 
 #include "vtkPQCoreConversion.h"
 
-#include "RelativeSphere.h"
+#include "Relative/RelativeSphere.h"
 #include "vtkPQRelativeSphere.h"
 #include "vtkPQUmbilicDetector.h"
 

@@ -1,7 +1,7 @@
 // pqmesh: planar quad meshes from relative principal curvature lines (command line).
 #include "CommandLine.h"
 
-#include "Parallel.h"
+#include "Support/Parallel.h"
 
 #include <iostream>
 #include <new>

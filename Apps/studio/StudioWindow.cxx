@@ -4,10 +4,10 @@
 #include "RunConfig.h"
 #include "SphereEditor.h"
 
-#include "AtomicFile.h"
-#include "Error.h"
+#include "Support/AtomicFile.h"
+#include "Support/Error.h"
 
-#include "RelativeSphere.h"
+#include "Relative/RelativeSphere.h"
 #include "vtkPQMessageCollector.h"
 #include "vtkPQRelativeSphere.h"
 #include "vtkPQScene.h"

@@ -1,95 +1,8 @@
-# PQMesh::Core: the algorithms, plain C++17 on Eigen and nanoflann, no VTK.
-set(headers
-  AtomicFile.h
-  CurvatureEstimation.h
-  CurvatureField.h
-  CurvatureSmoothing.h
-  Error.h
-  EvenSamples.h
-  FacePlaneTensors.h
-  FaceTensorCurvature.h
-  GrowingPointIndex.h
-  CurvatureLineTracing.h
-  InputFile.h
-  IntegralInvariantCurvature.h
-  JetFitCurvature.h
-  LeakCheckExemption.h
-  MeshRelativeSphere.h
-  MeshValidation.h
-  NormalMatching.h
-  ObjReader.h
-  OffReader.h
-  Parallel.h
-  ProcessMemory.h
-  PointIndex.h
-  PlyReader.h
-  PolygonMesh.h
-  Planarization.h
-  PolygonQuality.h
-  PrescribedUmbilics.h
-  QuadExtraction.h
-  Progress.h
-  RelativeCurvature.h
-  RelativeSphere.h
-  SmoothLineField.h
-  ParameterSpaceTracing.h
-  ConformalParameterization.h
-  SpectralSolvers.h
-  ConjugateLineField.h
-  SphericalHarmonicRotation.h
-  SphericalHarmonics.h
-  SphericalHarmonicsFile.h
-  SurfaceLocator.h
-  TokenStream.h
-  TriangleGeometry.h
-  TriangleMesh.h
-  Types.h
-  UmbilicDetection.h
-  VertexNormals.h)
-set(sources
-  AtomicFile.cxx
-  CurvatureEstimation.cxx
-  CurvatureField.cxx
-  CurvatureSmoothing.cxx
-  EvenSamples.cxx
-  FacePlaneTensors.cxx
-  FaceTensorCurvature.cxx
-  GrowingPointIndex.cxx
-  CurvatureLineTracing.cxx
-  InputFile.cxx
-  IntegralInvariantCurvature.cxx
-  JetFitCurvature.cxx
-  MeshRelativeSphere.cxx
-  MeshValidation.cxx
-  NormalMatching.cxx
-  ObjReader.cxx
-  OffReader.cxx
-  Parallel.cxx
-  ProcessMemory.cxx
-  PointIndex.cxx
-  PlyReader.cxx
-  PolygonMesh.cxx
-  Planarization.cxx
-  PolygonQuality.cxx
-  PrescribedUmbilics.cxx
-  QuadExtraction.cxx
-  RelativeCurvature.cxx
-  RelativeSphere.cxx
-  SmoothLineField.cxx
-  ParameterSpaceTracing.cxx
-  ConformalParameterization.cxx
-  SpectralSolvers.cxx
-  ConjugateLineField.cxx
-  SphericalHarmonicRotation.cxx
-  SphericalHarmonics.cxx
-  SphericalHarmonicsFile.cxx
-  SurfaceLocator.cxx
-  TriangleGeometry.cxx
-  TriangleMesh.cxx
-  UmbilicDetection.cxx
-  VertexNormals.cxx)
-
-add_library(PQMeshCore STATIC ${sources} ${headers})
+# PQMesh::Core: the algorithms, plain C++17 on Eigen (and nanoflann, Spectra, CHOLMOD, TBB), no
+# VTK. One folder per concern; each folder's CMakeLists.txt lists its files and the folders it
+# may include from (pqmesh_core_folder), and the layering test (Testing/Layering) checks every
+# #include against that list. Documentation/architecture.md draws the graph.
+add_library(PQMeshCore STATIC)
 add_library(PQMesh::Core ALIAS PQMeshCore)
 set_target_properties(PQMeshCore PROPERTIES EXPORT_NAME Core)
 target_compile_features(PQMeshCore PUBLIC cxx_std_17)
@@ -102,7 +15,29 @@ target_link_libraries(PQMeshCore
 target_include_directories(PQMeshCore SYSTEM PRIVATE "${CHOLMOD_INCLUDE_DIR}")
 target_compile_options(PQMeshCore PRIVATE ${PQMESH_WARNINGS})
 
+# pqmesh_core_folder(<name> DEPENDS <folders> HEADERS <files> SOURCES <files>): the files of
+# the folder <name> (built into PQMesh::Core, headers installed as <name>/<file>) and the
+# folders its files may include (besides their own).
+function (pqmesh_core_folder name)
+  cmake_parse_arguments(arg "" "" "DEPENDS;HEADERS;SOURCES" ${ARGN})
+  target_sources(PQMeshCore PRIVATE ${arg_SOURCES} ${arg_HEADERS})
+  install(FILES ${arg_HEADERS} DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/pqmesh/Core/${name}")
+  string(REPLACE ";" "," depends "${arg_DEPENDS}")
+  set_property(GLOBAL APPEND PROPERTY PQMESH_CORE_FOLDERS "${name}:${depends}")
+endfunction ()
+
+# Bottom up: a folder depends only on folders above it.
+add_subdirectory(Support)
+add_subdirectory(Mesh)
+add_subdirectory(IO)
+add_subdirectory(Curvature)
+add_subdirectory(Relative)
+add_subdirectory(Umbilics)
+add_subdirectory(Fields)
+add_subdirectory(Lines)
+add_subdirectory(Quads)
+add_subdirectory(Planarization)
+
 install(TARGETS PQMeshCore EXPORT PQMesh
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/pqmesh/Core")
-install(FILES ${headers} DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/pqmesh/Core")

@@ -2,13 +2,13 @@
 // (items: vertices). Figures: Documentation/curvature.md and relative.md. The second argument
 // is the thread count (0: all).
 #include "AnalyticSurfaces.h"
-#include "CurvatureEstimation.h"
-#include "MeshRelativeSphere.h"
-#include "NormalMatching.h"
-#include "Parallel.h"
-#include "RelativeCurvature.h"
-#include "SphericalHarmonics.h"
-#include "TriangleMesh.h"
+#include "Curvature/CurvatureEstimation.h"
+#include "Mesh/TriangleMesh.h"
+#include "Relative/MeshRelativeSphere.h"
+#include "Relative/NormalMatching.h"
+#include "Relative/RelativeCurvature.h"
+#include "Relative/SphericalHarmonics.h"
+#include "Support/Parallel.h"
 
 #include <benchmark/benchmark.h>
 

@@ -8,11 +8,11 @@
 //
 //   build/release/bin/PQMeshLineFieldBenchmarks --benchmark_repetitions=3
 #include "AnalyticSurfaces.h"
-#include "ConformalParameterization.h"
 #include "CurvatureErrors.h"
-#include "ParameterSpaceTracing.h"
-#include "ProcessMemory.h"
-#include "SmoothLineField.h"
+#include "Fields/ConformalParameterization.h"
+#include "Fields/SmoothLineField.h"
+#include "Lines/ParameterSpaceTracing.h"
+#include "Support/ProcessMemory.h"
 
 #include <benchmark/benchmark.h>
 

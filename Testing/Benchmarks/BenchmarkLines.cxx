@@ -6,12 +6,12 @@
 //
 //   build/release/bin/PQMeshLineBenchmarks --benchmark_repetitions=5
 #include "AnalyticSurfaces.h"
-#include "CurvatureEstimation.h"
-#include "CurvatureLineTracing.h"
+#include "Curvature/CurvatureEstimation.h"
 #include "DefaultSurface.h"
-#include "Parallel.h"
-#include "QuadExtraction.h"
-#include "UmbilicDetection.h"
+#include "Lines/CurvatureLineTracing.h"
+#include "Quads/QuadExtraction.h"
+#include "Support/Parallel.h"
+#include "Umbilics/UmbilicDetection.h"
 
 #include <benchmark/benchmark.h>
 

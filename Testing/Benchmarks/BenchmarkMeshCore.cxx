@@ -2,10 +2,10 @@
 // and reading OFF files. Figures: Documentation/mesh-core.md.
 #include "AnalyticSurfaces.h"
 #include "DefaultSurface.h"
-#include "OffReader.h"
-#include "PointIndex.h"
-#include "TriangleMesh.h"
-#include "VertexNormals.h"
+#include "IO/OffReader.h"
+#include "Mesh/PointIndex.h"
+#include "Mesh/TriangleMesh.h"
+#include "Mesh/VertexNormals.h"
 
 #include <benchmark/benchmark.h>
 

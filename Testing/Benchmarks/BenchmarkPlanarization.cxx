@@ -4,11 +4,11 @@
 // irregular mesh of its surface. BM_PlanarizeStageFive: stage 5's mesh of the default surface's
 // analytic roof (20k-vertex irregular mesh, default network), n-gons kept (0) or split (1).
 // Freed memory is kept for reuse, as the pqmesh command line does (ProcessMemory.h).
-#include "CurvatureEstimation.h"
+#include "Curvature/CurvatureEstimation.h"
 #include "LineReport.h"
-#include "Planarization.h"
-#include "ProcessMemory.h"
-#include "QuadExtraction.h"
+#include "Planarization/Planarization.h"
+#include "Quads/QuadExtraction.h"
+#include "Support/ProcessMemory.h"
 #include "TranslationalNets.h"
 
 #include <benchmark/benchmark.h>

@@ -3,9 +3,9 @@
 //
 //   build/release/bin/PQMeshUmbilicBenchmarks --benchmark_repetitions=5
 #include "AnalyticSurfaces.h"
-#include "CurvatureEstimation.h"
-#include "Parallel.h"
-#include "UmbilicDetection.h"
+#include "Curvature/CurvatureEstimation.h"
+#include "Support/Parallel.h"
+#include "Umbilics/UmbilicDetection.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,6 +1,6 @@
 #include "CgalJetCurvature.h"
 
-#include "VertexNormals.h"
+#include "Mesh/VertexNormals.h"
 
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Simple_cartesian.h>

@@ -2,8 +2,8 @@
 // convention, for the peer programs. See CurvaturePeerCGAL.cxx for the sign convention check.
 #pragma once
 
-#include "CurvatureField.h"
-#include "TriangleMesh.h"
+#include "Curvature/CurvatureField.h"
+#include "Mesh/TriangleMesh.h"
 
 namespace pqmesh
 {

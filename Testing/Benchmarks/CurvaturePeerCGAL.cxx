@@ -15,12 +15,12 @@
 // CGAL's minimal curvature, along CGAL's minimal direction. The program checks this on a sphere
 // and a cylinder before measuring anything.
 #include "AnalyticSurfaces.h"
+#include "Curvature/CurvatureEstimation.h"
+#include "Curvature/CurvatureField.h"
 #include "CurvatureErrors.h"
-#include "CurvatureEstimation.h"
-#include "CurvatureField.h"
-#include "Parallel.h"
-#include "TriangleMesh.h"
-#include "VertexNormals.h"
+#include "Mesh/TriangleMesh.h"
+#include "Mesh/VertexNormals.h"
+#include "Support/Parallel.h"
 
 #include "CgalJetCurvature.h"
 

@@ -13,7 +13,7 @@
 // mean edge lengths. Both detectors see the same field in every row.
 #include "AnalyticSurfaces.h"
 #include "CgalJetCurvature.h"
-#include "CurvatureEstimation.h"
+#include "Curvature/CurvatureEstimation.h"
 #include "UmbilicReport.h"
 
 #include <CGAL/Simple_cartesian.h>

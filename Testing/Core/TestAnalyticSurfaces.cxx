@@ -2,7 +2,7 @@
 // valid, irregular, oriented like the truth and reproducible.
 #include "AnalyticSurfaces.h"
 #include "DefaultSurface.h"
-#include "TriangleMesh.h"
+#include "Mesh/TriangleMesh.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Atomic output: the target appears complete or not at all; an existing file survives a failure.
-#include "AtomicFile.h"
 #include "BadMeshes.h"
-#include "Error.h"
+#include "Support/AtomicFile.h"
+#include "Support/Error.h"
 
 #include <gtest/gtest.h>
 

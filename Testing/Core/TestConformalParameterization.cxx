@@ -2,8 +2,8 @@
 // planar mesh is mapped to itself up to a similarity, on any triangulation; curved discs get a
 // nearly conformal map with no flipped face; surfaces that are not discs are named errors.
 #include "AnalyticSurfaces.h"
-#include "ConformalParameterization.h"
-#include "Error.h"
+#include "Fields/ConformalParameterization.h"
+#include "Support/Error.h"
 
 #include <gtest/gtest.h>
 

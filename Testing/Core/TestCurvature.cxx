@@ -3,13 +3,13 @@
 // TestCurvatureAccuracy.cxx (label "accuracy").
 #include "AnalyticSurfaces.h"
 #include "BadMeshes.h"
+#include "Curvature/CurvatureEstimation.h"
+#include "Curvature/CurvatureSmoothing.h"
+#include "Curvature/FaceTensorCurvature.h"
+#include "Curvature/IntegralInvariantCurvature.h"
 #include "CurvatureErrors.h"
-#include "CurvatureEstimation.h"
-#include "CurvatureSmoothing.h"
-#include "FaceTensorCurvature.h"
-#include "IntegralInvariantCurvature.h"
-#include "Parallel.h"
-#include "VertexNormals.h"
+#include "Mesh/VertexNormals.h"
+#include "Support/Parallel.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The accuracy bars of Documentation/curvature.md on irregular meshes of analytic surfaces:
 // clean meshes of about 25,000 vertices and their 4x refinements, and noisy ones.
 #include "AnalyticSurfaces.h"
+#include "Curvature/CurvatureEstimation.h"
 #include "CurvatureErrors.h"
-#include "CurvatureEstimation.h"
 
 #include <gtest/gtest.h>
 

@@ -2,15 +2,15 @@
 // estimated tensor fields): lines follow the known curvature lines, lie on the mesh, never
 // cross within a family, are evenly spaced and cover the surface.
 #include "AnalyticSurfaces.h"
+#include "Curvature/CurvatureEstimation.h"
 #include "CurvatureErrors.h"
-#include "CurvatureEstimation.h"
-#include "CurvatureLineTracing.h"
-#include "Error.h"
 #include "LineReport.h"
-#include "Parallel.h"
-#include "RelativeCurvature.h"
-#include "RelativeSphere.h"
-#include "UmbilicDetection.h"
+#include "Lines/CurvatureLineTracing.h"
+#include "Relative/RelativeCurvature.h"
+#include "Relative/RelativeSphere.h"
+#include "Support/Error.h"
+#include "Support/Parallel.h"
+#include "Umbilics/UmbilicDetection.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // asks for (hills, saddles, a near-umbilic region, a curved boundary).
 #include "AnalyticSurfaces.h"
 #include "DefaultSurface.h"
-#include "TriangleMesh.h"
+#include "Mesh/TriangleMesh.h"
 
 #include <gtest/gtest.h>
 

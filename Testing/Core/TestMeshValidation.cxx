@@ -1,7 +1,7 @@
 // Every defect fixture gets its own typed error, naming where the defect is.
 #include "BadMeshes.h"
-#include "MeshValidation.h"
-#include "TriangleMesh.h"
+#include "Mesh/MeshValidation.h"
+#include "Mesh/TriangleMesh.h"
 
 #include <gtest/gtest.h>
 

@@ -6,10 +6,10 @@
 // radii in mean edge lengths, local frames), so the tolerances are round-off: documented in
 // Documentation/reliability.md.
 #include "AnalyticSurfaces.h"
-#include "CurvatureEstimation.h"
+#include "Curvature/CurvatureEstimation.h"
 #include "LineReport.h"
-#include "RelativeCurvature.h"
-#include "RelativeSphere.h"
+#include "Relative/RelativeCurvature.h"
+#include "Relative/RelativeSphere.h"
 #include "UmbilicReport.h"
 
 #include <Eigen/Geometry>

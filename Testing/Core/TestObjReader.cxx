@@ -1,6 +1,6 @@
 // The OBJ reader: index forms, negative indices, continuation lines, and clear errors.
-#include "MeshValidation.h"
-#include "ObjReader.h"
+#include "IO/ObjReader.h"
+#include "Mesh/MeshValidation.h"
 
 #include "ReaderTestSupport.h"
 

@@ -1,6 +1,6 @@
 // The OFF reader: the variants found in the wild, and a clear error for every defect.
 #include "BadMeshes.h"
-#include "OffReader.h"
+#include "IO/OffReader.h"
 
 #include "ReaderTestSupport.h"
 

@@ -4,15 +4,15 @@
 // integrated from the exact field), and the distance between the lines of two different
 // triangulations of one surface. Figures are recorded as test properties.
 #include "AnalyticSurfaces.h"
-#include "ConformalParameterization.h"
+#include "Curvature/CurvatureEstimation.h"
 #include "CurvatureErrors.h"
-#include "CurvatureEstimation.h"
-#include "CurvatureLineTracing.h"
-#include "Error.h"
-#include "Parallel.h"
-#include "ParameterSpaceTracing.h"
-#include "QuadExtraction.h"
-#include "TriangleGeometry.h"
+#include "Fields/ConformalParameterization.h"
+#include "Lines/CurvatureLineTracing.h"
+#include "Lines/ParameterSpaceTracing.h"
+#include "Mesh/TriangleGeometry.h"
+#include "Quads/QuadExtraction.h"
+#include "Support/Error.h"
+#include "Support/Parallel.h"
 
 #include <gtest/gtest.h>
 

@@ -2,14 +2,14 @@
 // construction) with noise goes back to planarity; stage 5's meshes reach the bars
 // near their surface with both solvers; fixed vertices stay; bad input is an InputError.
 #include "AnalyticSurfaces.h"
+#include "Curvature/CurvatureEstimation.h"
 #include "CurvatureErrors.h"
-#include "CurvatureEstimation.h"
-#include "Error.h"
 #include "LineReport.h"
-#include "Parallel.h"
-#include "Planarization.h"
-#include "ProcessMemory.h"
-#include "QuadExtraction.h"
+#include "Planarization/Planarization.h"
+#include "Quads/QuadExtraction.h"
+#include "Support/Error.h"
+#include "Support/Parallel.h"
+#include "Support/ProcessMemory.h"
 #include "TranslationalNets.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The PLY reader: ASCII and both binary byte orders, extra properties and elements, and a clear
 // error for every defect (VTK 9.1's reader crashes on some of them).
-#include "MeshValidation.h"
-#include "PlyReader.h"
+#include "IO/PlyReader.h"
+#include "Mesh/MeshValidation.h"
 
 #include "ReaderTestSupport.h"
 

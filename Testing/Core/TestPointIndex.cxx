@@ -1,9 +1,9 @@
 // The k-d tree against brute force; even samples (they use it).
-#include "Error.h"
-#include "EvenSamples.h"
-#include "GrowingPointIndex.h"
-#include "PointIndex.h"
+#include "Mesh/EvenSamples.h"
+#include "Mesh/GrowingPointIndex.h"
+#include "Mesh/PointIndex.h"
 #include "Random.h"
+#include "Support/Error.h"
 
 #include <gtest/gtest.h>
 

@@ -2,11 +2,11 @@
 // mesh covers the surface (area, Euler characteristic, boundary loops), is manifold and
 // oriented like it, and is made of quads wherever the network is regular.
 #include "AnalyticSurfaces.h"
+#include "Curvature/CurvatureEstimation.h"
 #include "CurvatureErrors.h"
-#include "CurvatureEstimation.h"
-#include "Error.h"
 #include "LineReport.h"
-#include "QuadExtraction.h"
+#include "Quads/QuadExtraction.h"
+#include "Support/Error.h"
 
 #include <gtest/gtest.h>
 

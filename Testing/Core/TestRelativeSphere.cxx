@@ -2,18 +2,18 @@
 // envelope and inverse Weingarten map against closed forms and finite differences, rotations,
 // S = s·R, the unit sphere giving back the classical tensor, conjugacy, non-convexity.
 #include "AnalyticSurfaces.h"
+#include "Curvature/CurvatureEstimation.h"
 #include "CurvatureErrors.h"
-#include "CurvatureEstimation.h"
-#include "Error.h"
-#include "MeshRelativeSphere.h"
-#include "NormalMatching.h"
-#include "Parallel.h"
-#include "PointIndex.h"
-#include "PrescribedUmbilics.h"
-#include "RelativeCurvature.h"
-#include "RelativeSphere.h"
-#include "SphericalHarmonicRotation.h"
-#include "SphericalHarmonics.h"
+#include "Mesh/PointIndex.h"
+#include "Relative/MeshRelativeSphere.h"
+#include "Relative/NormalMatching.h"
+#include "Relative/PrescribedUmbilics.h"
+#include "Relative/RelativeCurvature.h"
+#include "Relative/RelativeSphere.h"
+#include "Relative/SphericalHarmonicRotation.h"
+#include "Relative/SphericalHarmonics.h"
+#include "Support/Error.h"
+#include "Support/Parallel.h"
 
 #include <gtest/gtest.h>
 

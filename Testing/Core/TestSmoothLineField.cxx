@@ -1,15 +1,15 @@
 // Globally smoothest line fields (SmoothLineField.h) on irregular meshes: a flat disc, the
 // ellipsoid's principal directions, and the local smoothing of 4.21 beside them.
 #include "AnalyticSurfaces.h"
-#include "ConjugateLineField.h"
+#include "Curvature/CurvatureEstimation.h"
+#include "Curvature/CurvatureSmoothing.h"
 #include "CurvatureErrors.h"
-#include "CurvatureEstimation.h"
-#include "CurvatureSmoothing.h"
-#include "Error.h"
-#include "RelativeCurvature.h"
-#include "SmoothLineField.h"
-#include "UmbilicDetection.h"
-#include "VertexNormals.h"
+#include "Fields/ConjugateLineField.h"
+#include "Fields/SmoothLineField.h"
+#include "Mesh/VertexNormals.h"
+#include "Relative/RelativeCurvature.h"
+#include "Support/Error.h"
+#include "Umbilics/UmbilicDetection.h"
 
 #include <gtest/gtest.h>
 

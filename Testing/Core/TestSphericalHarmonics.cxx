@@ -2,10 +2,10 @@
 // quadrature, the fit/evaluate round trip, rotations against direct evaluation, and the
 // evaluator's value and derivatives against finite differences, at and near the poles too.
 #include "BadMeshes.h"
-#include "Error.h"
-#include "SphericalHarmonicRotation.h"
-#include "SphericalHarmonics.h"
-#include "SphericalHarmonicsFile.h"
+#include "Relative/SphericalHarmonicRotation.h"
+#include "Relative/SphericalHarmonics.h"
+#include "Relative/SphericalHarmonicsFile.h"
+#include "Support/Error.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

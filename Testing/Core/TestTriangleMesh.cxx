@@ -2,8 +2,8 @@
 // on irregular closed, open and multi-component meshes.
 #include "AnalyticSurfaces.h"
 #include "BadMeshes.h"
+#include "Mesh/TriangleMesh.h"
 #include "Random.h"
-#include "TriangleMesh.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Stage 3 under noise: the umbilics of integral-invariant tensors of noisy meshes (slow: the
 // estimates use 12-edge radii).
 #include "AnalyticSurfaces.h"
-#include "CurvatureEstimation.h"
+#include "Curvature/CurvatureEstimation.h"
 #include "UmbilicReport.h"
 
 #include <gtest/gtest.h>

@@ -1,14 +1,14 @@
 // Stage 3: umbilic points, their type, index and separatrices, regions and cancelled pairs, on
 // irregular meshes of analytic surfaces (exact and estimated tensor fields).
 #include "AnalyticSurfaces.h"
+#include "Curvature/CurvatureEstimation.h"
 #include "CurvatureErrors.h"
-#include "CurvatureEstimation.h"
-#include "Error.h"
-#include "Parallel.h"
-#include "RelativeCurvature.h"
-#include "RelativeSphere.h"
-#include "UmbilicDetection.h"
+#include "Relative/RelativeCurvature.h"
+#include "Relative/RelativeSphere.h"
+#include "Support/Error.h"
+#include "Support/Parallel.h"
 #include "UmbilicReport.h"
+#include "Umbilics/UmbilicDetection.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Vertex normals against the exact normals of analytic surfaces on irregular meshes.
 #include "AnalyticSurfaces.h"
-#include "TriangleMesh.h"
-#include "VertexNormals.h"
+#include "Mesh/TriangleMesh.h"
+#include "Mesh/VertexNormals.h"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include "vtkPQErrorCode.h"
 #include "vtkPQMessageCollector.h"
 
-#include "Parallel.h"
+#include "Support/Parallel.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkDataArray.h>

@@ -4,8 +4,8 @@
 #include "AnalyticSurfaces.h"
 #include "VTKFixtures.h"
 
-#include "RelativeSphere.h"
-#include "SphericalHarmonics.h"
+#include "Relative/RelativeSphere.h"
+#include "Relative/SphericalHarmonics.h"
 #include "vtkPQCurvatureTensor.h"
 #include "vtkPQErrorCode.h"
 #include "vtkPQMessageCollector.h"

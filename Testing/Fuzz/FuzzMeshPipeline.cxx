@@ -5,15 +5,15 @@
 // (NaN, infinities and huge values included), then faces as triples of 1-byte indices (out of
 // range when they exceed the count). A rejected mesh must be a MeshDefectError / InputError; an
 // accepted one must go through every stage with finite results.
-#include "CurvatureEstimation.h"
-#include "CurvatureLineTracing.h"
-#include "Error.h"
-#include "MeshValidation.h"
-#include "Planarization.h"
-#include "QuadExtraction.h"
-#include "TriangleMesh.h"
-#include "UmbilicDetection.h"
-#include "VertexNormals.h"
+#include "Curvature/CurvatureEstimation.h"
+#include "Lines/CurvatureLineTracing.h"
+#include "Mesh/MeshValidation.h"
+#include "Mesh/TriangleMesh.h"
+#include "Mesh/VertexNormals.h"
+#include "Planarization/Planarization.h"
+#include "Quads/QuadExtraction.h"
+#include "Support/Error.h"
+#include "Umbilics/UmbilicDetection.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
 // libFuzzer target: the Ply reader on arbitrary bytes. Either a mesh whose polygon indices are
 // in range and whose rows are consistent, or a FileError / InputError: never a crash, a hang
 // or a leak.
-#include "Error.h"
-#include "MeshValidation.h"
-#include "PlyReader.h"
+#include "IO/PlyReader.h"
+#include "Mesh/MeshValidation.h"
+#include "Support/Error.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,7 +1,7 @@
 // libFuzzer target: the spherical-harmonics JSON reader on arbitrary bytes. Either
 // coefficients of a supported degree, all finite, or a FileError naming the defect.
-#include "Error.h"
-#include "SphericalHarmonicsFile.h"
+#include "Relative/SphericalHarmonicsFile.h"
+#include "Support/Error.h"
 
 #include <cmath>
 #include <cstddef>

@@ -1,7 +1,7 @@
 // Meshes with exactly one defect each (MeshValidation.h), and files made from them.
 #pragma once
 
-#include "MeshValidation.h"
+#include "Mesh/MeshValidation.h"
 #include "RingMesher.h"
 
 #include <ostream>

@@ -3,8 +3,8 @@
 #pragma once
 
 #include "AnalyticSurfaces.h"
-#include "CurvatureField.h"
-#include "TriangleMesh.h"
+#include "Curvature/CurvatureField.h"
+#include "Mesh/TriangleMesh.h"
 
 #include <ostream>
 

@@ -1,6 +1,6 @@
 #include "ImageRegression.h"
 
-#include "LeakCheckExemption.h"
+#include "Support/LeakCheckExemption.h"
 
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>

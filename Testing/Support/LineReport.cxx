@@ -1,8 +1,8 @@
 #include "LineReport.h"
 
-#include "PointIndex.h"
-#include "TriangleGeometry.h"
-#include "UmbilicDetection.h"
+#include "Mesh/PointIndex.h"
+#include "Mesh/TriangleGeometry.h"
+#include "Umbilics/UmbilicDetection.h"
 
 #include <cmath>
 #include <map>

@@ -2,8 +2,8 @@
 // of samples from their faces, spacing between neighbouring lines, deviation from circles.
 #pragma once
 
-#include "CurvatureField.h"
-#include "CurvatureLineTracing.h"
+#include "Curvature/CurvatureField.h"
+#include "Lines/CurvatureLineTracing.h"
 
 #include <string>
 

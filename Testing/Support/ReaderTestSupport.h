@@ -1,8 +1,8 @@
 // For the tests of the core's file readers: run a reader on text, get its error.
 #pragma once
 
-#include "Error.h"
-#include "PolygonMesh.h"
+#include "Mesh/PolygonMesh.h"
+#include "Support/Error.h"
 
 #include <sstream>
 #include <string>

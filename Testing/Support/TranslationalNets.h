@@ -4,8 +4,8 @@
 #pragma once
 
 #include "AnalyticSurfaces.h"
-#include "PolygonMesh.h"
-#include "TriangleMesh.h"
+#include "Mesh/PolygonMesh.h"
+#include "Mesh/TriangleMesh.h"
 
 #include <cstdint>
 

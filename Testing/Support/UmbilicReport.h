@@ -2,9 +2,9 @@
 #pragma once
 
 #include "AnalyticSurfaces.h"
-#include "CurvatureField.h"
-#include "RelativeCurvature.h"
-#include "UmbilicDetection.h"
+#include "Curvature/CurvatureField.h"
+#include "Relative/RelativeCurvature.h"
+#include "Umbilics/UmbilicDetection.h"
 
 #include <string>
 

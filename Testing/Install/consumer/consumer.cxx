@@ -1,5 +1,5 @@
 // Uses the installed VTK module and the core library side by side.
-#include <TriangleMesh.h>
+#include <Mesh/TriangleMesh.h>
 #include <vtkPQDefaultSurfaceSource.h>
 #include <vtkPQMeshValidator.h>
 

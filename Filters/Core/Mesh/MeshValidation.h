@@ -1,0 +1,117 @@
+// Validation of triangle meshes: what is wrong with a mesh, where, and how bad.
+//
+// pqmesh's algorithms need a manifold, consistently oriented triangle mesh without degenerate
+// or duplicate faces. ValidateMesh() lists every defect it finds; the TriangleMesh constructor
+// runs the same checks and throws MeshDefectError for the first error.
+#pragma once
+
+#include "Support/Error.h"
+#include "Support/Types.h"
+
+#include <string>
+#include <vector>
+
+namespace pqmesh
+{
+
+/// What can be wrong with a mesh, in the order the checks run. The first error found is the one
+/// MeshDefectError reports.
+enum class MeshDefect
+{
+  EmptyMesh,           ///< no points or no faces
+  NonFiniteCoordinate, ///< a point has a NaN or infinite coordinate; elements: vertices
+  IndexOutOfRange,     ///< a face refers to a vertex that does not exist; elements: faces
+  DegenerateFace,      ///< a face repeats a vertex or has zero area; elements: faces
+  DuplicateFace,       ///< a face has the same three vertices as an earlier one; elements: faces
+  NonManifoldEdge,     ///< an edge is shared by more than two faces; elements: vertex pairs
+  NonManifoldVertex,   ///< the faces around a vertex form more than one fan; elements: vertices
+  NonOrientable,       ///< no consistent orientation exists (a Möbius strip); elements: faces
+  InconsistentOrientation, ///< neighbouring faces disagree on an edge's direction; elements: vertex
+                           ///< pairs
+  UnreferencedVertex,      ///< a point no face uses (a warning only); elements: vertices
+};
+
+/// A short stable name, e.g. "non-manifold-edge" (used in messages and in JSON).
+const char* ToString(MeshDefect defect);
+
+enum class Severity
+{
+  Warning, ///< reported; the mesh is still usable
+  Error,   ///< the mesh cannot be used
+};
+
+const char* ToString(Severity severity);
+
+/// One kind of defect and where it occurs.
+struct MeshIssue
+{
+  MeshDefect Defect = MeshDefect::EmptyMesh;
+  Severity Level = Severity::Error;
+  /// How many elements have the defect.
+  std::size_t Count = 0;
+  /// The first offending elements (at most kMaxListedElements of them): vertex or face indices,
+  /// or for edge defects the two vertex indices of each edge, one after the other.
+  std::vector<Index> Elements;
+  /// A sentence for people: what, how many, and where.
+  std::string Message;
+
+  static constexpr std::size_t kMaxListedElements = 16;
+};
+
+/// What validation found, and what it changed (see MeshOptions).
+struct ValidationReport
+{
+  std::vector<MeshIssue> Issues;
+  /// Changes made to the faces: orientation repaired, closed parts reversed to face outward.
+  std::vector<std::string> Repairs;
+
+  bool HasErrors() const;
+  /// The first issue of Severity::Error, or nullptr.
+  const MeshIssue* FirstError() const;
+  /// The issue of that kind, or nullptr.
+  const MeshIssue* Find(MeshDefect defect) const;
+};
+
+/// Options of validation and of the TriangleMesh constructor.
+struct MeshOptions
+{
+  /// Flip faces so that neighbours agree when the mesh is orientable but not consistently
+  /// oriented (keeping the orientation of the majority of faces in each component). Off: such
+  /// a mesh is an error (DESIGN.md treats inconsistent orientation as bad input).
+  bool RepairOrientation = false;
+  /// Reverse closed components whose faces point inwards, so normals of closed parts point
+  /// outward (DESIGN.md's convention). Not a defect: reported in ValidationReport::Repairs.
+  bool OrientClosedOutward = true;
+  /// A face is degenerate when twice its area is at most this times its longest edge squared
+  /// (the sine of its largest angle, roughly): zero up to rounding.
+  double DegenerateAreaTolerance = 1e-12;
+};
+
+/// Thrown for a mesh pqmesh cannot work on. The message names the defect and where it is.
+class MeshDefectError : public InputError
+{
+public:
+  MeshDefectError(MeshIssue issue, std::size_t otherErrors);
+  MeshDefect GetDefect() const { return Issue.Defect; }
+  const MeshIssue& GetIssue() const { return Issue; }
+
+private:
+  MeshIssue Issue;
+};
+
+/// Checks `points` and `faces` and lists every defect found (see MeshDefect for the checks and
+/// their order). Does not throw for a bad mesh (inspect the report), only InputError for one of
+/// more than kMaxElements points or faces.
+ValidationReport ValidateMesh(
+  const Points& points, const std::vector<Face>& faces, const MeshOptions& options = {});
+
+/// Checks that every point is finite. Returns a NonFiniteCoordinate issue, or an issue with
+/// Count == 0 when all coordinates are finite.
+MeshIssue CheckCoordinates(const Points& points);
+
+/// Checks the vertex indices of polygons given in compressed rows against `numPoints`: the one
+/// check that must run before anything reads a point through a face. Returns an
+/// IndexOutOfRange issue, or an issue with Count == 0 when all indices are valid.
+MeshIssue CheckIndexRange(std::size_t numPoints, const CompressedRows& polygons);
+
+} // namespace pqmesh

@@ -1,0 +1,307 @@
+#include "Mesh/PolygonQuality.h"
+
+#include "Support/Error.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+namespace pqmesh
+{
+namespace
+{
+
+double QuadPlanarity(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+  const Eigen::Vector3d& d)
+{
+  const Eigen::Vector3d ac = c - a;
+  const Eigen::Vector3d bd = d - b;
+  const double mean = 0.5 * (ac.norm() + bd.norm());
+  const Eigen::Vector3d n = ac.cross(bd);
+  const double nn = n.norm();
+  // Parallel diagonals always lie in one plane.
+  if (mean == 0.0 || nn == 0.0)
+  {
+    return 0.0;
+  }
+  return std::abs((b - a).dot(n)) / nn / mean;
+}
+
+Index Find(std::vector<Index>& parent, Index i)
+{
+  while (parent[i] != i)
+  {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+} // namespace
+
+double PolygonPlanarity(const Points& points, Span<Index> corners)
+{
+  const std::size_t n = corners.size();
+  if (n < 4)
+  {
+    return 0.0;
+  }
+  double worst = 0.0;
+  // A quad has one 4-tuple; an n-gon its n cyclic ones.
+  const std::size_t tuples = n == 4 ? 1 : n;
+  for (std::size_t i = 0; i < tuples; ++i)
+  {
+    worst = std::max(worst, QuadPlanarity(points.col(corners[i]), points.col(corners[(i + 1) % n]),
+                              points.col(corners[(i + 2) % n]), points.col(corners[(i + 3) % n])));
+  }
+  return worst;
+}
+
+double PolygonAngleDefect(const Points& points, Span<Index> corners)
+{
+  const std::size_t n = corners.size();
+  if (n < 3)
+  {
+    return 0.0;
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Eigen::Vector3d p = points.col(corners[i]);
+    const Eigen::Vector3d u = points.col(corners[(i + n - 1) % n]) - p;
+    const Eigen::Vector3d v = points.col(corners[(i + 1) % n]) - p;
+    sum += std::atan2(u.cross(v).norm(), u.dot(v));
+  }
+  return static_cast<double>(n - 2) * M_PI - sum;
+}
+
+double PolygonArea(const Points& points, Span<Index> corners)
+{
+  const std::size_t n = corners.size();
+  if (n < 3)
+  {
+    return 0.0;
+  }
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (Index c : corners)
+  {
+    centroid += points.col(c);
+  }
+  centroid /= static_cast<double>(n);
+  double area = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    area +=
+      0.5 *
+      (points.col(corners[i]) - centroid).cross(points.col(corners[(i + 1) % n]) - centroid).norm();
+  }
+  return area;
+}
+
+PolygonMeshQuality MeasurePolygonMesh(const PolygonMesh& mesh)
+{
+  PolygonMeshQuality q;
+  const Index nv = mesh.NumPoints();
+  const Index nf = mesh.NumPolygons();
+  for (Index f = 0; f < nf; ++f)
+  {
+    for (Index c : mesh.Polygons.Row(f))
+    {
+      if (c < 0 || c >= nv)
+      {
+        throw InputError("polygon " + std::to_string(f) + " has corner " + std::to_string(c) +
+                         " of " + std::to_string(nv) + " points");
+      }
+    }
+  }
+  q.NumFaces = nf;
+  q.Planarity.assign(static_cast<std::size_t>(nf), 0.0);
+  q.AngleDefect.assign(static_cast<std::size_t>(nf), 0.0);
+
+  std::vector<char> referenced(static_cast<std::size_t>(nv), 0);
+  Index polygonsWithFour = 0;
+  Index quads = 0;
+  double planaritySum = 0.0;
+  double defectSum = 0.0;
+  for (Index f = 0; f < nf; ++f)
+  {
+    const Span<Index> corners = mesh.Polygons.Row(f);
+    const std::size_t n = corners.size();
+    if (q.FaceSizeCounts.size() <= n)
+    {
+      q.FaceSizeCounts.resize(n + 1, 0);
+    }
+    ++q.FaceSizeCounts[n];
+    quads += n == 4 ? 1 : 0;
+    for (Index c : corners)
+    {
+      referenced[static_cast<std::size_t>(c)] = 1;
+    }
+    q.Area += PolygonArea(mesh.Coordinates, corners);
+    if (n >= 4)
+    {
+      const double planarity = PolygonPlanarity(mesh.Coordinates, corners);
+      const double defect = PolygonAngleDefect(mesh.Coordinates, corners);
+      q.Planarity[static_cast<std::size_t>(f)] = planarity;
+      q.AngleDefect[static_cast<std::size_t>(f)] = defect;
+      q.MaxPlanarity = std::max(q.MaxPlanarity, planarity);
+      q.MaxAbsAngleDefect = std::max(q.MaxAbsAngleDefect, std::abs(defect));
+      planaritySum += planarity;
+      defectSum += std::abs(defect);
+      ++polygonsWithFour;
+    }
+    else if (n == 3)
+    {
+      q.AngleDefect[static_cast<std::size_t>(f)] = PolygonAngleDefect(mesh.Coordinates, corners);
+    }
+  }
+  if (polygonsWithFour > 0)
+  {
+    q.MeanPlanarity = planaritySum / static_cast<double>(polygonsWithFour);
+    q.MeanAbsAngleDefect = defectSum / static_cast<double>(polygonsWithFour);
+  }
+  q.QuadFraction = nf > 0 ? static_cast<double>(quads) / static_cast<double>(nf) : 0.0;
+  q.NumVertices = static_cast<Index>(std::count(referenced.begin(), referenced.end(), 1));
+
+  // Edge uses: (smaller, larger, forward?) sorted, so that each edge's uses are adjacent.
+  struct Use
+  {
+    Index A, B;
+    bool Forward;
+    bool operator<(const Use& o) const { return A != o.A ? A < o.A : B < o.B; }
+  };
+  std::vector<Use> uses;
+  uses.reserve(mesh.Polygons.Values.size());
+  for (Index f = 0; f < nf; ++f)
+  {
+    const Span<Index> corners = mesh.Polygons.Row(f);
+    for (std::size_t i = 0; i < corners.size(); ++i)
+    {
+      const Index a = corners[i];
+      const Index b = corners[(i + 1) % corners.size()];
+      uses.push_back({ std::min(a, b), std::max(a, b), a < b });
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  std::vector<Index> boundaryParent(static_cast<std::size_t>(nv));
+  std::iota(boundaryParent.begin(), boundaryParent.end(), 0);
+  std::vector<char> onBoundary(static_cast<std::size_t>(nv), 0);
+  std::vector<Index> degree(static_cast<std::size_t>(nv), 0);
+  for (std::size_t i = 0; i < uses.size();)
+  {
+    std::size_t j = i;
+    while (j < uses.size() && uses[j].A == uses[i].A && uses[j].B == uses[i].B)
+    {
+      ++j;
+    }
+    const std::size_t count = j - i;
+    ++q.NumEdges;
+    ++degree[static_cast<std::size_t>(uses[i].A)];
+    ++degree[static_cast<std::size_t>(uses[i].B)];
+    if (count > 2)
+    {
+      ++q.NumNonManifoldEdges;
+    }
+    else if (count == 2 && uses[i].Forward == uses[i + 1].Forward)
+    {
+      ++q.NumMisorientedEdges;
+    }
+    else if (count == 1)
+    {
+      onBoundary[static_cast<std::size_t>(uses[i].A)] = 1;
+      onBoundary[static_cast<std::size_t>(uses[i].B)] = 1;
+      const Index ra = Find(boundaryParent, uses[i].A);
+      const Index rb = Find(boundaryParent, uses[i].B);
+      if (ra != rb)
+      {
+        boundaryParent[static_cast<std::size_t>(ra)] = rb;
+      }
+    }
+    i = j;
+  }
+  for (Index v = 0; v < nv; ++v)
+  {
+    if (onBoundary[static_cast<std::size_t>(v)] && Find(boundaryParent, v) == v)
+    {
+      ++q.NumBoundaryLoops;
+    }
+    if (referenced[static_cast<std::size_t>(v)] && !onBoundary[static_cast<std::size_t>(v)])
+    {
+      const std::size_t k = static_cast<std::size_t>(degree[static_cast<std::size_t>(v)]);
+      if (q.ValenceCounts.size() <= k)
+      {
+        q.ValenceCounts.resize(k + 1, 0);
+      }
+      ++q.ValenceCounts[k];
+    }
+  }
+  q.EulerCharacteristic = static_cast<int>(q.NumVertices - q.NumEdges + q.NumFaces);
+
+  // Vertex fans: the corners at a vertex are joined when they share a neighbouring vertex (an
+  // edge); a manifold vertex has one group.
+  struct Corner
+  {
+    Index Vertex, Previous, Next;
+  };
+  std::vector<Corner> corners;
+  corners.reserve(mesh.Polygons.Values.size());
+  for (Index f = 0; f < nf; ++f)
+  {
+    const Span<Index> row = mesh.Polygons.Row(f);
+    const std::size_t n = row.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      corners.push_back({ row[i], row[(i + n - 1) % n], row[(i + 1) % n] });
+    }
+  }
+  std::sort(corners.begin(), corners.end(),
+    [](const Corner& a, const Corner& b) { return a.Vertex < b.Vertex; });
+  std::vector<Index> parent;
+  std::vector<std::array<Index, 2>> pairs;
+  for (std::size_t i = 0; i < corners.size();)
+  {
+    std::size_t j = i;
+    while (j < corners.size() && corners[j].Vertex == corners[i].Vertex)
+    {
+      ++j;
+    }
+    const Index count = static_cast<Index>(j - i);
+    parent.resize(static_cast<std::size_t>(count));
+    std::iota(parent.begin(), parent.end(), 0);
+    // (neighbour, corner) pairs sorted: corners sharing a neighbour become adjacent.
+    pairs.clear();
+    for (Index a = 0; a < count; ++a)
+    {
+      const Corner& c = corners[i + static_cast<std::size_t>(a)];
+      pairs.push_back({ c.Previous, a });
+      pairs.push_back({ c.Next, a });
+    }
+    std::sort(pairs.begin(), pairs.end());
+    for (std::size_t k = 1; k < pairs.size(); ++k)
+    {
+      if (pairs[k][0] == pairs[k - 1][0])
+      {
+        const Index ra = Find(parent, pairs[k][1]);
+        const Index rb = Find(parent, pairs[k - 1][1]);
+        if (ra != rb)
+        {
+          parent[static_cast<std::size_t>(ra)] = rb;
+        }
+      }
+    }
+    Index groups = 0;
+    for (Index a = 0; a < count; ++a)
+    {
+      groups += Find(parent, a) == a ? 1 : 0;
+    }
+    q.NumNonManifoldVertices += groups > 1 ? 1 : 0;
+    i = j;
+  }
+  return q;
+}
+
+} // namespace pqmesh

@@ -1,0 +1,70 @@
+// PolygonQuality: how planar, how quad and how well formed a polygon mesh is: the figures of
+// stages 5 and 6 and of `pqmesh info`.
+//
+// Planarity of a quad (a, b, c, d) is the distance between its diagonal lines ac and bd over the
+// mean diagonal length (0 for a planar quad, scale-free); an n-gon takes the largest value over
+// its n consecutive 4-tuples (the sub-quads stage 6 planarizes), a triangle is 0. AngleDefect is
+// (n − 2)π − Σ of the interior angles (angles between consecutive edges, each in [0, π]): 0 for
+// a planar convex polygon, 2π − Σ for a quad (thesis 4.27); a skew quad has a positive defect.
+#pragma once
+
+#include "Mesh/PolygonMesh.h"
+#include "Support/Types.h"
+
+#include <vector>
+
+namespace pqmesh
+{
+
+/// A corner that turns against its face by less than this sine of its turning angle (1°) is
+/// straight, not reflex: the corner of a T-junction. Stage 5 cuts faces with reflex corners;
+/// stage 6 keeps straight ones from turning reflex.
+constexpr double kStraightCornerSine = 0.0175;
+
+/// Planarity of the polygon `corners` of `points` (see above); 0 for fewer than 4 corners.
+double PolygonPlanarity(const Points& points, Span<Index> corners);
+
+/// (n − 2)π − Σ interior angles, in radians.
+double PolygonAngleDefect(const Points& points, Span<Index> corners);
+
+/// Area of the fan of triangles from the corners' centroid (the area of a planar polygon, a
+/// fair value for a skew one).
+double PolygonArea(const Points& points, Span<Index> corners);
+
+struct PolygonMeshQuality
+{
+  Index NumVertices = 0; ///< referenced vertices
+  Index NumEdges = 0;
+  Index NumFaces = 0;
+  /// FaceSizeCounts[n]: faces with n corners (sized to the largest face + 1).
+  std::vector<Index> FaceSizeCounts;
+  /// Quads over all faces; 0 without faces.
+  double QuadFraction = 0;
+  /// ValenceCounts[k]: interior vertices (not on the boundary) with k edges.
+  std::vector<Index> ValenceCounts;
+  /// Over faces with at least 4 corners (0 when there are none).
+  double MaxPlanarity = 0;
+  double MeanPlanarity = 0;
+  double MaxAbsAngleDefect = 0;
+  double MeanAbsAngleDefect = 0;
+  double Area = 0;
+  int EulerCharacteristic = 0; ///< V − E + F over referenced vertices
+  Index NumBoundaryLoops = 0;
+  /// Edges with more than two faces, or used twice in the same direction (inconsistent
+  /// orientation), and vertices whose faces form more than one fan.
+  Index NumNonManifoldEdges = 0;
+  Index NumMisorientedEdges = 0;
+  Index NumNonManifoldVertices = 0;
+  /// Per face, as above.
+  std::vector<double> Planarity;
+  std::vector<double> AngleDefect;
+
+  bool IsManifold() const { return NumNonManifoldEdges == 0 && NumNonManifoldVertices == 0; }
+  bool IsOriented() const { return NumMisorientedEdges == 0; }
+};
+
+/// Measures `mesh` (faces with repeated corners count as they are). Throws InputError for a
+/// corner index out of range. O(total corners · log).
+PolygonMeshQuality MeasurePolygonMesh(const PolygonMesh& mesh);
+
+} // namespace pqmesh
