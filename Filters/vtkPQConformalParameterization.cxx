@@ -1,5 +1,7 @@
 #include "vtkPQConformalParameterization.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
@@ -14,6 +16,8 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+
+namespace names = pqmesh::names;
 
 vtkStandardNewMacro(vtkPQConformalParameterization);
 
@@ -34,7 +38,7 @@ int vtkPQConformalParameterization::RequestData(
           options.Tolerance = this->Tolerance;
           options.MaximumIterations = this->MaximumIterations;
           result = pqmesh::ComputeConformalParameterization(
-            pqmesh::convert::ToTriangleMesh(input), options);
+            *pqmesh::convert::SharedTriangleMesh(input), options);
         },
         message))
   {
@@ -49,14 +53,14 @@ int vtkPQConformalParameterization::RequestData(
   output->ShallowCopy(input);
   const vtkIdType n = input->GetNumberOfPoints();
   const vtkIdType faces = input->GetNumberOfPolys();
-  auto coordinates = pqmesh::convert::NewDoubleArray("ConformalCoordinates", 2, n);
+  auto coordinates = pqmesh::convert::NewDoubleArray(names::ConformalCoordinates, 2, n);
   for (vtkIdType v = 0; v < n; ++v)
   {
     coordinates->SetTuple(v, result.Coordinates.col(v).data());
   }
   output->GetPointData()->AddArray(coordinates);
-  auto angle = pqmesh::convert::NewDoubleArray("AngleDistortion", 1, faces);
-  auto area = pqmesh::convert::NewDoubleArray("AreaDistortion", 1, faces);
+  auto angle = pqmesh::convert::NewDoubleArray(names::AngleDistortion, 1, faces);
+  auto area = pqmesh::convert::NewDoubleArray(names::AreaDistortion, 1, faces);
   for (vtkIdType f = 0; f < faces; ++f)
   {
     angle->SetValue(f, result.AngleDistortion[static_cast<std::size_t>(f)]);
@@ -69,7 +73,7 @@ int vtkPQConformalParameterization::RequestData(
     // The surface's points move to point data; the points become the plane's.
     auto surface = vtkSmartPointer<vtkDoubleArray>::New();
     surface->DeepCopy(input->GetPoints()->GetData());
-    surface->SetName("SurfacePoints");
+    surface->SetName(names::SurfacePoints);
     output->GetPointData()->AddArray(surface);
     auto plane = vtkSmartPointer<vtkPoints>::New();
     plane->SetDataTypeToDouble();
@@ -79,15 +83,15 @@ int vtkPQConformalParameterization::RequestData(
       plane->SetPoint(v, result.Coordinates(0, v), result.Coordinates(1, v), 0.0);
     }
     output->SetPoints(plane);
-    output->GetPointData()->RemoveArray("Normals"); // the surface's, not the plane's
+    output->GetPointData()->RemoveArray(names::Normals); // the surface's, not the plane's
   }
   vtkFieldData* fd = output->GetFieldData();
-  pqmesh::convert::AddFieldValue(fd, "MeanAngleDistortion", result.MeanAngleDistortion);
-  pqmesh::convert::AddFieldValue(fd, "MaximumAngleDistortion", result.MaximumAngleDistortion);
-  pqmesh::convert::AddFieldValue(fd, "MeanLogAreaDistortion", result.MeanLogAreaDistortion);
-  pqmesh::convert::AddFieldCount(fd, "NumberOfFlippedFaces", result.NumFlippedFaces);
-  pqmesh::convert::AddFieldValue(fd, "ConformalEigenvalue", result.Eigenvalue);
-  pqmesh::convert::AddFieldCount(fd, "ConformalIterations", result.Iterations);
+  pqmesh::convert::AddFieldValue(fd, names::MeanAngleDistortion, result.MeanAngleDistortion);
+  pqmesh::convert::AddFieldValue(fd, names::MaximumAngleDistortion, result.MaximumAngleDistortion);
+  pqmesh::convert::AddFieldValue(fd, names::MeanLogAreaDistortion, result.MeanLogAreaDistortion);
+  pqmesh::convert::AddFieldCount(fd, names::NumberOfFlippedFaces, result.NumFlippedFaces);
+  pqmesh::convert::AddFieldValue(fd, names::ConformalEigenvalue, result.Eigenvalue);
+  pqmesh::convert::AddFieldCount(fd, names::ConformalIterations, result.Iterations);
   this->UpdateProgress(1.0);
   return 1;
 }

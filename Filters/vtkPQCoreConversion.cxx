@@ -1,6 +1,8 @@
 #include "vtkPQCoreConversion.h"
 
 #include "Mesh/TriangleGeometry.h"
+#include "Relative/RelativeCurvature.h"
+#include "vtkPQArrayNames.h"
 #include "vtkPQMeshValidator.h"
 #include "vtkPQMessageCollector.h"
 
@@ -18,10 +20,12 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkWeakPointer.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <thread>
 
 namespace pqmesh
@@ -202,6 +206,88 @@ TriangleMesh ToTriangleMesh(vtkPolyData* surface, const MeshOptions& options)
   return TriangleMesh(ToPoints(surface->GetPoints()), ToFaces(surface->GetPolys()), options);
 }
 
+namespace
+{
+
+/// SharedTriangleMesh's meshes: the points and polygons each was built from (weak: an entry
+/// whose data is gone is dropped) and their modification times.
+struct SharedMesh
+{
+  vtkWeakPointer<vtkPoints> PointsObject;
+  vtkWeakPointer<vtkCellArray> PolysObject;
+  vtkMTimeType PointsTime = 0;
+  vtkMTimeType PolysTime = 0;
+  std::shared_ptr<const TriangleMesh> Mesh;
+};
+
+constexpr std::size_t kSharedMeshes = 8;
+std::mutex SharedMeshMutex;
+std::vector<SharedMesh> SharedMeshes; // most recently used last
+
+bool Matches(const SharedMesh& entry, vtkPolyData* surface)
+{
+  vtkPoints* points = surface->GetPoints();
+  vtkCellArray* polys = surface->GetPolys();
+  return entry.PointsObject == points && entry.PolysObject == polys && points && polys &&
+         entry.PointsTime == points->GetMTime() && entry.PolysTime == polys->GetMTime();
+}
+
+void Remember(vtkPolyData* surface, std::shared_ptr<const TriangleMesh> mesh)
+{
+  SharedMeshes.erase(
+    std::remove_if(SharedMeshes.begin(), SharedMeshes.end(),
+      [surface](const SharedMesh& entry)
+      { return !entry.PointsObject || !entry.PolysObject || Matches(entry, surface); }),
+    SharedMeshes.end());
+  if (SharedMeshes.size() >= kSharedMeshes)
+  {
+    SharedMeshes.erase(SharedMeshes.begin());
+  }
+  SharedMesh entry;
+  entry.PointsObject = surface->GetPoints();
+  entry.PolysObject = surface->GetPolys();
+  entry.PointsTime = surface->GetPoints()->GetMTime();
+  entry.PolysTime = surface->GetPolys()->GetMTime();
+  entry.Mesh = std::move(mesh);
+  SharedMeshes.push_back(std::move(entry));
+}
+
+} // namespace
+
+std::shared_ptr<const TriangleMesh> SharedTriangleMesh(vtkPolyData* surface)
+{
+  if (surface->GetPoints() && surface->GetPolys())
+  {
+    std::lock_guard<std::mutex> lock(SharedMeshMutex);
+    for (auto it = SharedMeshes.begin(); it != SharedMeshes.end(); ++it)
+    {
+      if (Matches(*it, surface))
+      {
+        std::shared_ptr<const TriangleMesh> mesh = it->Mesh;
+        std::rotate(it, it + 1, SharedMeshes.end());
+        return mesh;
+      }
+    }
+  }
+  // Built outside the lock: a large mesh takes a while, and other filters may run meanwhile.
+  auto mesh = std::make_shared<const TriangleMesh>(ToTriangleMesh(surface));
+  if (surface->GetPoints() && surface->GetPolys())
+  {
+    std::lock_guard<std::mutex> lock(SharedMeshMutex);
+    Remember(surface, mesh);
+  }
+  return mesh;
+}
+
+void ShareTriangleMesh(vtkPolyData* surface, std::shared_ptr<const TriangleMesh> mesh)
+{
+  if (surface->GetPoints() && surface->GetPolys())
+  {
+    std::lock_guard<std::mutex> lock(SharedMeshMutex);
+    Remember(surface, std::move(mesh));
+  }
+}
+
 vtkDataArray* FindPointArray(vtkPolyData* data, const char* name, int components)
 {
   vtkDataArray* array = data->GetPointData()->GetArray(name);
@@ -211,16 +297,84 @@ vtkDataArray* FindPointArray(vtkPolyData* data, const char* name, int components
            : nullptr;
 }
 
-bool ToCurvatureField(vtkPolyData* surface, CurvatureField& field)
+namespace
 {
-  const auto find = [surface](const char* name, int components)
-  { return FindPointArray(surface, name, components); };
-  vtkDataArray* normals = find("Normals", 3);
-  vtkDataArray* curvatures = find("PrincipalCurvatures", 2);
-  vtkDataArray* directions1 = find("PrincipalDirection1", 3);
-  vtkDataArray* directions2 = find("PrincipalDirection2", 3);
+
+constexpr std::array<const char*, kNumberOfFieldArrays> kFieldArrayNames{ names::Normals,
+  names::PrincipalCurvatures, names::PrincipalDirection1, names::PrincipalDirection2,
+  names::RelativeCurvatures, names::RelativeDirection1, names::RelativeDirection2 };
+constexpr std::array<int, kNumberOfFieldArrays> kFieldArrayComponents{ 3, 2, 3, 3, 2, 3, 3 };
+
+/// arrays[k] if it fits `surface` (its components, one tuple per point), else null with
+/// `problem` naming it.
+vtkDataArray* FieldArrayOf(
+  vtkPolyData* surface, const FieldArrays& arrays, int k, std::string& problem)
+{
+  vtkDataArray* array = arrays[static_cast<std::size_t>(k)];
+  const int components = kFieldArrayComponents[static_cast<std::size_t>(k)];
+  if (array && array->GetNumberOfComponents() == components &&
+      array->GetNumberOfTuples() == surface->GetNumberOfPoints())
+  {
+    return array;
+  }
+  if (problem.empty())
+  {
+    const std::string name =
+      array && array->GetName() ? array->GetName() : kFieldArrayNames[static_cast<std::size_t>(k)];
+    problem = array
+                ? "point array " + name + " has " + std::to_string(array->GetNumberOfComponents()) +
+                    " components and " + std::to_string(array->GetNumberOfTuples()) + " tuples (" +
+                    std::to_string(components) + " and one per point)"
+                : "no point array " + name;
+  }
+  return nullptr;
+}
+
+std::vector<std::uint8_t> ToMask(vtkDataArray* array)
+{
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(array->GetNumberOfTuples()));
+  for (vtkIdType v = 0; v < array->GetNumberOfTuples(); ++v)
+  {
+    mask[static_cast<std::size_t>(v)] = array->GetComponent(v, 0) != 0;
+  }
+  return mask;
+}
+
+} // namespace
+
+FieldArrays DefaultFieldArrays(vtkPolyData* surface)
+{
+  FieldArrays arrays{};
+  for (int k = 0; k < kNumberOfFieldArrays; ++k)
+  {
+    arrays[static_cast<std::size_t>(k)] =
+      surface->GetPointData()->GetArray(kFieldArrayNames[static_cast<std::size_t>(k)]);
+  }
+  return arrays;
+}
+
+void SetFieldArrayDefaults(vtkAlgorithm* filter, int count)
+{
+  for (int k = 0; k < count && k < kNumberOfFieldArrays; ++k)
+  {
+    filter->SetInputArrayToProcess(k, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      kFieldArrayNames[static_cast<std::size_t>(k)]);
+  }
+}
+
+bool ToCurvatureField(
+  vtkPolyData* surface, const FieldArrays& arrays, CurvatureField& field, std::string& message)
+{
+  std::string problem;
+  vtkDataArray* normals = FieldArrayOf(surface, arrays, kNormalsArray, problem);
+  vtkDataArray* curvatures = FieldArrayOf(surface, arrays, kCurvaturesArray, problem);
+  vtkDataArray* directions1 = FieldArrayOf(surface, arrays, kDirection1Array, problem);
+  vtkDataArray* directions2 = FieldArrayOf(surface, arrays, kDirection2Array, problem);
   if (!normals || !curvatures || !directions1 || !directions2)
   {
+    message = "the input has no curvature tensor (" + problem +
+              "; Normals, PrincipalCurvatures, PrincipalDirection1, PrincipalDirection2): run "
+              "vtkPQCurvatureTensor first";
     return false;
   }
   const Index n = static_cast<Index>(surface->GetNumberOfPoints());
@@ -229,7 +383,7 @@ bool ToCurvatureField(vtkPolyData* surface, CurvatureField& field)
   field.Curvatures = ToMatrix(curvatures);
   field.Directions1 = ToMatrix(directions1);
   field.Directions2 = ToMatrix(directions2);
-  vtkDataArray* valid = find("CurvatureValid", 1);
+  vtkDataArray* valid = FindPointArray(surface, names::CurvatureValid, 1);
   for (Index v = 0; v < n; ++v)
   {
     const bool finite = field.Normals.col(v).allFinite() && field.Curvatures.col(v).allFinite() &&
@@ -244,71 +398,76 @@ bool ToCurvatureField(vtkPolyData* surface, CurvatureField& field)
   return true;
 }
 
-bool ToRelativeField(
-  vtkPolyData* surface, const CurvatureField& classical, CurvatureField& relative, double& unit)
+bool ToStageFields(vtkPolyData* surface, const FieldArrays& arrays, FieldChoice choice,
+  StageFields& fields, std::string& message)
 {
-  vtkDataArray* curvatures = FindPointArray(surface, "RelativeCurvatures", 2);
-  vtkDataArray* d1 = FindPointArray(surface, "RelativeDirection1", 3);
-  vtkDataArray* d2 = FindPointArray(surface, "RelativeDirection2", 3);
-  if (!curvatures || !d1 || !d2)
+  if (!ToCurvatureField(surface, arrays, fields.Classical, message))
   {
     return false;
   }
-  relative = classical;
-  relative.Curvatures = ToMatrix(curvatures);
-  relative.Directions1 = ToMatrix(d1);
-  relative.Directions2 = ToMatrix(d2);
-  vtkDataArray* valid = FindPointArray(surface, "RelativeValid", 1);
-  for (Index v = 0; v < relative.NumVertices(); ++v)
+  fields.IsRelative = choice == FieldChoice::Relative ||
+                      (choice == FieldChoice::Automatic && arrays[kRelativeCurvaturesArray]);
+  if (!fields.IsRelative)
   {
-    const bool finite =
-      relative.Curvatures.col(v).allFinite() && relative.Directions1.col(v).allFinite() &&
-      relative.Directions2.col(v).allFinite() &&
-      std::abs(relative.Directions1.col(v).cross(relative.Directions2.col(v)).norm()) > 1e-9;
-    relative.Valid[v] = classical.Valid[v] && finite && (!valid || valid->GetComponent(v, 0) != 0);
+    return true;
   }
-  // Relative curvature is S's curvature times R's radius: R's typical radius is its unit.
-  unit = 1;
-  if (vtkDataArray* gauss = FindPointArray(surface, "RelativeGaussImage", 3))
+  std::string problem;
+  vtkDataArray* curvatures = FieldArrayOf(surface, arrays, kRelativeCurvaturesArray, problem);
+  vtkDataArray* d1 = FieldArrayOf(surface, arrays, kRelativeDirection1Array, problem);
+  vtkDataArray* d2 = FieldArrayOf(surface, arrays, kRelativeDirection2Array, problem);
+  if (!curvatures || !d1 || !d2)
   {
-    std::vector<double> radii;
-    for (vtkIdType v = 0; v < gauss->GetNumberOfTuples(); ++v)
-    {
-      double y[3];
-      gauss->GetTuple(v, y);
-      const double r = std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
-      if (relative.Valid[v] && std::isfinite(r) && r > 0)
-      {
-        radii.push_back(r);
-      }
-    }
-    if (!radii.empty())
-    {
-      std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
-      unit = radii[radii.size() / 2];
-    }
+    message = "the input has no relative curvature tensor (" + problem +
+              "; RelativeCurvatures, RelativeDirection1, RelativeDirection2): run "
+              "vtkPQRelativeCurvature first";
+    return false;
   }
+  vtkDataArray* valid = FindPointArray(surface, names::RelativeValid, 1);
+  const std::vector<std::uint8_t> mask = valid ? ToMask(valid) : std::vector<std::uint8_t>{};
+  fields.Relative = PairRelativeField(
+    fields.Classical, ToMatrix(curvatures), ToMatrix(d1), ToMatrix(d2), valid ? &mask : nullptr);
+  vtkDataArray* gauss = FindPointArray(surface, names::RelativeGaussImage, 3);
+  fields.Unit = gauss ? RelativeCurvatureUnit(ToMatrix(gauss), fields.Relative.Valid) : 1.0;
   return true;
 }
 
-bool ToStageFields(vtkPolyData* surface, int mode, StageFields& fields, std::string& message)
+std::optional<Eigen::Matrix2Xd> ToConformalMap(vtkPolyData* surface)
 {
-  if (!ToCurvatureField(surface, fields.Classical))
+  vtkDataArray* array = FindPointArray(surface, names::ConformalCoordinates, 2);
+  if (!array)
   {
-    message = "the input has no curvature tensor (point arrays Normals, PrincipalCurvatures, "
-              "PrincipalDirection1, PrincipalDirection2): run vtkPQCurvatureTensor first";
-    return false;
+    return std::nullopt;
   }
-  fields.IsRelative =
-    mode == 2 || (mode == 0 && FindPointArray(surface, "RelativeCurvatures", 2) != nullptr);
-  if (fields.IsRelative &&
-      !ToRelativeField(surface, fields.Classical, fields.Relative, fields.Unit))
+  Eigen::Matrix2Xd map = ToMatrix(array);
+  if (!map.allFinite())
   {
-    message = "the input has no relative curvature tensor (point arrays RelativeCurvatures, "
-              "RelativeDirection1, RelativeDirection2): run vtkPQRelativeCurvature first";
-    return false;
+    return std::nullopt;
   }
-  return true;
+  return map;
+}
+
+std::vector<UserSeed> ToUserSeeds(vtkPointSet* seedInput)
+{
+  std::vector<UserSeed> seeds;
+  if (!seedInput || !seedInput->GetPoints())
+  {
+    return seeds;
+  }
+  vtkDataArray* family = seedInput->GetPointData()->GetArray(names::Family);
+  for (vtkIdType i = 0; i < seedInput->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    seedInput->GetPoint(i, p);
+    UserSeed seed;
+    seed.Position = Eigen::Vector3d(p[0], p[1], p[2]);
+    if (family && family->GetNumberOfTuples() == seedInput->GetNumberOfPoints())
+    {
+      const double value = family->GetComponent(i, 0);
+      seed.Family = value == 1 || value == 2 ? static_cast<int>(value) : 0;
+    }
+    seeds.push_back(seed);
+  }
+  return seeds;
 }
 
 void ToUmbilicPoints(const std::vector<Umbilic>& umbilics, vtkPolyData* output)
@@ -318,15 +477,15 @@ void ToUmbilicPoints(const std::vector<Umbilic>& umbilics, vtkPolyData* output)
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
   auto vertices = vtkSmartPointer<vtkCellArray>::New();
-  auto type = NewIntArray("UmbilicType", n);
-  auto index = NewDoubleArray("UmbilicIndex", 1, n);
-  auto face = NewIntArray("FaceId", n);
-  auto count = NewIntArray("Separatrices", n);
-  auto directions = NewDoubleArray("SeparatrixDirections", 9, n);
-  auto barycentric = NewDoubleArray("Barycentric", 3, n);
-  auto manual = NewIntArray("Manual", n);
-  auto delta = NewDoubleArray("RelativeDelta", 1, n);
-  auto residual = NewDoubleArray("Residual", 1, n);
+  auto type = NewIntArray(names::UmbilicType, n);
+  auto index = NewDoubleArray(names::UmbilicIndex, 1, n);
+  auto face = NewIntArray(names::FaceId, n);
+  auto count = NewIntArray(names::Separatrices, n);
+  auto directions = NewDoubleArray(names::SeparatrixDirections, 9, n);
+  auto barycentric = NewDoubleArray(names::Barycentric, 3, n);
+  auto manual = NewIntArray(names::Manual, n);
+  auto delta = NewDoubleArray(names::RelativeDelta, 1, n);
+  auto residual = NewDoubleArray(names::Residual, 1, n);
   for (vtkIdType i = 0; i < n; ++i)
   {
     const Umbilic& u = umbilics[static_cast<std::size_t>(i)];
@@ -405,7 +564,7 @@ void AddFieldCount(vtkFieldData* data, const char* name, long long value)
   data->AddArray(array);
 }
 
-std::vector<Umbilic> ToUmbilics(vtkPointSet* points, const TriangleMesh& mesh, std::string& message)
+std::vector<Umbilic> ToUmbilics(vtkPointSet* points, const TriangleMesh& mesh)
 {
   std::vector<Umbilic> umbilics;
   if (!points || points->GetNumberOfPoints() == 0)
@@ -413,19 +572,19 @@ std::vector<Umbilic> ToUmbilics(vtkPointSet* points, const TriangleMesh& mesh, s
     return umbilics;
   }
   vtkPointData* pd = points->GetPointData();
-  vtkDataArray* face = pd->GetArray("FaceId");
-  vtkDataArray* count = pd->GetArray("Separatrices");
-  vtkDataArray* directions = pd->GetArray("SeparatrixDirections");
-  vtkDataArray* type = pd->GetArray("UmbilicType");
+  vtkDataArray* face = pd->GetArray(names::FaceId);
+  vtkDataArray* count = pd->GetArray(names::Separatrices);
+  vtkDataArray* directions = pd->GetArray(names::SeparatrixDirections);
+  vtkDataArray* type = pd->GetArray(names::UmbilicType);
+  vtkDataArray* manual = pd->GetArray(names::Manual);
   const vtkIdType n = points->GetNumberOfPoints();
   if (!face || face->GetNumberOfTuples() != n || !count || count->GetNumberOfTuples() != n ||
       !directions || directions->GetNumberOfComponents() != 9 ||
       directions->GetNumberOfTuples() != n || (type && type->GetNumberOfTuples() != n))
   {
-    message = "the umbilics (input 2) need point arrays FaceId, Separatrices and "
-              "SeparatrixDirections (9 components), one tuple per point (UmbilicType too if "
-              "present): use vtkPQUmbilicDetector's output 0";
-    return umbilics;
+    throw InputError("the umbilics (input 2) need point arrays FaceId, Separatrices and "
+                     "SeparatrixDirections (9 components), one tuple per point (UmbilicType too "
+                     "if present): use vtkPQUmbilicDetector's output 0");
   }
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -436,10 +595,9 @@ std::vector<Umbilic> ToUmbilics(vtkPointSet* points, const TriangleMesh& mesh, s
     const double f = face->GetComponent(i, 0);
     if (!(f >= 0 && f < mesh.NumFaces()) || !u.Position.allFinite())
     {
-      message = "umbilic " + std::to_string(i) + " (input 2) has FaceId " + std::to_string(f) +
-                " or a position that does not fit the surface's " +
-                std::to_string(mesh.NumFaces()) + " faces";
-      return {};
+      throw InputError("umbilic " + std::to_string(i) + " (input 2) has FaceId " +
+                       std::to_string(f) + " or a position that does not fit the surface's " +
+                       std::to_string(mesh.NumFaces()) + " faces");
     }
     u.Face = static_cast<Index>(f);
     const Face& corners = mesh.GetFace(u.Face);
@@ -465,16 +623,164 @@ std::vector<Umbilic> ToUmbilics(vtkPointSet* points, const TriangleMesh& mesh, s
       const double kind = type->GetComponent(i, 0);
       u.Type = kind == 1 ? kWedge : kind == 2 ? kTrisector : kNotGeneric;
     }
+    u.Manual = manual && manual->GetNumberOfTuples() == n && manual->GetComponent(i, 0) != 0;
     umbilics.push_back(u);
   }
   return umbilics;
 }
 
+std::vector<TracedLine> ToTracedLines(vtkPolyData* lines)
+{
+  vtkCellData* cd = lines->GetCellData();
+  vtkDataArray* family = cd->GetArray(names::Family);
+  vtkDataArray* end = cd->GetArray(names::Termination);
+  vtkDataArray* start = cd->GetArray(names::StartTermination);
+  vtkDataArray* closed = cd->GetArray(names::Closed);
+  vtkDataArray* seed = cd->GetArray(names::SeedType);
+  vtkDataArray* face = lines->GetPointData()->GetArray(names::FaceId);
+  vtkDataArray* uv = FindPointArray(lines, names::ConformalCoordinates, 2);
+  const vtkIdType n = lines->GetNumberOfLines();
+  if (lines->GetNumberOfPolys() + lines->GetNumberOfStrips() + lines->GetNumberOfVerts() > 0)
+  {
+    throw InputError("the lines (input 1) have cells that are not polylines");
+  }
+  if (!family || family->GetNumberOfTuples() != n || !face ||
+      face->GetNumberOfTuples() != lines->GetNumberOfPoints())
+  {
+    throw InputError("the lines (input 1) need cell data Family and point data FaceId "
+                     "(vtkPQCurvatureLineTracer's output)");
+  }
+  for (vtkDataArray* optional : { end, start, closed, seed })
+  {
+    if (optional && optional->GetNumberOfTuples() != n)
+    {
+      throw InputError(std::string("the lines' cell array ") + optional->GetName() +
+                       " does not have one value per line");
+    }
+  }
+  std::vector<TracedLine> result;
+  result.reserve(static_cast<std::size_t>(n));
+  auto it = vtk::TakeSmartPointer(lines->GetLines()->NewIterator());
+  vtkIdType i = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++i)
+  {
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(count, ids);
+    TracedLine line;
+    const double familyValue = family->GetComponent(i, 0);
+    if (familyValue != 1 && familyValue != 2)
+    {
+      throw InputError(
+        "line " + std::to_string(i) + " has Family " + std::to_string(familyValue) + " (1 or 2)");
+    }
+    line.Family = static_cast<int>(familyValue);
+    auto termination = [](vtkDataArray* array, vtkIdType cell)
+    {
+      const double value = array ? array->GetComponent(cell, 0) : 1.0;
+      return value >= 1 && value <= 8 ? static_cast<LineTermination>(value) : kBoundary;
+    };
+    line.StartTermination = termination(start, i);
+    line.EndTermination = termination(end, i);
+    const bool repeats = count > 2 && ids[0] == ids[count - 1];
+    line.Closed = closed ? closed->GetComponent(i, 0) != 0 : repeats;
+    if (seed)
+    {
+      const double kind = seed->GetComponent(i, 0);
+      line.Seed = kind >= 0 && kind <= 5 ? static_cast<SeedKind>(kind) : kSeedUser;
+    }
+    // A closed line repeats its first point: the core takes it once.
+    const vtkIdType used = line.Closed && repeats ? count - 1 : count;
+    for (vtkIdType k = 0; k < used; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= lines->GetNumberOfPoints())
+      {
+        throw InputError("line " + std::to_string(i) + " has point id " + std::to_string(ids[k]) +
+                         " of " + std::to_string(lines->GetNumberOfPoints()) + " points");
+      }
+      double p[3];
+      lines->GetPoint(ids[k], p);
+      line.Points.emplace_back(p[0], p[1], p[2]);
+      const double f = face->GetComponent(ids[k], 0);
+      if (!(f >= 0 && f < 2e9 && f == std::floor(f)))
+      {
+        throw InputError("line " + std::to_string(i) + " has FaceId " + std::to_string(f) +
+                         " (a face index of the surface)");
+      }
+      line.Faces.push_back(static_cast<Index>(f));
+      if (uv)
+      {
+        line.Parameters.emplace_back(uv->GetComponent(ids[k], 0), uv->GetComponent(ids[k], 1));
+      }
+    }
+    result.push_back(std::move(line));
+  }
+  return result;
+}
+
+void ToVTKLines(const std::vector<TracedLine>& lines, vtkPolyData* output)
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  auto faceId = NewIntArray(names::FaceId);
+  auto family = NewIntArray(names::Family);
+  auto level = NewIntArray(names::Level);
+  auto termination = NewIntArray(names::Termination);
+  auto startTermination = NewIntArray(names::StartTermination);
+  auto closed = NewIntArray(names::Closed);
+  auto seedType = NewIntArray(names::SeedType);
+  auto length = NewDoubleArray(names::Length, 1, 0);
+  const bool inPlane = std::any_of(
+    lines.begin(), lines.end(), [](const TracedLine& line) { return !line.Parameters.empty(); });
+  auto uv = inPlane ? NewDoubleArray(names::ConformalCoordinates, 2, 0) : nullptr;
+  std::vector<vtkIdType> ids;
+  for (const TracedLine& line : lines)
+  {
+    ids.clear();
+    for (std::size_t i = 0; i < line.Points.size(); ++i)
+    {
+      ids.push_back(points->InsertNextPoint(line.Points[i].data()));
+      faceId->InsertNextValue(static_cast<int>(line.Faces[i]));
+      if (uv)
+      {
+        const Eigen::Vector2d p =
+          i < line.Parameters.size() ? line.Parameters[i] : Eigen::Vector2d::Zero();
+        uv->InsertNextTuple(p.data());
+      }
+    }
+    if (line.Closed)
+    {
+      ids.push_back(ids.front());
+    }
+    cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    family->InsertNextValue(line.Family);
+    level->InsertNextValue(line.Level);
+    termination->InsertNextValue(line.EndTermination);
+    startTermination->InsertNextValue(line.StartTermination);
+    closed->InsertNextValue(line.Closed ? 1 : 0);
+    seedType->InsertNextValue(line.Seed);
+    length->InsertNextValue(line.Length);
+  }
+  output->SetPoints(points);
+  output->SetLines(cells);
+  output->GetPointData()->AddArray(faceId);
+  if (uv)
+  {
+    output->GetPointData()->AddArray(uv);
+  }
+  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{
+         family, level, termination, startTermination, closed, seedType, length })
+  {
+    output->GetCellData()->AddArray(array);
+  }
+}
+
 void AddPolygonQualityArrays(vtkPolyData* mesh, const PolygonMeshQuality& quality)
 {
   const vtkIdType faces = static_cast<vtkIdType>(quality.Planarity.size());
-  auto planarity = NewDoubleArray("Planarity", 1, faces);
-  auto defect = NewDoubleArray("AngleDefect", 1, faces);
+  auto planarity = NewDoubleArray(names::Planarity, 1, faces);
+  auto defect = NewDoubleArray(names::AngleDefect, 1, faces);
   for (vtkIdType f = 0; f < faces; ++f)
   {
     planarity->SetValue(f, quality.Planarity[static_cast<std::size_t>(f)]);

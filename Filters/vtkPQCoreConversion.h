@@ -6,6 +6,7 @@
 #include "vtkPQErrorCode.h"
 
 #include "Curvature/CurvatureField.h"
+#include "Lines/CurvatureLineTracing.h"
 #include "Mesh/PolygonMesh.h"
 #include "Mesh/PolygonQuality.h"
 #include "Mesh/TriangleMesh.h"
@@ -15,7 +16,10 @@
 
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,44 +67,75 @@ vtkSmartPointer<vtkDataArray> ToVTKIntArray(
 /// output). Throws MeshDefectError for an invalid mesh.
 TriangleMesh ToTriangleMesh(vtkPolyData* surface, const MeshOptions& options = {});
 
+/// The TriangleMesh of `surface` (ToTriangleMesh with default options), built once for its
+/// points and polygons and shared while both live unmodified: the stages of a pipeline pass the
+/// same points and polygons down, so the mesh and its adjacency are built once, not per stage
+/// (a few meshes are kept; thread-safe).
+std::shared_ptr<const TriangleMesh> SharedTriangleMesh(vtkPolyData* surface);
+/// Makes `mesh` the one SharedTriangleMesh gives for `surface`'s points and polygons (the
+/// validator's, built with its own options, for its output).
+void ShareTriangleMesh(vtkPolyData* surface, std::shared_ptr<const TriangleMesh> mesh);
+
 /// The point array `name` of `data` if it has `components` components and one tuple per point,
 /// else null.
 vtkDataArray* FindPointArray(vtkPolyData* data, const char* name, int components);
 
-/// Stage 1's curvature tensor from the point arrays `Normals`, `PrincipalCurvatures`,
-/// `PrincipalDirection1`, `PrincipalDirection2` and (if present) `CurvatureValid` of
-/// `surface`; vertices with non-finite values or normals far from unit length are invalid, the
-/// others' normals are normalised. False when an array is missing or does not have the right
-/// number of components and one tuple per point.
-bool ToCurvatureField(vtkPolyData* surface, CurvatureField& field);
-
-/// Stage 2's relative field from the point arrays `RelativeCurvatures`, `RelativeDirection1`,
-/// `RelativeDirection2` and (if present) `RelativeValid`, in a CurvatureField's layout with
-/// `classical`'s normals (a vertex is valid where both are and the directions are finite and
-/// independent), and its curvature unit: R's median radius from `RelativeGaussImage` (1 without
-/// it). False when an array is missing or has the wrong shape.
-bool ToRelativeField(
-  vtkPolyData* surface, const CurvatureField& classical, CurvatureField& relative, double& unit);
-/// The tensor fields a stage after stage 2 works on, read from its input's arrays.
-struct StageFields
+/// The tensor arrays a stage after stage 1 reads, as the indices of its input arrays to process
+/// (vtkAlgorithm::SetInputArrayToProcess); SetFieldArrayDefaults selects the DESIGN names.
+enum FieldArray : int
 {
-  CurvatureField Classical; ///< stage 1's: S's shape operator
-  CurvatureField Relative;  ///< stage 2's, with S's normals (empty unless IsRelative)
-  double Unit = 1;          ///< the relative field's curvature unit (ToRelativeField)
-  bool IsRelative = false;
-  /// The field to work on.
-  const CurvatureField& Field() const { return IsRelative ? Relative : Classical; }
+  kNormalsArray,            ///< Normals
+  kCurvaturesArray,         ///< PrincipalCurvatures
+  kDirection1Array,         ///< PrincipalDirection1
+  kDirection2Array,         ///< PrincipalDirection2
+  kRelativeCurvaturesArray, ///< RelativeCurvatures
+  kRelativeDirection1Array, ///< RelativeDirection1
+  kRelativeDirection2Array, ///< RelativeDirection2
+  kNumberOfFieldArrays
 };
-/// `mode` 0: the relative field when `surface` has `RelativeCurvatures`, else the classical
-/// one; 1: classical; 2: relative. False with `message` naming the filter to run first when an
-/// array that is needed is missing or has the wrong shape.
-bool ToStageFields(vtkPolyData* surface, int mode, StageFields& fields, std::string& message);
+/// The arrays a filter fetched with GetInputArrayToProcess(kNormalsArray ...), null where its
+/// input has none.
+using FieldArrays = std::array<vtkDataArray*, kNumberOfFieldArrays>;
+/// The arrays of `surface` that have the DESIGN names (what the defaults select).
+FieldArrays DefaultFieldArrays(vtkPolyData* surface);
+/// Selects the DESIGN names as `filter`'s input arrays 0 .. `count` - 1 (point data of port 0).
+void SetFieldArrayDefaults(vtkAlgorithm* filter, int count = kNumberOfFieldArrays);
+
+/// Stage 1's curvature tensor from `arrays` (normals, curvatures, directions) and, if present,
+/// the point array `CurvatureValid` of `surface`; vertices with non-finite values are invalid.
+/// False with `message` naming the array when one is missing or does not have the right number
+/// of components and one tuple per point.
+bool ToCurvatureField(
+  vtkPolyData* surface, const FieldArrays& arrays, CurvatureField& field, std::string& message);
+
+/// The fields of a stage after stage 2 (StageFields): `choice` Automatic takes the relative
+/// field when `arrays` has relative curvatures, Relative requires it. The relative field is
+/// paired with the classical one (PairRelativeField, with `RelativeValid` if present) and its
+/// unit is RelativeCurvatureUnit of `RelativeGaussImage` (1 without it). False with `message`
+/// naming the filter to run first when an array that is needed is missing or has the wrong
+/// shape.
+bool ToStageFields(vtkPolyData* surface, const FieldArrays& arrays, FieldChoice choice,
+  StageFields& fields, std::string& message);
+
+/// The point array ConformalCoordinates (2 components, one per point, finite) of `surface` as a
+/// map (one column per point); none without it.
+std::optional<Eigen::Matrix2Xd> ToConformalMap(vtkPolyData* surface);
+
+/// The user's seeds (input points with an optional int point array Family: 1, 2 or 0 for both).
+std::vector<UserSeed> ToUserSeeds(vtkPointSet* seeds);
+
+/// Stage 4's polylines (vtkPQCurvatureLineTracer's output 0: cell data Family and optionally
+/// Termination, StartTermination, Closed, SeedType; point data FaceId and optionally
+/// ConformalCoordinates) as traced lines; throws InputError naming the defect.
+std::vector<TracedLine> ToTracedLines(vtkPolyData* lines);
+/// `lines` as stage 4's polylines in `output` (the inverse of ToTracedLines, with cell data
+/// Level and Length too; a closed line repeats its first point id at the end).
+void ToVTKLines(const std::vector<TracedLine>& lines, vtkPolyData* output);
 
 /// vtkPQUmbilicDetector's output 0 (points with FaceId, Separatrices, SeparatrixDirections and
-/// optionally UmbilicType) as umbilics on `mesh`, each moved onto its face; `message` names
-/// the defect when they do not fit (then the result is empty).
-std::vector<Umbilic> ToUmbilics(
-  vtkPointSet* points, const TriangleMesh& mesh, std::string& message);
+/// optionally UmbilicType, Manual) as umbilics on `mesh`, each moved onto its face; throws
+/// InputError naming the defect when they do not fit.
+std::vector<Umbilic> ToUmbilics(vtkPointSet* points, const TriangleMesh& mesh);
 /// `umbilics` as vtkPQUmbilicDetector's output 0 in `output`: a vertex per umbilic with point
 /// data `UmbilicType`, `UmbilicIndex`, `FaceId`, `Separatrices`, `SeparatrixDirections` (3 × 3),
 /// `Barycentric`, `Manual`, `RelativeDelta`, `Residual`.

@@ -1,15 +1,11 @@
 #include "vtkPQCurvatureLineTracer.h"
 
+#include "vtkPQArrayNames.h"
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
-#include "Fields/ConjugateLineField.h"
-#include "Lines/CurvatureLineTracing.h"
-#include "Mesh/TriangleGeometry.h"
-#include "Umbilics/UmbilicDetection.h"
+#include "Lines/LineNetwork.h"
 
-#include <vtkCellArray.h>
-#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -19,19 +15,125 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPointSet.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
-#include <algorithm>
-#include <cmath>
 #include <string>
 
+namespace names = pqmesh::names;
+
 vtkStandardNewMacro(vtkPQCurvatureLineTracer);
+
+static_assert(vtkPQCurvatureLineTracer::AUTOMATIC == int(pqmesh::FieldChoice::Automatic) &&
+                vtkPQCurvatureLineTracer::RELATIVE == int(pqmesh::FieldChoice::Relative),
+  "Field is pqmesh::FieldChoice");
+static_assert(vtkPQCurvatureLineTracer::SURFACE == int(pqmesh::Domain::Surface) &&
+                vtkPQCurvatureLineTracer::CONFORMAL == int(pqmesh::Domain::Conformal),
+  "Domain is pqmesh::Domain");
+static_assert(vtkPQCurvatureLineTracer::SMOOTH == int(pqmesh::DirectionField::Smooth),
+  "DirectionField is pqmesh::DirectionField");
+
+namespace
+{
+
+/// The surface with what the lines were traced on (the filter's output 1).
+void StoreSurface(vtkPolyData* input, const pqmesh::LineNetworkResult& result, vtkPolyData* out)
+{
+  out->ShallowCopy(input);
+  vtkPointData* pd = out->GetPointData();
+  if (result.Network.Domain == pqmesh::Domain::Conformal && result.Network.MapSolved)
+  {
+    pd->AddArray(
+      pqmesh::convert::ToVTKArray(result.Network.Parameters, names::ConformalCoordinates));
+  }
+  if (result.Directions != pqmesh::DirectionField::Smooth)
+  {
+    return;
+  }
+  const pqmesh::ConjugateLineFieldResult& pair = result.Pair;
+  pd->AddArray(pqmesh::convert::ToVTKArray(pair.Field.Directions1, names::LineDirection1));
+  pd->AddArray(pqmesh::convert::ToVTKArray(pair.Field.Directions2, names::LineDirection2));
+  pd->AddArray(
+    pqmesh::convert::ToVTKArray(Eigen::Map<const Eigen::RowVectorXd>(pair.Smooth.Magnitudes.data(),
+                                  static_cast<Eigen::Index>(pair.Smooth.Magnitudes.size())),
+      names::LineFieldMagnitude));
+  pd->AddArray(pqmesh::convert::ToVTKIntArray(pair.Field.Valid, names::LineFieldValid));
+}
+
+/// The network's summary in the lines' field data.
+void StoreSummary(const pqmesh::LineNetworkResult& result, vtkFieldData* fd)
+{
+  using namespace pqmesh::convert;
+  const pqmesh::LineTracingResult& lines = result.Network;
+  AddFieldString(fd, names::LineField, result.IsRelative ? "relative" : "classical");
+  AddFieldCount(fd, names::NumberOfFamily1Lines, lines.NumLines[0]);
+  AddFieldCount(fd, names::NumberOfFamily2Lines, lines.NumLines[1]);
+  AddFieldCount(fd, names::NumberOfRejectedLines, lines.NumRejected);
+  AddFieldValue(fd, names::UncoveredFraction1, lines.UncoveredFraction[0]);
+  AddFieldValue(fd, names::UncoveredFraction2, lines.UncoveredFraction[1]);
+  AddFieldValue(fd, names::Epsilon, lines.Epsilon);
+  AddFieldValue(fd, names::FlatCurvature, lines.FlatCurvature);
+  AddFieldValue(fd, names::MaximumLength, lines.MaximumLength);
+  AddFieldValue(fd, names::MedianSpacing, lines.MedianSpacing);
+  const bool smooth = result.Directions == pqmesh::DirectionField::Smooth;
+  AddFieldString(fd, names::DirectionField, smooth ? "smooth" : "tensor");
+  const bool inPlane = lines.Domain == pqmesh::Domain::Conformal;
+  AddFieldString(fd, names::Domain, pqmesh::ToString(lines.Domain));
+  if (inPlane)
+  {
+    AddFieldValue(fd, names::MeanAngleDistortion, lines.MeanAngleDistortion);
+    AddFieldCount(fd, names::NumberOfSteps, lines.NumSteps);
+    AddFieldCount(fd, names::NumberOfRejectedSteps, lines.NumRejectedSteps);
+  }
+  if (smooth)
+  {
+    const pqmesh::ConjugateLineFieldResult& pair = result.Pair;
+    AddFieldValue(fd, names::FieldEnergy, pair.Smooth.Energy);
+    AddFieldCount(fd, names::NumberOfFieldSingularities,
+      static_cast<long long>(pair.Smooth.SingularFaces.size()));
+    AddFieldValue(fd, names::FieldIndexSum, pair.Smooth.IndexSum);
+    AddFieldValue(fd, names::MinimumPairAngle, pair.MinimumPairAngle);
+    AddFieldValue(fd, names::MedianPairAngle, pair.MedianPairAngle);
+    AddFieldCount(fd, names::NumberOfDegeneratePairs, pair.NumDegeneratePairs);
+  }
+}
+
+/// The Core options the filter's settings make.
+pqmesh::LineNetworkOptions NetworkOptions(vtkPQCurvatureLineTracer* f)
+{
+  pqmesh::LineNetworkOptions options;
+  options.Directions = static_cast<pqmesh::DirectionField>(f->GetDirectionField());
+  options.Pair.Smooth.Alignment = f->GetFieldAlignment();
+  options.Pair.Smooth.AlignToBoundary = f->GetFieldBoundaryAlignment() != 0;
+  pqmesh::LineTracingOptions& tracing = options.Tracing;
+  tracing.Integration = f->GetIntegration() == vtkPQCurvatureLineTracer::FACE_SEGMENTS
+                          ? pqmesh::LineIntegration::FaceSegments
+                          : pqmesh::LineIntegration::RungeKutta;
+  tracing.Domain = static_cast<pqmesh::Domain>(f->GetDomain());
+  tracing.DomainTolerance = f->GetDomainTolerance();
+  tracing.Initial = f->GetInitialSeeds() == vtkPQCurvatureLineTracer::ANISOTROPIC
+                      ? pqmesh::InitialSeeds::Anisotropic
+                      : pqmesh::InitialSeeds::Separatrices;
+  tracing.Epsilon = f->GetEpsilon();
+  tracing.FlatCurvature = f->GetFlatCurvature();
+  tracing.Spacing = f->GetSpacing();
+  tracing.StopFactor = f->GetStopFactor();
+  tracing.FillFactor = f->GetFillFactor();
+  tracing.MinimumLengthFactor = f->GetMinimumLengthFactor();
+  tracing.MaximumLength = f->GetMaximumLength();
+  tracing.IsotropyThreshold = f->GetIsotropyThreshold();
+  tracing.StepFactor = f->GetStepFactor();
+  tracing.Families = f->GetFamilies();
+  tracing.MaximumLines = f->GetMaximumLines();
+  return options;
+}
+
+} // namespace
 
 vtkPQCurvatureLineTracer::vtkPQCurvatureLineTracer()
 {
   this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(3);
+  pqmesh::convert::SetFieldArrayDefaults(this);
 }
 
 int vtkPQCurvatureLineTracer::FillInputPortInformation(int port, vtkInformation* info)
@@ -75,141 +177,36 @@ int vtkPQCurvatureLineTracer::RequestData(
   vtkPointSet* seedInput = vtkPointSet::GetData(inputVector[1]);
   vtkPointSet* umbilicInput = vtkPointSet::GetData(inputVector[2]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* fieldOutput = vtkPolyData::GetData(outputVector, 1);
+  vtkPolyData* surfaceOutput = vtkPolyData::GetData(outputVector, 1);
   vtkPolyData* singularityOutput = vtkPolyData::GetData(outputVector, 2);
-  fieldOutput->Initialize();
+  surfaceOutput->Initialize();
   singularityOutput->Initialize();
   this->SetErrorCode(vtkErrorCode::NoError);
-  const bool smooth = this->DirectionField == SMOOTH;
-
-  pqmesh::convert::StageFields fields;
-  std::string defect;
-  if (!pqmesh::convert::ToStageFields(input, this->Field, fields, defect))
+  pqmesh::convert::FieldArrays arrays;
+  for (int k = 0; k < pqmesh::convert::kNumberOfFieldArrays; ++k)
   {
-    vtkErrorMacro(<< defect);
+    arrays[static_cast<std::size_t>(k)] = this->GetInputArrayToProcess(k, inputVector);
+  }
+  pqmesh::StageFields fields;
+  std::string message;
+  if (!pqmesh::convert::ToStageFields(
+        input, arrays, static_cast<pqmesh::FieldChoice>(this->Field), fields, message))
+  {
+    vtkErrorMacro(<< message);
     this->SetErrorCode(vtkPQErrorCode::BadInputError);
     return 0;
   }
-  const bool relative = fields.IsRelative;
-  const double unit = fields.Unit;
-  const pqmesh::CurvatureField& classical = fields.Classical;
-  const pqmesh::CurvatureField& field = fields.Field();
-
-  std::vector<pqmesh::UserSeed> seeds;
-  if (seedInput && seedInput->GetPoints())
-  {
-    vtkDataArray* family = seedInput->GetPointData()->GetArray("Family");
-    for (vtkIdType i = 0; i < seedInput->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      seedInput->GetPoint(i, p);
-      pqmesh::UserSeed seed;
-      seed.Position = Eigen::Vector3d(p[0], p[1], p[2]);
-      if (family && family->GetNumberOfTuples() == seedInput->GetNumberOfPoints())
-      {
-        const double value = family->GetComponent(i, 0);
-        seed.Family = value == 1 || value == 2 ? static_cast<int>(value) : 0;
-      }
-      seeds.push_back(seed);
-    }
-  }
-
-  pqmesh::LineTracingOptions options;
-  options.Integration = this->Integration == FACE_SEGMENTS ? pqmesh::LineIntegration::FaceSegments
-                                                           : pqmesh::LineIntegration::RungeKutta;
-  options.Domain =
-    this->Domain == CONFORMAL ? pqmesh::LineDomain::Conformal : pqmesh::LineDomain::Surface;
-  options.DomainTolerance = this->DomainTolerance;
-  options.Initial = this->InitialSeeds == ANISOTROPIC ? pqmesh::InitialSeeds::Anisotropic
-                                                      : pqmesh::InitialSeeds::Separatrices;
-  options.Epsilon = this->Epsilon;
-  options.FlatCurvature = this->FlatCurvature;
-  options.Spacing = this->Spacing;
-  options.StopFactor = this->StopFactor;
-  options.FillFactor = this->FillFactor;
-  options.MinimumLengthFactor = this->MinimumLengthFactor;
-  options.MaximumLength = this->MaximumLength;
-  options.IsotropyThreshold = this->IsotropyThreshold;
-  options.StepFactor = this->StepFactor;
-  options.Families = this->Families;
-  options.MaximumLines = this->MaximumLines;
-
-  pqmesh::LineTracingResult result;
-  pqmesh::ConjugateLineFieldResult pair;
-  std::vector<pqmesh::Umbilic> umbilics;
-  std::string message;
-  vtkSmartPointer<vtkDoubleArray> conformal;
+  pqmesh::LineNetworkResult result;
   if (const unsigned long code = pqmesh::convert::RunCore(
         [&]
         {
-          const pqmesh::TriangleMesh mesh = pqmesh::convert::ToTriangleMesh(input);
-          const pqmesh::CurvatureField* lines = &field;
-          double lineUnit = unit;
-          if (smooth)
-          {
-            pqmesh::ConjugateLineFieldOptions pairOptions;
-            pairOptions.Smooth.Alignment = this->FieldAlignment;
-            pairOptions.Smooth.AlignToBoundary = this->FieldBoundaryAlignment != 0;
-            pairOptions.CurvatureUnit = unit;
-            pair = pqmesh::ComputeConjugateLineField(mesh, field, classical, pairOptions);
-            lines = &pair.Field;
-            // The pair's ±1 are numbers, not curvatures: a unit of 1/100 of the diagonal makes
-            // the isotropy floor κ0 = unit / diagonal the same 0.01 at any scale.
-            lineUnit = 0.01 * mesh.BoundingBox().diagonal().norm();
-          }
-          this->UpdateProgress(0.05);
-          const pqmesh::PrincipalFieldView view{ lines->Normals, lines->Curvatures,
-            lines->Directions1, lines->Directions2, lines->Valid, lineUnit };
-          const pqmesh::PrincipalFieldView surface{ classical.Normals, classical.Curvatures,
-            classical.Directions1, classical.Directions2, classical.Valid };
-          if (smooth && umbilicInput && umbilicInput->GetPointData()->GetArray("Manual"))
-          {
-            vtkDataArray* manual = umbilicInput->GetPointData()->GetArray("Manual");
-            for (vtkIdType i = 0; i < manual->GetNumberOfTuples(); ++i)
-            {
-              if (manual->GetComponent(i, 0) != 0)
-              {
-                vtkWarningMacro(<< "DirectionField SMOOTH: the manual umbilics of input 2 are "
-                                   "not used (the smooth field's singularities seed the lines)");
-                break;
-              }
-            }
-          }
-          if (umbilicInput && !smooth)
-          {
-            std::string defect;
-            umbilics = pqmesh::convert::ToUmbilics(umbilicInput, mesh, defect);
-            if (!defect.empty())
-            {
-              throw pqmesh::InputError(defect);
-            }
-          }
-          else
-          {
-            umbilics = pqmesh::DetectUmbilics(
-              mesh, view, {}, {}, pqmesh::convert::ToProgressCallback(this, 0.05, 0.05))
-                         .Umbilics;
-          }
-          result = pqmesh::TraceCurvatureLines(mesh, view, surface, umbilics, options, seeds,
-            pqmesh::convert::ToProgressCallback(this, 0.1, 0.9));
-          if (result.Domain == pqmesh::LineDomain::Conformal)
-          {
-            // Each point's (u, v), from its face's corners.
-            conformal = pqmesh::convert::NewDoubleArray("ConformalCoordinates", 2, 0);
-            for (const pqmesh::TracedLine& line : result.Lines)
-            {
-              for (std::size_t i = 0; i < line.Points.size(); ++i)
-              {
-                const pqmesh::Face& face = mesh.GetFace(line.Faces[i]);
-                const Eigen::Vector3d w = pqmesh::ClosestPointBarycentric(
-                  line.Points[i], mesh.Point(face[0]), mesh.Point(face[1]), mesh.Point(face[2]));
-                const Eigen::Vector2d uv = w[0] * result.Parameters.col(face[0]) +
-                                           w[1] * result.Parameters.col(face[1]) +
-                                           w[2] * result.Parameters.col(face[2]);
-                conformal->InsertNextTuple(uv.data());
-              }
-            }
-          }
+          const auto mesh = pqmesh::convert::SharedTriangleMesh(input);
+          const std::vector<pqmesh::Umbilic> given =
+            pqmesh::convert::ToUmbilics(umbilicInput, *mesh);
+          const std::optional<Eigen::Matrix2Xd> map = pqmesh::convert::ToConformalMap(input);
+          result = pqmesh::ComputeLineNetwork(*mesh, fields, umbilicInput ? &given : nullptr,
+            pqmesh::convert::ToUserSeeds(seedInput), NetworkOptions(this),
+            pqmesh::convert::ToProgressCallback(this), map ? &*map : nullptr);
         },
         message))
   {
@@ -220,107 +217,16 @@ int vtkPQCurvatureLineTracer::RequestData(
     this->SetErrorCode(code);
     return 0;
   }
-
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  auto lines = vtkSmartPointer<vtkCellArray>::New();
-  auto faceId = pqmesh::convert::NewIntArray("FaceId");
-  auto family = pqmesh::convert::NewIntArray("Family");
-  auto level = pqmesh::convert::NewIntArray("Level");
-  auto termination = pqmesh::convert::NewIntArray("Termination");
-  auto startTermination = pqmesh::convert::NewIntArray("StartTermination");
-  auto closed = pqmesh::convert::NewIntArray("Closed");
-  auto seedType = pqmesh::convert::NewIntArray("SeedType");
-  auto length = pqmesh::convert::NewDoubleArray("Length", 1, 0);
-  std::vector<vtkIdType> ids;
-  for (const pqmesh::TracedLine& line : result.Lines)
+  for (const std::string& warning : result.Warnings)
   {
-    ids.clear();
-    for (std::size_t i = 0; i < line.Points.size(); ++i)
-    {
-      ids.push_back(points->InsertNextPoint(line.Points[i].data()));
-      faceId->InsertNextValue(static_cast<int>(line.Faces[i]));
-    }
-    if (line.Closed)
-    {
-      ids.push_back(ids.front());
-    }
-    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    family->InsertNextValue(line.Family);
-    level->InsertNextValue(line.Level);
-    termination->InsertNextValue(line.EndTermination);
-    startTermination->InsertNextValue(line.StartTermination);
-    closed->InsertNextValue(line.Closed ? 1 : 0);
-    seedType->InsertNextValue(line.Seed);
-    length->InsertNextValue(line.Length);
+    vtkWarningMacro(<< warning);
   }
-  output->SetPoints(points);
-  output->SetLines(lines);
-  output->GetPointData()->AddArray(faceId);
-  if (conformal)
+  pqmesh::convert::ToVTKLines(result.Network.Lines, output);
+  StoreSummary(result, output->GetFieldData());
+  StoreSurface(input, result, surfaceOutput);
+  if (result.Directions == pqmesh::DirectionField::Smooth)
   {
-    output->GetPointData()->AddArray(conformal);
-  }
-  vtkCellData* cd = output->GetCellData();
-  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{
-         family, level, termination, startTermination, closed, seedType, length })
-  {
-    cd->AddArray(array);
-  }
-  vtkFieldData* fd = output->GetFieldData();
-  pqmesh::convert::AddFieldString(fd, "LineField", relative ? "relative" : "classical");
-  pqmesh::convert::AddFieldCount(fd, "NumberOfFamily1Lines", result.NumLines[0]);
-  pqmesh::convert::AddFieldCount(fd, "NumberOfFamily2Lines", result.NumLines[1]);
-  pqmesh::convert::AddFieldCount(fd, "NumberOfRejectedLines", result.NumRejected);
-  pqmesh::convert::AddFieldValue(fd, "UncoveredFraction1", result.UncoveredFraction[0]);
-  pqmesh::convert::AddFieldValue(fd, "UncoveredFraction2", result.UncoveredFraction[1]);
-  pqmesh::convert::AddFieldValue(fd, "Epsilon", result.Epsilon);
-  pqmesh::convert::AddFieldValue(fd, "FlatCurvature", result.FlatCurvature);
-  pqmesh::convert::AddFieldValue(fd, "MaximumLength", result.MaximumLength);
-  pqmesh::convert::AddFieldValue(fd, "MedianSpacing", result.MedianSpacing);
-  pqmesh::convert::AddFieldString(fd, "DirectionField", smooth ? "smooth" : "tensor");
-  const bool inPlane = result.Domain == pqmesh::LineDomain::Conformal;
-  pqmesh::convert::AddFieldString(fd, "Domain", inPlane ? "conformal" : "surface");
-  if (inPlane)
-  {
-    pqmesh::convert::AddFieldValue(fd, "MeanAngleDistortion", result.MeanAngleDistortion);
-    pqmesh::convert::AddFieldCount(fd, "NumberOfSteps", result.NumSteps);
-    pqmesh::convert::AddFieldCount(fd, "NumberOfRejectedSteps", result.NumRejectedSteps);
-  }
-  if (!result.DomainFallback.empty())
-  {
-    vtkWarningMacro(<< "Domain CONFORMAL: " << result.DomainFallback
-                    << "; the lines are traced on the mesh");
-  }
-  if (smooth)
-  {
-    pqmesh::convert::AddFieldValue(fd, "FieldEnergy", pair.Smooth.Energy);
-    pqmesh::convert::AddFieldCount(
-      fd, "NumberOfFieldSingularities", static_cast<long long>(pair.Smooth.SingularFaces.size()));
-    pqmesh::convert::AddFieldValue(fd, "FieldIndexSum", pair.Smooth.IndexSum);
-    pqmesh::convert::AddFieldValue(fd, "MinimumPairAngle", pair.MinimumPairAngle);
-    pqmesh::convert::AddFieldValue(fd, "MedianPairAngle", pair.MedianPairAngle);
-    pqmesh::convert::AddFieldCount(fd, "NumberOfDegeneratePairs", pair.NumDegeneratePairs);
-
-    fieldOutput->ShallowCopy(input);
-    const vtkIdType n = input->GetNumberOfPoints();
-    auto d1 = pqmesh::convert::NewDoubleArray("LineDirection1", 3, n);
-    auto d2 = pqmesh::convert::NewDoubleArray("LineDirection2", 3, n);
-    auto magnitude = pqmesh::convert::NewDoubleArray("LineFieldMagnitude", 1, n);
-    auto valid = pqmesh::convert::NewIntArray("LineFieldValid", n);
-    for (vtkIdType v = 0; v < n; ++v)
-    {
-      d1->SetTuple(v, pair.Field.Directions1.col(v).data());
-      d2->SetTuple(v, pair.Field.Directions2.col(v).data());
-      magnitude->SetValue(v, pair.Smooth.Magnitudes[static_cast<std::size_t>(v)]);
-      valid->SetValue(v, pair.Field.Valid[static_cast<std::size_t>(v)]);
-    }
-    vtkPointData* pd = fieldOutput->GetPointData();
-    for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ d1, d2, magnitude, valid })
-    {
-      pd->AddArray(array);
-    }
-    pqmesh::convert::ToUmbilicPoints(umbilics, singularityOutput);
+    pqmesh::convert::ToUmbilicPoints(result.Umbilics, singularityOutput);
   }
   this->UpdateProgress(1.0);
   return 1;
@@ -339,7 +245,8 @@ void vtkPQCurvatureLineTracer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "Integration: " << (this->Integration == FACE_SEGMENTS ? "FACE_SEGMENTS" : "RUNGE_KUTTA")
      << "\n";
-  os << indent << "Domain: " << (this->Domain == CONFORMAL ? "CONFORMAL" : "SURFACE") << "\n";
+  const char* domains[] = { "AUTOMATIC_DOMAIN", "SURFACE", "CONFORMAL" };
+  os << indent << "Domain: " << domains[this->Domain] << "\n";
   os << indent << "DomainTolerance: " << this->DomainTolerance << "\n";
   os << indent
      << "InitialSeeds: " << (this->InitialSeeds == ANISOTROPIC ? "ANISOTROPIC" : "SEPARATRICES")

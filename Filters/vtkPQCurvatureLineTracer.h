@@ -5,8 +5,11 @@
  * Input 0: a triangle surface with stage 1's tensor (`Normals`, `PrincipalCurvatures`,
  * `PrincipalDirection1`, `PrincipalDirection2`, optionally `CurvatureValid`) and, for relative
  * lines, stage 2's (`RelativeCurvatures`, `RelativeDirection1`, `RelativeDirection2`,
- * `RelativeValid`, `RelativeGaussImage`). Field chooses which (default AUTOMATIC: relative when
- * present). S's classical tensor always sets the spacing (thesis 4.23: the normal curvature).
+ * `RelativeValid`, `RelativeGaussImage`). The seven tensor arrays are the input arrays to
+ * process 0-6 in that order (SetInputArrayToProcess; those names by default). Field chooses
+ * which tensor (default AUTOMATIC: relative when present). S's classical tensor always sets
+ * the spacing (thesis 4.23: the normal curvature). A point array `ConformalCoordinates`
+ * (vtkPQConformalParameterization's) is the map the CONFORMAL and AUTOMATIC_DOMAIN domains use.
  * Input 1 (optional): seed points; an int point array `Family` (1, 2, or 0 for both) says
  * which families to start there (default both).
  * Input 2 (optional): the umbilics of that field (vtkPQUmbilicDetector's output 0: points with
@@ -45,8 +48,10 @@
  * near singularities) and `LineFieldValid`, and output 2 the singularities the lines started from,
  * as vtkPQUmbilicDetector's output 0; with TENSOR both are empty.
  * Domain chooses where lines are integrated. SURFACE (default): across the mesh's faces, as
- * above. CONFORMAL (issue 12; Documentation/fields.md): in the spectral conformal parameter
- * plane of a disc (vtkPQConformalParameterization's map), with Dormand–Prince RK5(4) steps of
+ * above. CONFORMAL (Documentation/fields.md): in the spectral conformal parameter plane of a
+ * disc (the input's `ConformalCoordinates`, else solved as vtkPQConformalParameterization
+ * does); AUTOMATIC_DOMAIN: in the plane when the input carries a map, else on the surface. In the
+ * plane the walk takes Dormand–Prince RK5(4) steps of
  * local error DomainTolerance on a smooth fit of the field there, mapped back onto the mesh
  * (Integration and StepFactor do not apply); the point data adds `ConformalCoordinates` (2
  * components: each point's (u, v)) and the field data `MeanAngleDistortion` of the map and
@@ -89,10 +94,12 @@ public:
     RUNGE_KUTTA = 0,
     FACE_SEGMENTS = 1,
   };
+  /// pqmesh::Domain's values (one encoding for stages 4 and 5).
   enum Domains
   {
-    SURFACE = 0,
-    CONFORMAL = 1,
+    AUTOMATIC_DOMAIN = 0,
+    SURFACE = 1,
+    CONFORMAL = 2,
   };
   enum InitialSeedings
   {
@@ -135,9 +142,10 @@ public:
   ///@}
 
   ///@{
-  /// Where lines are integrated: across the faces (SURFACE) or in the conformal parameter plane
-  /// of a disc (CONFORMAL; other surfaces fall back to SURFACE with a warning). Default: SURFACE.
-  vtkSetClampMacro(Domain, int, SURFACE, CONFORMAL);
+  /// Where lines are integrated: across the faces (SURFACE), in the conformal parameter plane
+  /// of a disc (CONFORMAL; other surfaces fall back to SURFACE with a warning), or in the plane
+  /// of the input's map if it carries one (AUTOMATIC_DOMAIN). Default: SURFACE.
+  vtkSetClampMacro(Domain, int, AUTOMATIC_DOMAIN, CONFORMAL);
   vtkGetMacro(Domain, int);
   ///@}
 

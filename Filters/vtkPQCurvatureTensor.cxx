@@ -1,5 +1,6 @@
 #include "vtkPQCurvatureTensor.h"
 
+#include "vtkPQArrayNames.h"
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
@@ -17,80 +18,59 @@
 #include <algorithm>
 #include <limits>
 
+namespace names = pqmesh::names;
+
 vtkStandardNewMacro(vtkPQCurvatureTensor);
 
-int vtkPQCurvatureTensor::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+static_assert(
+  vtkPQCurvatureTensor::INTEGRAL_INVARIANTS == int(pqmesh::CurvatureMethod::IntegralInvariants) &&
+    vtkPQCurvatureTensor::BALL == int(pqmesh::IntegralInvariantDomain::Ball),
+  "the curvature filter's enums are Core's");
+
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  this->SetErrorCode(vtkErrorCode::NoError);
 
-  unsigned long validation = vtkErrorCode::NoError;
-  const vtkSmartPointer<vtkPolyData> surface =
-    pqmesh::convert::ValidateSurface(this, input, validation);
-  if (!surface)
-  {
-    this->SetErrorCode(validation);
-    return 0;
-  }
-  this->UpdateProgress(0.05);
-
+/// The Core options the filter's settings make.
+pqmesh::CurvatureOptions CurvatureOptionsOf(vtkPQCurvatureTensor* f)
+{
   pqmesh::CurvatureOptions options;
-  options.Method = this->Method == FACE_TENSORS ? pqmesh::CurvatureMethod::FaceTensors
-                   : this->Method == INTEGRAL_INVARIANTS
-                     ? pqmesh::CurvatureMethod::IntegralInvariants
-                     : pqmesh::CurvatureMethod::JetFit;
-  options.Jet.Degree = this->JetDegree;
-  options.Jet.Rings = this->JetRings;
-  options.Integral.Radius = this->Radius;
-  options.Integral.RadiusFactor = this->RadiusFactor;
-  options.Integral.Domain = this->IntegralInvariantDomain == BALL
-                              ? pqmesh::IntegralInvariantDomain::Ball
-                              : pqmesh::IntegralInvariantDomain::Patch;
-  options.Integral.PatchDegree = this->PatchDegree;
-  options.Integral.Scales = this->Scales;
-  options.Integral.ScaleRatio = this->ScaleRatio;
-  options.Integral.ConfidenceFactor = this->ScaleConfidence;
-  options.SmoothingIterations = this->SmoothingIterations;
-  options.Progress = pqmesh::convert::ToProgressCallback(this, 0.05, 0.9);
+  options.Method = static_cast<pqmesh::CurvatureMethod>(f->GetMethod());
+  options.Jet.Degree = f->GetJetDegree();
+  options.Jet.Rings = f->GetJetRings();
+  options.Integral.Radius = f->GetRadius();
+  options.Integral.RadiusFactor = f->GetRadiusFactor();
+  options.Integral.Domain =
+    static_cast<pqmesh::IntegralInvariantDomain>(f->GetIntegralInvariantDomain());
+  options.Integral.PatchDegree = f->GetPatchDegree();
+  options.Integral.Scales = f->GetScales();
+  options.Integral.ScaleRatio = f->GetScaleRatio();
+  options.Integral.ConfidenceFactor = f->GetScaleConfidence();
+  options.SmoothingIterations = f->GetSmoothingIterations();
+  return options;
+}
 
-  pqmesh::CurvatureField field;
-  std::string message;
-  if (const unsigned long code = pqmesh::convert::RunCore(
-        [&]
-        {
-          const pqmesh::TriangleMesh mesh = pqmesh::convert::ToTriangleMesh(surface);
-          field = pqmesh::EstimateCurvature(mesh, options);
-        },
-        message))
-  {
-    if (!message.empty())
-    {
-      vtkErrorMacro(<< message);
-    }
-    this->SetErrorCode(code);
-    return 0;
-  }
-
-  output->ShallowCopy(surface);
+/// Stage 1's arrays and summary on `output` (the validated surface's shallow copy).
+void StoreCurvature(
+  const pqmesh::CurvatureField& field, pqmesh::CurvatureMethod method, vtkPolyData* output)
+{
+  using namespace pqmesh::convert;
   vtkPointData* pd = output->GetPointData();
-  pd->SetNormals(pqmesh::convert::ToVTKArray(field.Normals, "Normals"));
-  pd->AddArray(pqmesh::convert::ToVTKArray(field.Curvatures, "PrincipalCurvatures"));
-  pd->AddArray(pqmesh::convert::ToVTKArray(field.Directions1, "PrincipalDirection1"));
-  pd->AddArray(pqmesh::convert::ToVTKArray(field.Directions2, "PrincipalDirection2"));
+  pd->SetNormals(ToVTKArray(field.Normals, names::Normals));
+  pd->AddArray(ToVTKArray(field.Curvatures, names::PrincipalCurvatures));
+  pd->AddArray(ToVTKArray(field.Directions1, names::PrincipalDirection1));
+  pd->AddArray(ToVTKArray(field.Directions2, names::PrincipalDirection2));
   Eigen::MatrixXd tensor(6, field.NumVertices());
   for (pqmesh::Index v = 0; v < field.NumVertices(); ++v)
   {
     const Eigen::Matrix3d t = field.Tensor(v);
     tensor.col(v) << t(0, 0), t(1, 1), t(2, 2), t(0, 1), t(1, 2), t(0, 2);
   }
-  pd->AddArray(pqmesh::convert::ToVTKArray(tensor, "CurvatureTensor"));
-  pd->AddArray(pqmesh::convert::ToVTKIntArray(field.Valid, "CurvatureValid"));
-  pd->AddArray(pqmesh::convert::ToVTKIntArray(field.Flags, "CurvatureFlags"));
-  pd->AddArray(pqmesh::convert::ToVTKArray(
-    Eigen::Map<const Eigen::RowVectorXd>(field.Diagnostic.data(), field.NumVertices()),
-    "CurvatureDiagnostic"));
+  pd->AddArray(ToVTKArray(tensor, names::CurvatureTensor));
+  pd->AddArray(ToVTKIntArray(field.Valid, names::CurvatureValid));
+  pd->AddArray(ToVTKIntArray(field.Flags, names::CurvatureFlags));
+  pd->AddArray(
+    ToVTKArray(Eigen::Map<const Eigen::RowVectorXd>(field.Diagnostic.data(), field.NumVertices()),
+      names::CurvatureDiagnostic));
 
   // Summary in field data.
   double range[4] = { std::numeric_limits<double>::infinity(),
@@ -114,18 +94,56 @@ int vtkPQCurvatureTensor::RequestData(
     std::fill(range, range + 4, 0.0);
   }
   vtkFieldData* fd = output->GetFieldData();
-  pqmesh::convert::AddFieldString(fd, "CurvatureMethod", pqmesh::ToString(options.Method));
+  AddFieldString(fd, names::CurvatureMethod, pqmesh::ToString(method));
   auto rangeArray = vtkSmartPointer<vtkDoubleArray>::New();
-  rangeArray->SetName("CurvatureRange");
+  rangeArray->SetName(names::CurvatureRange);
   for (double value : range)
   {
     rangeArray->InsertNextValue(value);
   }
   fd->AddArray(rangeArray);
   auto invalidArray = vtkSmartPointer<vtkIntArray>::New();
-  invalidArray->SetName("NumberOfInvalidCurvatures");
+  invalidArray->SetName(names::NumberOfInvalidCurvatures);
   invalidArray->InsertNextValue(invalid);
   fd->AddArray(invalidArray);
+}
+
+} // namespace
+
+int vtkPQCurvatureTensor::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->SetErrorCode(vtkErrorCode::NoError);
+  unsigned long validation = vtkErrorCode::NoError;
+  const vtkSmartPointer<vtkPolyData> surface =
+    pqmesh::convert::ValidateSurface(this, input, validation);
+  if (!surface)
+  {
+    this->SetErrorCode(validation);
+    return 0;
+  }
+  this->UpdateProgress(0.05);
+  pqmesh::CurvatureOptions options = CurvatureOptionsOf(this);
+  options.Progress = pqmesh::convert::ToProgressCallback(this, 0.05, 0.9);
+  pqmesh::CurvatureField field;
+  std::string message;
+  if (const unsigned long code = pqmesh::convert::RunCore(
+        [&] {
+          field = pqmesh::EstimateCurvature(*pqmesh::convert::SharedTriangleMesh(surface), options);
+        },
+        message))
+  {
+    if (!message.empty())
+    {
+      vtkErrorMacro(<< message);
+    }
+    this->SetErrorCode(code);
+    return 0;
+  }
+  output->ShallowCopy(surface);
+  StoreCurvature(field, options.Method, output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -1,5 +1,6 @@
 #include "vtkPQMeshValidator.h"
 
+#include "vtkPQArrayNames.h"
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
@@ -22,6 +23,8 @@
 #include <algorithm>
 #include <sstream>
 #include <vector>
+
+namespace names = pqmesh::names;
 
 vtkStandardNewMacro(vtkPQMeshValidator);
 
@@ -72,29 +75,6 @@ std::string Count(vtkIdType n, const char* one, const char* many)
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-// The first elements of an issue, listed as the core lists them.
-struct ElementList
-{
-  pqmesh::MeshIssue Issue;
-  void Add(pqmesh::Index id)
-  {
-    if (Issue.Elements.size() < pqmesh::MeshIssue::kMaxListedElements)
-    {
-      Issue.Elements.push_back(id);
-    }
-    ++Issue.Count;
-  }
-  std::string List() const
-  {
-    std::string text = Issue.Count > 1 ? "faces" : "face";
-    for (std::size_t i = 0; i < Issue.Elements.size(); ++i)
-    {
-      text += (i ? ", " : " ") + std::to_string(Issue.Elements[i]);
-    }
-    return text + (Issue.Count > Issue.Elements.size() ? ", ..." : "");
-  }
-};
-
 // The number of points of each triangle strip.
 std::vector<pqmesh::Index> StripSizes(vtkPolyData* input)
 {
@@ -116,6 +96,95 @@ vtkPQMeshValidator::vtkPQMeshValidator()
 
 vtkPQMeshValidator::~vtkPQMeshValidator() = default;
 
+namespace
+{
+
+/// `input` with its polygons of more than three points and its strips triangulated, its lines
+/// and vertices dropped (vtkTriangleFilter, which handles cell data too; `input` itself when it
+/// is triangles only), and what was done as warnings. Null with `issue` set when a polygon could
+/// not be triangulated.
+struct LayerWarning
+{
+  const char* Name;
+  vtkIdType Count;
+  std::string Message;
+};
+
+vtkSmartPointer<vtkPolyData> Triangulate(vtkPolyData* input, const pqmesh::PolygonCheck& check,
+  std::vector<LayerWarning>& warnings, pqmesh::MeshIssue& issue)
+{
+  const vtkIdType big = static_cast<vtkIdType>(check.NumLargePolygons);
+  const vtkIdType strips = input->GetNumberOfStrips();
+  const vtkIdType lines = input->GetNumberOfLines();
+  const vtkIdType verts = input->GetNumberOfVerts();
+  if (big == 0 && strips == 0 && lines == 0 && verts == 0)
+  {
+    return input;
+  }
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(input);
+  auto triangulate = vtkSmartPointer<vtkTriangleFilter>::New();
+  triangulate->SetInputData(copy);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  triangulate->Update();
+  vtkSmartPointer<vtkPolyData> surface = triangulate->GetOutput();
+  vtkIdType expected = static_cast<vtkIdType>(check.NumTriangles);
+  for (const pqmesh::Index size : StripSizes(input))
+  {
+    expected += size - 2;
+  }
+  // vtkTriangleFilter drops polygons it cannot triangulate (self-intersecting ones): a mesh
+  // with a hole where a face was is not the input.
+  if (surface->GetNumberOfPolys() != expected)
+  {
+    issue.Defect = pqmesh::MeshDefect::DegenerateFace;
+    issue.Count = 1;
+    issue.Message = "polygons could not be triangulated (self-intersecting or degenerate): " +
+                    std::to_string(expected - surface->GetNumberOfPolys()) + " of " +
+                    std::to_string(expected) + " triangles missing";
+    return nullptr;
+  }
+  if (big > 0)
+  {
+    warnings.push_back(LayerWarning{ "polygons-triangulated", big,
+      Count(big, "polygon", "polygons") + " with more than three points triangulated" });
+  }
+  if (strips > 0)
+  {
+    warnings.push_back(LayerWarning{ "strips-triangulated", strips,
+      Count(strips, "triangle strip", "triangle strips") + " triangulated" });
+  }
+  if (lines > 0)
+  {
+    warnings.push_back(
+      LayerWarning{ "lines-ignored", lines, Count(lines, "line", "lines") + " ignored" });
+  }
+  if (verts > 0)
+  {
+    warnings.push_back(LayerWarning{
+      "vertices-ignored", verts, Count(verts, "vertex cell", "vertex cells") + " ignored" });
+  }
+  return surface;
+}
+
+/// The surface's counts and figures as field data (the edges the input's polygons', not the
+/// triangulation's, when the input had no strips).
+void StoreFigures(const pqmesh::SurfaceFigures& f, vtkFieldData* fd)
+{
+  AddIntArray(fd, names::NumberOfEdges, { f.NumEdges });
+  AddIntArray(fd, names::NumberOfComponents, { f.NumComponents });
+  AddIntArray(fd, names::NumberOfBoundaryLoops, { f.NumBoundaryLoops });
+  AddIntArray(fd, names::NumberOfBoundaryEdges, { f.NumBoundaryEdges });
+  AddIntArray(fd, names::EulerCharacteristic, { f.EulerCharacteristic });
+  AddIntArray(fd, names::ComponentGenus, f.Genus);
+  AddIntArray(fd, names::ComponentBoundaryLoops, f.BoundaryLoops);
+  AddIntArray(fd, names::ComponentEulerCharacteristic, f.ComponentEulerCharacteristic);
+  pqmesh::convert::AddFieldValue(fd, names::MeanEdgeLength, f.MeanEdgeLength);
+}
+
+} // namespace
+
 int vtkPQMeshValidator::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -131,7 +200,6 @@ int vtkPQMeshValidator::RequestData(
     return 0;
   };
   this->UpdateProgress(0.0);
-
   // Nothing may read a point through a cell before the ids are known to be valid.
   if (static_cast<std::size_t>(input->GetNumberOfPoints()) > pqmesh::kMaxElements ||
       static_cast<std::size_t>(input->GetPolys()->GetNumberOfConnectivityIds() +
@@ -144,114 +212,28 @@ int vtkPQMeshValidator::RequestData(
     return 0;
   }
   const pqmesh::Points coordinates = pqmesh::convert::ToPoints(input->GetPoints());
-  const vtkIdType numPoints = coordinates.cols();
-  vtkIdType bigPolygons = 0;
-  vtkIdType expectedTriangles = 0;
-  ElementList degenerate;
-  degenerate.Issue.Defect = pqmesh::MeshDefect::DegenerateFace;
   const pqmesh::CompressedRows polygons = pqmesh::convert::ToRows(input->GetPolys());
+  pqmesh::PolygonCheck check = pqmesh::CheckPolygons(coordinates.cols(), polygons,
+    { pqmesh::convert::ToRows(input->GetStrips()), pqmesh::convert::ToRows(input->GetLines()),
+      pqmesh::convert::ToRows(input->GetVerts()) });
+  const bool triangles = check.NumLargePolygons == 0 && input->GetNumberOfStrips() == 0 &&
+                         input->GetNumberOfLines() == 0 && input->GetNumberOfVerts() == 0;
+  if (check.Issue.Count == 0 && !triangles)
   {
-    pqmesh::MeshIssue range = pqmesh::CheckIndexRange(numPoints, polygons);
-    for (vtkCellArray* other : { input->GetStrips(), input->GetLines(), input->GetVerts() })
-    {
-      if (range.Count == 0)
-      {
-        range = pqmesh::CheckIndexRange(numPoints, pqmesh::convert::ToRows(other));
-      }
-    }
-    if (range.Count > 0)
-    {
-      return reject(range);
-    }
-    std::vector<pqmesh::Index> sorted;
-    for (std::size_t p = 0; p < polygons.NumRows(); ++p)
-    {
-      const pqmesh::Span<pqmesh::Index> polygon = polygons.Row(static_cast<pqmesh::Index>(p));
-      expectedTriangles += polygon.size() >= 3 ? static_cast<vtkIdType>(polygon.size()) - 2 : 0;
-      if (polygon.size() == 3)
-      {
-        continue; // a triangle that repeats a vertex is the core's to report
-      }
-      // Fewer than three points, or more than three with one repeated (VTK cannot triangulate
-      // those and would drop them).
-      bigPolygons += polygon.size() > 3 ? 1 : 0;
-      sorted.assign(polygon.begin(), polygon.end());
-      std::sort(sorted.begin(), sorted.end());
-      if (polygon.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-      {
-        degenerate.Add(static_cast<pqmesh::Index>(p));
-      }
-    }
+    check.Issue = pqmesh::CheckCoordinates(coordinates); // triangulating NaN points is meaningless
   }
-  if (degenerate.Issue.Count > 0)
+  std::vector<LayerWarning> warnings;
+  const vtkSmartPointer<vtkPolyData> surface =
+    check.Issue.Count > 0 ? nullptr : Triangulate(input, check, warnings, check.Issue);
+  if (!surface)
   {
-    degenerate.Issue.Message =
-      Count(static_cast<vtkIdType>(degenerate.Issue.Count), "polygon has", "polygons have") +
-      " fewer than three distinct points: " + degenerate.List();
-    return reject(degenerate.Issue);
+    return reject(check.Issue);
   }
-  const vtkIdType strips = input->GetNumberOfStrips();
-  const vtkIdType lines = input->GetNumberOfLines();
-  const vtkIdType verts = input->GetNumberOfVerts();
-
-  // Triangulate polygons and strips, drop lines and vertices. vtkTriangleFilter handles cell
-  // data too; it is skipped when the input is already triangles only.
-  vtkSmartPointer<vtkPolyData> surface = input;
   Issues layerWarnings; // reported after the core's issues: errors first
-  if (bigPolygons > 0 || strips > 0 || lines > 0 || verts > 0)
+  for (const LayerWarning& warning : warnings)
   {
-    const pqmesh::MeshIssue coordinatesIssue = pqmesh::CheckCoordinates(coordinates);
-    if (coordinatesIssue.Count > 0)
-    {
-      return reject(coordinatesIssue); // triangulating through NaN points is meaningless
-    }
-    auto copy = vtkSmartPointer<vtkPolyData>::New();
-    copy->ShallowCopy(input);
-    auto triangulate = vtkSmartPointer<vtkTriangleFilter>::New();
-    triangulate->SetInputData(copy);
-    triangulate->PassVertsOff();
-    triangulate->PassLinesOff();
-    triangulate->Update();
-    surface = triangulate->GetOutput();
-    for (const pqmesh::Index size : StripSizes(input))
-    {
-      expectedTriangles += size - 2;
-    }
-    // vtkTriangleFilter drops polygons it cannot triangulate (self-intersecting ones): a mesh
-    // with a hole where a face was is not the input.
-    if (surface->GetNumberOfPolys() != expectedTriangles)
-    {
-      pqmesh::MeshIssue issue;
-      issue.Defect = pqmesh::MeshDefect::DegenerateFace;
-      issue.Count = 1;
-      issue.Message = "polygons could not be triangulated (self-intersecting or degenerate): " +
-                      std::to_string(expectedTriangles - surface->GetNumberOfPolys()) + " of " +
-                      std::to_string(expectedTriangles) + " triangles missing";
-      return reject(issue);
-    }
-    if (bigPolygons > 0)
-    {
-      layerWarnings.Warn("polygons-triangulated", bigPolygons,
-        Count(bigPolygons, "polygon", "polygons") + " with more than three points triangulated");
-    }
-    if (strips > 0)
-    {
-      layerWarnings.Warn("strips-triangulated", strips,
-        Count(strips, "triangle strip", "triangle strips") + " triangulated");
-    }
-    if (lines > 0)
-    {
-      layerWarnings.Warn("lines-ignored", lines, Count(lines, "line", "lines") + " ignored");
-    }
-    if (verts > 0)
-    {
-      layerWarnings.Warn(
-        "vertices-ignored", verts, Count(verts, "vertex cell", "vertex cells") + " ignored");
-    }
-    for (const auto& entry : layerWarnings.Entries)
-    {
-      vtkWarningMacro(<< entry.Name << ": " << entry.Message);
-    }
+    layerWarnings.Warn(warning.Name, warning.Count, warning.Message);
+    vtkWarningMacro(<< warning.Name << ": " << warning.Message);
   }
   this->UpdateProgress(0.2);
   if (this->GetAbortExecute())
@@ -259,15 +241,14 @@ int vtkPQMeshValidator::RequestData(
     this->SetErrorCode(vtkPQErrorCode::CancelledError);
     return 0;
   }
-
   pqmesh::MeshOptions options;
   options.RepairOrientation = this->RepairOrientation;
   options.OrientClosedOutward = this->OrientClosedOutward;
   pqmesh::ValidationReport report;
-  std::unique_ptr<pqmesh::TriangleMesh> mesh;
+  std::shared_ptr<const pqmesh::TriangleMesh> mesh;
   try
   {
-    mesh = std::make_unique<pqmesh::TriangleMesh>(
+    mesh = std::make_shared<const pqmesh::TriangleMesh>(
       coordinates, pqmesh::convert::ToFaces(surface->GetPolys()), options, &report);
   }
   catch (const pqmesh::MeshDefectError& error)
@@ -289,53 +270,19 @@ int vtkPQMeshValidator::RequestData(
   this->Found->Append(layerWarnings);
   this->Found->Repairs = report.Repairs;
   this->UpdateProgress(0.6);
-
   output->SetPoints(pqmesh::convert::ToVTKPoints(mesh->GetPoints()));
   output->SetPolys(pqmesh::convert::ToVTKCells(mesh->GetFaces()));
   output->GetPointData()->PassData(surface->GetPointData());
   output->GetCellData()->PassData(surface->GetCellData());
   output->GetFieldData()->PassData(input->GetFieldData());
-
-  const pqmesh::Points normals = pqmesh::ComputeVertexNormals(
-    *mesh, this->NormalWeighting == AREA_WEIGHTED ? pqmesh::NormalWeighting::Area
-                                                  : pqmesh::NormalWeighting::Angle);
-  output->GetPointData()->SetNormals(pqmesh::convert::ToVTKArray(normals, "Normals"));
-
-  vtkFieldData* fd = output->GetFieldData();
-  int boundaryEdges = 0;
-  for (const auto& loop : mesh->BoundaryLoops())
-  {
-    boundaryEdges += static_cast<int>(loop.size());
-  }
-  std::vector<int> genus, loops, chi;
-  for (pqmesh::Index c = 0; c < mesh->NumComponents(); ++c)
-  {
-    genus.push_back(mesh->Component(c).Genus());
-    loops.push_back(mesh->Component(c).NumBoundaryLoops);
-    chi.push_back(mesh->Component(c).EulerCharacteristic);
-  }
-  // Edges and their mean length are those of the input's polygons, not of the triangulation
-  // made for validation (the same when the input is triangles).
-  int numEdges = mesh->NumEdges();
-  double meanEdge = mesh->MeanEdgeLength();
-  if (bigPolygons > 0 && strips == 0)
-  {
-    const auto edges = pqmesh::UniqueEdges(polygons);
-    numEdges = static_cast<int>(edges.size());
-    meanEdge = pqmesh::MeanEdgeLength(mesh->GetPoints(), edges);
-  }
-  AddIntArray(fd, "NumberOfEdges", { numEdges });
-  AddIntArray(fd, "NumberOfComponents", { mesh->NumComponents() });
-  AddIntArray(fd, "NumberOfBoundaryLoops", { static_cast<int>(mesh->BoundaryLoops().size()) });
-  AddIntArray(fd, "NumberOfBoundaryEdges", { boundaryEdges });
-  AddIntArray(fd, "EulerCharacteristic", { mesh->EulerCharacteristic() });
-  AddIntArray(fd, "ComponentGenus", genus);
-  AddIntArray(fd, "ComponentBoundaryLoops", loops);
-  AddIntArray(fd, "ComponentEulerCharacteristic", chi);
-  auto meanEdgeArray = vtkSmartPointer<vtkDoubleArray>::New();
-  meanEdgeArray->SetName("MeanEdgeLength");
-  meanEdgeArray->InsertNextValue(meanEdge);
-  fd->AddArray(meanEdgeArray);
+  output->GetPointData()->SetNormals(
+    pqmesh::convert::ToVTKArray(pqmesh::ComputeVertexNormals(*mesh,
+                                  static_cast<pqmesh::NormalWeighting>(this->NormalWeighting)),
+      pqmesh::names::Normals));
+  const bool polygonEdges = check.NumLargePolygons > 0 && input->GetNumberOfStrips() == 0;
+  StoreFigures(
+    pqmesh::MeasureSurface(*mesh, polygonEdges ? &polygons : nullptr), output->GetFieldData());
+  pqmesh::convert::ShareTriangleMesh(output, mesh);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -1,5 +1,6 @@
 #include "vtkPQPlanarizer.h"
 
+#include "vtkPQArrayNames.h"
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
@@ -19,7 +20,14 @@
 #include <cmath>
 #include <string>
 
+namespace names = pqmesh::names;
+
 vtkStandardNewMacro(vtkPQPlanarizer);
+
+static_assert(vtkPQPlanarizer::PENALTY == int(pqmesh::PlanarizationSolver::Penalty) &&
+                vtkPQPlanarizer::ANGLE_SUM == int(pqmesh::PlanarityConstraint::AngleSum) &&
+                vtkPQPlanarizer::FIX_BOUNDARY == int(pqmesh::FixedVertices::Boundary),
+  "the planarizer's enums are Core's");
 
 vtkPQPlanarizer::vtkPQPlanarizer()
 {
@@ -59,7 +67,7 @@ namespace
 std::vector<std::array<pqmesh::Index, 2>> ToLineIds(vtkPolyData* mesh)
 {
   std::vector<std::array<pqmesh::Index, 2>> ids;
-  vtkDataArray* array = mesh->GetPointData()->GetArray("LineIds");
+  vtkDataArray* array = mesh->GetPointData()->GetArray(names::LineIds);
   if (!array)
   {
     return ids;
@@ -98,6 +106,83 @@ void AddHistory(vtkFieldData* fd, const char* name,
   fd->AddArray(array);
 }
 
+/// The mesh to planarize (input 0: polygons only), with the vertices `fixedName` marks in
+/// `fixedMask`; throws InputError naming the defect.
+pqmesh::PolygonMesh ToPolygonMesh(
+  vtkPolyData* input, const std::string& fixedName, std::vector<char>& fixedMask)
+{
+  if (input->GetNumberOfStrips() + input->GetNumberOfLines() + input->GetNumberOfVerts() > 0)
+  {
+    throw pqmesh::InputError("the mesh to planarize (input 0) has vertices, lines or "
+                             "triangle strips: polygons only");
+  }
+  pqmesh::PolygonMesh mesh;
+  mesh.Coordinates = pqmesh::convert::ToPoints(input->GetPoints());
+  mesh.Polygons = pqmesh::convert::ToRows(input->GetPolys());
+  if (vtkDataArray* fixed = input->GetPointData()->GetArray(fixedName.c_str()))
+  {
+    if (fixed->GetNumberOfTuples() != input->GetNumberOfPoints())
+    {
+      throw pqmesh::InputError("the point array " + fixedName + " has " +
+                               std::to_string(fixed->GetNumberOfTuples()) + " values for " +
+                               std::to_string(input->GetNumberOfPoints()) + " points");
+    }
+    fixedMask.resize(static_cast<std::size_t>(input->GetNumberOfPoints()));
+    for (vtkIdType v = 0; v < input->GetNumberOfPoints(); ++v)
+    {
+      fixedMask[static_cast<std::size_t>(v)] = fixed->GetComponent(v, 0) != 0;
+    }
+  }
+  return mesh;
+}
+
+/// The PQ mesh: input 0's structure and arrays at the new positions, with the stage's arrays and
+/// summary (the quad mesh's no longer apply).
+void StorePQMesh(const pqmesh::PlanarizationResult& result, vtkPolyData* input, vtkPolyData* output)
+{
+  using namespace pqmesh::convert;
+  output->CopyStructure(input);
+  output->GetPointData()->PassData(input->GetPointData());
+  // The vertices moved: the faces they lay on and the normals there no longer apply.
+  output->GetPointData()->RemoveArray(names::FaceId);
+  output->GetPointData()->RemoveArray(names::Normals);
+  output->GetCellData()->PassData(input->GetCellData());
+  output->SetPoints(ToVTKPoints(result.Mesh.Coordinates));
+  const vtkIdType nv = result.Mesh.NumPoints();
+  auto displacement = NewDoubleArray(names::Displacement, 1, nv);
+  auto closeness = NewDoubleArray(names::Closeness, 1, nv);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    displacement->SetValue(v, result.Displacement[static_cast<std::size_t>(v)]);
+    closeness->SetValue(v, result.Closeness[static_cast<std::size_t>(v)]);
+  }
+  output->GetPointData()->AddArray(displacement);
+  output->GetPointData()->AddArray(closeness);
+  const pqmesh::PolygonMeshQuality& q = result.Quality;
+  AddPolygonQualityArrays(output, q);
+
+  vtkFieldData* fd = output->GetFieldData();
+  fd->Initialize();
+  AddFieldCount(fd, names::Converged, result.Converged ? 1 : 0);
+  AddFieldCount(fd, names::Iterations, result.Iterations);
+  AddFieldValue(fd, names::QuadFraction, q.QuadFraction);
+  AddFieldValue(fd, names::MaxPlanarity, q.MaxPlanarity);
+  AddFieldValue(fd, names::MeanPlanarity, q.MeanPlanarity);
+  AddFieldValue(fd, names::MaxAbsAngleDefect, q.MaxAbsAngleDefect);
+  AddFieldValue(fd, names::MeanCloseness, result.MeanCloseness());
+  AddFieldValue(fd, names::MaxCloseness, result.MaxCloseness());
+  AddFieldValue(fd, names::ReferenceDiagonal, result.ReferenceDiagonal);
+  AddFieldCount(fd, names::NumberOfFixedVertices, result.NumFixed);
+  AddHistory(
+    fd, names::HistoryMaxPlanarity, result.History, &pqmesh::PlanarizationStep::MaxPlanarity);
+  AddHistory(
+    fd, names::HistoryMeanPlanarity, result.History, &pqmesh::PlanarizationStep::MeanPlanarity);
+  AddHistory(
+    fd, names::HistoryMaxAngleDefect, result.History, &pqmesh::PlanarizationStep::MaxAngleDefect);
+  AddHistory(fd, names::HistoryCloseness, result.History, &pqmesh::PlanarizationStep::Closeness);
+  AddHistory(fd, names::HistoryFairness, result.History, &pqmesh::PlanarizationStep::Fairness);
+}
+
 } // namespace
 
 int vtkPQPlanarizer::RequestData(
@@ -113,7 +198,6 @@ int vtkPQPlanarizer::RequestData(
     this->SetErrorCode(vtkPQErrorCode::BadInputError);
     return 0;
   }
-
   // The reference is validated like any surface (and triangulated: a quad mesh may be its
   // own reference).
   unsigned long validation = vtkErrorCode::NoError;
@@ -124,13 +208,9 @@ int vtkPQPlanarizer::RequestData(
     this->SetErrorCode(validation);
     return 0;
   }
-
   pqmesh::PlanarizationOptions options;
-  options.Solver = this->Solver == PENALTY ? pqmesh::PlanarizationSolver::Penalty
-                                           : pqmesh::PlanarizationSolver::SQP;
-  options.Constraint = this->Constraint == ANGLE_SUM
-                         ? pqmesh::PlanarityConstraint::AngleSum
-                         : pqmesh::PlanarityConstraint::DiagonalDistance;
+  options.Solver = static_cast<pqmesh::PlanarizationSolver>(this->Solver);
+  options.Constraint = static_cast<pqmesh::PlanarityConstraint>(this->Constraint);
   options.CloseWeight = this->CloseWeight;
   options.FairWeight = this->FairWeight;
   options.AnchorWeight = this->AnchorWeight;
@@ -138,40 +218,16 @@ int vtkPQPlanarizer::RequestData(
   options.Tolerance = this->Tolerance;
   options.ConstraintTolerance = this->ConstraintTolerance;
   options.MaxIterations = this->MaxIterations;
-  options.Fix = this->FixedVertices == FIX_BOUNDARY  ? pqmesh::FixedVertices::Boundary
-                : this->FixedVertices == FIX_CORNERS ? pqmesh::FixedVertices::Corners
-                                                     : pqmesh::FixedVertices::None;
+  options.Fix = static_cast<pqmesh::FixedVertices>(this->FixedVertices);
   options.CornerAngle = this->CornerAngle;
   pqmesh::PlanarizationResult result;
   std::string message;
   if (const unsigned long code = pqmesh::convert::RunCore(
         [&]
         {
-          if (input->GetNumberOfStrips() + input->GetNumberOfLines() + input->GetNumberOfVerts() >
-              0)
-          {
-            throw pqmesh::InputError("the mesh to planarize (input 0) has vertices, lines or "
-                                     "triangle strips: polygons only");
-          }
-          pqmesh::PolygonMesh mesh;
-          mesh.Coordinates = pqmesh::convert::ToPoints(input->GetPoints());
-          mesh.Polygons = pqmesh::convert::ToRows(input->GetPolys());
-          if (vtkDataArray* fixed = input->GetPointData()->GetArray(this->FixedArrayName.c_str()))
-          {
-            if (fixed->GetNumberOfTuples() != input->GetNumberOfPoints())
-            {
-              throw pqmesh::InputError("the point array " + this->FixedArrayName + " has " +
-                                       std::to_string(fixed->GetNumberOfTuples()) + " values for " +
-                                       std::to_string(input->GetNumberOfPoints()) + " points");
-            }
-            options.FixedMask.resize(static_cast<std::size_t>(input->GetNumberOfPoints()));
-            for (vtkIdType v = 0; v < input->GetNumberOfPoints(); ++v)
-            {
-              options.FixedMask[static_cast<std::size_t>(v)] = fixed->GetComponent(v, 0) != 0;
-            }
-          }
-          const pqmesh::TriangleMesh surface = pqmesh::convert::ToTriangleMesh(surfaceData);
-          result = pqmesh::PlanarizeMesh(mesh, surface,
+          const pqmesh::PolygonMesh mesh =
+            ToPolygonMesh(input, this->FixedArrayName, options.FixedMask);
+          result = pqmesh::PlanarizeMesh(mesh, *pqmesh::convert::SharedTriangleMesh(surfaceData),
             this->UseLineIds ? ToLineIds(input) : std::vector<std::array<pqmesh::Index, 2>>{},
             options, pqmesh::convert::ToProgressCallback(this));
         },
@@ -184,45 +240,7 @@ int vtkPQPlanarizer::RequestData(
     this->SetErrorCode(code);
     return 0;
   }
-
-  output->CopyStructure(input);
-  output->GetPointData()->PassData(input->GetPointData());
-  // The vertices moved: the faces they lay on and the normals there no longer apply.
-  output->GetPointData()->RemoveArray("FaceId");
-  output->GetPointData()->RemoveArray("Normals");
-  output->GetCellData()->PassData(input->GetCellData());
-  output->SetPoints(pqmesh::convert::ToVTKPoints(result.Mesh.Coordinates));
-  const vtkIdType nv = result.Mesh.NumPoints();
-  auto displacement = pqmesh::convert::NewDoubleArray("Displacement", 1, nv);
-  auto closeness = pqmesh::convert::NewDoubleArray("Closeness", 1, nv);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    displacement->SetValue(v, result.Displacement[static_cast<std::size_t>(v)]);
-    closeness->SetValue(v, result.Closeness[static_cast<std::size_t>(v)]);
-  }
-  output->GetPointData()->AddArray(displacement);
-  output->GetPointData()->AddArray(closeness);
-  const pqmesh::PolygonMeshQuality& q = result.Quality;
-  pqmesh::convert::AddPolygonQualityArrays(output, q);
-
-  vtkFieldData* fd = output->GetFieldData();
-  fd->Initialize();
-  pqmesh::convert::AddFieldCount(fd, "Converged", result.Converged ? 1 : 0);
-  pqmesh::convert::AddFieldCount(fd, "Iterations", result.Iterations);
-  pqmesh::convert::AddFieldValue(fd, "QuadFraction", q.QuadFraction);
-  pqmesh::convert::AddFieldValue(fd, "MaxPlanarity", q.MaxPlanarity);
-  pqmesh::convert::AddFieldValue(fd, "MeanPlanarity", q.MeanPlanarity);
-  pqmesh::convert::AddFieldValue(fd, "MaxAbsAngleDefect", q.MaxAbsAngleDefect);
-  pqmesh::convert::AddFieldValue(fd, "MeanCloseness", result.MeanCloseness());
-  pqmesh::convert::AddFieldValue(fd, "MaxCloseness", result.MaxCloseness());
-  pqmesh::convert::AddFieldValue(fd, "ReferenceDiagonal", result.ReferenceDiagonal);
-  pqmesh::convert::AddFieldCount(fd, "NumberOfFixedVertices", result.NumFixed);
-  AddHistory(fd, "HistoryMaxPlanarity", result.History, &pqmesh::PlanarizationStep::MaxPlanarity);
-  AddHistory(fd, "HistoryMeanPlanarity", result.History, &pqmesh::PlanarizationStep::MeanPlanarity);
-  AddHistory(
-    fd, "HistoryMaxAngleDefect", result.History, &pqmesh::PlanarizationStep::MaxAngleDefect);
-  AddHistory(fd, "HistoryCloseness", result.History, &pqmesh::PlanarizationStep::Closeness);
-  AddHistory(fd, "HistoryFairness", result.History, &pqmesh::PlanarizationStep::Fairness);
+  StorePQMesh(result, input, output);
   this->UpdateProgress(1.0);
   return 1;
 }

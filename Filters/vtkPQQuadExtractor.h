@@ -29,14 +29,17 @@
  * `NumberOfHoles`, `NumberOfTrimmedEnds`, `NumberOfUmbilicsJoined`, `NumberOfUmbilicsDropped`,
  * `NumberOfPolygonsSplit`.
  *
- * Domain CONFORMAL (issue 12) builds the mesh in the surface's spectral conformal parameter
- * plane (Filters/Core/Fields/ConformalParameterization.h: the map vtkPQCurvatureLineTracer's
- * CONFORMAL domain traces in), where crossings and the edges' order around a vertex are those of
- * flat triangles, and carries its vertices back onto the surface; the quality, area and topology
- * are measured on the surface. A surface that is not a disc is extracted on the surface with a
- * warning. AUTOMATIC (the default) follows the lines: CONFORMAL for lines whose field data
- * `Domain` is "conformal" (traced in that plane), else SURFACE. Field data `Domain` ("surface" /
- * "conformal") is the domain used.
+ * Domain CONFORMAL builds the mesh in the surface's conformal parameter plane: the map of
+ * input 0's point array `ConformalCoordinates` (vtkPQCurvatureLineTracer's output 1 carries the
+ * one its lines were traced in; vtkPQConformalParameterization's output too), else the spectral
+ * conformal map solved here (Filters/Core/Fields/ConformalParameterization.h). There crossings
+ * and the edges' order around a vertex are those of flat triangles; its vertices are carried
+ * back onto the surface, and the quality, area and topology are measured on the surface. A
+ * surface that is not a disc, or a map that folds, is extracted on the surface with a warning.
+ * AUTOMATIC (the default) builds in the plane when input 0 carries a map or the lines were
+ * traced in one (they carry point data `ConformalCoordinates`), else on the surface. Field data
+ * `Domain` ("surface" / "conformal") is the domain used. The stage's Core entry is
+ * ExtractQuadMesh (Filters/Core/Quads/QuadExtraction.h), which makes that choice.
  *
  * Sequential; a few milliseconds for a network of a few hundred lines.
  */
@@ -85,7 +88,8 @@ public:
 
   ///@{
   /// Where the mesh is built: on the surface or in its conformal parameter plane (discs only;
-  /// others fall back to SURFACE with a warning); AUTOMATIC: where the lines were traced.
+  /// others fall back to SURFACE with a warning); AUTOMATIC: in the plane of input 0's map, or
+  /// of the lines' (they were traced in a plane), else on the surface. pqmesh::Domain's values.
   /// Default: AUTOMATIC.
   vtkSetClampMacro(Domain, int, AUTOMATIC, CONFORMAL);
   vtkGetMacro(Domain, int);

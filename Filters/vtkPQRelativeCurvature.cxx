@@ -1,5 +1,6 @@
 #include "vtkPQRelativeCurvature.h"
 
+#include "vtkPQArrayNames.h"
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 #include "vtkPQRelativeSphere.h"
@@ -17,6 +18,8 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+
+namespace names = pqmesh::names;
 
 vtkStandardNewMacro(vtkPQRelativeCurvature);
 vtkCxxSetObjectMacro(vtkPQRelativeCurvature, RelativeSphere, vtkPQRelativeSphere);
@@ -36,27 +39,69 @@ vtkMTimeType vtkPQRelativeCurvature::GetMTime()
   return time;
 }
 
+namespace
+{
+
+/// Stage 2's arrays and summary on `output` (the input's shallow copy).
+void StoreRelativeField(const pqmesh::RelativeCurvatureField& relative,
+  const pqmesh::RelativeSphereSurvey& survey, const std::string& description, vtkPolyData* output)
+{
+  using namespace pqmesh::convert;
+  const pqmesh::Index n = static_cast<pqmesh::Index>(relative.Valid.size());
+  vtkPointData* out = output->GetPointData();
+  out->AddArray(ToVTKArray(relative.Curvatures, names::RelativeCurvatures));
+  out->AddArray(ToVTKArray(relative.Directions1, names::RelativeDirection1));
+  out->AddArray(ToVTKArray(relative.Directions2, names::RelativeDirection2));
+  out->AddArray(ToVTKArray(relative.GaussImage, names::RelativeGaussImage));
+  out->AddArray(ToVTKArray(
+    Eigen::Map<const Eigen::RowVectorXd>(relative.Angles.data(), n), names::RelativeAngle));
+  out->AddArray(ToVTKIntArray(relative.Valid, names::RelativeValid));
+  double smallest = 90;
+  for (pqmesh::Index v = 0; v < n; ++v)
+  {
+    if (relative.Valid[v])
+    {
+      smallest = std::min(smallest, relative.Angles[v]);
+    }
+  }
+  vtkFieldData* fd = output->GetFieldData();
+  AddFieldString(fd, names::RelativeSphere, description);
+  AddFieldCount(fd, names::NumberOfNonConvexNormals, static_cast<long long>(relative.NumNonConvex));
+  AddFieldValue(fd, names::SmallestRelativeAngle, smallest);
+  AddFieldValue(fd, names::MinimumAngleBound, survey.MinimumAngleBound);
+  AddFieldValue(fd, names::MinimumPrincipalRadius, survey.MinimumRadius);
+  AddFieldValue(fd, names::MaximumRadiusRatio, survey.MaximumRatio);
+}
+
+} // namespace
+
+vtkPQRelativeCurvature::vtkPQRelativeCurvature()
+{
+  pqmesh::convert::SetFieldArrayDefaults(this, pqmesh::convert::kRelativeCurvaturesArray);
+}
+
 int vtkPQRelativeCurvature::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->SetErrorCode(vtkErrorCode::NoError);
-  pqmesh::CurvatureField field;
-  if (!pqmesh::convert::ToCurvatureField(input, field))
+  pqmesh::convert::FieldArrays arrays{};
+  for (int k = 0; k < pqmesh::convert::kRelativeCurvaturesArray; ++k)
   {
-    vtkErrorMacro(<< "the input has no curvature tensor (point arrays Normals, "
-                     "PrincipalCurvatures, PrincipalDirection1, PrincipalDirection2): run "
-                     "vtkPQCurvatureTensor first");
+    arrays[static_cast<std::size_t>(k)] = this->GetInputArrayToProcess(k, inputVector);
+  }
+  pqmesh::CurvatureField field;
+  std::string message;
+  if (!pqmesh::convert::ToCurvatureField(input, arrays, field, message))
+  {
+    vtkErrorMacro(<< message);
     this->SetErrorCode(vtkPQErrorCode::BadInputError);
     return 0;
   }
-  const pqmesh::Index n = field.NumVertices();
-
   pqmesh::RelativeCurvatureField relative;
   pqmesh::RelativeSphereSurvey survey;
   std::string description = "sphere 1";
-  std::string message;
   if (const unsigned long code = pqmesh::convert::RunCore(
         [&]
         {
@@ -77,51 +122,12 @@ int vtkPQRelativeCurvature::RequestData(
     this->SetErrorCode(code);
     return 0;
   }
-
   output->ShallowCopy(input);
-  vtkPointData* out = output->GetPointData();
-  out->AddArray(pqmesh::convert::ToVTKArray(relative.Curvatures, "RelativeCurvatures"));
-  out->AddArray(pqmesh::convert::ToVTKArray(relative.Directions1, "RelativeDirection1"));
-  out->AddArray(pqmesh::convert::ToVTKArray(relative.Directions2, "RelativeDirection2"));
-  out->AddArray(pqmesh::convert::ToVTKArray(relative.GaussImage, "RelativeGaussImage"));
-  out->AddArray(pqmesh::convert::ToVTKArray(
-    Eigen::Map<const Eigen::RowVectorXd>(relative.Angles.data(), n), "RelativeAngle"));
-  out->AddArray(pqmesh::convert::ToVTKIntArray(relative.Valid, "RelativeValid"));
-
-  double smallest = 90;
-  for (pqmesh::Index v = 0; v < n; ++v)
-  {
-    if (relative.Valid[v])
-    {
-      smallest = std::min(smallest, relative.Angles[v]);
-    }
-  }
-  vtkFieldData* fd = output->GetFieldData();
-  pqmesh::convert::AddFieldString(fd, "RelativeSphere", description);
-  auto nonConvex = vtkSmartPointer<vtkIntArray>::New();
-  nonConvex->SetName("NumberOfNonConvexNormals");
-  nonConvex->InsertNextValue(static_cast<int>(relative.NumNonConvex));
-  fd->AddArray(nonConvex);
-  auto angle = vtkSmartPointer<vtkDoubleArray>::New();
-  angle->SetName("SmallestRelativeAngle");
-  angle->InsertNextValue(smallest);
-  fd->AddArray(angle);
-  auto bound = vtkSmartPointer<vtkDoubleArray>::New();
-  bound->SetName("MinimumAngleBound");
-  bound->InsertNextValue(survey.MinimumAngleBound);
-  fd->AddArray(bound);
-  auto radius = vtkSmartPointer<vtkDoubleArray>::New();
-  radius->SetName("MinimumPrincipalRadius");
-  radius->InsertNextValue(survey.MinimumRadius);
-  fd->AddArray(radius);
-  auto ratio = vtkSmartPointer<vtkDoubleArray>::New();
-  ratio->SetName("MaximumRadiusRatio");
-  ratio->InsertNextValue(survey.MaximumRatio);
-  fd->AddArray(ratio);
+  StoreRelativeField(relative, survey, description, output);
   if (relative.NumNonConvex > 0)
   {
     vtkWarningMacro(<< "the relative sphere (" << description << ") is not strictly convex at "
-                    << relative.NumNonConvex << " of the surface's " << n
+                    << relative.NumNonConvex << " of the surface's " << field.NumVertices()
                     << " normals: those vertices have no relative curvature (RelativeValid 0)"
                     << " (a spherical-harmonic R: raise its degree, thesis 6.2)");
   }

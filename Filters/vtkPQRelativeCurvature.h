@@ -4,7 +4,8 @@
  *
  * Input: a surface with stage 1's point arrays (the output of vtkPQCurvatureTensor: `Normals`,
  * `PrincipalCurvatures`, `PrincipalDirection1`, `PrincipalDirection2`, optionally
- * `CurvatureValid`). For each vertex the relative Weingarten map dν⁻¹ ∘ dn (thesis 2.2, 6.1)
+ * `CurvatureValid`; the four tensor arrays are the input arrays to process 0-3, those names by
+ * default). For each vertex the relative Weingarten map dν⁻¹ ∘ dn (thesis 2.2, 6.1)
  * of the surface with respect to the relative sphere R (vtkPQRelativeSphere; default the unit
  * sphere, which gives back the classical curvature) is diagonalised: the output is the input
  * with the point arrays `RelativeCurvatures` (k1R >= k2R), `RelativeDirection1`,
@@ -16,7 +17,8 @@
  * `SmallestRelativeAngle` (degrees, over the surface), `MaximumRadiusRatio` (ã, the largest
  * ratio of R's principal radii over 5000 normals) and `MinimumAngleBound` (acos((ã−1)/(ã+1))
  * in degrees, thesis 2.2.3: no two relative directions on any surface come closer). Vertices where
- * R is not strictly convex are counted and warned about.
+ * R is not strictly convex are counted and warned about. The stage's Core entry is
+ * ComputeRelativeCurvature (Filters/Core/Relative/RelativeCurvature.h).
  *
  * Changing only the relative sphere re-executes only this filter: the surface's curvature
  * tensor upstream is not recomputed, and this filter is a single parallel pass over the
@@ -47,7 +49,7 @@ public:
   vtkMTimeType GetMTime() override;
 
 protected:
-  vtkPQRelativeCurvature() = default;
+  vtkPQRelativeCurvature();
   ~vtkPQRelativeCurvature() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;

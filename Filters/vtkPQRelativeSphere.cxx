@@ -1,5 +1,7 @@
 #include "vtkPQRelativeSphere.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "Relative/MeshRelativeSphere.h"
 #include "Relative/RelativeSphere.h"
 #include "Relative/SphericalHarmonics.h"
@@ -13,6 +15,8 @@
 
 #include <algorithm>
 #include <sstream>
+
+namespace names = pqmesh::names;
 
 vtkStandardNewMacro(vtkPQRelativeSphere);
 vtkCxxSetObjectMacro(vtkPQRelativeSphere, Coefficients, vtkDoubleArray);
@@ -156,8 +160,10 @@ int vtkPQRelativeSphere::Tessellate(vtkPolyData* output, int subdivisions)
       pqmesh::TessellateRelativeSphere(*core, subdivisions);
     output->SetPoints(pqmesh::convert::ToVTKPoints(surface.Coordinates));
     output->SetPolys(pqmesh::convert::ToVTKCells(surface.Faces));
-    output->GetPointData()->SetNormals(pqmesh::convert::ToVTKArray(surface.Normals, "Normals"));
-    output->GetPointData()->AddArray(pqmesh::convert::ToVTKArray(surface.Radii, "PrincipalRadii"));
+    output->GetPointData()->SetNormals(
+      pqmesh::convert::ToVTKArray(surface.Normals, names::Normals));
+    output->GetPointData()->AddArray(
+      pqmesh::convert::ToVTKArray(surface.Radii, names::PrincipalRadii));
   }
   catch (const std::exception& error) // pqmesh::Error, or out of memory
   {

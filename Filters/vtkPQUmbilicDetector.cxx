@@ -1,5 +1,6 @@
 #include "vtkPQUmbilicDetector.h"
 
+#include "vtkPQArrayNames.h"
 #include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
 
@@ -22,12 +23,22 @@
 #include <algorithm>
 #include <cmath>
 
+namespace names = pqmesh::names;
+
 vtkStandardNewMacro(vtkPQUmbilicDetector);
+
+static_assert(vtkPQUmbilicDetector::AUTOMATIC == int(pqmesh::FieldChoice::Automatic) &&
+                vtkPQUmbilicDetector::RELATIVE == int(pqmesh::FieldChoice::Relative),
+  "Field is pqmesh::FieldChoice");
+static_assert(
+  vtkPQUmbilicDetector::BARYCENTRIC_SOLVE == int(pqmesh::UmbilicDetection::BarycentricSolve),
+  "Detection is pqmesh::UmbilicDetection");
 
 vtkPQUmbilicDetector::vtkPQUmbilicDetector()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
+  pqmesh::convert::SetFieldArrayDefaults(this);
 }
 
 int vtkPQUmbilicDetector::FillInputPortInformation(int port, vtkInformation* info)
@@ -54,94 +65,43 @@ void vtkPQUmbilicDetector::SetManualUmbilicsData(vtkDataObject* points)
   this->SetInputData(1, points);
 }
 
-int vtkPQUmbilicDetector::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPointSet* manualInput = vtkPointSet::GetData(inputVector[1]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* regionsOutput = vtkPolyData::GetData(outputVector, 1);
-  this->SetErrorCode(vtkErrorCode::NoError);
 
-  pqmesh::convert::StageFields fields;
-  std::string defect;
-  if (!pqmesh::convert::ToStageFields(input, this->Field, fields, defect))
+/// The umbilics' barycentric coordinates in `input`'s corner order (TriangleMesh may have
+/// reversed an inward-facing closed component).
+void ToInputCornerOrder(
+  vtkPolyData* input, const pqmesh::TriangleMesh& mesh, std::vector<pqmesh::Umbilic>& umbilics)
+{
+  // Barycentric coordinates in the input's corner order (TriangleMesh may have reversed
+  // an inward-facing closed component).
+  vtkCellArray* polys = input->GetPolys();
+  for (pqmesh::Umbilic& u : umbilics)
   {
-    vtkErrorMacro(<< defect);
-    this->SetErrorCode(vtkPQErrorCode::BadInputError);
-    return 0;
-  }
-  const bool relative = fields.IsRelative;
-  const double unit = fields.Unit;
-  const pqmesh::CurvatureField& field = fields.Field();
-
-  std::vector<Eigen::Vector3d> manual;
-  if (manualInput && manualInput->GetPoints())
-  {
-    for (vtkIdType i = 0; i < manualInput->GetNumberOfPoints(); ++i)
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    polys->GetCellAtId(u.Face, size, ids);
+    const pqmesh::Face& corners = mesh.GetFace(u.Face);
+    Eigen::Vector3d lambda = u.Barycentric;
+    for (int j = 0; j < 3; ++j)
     {
-      double p[3];
-      manualInput->GetPoint(i, p);
-      manual.emplace_back(p[0], p[1], p[2]);
-    }
-  }
-
-  pqmesh::UmbilicOptions options;
-  options.Detection = this->Detection == BARYCENTRIC_SOLVE
-                        ? pqmesh::UmbilicDetection::BarycentricSolve
-                        : pqmesh::UmbilicDetection::LineFieldIndex;
-  options.RegionThreshold = this->RegionThreshold;
-  options.MinimumRegionArea = this->MinimumRegionArea;
-  options.CancellationDistance = this->CancellationDistance;
-  options.GenericTolerance = this->GenericTolerance;
-  options.BarycentricTolerance = this->BarycentricTolerance;
-  options.ResidualTolerance = this->ResidualTolerance;
-
-  pqmesh::UmbilicResult result;
-  std::string message;
-  if (const unsigned long code = pqmesh::convert::RunCore(
-        [&]
+      for (int k = 0; k < 3; ++k)
+      {
+        if (corners[k] == ids[j])
         {
-          const pqmesh::TriangleMesh mesh = pqmesh::convert::ToTriangleMesh(input);
-          const pqmesh::PrincipalFieldView view{ field.Normals, field.Curvatures, field.Directions1,
-            field.Directions2, field.Valid, unit };
-          result = pqmesh::DetectUmbilics(
-            mesh, view, options, manual, pqmesh::convert::ToProgressCallback(this));
-          // Barycentric coordinates in the input's corner order (TriangleMesh may have reversed
-          // an inward-facing closed component).
-          vtkCellArray* polys = input->GetPolys();
-          for (pqmesh::Umbilic& u : result.Umbilics)
-          {
-            vtkIdType size = 0;
-            const vtkIdType* ids = nullptr;
-            polys->GetCellAtId(u.Face, size, ids);
-            const pqmesh::Face& corners = mesh.GetFace(u.Face);
-            Eigen::Vector3d lambda = u.Barycentric;
-            for (int j = 0; j < 3; ++j)
-            {
-              for (int k = 0; k < 3; ++k)
-              {
-                if (corners[k] == ids[j])
-                {
-                  lambda[j] = u.Barycentric[k];
-                }
-              }
-            }
-            u.Barycentric = lambda;
-          }
-        },
-        message))
-  {
-    if (!message.empty())
-    {
-      vtkErrorMacro(<< message);
+          lambda[j] = u.Barycentric[k];
+        }
+      }
     }
-    this->SetErrorCode(code);
-    return 0;
+    u.Barycentric = lambda;
   }
+}
 
-  // Output 0: the umbilics.
-  pqmesh::convert::ToUmbilicPoints(result.Umbilics, output);
+/// The umbilics (output 0) with their summary.
+void StoreUmbilics(const pqmesh::UmbilicResult& result, bool relative, vtkPolyData* output)
+{
+  using namespace pqmesh::convert;
+  ToUmbilicPoints(result.Umbilics, output);
   int wedges = 0, trisectors = 0, notGeneric = 0, manualCount = 0;
   for (const pqmesh::Umbilic& u : result.Umbilics)
   {
@@ -152,17 +112,17 @@ int vtkPQUmbilicDetector::RequestData(
   }
 
   vtkFieldData* fd = output->GetFieldData();
-  pqmesh::convert::AddFieldString(fd, "UmbilicField", relative ? "relative" : "classical");
-  pqmesh::convert::AddFieldCount(fd, "NumberOfWedges", static_cast<std::size_t>(wedges));
-  pqmesh::convert::AddFieldCount(fd, "NumberOfTrisectors", static_cast<std::size_t>(trisectors));
-  pqmesh::convert::AddFieldCount(fd, "NumberOfNotGeneric", static_cast<std::size_t>(notGeneric));
-  pqmesh::convert::AddFieldCount(fd, "NumberOfManual", static_cast<std::size_t>(manualCount));
-  pqmesh::convert::AddFieldValue(fd, "IndexSum", result.IndexSum);
-  pqmesh::convert::AddFieldCount(fd, "NumberOfRegions", result.Regions.size());
+  AddFieldString(fd, names::UmbilicField, relative ? "relative" : "classical");
+  AddFieldCount(fd, names::NumberOfWedges, static_cast<std::size_t>(wedges));
+  AddFieldCount(fd, names::NumberOfTrisectors, static_cast<std::size_t>(trisectors));
+  AddFieldCount(fd, names::NumberOfNotGeneric, static_cast<std::size_t>(notGeneric));
+  AddFieldCount(fd, names::NumberOfManual, static_cast<std::size_t>(manualCount));
+  AddFieldValue(fd, names::IndexSum, result.IndexSum);
+  AddFieldCount(fd, names::NumberOfRegions, result.Regions.size());
   const vtkIdType numRegions = static_cast<vtkIdType>(result.Regions.size());
-  auto regionArea = pqmesh::convert::NewDoubleArray("RegionArea", 1, numRegions);
-  auto regionIndex = pqmesh::convert::NewDoubleArray("RegionIndex", 1, numRegions);
-  auto regionCentroid = pqmesh::convert::NewDoubleArray("RegionCentroid", 3, numRegions);
+  auto regionArea = NewDoubleArray(names::RegionArea, 1, numRegions);
+  auto regionIndex = NewDoubleArray(names::RegionIndex, 1, numRegions);
+  auto regionCentroid = NewDoubleArray(names::RegionCentroid, 3, numRegions);
   for (vtkIdType r = 0; r < numRegions; ++r)
   {
     const pqmesh::UmbilicRegion& region = result.Regions[static_cast<std::size_t>(r)];
@@ -173,9 +133,9 @@ int vtkPQUmbilicDetector::RequestData(
   fd->AddArray(regionArea);
   fd->AddArray(regionIndex);
   fd->AddArray(regionCentroid);
-  pqmesh::convert::AddFieldCount(fd, "NumberOfCancelledPairs", result.CancelledPairs.size());
+  AddFieldCount(fd, names::NumberOfCancelledPairs, result.CancelledPairs.size());
   const vtkIdType numPairs = static_cast<vtkIdType>(result.CancelledPairs.size());
-  auto pairs = pqmesh::convert::NewDoubleArray("CancelledPairs", 6, numPairs);
+  auto pairs = NewDoubleArray(names::CancelledPairs, 6, numPairs);
   for (vtkIdType p = 0; p < numPairs; ++p)
   {
     const pqmesh::CancelledPair& pair = result.CancelledPairs[static_cast<std::size_t>(p)];
@@ -185,17 +145,22 @@ int vtkPQUmbilicDetector::RequestData(
     pairs->SetTypedTuple(p, tuple);
   }
   fd->AddArray(pairs);
-  pqmesh::convert::AddFieldCount(
-    fd, "NumberOfSkippedFaces", static_cast<std::size_t>(result.NumSkippedFaces));
-  pqmesh::convert::AddFieldValue(fd, "CancellationDistance", result.CancellationDistance);
-  pqmesh::convert::AddFieldValue(fd, "MinimumRegionArea", result.MinimumRegionArea);
+  AddFieldCount(fd, names::NumberOfSkippedFaces, static_cast<std::size_t>(result.NumSkippedFaces));
+  AddFieldValue(fd, names::CancellationDistance, result.CancellationDistance);
+  AddFieldValue(fd, names::MinimumRegionArea, result.MinimumRegionArea);
+}
 
-  // Output 1: the faces of the regions.
+/// The faces of the regions (output 1).
+void StoreRegions(
+  const pqmesh::UmbilicResult& result, vtkPolyData* input, vtkPolyData* regionsOutput)
+{
+  using namespace pqmesh::convert;
   regionsOutput->SetPoints(input->GetPoints());
   auto regionCells = vtkSmartPointer<vtkCellArray>::New();
-  auto regionId = pqmesh::convert::NewIntArray("RegionId", 0);
-  auto regionFace = pqmesh::convert::NewIntArray("FaceId", 0);
+  auto regionId = NewIntArray(names::RegionId, 0);
+  auto regionFace = NewIntArray(names::FaceId, 0);
   vtkCellArray* polys = input->GetPolys();
+  const vtkIdType numRegions = static_cast<vtkIdType>(result.Regions.size());
   for (vtkIdType r = 0; r < numRegions; ++r)
   {
     for (const pqmesh::Index f : result.Regions[static_cast<std::size_t>(r)].Faces)
@@ -211,6 +176,70 @@ int vtkPQUmbilicDetector::RequestData(
   regionsOutput->SetPolys(regionCells);
   regionsOutput->GetCellData()->AddArray(regionId);
   regionsOutput->GetCellData()->AddArray(regionFace);
+}
+
+} // namespace
+
+int vtkPQUmbilicDetector::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPointSet* manualInput = vtkPointSet::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* regionsOutput = vtkPolyData::GetData(outputVector, 1);
+  this->SetErrorCode(vtkErrorCode::NoError);
+  pqmesh::convert::FieldArrays arrays;
+  for (int k = 0; k < pqmesh::convert::kNumberOfFieldArrays; ++k)
+  {
+    arrays[static_cast<std::size_t>(k)] = this->GetInputArrayToProcess(k, inputVector);
+  }
+  pqmesh::StageFields fields;
+  std::string message;
+  if (!pqmesh::convert::ToStageFields(
+        input, arrays, static_cast<pqmesh::FieldChoice>(this->Field), fields, message))
+  {
+    vtkErrorMacro(<< message);
+    this->SetErrorCode(vtkPQErrorCode::BadInputError);
+    return 0;
+  }
+  pqmesh::UmbilicOptions options;
+  options.Detection = static_cast<pqmesh::UmbilicDetection>(this->Detection);
+  options.RegionThreshold = this->RegionThreshold;
+  options.MinimumRegionArea = this->MinimumRegionArea;
+  options.CancellationDistance = this->CancellationDistance;
+  options.GenericTolerance = this->GenericTolerance;
+  options.BarycentricTolerance = this->BarycentricTolerance;
+  options.ResidualTolerance = this->ResidualTolerance;
+  pqmesh::UmbilicResult result;
+  if (const unsigned long code = pqmesh::convert::RunCore(
+        [&]
+        {
+          const auto mesh = pqmesh::convert::SharedTriangleMesh(input);
+          const pqmesh::CurvatureField& field = fields.Field();
+          const pqmesh::PrincipalFieldView view{ field.Normals, field.Curvatures, field.Directions1,
+            field.Directions2, field.Valid, fields.IsRelative ? fields.Unit : 1.0 };
+          const pqmesh::Points manual =
+            pqmesh::convert::ToPoints(manualInput ? manualInput->GetPoints() : nullptr);
+          std::vector<Eigen::Vector3d> points;
+          for (pqmesh::Index i = 0; i < manual.cols(); ++i)
+          {
+            points.emplace_back(manual.col(i));
+          }
+          result = pqmesh::DetectUmbilics(
+            *mesh, view, options, points, pqmesh::convert::ToProgressCallback(this));
+          ToInputCornerOrder(input, *mesh, result.Umbilics);
+        },
+        message))
+  {
+    if (!message.empty())
+    {
+      vtkErrorMacro(<< message);
+    }
+    this->SetErrorCode(code);
+    return 0;
+  }
+  StoreUmbilics(result, fields.IsRelative, output);
+  StoreRegions(result, input, regionsOutput);
   this->UpdateProgress(1.0);
   return 1;
 }

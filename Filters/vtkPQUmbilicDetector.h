@@ -6,7 +6,9 @@
  * `PrincipalCurvatures`, `PrincipalDirection1`, `PrincipalDirection2`, optionally
  * `CurvatureValid`; the classical field) and, for the relative field, stage 2's
  * (`RelativeCurvatures`, `RelativeDirection1`, `RelativeDirection2`, `RelativeValid`,
- * `RelativeGaussImage`). Field chooses which (default AUTOMATIC: relative when present).
+ * `RelativeGaussImage`); the seven tensor arrays are the input arrays to process 0-6 in that
+ * order (SetInputArrayToProcess, those names by default). Field chooses which (default
+ * AUTOMATIC: relative when present).
  * Input 1 (optional): points the user adds as umbilics (thesis remark 6.4: linear interpolation
  * can miss some); each is put on the nearest face, classified there and marked `Manual`.
  *

@@ -1,5 +1,7 @@
 #include "vtkPQScene.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "Mesh/EvenSamples.h"
 #include "Support/AtomicFile.h"
 #include "Support/Error.h"
@@ -45,6 +47,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+namespace names = pqmesh::names;
 
 #include <X11/Xlib.h> // last: its macros (Status, None, Bool) must not reach VTK's headers
 
@@ -530,10 +534,10 @@ void vtkPQScene::AddUmbilics(vtkPolyData* umbilics, vtkPolyData* regions, double
     actor->GetProperty()->SetAmbient(0.2);
     renderer->AddActor(actor);
   }
-  vtkDataArray* type = umbilics->GetPointData()->GetArray("UmbilicType");
-  vtkDataArray* manual = umbilics->GetPointData()->GetArray("Manual");
-  vtkDataArray* count = umbilics->GetPointData()->GetArray("Separatrices");
-  vtkDataArray* directions = umbilics->GetPointData()->GetArray("SeparatrixDirections");
+  vtkDataArray* type = umbilics->GetPointData()->GetArray(names::UmbilicType);
+  vtkDataArray* manual = umbilics->GetPointData()->GetArray(names::Manual);
+  vtkDataArray* count = umbilics->GetPointData()->GetArray(names::Separatrices);
+  vtkDataArray* directions = umbilics->GetPointData()->GetArray(names::SeparatrixDirections);
   auto markers = vtkSmartPointer<vtkAppendPolyData>::New();
   auto ticks = vtkSmartPointer<vtkPolyData>::New();
   auto tickPoints = vtkSmartPointer<vtkPoints>::New();
@@ -624,7 +628,7 @@ void vtkPQScene::AddCurvatureLines(vtkPolyData* lines, double radius)
   vtkRenderer* renderer = this->Scene->Views.back().Renderer;
   this->Scene->Views.back().Others.emplace_back(lines);
   // Colours per cell from Family, as direct scalars (tubes carry the cell data along).
-  vtkDataArray* family = lines->GetCellData()->GetArray("Family");
+  vtkDataArray* family = lines->GetCellData()->GetArray(names::Family);
   if (family && family->GetNumberOfTuples() != lines->GetNumberOfCells())
   {
     family = nullptr;
@@ -673,7 +677,7 @@ int vtkPQScene::AddRelativeSphere(vtkPolyData* sphere, vtkPolyData* surface)
     vtkErrorMacro(<< "AddRelativeSphere: no sphere");
     return 0;
   }
-  vtkDataArray* radii = sphere->GetPointData()->GetArray("PrincipalRadii");
+  vtkDataArray* radii = sphere->GetPointData()->GetArray(names::PrincipalRadii);
   if (!radii || radii->GetNumberOfComponents() != 2 ||
       radii->GetNumberOfTuples() != sphere->GetNumberOfPoints())
   {
@@ -684,7 +688,7 @@ int vtkPQScene::AddRelativeSphere(vtkPolyData* sphere, vtkPolyData* surface)
   vtkDataArray* image = nullptr;
   if (surface)
   {
-    image = surface->GetPointData()->GetArray("RelativeGaussImage");
+    image = surface->GetPointData()->GetArray(names::RelativeGaussImage);
     if (!image || image->GetNumberOfComponents() != 3 ||
         image->GetNumberOfTuples() != surface->GetNumberOfPoints())
     {
@@ -769,25 +773,32 @@ int vtkPQScene::AddDirectionGlyphs(
     return -1;
   }
   const std::string name(field);
+  if (name != "Principal" && name != "Relative")
+  {
+    vtkErrorMacro(<< "AddDirectionGlyphs: the field is \"Principal\" or \"Relative\", not \""
+                  << name << "\"");
+    return -1;
+  }
+  const names::TensorArrayNames& arrays =
+    name == "Relative" ? names::RelativeTensor : names::PrincipalTensor;
   vtkPointData* pd = surface->GetPointData();
-  vtkDataArray* direction[2] = { pd->GetArray((name + "Direction1").c_str()),
-    pd->GetArray((name + "Direction2").c_str()) };
-  vtkDataArray* curvatures = pd->GetArray((name + "Curvatures").c_str());
+  vtkDataArray* direction[2] = { pd->GetArray(arrays.Direction1), pd->GetArray(arrays.Direction2) };
+  vtkDataArray* curvatures = pd->GetArray(arrays.Curvatures);
   const vtkIdType n = surface->GetNumberOfPoints();
   const auto fits = [n](vtkDataArray* a, int components)
   { return a && a->GetNumberOfComponents() == components && a->GetNumberOfTuples() == n; };
   if (!fits(direction[0], 3) || !fits(direction[1], 3) || !fits(curvatures, 2))
   {
-    vtkErrorMacro(<< "AddDirectionGlyphs: the surface has no point arrays " << name
-                  << "Direction1, " << name << "Direction2 (3 components) and " << name
-                  << "Curvatures (2 components)");
+    vtkErrorMacro(<< "AddDirectionGlyphs: the surface has no point arrays " << arrays.Direction1
+                  << ", " << arrays.Direction2 << " (3 components) and " << arrays.Curvatures
+                  << " (2 components)");
     return -1;
   }
   if (this->Scene->Views.empty())
   {
     this->AddView("");
   }
-  vtkDataArray* normals = pd->GetArray("Normals");
+  vtkDataArray* normals = pd->GetArray(names::Normals);
   vtkSmartPointer<vtkPolyDataNormals> computed;
   if (!fits(normals, 3))
   {
@@ -803,7 +814,7 @@ int vtkPQScene::AddDirectionGlyphs(
       normals = nullptr;
     }
   }
-  vtkDataArray* valid = pd->GetArray("CurvatureValid");
+  vtkDataArray* valid = pd->GetArray(arrays.Valid);
   if (valid && (valid->GetNumberOfTuples() != n || valid->GetNumberOfComponents() != 1))
   {
     valid = nullptr;

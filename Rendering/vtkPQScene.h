@@ -172,9 +172,9 @@ public:
   /// to its |k| (the 95th percentile of the samples' |k| gets 0.8 `spacing`, larger ones are
   /// capped there). The crosses lie on the
   /// tangent plane lifted by 0.2% of the surface's size along its `Normals` (computed when the
-  /// surface has none) against z-fighting. Vertices whose `CurvatureValid` is 0 or whose
-  /// directions are not finite get none. Returns the number of crosses; -1 with an error when
-  /// an array is missing or `spacing` is not positive.
+  /// surface has none) against z-fighting. Vertices whose `CurvatureValid` (`RelativeValid`) is 0
+  /// or whose directions are not finite get none. Returns the number of crosses; -1 with an error
+  /// when an array is missing or `spacing` is not positive.
   int AddDirectionGlyphs(vtkPolyData* surface, const char* field, double spacing,
     int colors = GLYPHS_BY_FAMILY, bool scaleByCurvature = false);
 

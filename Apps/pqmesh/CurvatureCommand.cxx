@@ -1,6 +1,8 @@
 // pqmesh curvature INPUT -o OUT: per-vertex curvature tensors (stage 1).
 #include "Commands.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "vtkPQCurvatureTensor.h"
 #include "vtkPQMeshValidator.h"
 
@@ -99,8 +101,8 @@ void CurvatureOptionsForCli::Apply(vtkPQCurvatureTensor* filter) const
 std::string CurvatureSummary(vtkPolyData* surface)
 {
   vtkFieldData* fd = surface->GetFieldData();
-  vtkDataArray* range = fd->GetArray("CurvatureRange");
-  vtkDataArray* invalid = fd->GetArray("NumberOfInvalidCurvatures");
+  vtkDataArray* range = fd->GetArray(names::CurvatureRange);
+  vtkDataArray* invalid = fd->GetArray(names::NumberOfInvalidCurvatures);
   std::ostringstream out;
   out << std::setprecision(4) << "k1 in [" << range->GetComponent(0, 0) << ", "
       << range->GetComponent(1, 0) << "], k2 in [" << range->GetComponent(2, 0) << ", "

@@ -2,6 +2,8 @@
 // of a curvature line network (stage 5).
 #include "Commands.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "vtkPQQuadExtractor.h"
 
 #include <vtkDataArray.h>
@@ -78,8 +80,8 @@ std::string QuadSummary(vtkPolyData* quads)
 {
   std::ostringstream out;
   out << quads->GetNumberOfPolys() << " faces, " << std::fixed << std::setprecision(1)
-      << 100 * FieldValue(quads, "QuadFraction") << "% quads";
-  if (vtkDataArray* sizes = quads->GetFieldData()->GetArray("FaceSizeCounts"))
+      << 100 * FieldValue(quads, names::QuadFraction) << "% quads";
+  if (vtkDataArray* sizes = quads->GetFieldData()->GetArray(names::FaceSizeCounts))
   {
     std::string others;
     for (vtkIdType n = 3; n < sizes->GetNumberOfTuples(); ++n)
@@ -95,11 +97,12 @@ std::string QuadSummary(vtkPolyData* quads)
       out << " (" << others << ")";
     }
   }
-  out << std::setprecision(4) << ", planarity max " << FieldValue(quads, "MaxPlanarity") << " mean "
-      << FieldValue(quads, "MeanPlanarity") << ", area ratio " << FieldValue(quads, "AreaRatio")
-      << ", Euler characteristic " << static_cast<int>(FieldValue(quads, "EulerCharacteristic"))
-      << (FieldValue(quads, "TopologyMatches") == 1 ? " (as the surface)"
-                                                    : " (NOT as the surface)");
+  out << std::setprecision(4) << ", planarity max " << FieldValue(quads, names::MaxPlanarity)
+      << " mean " << FieldValue(quads, names::MeanPlanarity) << ", area ratio "
+      << FieldValue(quads, names::AreaRatio) << ", Euler characteristic "
+      << static_cast<int>(FieldValue(quads, names::EulerCharacteristic))
+      << (FieldValue(quads, names::TopologyMatches) == 1 ? " (as the surface)"
+                                                         : " (NOT as the surface)");
   return out.str();
 }
 

@@ -1,6 +1,8 @@
 // pqmesh info MESH: counts, topology, geometry and the validation report of a mesh file.
 #include "Commands.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "Mesh/PolygonQuality.h"
 #include "Support/Error.h"
 #include "vtkPQCoreConversion.h"
@@ -172,14 +174,14 @@ int RunInfo(const InfoOptions& options, const GlobalOptions& global)
     vtkPolyData* surface = validator->GetOutput();
     vtkFieldData* fd = surface->GetFieldData();
     info["triangles"] = surface->GetNumberOfPolys();
-    info["edges"] = IntArray(fd, "NumberOfEdges").at(0);
-    info["boundaryEdges"] = IntArray(fd, "NumberOfBoundaryEdges").at(0);
-    info["boundaryLoops"] = IntArray(fd, "NumberOfBoundaryLoops").at(0);
-    const std::vector<int> genus = IntArray(fd, "ComponentGenus");
-    const std::vector<int> loops = IntArray(fd, "ComponentBoundaryLoops");
-    const std::vector<int> chi = IntArray(fd, "ComponentEulerCharacteristic");
+    info["edges"] = IntArray(fd, names::NumberOfEdges).at(0);
+    info["boundaryEdges"] = IntArray(fd, names::NumberOfBoundaryEdges).at(0);
+    info["boundaryLoops"] = IntArray(fd, names::NumberOfBoundaryLoops).at(0);
+    const std::vector<int> genus = IntArray(fd, names::ComponentGenus);
+    const std::vector<int> loops = IntArray(fd, names::ComponentBoundaryLoops);
+    const std::vector<int> chi = IntArray(fd, names::ComponentEulerCharacteristic);
     info["components"] = genus.size();
-    info["eulerCharacteristic"] = IntArray(fd, "EulerCharacteristic").at(0);
+    info["eulerCharacteristic"] = IntArray(fd, names::EulerCharacteristic).at(0);
     int totalGenus = 0;
     bool closed = true;
     nlohmann::ordered_json components = nlohmann::ordered_json::array();
@@ -197,7 +199,7 @@ int RunInfo(const InfoOptions& options, const GlobalOptions& global)
     surface->GetBounds(bounds);
     info["boundingBox"] = { { "min", { bounds[0], bounds[2], bounds[4] } },
       { "max", { bounds[1], bounds[3], bounds[5] } } };
-    info["meanEdgeLength"] = DoubleValue(fd, "MeanEdgeLength");
+    info["meanEdgeLength"] = DoubleValue(fd, names::MeanEdgeLength);
   }
 
   if (options.Json)

@@ -2,6 +2,8 @@
 // plane, with its distortion (issue 12; Documentation/fields.md).
 #include "Commands.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "vtkPQConformalParameterization.h"
 #include "vtkPQMeshValidator.h"
 
@@ -49,10 +51,10 @@ int RunParameterize(const ParameterizeCommandOptions& options, const GlobalOptio
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "pqmesh parameterize: angle distortion mean " << std::setprecision(5)
-              << FieldValue(out, "MeanAngleDistortion") << " max "
-              << FieldValue(out, "MaximumAngleDistortion") << ", mean |log area ratio| "
-              << std::setprecision(3) << FieldValue(out, "MeanLogAreaDistortion") << ", "
-              << static_cast<long long>(FieldValue(out, "NumberOfFlippedFaces"))
+              << FieldValue(out, names::MeanAngleDistortion) << " max "
+              << FieldValue(out, names::MaximumAngleDistortion) << ", mean |log area ratio| "
+              << std::setprecision(3) << FieldValue(out, names::MeanLogAreaDistortion) << ", "
+              << static_cast<long long>(FieldValue(out, names::NumberOfFlippedFaces))
               << " flipped faces; " << std::fixed << std::setprecision(2) << seconds << " s; wrote "
               << options.Output << (options.Plane ? " (the plane)" : "") << "\n";
   }

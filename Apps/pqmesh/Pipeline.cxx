@@ -1,5 +1,7 @@
 #include "Pipeline.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "Relative/PrescribedUmbilics.h"
 #include "Relative/RelativeSphere.h"
 
@@ -93,13 +95,13 @@ void RegisterRunOptions(CLI::App* sub, RunOptions& options)
 
 double UmbilicMarkerRadius(vtkPolyData* surface)
 {
-  const double h = FieldValue(surface, "MeanEdgeLength");
+  const double h = FieldValue(surface, names::MeanEdgeLength);
   return std::max(0.8 * h, 0.006 * surface->GetLength());
 }
 
 double LineTubeRadius(vtkPolyData* surface)
 {
-  const double h = FieldValue(surface, "MeanEdgeLength");
+  const double h = FieldValue(surface, names::MeanEdgeLength);
   return std::max(0.15 * h, 0.0012 * surface->GetLength());
 }
 
@@ -126,7 +128,9 @@ Pipeline::Pipeline()
   // Stage 4 starts on the umbilics' separatrices; stage 5 joins the umbilics no line reached.
   Tracer->SetInputConnection(Relative->GetOutputPort());
   Tracer->SetUmbilicsConnection(UmbilicDetector->GetOutputPort(0));
-  Extractor->SetInputConnection(Relative->GetOutputPort());
+  // The tracer's output 1 is the surface with the map its lines were traced in (if any): the
+  // extractor builds in that map, solved once.
+  Extractor->SetInputConnection(Tracer->GetOutputPort(1));
   Extractor->SetLinesConnection(Tracer->GetOutputPort());
   Extractor->SetUmbilicsConnection(UmbilicDetector->GetOutputPort(0));
   // PQ perturbation stays near the surface.

@@ -2,6 +2,8 @@
 // [--solver sqp|penalty] [--w-close W] [--w-fair W]: PQ perturbation (stage 6).
 #include "Commands.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "Support/ProcessMemory.h"
 
 #include "vtkPQPlanarizer.h"
@@ -84,14 +86,14 @@ void PlanarizeOptionsForCli::Apply(vtkPQPlanarizer* filter) const
 std::string PlanarizeSummary(vtkPolyData* pq)
 {
   std::ostringstream out;
-  const double diagonal = FieldValue(pq, "ReferenceDiagonal");
-  out << (FieldValue(pq, "Converged") == 1 ? "converged" : "NOT converged") << " in "
-      << static_cast<int>(FieldValue(pq, "Iterations")) << " iterations; planarity max "
-      << std::setprecision(3) << FieldValue(pq, "MaxPlanarity") << " mean "
-      << FieldValue(pq, "MeanPlanarity") << ", |angle defect| max "
-      << FieldValue(pq, "MaxAbsAngleDefect") << ", closeness mean " << std::fixed
-      << std::setprecision(3) << 100 * FieldValue(pq, "MeanCloseness") / diagonal << "% max "
-      << 100 * FieldValue(pq, "MaxCloseness") / diagonal << "% of the diagonal";
+  const double diagonal = FieldValue(pq, names::ReferenceDiagonal);
+  out << (FieldValue(pq, names::Converged) == 1 ? "converged" : "NOT converged") << " in "
+      << static_cast<int>(FieldValue(pq, names::Iterations)) << " iterations; planarity max "
+      << std::setprecision(3) << FieldValue(pq, names::MaxPlanarity) << " mean "
+      << FieldValue(pq, names::MeanPlanarity) << ", |angle defect| max "
+      << FieldValue(pq, names::MaxAbsAngleDefect) << ", closeness mean " << std::fixed
+      << std::setprecision(3) << 100 * FieldValue(pq, names::MeanCloseness) / diagonal << "% max "
+      << 100 * FieldValue(pq, names::MaxCloseness) / diagonal << "% of the diagonal";
   return out.str();
 }
 

@@ -3,6 +3,8 @@
 // spherical-harmonic coefficients.
 #include "Commands.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "Mesh/PointIndex.h"
 #include "Relative/PrescribedUmbilics.h"
 #include "Relative/RelativeSphere.h"
@@ -250,7 +252,7 @@ RelativeSphereSurvey RequireConvex(const RelativeSphere& sphere, const std::stri
 std::string RelativeSummary(vtkPolyData* surface)
 {
   vtkFieldData* fd = surface->GetFieldData();
-  vtkDataArray* k = surface->GetPointData()->GetArray("RelativeCurvatures");
+  vtkDataArray* k = surface->GetPointData()->GetArray(names::RelativeCurvatures);
   double range[4] = { 0, 0, 0, 0 };
   if (k && k->GetNumberOfTuples() > 0)
   {
@@ -260,9 +262,9 @@ std::string RelativeSummary(vtkPolyData* surface)
   std::ostringstream out;
   out << std::setprecision(4) << "k1R in [" << range[0] << ", " << range[1] << "], k2R in ["
       << range[2] << ", " << range[3] << "], smallest angle "
-      << fd->GetArray("SmallestRelativeAngle")->GetTuple1(0) << "° (bound "
-      << fd->GetArray("MinimumAngleBound")->GetTuple1(0) << "°), "
-      << static_cast<long long>(fd->GetArray("NumberOfNonConvexNormals")->GetTuple1(0))
+      << fd->GetArray(names::SmallestRelativeAngle)->GetTuple1(0) << "° (bound "
+      << fd->GetArray(names::MinimumAngleBound)->GetTuple1(0) << "°), "
+      << static_cast<long long>(fd->GetArray(names::NumberOfNonConvexNormals)->GetTuple1(0))
       << " non-convex normals";
   return out.str();
 }
@@ -327,7 +329,11 @@ PrescribedSphere PrescribeSphere(vtkPolyData* surface, vtkPolyData* points,
   }
   const TriangleMesh mesh = convert::ToTriangleMesh(surface);
   CurvatureField field;
-  convert::ToCurvatureField(surface, field);
+  std::string defect;
+  if (!convert::ToCurvatureField(surface, convert::DefaultFieldArrays(surface), field, defect))
+  {
+    throw CommandError(kBadInput, subject + ": " + defect);
+  }
   const PointIndex index(mesh.GetPoints());
   const double size = mesh.BoundingBox().diagonal().norm();
   std::vector<UmbilicTarget> targets;
@@ -489,8 +495,9 @@ int RunSphere(const SphereCommandOptions& options, const GlobalOptions& global)
 bool HasCurvatureTensor(vtkPolyData* mesh, const std::string& path)
 {
   vtkPointData* pd = mesh->GetPointData();
-  const std::pair<const char*, int> arrays[] = { { "Normals", 3 }, { "PrincipalCurvatures", 2 },
-    { "PrincipalDirection1", 3 }, { "PrincipalDirection2", 3 } };
+  const std::pair<const char*, int> arrays[] = { { names::Normals, 3 },
+    { names::PrincipalCurvatures, 2 }, { names::PrincipalDirection1, 3 },
+    { names::PrincipalDirection2, 3 } };
   int found = 0;
   for (const auto& [name, components] : arrays)
   {

@@ -1,6 +1,8 @@
 // pqmesh render: pictures of pqmesh's outputs, one view or several side by side.
 #include "CommandSupport.h"
+
 #include "Commands.h"
+#include "vtkPQArrayNames.h"
 
 #include "vtkPQMessageCollector.h"
 #include "vtkPQScene.h"
@@ -70,19 +72,20 @@ enum class Content
 
 Content Classify(vtkPolyData* data, const std::string& path)
 {
-  if (data->GetCellData()->GetArray("RegionId"))
+  if (data->GetCellData()->GetArray(names::RegionId))
   {
     return Content::Regions; // possibly none: pqmesh writes the file without regions too
   }
   if (data->GetNumberOfPolys() > 0 || data->GetNumberOfStrips() > 0)
   {
-    return data->GetPointData()->GetArray("PrincipalRadii") ? Content::Sphere : Content::Surface;
+    return data->GetPointData()->GetArray(names::PrincipalRadii) ? Content::Sphere
+                                                                 : Content::Surface;
   }
   if (data->GetNumberOfLines() > 0)
   {
     return Content::Lines;
   }
-  if (data->GetPointData()->GetArray("UmbilicType"))
+  if (data->GetPointData()->GetArray(names::UmbilicType))
   {
     return Content::Umbilics;
   }
@@ -424,7 +427,7 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
           break;
         case Content::Surface:
         {
-          if (sphere && item->GetPointData()->GetArray("RelativeGaussImage"))
+          if (sphere && item->GetPointData()->GetArray(names::RelativeGaussImage))
           {
             if (gaussImage)
             {
@@ -439,7 +442,7 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
           std::string array = colorArray;
           if (array == "auto")
           {
-            array = item->GetCellData()->GetArray("Planarity") ? "Planarity" : "none";
+            array = item->GetCellData()->GetArray(names::Planarity) ? names::Planarity : "none";
           }
           vtkDataArray* found = nullptr;
           if (array != "none")

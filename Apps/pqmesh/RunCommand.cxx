@@ -3,6 +3,8 @@
 // summary.json (written last) records every stage's time and figures.
 #include "Commands.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "Pipeline.h"
 #include "RunConfig.h"
 #include "vtkPQCoreConversion.h"
@@ -191,36 +193,37 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
   AddStage(stages, global,
     { { "stage", "surface" }, { "seconds", surfaceSeconds },
       { "points", surface->GetNumberOfPoints() }, { "triangles", surface->GetNumberOfPolys() },
-      { "components", static_cast<int>(FieldValue(surface, "NumberOfComponents")) },
-      { "boundaryLoops", static_cast<int>(FieldValue(surface, "NumberOfBoundaryLoops")) },
-      { "eulerCharacteristic", static_cast<int>(FieldValue(surface, "EulerCharacteristic")) },
-      { "meanEdgeLength", FieldValue(surface, "MeanEdgeLength") }, { "file", "surface.vtp" } });
+      { "components", static_cast<int>(FieldValue(surface, names::NumberOfComponents)) },
+      { "boundaryLoops", static_cast<int>(FieldValue(surface, names::NumberOfBoundaryLoops)) },
+      { "eulerCharacteristic", static_cast<int>(FieldValue(surface, names::EulerCharacteristic)) },
+      { "meanEdgeLength", FieldValue(surface, names::MeanEdgeLength) },
+      { "file", "surface.vtp" } });
 
   {
     auto scene = vtkSmartPointer<vtkPQScene>::New();
     scene->AddView("k1 (larger principal curvature)");
-    scene->AddSurface(surface, "PrincipalCurvatures", false, 0);
+    scene->AddSurface(surface, names::PrincipalCurvatures, false, 0);
     scene->AddView("k2 (smaller principal curvature)");
-    scene->AddSurface(surface, "PrincipalCurvatures", false, 1);
+    scene->AddSurface(surface, names::PrincipalCurvatures, false, 1);
     WritePicture(scene, options, output("curvature.png"));
     files.push_back("curvature.png");
   }
-  vtkDataArray* range = surface->GetFieldData()->GetArray("CurvatureRange");
+  vtkDataArray* range = surface->GetFieldData()->GetArray(names::CurvatureRange);
   AddStage(stages, global,
     { { "stage", "curvature" }, { "seconds", curvatureSeconds },
       { "method", options.Curvature.Method },
       { "k1", { range->GetComponent(0, 0), range->GetComponent(1, 0) } },
       { "k2", { range->GetComponent(2, 0), range->GetComponent(3, 0) } },
-      { "invalid", static_cast<long long>(FieldValue(surface, "NumberOfInvalidCurvatures")) },
+      { "invalid", static_cast<long long>(FieldValue(surface, names::NumberOfInvalidCurvatures)) },
       { "file", "surface.vtp" } });
 
   {
     auto scene = vtkSmartPointer<vtkPQScene>::New();
     scene->SetColorRangeQuantile(0.01); // R's flat spots make extreme values
     scene->AddView("k1R (larger relative curvature)");
-    scene->AddSurface(surface, "RelativeCurvatures", false, 0);
+    scene->AddSurface(surface, names::RelativeCurvatures, false, 0);
     scene->AddView("angle between the relative directions (degrees)");
-    scene->AddSurface(surface, "RelativeAngle", false, 0);
+    scene->AddSurface(surface, names::RelativeAngle, false, 0);
     scene->SetColumns(2);
     scene->AddView("relative directions (1 orange, 2 blue)");
     scene->AddSurface(surface, nullptr, false);
@@ -240,7 +243,7 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     files.push_back("relative.png");
   }
   {
-    vtkDataArray* k = surface->GetPointData()->GetArray("RelativeCurvatures");
+    vtkDataArray* k = surface->GetPointData()->GetArray(names::RelativeCurvatures);
     double k1[2], k2[2];
     k->GetRange(k1, 0);
     k->GetRange(k2, 1);
@@ -250,10 +253,10 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
                       ? sphere->Describe()
                       : sphere->Describe() + " of " + pipeline.PrescriptionSummary() },
         { "k1R", { k1[0], k1[1] } }, { "k2R", { k2[0], k2[1] } },
-        { "smallestAngle", FieldValue(surface, "SmallestRelativeAngle") },
-        { "angleBound", FieldValue(surface, "MinimumAngleBound") },
+        { "smallestAngle", FieldValue(surface, names::SmallestRelativeAngle) },
+        { "angleBound", FieldValue(surface, names::MinimumAngleBound) },
         { "nonConvexNormals",
-          static_cast<long long>(FieldValue(surface, "NumberOfNonConvexNormals")) },
+          static_cast<long long>(FieldValue(surface, names::NumberOfNonConvexNormals)) },
         { "file", "surface.vtp" } });
   }
 
@@ -274,15 +277,15 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     vtkPolyData* points = pipeline.Umbilics();
     AddStage(stages, global,
       { { "stage", "umbilics" }, { "seconds", umbilicSeconds + writeUmbilics.Seconds() },
-        { "field", convert::FieldString(points->GetFieldData(), "UmbilicField") },
+        { "field", convert::FieldString(points->GetFieldData(), names::UmbilicField) },
         { "umbilics", points->GetNumberOfPoints() },
-        { "wedges", static_cast<int>(FieldValue(points, "NumberOfWedges")) },
-        { "trisectors", static_cast<int>(FieldValue(points, "NumberOfTrisectors")) },
-        { "notGeneric", static_cast<int>(FieldValue(points, "NumberOfNotGeneric")) },
-        { "manual", static_cast<int>(FieldValue(points, "NumberOfManual")) },
-        { "regions", static_cast<int>(FieldValue(points, "NumberOfRegions")) },
-        { "cancelledPairs", static_cast<int>(FieldValue(points, "NumberOfCancelledPairs")) },
-        { "indexSum", FieldValue(points, "IndexSum") }, { "file", "umbilics.vtp" } });
+        { "wedges", static_cast<int>(FieldValue(points, names::NumberOfWedges)) },
+        { "trisectors", static_cast<int>(FieldValue(points, names::NumberOfTrisectors)) },
+        { "notGeneric", static_cast<int>(FieldValue(points, names::NumberOfNotGeneric)) },
+        { "manual", static_cast<int>(FieldValue(points, names::NumberOfManual)) },
+        { "regions", static_cast<int>(FieldValue(points, names::NumberOfRegions)) },
+        { "cancelledPairs", static_cast<int>(FieldValue(points, names::NumberOfCancelledPairs)) },
+        { "indexSum", FieldValue(points, names::IndexSum) }, { "file", "umbilics.vtp" } });
   }
 
   {
@@ -299,33 +302,35 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     files.push_back("lines.png");
     nlohmann::ordered_json stage = { { "stage", "lines" },
       { "seconds", lineSeconds + writeLines.Seconds() },
-      { "field", convert::FieldString(lines->GetFieldData(), "LineField") },
-      { "family1", static_cast<int>(FieldValue(lines, "NumberOfFamily1Lines")) },
-      { "family2", static_cast<int>(FieldValue(lines, "NumberOfFamily2Lines")) },
-      { "rejected", static_cast<int>(FieldValue(lines, "NumberOfRejectedLines")) },
+      { "field", convert::FieldString(lines->GetFieldData(), names::LineField) },
+      { "family1", static_cast<int>(FieldValue(lines, names::NumberOfFamily1Lines)) },
+      { "family2", static_cast<int>(FieldValue(lines, names::NumberOfFamily2Lines)) },
+      { "rejected", static_cast<int>(FieldValue(lines, names::NumberOfRejectedLines)) },
       { "userSeeded", UserSeededLines(lines) },
-      { "uncovered1", FieldValue(lines, "UncoveredFraction1") },
-      { "uncovered2", FieldValue(lines, "UncoveredFraction2") },
-      { "epsilon", FieldValue(lines, "Epsilon") },
-      { "medianSpacing", FieldValue(lines, "MedianSpacing") }, { "file", "lines.vtp" } };
-    if (lines->GetFieldData()->GetArray("FieldEnergy"))
+      { "uncovered1", FieldValue(lines, names::UncoveredFraction1) },
+      { "uncovered2", FieldValue(lines, names::UncoveredFraction2) },
+      { "epsilon", FieldValue(lines, names::Epsilon) },
+      { "medianSpacing", FieldValue(lines, names::MedianSpacing) }, { "file", "lines.vtp" } };
+    if (lines->GetFieldData()->GetArray(names::FieldEnergy))
     {
       // --field smooth: the smooth field's figures.
       stage["directionField"] = "smooth";
-      stage["fieldEnergy"] = FieldValue(lines, "FieldEnergy");
+      stage["fieldEnergy"] = FieldValue(lines, names::FieldEnergy);
       stage["fieldSingularities"] =
-        static_cast<int>(FieldValue(lines, "NumberOfFieldSingularities"));
-      stage["fieldIndexSum"] = FieldValue(lines, "FieldIndexSum");
-      stage["minimumPairAngle"] = FieldValue(lines, "MinimumPairAngle");
-      stage["medianPairAngle"] = FieldValue(lines, "MedianPairAngle");
-      stage["degeneratePairs"] = static_cast<int>(FieldValue(lines, "NumberOfDegeneratePairs"));
+        static_cast<int>(FieldValue(lines, names::NumberOfFieldSingularities));
+      stage["fieldIndexSum"] = FieldValue(lines, names::FieldIndexSum);
+      stage["minimumPairAngle"] = FieldValue(lines, names::MinimumPairAngle);
+      stage["medianPairAngle"] = FieldValue(lines, names::MedianPairAngle);
+      stage["degeneratePairs"] =
+        static_cast<int>(FieldValue(lines, names::NumberOfDegeneratePairs));
     }
-    stage["domain"] = convert::FieldString(lines->GetFieldData(), "Domain");
-    if (lines->GetFieldData()->GetArray("MeanAngleDistortion"))
+    stage["domain"] = convert::FieldString(lines->GetFieldData(), names::Domain);
+    if (lines->GetFieldData()->GetArray(names::MeanAngleDistortion))
     {
-      stage["meanAngleDistortion"] = FieldValue(lines, "MeanAngleDistortion");
-      stage["steps"] = static_cast<long long>(FieldValue(lines, "NumberOfSteps"));
-      stage["rejectedSteps"] = static_cast<long long>(FieldValue(lines, "NumberOfRejectedSteps"));
+      stage["meanAngleDistortion"] = FieldValue(lines, names::MeanAngleDistortion);
+      stage["steps"] = static_cast<long long>(FieldValue(lines, names::NumberOfSteps));
+      stage["rejectedSteps"] =
+        static_cast<long long>(FieldValue(lines, names::NumberOfRejectedSteps));
     }
     AddStage(stages, global, stage);
   }
@@ -337,15 +342,15 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     auto scene = vtkSmartPointer<vtkPQScene>::New();
     std::ostringstream title;
     title << "quad mesh: " << quads->GetNumberOfPolys() << " faces, " << std::fixed
-          << std::setprecision(1) << 100 * FieldValue(quads, "QuadFraction")
+          << std::setprecision(1) << 100 * FieldValue(quads, names::QuadFraction)
           << "% quads, coloured by planarity (1st to 99th percentile)";
     scene->AddView(title.str().c_str());
     scene->SetColorRangeQuantile(0.01); // a few skew n-gons would take the whole range
-    scene->AddSurface(quads, "Planarity", true);
+    scene->AddSurface(quads, names::Planarity, true);
     WritePicture(scene, options, output("quads.png"));
     files.push_back("quads.png");
     std::map<std::string, int> sizes;
-    if (vtkDataArray* counts = quads->GetFieldData()->GetArray("FaceSizeCounts"))
+    if (vtkDataArray* counts = quads->GetFieldData()->GetArray(names::FaceSizeCounts))
     {
       for (vtkIdType n = 0; n < counts->GetNumberOfTuples(); ++n)
       {
@@ -358,14 +363,14 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     AddStage(stages, global,
       { { "stage", "quads" }, { "seconds", quadSeconds + writeQuads.Seconds() },
         { "faces", static_cast<long long>(quads->GetNumberOfPolys()) },
-        { "quadFraction", FieldValue(quads, "QuadFraction") }, { "faceSizes", sizes },
-        { "maxPlanarity", FieldValue(quads, "MaxPlanarity") },
-        { "meanPlanarity", FieldValue(quads, "MeanPlanarity") },
-        { "minimumCrossingAngle", FieldValue(quads, "MinimumCrossingAngle") },
-        { "areaRatio", FieldValue(quads, "AreaRatio") },
-        { "eulerCharacteristic", static_cast<int>(FieldValue(quads, "EulerCharacteristic")) },
-        { "topologyMatches", FieldValue(quads, "TopologyMatches") == 1 },
-        { "domain", convert::FieldString(quads->GetFieldData(), "Domain") },
+        { "quadFraction", FieldValue(quads, names::QuadFraction) }, { "faceSizes", sizes },
+        { "maxPlanarity", FieldValue(quads, names::MaxPlanarity) },
+        { "meanPlanarity", FieldValue(quads, names::MeanPlanarity) },
+        { "minimumCrossingAngle", FieldValue(quads, names::MinimumCrossingAngle) },
+        { "areaRatio", FieldValue(quads, names::AreaRatio) },
+        { "eulerCharacteristic", static_cast<int>(FieldValue(quads, names::EulerCharacteristic)) },
+        { "topologyMatches", FieldValue(quads, names::TopologyMatches) == 1 },
+        { "domain", convert::FieldString(quads->GetFieldData(), names::Domain) },
         { "file", "quads.vtp" } });
   }
 
@@ -379,27 +384,27 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     auto scene = vtkSmartPointer<vtkPQScene>::New();
     std::ostringstream title;
     title << "PQ mesh: " << pq->GetNumberOfPolys() << " faces, max planarity " << std::scientific
-          << std::setprecision(1) << FieldValue(pq, "MaxPlanarity") << " (before "
-          << FieldValue(quads, "MaxPlanarity") << "), coloured by planarity";
+          << std::setprecision(1) << FieldValue(pq, names::MaxPlanarity) << " (before "
+          << FieldValue(quads, names::MaxPlanarity) << "), coloured by planarity";
     scene->AddView(title.str().c_str());
-    scene->AddSurface(pq, "Planarity", true);
+    scene->AddSurface(pq, names::Planarity, true);
     WritePicture(scene, options, output("pq.png"));
     files.push_back("pq.png");
-    const double diagonal = FieldValue(pq, "ReferenceDiagonal");
+    const double diagonal = FieldValue(pq, names::ReferenceDiagonal);
     AddStage(stages, global,
       { { "stage", "pq" }, { "seconds", pqSeconds + writeSeconds },
-        { "converged", FieldValue(pq, "Converged") == 1 },
-        { "iterations", static_cast<int>(FieldValue(pq, "Iterations")) },
+        { "converged", FieldValue(pq, names::Converged) == 1 },
+        { "iterations", static_cast<int>(FieldValue(pq, names::Iterations)) },
         { "solver", options.Planarize.Solver },
         { "faces", static_cast<long long>(pq->GetNumberOfPolys()) },
-        { "quadFraction", FieldValue(pq, "QuadFraction") },
-        { "maxPlanarity", FieldValue(pq, "MaxPlanarity") },
-        { "meanPlanarity", FieldValue(pq, "MeanPlanarity") },
-        { "maxAbsAngleDefect", FieldValue(pq, "MaxAbsAngleDefect") },
-        { "meanCloseness", FieldValue(pq, "MeanCloseness") },
-        { "maxCloseness", FieldValue(pq, "MaxCloseness") },
-        { "meanClosenessOfDiagonal", FieldValue(pq, "MeanCloseness") / diagonal },
-        { "maxClosenessOfDiagonal", FieldValue(pq, "MaxCloseness") / diagonal },
+        { "quadFraction", FieldValue(pq, names::QuadFraction) },
+        { "maxPlanarity", FieldValue(pq, names::MaxPlanarity) },
+        { "meanPlanarity", FieldValue(pq, names::MeanPlanarity) },
+        { "maxAbsAngleDefect", FieldValue(pq, names::MaxAbsAngleDefect) },
+        { "meanCloseness", FieldValue(pq, names::MeanCloseness) },
+        { "maxCloseness", FieldValue(pq, names::MaxCloseness) },
+        { "meanClosenessOfDiagonal", FieldValue(pq, names::MeanCloseness) / diagonal },
+        { "maxClosenessOfDiagonal", FieldValue(pq, names::MaxCloseness) / diagonal },
         { "file", "pq.vtp" } });
   }
 
@@ -409,7 +414,7 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     scene->AddView("surface");
     scene->AddSurface(surface, nullptr, true);
     scene->AddView("principal curvature k1");
-    scene->AddSurface(surface, "PrincipalCurvatures", false, 0);
+    scene->AddSurface(surface, names::PrincipalCurvatures, false, 0);
     scene->AddView("umbilics");
     scene->AddSurface(surface, nullptr, false);
     scene->AddUmbilics(
@@ -418,9 +423,9 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     scene->AddSurface(surface, nullptr, false);
     scene->AddCurvatureLines(lines, LineTubeRadius(surface));
     scene->AddView("quad mesh (planarity)");
-    scene->AddSurface(quads, "Planarity", true);
+    scene->AddSurface(quads, names::Planarity, true);
     scene->AddView("PQ mesh (planarity)");
-    scene->AddSurface(pq, "Planarity", true);
+    scene->AddSurface(pq, names::Planarity, true);
     WritePicture(scene, options, output("overview.png"));
     files.push_back("overview.png");
   }

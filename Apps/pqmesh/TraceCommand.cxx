@@ -2,6 +2,8 @@
 // evenly spaced network of (relative) principal curvature lines (stage 4).
 #include "Commands.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "vtkPQCoreConversion.h"
 
 #include "Lines/CurvatureLineTracing.h"
@@ -141,19 +143,20 @@ void TraceOptionsForCli::Apply(vtkPQCurvatureLineTracer* filter) const
 std::string LineSummary(vtkPolyData* lines)
 {
   std::ostringstream out;
-  out << FieldValue(lines, "NumberOfFamily1Lines") << " + "
-      << FieldValue(lines, "NumberOfFamily2Lines") << " lines, "
-      << FieldValue(lines, "NumberOfRejectedLines") << " rejected, uncovered " << std::fixed
-      << std::setprecision(2) << 100 * FieldValue(lines, "UncoveredFraction1") << "% / "
-      << 100 * FieldValue(lines, "UncoveredFraction2") << "%, median spacing " << std::defaultfloat
-      << std::setprecision(4) << FieldValue(lines, "MedianSpacing");
-  if (lines->GetFieldData()->GetArray("FieldEnergy"))
+  out << FieldValue(lines, names::NumberOfFamily1Lines) << " + "
+      << FieldValue(lines, names::NumberOfFamily2Lines) << " lines, "
+      << FieldValue(lines, names::NumberOfRejectedLines) << " rejected, uncovered " << std::fixed
+      << std::setprecision(2) << 100 * FieldValue(lines, names::UncoveredFraction1) << "% / "
+      << 100 * FieldValue(lines, names::UncoveredFraction2) << "%, median spacing "
+      << std::defaultfloat << std::setprecision(4) << FieldValue(lines, names::MedianSpacing);
+  if (lines->GetFieldData()->GetArray(names::FieldEnergy))
   {
-    out << "; smooth field: " << FieldValue(lines, "NumberOfFieldSingularities")
-        << " singularities, energy " << std::setprecision(3) << FieldValue(lines, "FieldEnergy")
-        << ", pair angles >= " << FieldValue(lines, "MinimumPairAngle") << " deg";
+    out << "; smooth field: " << FieldValue(lines, names::NumberOfFieldSingularities)
+        << " singularities, energy " << std::setprecision(3)
+        << FieldValue(lines, names::FieldEnergy)
+        << ", pair angles >= " << FieldValue(lines, names::MinimumPairAngle) << " deg";
   }
-  if (lines->GetFieldData()->GetArray("MeanAngleDistortion"))
+  if (lines->GetFieldData()->GetArray(names::MeanAngleDistortion))
   {
     out << "; in the conformal plane";
   }
@@ -178,7 +181,7 @@ vtkSmartPointer<vtkPolyData> ReadPoints(const std::string& path, const GlobalOpt
 
 int UserSeededLines(vtkPolyData* lines)
 {
-  vtkDataArray* type = lines->GetCellData()->GetArray("SeedType");
+  vtkDataArray* type = lines->GetCellData()->GetArray(names::SeedType);
   int count = 0;
   for (vtkIdType i = 0; type && i < type->GetNumberOfTuples(); ++i)
   {
@@ -291,7 +294,7 @@ vtkSmartPointer<vtkPolyData> ReadPointList(const std::vector<std::string>& items
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   auto family = vtkSmartPointer<vtkIntArray>::New();
-  family->SetName("Family");
+  family->SetName(names::Family);
   for (const std::string& item : items)
   {
     if (item.empty())
@@ -326,7 +329,7 @@ vtkSmartPointer<vtkPolyData> ReadPointList(const std::vector<std::string>& items
       throw CommandError(failure.Code, option + ": " + failure.what());
     }
     // A Family array of another length than the points is not theirs; other values: both.
-    vtkDataArray* fileFamily = file->GetPointData()->GetArray("Family");
+    vtkDataArray* fileFamily = file->GetPointData()->GetArray(names::Family);
     fileFamily = fileFamily && fileFamily->GetNumberOfTuples() == file->GetNumberOfPoints()
                    ? fileFamily
                    : nullptr;
@@ -409,7 +412,7 @@ int RunTrace(const TraceCommandOptions& options, const GlobalOptions& global)
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     vtkPolyData* out = tracer->GetOutput();
-    const std::string field = convert::FieldString(out->GetFieldData(), "LineField");
+    const std::string field = convert::FieldString(out->GetFieldData(), names::LineField);
     std::cout << "pqmesh trace (" << field << (sphere ? ", " + sphere->Describe() : std::string())
               << (estimated ? ", curvature " + options.Curvature.Method : std::string())
               << "): " << LineSummary(out) << "; " << std::fixed << std::setprecision(2) << seconds

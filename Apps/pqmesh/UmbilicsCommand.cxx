@@ -2,6 +2,8 @@
 // separatrices, and umbilic regions (stage 3).
 #include "Commands.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "vtkPQCoreConversion.h"
 
 #include "Relative/RelativeSphere.h"
@@ -67,20 +69,21 @@ void UmbilicOptionsForCli::Apply(vtkPQUmbilicDetector* filter) const
 std::string UmbilicSummary(vtkPolyData* umbilics)
 {
   std::ostringstream out;
-  out << umbilics->GetNumberOfPoints() << " umbilics (" << FieldValue(umbilics, "NumberOfWedges")
-      << " wedges, " << FieldValue(umbilics, "NumberOfTrisectors") << " trisectors";
-  if (const double other = FieldValue(umbilics, "NumberOfNotGeneric"))
+  out << umbilics->GetNumberOfPoints() << " umbilics ("
+      << FieldValue(umbilics, names::NumberOfWedges) << " wedges, "
+      << FieldValue(umbilics, names::NumberOfTrisectors) << " trisectors";
+  if (const double other = FieldValue(umbilics, names::NumberOfNotGeneric))
   {
     out << ", " << other << " not generic";
   }
-  if (const double manual = FieldValue(umbilics, "NumberOfManual"))
+  if (const double manual = FieldValue(umbilics, names::NumberOfManual))
   {
     out << ", " << manual << " manual";
   }
-  out << "), " << FieldValue(umbilics, "NumberOfRegions") << " regions, "
-      << FieldValue(umbilics, "NumberOfCancelledPairs") << " cancelled pairs, index sum "
-      << FieldValue(umbilics, "IndexSum");
-  if (const double skipped = FieldValue(umbilics, "NumberOfSkippedFaces"))
+  out << "), " << FieldValue(umbilics, names::NumberOfRegions) << " regions, "
+      << FieldValue(umbilics, names::NumberOfCancelledPairs) << " cancelled pairs, index sum "
+      << FieldValue(umbilics, names::IndexSum);
+  if (const double skipped = FieldValue(umbilics, names::NumberOfSkippedFaces))
   {
     out << ", " << skipped << " faces skipped (invalid tensors)";
   }
@@ -168,7 +171,7 @@ int RunUmbilics(const UmbilicsCommandOptions& options, const GlobalOptions& glob
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     vtkPolyData* out = detector->GetOutput(0);
-    const std::string field = convert::FieldString(out->GetFieldData(), "UmbilicField");
+    const std::string field = convert::FieldString(out->GetFieldData(), names::UmbilicField);
     std::cout << "pqmesh umbilics (" << field
               << (sphere ? ", " + sphere->Describe() : std::string())
               << (estimated ? ", curvature " + options.Curvature.Method : std::string())

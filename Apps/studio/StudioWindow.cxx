@@ -1,5 +1,7 @@
 #include "StudioWindow.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "OptionPanel.h"
 #include "RunConfig.h"
 #include "SphereEditor.h"
@@ -1118,7 +1120,7 @@ void StudioWindow::RebuildLayers()
       else if (layer.Name == "curvature")
       {
         scene->SetColorRangeQuantile(0.01);
-        scene->AddSurface(data, "PrincipalCurvatures", false, 0);
+        scene->AddSurface(data, names::PrincipalCurvatures, false, 0);
       }
       else if (layer.Name == "relative")
       {
@@ -1136,7 +1138,7 @@ void StudioWindow::RebuildLayers()
       else
       {
         scene->SetColorRangeQuantile(0.01); // a few skew n-gons would take the whole range
-        scene->AddSurface(data, "Planarity", true);
+        scene->AddSurface(data, names::Planarity, true);
       }
       vtkPropCollection* props = scene->GetViewRenderer(0)->GetViewProps();
       props->InitTraversal();
@@ -1234,7 +1236,7 @@ nlohmann::json StudioWindow::Figures() const
   if (vtkPolyData* umbilics = Outcome.Outputs[Pipeline::kUmbilics])
   {
     figures["umbilics"] = umbilics->GetNumberOfPoints();
-    figures["manualUmbilics"] = static_cast<int>(cli::FieldValue(umbilics, "NumberOfManual"));
+    figures["manualUmbilics"] = static_cast<int>(cli::FieldValue(umbilics, names::NumberOfManual));
   }
   if (vtkPolyData* lines = Outcome.Outputs[Pipeline::kLines])
   {
@@ -1250,13 +1252,13 @@ nlohmann::json StudioWindow::Figures() const
   if (vtkPolyData* quads = Outcome.Outputs[Pipeline::kQuads])
   {
     figures["faces"] = quads->GetNumberOfPolys();
-    figures["quadFraction"] = cli::FieldValue(quads, "QuadFraction");
-    figures["maxPlanarity"] = cli::FieldValue(quads, "MaxPlanarity");
+    figures["quadFraction"] = cli::FieldValue(quads, names::QuadFraction);
+    figures["maxPlanarity"] = cli::FieldValue(quads, names::MaxPlanarity);
   }
   if (vtkPolyData* pq = Outcome.Outputs[Pipeline::kPQ])
   {
-    figures["pqMaxPlanarity"] = cli::FieldValue(pq, "MaxPlanarity");
-    figures["pqConverged"] = cli::FieldValue(pq, "Converged") == 1;
+    figures["pqMaxPlanarity"] = cli::FieldValue(pq, names::MaxPlanarity);
+    figures["pqConverged"] = cli::FieldValue(pq, names::Converged) == 1;
   }
   if (!Outcome.Succeeded)
   {
@@ -1451,14 +1453,14 @@ void StudioWindow::WriteComparisonPng(const std::string& path)
   if (vtkPolyData* quads = Outcome.Outputs[Pipeline::kQuads])
   {
     AddComparisonView(
-      scene, "quad mesh, planarity max " + Scientific(cli::FieldValue(quads, "MaxPlanarity")));
-    scene->AddSurface(quads, "Planarity", true);
+      scene, "quad mesh, planarity max " + Scientific(cli::FieldValue(quads, names::MaxPlanarity)));
+    scene->AddSurface(quads, names::Planarity, true);
   }
   if (vtkPolyData* pq = Outcome.Outputs[Pipeline::kPQ])
   {
     AddComparisonView(
-      scene, "PQ mesh, planarity max " + Scientific(cli::FieldValue(pq, "MaxPlanarity")));
-    scene->AddSurface(pq, "Planarity", true);
+      scene, "PQ mesh, planarity max " + Scientific(cli::FieldValue(pq, names::MaxPlanarity)));
+    scene->AddSurface(pq, names::Planarity, true);
   }
   WriteScene(scene, path);
 }

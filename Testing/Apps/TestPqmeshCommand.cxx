@@ -1,6 +1,8 @@
 // The pqmesh program: DESIGN.md's command line, exit codes and output layout.
 #include "AnalyticSurfaces.h"
+
 #include "CommandRunner.h"
+#include "vtkPQArrayNames.h"
 
 #include "vtkPQMeshReader.h"
 
@@ -197,9 +199,9 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
     pq->SetFileName((out + "/pq.vtp").c_str());
     pq->Update();
     EXPECT_EQ(pqStage["faces"], pq->GetOutput()->GetNumberOfPolys());
-    EXPECT_NE(pq->GetOutput()->GetPointData()->GetArray("Displacement"), nullptr);
-    EXPECT_NE(pq->GetOutput()->GetPointData()->GetArray("Closeness"), nullptr);
-    EXPECT_LE(pq->GetOutput()->GetCellData()->GetArray("Planarity")->GetRange()[1], 1e-3);
+    EXPECT_NE(pq->GetOutput()->GetPointData()->GetArray(names::Displacement), nullptr);
+    EXPECT_NE(pq->GetOutput()->GetPointData()->GetArray(names::Closeness), nullptr);
+    EXPECT_LE(pq->GetOutput()->GetCellData()->GetArray(names::Planarity)->GetRange()[1], 1e-3);
   }
   const auto& quadStage = summary["stages"][5];
   EXPECT_EQ(quadStage["stage"], "quads");
@@ -212,7 +214,7 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
     quads->SetFileName((out + "/quads.vtp").c_str());
     quads->Update();
     EXPECT_EQ(quadStage["faces"], quads->GetOutput()->GetNumberOfPolys());
-    EXPECT_NE(quads->GetOutput()->GetCellData()->GetArray("Planarity"), nullptr);
+    EXPECT_NE(quads->GetOutput()->GetCellData()->GetArray(names::Planarity), nullptr);
   }
   const auto& lineStage = summary["stages"][4];
   EXPECT_EQ(lineStage["stage"], "lines");
@@ -256,15 +258,15 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   EXPECT_EQ(curvature["stage"], "curvature");
   EXPECT_EQ(curvature["method"], "jet");
   EXPECT_EQ(curvature["invalid"], 0);
-  vtkDataArray* k = written->GetPointData()->GetArray("PrincipalCurvatures");
+  vtkDataArray* k = written->GetPointData()->GetArray(names::PrincipalCurvatures);
   ASSERT_NE(k, nullptr);
   ASSERT_EQ(k->GetNumberOfComponents(), 2);
   double k1Range[2];
   k->GetRange(k1Range, 0);
   EXPECT_DOUBLE_EQ(curvature["k1"][0].get<double>(), k1Range[0]);
   EXPECT_DOUBLE_EQ(curvature["k1"][1].get<double>(), k1Range[1]);
-  for (const char* name : { "Normals", "PrincipalDirection1", "PrincipalDirection2",
-         "CurvatureTensor", "CurvatureValid" })
+  for (const char* name : { names::Normals, names::PrincipalDirection1, names::PrincipalDirection2,
+         names::CurvatureTensor, names::CurvatureValid })
   {
     EXPECT_NE(written->GetPointData()->GetArray(name), nullptr) << name;
   }
@@ -275,8 +277,9 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   EXPECT_EQ(relative["nonConvexNormals"], 0);
   EXPECT_NEAR(relative["k1R"][1].get<double>(), k1Range[1], 1e-12);
   EXPECT_NEAR(relative["smallestAngle"].get<double>(), 90, 1e-6);
-  for (const char* name : { "RelativeCurvatures", "RelativeDirection1", "RelativeDirection2",
-         "RelativeGaussImage", "RelativeAngle", "RelativeValid" })
+  for (const char* name :
+    { names::RelativeCurvatures, names::RelativeDirection1, names::RelativeDirection2,
+      names::RelativeGaussImage, names::RelativeAngle, names::RelativeValid })
   {
     EXPECT_NE(written->GetPointData()->GetArray(name), nullptr) << name;
   }
@@ -407,7 +410,7 @@ TEST(PqmeshCommand, RunInTheConformalDomain)
   vtkNew<vtkPQMeshReader> read;
   read->SetFileName(onSurface.c_str());
   read->Update();
-  vtkAbstractArray* domain = read->GetOutput()->GetFieldData()->GetAbstractArray("Domain");
+  vtkAbstractArray* domain = read->GetOutput()->GetFieldData()->GetAbstractArray(names::Domain);
   ASSERT_NE(domain, nullptr);
   EXPECT_EQ(domain->GetVariantValue(0).ToString(), "surface");
   const auto bogus =
@@ -502,14 +505,15 @@ TEST(PqmeshCommand, CurvatureWritesTheArraysAndRejectsBadInput)
   reader->SetFileName(out.c_str());
   reader->Update();
   vtkPointData* pd = reader->GetOutput()->GetPointData();
-  for (const char* name : { "Normals", "PrincipalCurvatures", "PrincipalDirection1",
-         "PrincipalDirection2", "CurvatureTensor", "CurvatureValid", "CurvatureFlags" })
+  for (const char* name : { names::Normals, names::PrincipalCurvatures, names::PrincipalDirection1,
+         names::PrincipalDirection2, names::CurvatureTensor, names::CurvatureValid,
+         names::CurvatureFlags })
   {
     EXPECT_NE(pd->GetArray(name), nullptr) << name;
   }
   // The extreme curvature of the ellipsoid is a / c^2 = 3 at (±3, 0, 0).
   double range[2];
-  pd->GetArray("PrincipalCurvatures")->GetRange(range, 0);
+  pd->GetArray(names::PrincipalCurvatures)->GetRange(range, 0);
   EXPECT_NEAR(range[1], 3.0, 0.15);
 
   // One thread or all: the same bytes.
@@ -592,13 +596,14 @@ TEST(PqmeshCommand, RelativeAndSphereCommands)
     reader->SetFileName(out.c_str());
     reader->Update();
     vtkPointData* pd = reader->GetOutput()->GetPointData();
-    for (const char* name : { "RelativeCurvatures", "RelativeDirection1", "RelativeDirection2",
-           "RelativeGaussImage", "RelativeAngle", "RelativeValid", "PrincipalCurvatures" })
+    for (const char* name : { names::RelativeCurvatures, names::RelativeDirection1,
+           names::RelativeDirection2, names::RelativeGaussImage, names::RelativeAngle,
+           names::RelativeValid, names::PrincipalCurvatures })
     {
       EXPECT_NE(pd->GetArray(name), nullptr) << name;
     }
     std::vector<double> k;
-    vtkDataArray* relative = pd->GetArray("RelativeCurvatures");
+    vtkDataArray* relative = pd->GetArray(names::RelativeCurvatures);
     for (vtkIdType v = 0; v < relative->GetNumberOfTuples(); ++v)
     {
       k.push_back(relative->GetComponent(v, 0));
@@ -665,7 +670,8 @@ TEST(PqmeshCommand, UmbilicsCommand)
   };
   vtkSmartPointer<vtkPolyData> points = read(out);
   ASSERT_EQ(points->GetNumberOfPoints(), 4);
-  for (const char* name : { "UmbilicType", "UmbilicIndex", "FaceId", "Separatrices" })
+  for (const char* name :
+    { names::UmbilicType, names::UmbilicIndex, names::FaceId, names::Separatrices })
   {
     EXPECT_NE(points->GetPointData()->GetArray(name), nullptr) << name;
   }
@@ -748,11 +754,11 @@ TEST(PqmeshCommand, TraceCommand)
     << result.Out;
   vtkSmartPointer<vtkPolyData> lines = read(out);
   ASSERT_GT(lines->GetNumberOfLines(), 10);
-  for (const char* name : { "Family", "Level", "Termination" })
+  for (const char* name : { names::Family, names::Level, names::Termination })
   {
     EXPECT_NE(lines->GetCellData()->GetArray(name), nullptr) << name;
   }
-  EXPECT_NE(lines->GetPointData()->GetArray("FaceId"), nullptr);
+  EXPECT_NE(lines->GetPointData()->GetArray(names::FaceId), nullptr);
 
   // A constant spacing twice as wide gives fewer lines; segments, relative, seeds all run.
   result = RunPqmesh("--quiet trace " + Quote(input) + " -o " + Quote(out) + " --spacing 0.6");
@@ -777,12 +783,12 @@ TEST(PqmeshCommand, TraceCommand)
   lines = read(out);
   ASSERT_GT(lines->GetNumberOfLines(), 10);
   EXPECT_EQ(
-    lines->GetFieldData()->GetAbstractArray("DirectionField")->GetVariantValue(0).ToString(),
+    lines->GetFieldData()->GetAbstractArray(names::DirectionField)->GetVariantValue(0).ToString(),
     "smooth");
   vtkFieldData* figures = lines->GetFieldData();
-  ASSERT_NE(figures->GetArray("FieldIndexSum"), nullptr);
-  EXPECT_EQ(figures->GetArray("FieldIndexSum")->GetComponent(0, 0), 0.0);
-  EXPECT_GT(figures->GetArray("MinimumPairAngle")->GetComponent(0, 0), 80.0);
+  ASSERT_NE(figures->GetArray(names::FieldIndexSum), nullptr);
+  EXPECT_EQ(figures->GetArray(names::FieldIndexSum)->GetComponent(0, 0), 0.0);
+  EXPECT_GT(figures->GetArray(names::MinimumPairAngle)->GetComponent(0, 0), 80.0);
 
   // Usage errors 2, bad input 3; nothing written.
   const std::string never = folder.File("never.vtp");
@@ -822,8 +828,8 @@ TEST(PqmeshCommand, ParameterizeCommand)
   vtkNew<vtkPQMeshReader> reader;
   reader->SetFileName(out.c_str());
   reader->Update();
-  EXPECT_NE(reader->GetOutput()->GetPointData()->GetArray("ConformalCoordinates"), nullptr);
-  EXPECT_NE(reader->GetOutput()->GetCellData()->GetArray("AngleDistortion"), nullptr);
+  EXPECT_NE(reader->GetOutput()->GetPointData()->GetArray(names::ConformalCoordinates), nullptr);
+  EXPECT_NE(reader->GetOutput()->GetCellData()->GetArray(names::AngleDistortion), nullptr);
   result = RunPqmesh("--quiet parameterize " + Quote(input) + " -o " + Quote(out) + " --plane");
   ASSERT_EQ(result.Code, 0) << result.Err;
   reader->Modified();
@@ -863,10 +869,10 @@ TEST(PqmeshCommand, ExtractCommand)
   reader->Update();
   vtkPolyData* quads = reader->GetOutput();
   ASSERT_GT(quads->GetNumberOfPolys(), 50);
-  EXPECT_NE(quads->GetCellData()->GetArray("Planarity"), nullptr);
-  EXPECT_NE(quads->GetCellData()->GetArray("AngleDefect"), nullptr);
-  EXPECT_NE(quads->GetPointData()->GetArray("VertexKind"), nullptr);
-  EXPECT_NE(quads->GetPointData()->GetArray("LineIds"), nullptr);
+  EXPECT_NE(quads->GetCellData()->GetArray(names::Planarity), nullptr);
+  EXPECT_NE(quads->GetCellData()->GetArray(names::AngleDefect), nullptr);
+  EXPECT_NE(quads->GetPointData()->GetArray(names::VertexKind), nullptr);
+  EXPECT_NE(quads->GetPointData()->GetArray(names::LineIds), nullptr);
   // info reports the polygon mesh's quality.
   result = RunPqmesh("info --json " + Quote(out));
   const nlohmann::json info = nlohmann::json::parse(result.Out);
@@ -927,9 +933,9 @@ TEST(PqmeshCommand, PlanarizeCommand)
   reader->Update();
   vtkPolyData* pq = reader->GetOutput();
   ASSERT_GT(pq->GetNumberOfPolys(), 50);
-  EXPECT_LE(pq->GetCellData()->GetArray("Planarity")->GetRange()[1], 1e-3);
-  EXPECT_NE(pq->GetPointData()->GetArray("Displacement"), nullptr);
-  EXPECT_NE(pq->GetPointData()->GetArray("Closeness"), nullptr);
+  EXPECT_LE(pq->GetCellData()->GetArray(names::Planarity)->GetRange()[1], 1e-3);
+  EXPECT_NE(pq->GetPointData()->GetArray(names::Displacement), nullptr);
+  EXPECT_NE(pq->GetPointData()->GetArray(names::Closeness), nullptr);
   // OBJ output, the fixed boundary, the thesis' constraint.
   const std::string obj = folder.File("pq.obj");
   EXPECT_EQ(RunPqmesh("--quiet planarize " + Quote(quads) + " --reference " + Quote(input) +
@@ -1053,7 +1059,7 @@ TEST(PqmeshCommand, RenderCommand)
   EXPECT_NE(result.Err.find("NoSuchArray"), std::string::npos) << result.Err;
   result = RunPqmesh("render " + Quote(input) + " -o " + Quote(never) + " --glyphs principal");
   EXPECT_EQ(result.Code, 3);
-  EXPECT_NE(result.Err.find("PrincipalDirection1"), std::string::npos) << result.Err;
+  EXPECT_NE(result.Err.find(names::PrincipalDirection1), std::string::npos) << result.Err;
   const std::string badCamera = folder.File("bad.json");
   std::ofstream(badCamera) << R"({"position": [0, 0]})";
   result = RunPqmesh(render + Quote(never) + " --camera " + Quote(badCamera));
@@ -1138,7 +1144,7 @@ TEST(PqmeshCommand, SpherePrescribesUmbilics)
   vtkNew<vtkPQMeshReader> reader;
   reader->SetFileName(out.c_str());
   reader->Update();
-  vtkDataArray* k = reader->GetOutput()->GetPointData()->GetArray("RelativeCurvatures");
+  vtkDataArray* k = reader->GetOutput()->GetPointData()->GetArray(names::RelativeCurvatures);
   for (const vtkIdType v : { 10, 1200 })
   {
     EXPECT_NEAR(
@@ -1221,7 +1227,7 @@ TEST(PqmeshCommand, RunTakesPrescribedUmbilicsManualUmbilicsAndSeeds)
   vtkNew<vtkPQMeshReader> reader;
   reader->SetFileName((out + "/surface.vtp").c_str());
   reader->Update();
-  vtkDataArray* k = reader->GetOutput()->GetPointData()->GetArray("RelativeCurvatures");
+  vtkDataArray* k = reader->GetOutput()->GetPointData()->GetArray(names::RelativeCurvatures);
   for (const vtkIdType v : { 10, 1200 })
   {
     EXPECT_NEAR(
@@ -1231,7 +1237,7 @@ TEST(PqmeshCommand, RunTakesPrescribedUmbilicsManualUmbilicsAndSeeds)
   vtkNew<vtkPQMeshReader> umbilics;
   umbilics->SetFileName((out + "/umbilics.vtp").c_str());
   umbilics->Update();
-  vtkDataArray* manual = umbilics->GetOutput()->GetPointData()->GetArray("Manual");
+  vtkDataArray* manual = umbilics->GetOutput()->GetPointData()->GetArray(names::Manual);
   ASSERT_NE(manual, nullptr);
   double nearest = 1e300;
   for (vtkIdType i = 0; i < umbilics->GetOutput()->GetNumberOfPoints(); ++i)

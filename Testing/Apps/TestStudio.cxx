@@ -3,6 +3,8 @@
 // screenshots and a session, and the session reloads to the same result, in the studio and
 // in `pqmesh run --config`.
 #include "CommandRunner.h"
+
+#include "vtkPQArrayNames.h"
 #include "vtkPQCurvatureTensor.h"
 #include "vtkPQDefaultSurfaceSource.h"
 
@@ -220,8 +222,8 @@ TEST(Studio, ClicksOnTheSurfacePlaceSeedsUmbilicsAndPrescribedUmbilics)
   curvature->SetInputConnection(source->GetOutputPort());
   curvature->Update();
   vtkPolyData* surface = curvature->GetOutput();
-  vtkDataArray* k = surface->GetPointData()->GetArray("PrincipalCurvatures");
-  vtkDataArray* normals = surface->GetPointData()->GetArray("Normals");
+  vtkDataArray* k = surface->GetPointData()->GetArray(names::PrincipalCurvatures);
+  vtkDataArray* normals = surface->GetPointData()->GetArray(names::Normals);
   ASSERT_NE(k, nullptr);
   ASSERT_NE(normals, nullptr);
   const Eigen::Vector3d toCamera = Eigen::Vector3d(1, -1, 1).normalized();

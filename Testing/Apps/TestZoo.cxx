@@ -3,8 +3,10 @@
 // naming the file; never a crash, a hang (each run has a time limit), a partial output file or
 // a changed input file.
 #include "AnalyticSurfaces.h"
+
 #include "CommandRunner.h"
 #include "SharedData.h"
+#include "vtkPQArrayNames.h"
 
 #include "vtkPQMeshReader.h"
 
@@ -276,16 +278,18 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
 {
   const testing::TemporaryFolder folder;
   const std::vector<Fixture> zoo = MakeZoo(folder);
-  const std::vector<const char*> curvatureArrays = { "Normals", "PrincipalCurvatures",
-    "PrincipalDirection1", "PrincipalDirection2", "CurvatureValid" };
+  const std::vector<const char*> curvatureArrays = { names::Normals, names::PrincipalCurvatures,
+    names::PrincipalDirection1, names::PrincipalDirection2, names::CurvatureValid };
   std::vector<const char*> relativeArrays = curvatureArrays;
-  for (const char* name : { "RelativeCurvatures", "RelativeDirection1", "RelativeDirection2",
-         "RelativeGaussImage", "RelativeAngle", "RelativeValid" })
+  for (const char* name :
+    { names::RelativeCurvatures, names::RelativeDirection1, names::RelativeDirection2,
+      names::RelativeGaussImage, names::RelativeAngle, names::RelativeValid })
   {
     relativeArrays.push_back(name);
   }
-  const std::vector<const char*> umbilicArrays = { "UmbilicType", "UmbilicIndex", "FaceId",
-    "Separatrices", "SeparatrixDirections", "Barycentric", "Manual", "RelativeDelta", "Residual" };
+  const std::vector<const char*> umbilicArrays = { names::UmbilicType, names::UmbilicIndex,
+    names::FaceId, names::Separatrices, names::SeparatrixDirections, names::Barycentric,
+    names::Manual, names::RelativeDelta, names::Residual };
   const std::vector<Command> commands = {
     { "info", "info --json INPUT", "", {} },
     { "curvature", "curvature INPUT -o OUTPUT", "out.vtp", curvatureArrays },
@@ -299,15 +303,15 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
     { "umbilics-relative",
       "umbilics INPUT -o OUTPUT --sphere ellipsoid:2,1,1 --detection thesis --method ii", "u.vtp",
       umbilicArrays },
-    { "trace", "trace INPUT -o OUTPUT", "l.vtp", { "FaceId" } },
+    { "trace", "trace INPUT -o OUTPUT", "l.vtp", { names::FaceId } },
     { "trace-relative",
       "trace INPUT -o OUTPUT --sphere ellipsoid:2,1,1 --integration segments --initial anisotropic",
-      "l.vtp", { "FaceId" } },
+      "l.vtp", { names::FaceId } },
     { "sphere-mesh", "sphere mesh:INPUT --subdivisions 2 -o OUTPUT", "r.vtp",
-      { "Normals", "PrincipalRadii" } },
+      { names::Normals, names::PrincipalRadii } },
     // Triangles only are planar already; the polygon meshes reach it through `run`.
     { "planarize", "planarize INPUT --reference INPUT -o OUTPUT", "p.vtp",
-      { "Displacement", "Closeness" } },
+      { names::Displacement, names::Closeness } },
     { "run", "run INPUT -o OUTPUT --image-size 160 120", "run", {} },
     // Drawing needs no valid mesh: a defective one is drawn as it is, or refused (3).
     { "render", "render INPUT -o OUTPUT --image-size 160 120", "r.png", {} },
@@ -356,10 +360,11 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
           EXPECT_TRUE(fs::is_regular_file(output + "/summary.json"));
           ExpectCompleteAndFinite(output + "/surface.vtp", relativeArrays);
           ExpectCompleteAndFinite(output + "/umbilics.vtp", umbilicArrays);
-          ExpectCompleteAndFinite(output + "/lines.vtp", { "FaceId" });
-          ExpectCompleteAndFinite(output + "/quads.vtp", { "VertexKind", "LineIds", "FaceId" });
+          ExpectCompleteAndFinite(output + "/lines.vtp", { names::FaceId });
           ExpectCompleteAndFinite(
-            output + "/pq.vtp", { "VertexKind", "Displacement", "Closeness" });
+            output + "/quads.vtp", { names::VertexKind, names::LineIds, names::FaceId });
+          ExpectCompleteAndFinite(
+            output + "/pq.vtp", { names::VertexKind, names::Displacement, names::Closeness });
           EXPECT_TRUE(fs::is_regular_file(output + "/pq.obj"));
         }
         else if (!output.empty() && command.Name != "render")

@@ -174,7 +174,7 @@ void BM_LineNetwork(benchmark::State& state)
   const PrincipalFieldView view{ field.Normals, field.Curvatures, field.Directions1,
     field.Directions2, field.Valid };
   LineTracingOptions options;
-  options.Domain = state.range(1) == 1 ? LineDomain::Conformal : LineDomain::Surface;
+  options.Domain = state.range(1) == 1 ? Domain::Conformal : Domain::Surface;
   LineTracingResult result;
   for (auto _ : state)
   {

@@ -377,7 +377,7 @@ TEST(ParameterSpaceTracing, BadInputIsAnError)
 /// The network of a paraboloid's exact field with a constant spacing, on the mesh or in the
 /// conformal plane.
 LineTracingResult ParaboloidNetwork(
-  const TriangleMesh& mesh, const CurvatureField& truth, LineDomain domain)
+  const TriangleMesh& mesh, const CurvatureField& truth, Domain domain)
 {
   const PrincipalFieldView view{ truth.Normals, truth.Curvatures, truth.Directions1,
     truth.Directions2, truth.Valid };
@@ -446,12 +446,12 @@ TEST(ConformalNetwork, ParaboloidNetworkFollowsTheExactLines)
     const GeneratedMesh generated = paraboloid->Mesh(4000, meshSeed);
     const TriangleMesh mesh(generated.Coordinates, generated.Faces);
     const CurvatureField truth = testing::TruthField(*paraboloid, mesh);
-    const LineTracingResult plane = ParaboloidNetwork(mesh, truth, LineDomain::Conformal);
-    const LineTracingResult onMesh = ParaboloidNetwork(mesh, truth, LineDomain::Surface);
-    EXPECT_EQ(plane.Domain, LineDomain::Conformal);
+    const LineTracingResult plane = ParaboloidNetwork(mesh, truth, Domain::Conformal);
+    const LineTracingResult onMesh = ParaboloidNetwork(mesh, truth, Domain::Surface);
+    EXPECT_EQ(plane.Domain, Domain::Conformal);
     EXPECT_TRUE(plane.DomainFallback.empty());
     EXPECT_EQ(plane.Parameters.cols(), mesh.NumVertices());
-    EXPECT_EQ(onMesh.Domain, LineDomain::Surface);
+    EXPECT_EQ(onMesh.Domain, Domain::Surface);
     EXPECT_EQ(onMesh.Parameters.cols(), 0);
     EXPECT_GT(plane.NumSteps, 1000);
     EXPECT_LT(plane.MeanAngleDistortion, 1.02);
@@ -472,7 +472,7 @@ TEST(ConformalNetwork, ParaboloidNetworkFollowsTheExactLines)
     RecordProperty(key + "OnMeshNetworkErrorEdges", std::to_string(meshError));
 
     // Stage 5 on the surface and in the plane, for the same lines.
-    const QuadExtractionResult quads = ExtractQuadMesh(mesh, plane.Lines);
+    const QuadExtractionResult quads = ExtractQuadMeshOnSurface(mesh, plane.Lines);
     const QuadExtractionResult flat = ExtractQuadMeshInPlane(mesh, plane.Parameters, plane.Lines);
     for (const QuadExtractionResult* q : { &quads, &flat })
     {
@@ -538,8 +538,8 @@ TEST(ConformalNetwork, FlowerDomainKeepsEveryPieceOnTheSurface)
   const GeneratedMesh generated = surface->Mesh(5000, 3);
   const TriangleMesh mesh(generated.Coordinates, generated.Faces);
   const CurvatureField truth = testing::TruthField(*surface, mesh);
-  const LineTracingResult plane = ParaboloidNetwork(mesh, truth, LineDomain::Conformal);
-  ASSERT_EQ(plane.Domain, LineDomain::Conformal) << plane.DomainFallback;
+  const LineTracingResult plane = ParaboloidNetwork(mesh, truth, Domain::Conformal);
+  ASSERT_EQ(plane.Domain, Domain::Conformal) << plane.DomainFallback;
   EXPECT_GT(plane.Lines.size(), 20u);
   EXPECT_LT(LargestOffFace(mesh, plane), 1e-9);
   Index boundaryEnds = 0;
@@ -702,9 +702,9 @@ TEST(ConformalNetwork, ResultDoesNotDependOnThreads)
   const TriangleMesh mesh(generated.Coordinates, generated.Faces);
   const CurvatureField truth = testing::TruthField(*paraboloid, mesh);
   SetThreadCount(1);
-  const LineTracingResult one = ParaboloidNetwork(mesh, truth, LineDomain::Conformal);
+  const LineTracingResult one = ParaboloidNetwork(mesh, truth, Domain::Conformal);
   SetThreadCount(0);
-  const LineTracingResult all = ParaboloidNetwork(mesh, truth, LineDomain::Conformal);
+  const LineTracingResult all = ParaboloidNetwork(mesh, truth, Domain::Conformal);
   ASSERT_EQ(one.Lines.size(), all.Lines.size());
   for (std::size_t i = 0; i < one.Lines.size(); ++i)
   {
@@ -720,8 +720,8 @@ TEST(ConformalNetwork, ClosedSurfaceFallsBackToTheMesh)
   const GeneratedMesh generated = ellipsoid->Mesh(2000, 1);
   const TriangleMesh mesh(generated.Coordinates, generated.Faces);
   const CurvatureField truth = testing::TruthField(*ellipsoid, mesh);
-  const LineTracingResult result = ParaboloidNetwork(mesh, truth, LineDomain::Conformal);
-  EXPECT_EQ(result.Domain, LineDomain::Surface);
+  const LineTracingResult result = ParaboloidNetwork(mesh, truth, Domain::Conformal);
+  EXPECT_EQ(result.Domain, Domain::Surface);
   EXPECT_NE(result.DomainFallback.find("closed"), std::string::npos) << result.DomainFallback;
   EXPECT_GT(result.Lines.size(), 4u);
   EXPECT_EQ(result.Parameters.cols(), 0);

@@ -1,8 +1,10 @@
 // vtkPQConformalParameterization: the arrays and field data, the plane output, errors for
 // surfaces that are not discs (named), the input left unchanged.
 #include "AnalyticSurfaces.h"
+
 #include "FilterTestSupport.h"
 #include "VTKFixtures.h"
+#include "vtkPQArrayNames.h"
 
 #include "vtkPQConformalParameterization.h"
 #include "vtkPQErrorCode.h"
@@ -33,30 +35,32 @@ TEST(vtkPQConformalParameterization, ArraysPlaneAndErrors)
   map->Update();
   ASSERT_EQ(map->GetErrorCode(), 0u);
   vtkPolyData* out = map->GetOutput();
-  vtkDataArray* uv = out->GetPointData()->GetArray("ConformalCoordinates");
+  vtkDataArray* uv = out->GetPointData()->GetArray(names::ConformalCoordinates);
   ASSERT_NE(uv, nullptr);
   EXPECT_EQ(uv->GetNumberOfComponents(), 2);
   EXPECT_EQ(uv->GetNumberOfTuples(), roof->GetNumberOfPoints());
-  for (const char* name : { "AngleDistortion", "AreaDistortion" })
+  for (const char* name : { names::AngleDistortion, names::AreaDistortion })
   {
     vtkDataArray* array = out->GetCellData()->GetArray(name);
     ASSERT_NE(array, nullptr) << name;
     EXPECT_EQ(array->GetNumberOfTuples(), roof->GetNumberOfPolys()) << name;
   }
-  EXPECT_GE(FieldValue(out, "MeanAngleDistortion"), 1.0);
-  EXPECT_LT(FieldValue(out, "MeanAngleDistortion"), 1.02);
-  EXPECT_GE(FieldValue(out, "MaximumAngleDistortion"), FieldValue(out, "MeanAngleDistortion"));
-  EXPECT_EQ(FieldValue(out, "NumberOfFlippedFaces"), 0);
-  EXPECT_GT(FieldValue(out, "ConformalIterations"), 0);
+  EXPECT_GE(FieldValue(out, names::MeanAngleDistortion), 1.0);
+  EXPECT_LT(FieldValue(out, names::MeanAngleDistortion), 1.02);
+  EXPECT_GE(
+    FieldValue(out, names::MaximumAngleDistortion), FieldValue(out, names::MeanAngleDistortion));
+  EXPECT_EQ(FieldValue(out, names::NumberOfFlippedFaces), 0);
+  EXPECT_GT(FieldValue(out, names::ConformalIterations), 0);
   EXPECT_EQ(out->GetPoint(7)[2], before) << "the surface's points are kept";
-  EXPECT_EQ(roof->GetPointData()->GetArray("ConformalCoordinates"), nullptr) << "input unchanged";
+  EXPECT_EQ(roof->GetPointData()->GetArray(names::ConformalCoordinates), nullptr)
+    << "input unchanged";
 
   // The plane: points (u, v, 0), the surface's points as point data.
   map->OutputPlaneOn();
   map->Update();
   out = map->GetOutput();
-  uv = out->GetPointData()->GetArray("ConformalCoordinates");
-  vtkDataArray* surface = out->GetPointData()->GetArray("SurfacePoints");
+  uv = out->GetPointData()->GetArray(names::ConformalCoordinates);
+  vtkDataArray* surface = out->GetPointData()->GetArray(names::SurfacePoints);
   ASSERT_NE(surface, nullptr);
   for (vtkIdType v = 0; v < out->GetNumberOfPoints(); v += 97)
   {

@@ -1,8 +1,10 @@
 // vtkPQCurvatureLineTracer: DESIGN.md's arrays, closed lines, the umbilics and seeds ports, the
 // relative field, errors and cancellation.
 #include "AnalyticSurfaces.h"
+
 #include "FilterTestSupport.h"
 #include "VTKFixtures.h"
+#include "vtkPQArrayNames.h"
 
 #include "vtkPQCurvatureLineTracer.h"
 #include "vtkPQCurvatureTensor.h"
@@ -49,15 +51,16 @@ TEST(vtkPQCurvatureLineTracer, TorusArraysAndClosedLines)
   const vtkIdType lines = out->GetNumberOfLines();
   ASSERT_GT(lines, 20);
   EXPECT_EQ(
-    FieldValue(out, "NumberOfFamily1Lines") + FieldValue(out, "NumberOfFamily2Lines"), lines);
+    FieldValue(out, names::NumberOfFamily1Lines) + FieldValue(out, names::NumberOfFamily2Lines),
+    lines);
   vtkCellData* cd = out->GetCellData();
-  for (const char* name :
-    { "Family", "Level", "Termination", "StartTermination", "Closed", "SeedType", "Length" })
+  for (const char* name : { names::Family, names::Level, names::Termination,
+         names::StartTermination, names::Closed, names::SeedType, names::Length })
   {
     ASSERT_NE(cd->GetArray(name), nullptr) << name;
     EXPECT_EQ(cd->GetArray(name)->GetNumberOfTuples(), lines) << name;
   }
-  vtkDataArray* face = out->GetPointData()->GetArray("FaceId");
+  vtkDataArray* face = out->GetPointData()->GetArray(names::FaceId);
   ASSERT_NE(face, nullptr);
   EXPECT_EQ(face->GetNumberOfTuples(), out->GetNumberOfPoints());
   double range[2];
@@ -71,14 +74,15 @@ TEST(vtkPQCurvatureLineTracer, TorusArraysAndClosedLines)
     vtkIdType n = 0;
     const vtkIdType* ids = nullptr;
     cells->GetCellAtId(c, n, ids);
-    EXPECT_EQ(cd->GetArray("Closed")->GetComponent(c, 0), 1);
-    EXPECT_EQ(cd->GetArray("Termination")->GetComponent(c, 0), 6);
+    EXPECT_EQ(cd->GetArray(names::Closed)->GetComponent(c, 0), 1);
+    EXPECT_EQ(cd->GetArray(names::Termination)->GetComponent(c, 0), 6);
     ASSERT_GT(n, 3);
     EXPECT_EQ(ids[0], ids[n - 1]);
   }
-  EXPECT_LT(FieldValue(out, "UncoveredFraction1"), 0.02);
-  EXPECT_LT(FieldValue(out, "UncoveredFraction2"), 0.02);
-  auto* field = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("LineField"));
+  EXPECT_LT(FieldValue(out, names::UncoveredFraction1), 0.02);
+  EXPECT_LT(FieldValue(out, names::UncoveredFraction2), 0.02);
+  auto* field =
+    vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray(names::LineField));
   ASSERT_NE(field, nullptr);
   EXPECT_EQ(field->GetValue(0), "classical");
 
@@ -87,7 +91,7 @@ TEST(vtkPQCurvatureLineTracer, TorusArraysAndClosedLines)
   tracer->SetMaximumLines(3);
   tracer->Update();
   EXPECT_EQ(tracer->GetOutput()->GetNumberOfLines(), 3);
-  EXPECT_EQ(FieldValue(tracer->GetOutput(), "NumberOfFamily1Lines"), 0);
+  EXPECT_EQ(FieldValue(tracer->GetOutput(), names::NumberOfFamily1Lines), 0);
 }
 
 TEST(vtkPQCurvatureLineTracer, RelativeLinesFromTheDetectorsUmbilicsAndUserSeeds)
@@ -109,13 +113,14 @@ TEST(vtkPQCurvatureLineTracer, RelativeLinesFromTheDetectorsUmbilicsAndUserSeeds
   tracer->Update();
   ASSERT_EQ(tracer->GetErrorCode(), 0u);
   vtkPolyData* out = tracer->GetOutput();
-  auto* field = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("LineField"));
+  auto* field =
+    vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray(names::LineField));
   ASSERT_NE(field, nullptr);
   EXPECT_EQ(field->GetValue(0), "relative");
-  EXPECT_GT(FieldValue(out, "NumberOfFamily1Lines"), 5);
-  EXPECT_GT(FieldValue(out, "NumberOfFamily2Lines"), 5);
+  EXPECT_GT(FieldValue(out, names::NumberOfFamily1Lines), 5);
+  EXPECT_GT(FieldValue(out, names::NumberOfFamily2Lines), 5);
   // Lines start on the separatrices of the detector's umbilics.
-  vtkDataArray* seedType = out->GetCellData()->GetArray("SeedType");
+  vtkDataArray* seedType = out->GetCellData()->GetArray(names::SeedType);
   int separatrices = 0;
   for (vtkIdType c = 0; c < out->GetNumberOfLines(); ++c)
   {
@@ -129,7 +134,7 @@ TEST(vtkPQCurvatureLineTracer, RelativeLinesFromTheDetectorsUmbilicsAndUserSeeds
   where->InsertNextPoint(0.3, 1.2, 0.8);
   seeds->SetPoints(where);
   vtkNew<vtkIntArray> family;
-  family->SetName("Family");
+  family->SetName(names::Family);
   family->InsertNextValue(1);
   seeds->GetPointData()->AddArray(family);
   tracer->SetSeedsData(seeds);
@@ -137,8 +142,8 @@ TEST(vtkPQCurvatureLineTracer, RelativeLinesFromTheDetectorsUmbilicsAndUserSeeds
   tracer->SetMaximumLines(1);
   tracer->Update();
   ASSERT_EQ(tracer->GetOutput()->GetNumberOfLines(), 1);
-  EXPECT_EQ(tracer->GetOutput()->GetCellData()->GetArray("Family")->GetComponent(0, 0), 1);
-  EXPECT_EQ(tracer->GetOutput()->GetCellData()->GetArray("SeedType")->GetComponent(0, 0), 2);
+  EXPECT_EQ(tracer->GetOutput()->GetCellData()->GetArray(names::Family)->GetComponent(0, 0), 1);
+  EXPECT_EQ(tracer->GetOutput()->GetCellData()->GetArray(names::SeedType)->GetComponent(0, 0), 2);
 }
 
 // DirectionField SMOOTH on the thesis' figure 4.7 (a cylinder closed by a hemisphere): the
@@ -153,15 +158,20 @@ TEST(vtkPQCurvatureLineTracer, SmoothFieldCarriesTheCylindersLinesIntoTheCap)
   tracer->SetSpacing(0.25);
   tracer->Update();
   ASSERT_EQ(tracer->GetErrorCode(), 0u);
-  EXPECT_EQ(tracer->GetOutput(1)->GetNumberOfPoints(), 0) << "TENSOR: no field output";
+  // TENSOR: output 1 is the surface, without a line field.
+  EXPECT_EQ(tracer->GetOutput(1)->GetNumberOfPoints(), curvature->GetOutput()->GetNumberOfPoints());
+  EXPECT_EQ(tracer->GetOutput(1)->GetPointData()->GetArray(names::LineDirection1), nullptr);
   EXPECT_EQ(tracer->GetOutput(2)->GetNumberOfPoints(), 0);
   const auto coverage = [](vtkPolyData* lines)
-  { return FieldValue(lines, "UncoveredFraction1") + FieldValue(lines, "UncoveredFraction2"); };
+  {
+    return FieldValue(lines, names::UncoveredFraction1) +
+           FieldValue(lines, names::UncoveredFraction2);
+  };
   const auto capLines = [](vtkPolyData* lines)
   {
     int crossing = 0; // lines of family 1 that are circles in the cap: closed, above z = 0.3
-    vtkDataArray* family = lines->GetCellData()->GetArray("Family");
-    vtkDataArray* closed = lines->GetCellData()->GetArray("Closed");
+    vtkDataArray* family = lines->GetCellData()->GetArray(names::Family);
+    vtkDataArray* closed = lines->GetCellData()->GetArray(names::Closed);
     for (vtkIdType c = 0; c < lines->GetNumberOfLines(); ++c)
     {
       double p[3];
@@ -177,17 +187,18 @@ TEST(vtkPQCurvatureLineTracer, SmoothFieldCarriesTheCylindersLinesIntoTheCap)
   tracer->Update();
   ASSERT_EQ(tracer->GetErrorCode(), 0u);
   vtkPolyData* out = tracer->GetOutput();
-  EXPECT_EQ(out->GetFieldData()->GetAbstractArray("DirectionField")->GetVariantValue(0).ToString(),
+  EXPECT_EQ(
+    out->GetFieldData()->GetAbstractArray(names::DirectionField)->GetVariantValue(0).ToString(),
     "smooth");
-  EXPECT_EQ(FieldValue(out, "FieldIndexSum"), 1.0);
-  EXPECT_LE(FieldValue(out, "NumberOfFieldSingularities"), 2);
-  EXPECT_GT(FieldValue(out, "FieldEnergy"), 0);
-  EXPECT_GT(FieldValue(out, "MedianPairAngle"), 89);
-  EXPECT_EQ(FieldValue(out, "NumberOfDegeneratePairs"), 0);
+  EXPECT_EQ(FieldValue(out, names::FieldIndexSum), 1.0);
+  EXPECT_LE(FieldValue(out, names::NumberOfFieldSingularities), 2);
+  EXPECT_GT(FieldValue(out, names::FieldEnergy), 0);
+  EXPECT_GT(FieldValue(out, names::MedianPairAngle), 89);
+  EXPECT_EQ(FieldValue(out, names::NumberOfDegeneratePairs), 0);
   vtkPolyData* field = tracer->GetOutput(1);
   const vtkIdType n = curvature->GetOutput()->GetNumberOfPoints();
-  for (const char* name : { "LineDirection1", "LineDirection2", "LineFieldMagnitude",
-         "LineFieldValid", "PrincipalCurvatures" })
+  for (const char* name : { names::LineDirection1, names::LineDirection2, names::LineFieldMagnitude,
+         names::LineFieldValid, names::PrincipalCurvatures })
   {
     vtkDataArray* array = field->GetPointData()->GetArray(name);
     ASSERT_NE(array, nullptr) << name;
@@ -200,7 +211,7 @@ TEST(vtkPQCurvatureLineTracer, SmoothFieldCarriesTheCylindersLinesIntoTheCap)
   {
     EXPECT_GT(singularities->GetPoint(i)[2], 0.8) << "near the pole";
   }
-  EXPECT_NE(singularities->GetPointData()->GetArray("SeparatrixDirections"), nullptr);
+  EXPECT_NE(singularities->GetPointData()->GetArray(names::SeparatrixDirections), nullptr);
   // The circles go on into the cap; the tensor field's noise there breaks them up.
   EXPECT_GT(capLines(out), capLines(tensorLines) + 3)
     << capLines(out) << " vs " << capLines(tensorLines);
@@ -211,7 +222,7 @@ TEST(vtkPQCurvatureLineTracer, SmoothFieldCarriesTheCylindersLinesIntoTheCap)
   RecordProperty("SmoothUncovered", std::to_string(coverage(out)));
   RecordProperty("TensorUncovered", std::to_string(coverage(tensorLines)));
   // The curvature's own arrays are not changed (output 1 is a copy with the field added).
-  EXPECT_EQ(curvature->GetOutput()->GetPointData()->GetArray("LineDirection1"), nullptr);
+  EXPECT_EQ(curvature->GetOutput()->GetPointData()->GetArray(names::LineDirection1), nullptr);
 }
 
 // Domain CONFORMAL: the disc's lines traced in its conformal plane, with their (u, v); the quad
@@ -227,27 +238,51 @@ TEST(vtkPQCurvatureLineTracer, ConformalDomainAndTheExtractorFollowingIt)
   tracer->Update();
   ASSERT_EQ(tracer->GetErrorCode(), 0u);
   vtkPolyData* lines = tracer->GetOutput();
-  EXPECT_EQ(
-    lines->GetFieldData()->GetAbstractArray("Domain")->GetVariantValue(0).ToString(), "conformal");
+  EXPECT_EQ(lines->GetFieldData()->GetAbstractArray(names::Domain)->GetVariantValue(0).ToString(),
+    "conformal");
   ASSERT_GT(lines->GetNumberOfLines(), 10);
-  vtkDataArray* uv = lines->GetPointData()->GetArray("ConformalCoordinates");
+  vtkDataArray* uv = lines->GetPointData()->GetArray(names::ConformalCoordinates);
   ASSERT_NE(uv, nullptr);
   EXPECT_EQ(uv->GetNumberOfComponents(), 2);
   EXPECT_EQ(uv->GetNumberOfTuples(), lines->GetNumberOfPoints());
-  EXPECT_LT(FieldValue(lines, "MeanAngleDistortion"), 1.05);
-  EXPECT_GT(FieldValue(lines, "NumberOfSteps"), 100);
+  EXPECT_LT(FieldValue(lines, names::MeanAngleDistortion), 1.05);
+  EXPECT_GT(FieldValue(lines, names::NumberOfSteps), 100);
 
   vtkNew<vtkPQQuadExtractor> extractor;
   extractor->SetInputConnection(curvature->GetOutputPort());
   extractor->SetLinesConnection(tracer->GetOutputPort());
   EXPECT_EQ(extractor->GetDomain(), vtkPQQuadExtractor::AUTOMATIC);
   const auto domainOf = [](vtkPolyData* quads)
-  { return quads->GetFieldData()->GetAbstractArray("Domain")->GetVariantValue(0).ToString(); };
+  { return quads->GetFieldData()->GetAbstractArray(names::Domain)->GetVariantValue(0).ToString(); };
   extractor->Update();
   ASSERT_EQ(extractor->GetErrorCode(), 0u);
   EXPECT_EQ(domainOf(extractor->GetOutput()), "conformal");
-  EXPECT_EQ(FieldValue(extractor->GetOutput(), "TopologyMatches"), 1);
+  EXPECT_EQ(FieldValue(extractor->GetOutput(), names::TopologyMatches), 1);
   const vtkIdType inPlane = extractor->GetOutput()->GetNumberOfPolys();
+  // Connected to the tracer's output 1, the extractor takes the map the lines were traced in
+  // (the surface's ConformalCoordinates) instead of solving it again: the same mesh.
+  vtkPolyData* traced = tracer->GetOutput(1);
+  vtkDataArray* map = traced->GetPointData()->GetArray(names::ConformalCoordinates);
+  ASSERT_NE(map, nullptr);
+  EXPECT_EQ(map->GetNumberOfTuples(), curvature->GetOutput()->GetNumberOfPoints());
+  vtkNew<vtkPQQuadExtractor> following;
+  following->SetInputConnection(tracer->GetOutputPort(1));
+  following->SetLinesConnection(tracer->GetOutputPort());
+  following->Update();
+  ASSERT_EQ(following->GetErrorCode(), 0u);
+  EXPECT_EQ(domainOf(following->GetOutput()), "conformal");
+  EXPECT_EQ(following->GetOutput()->GetNumberOfPolys(), inPlane);
+  EXPECT_EQ(
+    following->GetOutput()->GetNumberOfPoints(), extractor->GetOutput()->GetNumberOfPoints());
+  // The map a tracer finds on its input is the one it traces in (AUTOMATIC_DOMAIN too).
+  vtkNew<vtkPQCurvatureLineTracer> retracer;
+  retracer->SetInputConnection(tracer->GetOutputPort(1));
+  retracer->SetDomain(vtkPQCurvatureLineTracer::AUTOMATIC_DOMAIN);
+  retracer->Update();
+  ASSERT_EQ(retracer->GetErrorCode(), 0u);
+  EXPECT_EQ(retracer->GetOutput()->GetNumberOfPoints(), lines->GetNumberOfPoints());
+  EXPECT_EQ(FieldValue(retracer->GetOutput(), names::NumberOfSteps),
+    FieldValue(lines, names::NumberOfSteps));
   extractor->SetDomain(vtkPQQuadExtractor::SURFACE);
   extractor->Update();
   EXPECT_EQ(domainOf(extractor->GetOutput()), "surface");
@@ -260,10 +295,13 @@ TEST(vtkPQCurvatureLineTracer, ConformalDomainAndTheExtractorFollowingIt)
   curvature->SetInputData(testing::ToPolyData(testing::MakeEllipsoid(1, 0.8, 0.6)->Mesh(2000, 1)));
   tracer->Update();
   ASSERT_EQ(tracer->GetErrorCode(), 0u);
-  EXPECT_EQ(
-    tracer->GetOutput()->GetFieldData()->GetAbstractArray("Domain")->GetVariantValue(0).ToString(),
+  EXPECT_EQ(tracer->GetOutput()
+              ->GetFieldData()
+              ->GetAbstractArray(names::Domain)
+              ->GetVariantValue(0)
+              .ToString(),
     "surface");
-  EXPECT_EQ(tracer->GetOutput()->GetPointData()->GetArray("ConformalCoordinates"), nullptr);
+  EXPECT_EQ(tracer->GetOutput()->GetPointData()->GetArray(names::ConformalCoordinates), nullptr);
   ASSERT_EQ(messages->GetNumberOfWarnings(), 1);
   EXPECT_NE(messages->GetWarning(0).find("closed"), std::string::npos) << messages->GetWarning(0);
   // The extractor asked for the plane falls back the same way.
@@ -299,8 +337,9 @@ TEST(vtkPQCurvatureLineTracer, ErrorsAndCancellation)
   vtkNew<vtkPoints> where;
   where->InsertNextPoint(0, 0, 1);
   umbilics->SetPoints(where);
-  for (const auto& [name, components, value] : std::vector<std::tuple<const char*, int, double>>{
-         { "FaceId", 1, 1e7 }, { "Separatrices", 1, 1 }, { "SeparatrixDirections", 9, 0 } })
+  for (const auto& [name, components, value] :
+    std::vector<std::tuple<const char*, int, double>>{ { names::FaceId, 1, 1e7 },
+      { names::Separatrices, 1, 1 }, { names::SeparatrixDirections, 9, 0 } })
   {
     vtkNew<vtkDoubleArray> array;
     array->SetName(name);
@@ -312,7 +351,8 @@ TEST(vtkPQCurvatureLineTracer, ErrorsAndCancellation)
   tracer->SetUmbilicsData(umbilics);
   tracer->Update();
   EXPECT_EQ(tracer->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
-  EXPECT_NE(messages->GetErrorText().find("FaceId"), std::string::npos) << messages->GetErrorText();
+  EXPECT_NE(messages->GetErrorText().find(names::FaceId), std::string::npos)
+    << messages->GetErrorText();
   tracer->SetUmbilicsData(nullptr);
 
   vtkNew<vtkCallbackCommand> abort;

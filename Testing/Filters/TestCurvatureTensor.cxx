@@ -1,8 +1,10 @@
 // vtkPQCurvatureTensor: the arrays of DESIGN.md with the core's values, the tensor's packing,
 // field data, errors for bad input, orientation, polygons, threads and progress.
 #include "AnalyticSurfaces.h"
+
 #include "BadMeshes.h"
 #include "VTKFixtures.h"
+#include "vtkPQArrayNames.h"
 
 #include "vtkPQCurvatureTensor.h"
 #include "vtkPQErrorCode.h"
@@ -62,9 +64,10 @@ TEST(vtkPQCurvatureTensor, EllipsoidArraysAgreeWithTheTruth)
     {
       const char* Name;
       int Components;
-    } arrays[] = { { "Normals", 3 }, { "PrincipalCurvatures", 2 }, { "PrincipalDirection1", 3 },
-      { "PrincipalDirection2", 3 }, { "CurvatureTensor", 6 }, { "CurvatureValid", 1 },
-      { "CurvatureFlags", 1 }, { "CurvatureDiagnostic", 1 } };
+    } arrays[] = { { names::Normals, 3 }, { names::PrincipalCurvatures, 2 },
+      { names::PrincipalDirection1, 3 }, { names::PrincipalDirection2, 3 },
+      { names::CurvatureTensor, 6 }, { names::CurvatureValid, 1 }, { names::CurvatureFlags, 1 },
+      { names::CurvatureDiagnostic, 1 } };
     for (const auto& expected : arrays)
     {
       vtkDataArray* array = pd->GetArray(expected.Name);
@@ -72,12 +75,12 @@ TEST(vtkPQCurvatureTensor, EllipsoidArraysAgreeWithTheTruth)
       EXPECT_EQ(array->GetNumberOfComponents(), expected.Components) << expected.Name;
       EXPECT_EQ(array->GetNumberOfTuples(), out->GetNumberOfPoints()) << expected.Name;
     }
-    EXPECT_EQ(pd->GetNormals(), pd->GetArray("Normals"));
-    vtkDataArray* k = pd->GetArray("PrincipalCurvatures");
-    vtkDataArray* e1 = pd->GetArray("PrincipalDirection1");
-    vtkDataArray* e2 = pd->GetArray("PrincipalDirection2");
-    vtkDataArray* normals = pd->GetArray("Normals");
-    vtkDataArray* tensor = pd->GetArray("CurvatureTensor");
+    EXPECT_EQ(pd->GetNormals(), pd->GetArray(names::Normals));
+    vtkDataArray* k = pd->GetArray(names::PrincipalCurvatures);
+    vtkDataArray* e1 = pd->GetArray(names::PrincipalDirection1);
+    vtkDataArray* e2 = pd->GetArray(names::PrincipalDirection2);
+    vtkDataArray* normals = pd->GetArray(names::Normals);
+    vtkDataArray* tensor = pd->GetArray(names::CurvatureTensor);
     double worst = 0;
     for (vtkIdType v = 0; v < out->GetNumberOfPoints(); ++v)
     {
@@ -103,12 +106,12 @@ TEST(vtkPQCurvatureTensor, EllipsoidArraysAgreeWithTheTruth)
     EXPECT_LT(worst, 0.5);
 
     vtkFieldData* fd = out->GetFieldData();
-    auto* methodName = vtkStringArray::SafeDownCast(fd->GetAbstractArray("CurvatureMethod"));
+    auto* methodName = vtkStringArray::SafeDownCast(fd->GetAbstractArray(names::CurvatureMethod));
     ASSERT_NE(methodName, nullptr);
     EXPECT_EQ(methodName->GetValue(0), method == vtkPQCurvatureTensor::JET_FIT        ? "jet"
                                        : method == vtkPQCurvatureTensor::FACE_TENSORS ? "face"
                                                                                       : "ii");
-    vtkDataArray* range = fd->GetArray("CurvatureRange");
+    vtkDataArray* range = fd->GetArray(names::CurvatureRange);
     ASSERT_NE(range, nullptr);
     ASSERT_EQ(range->GetNumberOfTuples(), 4);
     double k1Range[2], k2Range[2];
@@ -118,7 +121,7 @@ TEST(vtkPQCurvatureTensor, EllipsoidArraysAgreeWithTheTruth)
     EXPECT_EQ(range->GetComponent(1, 0), k1Range[1]);
     EXPECT_EQ(range->GetComponent(2, 0), k2Range[0]);
     EXPECT_EQ(range->GetComponent(3, 0), k2Range[1]);
-    EXPECT_EQ(fd->GetArray("NumberOfInvalidCurvatures")->GetTuple1(0), 0);
+    EXPECT_EQ(fd->GetArray(names::NumberOfInvalidCurvatures)->GetTuple1(0), 0);
   }
 }
 
@@ -132,7 +135,7 @@ TEST(vtkPQCurvatureTensor, OrientationSetsTheSigns)
   reverse->ReverseCellsOn();
   reverse->Update();
   const vtkSmartPointer<vtkPolyData> outward = Estimate(reverse->GetOutput());
-  vtkDataArray* k = outward->GetPointData()->GetArray("PrincipalCurvatures");
+  vtkDataArray* k = outward->GetPointData()->GetArray(names::PrincipalCurvatures);
   for (vtkIdType v = 0; v < input->GetNumberOfPoints(); ++v)
   {
     EXPECT_NEAR(k->GetComponent(v, 0), 0.5, 0.02);
@@ -146,8 +149,8 @@ TEST(vtkPQCurvatureTensor, OrientationSetsTheSigns)
   reverse->Update();
   const vtkSmartPointer<vtkPolyData> up = Estimate(open);
   const vtkSmartPointer<vtkPolyData> down = Estimate(reverse->GetOutput());
-  vtkDataArray* kUp = up->GetPointData()->GetArray("PrincipalCurvatures");
-  vtkDataArray* kDown = down->GetPointData()->GetArray("PrincipalCurvatures");
+  vtkDataArray* kUp = up->GetPointData()->GetArray(names::PrincipalCurvatures);
+  vtkDataArray* kDown = down->GetPointData()->GetArray(names::PrincipalCurvatures);
   for (vtkIdType v = 0; v < open->GetNumberOfPoints(); ++v)
   {
     ASSERT_NEAR(kDown->GetComponent(v, 0), -kUp->GetComponent(v, 1), 1e-9) << v;
@@ -170,8 +173,8 @@ TEST(vtkPQCurvatureTensor, QuadsAreTriangulated)
   // The validator's warning is passed on.
   ASSERT_EQ(messages->GetNumberOfWarnings(), 1);
   EXPECT_NE(messages->GetWarning(0).find("polygons-triangulated"), std::string::npos);
-  vtkDataArray* k = out->GetPointData()->GetArray("PrincipalCurvatures");
-  vtkDataArray* flags = out->GetPointData()->GetArray("CurvatureFlags");
+  vtkDataArray* k = out->GetPointData()->GetArray(names::PrincipalCurvatures);
+  vtkDataArray* flags = out->GetPointData()->GetArray(names::CurvatureFlags);
   int boundary = 0;
   for (vtkIdType v = 0; v < out->GetNumberOfPoints(); ++v)
   {
@@ -201,7 +204,8 @@ TEST(vtkPQCurvatureTensor, ResultDoesNotDependOnTheThreads)
     const vtkSmartPointer<vtkPolyData> one = Estimate(input, method);
     SetThreadCount(0);
     const vtkSmartPointer<vtkPolyData> all = Estimate(input, method);
-    for (const char* name : { "PrincipalCurvatures", "PrincipalDirection1", "CurvatureTensor" })
+    for (const char* name :
+      { names::PrincipalCurvatures, names::PrincipalDirection1, names::CurvatureTensor })
     {
       vtkDataArray* a = one->GetPointData()->GetArray(name);
       vtkDataArray* b = all->GetPointData()->GetArray(name);

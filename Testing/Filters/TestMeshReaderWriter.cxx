@@ -1,7 +1,9 @@
 // vtkPQMeshReader and vtkPQMeshWriter: every format both ways, point merging for OBJ and STL,
 // and a clear error, never a crash, for missing, empty, garbage and truncated files.
 #include "BadMeshes.h"
+
 #include "FilterTestSupport.h"
+#include "vtkPQArrayNames.h"
 
 #include "vtkPQDefaultSurfaceSource.h"
 #include "vtkPQErrorCode.h"
@@ -85,8 +87,8 @@ TEST(MeshReaderWriter, RoundTripsEveryFormat)
   }
   // VTP keeps every array, including field data.
   const testing::Outcome vtp = ReadAndValidate(folder.File("roof.vtp"));
-  EXPECT_NE(vtp.Mesh->GetPointData()->GetArray("Normals"), nullptr);
-  EXPECT_NE(vtp.Mesh->GetFieldData()->GetArray("EulerCharacteristic"), nullptr);
+  EXPECT_NE(vtp.Mesh->GetPointData()->GetArray(names::Normals), nullptr);
+  EXPECT_NE(vtp.Mesh->GetFieldData()->GetArray(names::EulerCharacteristic), nullptr);
   EXPECT_EQ(FilesIn(folder.Path()), 5u) << "no temporary files left behind";
 }
 
@@ -103,8 +105,9 @@ TEST(MeshReaderWriter, ObjCornersWithTheirOwnNormalsKeepTheirVertices)
   ASSERT_TRUE(outcome.Valid) << outcome.Error;
   EXPECT_EQ(outcome.Surface->GetNumberOfPoints(), 4);
   EXPECT_EQ(outcome.Surface->GetNumberOfPolys(), 4);
-  EXPECT_EQ(outcome.Surface->GetFieldData()->GetArray("NumberOfBoundaryLoops")->GetTuple1(0), 0);
-  EXPECT_EQ(outcome.Surface->GetFieldData()->GetArray("EulerCharacteristic")->GetTuple1(0), 2);
+  EXPECT_EQ(
+    outcome.Surface->GetFieldData()->GetArray(names::NumberOfBoundaryLoops)->GetTuple1(0), 0);
+  EXPECT_EQ(outcome.Surface->GetFieldData()->GetArray(names::EulerCharacteristic)->GetTuple1(0), 2);
 }
 
 TEST(MeshReaderWriter, StlCornersAreMerged)
@@ -161,7 +164,7 @@ TEST(MeshReaderWriter, BinaryStlWithASolidHeader)
   const testing::Outcome good = ReadAndValidate(whole);
   ASSERT_TRUE(good.Valid) << good.Error;
   EXPECT_EQ(good.Surface->GetNumberOfPoints(), 4);
-  EXPECT_EQ(good.Surface->GetFieldData()->GetArray("EulerCharacteristic")->GetTuple1(0), 2);
+  EXPECT_EQ(good.Surface->GetFieldData()->GetArray(names::EulerCharacteristic)->GetTuple1(0), 2);
 
   // Cut by one triangle: the reader's error, although the header starts with "solid".
   const std::string cut = folder.File("cut.stl");

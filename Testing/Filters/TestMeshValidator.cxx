@@ -1,8 +1,10 @@
 // vtkPQMeshValidator: each defect fixture gets its own error through the VTK layer; polygons,
 // strips, lines and vertices are handled as documented; outputs carry normals and field data.
 #include "BadMeshes.h"
+
 #include "FilterTestSupport.h"
 #include "VTKFixtures.h"
+#include "vtkPQArrayNames.h"
 
 #include "vtkPQErrorCode.h"
 
@@ -101,19 +103,19 @@ TEST(MeshValidator, SphereGetsOutwardNormalsAndFieldData)
   vtkPolyData* out = v.Output();
   vtkDataArray* normals = out->GetPointData()->GetNormals();
   ASSERT_NE(normals, nullptr);
-  EXPECT_STREQ(normals->GetName(), "Normals");
+  EXPECT_STREQ(normals->GetName(), names::Normals);
   for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
   {
     const Eigen::Vector3d p(out->GetPoint(i));
     const Eigen::Vector3d n(normals->GetTuple3(i));
     EXPECT_GT(n.dot(p.normalized()), 0.99);
   }
-  EXPECT_EQ(Field(out, "EulerCharacteristic"), 2);
-  EXPECT_EQ(Field(out, "NumberOfComponents"), 1);
-  EXPECT_EQ(Field(out, "NumberOfBoundaryLoops"), 0);
-  EXPECT_EQ(Field(out, "ComponentGenus"), 0);
-  EXPECT_GT(Field(out, "MeanEdgeLength"), 0);
-  EXPECT_EQ(Field(out, "NumberOfEdges"), 3 * out->GetNumberOfPolys() / 2);
+  EXPECT_EQ(Field(out, names::EulerCharacteristic), 2);
+  EXPECT_EQ(Field(out, names::NumberOfComponents), 1);
+  EXPECT_EQ(Field(out, names::NumberOfBoundaryLoops), 0);
+  EXPECT_EQ(Field(out, names::ComponentGenus), 0);
+  EXPECT_GT(Field(out, names::MeanEdgeLength), 0);
+  EXPECT_EQ(Field(out, names::NumberOfEdges), 3 * out->GetNumberOfPolys() / 2);
 }
 
 TEST(MeshValidator, QuadsAreTriangulatedWithAWarning)
@@ -132,9 +134,9 @@ TEST(MeshValidator, QuadsAreTriangulatedWithAWarning)
   EXPECT_EQ(v.Validator->GetIssueCount(0), 36);
   EXPECT_EQ(v.Output()->GetNumberOfPolys(), 72);
   // The quads' own edges and mean edge length, not those of the triangulation.
-  EXPECT_EQ(Field(v.Output(), "NumberOfEdges"), 2 * 6 * 7);
-  EXPECT_NEAR(Field(v.Output(), "MeanEdgeLength"), 1.0, 0.01);
-  EXPECT_EQ(Field(v.Output(), "EulerCharacteristic"), 1);
+  EXPECT_EQ(Field(v.Output(), names::NumberOfEdges), 2 * 6 * 7);
+  EXPECT_NEAR(Field(v.Output(), names::MeanEdgeLength), 1.0, 0.01);
+  EXPECT_EQ(Field(v.Output(), names::EulerCharacteristic), 1);
   // Cell data follows the triangles.
   vtkDataArray* passed = v.Output()->GetCellData()->GetArray("QuadId");
   ASSERT_NE(passed, nullptr);
@@ -171,7 +173,7 @@ TEST(MeshValidator, StripsLinesAndVertices)
   EXPECT_EQ(v.Output()->GetNumberOfLines(), 0);
   EXPECT_EQ(v.Output()->GetNumberOfVerts(), 0);
   EXPECT_EQ(v.Output()->GetNumberOfStrips(), 0);
-  EXPECT_EQ(Field(v.Output(), "EulerCharacteristic"), 2);
+  EXPECT_EQ(Field(v.Output(), names::EulerCharacteristic), 2);
 }
 
 TEST(MeshValidator, PolygonsThatCannotBeTriangulatedAreNeverDropped)

@@ -1,8 +1,10 @@
 // vtkPQPlanarizer: the stage-5 pipeline planarized (DESIGN.md's arrays, the summary and the
 // history in field data, the user mask of fixed vertices, arrays passed through) and errors.
 #include "AnalyticSurfaces.h"
+
 #include "FilterTestSupport.h"
 #include "VTKFixtures.h"
+#include "vtkPQArrayNames.h"
 
 #include "vtkPQCurvatureLineTracer.h"
 #include "vtkPQCurvatureTensor.h"
@@ -54,33 +56,35 @@ TEST(vtkPQPlanarizer, TorusQuadsBecomePlanarNearTheSurface)
     vtkPolyData* out = planarizer->GetOutput();
     ASSERT_EQ(out->GetNumberOfPolys(), quads->GetNumberOfPolys());
     ASSERT_EQ(out->GetNumberOfPoints(), quads->GetNumberOfPoints());
-    EXPECT_EQ(FieldValue(out, "Converged"), 1);
-    EXPECT_LE(FieldValue(out, "MaxPlanarity"), 1e-3);
-    EXPECT_LT(FieldValue(out, "MaxPlanarity"), FieldValue(quads, "MaxPlanarity"));
-    EXPECT_LE(FieldValue(out, "MaxCloseness"), 5e-3 * FieldValue(out, "ReferenceDiagonal"));
-    EXPECT_LE(FieldValue(out, "MeanCloseness"), 1e-3 * FieldValue(out, "ReferenceDiagonal"));
-    EXPECT_EQ(FieldValue(out, "QuadFraction"), 1.0);
+    EXPECT_EQ(FieldValue(out, names::Converged), 1);
+    EXPECT_LE(FieldValue(out, names::MaxPlanarity), 1e-3);
+    EXPECT_LT(FieldValue(out, names::MaxPlanarity), FieldValue(quads, names::MaxPlanarity));
+    EXPECT_LE(
+      FieldValue(out, names::MaxCloseness), 5e-3 * FieldValue(out, names::ReferenceDiagonal));
+    EXPECT_LE(
+      FieldValue(out, names::MeanCloseness), 1e-3 * FieldValue(out, names::ReferenceDiagonal));
+    EXPECT_EQ(FieldValue(out, names::QuadFraction), 1.0);
     // Per-face and per-vertex arrays, stage 5's labels passed through, FaceId dropped.
-    vtkDataArray* planarity = out->GetCellData()->GetArray("Planarity");
+    vtkDataArray* planarity = out->GetCellData()->GetArray(names::Planarity);
     ASSERT_NE(planarity, nullptr);
     EXPECT_LE(planarity->GetRange()[1], 1e-3);
-    ASSERT_NE(out->GetCellData()->GetArray("AngleDefect"), nullptr);
-    for (const char* name : { "Displacement", "Closeness" })
+    ASSERT_NE(out->GetCellData()->GetArray(names::AngleDefect), nullptr);
+    for (const char* name : { names::Displacement, names::Closeness })
     {
       vtkDataArray* array = out->GetPointData()->GetArray(name);
       ASSERT_NE(array, nullptr) << name;
       EXPECT_EQ(array->GetNumberOfTuples(), out->GetNumberOfPoints());
       EXPECT_GE(array->GetRange()[0], 0.0);
     }
-    EXPECT_GT(out->GetPointData()->GetArray("Displacement")->GetRange()[1], 0.0);
-    EXPECT_NE(out->GetPointData()->GetArray("VertexKind"), nullptr);
-    EXPECT_NE(out->GetPointData()->GetArray("LineIds"), nullptr);
-    EXPECT_EQ(out->GetPointData()->GetArray("FaceId"), nullptr);
+    EXPECT_GT(out->GetPointData()->GetArray(names::Displacement)->GetRange()[1], 0.0);
+    EXPECT_NE(out->GetPointData()->GetArray(names::VertexKind), nullptr);
+    EXPECT_NE(out->GetPointData()->GetArray(names::LineIds), nullptr);
+    EXPECT_EQ(out->GetPointData()->GetArray(names::FaceId), nullptr);
     // The history starts at the input and ends at the output.
-    vtkDataArray* history = out->GetFieldData()->GetArray("HistoryMaxPlanarity");
+    vtkDataArray* history = out->GetFieldData()->GetArray(names::HistoryMaxPlanarity);
     ASSERT_NE(history, nullptr);
-    EXPECT_EQ(history->GetNumberOfTuples(), FieldValue(out, "Iterations") + 1);
-    EXPECT_DOUBLE_EQ(history->GetComponent(0, 0), FieldValue(quads, "MaxPlanarity"));
+    EXPECT_EQ(history->GetNumberOfTuples(), FieldValue(out, names::Iterations) + 1);
+    EXPECT_DOUBLE_EQ(history->GetComponent(0, 0), FieldValue(quads, names::MaxPlanarity));
     EXPECT_LE(history->GetComponent(history->GetNumberOfTuples() - 1, 0), 1e-3);
     std::ostringstream print;
     planarizer->Print(print);
@@ -103,7 +107,7 @@ TEST(vtkPQPlanarizer, MaskedVerticesStayAndBadInputIsReported)
   vtkNew<vtkPolyData> quads;
   quads->DeepCopy(extractor->GetOutput());
   vtkNew<vtkIntArray> fixed;
-  fixed->SetName("Fixed");
+  fixed->SetName(names::Fixed);
   fixed->SetNumberOfTuples(quads->GetNumberOfPoints());
   for (vtkIdType v = 0; v < quads->GetNumberOfPoints(); ++v)
   {
@@ -116,7 +120,7 @@ TEST(vtkPQPlanarizer, MaskedVerticesStayAndBadInputIsReported)
   planarizer->Update();
   ASSERT_EQ(planarizer->GetErrorCode(), 0u);
   vtkPolyData* out = planarizer->GetOutput();
-  EXPECT_EQ(FieldValue(out, "NumberOfFixedVertices"), (quads->GetNumberOfPoints() + 6) / 7);
+  EXPECT_EQ(FieldValue(out, names::NumberOfFixedVertices), (quads->GetNumberOfPoints() + 6) / 7);
   for (vtkIdType v = 0; v < quads->GetNumberOfPoints(); v += 7)
   {
     double before[3], after[3];
@@ -134,8 +138,9 @@ TEST(vtkPQPlanarizer, MaskedVerticesStayAndBadInputIsReported)
   planarizer->Modified();
   planarizer->Update();
   EXPECT_EQ(planarizer->GetErrorCode(), static_cast<unsigned long>(vtkPQErrorCode::BadInputError));
-  EXPECT_NE(messages->GetErrorText().find("Fixed"), std::string::npos) << messages->GetErrorText();
-  quads->GetPointData()->RemoveArray("Fixed");
+  EXPECT_NE(messages->GetErrorText().find(names::Fixed), std::string::npos)
+    << messages->GetErrorText();
+  quads->GetPointData()->RemoveArray(names::Fixed);
   // No reference; a reference that is not a triangle mesh; a mesh without polygons.
   vtkNew<vtkPQPlanarizer> alone;
   alone->AddObserver(vtkCommand::ErrorEvent, messages);
@@ -162,7 +167,7 @@ TEST(vtkPQPlanarizer, MaskedVerticesStayAndBadInputIsReported)
   planarizer->Update();
   EXPECT_EQ(planarizer->GetErrorCode(), 0u);
   EXPECT_EQ(planarizer->GetOutput()->GetNumberOfPolys(), 0);
-  EXPECT_EQ(FieldValue(planarizer->GetOutput(), "Converged"), 1);
+  EXPECT_EQ(FieldValue(planarizer->GetOutput(), names::Converged), 1);
 }
 
 } // namespace

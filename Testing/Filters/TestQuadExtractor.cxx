@@ -1,8 +1,10 @@
 // vtkPQQuadExtractor: DESIGN.md's arrays, the field data summary, the umbilics port, the line
 // conversion (closed polylines repeat their first id) and errors.
 #include "AnalyticSurfaces.h"
+
 #include "FilterTestSupport.h"
 #include "VTKFixtures.h"
+#include "vtkPQArrayNames.h"
 
 #include "vtkPQCurvatureLineTracer.h"
 #include "vtkPQCurvatureTensor.h"
@@ -45,28 +47,28 @@ TEST(vtkPQQuadExtractor, TorusArraysAndSummary)
   const vtkIdType faces = out->GetNumberOfPolys();
   ASSERT_GT(faces, 100);
   // Meridians and parallels: quads only, valence 4, the torus' Euler characteristic.
-  EXPECT_EQ(FieldValue(out, "QuadFraction"), 1.0);
-  EXPECT_EQ(FieldValue(out, "EulerCharacteristic"), 0);
-  EXPECT_EQ(FieldValue(out, "TopologyMatches"), 1);
-  EXPECT_NEAR(FieldValue(out, "AreaRatio"), 1.0, 0.02);
-  vtkDataArray* valences = out->GetFieldData()->GetArray("ValenceCounts");
+  EXPECT_EQ(FieldValue(out, names::QuadFraction), 1.0);
+  EXPECT_EQ(FieldValue(out, names::EulerCharacteristic), 0);
+  EXPECT_EQ(FieldValue(out, names::TopologyMatches), 1);
+  EXPECT_NEAR(FieldValue(out, names::AreaRatio), 1.0, 0.02);
+  vtkDataArray* valences = out->GetFieldData()->GetArray(names::ValenceCounts);
   ASSERT_NE(valences, nullptr);
   EXPECT_EQ(valences->GetNumberOfTuples(), 5);
   EXPECT_EQ(valences->GetComponent(4, 0), out->GetNumberOfPoints());
-  for (const char* name : { "Planarity", "AngleDefect" })
+  for (const char* name : { names::Planarity, names::AngleDefect })
   {
     vtkDataArray* array = out->GetCellData()->GetArray(name);
     ASSERT_NE(array, nullptr) << name;
     EXPECT_EQ(array->GetNumberOfTuples(), faces);
   }
-  EXPECT_LT(out->GetCellData()->GetArray("Planarity")->GetRange()[1], 0.01);
-  vtkDataArray* kind = out->GetPointData()->GetArray("VertexKind");
-  vtkDataArray* lines = out->GetPointData()->GetArray("LineIds");
+  EXPECT_LT(out->GetCellData()->GetArray(names::Planarity)->GetRange()[1], 0.01);
+  vtkDataArray* kind = out->GetPointData()->GetArray(names::VertexKind);
+  vtkDataArray* lines = out->GetPointData()->GetArray(names::LineIds);
   ASSERT_NE(kind, nullptr);
   ASSERT_NE(lines, nullptr);
-  ASSERT_NE(out->GetPointData()->GetArray("FaceId"), nullptr);
+  ASSERT_NE(out->GetPointData()->GetArray(names::FaceId), nullptr);
   EXPECT_EQ(lines->GetNumberOfComponents(), 2);
-  vtkDataArray* family = tracer->GetOutput()->GetCellData()->GetArray("Family");
+  vtkDataArray* family = tracer->GetOutput()->GetCellData()->GetArray(names::Family);
   for (vtkIdType v = 0; v < out->GetNumberOfPoints(); ++v)
   {
     ASSERT_EQ(kind->GetComponent(v, 0), 1) << v; // all crossings
@@ -97,13 +99,13 @@ TEST(vtkPQQuadExtractor, EllipsoidUmbilicsPortAndSplitting)
   extractor->Update();
   ASSERT_EQ(extractor->GetErrorCode(), 0u);
   vtkPolyData* out = extractor->GetOutput();
-  EXPECT_EQ(FieldValue(out, "TopologyMatches"), 1);
-  EXPECT_GT(FieldValue(out, "QuadFraction"), 0.95);
-  vtkDataArray* sizes = out->GetFieldData()->GetArray("FaceSizeCounts");
+  EXPECT_EQ(FieldValue(out, names::TopologyMatches), 1);
+  EXPECT_GT(FieldValue(out, names::QuadFraction), 0.95);
+  vtkDataArray* sizes = out->GetFieldData()->GetArray(names::FaceSizeCounts);
   ASSERT_NE(sizes, nullptr);
   EXPECT_LE(sizes->GetNumberOfTuples(), 5); // triangles and quads only
   int umbilicVertices = 0;
-  vtkDataArray* kind = out->GetPointData()->GetArray("VertexKind");
+  vtkDataArray* kind = out->GetPointData()->GetArray(names::VertexKind);
   for (vtkIdType v = 0; v < out->GetNumberOfPoints(); ++v)
   {
     umbilicVertices += kind->GetComponent(v, 0) == 4 ? 1 : 0;
@@ -132,17 +134,17 @@ TEST(vtkPQQuadExtractor, MissingOrWrongLinesAreBadInput)
   tracer->SetInputConnection(curvature->GetOutputPort());
   tracer->Update();
   ASSERT_GT(tracer->GetOutput()->GetNumberOfLines(), 0);
-  for (const char* defect : { "Family", "FaceId" })
+  for (const char* defect : { names::Family, names::FaceId })
   {
     vtkNew<vtkPolyData> lines;
     lines->DeepCopy(tracer->GetOutput());
-    if (std::string(defect) == "Family")
+    if (std::string(defect) == names::Family)
     {
-      lines->GetCellData()->GetArray("Family")->SetComponent(0, 0, 7);
+      lines->GetCellData()->GetArray(names::Family)->SetComponent(0, 0, 7);
     }
     else
     {
-      lines->GetPointData()->GetArray("FaceId")->SetComponent(0, 0, -3);
+      lines->GetPointData()->GetArray(names::FaceId)->SetComponent(0, 0, -3);
     }
     extractor->SetInputConnection(curvature->GetOutputPort());
     extractor->SetLinesData(lines);

@@ -2,7 +2,9 @@
 // whole pipeline, the unit sphere giving back stage 1, updates that do not recompute stage 1,
 // and errors for input without a curvature tensor or an impossible sphere.
 #include "AnalyticSurfaces.h"
+
 #include "VTKFixtures.h"
+#include "vtkPQArrayNames.h"
 
 #include "Relative/RelativeSphere.h"
 #include "Relative/SphericalHarmonics.h"
@@ -60,16 +62,17 @@ TEST(vtkPQRelativeCurvature, ScaledSphereIsRelativelyUmbilicAndOnlyThisFilterUpd
   ASSERT_EQ(relative->GetErrorCode(), 0u);
   vtkPolyData* output = relative->GetOutput();
   vtkPointData* pd = output->GetPointData();
-  for (const auto& [name, components] : std::vector<std::pair<const char*, int>>{
-         { "RelativeCurvatures", 2 }, { "RelativeDirection1", 3 }, { "RelativeDirection2", 3 },
-         { "RelativeGaussImage", 3 }, { "RelativeAngle", 1 }, { "RelativeValid", 1 } })
+  for (const auto& [name, components] :
+    std::vector<std::pair<const char*, int>>{ { names::RelativeCurvatures, 2 },
+      { names::RelativeDirection1, 3 }, { names::RelativeDirection2, 3 },
+      { names::RelativeGaussImage, 3 }, { names::RelativeAngle, 1 }, { names::RelativeValid, 1 } })
   {
     ASSERT_NE(pd->GetArray(name), nullptr) << name;
     EXPECT_EQ(pd->GetArray(name)->GetNumberOfComponents(), components) << name;
     EXPECT_EQ(pd->GetArray(name)->GetNumberOfTuples(), output->GetNumberOfPoints()) << name;
   }
-  EXPECT_NE(pd->GetArray("PrincipalCurvatures"), nullptr) << "stage 1's arrays are kept";
-  vtkDataArray* k = pd->GetArray("RelativeCurvatures");
+  EXPECT_NE(pd->GetArray(names::PrincipalCurvatures), nullptr) << "stage 1's arrays are kept";
+  vtkDataArray* k = pd->GetArray(names::RelativeCurvatures);
   std::vector<double> errors;
   for (vtkIdType i = 0; i < k->GetNumberOfTuples(); ++i)
   {
@@ -78,13 +81,13 @@ TEST(vtkPQRelativeCurvature, ScaledSphereIsRelativelyUmbilicAndOnlyThisFilterUpd
   }
   EXPECT_LT(Median(errors), 0.01);
   vtkFieldData* fd = output->GetFieldData();
-  EXPECT_EQ(vtkStringArray::SafeDownCast(fd->GetAbstractArray("RelativeSphere"))->GetValue(0),
+  EXPECT_EQ(vtkStringArray::SafeDownCast(fd->GetAbstractArray(names::RelativeSphere))->GetValue(0),
     "ellipsoid 3, 2, 1");
-  EXPECT_EQ(fd->GetArray("NumberOfNonConvexNormals")->GetTuple1(0), 0);
-  EXPECT_LT(fd->GetArray("SmallestRelativeAngle")->GetTuple1(0), 90);
-  EXPECT_GT(fd->GetArray("MaximumRadiusRatio")->GetTuple1(0), 8.8); // 9 at (0, ±2, 0)
-  EXPECT_GE(fd->GetArray("SmallestRelativeAngle")->GetTuple1(0),
-    fd->GetArray("MinimumAngleBound")->GetTuple1(0) - 0.5);
+  EXPECT_EQ(fd->GetArray(names::NumberOfNonConvexNormals)->GetTuple1(0), 0);
+  EXPECT_LT(fd->GetArray(names::SmallestRelativeAngle)->GetTuple1(0), 90);
+  EXPECT_GT(fd->GetArray(names::MaximumRadiusRatio)->GetTuple1(0), 8.8); // 9 at (0, ±2, 0)
+  EXPECT_GE(fd->GetArray(names::SmallestRelativeAngle)->GetTuple1(0),
+    fd->GetArray(names::MinimumAngleBound)->GetTuple1(0) - 0.5);
   EXPECT_EQ(curvatureRuns, 1);
 
   // Changing R updates the relative tensor, not stage 1.
@@ -93,10 +96,10 @@ TEST(vtkPQRelativeCurvature, ScaledSphereIsRelativelyUmbilicAndOnlyThisFilterUpd
   relative->Update();
   EXPECT_EQ(curvatureRuns, 1);
   EXPECT_NE(
-    relative->GetOutput()->GetPointData()->GetArray("RelativeCurvatures")->GetComponent(0, 0),
+    relative->GetOutput()->GetPointData()->GetArray(names::RelativeCurvatures)->GetComponent(0, 0),
     before);
   EXPECT_NE(vtkStringArray::SafeDownCast(
-              relative->GetOutput()->GetFieldData()->GetAbstractArray("RelativeSphere"))
+              relative->GetOutput()->GetFieldData()->GetAbstractArray(names::RelativeSphere))
               ->GetValue(0)
               .find("rotated 0, 0, 40"),
     std::string::npos);
@@ -111,13 +114,13 @@ TEST(vtkPQRelativeCurvature, WithoutASphereItIsTheClassicalTensor)
   relative->Update();
   ASSERT_EQ(relative->GetErrorCode(), 0u);
   vtkPointData* pd = relative->GetOutput()->GetPointData();
-  vtkDataArray* classical = pd->GetArray("PrincipalCurvatures");
-  vtkDataArray* k = pd->GetArray("RelativeCurvatures");
+  vtkDataArray* classical = pd->GetArray(names::PrincipalCurvatures);
+  vtkDataArray* k = pd->GetArray(names::RelativeCurvatures);
   for (vtkIdType i = 0; i < k->GetNumberOfTuples(); ++i)
   {
     EXPECT_NEAR(k->GetComponent(i, 0), classical->GetComponent(i, 0), 1e-12);
     EXPECT_NEAR(k->GetComponent(i, 1), classical->GetComponent(i, 1), 1e-12);
-    EXPECT_NEAR(pd->GetArray("RelativeAngle")->GetTuple1(i), 90, 1e-6);
+    EXPECT_NEAR(pd->GetArray(names::RelativeAngle)->GetTuple1(i), 90, 1e-6);
   }
 }
 
@@ -181,7 +184,7 @@ TEST(vtkPQRelativeSphere, SphericalHarmonicsAndMeshRepresentations)
   {
     relative->Update();
     EXPECT_EQ(relative->GetErrorCode(), 0u) << sphere->Describe();
-    vtkDataArray* k = relative->GetOutput()->GetPointData()->GetArray("RelativeCurvatures");
+    vtkDataArray* k = relative->GetOutput()->GetPointData()->GetArray(names::RelativeCurvatures);
     std::vector<double> values;
     for (vtkIdType v = 0; v < k->GetNumberOfTuples(); ++v)
     {

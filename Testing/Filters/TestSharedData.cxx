@@ -1,7 +1,9 @@
 // Every mesh in ../shared/data reads, validates and has the counts SOURCES.md lists; on the
 // closed ones the umbilic indices add up to the Euler characteristic.
 #include "FilterTestSupport.h"
+
 #include "SharedData.h"
+#include "vtkPQArrayNames.h"
 
 #include "vtkPQCurvatureTensor.h"
 #include "vtkPQUmbilicDetector.h"
@@ -34,11 +36,11 @@ TEST_P(SharedDataTest, ReadsWithTheListedCounts)
     ASSERT_EQ(polys->GetCellSize(c), file.FaceSize) << "face " << c;
   }
   vtkFieldData* fd = outcome.Surface->GetFieldData();
-  EXPECT_EQ(fd->GetArray("NumberOfComponents")->GetTuple1(0), 1);
-  EXPECT_EQ(fd->GetArray("NumberOfBoundaryLoops")->GetTuple1(0), file.BoundaryLoops);
-  EXPECT_EQ(fd->GetArray("ComponentGenus")->GetTuple1(0), file.Genus);
+  EXPECT_EQ(fd->GetArray(names::NumberOfComponents)->GetTuple1(0), 1);
+  EXPECT_EQ(fd->GetArray(names::NumberOfBoundaryLoops)->GetTuple1(0), file.BoundaryLoops);
+  EXPECT_EQ(fd->GetArray(names::ComponentGenus)->GetTuple1(0), file.Genus);
   // V - E + F = 2 - 2g - b for the polygons themselves.
-  const double edges = fd->GetArray("NumberOfEdges")->GetTuple1(0);
+  const double edges = fd->GetArray(names::NumberOfEdges)->GetTuple1(0);
   EXPECT_EQ(file.Points - edges + file.Faces, file.EulerCharacteristic());
   EXPECT_EQ(outcome.Surface->GetNumberOfPolys(), file.Faces * (file.FaceSize - 2));
 }
@@ -61,8 +63,8 @@ TEST_P(ClosedSharedDataTest, UmbilicIndicesAddUpToTheEulerCharacteristic)
   umbilics->Update();
   ASSERT_EQ(umbilics->GetErrorCode(), 0u);
   vtkFieldData* fd = umbilics->GetOutput()->GetFieldData();
-  EXPECT_EQ(fd->GetArray("NumberOfSkippedFaces")->GetTuple1(0), 0);
-  EXPECT_EQ(fd->GetArray("IndexSum")->GetTuple1(0), file.EulerCharacteristic());
+  EXPECT_EQ(fd->GetArray(names::NumberOfSkippedFaces)->GetTuple1(0), 0);
+  EXPECT_EQ(fd->GetArray(names::IndexSum)->GetTuple1(0), file.EulerCharacteristic());
 }
 
 std::string TestName(const ::testing::TestParamInfo<testing::SharedDataFile>& info)

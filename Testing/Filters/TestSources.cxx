@@ -1,6 +1,8 @@
 // The default surface source, the message collector and the error codes.
 #include "FilterTestSupport.h"
 
+#include "vtkPQArrayNames.h"
+
 #include "vtkPQDefaultSurfaceSource.h"
 #include "vtkPQErrorCode.h"
 
@@ -28,7 +30,7 @@ TEST(DefaultSurfaceSource, MatchesTheCoreGeneratorAndValidates)
   EXPECT_EQ(validator->GetNumberOfIssues(), 0);
   EXPECT_GE(surface->GetNumberOfPolys(), 20000);
   EXPECT_LE(surface->GetNumberOfPolys(), 50000);
-  EXPECT_EQ(surface->GetFieldData()->GetArray("NumberOfBoundaryLoops")->GetTuple1(0), 1);
+  EXPECT_EQ(surface->GetFieldData()->GetArray(names::NumberOfBoundaryLoops)->GetTuple1(0), 1);
   source->SetEdgeLength(0.001);
   EXPECT_EQ(source->GetEdgeLength(), 0.02) << "clamped";
   std::ostringstream print;

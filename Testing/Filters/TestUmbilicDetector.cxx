@@ -1,8 +1,10 @@
 // vtkPQUmbilicDetector: DESIGN.md's arrays, the classical and the relative field, manual
 // umbilics on the second port, the regions output, errors and cancellation.
 #include "AnalyticSurfaces.h"
+
 #include "FilterTestSupport.h"
 #include "VTKFixtures.h"
+#include "vtkPQArrayNames.h"
 
 #include "vtkPQCurvatureTensor.h"
 #include "vtkPQErrorCode.h"
@@ -48,10 +50,10 @@ TEST(vtkPQUmbilicDetector, EllipsoidArraysAndManualUmbilics)
   ASSERT_EQ(out->GetNumberOfPoints(), 5);
   EXPECT_EQ(out->GetNumberOfVerts(), 5);
   vtkPointData* pd = out->GetPointData();
-  for (const auto& [name, components] :
-    std::vector<std::pair<const char*, int>>{ { "UmbilicType", 1 }, { "UmbilicIndex", 1 },
-      { "FaceId", 1 }, { "Separatrices", 1 }, { "SeparatrixDirections", 9 }, { "Barycentric", 3 },
-      { "Manual", 1 }, { "RelativeDelta", 1 }, { "Residual", 1 } })
+  for (const auto& [name, components] : std::vector<std::pair<const char*, int>>{
+         { names::UmbilicType, 1 }, { names::UmbilicIndex, 1 }, { names::FaceId, 1 },
+         { names::Separatrices, 1 }, { names::SeparatrixDirections, 9 }, { names::Barycentric, 3 },
+         { names::Manual, 1 }, { names::RelativeDelta, 1 }, { names::Residual, 1 } })
   {
     ASSERT_NE(pd->GetArray(name), nullptr) << name;
     EXPECT_EQ(pd->GetArray(name)->GetNumberOfComponents(), components) << name;
@@ -59,18 +61,19 @@ TEST(vtkPQUmbilicDetector, EllipsoidArraysAndManualUmbilics)
   }
   for (vtkIdType i = 0; i < 4; ++i)
   {
-    EXPECT_EQ(pd->GetArray("UmbilicType")->GetComponent(i, 0), 1);
-    EXPECT_EQ(pd->GetArray("UmbilicIndex")->GetComponent(i, 0), 0.5);
-    EXPECT_EQ(pd->GetArray("Separatrices")->GetComponent(i, 0), 1);
-    EXPECT_EQ(pd->GetArray("Manual")->GetComponent(i, 0), 0);
+    EXPECT_EQ(pd->GetArray(names::UmbilicType)->GetComponent(i, 0), 1);
+    EXPECT_EQ(pd->GetArray(names::UmbilicIndex)->GetComponent(i, 0), 0.5);
+    EXPECT_EQ(pd->GetArray(names::Separatrices)->GetComponent(i, 0), 1);
+    EXPECT_EQ(pd->GetArray(names::Manual)->GetComponent(i, 0), 0);
   }
-  EXPECT_EQ(pd->GetArray("Manual")->GetComponent(4, 0), 1);
+  EXPECT_EQ(pd->GetArray(names::Manual)->GetComponent(4, 0), 1);
   EXPECT_NEAR(out->GetPoint(4)[2], 1.0, 0.01);
-  EXPECT_EQ(FieldValue(out, "NumberOfWedges"), 4);
-  EXPECT_EQ(FieldValue(out, "IndexSum"), 2);
-  EXPECT_EQ(FieldValue(out, "NumberOfRegions"), 0);
+  EXPECT_EQ(FieldValue(out, names::NumberOfWedges), 4);
+  EXPECT_EQ(FieldValue(out, names::IndexSum), 2);
+  EXPECT_EQ(FieldValue(out, names::NumberOfRegions), 0);
   EXPECT_EQ(detector->GetOutput(1)->GetNumberOfPolys(), 0);
-  auto* field = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("UmbilicField"));
+  auto* field =
+    vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray(names::UmbilicField));
   ASSERT_NE(field, nullptr);
   EXPECT_EQ(field->GetValue(0), "classical");
 
@@ -103,12 +106,12 @@ TEST(vtkPQUmbilicDetector, RelativeFieldAndRegions)
   // S = s R: one region over all of S, no isolated points.
   vtkPolyData* out = detector->GetOutput(0);
   EXPECT_EQ(out->GetNumberOfPoints(), 0);
-  EXPECT_EQ(FieldValue(out, "NumberOfRegions"), 1);
-  EXPECT_EQ(FieldValue(out, "IndexSum"), 2);
+  EXPECT_EQ(FieldValue(out, names::NumberOfRegions), 1);
+  EXPECT_EQ(FieldValue(out, names::IndexSum), 2);
   vtkPolyData* regions = detector->GetOutput(1);
   EXPECT_EQ(regions->GetNumberOfPolys(), curvature->GetOutput()->GetNumberOfPolys());
-  ASSERT_NE(regions->GetCellData()->GetArray("RegionId"), nullptr);
-  ASSERT_NE(regions->GetCellData()->GetArray("FaceId"), nullptr);
+  ASSERT_NE(regions->GetCellData()->GetArray(names::RegionId), nullptr);
+  ASSERT_NE(regions->GetCellData()->GetArray(names::FaceId), nullptr);
 
   // The classical field of the same input: four wedges.
   detector->SetRegionThreshold(0.02);
@@ -127,7 +130,7 @@ TEST(vtkPQUmbilicDetector, RelativeFieldAndRegions)
   sphere->SetAxes(1.1, 1, 0.95);
   detector->Update();
   EXPECT_EQ(curvatureRuns, 0);
-  EXPECT_EQ(FieldValue(detector->GetOutput(0), "NumberOfWedges"), 4);
+  EXPECT_EQ(FieldValue(detector->GetOutput(0), names::NumberOfWedges), 4);
 }
 
 TEST(vtkPQUmbilicDetector, ErrorsAndCancellation)
@@ -151,7 +154,7 @@ TEST(vtkPQUmbilicDetector, ErrorsAndCancellation)
   // Arrays without one tuple per point, and polygons that are not triangles, are bad input.
   vtkNew<vtkPolyData> broken;
   broken->DeepCopy(curvature->GetOutput());
-  vtkDataArray* k = broken->GetPointData()->GetArray("PrincipalCurvatures");
+  vtkDataArray* k = broken->GetPointData()->GetArray(names::PrincipalCurvatures);
   k->SetNumberOfTuples(k->GetNumberOfTuples() - 1);
   detector->SetInputData(broken);
   detector->SetField(vtkPQUmbilicDetector::CLASSICAL);

@@ -1,6 +1,8 @@
 // vtkPQScene: the pictures match their baselines; PNG output is atomic; no display, no crash.
 #include "BadMeshes.h"
+
 #include "ImageRegression.h"
+#include "vtkPQArrayNames.h"
 
 #include "vtkPQCurvatureLineTracer.h"
 #include "vtkPQCurvatureTensor.h"
@@ -169,7 +171,7 @@ TEST(Scene, DirectionGlyphsNeedTheirArrays)
   const vtkSmartPointer<vtkPolyData> roof = CoarseRoof();
   EXPECT_EQ(scene->AddDirectionGlyphs(roof, "Principal", 0.1), -1);
   ASSERT_EQ(messages->GetNumberOfErrors(), 1);
-  EXPECT_NE(messages->GetError(0).find("PrincipalDirection1"), std::string::npos)
+  EXPECT_NE(messages->GetError(0).find(names::PrincipalDirection1), std::string::npos)
     << messages->GetError(0);
   const vtkSmartPointer<vtkPolyData> curved = RoofWithCurvature();
   EXPECT_EQ(scene->AddDirectionGlyphs(curved, "Principal", 0.0), -1);
@@ -178,7 +180,7 @@ TEST(Scene, DirectionGlyphsNeedTheirArrays)
   // Invalid vertices get no cross: all invalid, none.
   vtkNew<vtkPolyData> invalid;
   invalid->DeepCopy(curved);
-  vtkDataArray* valid = invalid->GetPointData()->GetArray("CurvatureValid");
+  vtkDataArray* valid = invalid->GetPointData()->GetArray(names::CurvatureValid);
   ASSERT_NE(valid, nullptr);
   valid->Fill(0);
   EXPECT_EQ(scene->AddDirectionGlyphs(invalid, "Principal", 0.1), 0);
@@ -209,13 +211,13 @@ TEST(Scene, ComparisonGridMatchesTheBaseline)
   scene->AddUmbilics(umbilics->GetOutput(0), umbilics->GetOutput(1), 0.01 * size);
   scene->SetViewAnnotation(0, "annotation line 1\nline 2");
   const int second = scene->AddView("k1R, one range for both");
-  scene->AddSurface(roof, "RelativeCurvatures", false, 0);
+  scene->AddSurface(roof, names::RelativeCurvatures, false, 0);
   const double position[3] = { 0, -3 * size, 2 * size };
   const double focal[3] = { 0, 0, 0 };
   const double up[3] = { 0, 0, 1 };
   scene->SetViewUserCamera(second, position, focal, up, 0.3 * size);
   scene->AddView("k2R");
-  scene->AddSurface(roof, "RelativeCurvatures", false, 1);
+  scene->AddSurface(roof, names::RelativeCurvatures, false, 1);
   ExpectMatches(scene, "scene-comparison-grid.png");
 }
 
@@ -270,7 +272,7 @@ TEST(Scene, ReflectionLinesMatchTheBaseline)
   vtkNew<vtkPQScene> scene;
   scene->SetImageSize(960, 360);
   scene->AddView("Planarity, edges");
-  scene->AddSurface(quads->GetOutput(), "Planarity", true);
+  scene->AddSurface(quads->GetOutput(), names::Planarity, true);
   scene->AddView("reflection lines, 4 bars");
   scene->AddReflectionLines(quads->GetOutput(), 4, true);
   scene->AddView("12 bars, no edges");

@@ -59,6 +59,27 @@ struct CurvatureField
   Eigen::Matrix3d Tensor(Index v) const;
 };
 
+/// Which tensor field a stage after stage 2 works on.
+enum class FieldChoice
+{
+  Automatic, ///< the relative field when the input has one, else the classical one
+  Classical,
+  Relative
+};
+
+/// The tensor fields a stage after stage 2 works on: S's classical field (stage 1's), and, for
+/// a relative network, stage 2's relative field with S's normals and its curvature unit (R's
+/// typical radius: RelativeCurvatureUnit).
+struct StageFields
+{
+  CurvatureField Classical;
+  CurvatureField Relative; ///< empty unless IsRelative
+  double Unit = 1;
+  bool IsRelative = false;
+  /// The field to work on.
+  const CurvatureField& Field() const { return IsRelative ? Relative : Classical; }
+};
+
 /// An orthonormal tangent frame (t1, t2) of a unit normal with t1 x t2 = normal.
 void TangentFrame(const Eigen::Vector3d& normal, Eigen::Vector3d& t1, Eigen::Vector3d& t2);
 

@@ -318,4 +318,72 @@ ConformalParameterizationResult ComputeConformalParameterization(
   return result;
 }
 
+const char* ToString(Domain domain)
+{
+  switch (domain)
+  {
+    case Domain::Surface:
+      return "surface";
+    case Domain::Conformal:
+      return "conformal";
+    case Domain::Automatic:
+      break;
+  }
+  return "auto";
+}
+
+bool ParseDomain(const std::string& text, Domain& domain)
+{
+  for (const Domain d : { Domain::Automatic, Domain::Surface, Domain::Conformal })
+  {
+    if (text == ToString(d))
+    {
+      domain = d;
+      return true;
+    }
+  }
+  return false;
+}
+
+DomainMap ResolveConformalMap(const TriangleMesh& mesh, const Eigen::Matrix2Xd* given,
+  const ConformalParameterizationOptions& options)
+{
+  DomainMap result;
+  if (given)
+  {
+    if (given->cols() != mesh.NumVertices() || !given->allFinite())
+    {
+      throw InputError("the conformal map does not have one finite (u, v) per vertex (" +
+                       std::to_string(given->cols()) + " for " +
+                       std::to_string(mesh.NumVertices()) + " vertices)");
+    }
+    result.Parameters = *given;
+    return result;
+  }
+  try
+  {
+    ConformalParameterizationResult map = ComputeConformalParameterization(mesh, options);
+    if (map.NumFlippedFaces > 0 || !std::isfinite(map.MaximumAngleDistortion))
+    {
+      result.Fallback =
+        map.NumFlippedFaces > 0
+          ? "the conformal map folds " + std::to_string(map.NumFlippedFaces) + " faces over others"
+          : std::string("the conformal map collapses a face");
+      return result;
+    }
+    result.Parameters = std::move(map.Coordinates);
+    result.MeanAngleDistortion = map.MeanAngleDistortion;
+    result.Solved = true;
+  }
+  catch (const InputError& e)
+  {
+    result.Fallback = e.what();
+  }
+  catch (const NumericalError& e)
+  {
+    result.Fallback = e.what();
+  }
+  return result;
+}
+
 } // namespace pqmesh

@@ -30,10 +30,26 @@
 
 #include "Mesh/TriangleMesh.h"
 
+#include <string>
 #include <vector>
 
 namespace pqmesh
 {
+
+/// Where a stage works: on the mesh's faces or in the conformal parameter plane of a disc. One
+/// enum for stage 4 (where lines are integrated) and stage 5 (where the mesh is built).
+enum class Domain
+{
+  Automatic, ///< in the plane when a map is given (or, stage 5, the lines were traced there)
+  Surface,   ///< on the mesh's faces
+  Conformal  ///< in the conformal plane: the given map, else solved (surfaces that are not a
+             ///< disc, and maps that fold, fall back to the surface)
+};
+
+/// "auto", "surface", "conformal".
+const char* ToString(Domain domain);
+/// Parses ToString's names; false for anything else.
+bool ParseDomain(const std::string& text, Domain& domain);
 
 struct ConformalParameterizationOptions
 {
@@ -66,5 +82,26 @@ struct ConformalParameterizationResult
 /// is) or options are out of range, NumericalError when the eigen solver does not converge.
 ConformalParameterizationResult ComputeConformalParameterization(
   const TriangleMesh& mesh, const ConformalParameterizationOptions& options = {});
+
+/// A map a stage can work in, or why there is none.
+struct DomainMap
+{
+  /// Per vertex (u, v); empty when there is no usable map (then Fallback says why).
+  Eigen::Matrix2Xd Parameters;
+  /// Area-weighted mean σ1 / σ2 of the map (1 when it was given, not solved: unknown here).
+  double MeanAngleDistortion = 1;
+  /// Solved here (not given).
+  bool Solved = false;
+  /// Why there is no map, e.g. "the conformal map folds 3 faces over others"; "" when there is.
+  std::string Fallback;
+};
+
+/// The conformal map of `mesh` to work in: `given` when it is not null (it must have one finite
+/// column per vertex: InputError otherwise), else solved with `options`. A surface that is not
+/// a disc (InputError of the solve), a solve that fails (NumericalError), or a solved map that
+/// folds or collapses a face give no map, with Fallback saying why: a point of the plane would
+/// lie on two places of the surface, or a face on none.
+DomainMap ResolveConformalMap(const TriangleMesh& mesh, const Eigen::Matrix2Xd* given,
+  const ConformalParameterizationOptions& options = {});
 
 } // namespace pqmesh

@@ -1,6 +1,7 @@
 #include "Lines/CurvatureLineTracing.h"
 
 #include "Lines/LineTracer.h"
+#include "Mesh/TriangleGeometry.h"
 #include "Support/Error.h"
 
 #include <algorithm>
@@ -61,7 +62,8 @@ void CheckInput(const TriangleMesh& mesh, const PrincipalFieldView& field,
     "CurvatureUnit must be positive");
 }
 
-LineTracingResult Tracer::Run(const std::vector<UserSeed>& userSeeds)
+LineTracingResult Tracer::Run(
+  const std::vector<UserSeed>& userSeeds, const Eigen::Matrix2Xd* parameters)
 {
   LineTracingResult result;
   result.Epsilon = Epsilon;
@@ -85,7 +87,7 @@ LineTracingResult Tracer::Run(const std::vector<UserSeed>& userSeeds)
   }
   if (Mesh.NumFaces() > 0)
   {
-    SetUpDomain(result);
+    SetUpDomain(result, parameters);
     SeedInitial(userSeeds);
     RunQueue();
     FillPass();
@@ -101,6 +103,22 @@ LineTracingResult Tracer::Run(const std::vector<UserSeed>& userSeeds)
   result.NumSteps = PlaneSteps;
   result.NumRejectedSteps = PlaneRejected;
   Plane.reset();
+  if (result.Domain == Domain::Conformal)
+  {
+    // Each point's (u, v), from its face's corners.
+    for (TracedLine& line : result.Lines)
+    {
+      line.Parameters.resize(line.Points.size());
+      for (std::size_t i = 0; i < line.Points.size(); ++i)
+      {
+        const Face& face = Mesh.GetFace(line.Faces[i]);
+        const Eigen::Vector3d w = ClosestPointBarycentric(
+          line.Points[i], Mesh.Point(face[0]), Mesh.Point(face[1]), Mesh.Point(face[2]));
+        line.Parameters[i] =
+          w[0] * Uv.col(face[0]) + w[1] * Uv.col(face[1]) + w[2] * Uv.col(face[2]);
+      }
+    }
+  }
   result.Parameters = std::move(Uv);
   ReportProgress(Progress, 1.0);
   return result;
@@ -111,7 +129,7 @@ LineTracingResult Tracer::Run(const std::vector<UserSeed>& userSeeds)
 LineTracingResult TraceCurvatureLines(const TriangleMesh& mesh, const PrincipalFieldView& field,
   const PrincipalFieldView& surface, const std::vector<Umbilic>& umbilics,
   const LineTracingOptions& options, const std::vector<UserSeed>& seeds,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress, const Eigen::Matrix2Xd* parameters)
 {
   lines::CheckInput(mesh, field, surface, options);
   for (const UserSeed& seed : seeds)
@@ -143,7 +161,7 @@ LineTracingResult TraceCurvatureLines(const TriangleMesh& mesh, const PrincipalF
   }
   ReportProgress(progress, 0.0);
   lines::Tracer tracer(mesh, field, surface, umbilics, options, progress);
-  return tracer.Run(seeds);
+  return tracer.Run(seeds, parameters);
 }
 
 } // namespace pqmesh

@@ -75,17 +75,19 @@
 // Coverage. Afterwards, for each family, the share of the surface's area (vertex areas: a third
 // of the adjacent faces') whose distance to the nearest line of that family exceeds 1.5 × d.
 //
-// Domain. With LineDomain::Conformal the lines are integrated in the surface's spectral conformal
-// parameter plane (ConformalParameterization.h) instead of across its faces: the field carried
-// there and made smooth by a moving-least-squares fit, Dormand–Prince RK5(4) steps with the local
-// error held below DomainTolerance mean parameter edges (ParameterSpaceTracing.h), each step cut
-// where it crosses the parameter triangles' edges so that every piece lies in one face, and mapped
-// back through the piecewise linear map: the points lie on the mesh as above and the network is
-// extracted the same way (or in the plane: QuadExtraction.h). Seeding, spacing, the stopping rules
-// and coverage are those above, measured on the surface; Integration, StepFactor and MaximumTurn
-// do not apply (the step is adaptive), and a line closes when a step passes within half a mean
-// parameter edge of its seed. A surface that is not a disc (or whose map cannot be computed, or
-// folds faces over others) is traced on the mesh, and DomainFallback says why.
+// Domain. In Domain::Conformal (and Automatic with a map given) the lines are integrated in the
+// surface's spectral conformal parameter plane (ConformalParameterization.h: the map given, else
+// solved) instead of across its faces: the field carried there and made smooth by a
+// moving-least-squares fit, Dormand–Prince RK5(4) steps with the local error held below
+// DomainTolerance mean parameter edges (ParameterSpaceTracing.h), each step cut where it crosses
+// the parameter triangles' edges so that every piece lies in one face, and mapped back through the
+// piecewise linear map: the points lie on the mesh as above and the network is extracted the same
+// way (or in the plane: QuadExtraction.h). Seeding, spacing, the stopping rules and coverage are
+// those above, measured on the surface; Integration, StepFactor and MaximumTurn do not apply (the
+// step is adaptive), and a line closes when a step passes within half a mean parameter edge of its
+// seed. A surface that is not a disc (or whose map cannot be computed, or folds faces over others)
+// is traced on the mesh, and DomainFallback says why. Lines traced in the plane carry each point's
+// (u, v) (TracedLine::Parameters).
 //
 // Cost: O(total samples × log² samples); the tracing is sequential (a greedy construction;
 // each face's tensors are set up when a line enters it), the coverage is parallel; the result
@@ -93,6 +95,7 @@
 #pragma once
 
 #include "Curvature/FacePlaneTensors.h"
+#include "Fields/ConformalParameterization.h"
 #include "Mesh/TriangleMesh.h"
 #include "Support/Progress.h"
 #include "Umbilics/UmbilicDetection.h"
@@ -148,18 +151,13 @@ struct UserSeed
   int Family = 0;
 };
 
-/// Where lines are integrated (see Domain above).
-enum class LineDomain
-{
-  Surface,  ///< across the mesh's faces (default)
-  Conformal ///< in the conformal parameter plane of a disc
-};
-
 struct LineTracingOptions
 {
   LineIntegration Integration = LineIntegration::RungeKutta;
-  LineDomain Domain = LineDomain::Surface;
-  /// LineDomain::Conformal: the local error per RK5(4) step, in mean parameter edge lengths.
+  /// Where lines are integrated (see Domain above): Surface, Conformal, or Automatic (in the
+  /// plane of the map passed to TraceCurvatureLines, on the surface without one).
+  pqmesh::Domain Domain = pqmesh::Domain::Surface;
+  /// In the conformal plane: the local error per RK5(4) step, in mean parameter edge lengths.
   double DomainTolerance = 1e-4;
   InitialSeeds Initial = InitialSeeds::Separatrices;
   /// ε of 4.23 in model units; 0: automatic, 1e-3 of the bounding-box diagonal.
@@ -211,6 +209,8 @@ struct TracedLine
   /// The last point connects back to the first (which is not repeated).
   bool Closed = false;
   double Length = 0;
+  /// Traced in the conformal plane: each point's (u, v) in the map (one per point); else empty.
+  std::vector<Eigen::Vector2d> Parameters;
 };
 
 struct LineTracingResult
@@ -233,12 +233,14 @@ struct LineTracingResult
   double MedianSpacing = 0;
   double MaximumSpacing = 0;
   /// The domain the lines were integrated in, and why not the one asked for ("" when it was).
-  LineDomain Domain = LineDomain::Surface;
+  pqmesh::Domain Domain = pqmesh::Domain::Surface;
   std::string DomainFallback;
-  /// LineDomain::Conformal: the map (per vertex (u, v)), its area-weighted mean angle distortion
-  /// σ1 / σ2, and the Runge–Kutta steps accepted and rejected over all walks.
+  /// Traced in the plane: the map (per vertex (u, v)), its area-weighted mean angle distortion
+  /// σ1 / σ2 (1 for a map that was given), whether it was solved here (not given), and the
+  /// Runge–Kutta steps accepted and rejected over all walks.
   Eigen::Matrix2Xd Parameters;
   double MeanAngleDistortion = 1;
+  bool MapSolved = false;
   Index NumSteps = 0;
   Index NumRejectedSteps = 0;
 };
@@ -246,11 +248,13 @@ struct LineTracingResult
 /// Traces a network of lines of `field` on `mesh`. `surface` is S's classical curvature (its
 /// normal curvature sets the spacing, 4.23); for a classical network pass the same view twice.
 /// `umbilics` (stage 3's result for `field`) give the initial seeds and the faces where lines
-/// stop. Throws InputError when a field's size does not match the mesh or an option is out of
-/// range, CancelledError when `progress` asks to stop.
+/// stop. `parameters` (optional): a conformal map of `mesh` (one (u, v) per vertex) for the
+/// Conformal and Automatic domains; Conformal solves one without it. Throws InputError when a
+/// field's size does not match the mesh, a given map does not, or an option is out of range,
+/// CancelledError when `progress` asks to stop.
 LineTracingResult TraceCurvatureLines(const TriangleMesh& mesh, const PrincipalFieldView& field,
   const PrincipalFieldView& surface, const std::vector<Umbilic>& umbilics,
   const LineTracingOptions& options = {}, const std::vector<UserSeed>& seeds = {},
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {}, const Eigen::Matrix2Xd* parameters = nullptr);
 
 } // namespace pqmesh

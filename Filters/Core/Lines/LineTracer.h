@@ -175,7 +175,7 @@ public:
     MinimumSpacing = 0.25 * MeanEdge;
   }
 
-  LineTracingResult Run(const std::vector<UserSeed>& userSeeds);
+  LineTracingResult Run(const std::vector<UserSeed>& userSeeds, const Eigen::Matrix2Xd* parameters);
 
 private:
   static PointIndex UmbilicPoints(const std::vector<Umbilic>& umbilics)
@@ -213,7 +213,7 @@ private:
   HalfLine Walk(Index face, const Eigen::Vector3d& barycentric, int family,
     const Eigen::Vector3d& start, double maxLength, Index lineId, double arcSign, double stopScale,
     const Eigen::Vector3d* closeTo);
-  /// Walk's LineDomain::Conformal counterpart (same arguments and result).
+  /// Walk's the conformal domain counterpart (same arguments and result).
   HalfLine WalkInPlane(Index face, const Eigen::Vector3d& barycentric, int family,
     const Eigen::Vector3d& start, double maxLength, Index lineId, double arcSign, double stopScale,
     const Eigen::Vector3d* closeTo);
@@ -228,8 +228,10 @@ private:
     Samples[fi].Add(p);
     CheckProgress();
   }
-  /// LineDomain::Conformal: the map and the field in its plane (Plane stays null otherwise).
-  void SetUpDomain(LineTracingResult& result);
+  /// the conformal domain: the map and the field in its plane (Plane stays null otherwise).
+  /// The map to trace in (`given`, or solved for Domain::Conformal) and the field in its plane;
+  /// on the surface (with result.DomainFallback saying why) when there is none.
+  void SetUpDomain(LineTracingResult& result, const Eigen::Matrix2Xd* given);
 
   /// Queues a seed with its priority: the ratio of its distance to its family's lines to the
   /// optimal distance there (capped at 10: an empty neighbourhood).

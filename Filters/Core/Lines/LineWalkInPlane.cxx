@@ -16,44 +16,27 @@ namespace pqmesh
 namespace lines
 {
 
-void Tracer::SetUpDomain(LineTracingResult& result)
+void Tracer::SetUpDomain(LineTracingResult& result, const Eigen::Matrix2Xd* given)
 {
-  result.Domain = LineDomain::Surface;
-  if (Options.Domain != LineDomain::Conformal)
+  result.Domain = Domain::Surface;
+  if (Options.Domain == Domain::Surface || (Options.Domain == Domain::Automatic && !given))
   {
     return;
   }
-  try
+  DomainMap map = ResolveConformalMap(Mesh, given);
+  if (map.Parameters.size() == 0)
   {
-    ConformalParameterizationResult map = ComputeConformalParameterization(Mesh);
-    if (map.NumFlippedFaces > 0 || !std::isfinite(map.MaximumAngleDistortion))
-    {
-      // Overlapping or collapsed triangles: a point of the plane would lie on two places of the
-      // surface, or a face on none.
-      result.DomainFallback =
-        map.NumFlippedFaces > 0
-          ? "the conformal map folds " + std::to_string(map.NumFlippedFaces) + " faces over others"
-          : std::string("the conformal map collapses a face");
-      return;
-    }
-    Uv = std::move(map.Coordinates);
-    result.MeanAngleDistortion = map.MeanAngleDistortion;
-  }
-  catch (const InputError& e)
-  {
-    result.DomainFallback = e.what();
+    result.DomainFallback = map.Fallback;
     return;
   }
-  catch (const NumericalError& e)
-  {
-    result.DomainFallback = e.what();
-    return;
-  }
+  Uv = std::move(map.Parameters);
+  result.MeanAngleDistortion = map.MeanAngleDistortion;
+  result.MapSolved = map.Solved;
   ParameterSpaceTracingOptions plane;
   plane.Tolerance = Options.DomainTolerance;
   plane.IsotropyThreshold = Options.IsotropyThreshold;
   Plane = std::make_unique<ConformalPlaneField>(Mesh, Uv, Field, plane);
-  result.Domain = LineDomain::Conformal;
+  result.Domain = Domain::Conformal;
 }
 
 HalfLine Tracer::WalkInPlane(Index face, const Eigen::Vector3d& barycentric, int family,

@@ -1,5 +1,7 @@
 #include "Mesh/MeshValidation.h"
 
+#include <algorithm>
+
 #include <sstream>
 
 namespace pqmesh
@@ -155,6 +157,61 @@ MeshIssue CheckIndexRange(std::size_t numPoints, const CompressedRows& polygons)
     issue.Message = out.str();
   }
   return issue;
+}
+
+PolygonCheck CheckPolygons(
+  std::size_t numPoints, const CompressedRows& polygons, const std::vector<CompressedRows>& others)
+{
+  PolygonCheck check;
+  check.Issue = CheckIndexRange(numPoints, polygons);
+  for (const CompressedRows& cells : others)
+  {
+    if (check.Issue.Count == 0)
+    {
+      check.Issue = CheckIndexRange(numPoints, cells);
+    }
+  }
+  if (check.Issue.Count > 0)
+  {
+    return check;
+  }
+  MeshIssue degenerate;
+  degenerate.Defect = MeshDefect::DegenerateFace;
+  std::vector<Index> sorted;
+  for (std::size_t p = 0; p < polygons.NumRows(); ++p)
+  {
+    const Span<Index> polygon = polygons.Row(static_cast<Index>(p));
+    check.NumTriangles += polygon.size() >= 3 ? polygon.size() - 2 : 0;
+    if (polygon.size() == 3)
+    {
+      continue;
+    }
+    check.NumLargePolygons += polygon.size() > 3 ? 1 : 0;
+    sorted.assign(polygon.begin(), polygon.end());
+    std::sort(sorted.begin(), sorted.end());
+    if (polygon.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    {
+      if (degenerate.Elements.size() < MeshIssue::kMaxListedElements)
+      {
+        degenerate.Elements.push_back(static_cast<Index>(p));
+      }
+      ++degenerate.Count;
+    }
+  }
+  if (degenerate.Count > 0)
+  {
+    std::ostringstream out;
+    out << degenerate.Count << (degenerate.Count == 1 ? " polygon has" : " polygons have")
+        << " fewer than three distinct points: " << (degenerate.Count > 1 ? "faces" : "face");
+    for (std::size_t i = 0; i < degenerate.Elements.size(); ++i)
+    {
+      out << (i ? ", " : " ") << degenerate.Elements[i];
+    }
+    out << (degenerate.Count > degenerate.Elements.size() ? ", ..." : "");
+    degenerate.Message = out.str();
+    check.Issue = degenerate;
+  }
+  return check;
 }
 
 } // namespace pqmesh

@@ -114,4 +114,21 @@ MeshIssue CheckCoordinates(const Points& points);
 /// IndexOutOfRange issue, or an issue with Count == 0 when all indices are valid.
 MeshIssue CheckIndexRange(std::size_t numPoints, const CompressedRows& polygons);
 
+/// What a polygon mesh gets checked for before it is triangulated, and what triangulating it
+/// makes.
+struct PolygonCheck
+{
+  /// The first defect: IndexOutOfRange (CheckIndexRange), else DegenerateFace for polygons of
+  /// fewer than three points or of more than three that repeat one (a triangulation would drop
+  /// them; a triangle that repeats a vertex is TriangleMesh's to report); Count 0 for none.
+  MeshIssue Issue;
+  /// Polygons of more than three points, and the triangles a triangulation makes of all of them.
+  std::size_t NumLargePolygons = 0;
+  std::size_t NumTriangles = 0;
+};
+/// `others`: the mesh's other cells (strips, lines, vertices), whose indices are checked too,
+/// after the polygons' and before the degenerate polygons.
+PolygonCheck CheckPolygons(std::size_t numPoints, const CompressedRows& polygons,
+  const std::vector<CompressedRows>& others = {});
+
 } // namespace pqmesh

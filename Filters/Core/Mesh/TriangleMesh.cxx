@@ -1,5 +1,7 @@
 #include "Mesh/TriangleMesh.h"
 
+#include "Mesh/PolygonMesh.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -984,6 +986,33 @@ void CollectRings(const TriangleMesh& mesh, Index v, int rings, std::vector<Inde
   {
     scratch[w] = 0;
   }
+}
+
+SurfaceFigures MeasureSurface(const TriangleMesh& mesh, const CompressedRows* polygons)
+{
+  SurfaceFigures figures;
+  for (const auto& loop : mesh.BoundaryLoops())
+  {
+    figures.NumBoundaryEdges += static_cast<Index>(loop.size());
+  }
+  for (Index c = 0; c < mesh.NumComponents(); ++c)
+  {
+    figures.Genus.push_back(mesh.Component(c).Genus());
+    figures.BoundaryLoops.push_back(mesh.Component(c).NumBoundaryLoops);
+    figures.ComponentEulerCharacteristic.push_back(mesh.Component(c).EulerCharacteristic);
+  }
+  figures.NumEdges = mesh.NumEdges();
+  figures.MeanEdgeLength = mesh.MeanEdgeLength();
+  if (polygons)
+  {
+    const auto edges = UniqueEdges(*polygons);
+    figures.NumEdges = static_cast<Index>(edges.size());
+    figures.MeanEdgeLength = pqmesh::MeanEdgeLength(mesh.GetPoints(), edges);
+  }
+  figures.NumComponents = mesh.NumComponents();
+  figures.NumBoundaryLoops = static_cast<Index>(mesh.BoundaryLoops().size());
+  figures.EulerCharacteristic = mesh.EulerCharacteristic();
+  return figures;
 }
 
 } // namespace pqmesh

@@ -128,4 +128,21 @@ private:
 void CollectRings(const TriangleMesh& mesh, Index v, int rings, std::vector<Index>& out,
   std::vector<std::uint8_t>& scratch);
 
+/// A surface's counts and figures as stage 1 and later report them.
+struct SurfaceFigures
+{
+  Index NumEdges = 0;
+  Index NumComponents = 0;
+  Index NumBoundaryLoops = 0;
+  Index NumBoundaryEdges = 0;
+  int EulerCharacteristic = 0;
+  double MeanEdgeLength = 0;
+  /// Per component.
+  std::vector<int> Genus, BoundaryLoops, ComponentEulerCharacteristic;
+};
+
+/// `mesh`'s figures; with `polygons` (the faces `mesh` triangulates, on its points) the edges and
+/// their mean length are the polygons', not the triangulation's.
+SurfaceFigures MeasureSurface(const TriangleMesh& mesh, const CompressedRows* polygons = nullptr);
+
 } // namespace pqmesh

@@ -55,8 +55,8 @@ namespace pqmesh
 
 enum class PlanarizationSolver
 {
-  Penalty,
   SQP,
+  Penalty,
 };
 
 enum class PlanarityConstraint

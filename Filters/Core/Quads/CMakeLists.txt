@@ -2,7 +2,7 @@
 # internal graph, shared by its phases (vertices, edges, faces, repairs); PolygonCutting the
 # 2D convex cuts.
 pqmesh_core_folder(Quads
-  DEPENDS Support Mesh Lines
+  DEPENDS Support Mesh Fields Lines
   HEADERS
     QuadExtraction.h
   SOURCES

@@ -299,9 +299,9 @@ void Extractor::Finish(QuadExtractionResult& result)
 
 using quads::Extractor;
 
-QuadExtractionResult ExtractQuadMesh(const TriangleMesh& mesh, const std::vector<TracedLine>& lines,
-  const std::vector<Umbilic>& umbilics, const QuadExtractionOptions& options,
-  const ProgressCallback& progress)
+QuadExtractionResult ExtractQuadMeshOnSurface(const TriangleMesh& mesh,
+  const std::vector<TracedLine>& lines, const std::vector<Umbilic>& umbilics,
+  const QuadExtractionOptions& options, const ProgressCallback& progress)
 {
   if (!(options.CornerAngle >= 0 && options.CornerAngle <= 180))
   {
@@ -317,6 +317,42 @@ QuadExtractionResult ExtractQuadMesh(const TriangleMesh& mesh, const std::vector
   }
   Extractor extractor(mesh, lines, umbilics, options, progress);
   return extractor.Run();
+}
+
+QuadExtractionResult ExtractQuadMesh(const TriangleMesh& mesh, const std::vector<TracedLine>& lines,
+  const std::vector<Umbilic>& umbilics, const QuadExtractionOptions& options,
+  const ProgressCallback& progress, const Eigen::Matrix2Xd* parameters)
+{
+  const bool tracedInPlane = std::any_of(
+    lines.begin(), lines.end(), [](const TracedLine& line) { return !line.Parameters.empty(); });
+  const bool inPlane = options.Domain == Domain::Conformal ||
+                       (options.Domain == Domain::Automatic && (parameters || tracedInPlane));
+  std::string fallback;
+  if (inPlane)
+  {
+    DomainMap map = ResolveConformalMap(mesh, parameters);
+    if (map.Parameters.size() > 0)
+    {
+      try
+      {
+        QuadExtractionResult result =
+          ExtractQuadMeshInPlane(mesh, map.Parameters, lines, umbilics, options, progress);
+        result.MapSolved = map.Solved;
+        return result;
+      }
+      catch (const PlaneDomainError& e)
+      {
+        fallback = e.what(); // a folded map: on the surface instead
+      }
+    }
+    else
+    {
+      fallback = map.Fallback;
+    }
+  }
+  QuadExtractionResult result = ExtractQuadMeshOnSurface(mesh, lines, umbilics, options, progress);
+  result.DomainFallback = fallback;
+  return result;
 }
 
 } // namespace pqmesh

@@ -45,6 +45,7 @@
 // stage takes a few milliseconds for the default surface's network, see lines.md).
 #pragma once
 
+#include "Fields/ConformalParameterization.h"
 #include "Lines/CurvatureLineTracing.h"
 #include "Mesh/PolygonMesh.h"
 #include "Mesh/PolygonQuality.h"
@@ -52,6 +53,7 @@
 #include "Support/Progress.h"
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace pqmesh
@@ -84,6 +86,11 @@ struct QuadExtractionOptions
   /// Cut every n-gon (n > 4) into convex quads and triangles, not only the faces that are
   /// not convex (those are always cut).
   bool SplitPolygons = false;
+  /// Where the mesh is built (ExtractQuadMesh): Automatic builds in the plane of the map given,
+  /// or of a solved one when the lines were traced in the plane (they carry Parameters), else
+  /// on the surface; Conformal in the plane of the map given or solved; Surface on the surface.
+  /// A surface that is not a disc, or a map that folds, falls back to the surface.
+  pqmesh::Domain Domain = pqmesh::Domain::Automatic;
 };
 
 struct QuadExtractionResult
@@ -114,6 +121,11 @@ struct QuadExtractionResult
   Index NumPolygonsSplit = 0;    ///< faces cut (all n-gons with SplitPolygons, else the non-convex)
   Index NumTJunctionsJoined = 0; ///< hexagons cut into two quads between facing T-junctions
   Index NumBoundaryEndsSnapped = 0; ///< line ends merged with another's or with a corner
+  /// Where the mesh was built, whether the map was solved here (not given), and why not in the
+  /// plane when it was asked for ("" otherwise).
+  pqmesh::Domain Domain = pqmesh::Domain::Surface;
+  bool MapSolved = false;
+  std::string DomainFallback;
   /// Area over the surface's area, and whether the Euler characteristic and the boundary loops
   /// match the surface's while the mesh is manifold and oriented.
   double AreaRatio() const { return SurfaceArea > 0 ? Quality.Area / SurfaceArea : 0.0; }
@@ -125,15 +137,24 @@ struct QuadExtractionResult
   }
 };
 
-/// Builds the quad-dominant mesh of `lines` (stage 4's network, on `mesh`). `umbilics` may be
-/// empty (the separatrix lines still give theirs). Lines have a face per point (TracedLine)
-/// or, if open, per segment. Throws InputError when a line refers to a face the mesh does
-/// not have, has a point off its face (lines of another mesh), fewer than two points, a
-/// family other than 1 or 2, or mismatched point and face counts; CancelledError when
-/// `progress` asks to stop.
+/// Stage 5: the quad-dominant mesh of `lines` (stage 4's network, on `mesh`), built where
+/// options.Domain says: on the surface (ExtractQuadMeshOnSurface) or in the plane of
+/// `parameters` (a conformal map of `mesh`, one (u, v) per vertex; solved here when it is
+/// needed and not given) with ExtractQuadMeshInPlane, falling back to the surface (with the
+/// reason in DomainFallback) when the surface is not a disc or the map folds. Throws as those
+/// two, and InputError for a given map of the wrong size.
 QuadExtractionResult ExtractQuadMesh(const TriangleMesh& mesh, const std::vector<TracedLine>& lines,
   const std::vector<Umbilic>& umbilics = {}, const QuadExtractionOptions& options = {},
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {}, const Eigen::Matrix2Xd* parameters = nullptr);
+
+/// The construction on the surface. `umbilics` may be empty (the separatrix lines still give
+/// theirs). Lines have a face per point (TracedLine) or, if open, per segment. Throws
+/// InputError when a line refers to a face the mesh does not have, has a point off its face
+/// (lines of another mesh), fewer than two points, a family other than 1 or 2, or mismatched
+/// point and face counts; CancelledError when `progress` asks to stop.
+QuadExtractionResult ExtractQuadMeshOnSurface(const TriangleMesh& mesh,
+  const std::vector<TracedLine>& lines, const std::vector<Umbilic>& umbilics = {},
+  const QuadExtractionOptions& options = {}, const ProgressCallback& progress = {});
 
 /// Thrown by ExtractQuadMeshInPlane when the parameters cannot carry the construction: they fold
 /// faces over others or make one degenerate (callers may build the mesh on the surface instead).
@@ -149,10 +170,10 @@ public:
 /// there, where crossings and the edges' order around a vertex are those of flat triangles,
 /// and its vertices are carried back onto the surface the same way. Kinds, SurfaceFaces, Lines
 /// and the counts are those of the plane's construction; Quality, the area, the topology and the
-/// crossing angles (as ExtractQuadMesh measures them) are measured on the
+/// crossing angles (as ExtractQuadMeshOnSurface measures them) are measured on the
 /// surface; the options' thresholds (corners, boundary tolerance, reflex cuts) are judged in the
-/// plane. Throws as ExtractQuadMesh (the lines are checked on the surface), InputError when
-/// `parameters` does not have one finite column per vertex, PlaneDomainError when it folds or
+/// plane. Throws as ExtractQuadMeshOnSurface (the lines are checked on the surface), InputError
+/// when `parameters` does not have one finite column per vertex, PlaneDomainError when it folds or
 /// degenerates a face.
 QuadExtractionResult ExtractQuadMeshInPlane(const TriangleMesh& mesh,
   const Eigen::Matrix2Xd& parameters, const std::vector<TracedLine>& lines,

@@ -99,7 +99,7 @@ QuadExtractionResult ExtractQuadMeshInPlane(const TriangleMesh& mesh,
     }
   }
   QuadExtractionResult result =
-    ExtractQuadMesh(plane, planeLines, planeUmbilics, options, progress);
+    ExtractQuadMeshOnSurface(plane, planeLines, planeUmbilics, options, progress);
   for (Index v = 0; v < result.Mesh.Coordinates.cols(); ++v)
   {
     const Index f = result.SurfaceFaces[static_cast<std::size_t>(v)];
@@ -159,6 +159,7 @@ QuadExtractionResult ExtractQuadMeshInPlane(const TriangleMesh& mesh,
   result.SurfaceArea = mesh.TotalArea();
   result.SurfaceEulerCharacteristic = mesh.EulerCharacteristic();
   result.SurfaceBoundaryLoops = static_cast<Index>(mesh.BoundaryLoops().size());
+  result.Domain = Domain::Conformal;
   return result;
 }
 

@@ -1,9 +1,11 @@
 #include "Relative/RelativeCurvature.h"
 
+#include "Support/Error.h"
 #include "Support/Parallel.h"
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pqmesh
@@ -86,6 +88,49 @@ RelativeCurvatureField ComputeRelativeCurvature(
     field.NumNonConvex += flag;
   }
   return field;
+}
+
+CurvatureField PairRelativeField(const CurvatureField& classical, Eigen::Matrix2Xd curvatures,
+  Points directions1, Points directions2, const std::vector<std::uint8_t>* valid)
+{
+  const Index n = classical.NumVertices();
+  if (curvatures.cols() != n || directions1.cols() != n || directions2.cols() != n ||
+      (valid && static_cast<Index>(valid->size()) != n))
+  {
+    throw InputError("the relative field does not have one value per vertex of the surface");
+  }
+  CurvatureField relative = classical;
+  relative.Curvatures = std::move(curvatures);
+  relative.Directions1 = std::move(directions1);
+  relative.Directions2 = std::move(directions2);
+  for (Index v = 0; v < n; ++v)
+  {
+    const bool finite =
+      relative.Curvatures.col(v).allFinite() && relative.Directions1.col(v).allFinite() &&
+      relative.Directions2.col(v).allFinite() &&
+      std::abs(relative.Directions1.col(v).cross(relative.Directions2.col(v)).norm()) > 1e-9;
+    relative.Valid[v] = classical.Valid[v] && finite && (!valid || (*valid)[v] != 0);
+  }
+  return relative;
+}
+
+double RelativeCurvatureUnit(const Points& gaussImage, const std::vector<std::uint8_t>& valid)
+{
+  std::vector<double> radii;
+  for (Index v = 0; v < gaussImage.cols() && v < static_cast<Index>(valid.size()); ++v)
+  {
+    const double r = gaussImage.col(v).norm();
+    if (valid[v] && std::isfinite(r) && r > 0)
+    {
+      radii.push_back(r);
+    }
+  }
+  if (radii.empty())
+  {
+    return 1;
+  }
+  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+  return radii[radii.size() / 2];
 }
 
 } // namespace pqmesh

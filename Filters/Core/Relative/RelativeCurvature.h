@@ -44,4 +44,16 @@ struct RelativeCurvatureField
 RelativeCurvatureField ComputeRelativeCurvature(const CurvatureField& surface,
   const RelativeSphere& sphere, const ProgressCallback& progress = {});
 
+/// Stage 2's relative curvatures and directions as the later stages read them: a
+/// CurvatureField with `classical`'s (S's) normals, valid where `classical` is, `valid` (when
+/// given, one per vertex) is not 0, and the curvatures and directions are finite with the two
+/// directions independent. Throws InputError when the sizes do not match `classical`.
+CurvatureField PairRelativeField(const CurvatureField& classical, Eigen::Matrix2Xd curvatures,
+  Points directions1, Points directions2, const std::vector<std::uint8_t>* valid = nullptr);
+
+/// The relative field's curvature unit: relative curvature is S's curvature times R's radius, so
+/// R's typical radius is its unit, the median |y| of the Gauss image `gaussImage` (the points of
+/// R with S's normals, one per vertex) over the vertices `valid` marks; 1 when there is none.
+double RelativeCurvatureUnit(const Points& gaussImage, const std::vector<std::uint8_t>& valid);
+
 } // namespace pqmesh

@@ -23,6 +23,17 @@ inline void ReportProgress(const ProgressCallback& callback, double fraction)
   }
 }
 
+/// `callback` for a part of the work that spans [offset, offset + scale] of the whole: reports
+/// offset + scale × fraction (an empty callback stays empty).
+inline ProgressCallback SubProgress(const ProgressCallback& callback, double offset, double scale)
+{
+  if (!callback)
+  {
+    return {};
+  }
+  return [callback, offset, scale](double fraction) { return callback(offset + scale * fraction); };
+}
+
 /// Progress of a parallel loop over `total` items: workers call Advance() as they finish chunks;
 /// the callback is called at most once per per-cent, never concurrently, from whichever thread
 /// crosses the step. Once it asks to stop, Cancelled() is true (the loop should end early) and
