@@ -2,8 +2,8 @@
 
 #include "vtkPQArrayNames.h"
 
-#include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
+#include "vtkPQFilterSupport.h"
 
 #include "Fields/ConformalParameterization.h"
 
@@ -20,6 +20,61 @@
 namespace names = pqmesh::names;
 
 vtkStandardNewMacro(vtkPQConformalParameterization);
+
+namespace
+{
+
+/// The map's arrays and figures on `output` (the input's shallow copy), the plane as its points
+/// with `outputPlane`.
+void StoreMap(const pqmesh::ConformalParameterizationResult& result, vtkPolyData* input,
+  bool outputPlane, vtkPolyData* output)
+{
+  using namespace pqmesh::convert;
+  output->ShallowCopy(input);
+  const vtkIdType n = input->GetNumberOfPoints();
+  const vtkIdType faces = input->GetNumberOfPolys();
+  auto coordinates = NewDoubleArray(names::ConformalCoordinates, 2, n);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    coordinates->SetTuple(v, result.Coordinates.col(v).data());
+  }
+  output->GetPointData()->AddArray(coordinates);
+  auto angle = NewDoubleArray(names::AngleDistortion, 1, faces);
+  auto area = NewDoubleArray(names::AreaDistortion, 1, faces);
+  for (vtkIdType f = 0; f < faces; ++f)
+  {
+    angle->SetValue(f, result.AngleDistortion[static_cast<std::size_t>(f)]);
+    area->SetValue(f, result.AreaDistortion[static_cast<std::size_t>(f)]);
+  }
+  output->GetCellData()->AddArray(angle);
+  output->GetCellData()->AddArray(area);
+  if (outputPlane)
+  {
+    // The surface's points move to point data; the points become the plane's.
+    auto surface = vtkSmartPointer<vtkDoubleArray>::New();
+    surface->DeepCopy(input->GetPoints()->GetData());
+    surface->SetName(names::SurfacePoints);
+    output->GetPointData()->AddArray(surface);
+    auto plane = vtkSmartPointer<vtkPoints>::New();
+    plane->SetDataTypeToDouble();
+    plane->SetNumberOfPoints(n);
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      plane->SetPoint(v, result.Coordinates(0, v), result.Coordinates(1, v), 0.0);
+    }
+    output->SetPoints(plane);
+    output->GetPointData()->RemoveArray(names::Normals); // the surface's, not the plane's
+  }
+  vtkFieldData* fd = output->GetFieldData();
+  AddFieldValue(fd, names::MeanAngleDistortion, result.MeanAngleDistortion);
+  AddFieldValue(fd, names::MaximumAngleDistortion, result.MaximumAngleDistortion);
+  AddFieldValue(fd, names::MeanLogAreaDistortion, result.MeanLogAreaDistortion);
+  AddFieldCount(fd, names::NumberOfFlippedFaces, result.NumFlippedFaces);
+  AddFieldValue(fd, names::ConformalEigenvalue, result.Eigenvalue);
+  AddFieldCount(fd, names::ConformalIterations, result.Iterations);
+}
+
+} // namespace
 
 int vtkPQConformalParameterization::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -42,56 +97,10 @@ int vtkPQConformalParameterization::RequestData(
         },
         message))
   {
-    if (!message.empty())
-    {
-      vtkErrorMacro(<< message);
-    }
-    this->SetErrorCode(code);
-    return 0;
+    PQMESH_FAIL(code, message);
   }
 
-  output->ShallowCopy(input);
-  const vtkIdType n = input->GetNumberOfPoints();
-  const vtkIdType faces = input->GetNumberOfPolys();
-  auto coordinates = pqmesh::convert::NewDoubleArray(names::ConformalCoordinates, 2, n);
-  for (vtkIdType v = 0; v < n; ++v)
-  {
-    coordinates->SetTuple(v, result.Coordinates.col(v).data());
-  }
-  output->GetPointData()->AddArray(coordinates);
-  auto angle = pqmesh::convert::NewDoubleArray(names::AngleDistortion, 1, faces);
-  auto area = pqmesh::convert::NewDoubleArray(names::AreaDistortion, 1, faces);
-  for (vtkIdType f = 0; f < faces; ++f)
-  {
-    angle->SetValue(f, result.AngleDistortion[static_cast<std::size_t>(f)]);
-    area->SetValue(f, result.AreaDistortion[static_cast<std::size_t>(f)]);
-  }
-  output->GetCellData()->AddArray(angle);
-  output->GetCellData()->AddArray(area);
-  if (this->OutputPlane)
-  {
-    // The surface's points move to point data; the points become the plane's.
-    auto surface = vtkSmartPointer<vtkDoubleArray>::New();
-    surface->DeepCopy(input->GetPoints()->GetData());
-    surface->SetName(names::SurfacePoints);
-    output->GetPointData()->AddArray(surface);
-    auto plane = vtkSmartPointer<vtkPoints>::New();
-    plane->SetDataTypeToDouble();
-    plane->SetNumberOfPoints(n);
-    for (vtkIdType v = 0; v < n; ++v)
-    {
-      plane->SetPoint(v, result.Coordinates(0, v), result.Coordinates(1, v), 0.0);
-    }
-    output->SetPoints(plane);
-    output->GetPointData()->RemoveArray(names::Normals); // the surface's, not the plane's
-  }
-  vtkFieldData* fd = output->GetFieldData();
-  pqmesh::convert::AddFieldValue(fd, names::MeanAngleDistortion, result.MeanAngleDistortion);
-  pqmesh::convert::AddFieldValue(fd, names::MaximumAngleDistortion, result.MaximumAngleDistortion);
-  pqmesh::convert::AddFieldValue(fd, names::MeanLogAreaDistortion, result.MeanLogAreaDistortion);
-  pqmesh::convert::AddFieldCount(fd, names::NumberOfFlippedFaces, result.NumFlippedFaces);
-  pqmesh::convert::AddFieldValue(fd, names::ConformalEigenvalue, result.Eigenvalue);
-  pqmesh::convert::AddFieldCount(fd, names::ConformalIterations, result.Iterations);
+  StoreMap(result, input, this->OutputPlane != 0, output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -24,7 +24,8 @@
 #ifndef vtkPQConformalParameterization_h
 #define vtkPQConformalParameterization_h
 
-#include "PQMeshFiltersModule.h" // For export macro
+#include "Fields/DomainOptions.h" // For the defaults and ranges
+#include "PQMeshFiltersModule.h"  // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
 class PQMESHFILTERS_EXPORT vtkPQConformalParameterization : public vtkPolyDataAlgorithm
@@ -43,13 +44,16 @@ public:
 
   ///@{
   /// Spectra's relative tolerance for the eigenpair. Default: 1e-10.
-  vtkSetClampMacro(Tolerance, double, 1e-15, 1e-2);
+  vtkSetClampMacro(Tolerance, double, pqmesh::ConformalParameterizationOptions::ToleranceRange.Min,
+    pqmesh::ConformalParameterizationOptions::ToleranceRange.Max);
   vtkGetMacro(Tolerance, double);
   ///@}
 
   ///@{
   /// Spectra's restarts at most. Default: 1000.
-  vtkSetClampMacro(MaximumIterations, int, 1, VTK_INT_MAX);
+  vtkSetClampMacro(MaximumIterations, int,
+    pqmesh::ConformalParameterizationOptions::MaximumIterationsRange.Min,
+    pqmesh::ConformalParameterizationOptions::MaximumIterationsRange.Max);
   vtkGetMacro(MaximumIterations, int);
   ///@}
 
@@ -60,8 +64,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkTypeBool OutputPlane = false;
-  double Tolerance = 1e-10;
-  int MaximumIterations = 1000;
+  double Tolerance = pqmesh::ConformalParameterizationOptions().Tolerance;
+  int MaximumIterations = pqmesh::ConformalParameterizationOptions().MaximumIterations;
 
 private:
   vtkPQConformalParameterization(const vtkPQConformalParameterization&) = delete;

@@ -1,8 +1,8 @@
 #include "vtkPQCurvatureLineTracer.h"
 
 #include "vtkPQArrayNames.h"
-#include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
+#include "vtkPQFilterSupport.h"
 
 #include "Lines/LineNetwork.h"
 
@@ -182,19 +182,14 @@ int vtkPQCurvatureLineTracer::RequestData(
   surfaceOutput->Initialize();
   singularityOutput->Initialize();
   this->SetErrorCode(vtkErrorCode::NoError);
-  pqmesh::convert::FieldArrays arrays;
-  for (int k = 0; k < pqmesh::convert::kNumberOfFieldArrays; ++k)
-  {
-    arrays[static_cast<std::size_t>(k)] = this->GetInputArrayToProcess(k, inputVector);
-  }
+  const pqmesh::convert::FieldArrays arrays = pqmesh::convert::FetchFieldArrays(
+    [&](int k) { return this->GetInputArrayToProcess(k, inputVector); });
   pqmesh::StageFields fields;
   std::string message;
   if (!pqmesh::convert::ToStageFields(
         input, arrays, static_cast<pqmesh::FieldChoice>(this->Field), fields, message))
   {
-    vtkErrorMacro(<< message);
-    this->SetErrorCode(vtkPQErrorCode::BadInputError);
-    return 0;
+    PQMESH_FAIL(vtkPQErrorCode::BadInputError, message);
   }
   pqmesh::LineNetworkResult result;
   if (const unsigned long code = pqmesh::convert::RunCore(
@@ -210,12 +205,7 @@ int vtkPQCurvatureLineTracer::RequestData(
         },
         message))
   {
-    if (!message.empty())
-    {
-      vtkErrorMacro(<< message);
-    }
-    this->SetErrorCode(code);
-    return 0;
+    PQMESH_FAIL(code, message);
   }
   for (const std::string& warning : result.Warnings)
   {

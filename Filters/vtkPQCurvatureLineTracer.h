@@ -68,7 +68,9 @@
 #ifndef vtkPQCurvatureLineTracer_h
 #define vtkPQCurvatureLineTracer_h
 
-#include "PQMeshFiltersModule.h" // For export macro
+#include "Fields/LineFieldOptions.h"  // For the defaults and ranges
+#include "Lines/LineTracingOptions.h" // For the defaults and ranges
+#include "PQMeshFiltersModule.h"      // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
 class PQMESHFILTERS_EXPORT vtkPQCurvatureLineTracer : public vtkPolyDataAlgorithm
@@ -124,7 +126,8 @@ public:
   ///@{
   /// SMOOTH: the pull towards the field's directions, in units of 1 / (mean edge length)²
   /// (SmoothLineFieldOptions::Alignment); small values smooth more. Default: 0.1.
-  vtkSetClampMacro(FieldAlignment, double, 1e-12, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(FieldAlignment, double, pqmesh::ConjugateLineFieldOptions::AlignmentRange.Min,
+    pqmesh::ConjugateLineFieldOptions::AlignmentRange.Max);
   vtkGetMacro(FieldAlignment, double);
   ///@}
 
@@ -152,7 +155,8 @@ public:
   ///@{
   /// CONFORMAL: the local error per Runge–Kutta step, in mean parameter edge lengths.
   /// Default: 1e-4.
-  vtkSetClampMacro(DomainTolerance, double, 1e-12, 0.1);
+  vtkSetClampMacro(DomainTolerance, double, pqmesh::LineTracingOptions::DomainToleranceRange.Min,
+    pqmesh::LineTracingOptions::DomainToleranceRange.Max);
   vtkGetMacro(DomainTolerance, double);
   ///@}
 
@@ -167,70 +171,83 @@ public:
   ///@{
   /// ε of 4.23, the largest deviation of a chord from the surface; 0: 1e-3 of the bounding-box
   /// diagonal. Default: 0.
-  vtkSetClampMacro(Epsilon, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(Epsilon, double, pqmesh::LineTracingOptions::EpsilonRange.Min,
+    pqmesh::LineTracingOptions::EpsilonRange.Max);
   vtkGetMacro(Epsilon, double);
   ///@}
 
   ///@{
   /// c of 4.24, which caps the spacing in flat regions; 0: 20 / bounding-box diagonal.
   /// Default: 0.
-  vtkSetClampMacro(FlatCurvature, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(FlatCurvature, double, pqmesh::LineTracingOptions::FlatCurvatureRange.Min,
+    pqmesh::LineTracingOptions::FlatCurvatureRange.Max);
   vtkGetMacro(FlatCurvature, double);
   ///@}
 
   ///@{
   /// > 0: a constant spacing in model units instead of 4.23 / 4.24. Default: 0.
-  vtkSetClampMacro(Spacing, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(Spacing, double, pqmesh::LineTracingOptions::SpacingRange.Min,
+    pqmesh::LineTracingOptions::SpacingRange.Max);
   vtkGetMacro(Spacing, double);
   ///@}
 
   ///@{
   /// Lines stop closer than this times d to a line of their family. Default: 0.5.
-  vtkSetClampMacro(StopFactor, double, 0.01, 1.0);
+  vtkSetClampMacro(StopFactor, double, pqmesh::LineTracingOptions::StopFactorRange.Min,
+    pqmesh::LineTracingOptions::StopFactorRange.Max);
   vtkGetMacro(StopFactor, double);
   ///@}
 
   ///@{
   /// The fill pass seeds where a family's nearest line is farther than this times d; 0: no
   /// fill pass. Default: 1.2.
-  vtkSetClampMacro(FillFactor, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(FillFactor, double, pqmesh::LineTracingOptions::FillFactorRange.Min,
+    pqmesh::LineTracingOptions::FillFactorRange.Max);
   vtkGetMacro(FillFactor, double);
   ///@}
 
   ///@{
   /// Lines shorter than this times d are removed (and their seed retried once). Default: 2.
-  vtkSetClampMacro(MinimumLengthFactor, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(MinimumLengthFactor, double,
+    pqmesh::LineTracingOptions::MinimumLengthFactorRange.Min,
+    pqmesh::LineTracingOptions::MinimumLengthFactorRange.Max);
   vtkGetMacro(MinimumLengthFactor, double);
   ///@}
 
   ///@{
   /// The longest line; 0: 10 bounding-box diagonals. Default: 0.
-  vtkSetClampMacro(MaximumLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(MaximumLength, double, pqmesh::LineTracingOptions::MaximumLengthRange.Min,
+    pqmesh::LineTracingOptions::MaximumLengthRange.Max);
   vtkGetMacro(MaximumLength, double);
   ///@}
 
   ///@{
   /// Lines stop where the anisotropy (k1 − k2) / (|k1| + |k2| + κ0) is below this. Default:
   /// 0.01.
-  vtkSetClampMacro(IsotropyThreshold, double, 0.0, 0.999);
+  vtkSetClampMacro(IsotropyThreshold, double,
+    pqmesh::LineTracingOptions::IsotropyThresholdRange.Min,
+    pqmesh::LineTracingOptions::IsotropyThresholdRange.Max);
   vtkGetMacro(IsotropyThreshold, double);
   ///@}
 
   ///@{
   /// RUNGE_KUTTA: step length in mean edge lengths of the face. Default: 0.25.
-  vtkSetClampMacro(StepFactor, double, 0.01, 1.0);
+  vtkSetClampMacro(StepFactor, double, pqmesh::LineTracingOptions::StepFactorRange.Min,
+    pqmesh::LineTracingOptions::StepFactorRange.Max);
   vtkGetMacro(StepFactor, double);
   ///@}
 
   ///@{
   /// Which families to trace: 1, 2, or 0 for both. Default: 0.
-  vtkSetClampMacro(Families, int, 0, 2);
+  vtkSetClampMacro(Families, int, pqmesh::LineTracingOptions::FamiliesRange.Min,
+    pqmesh::LineTracingOptions::FamiliesRange.Max);
   vtkGetMacro(Families, int);
   ///@}
 
   ///@{
   /// At most this many lines; 0: no limit. Default: 0.
-  vtkSetClampMacro(MaximumLines, int, 0, VTK_INT_MAX);
+  vtkSetClampMacro(MaximumLines, int, pqmesh::LineTracingOptions::MaximumLinesRange.Min,
+    pqmesh::LineTracingOptions::MaximumLinesRange.Max);
   vtkGetMacro(MaximumLines, int);
   ///@}
 
@@ -249,23 +266,23 @@ protected:
 
   int Field = AUTOMATIC;
   int DirectionField = TENSOR;
-  double FieldAlignment = 0.1;
-  vtkTypeBool FieldBoundaryAlignment = false;
-  int Integration = RUNGE_KUTTA;
-  int Domain = SURFACE;
-  double DomainTolerance = 1e-4;
-  int InitialSeeds = SEPARATRICES;
-  double Epsilon = 0.0;
-  double FlatCurvature = 0.0;
-  double Spacing = 0.0;
-  double StopFactor = 0.5;
-  double FillFactor = 1.2;
-  double MinimumLengthFactor = 2.0;
-  double MaximumLength = 0.0;
-  double IsotropyThreshold = 0.01;
-  double StepFactor = 0.25;
-  int Families = 0;
-  int MaximumLines = 0;
+  double FieldAlignment = pqmesh::ConjugateLineFieldOptions().Smooth.Alignment;
+  vtkTypeBool FieldBoundaryAlignment = pqmesh::ConjugateLineFieldOptions().Smooth.AlignToBoundary;
+  int Integration = int(pqmesh::LineTracingOptions().Integration);
+  int Domain = int(pqmesh::LineTracingOptions().Domain);
+  double DomainTolerance = pqmesh::LineTracingOptions().DomainTolerance;
+  int InitialSeeds = int(pqmesh::LineTracingOptions().Initial);
+  double Epsilon = pqmesh::LineTracingOptions().Epsilon;
+  double FlatCurvature = pqmesh::LineTracingOptions().FlatCurvature;
+  double Spacing = pqmesh::LineTracingOptions().Spacing;
+  double StopFactor = pqmesh::LineTracingOptions().StopFactor;
+  double FillFactor = pqmesh::LineTracingOptions().FillFactor;
+  double MinimumLengthFactor = pqmesh::LineTracingOptions().MinimumLengthFactor;
+  double MaximumLength = pqmesh::LineTracingOptions().MaximumLength;
+  double IsotropyThreshold = pqmesh::LineTracingOptions().IsotropyThreshold;
+  double StepFactor = pqmesh::LineTracingOptions().StepFactor;
+  int Families = pqmesh::LineTracingOptions().Families;
+  int MaximumLines = pqmesh::LineTracingOptions().MaximumLines;
 
 private:
   vtkPQCurvatureLineTracer(const vtkPQCurvatureLineTracer&) = delete;

@@ -1,8 +1,8 @@
 #include "vtkPQCurvatureTensor.h"
 
 #include "vtkPQArrayNames.h"
-#include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
+#include "vtkPQFilterSupport.h"
 
 #include "Curvature/CurvatureEstimation.h"
 
@@ -135,12 +135,7 @@ int vtkPQCurvatureTensor::RequestData(
         },
         message))
   {
-    if (!message.empty())
-    {
-      vtkErrorMacro(<< message);
-    }
-    this->SetErrorCode(code);
-    return 0;
+    PQMESH_FAIL(code, message);
   }
   output->ShallowCopy(surface);
   StoreCurvature(field, options.Method, output);

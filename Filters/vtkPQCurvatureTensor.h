@@ -37,7 +37,8 @@
 #ifndef vtkPQCurvatureTensor_h
 #define vtkPQCurvatureTensor_h
 
-#include "PQMeshFiltersModule.h" // For export macro
+#include "Curvature/CurvatureOptions.h" // For the defaults and ranges
+#include "PQMeshFiltersModule.h"        // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
 class PQMESHFILTERS_EXPORT vtkPQCurvatureTensor : public vtkPolyDataAlgorithm
@@ -65,25 +66,29 @@ public:
 
   ///@{
   /// Degree of the jet (2 or 3). Default: 3.
-  vtkSetClampMacro(JetDegree, int, 2, 3);
+  vtkSetClampMacro(
+    JetDegree, int, pqmesh::JetFitOptions::DegreeRange.Min, pqmesh::JetFitOptions::DegreeRange.Max);
   vtkGetMacro(JetDegree, int);
   ///@}
 
   ///@{
   /// Rings of neighbours the jet is fitted to. Default: 2.
-  vtkSetClampMacro(JetRings, int, 1, 20);
+  vtkSetClampMacro(
+    JetRings, int, pqmesh::JetFitOptions::RingsRange.Min, pqmesh::JetFitOptions::RingsRange.Max);
   vtkGetMacro(JetRings, int);
   ///@}
 
   ///@{
   /// Integral-invariant radius in model units; 0 uses RadiusFactor. Default: 0.
-  vtkSetClampMacro(Radius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(Radius, double, pqmesh::IntegralInvariantOptions::RadiusRange.Min,
+    pqmesh::IntegralInvariantOptions::RadiusRange.Max);
   vtkGetMacro(Radius, double);
   ///@}
 
   ///@{
   /// Integral-invariant radius in mean edge lengths when Radius is 0. Default: 3.
-  vtkSetClampMacro(RadiusFactor, double, 0.5, 1000.0);
+  vtkSetClampMacro(RadiusFactor, double, pqmesh::IntegralInvariantOptions::RadiusFactorRange.Min,
+    pqmesh::IntegralInvariantOptions::RadiusFactorRange.Max);
   vtkGetMacro(RadiusFactor, double);
   ///@}
 
@@ -104,7 +109,8 @@ public:
   ///@{
   /// Degree of the PATCH domain's least-squares polynomial, 2 to 4: 4 removes the bias that
   /// grows with the radius, for the large radii noisy input needs. Default: 3.
-  vtkSetClampMacro(PatchDegree, int, 2, 4);
+  vtkSetClampMacro(PatchDegree, int, pqmesh::IntegralInvariantOptions::PatchDegreeRange.Min,
+    pqmesh::IntegralInvariantOptions::PatchDegreeRange.Max);
   vtkGetMacro(PatchDegree, int);
   ///@}
 
@@ -114,17 +120,22 @@ public:
   /// within ScaleConfidence standard deviations of their noise (intersection of confidence
   /// intervals), so the scale adapts to noise of unknown level. CurvatureDiagnostic is then the
   /// selected radius. Defaults: 1 (one radius), sqrt(2), 2.
-  vtkSetClampMacro(Scales, int, 1, 32);
+  vtkSetClampMacro(Scales, int, pqmesh::IntegralInvariantOptions::ScalesRange.Min,
+    pqmesh::IntegralInvariantOptions::ScalesRange.Max);
   vtkGetMacro(Scales, int);
-  vtkSetClampMacro(ScaleRatio, double, 1.01, 10.0);
+  vtkSetClampMacro(ScaleRatio, double, pqmesh::IntegralInvariantOptions::ScaleRatioRange.Min,
+    pqmesh::IntegralInvariantOptions::ScaleRatioRange.Max);
   vtkGetMacro(ScaleRatio, double);
-  vtkSetClampMacro(ScaleConfidence, double, 0.1, 100.0);
+  vtkSetClampMacro(ScaleConfidence, double,
+    pqmesh::IntegralInvariantOptions::ConfidenceFactorRange.Min,
+    pqmesh::IntegralInvariantOptions::ConfidenceFactorRange.Max);
   vtkGetMacro(ScaleConfidence, double);
   ///@}
 
   ///@{
   /// Iterations of confidence-weighted Laplacian smoothing of the tensors. Default: 0.
-  vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
+  vtkSetClampMacro(SmoothingIterations, int, pqmesh::CurvatureOptions::SmoothingIterationsRange.Min,
+    pqmesh::CurvatureOptions::SmoothingIterationsRange.Max);
   vtkGetMacro(SmoothingIterations, int);
   ///@}
 
@@ -134,17 +145,18 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Method = JET_FIT;
-  int JetDegree = 3;
-  int JetRings = 2;
-  double Radius = 0.0;
-  double RadiusFactor = 3.0;
-  int IntegralInvariantDomain = PATCH;
-  int PatchDegree = 3;
-  int Scales = 1;
-  double ScaleRatio = 1.4142135623730951;
-  double ScaleConfidence = 2.0;
-  int SmoothingIterations = 0;
+  // The defaults are Core's (Curvature/CurvatureOptions.h).
+  int Method = int(pqmesh::CurvatureOptions().Method);
+  int JetDegree = pqmesh::JetFitOptions().Degree;
+  int JetRings = pqmesh::JetFitOptions().Rings;
+  double Radius = pqmesh::IntegralInvariantOptions().Radius;
+  double RadiusFactor = pqmesh::IntegralInvariantOptions().RadiusFactor;
+  int IntegralInvariantDomain = int(pqmesh::IntegralInvariantOptions().Domain);
+  int PatchDegree = pqmesh::IntegralInvariantOptions().PatchDegree;
+  int Scales = pqmesh::IntegralInvariantOptions().Scales;
+  double ScaleRatio = pqmesh::IntegralInvariantOptions().ScaleRatio;
+  double ScaleConfidence = pqmesh::IntegralInvariantOptions().ConfidenceFactor;
+  int SmoothingIterations = pqmesh::CurvatureOptions().SmoothingIterations;
 
 private:
   vtkPQCurvatureTensor(const vtkPQCurvatureTensor&) = delete;

@@ -1,6 +1,6 @@
 #include "vtkPQDefaultSurfaceSource.h"
 
-#include "vtkPQCoreConversion.h"
+#include "vtkPQFilterSupport.h"
 
 #include "DefaultSurface.h"
 

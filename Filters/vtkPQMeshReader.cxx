@@ -1,7 +1,7 @@
 #include "vtkPQMeshReader.h"
 
-#include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
+#include "vtkPQFilterSupport.h"
 #include "vtkPQMessageCollector.h"
 
 #include "IO/ObjReader.h"
@@ -252,84 +252,84 @@ std::string vtkPQMeshReader::GetFormatForFileName(const std::string& fileName)
   return "";
 }
 
-int vtkPQMeshReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  this->SetErrorCode(vtkErrorCode::NoError);
-  this->NumberOfMergedPoints = 0;
-  this->Format.clear();
-  auto fail = [this](unsigned long code, const std::string& defect)
-  {
-    vtkErrorMacro(<< this->FileName << ": " << defect);
-    this->SetErrorCode(code);
-    return 0;
-  };
-  if (!this->FileName || !*this->FileName)
-  {
-    vtkErrorMacro(<< "No file name was set.");
-    this->SetErrorCode(vtkErrorCode::NoFileNameError);
-    return 0;
-  }
-  const std::string name = this->FileName;
+
+/// Why a file could not be read: a vtkErrorCode (or vtkPQErrorCode) and the defect, without the
+/// file's name unless `NamesFile`.
+struct ReadFailure
+{
+  unsigned long Code = vtkErrorCode::NoError;
+  std::string Defect;
+  bool NamesFile = false;
+};
+
+/// The checks any file gets before a reader opens it, and its format (GetFormatForFileName).
+ReadFailure CheckFile(const std::string& name, std::string& format)
+{
   std::error_code error;
   if (!std::filesystem::exists(name, error))
   {
-    return fail(vtkErrorCode::FileNotFoundError, "no such file");
+    return { vtkErrorCode::FileNotFoundError, "no such file" };
   }
   if (std::filesystem::is_directory(name, error))
   {
-    return fail(vtkErrorCode::CannotOpenFileError, "is a directory, not a file");
+    return { vtkErrorCode::CannotOpenFileError, "is a directory, not a file" };
   }
   if (!std::ifstream(name, std::ios::binary))
   {
-    return fail(vtkErrorCode::CannotOpenFileError, "cannot open the file (permissions?)");
+    return { vtkErrorCode::CannotOpenFileError, "cannot open the file (permissions?)" };
   }
   if (std::filesystem::file_size(name, error) == 0)
   {
-    return fail(vtkErrorCode::PrematureEndOfFileError, "the file is empty");
+    return { vtkErrorCode::PrematureEndOfFileError, "the file is empty" };
   }
-  const std::string format = GetFormatForFileName(name);
+  format = vtkPQMeshReader::GetFormatForFileName(name);
   if (format.empty())
   {
-    return fail(vtkErrorCode::UnrecognizedFileTypeError,
+    return { vtkErrorCode::UnrecognizedFileTypeError,
       "unknown file type '" + std::filesystem::path(name).extension().string() +
-        "' (pqmesh reads .vtp .vtk .obj .ply .stl .off)");
+        "' (pqmesh reads .vtp .vtk .obj .ply .stl .off)" };
   }
+  return {};
+}
 
-  // OFF (VTK 9.1 has no reader), PLY (vtkPLYReader crashes on truncated binary files) and OBJ
-  // (vtkOBJReader reads "nan" as 0 and splits corners with their own normals) are read by
-  // pqmesh's own readers, which check everything.
-  if (format == "off" || format == "ply" || format == "obj")
+/// OFF (VTK 9.1 has no reader), PLY (vtkPLYReader crashes on truncated binary files) and OBJ
+/// (vtkOBJReader reads "nan" as 0 and splits corners with their own normals), read by pqmesh's
+/// own readers, which check everything.
+ReadFailure ReadWithCore(const std::string& name, const std::string& format, vtkPolyData* output)
+{
+  try
   {
-    try
-    {
-      const pqmesh::PolygonMesh mesh =
-        format == "off" ? pqmesh::ReadOff(name)
-                        : (format == "ply" ? pqmesh::ReadPly(name) : pqmesh::ReadObj(name));
-      auto read = vtkSmartPointer<vtkPolyData>::New();
-      read->SetPoints(pqmesh::convert::ToVTKPoints(mesh.Coordinates));
-      read->SetPolys(pqmesh::convert::ToVTKCells(mesh.Polygons));
-      output->ShallowCopy(read);
-    }
-    catch (const pqmesh::MeshDefectError& error)
-    {
-      return fail(vtkPQErrorCode::BadInputError, error.what());
-    }
-    catch (const pqmesh::FileError& error)
-    {
-      vtkErrorMacro(<< error.what()); // names the file
-      this->SetErrorCode(vtkErrorCode::FileFormatError);
-      return 0;
-    }
-    catch (const std::bad_alloc&)
-    {
-      return fail(vtkErrorCode::UnknownError, "not enough memory to read the file");
-    }
-    this->Format = format;
-    return 1;
+    const pqmesh::PolygonMesh mesh =
+      format == "off" ? pqmesh::ReadOff(name)
+                      : (format == "ply" ? pqmesh::ReadPly(name) : pqmesh::ReadObj(name));
+    auto read = vtkSmartPointer<vtkPolyData>::New();
+    read->SetPoints(pqmesh::convert::ToVTKPoints(mesh.Coordinates));
+    read->SetPolys(pqmesh::convert::ToVTKCells(mesh.Polygons));
+    output->ShallowCopy(read);
   }
+  catch (const pqmesh::MeshDefectError& error)
+  {
+    return { vtkPQErrorCode::BadInputError, error.what() };
+  }
+  catch (const pqmesh::FileError& error)
+  {
+    return { vtkErrorCode::FileFormatError, error.what(), true }; // names the file
+  }
+  catch (const std::bad_alloc&)
+  {
+    return { vtkErrorCode::UnknownError, "not enough memory to read the file" };
+  }
+  return {};
+}
 
+/// VTP, legacy VTK and STL, read by VTK's readers with their messages caught: a warning about
+/// truncated or corrupt data is a failure too (they return what they read, not a mesh anyone
+/// should trust). STL points are merged where they coincide exactly (`merged` counts them).
+ReadFailure ReadWithVTK(const std::string& name, const std::string& format, bool merge,
+  vtkIdType& merged, vtkPolyData* output)
+{
   vtkSmartPointer<vtkAlgorithm> reader;
   auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
   if (format == "vtp")
@@ -337,7 +337,7 @@ int vtkPQMeshReader::RequestData(
     auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
     if (!xml->CanReadFile(name.c_str()))
     {
-      return fail(vtkErrorCode::FileFormatError, "not a VTK XML PolyData (.vtp) file");
+      return { vtkErrorCode::FileFormatError, "not a VTK XML PolyData (.vtp) file" };
     }
     xml->SetFileName(name.c_str());
     reader = xml;
@@ -349,8 +349,8 @@ int vtkPQMeshReader::RequestData(
     messages->Watch(legacy); // IsFilePolyData reports garbage headers as errors
     if (!legacy->IsFilePolyData())
     {
-      return fail(vtkErrorCode::FileFormatError,
-        "not a legacy VTK file of POLYDATA (pqmesh reads surface meshes)");
+      return { vtkErrorCode::FileFormatError,
+        "not a legacy VTK file of POLYDATA (pqmesh reads surface meshes)" };
     }
     reader = legacy;
   }
@@ -359,7 +359,7 @@ int vtkPQMeshReader::RequestData(
     const std::string defect = CheckBinaryStlSize(name);
     if (!defect.empty())
     {
-      return fail(vtkErrorCode::PrematureEndOfFileError, defect);
+      return { vtkErrorCode::PrematureEndOfFileError, defect };
     }
     auto stl = vtkSmartPointer<vtkSTLReader>::New();
     stl->SetFileName(name.c_str());
@@ -373,31 +373,57 @@ int vtkPQMeshReader::RequestData(
   }
   if (messages->GetNumberOfErrors() > 0 || reader->GetErrorCode() != vtkErrorCode::NoError)
   {
-    std::string text =
-      messages->GetNumberOfErrors() == 0 ? "the file could not be read" : messages->GetErrorText();
-    const unsigned long code = reader->GetErrorCode() != vtkErrorCode::NoError
-                                 ? reader->GetErrorCode()
-                                 : static_cast<unsigned long>(vtkErrorCode::FileFormatError);
-    return fail(code, text);
+    return { reader->GetErrorCode() != vtkErrorCode::NoError
+               ? reader->GetErrorCode()
+               : static_cast<unsigned long>(vtkErrorCode::FileFormatError),
+      messages->GetNumberOfErrors() == 0 ? "the file could not be read"
+                                         : messages->GetErrorText() };
   }
-  // VTK's readers warn about truncated or corrupt data and return what they read: not a mesh
-  // anyone should trust.
   if (messages->GetNumberOfWarnings() > 0)
   {
-    return fail(vtkErrorCode::FileFormatError,
-      "the file is truncated or corrupt (" + messages->GetWarning(0) + ")");
+    return { vtkErrorCode::FileFormatError,
+      "the file is truncated or corrupt (" + messages->GetWarning(0) + ")" };
   }
   vtkPolyData* read = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!read)
   {
-    return fail(vtkErrorCode::FileFormatError, "the file holds no polygonal data");
+    return { vtkErrorCode::FileFormatError, "the file holds no polygonal data" };
   }
-  vtkSmartPointer<vtkPolyData> result = read;
-  if (format == "stl" && this->MergeCoincidentPoints)
+  output->ShallowCopy(format == "stl" && merge ? MergeExactlyCoincident(read, merged)
+                                               : vtkSmartPointer<vtkPolyData>(read));
+  return {};
+}
+
+} // namespace
+
+int vtkPQMeshReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->SetErrorCode(vtkErrorCode::NoError);
+  this->NumberOfMergedPoints = 0;
+  this->Format.clear();
+  if (!this->FileName || !*this->FileName)
   {
-    result = MergeExactlyCoincident(read, this->NumberOfMergedPoints);
+    vtkErrorMacro(<< "No file name was set.");
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return 0;
   }
-  output->ShallowCopy(result);
+  const std::string name = this->FileName;
+  std::string format;
+  ReadFailure failure = CheckFile(name, format);
+  if (failure.Code == vtkErrorCode::NoError)
+  {
+    failure = format == "off" || format == "ply" || format == "obj"
+                ? ReadWithCore(name, format, output)
+                : ReadWithVTK(name, format, this->MergeCoincidentPoints != 0,
+                    this->NumberOfMergedPoints, output);
+  }
+  if (failure.Code != vtkErrorCode::NoError)
+  {
+    output->Initialize();
+    PQMESH_FAIL(failure.Code, failure.NamesFile ? failure.Defect : name + ": " + failure.Defect);
+  }
   this->Format = format;
   return 1;
 }

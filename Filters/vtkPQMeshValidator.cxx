@@ -1,8 +1,8 @@
 #include "vtkPQMeshValidator.h"
 
 #include "vtkPQArrayNames.h"
-#include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
+#include "vtkPQFilterSupport.h"
 
 #include "Mesh/TriangleMesh.h"
 #include "Mesh/VertexNormals.h"
@@ -185,6 +185,89 @@ void StoreFigures(const pqmesh::SurfaceFigures& f, vtkFieldData* fd)
 
 } // namespace
 
+namespace
+{
+
+/// Whether `input` has more points or face indices than pqmesh handles (checked before anything
+/// reads a point through a cell).
+bool TooLarge(vtkPolyData* input)
+{
+  return static_cast<std::size_t>(input->GetNumberOfPoints()) > pqmesh::kMaxElements ||
+         static_cast<std::size_t>(input->GetPolys()->GetNumberOfConnectivityIds() +
+                                  input->GetStrips()->GetNumberOfConnectivityIds()) >
+           pqmesh::kMaxElements;
+}
+
+/// The cells' checks (CheckPolygons; the coordinates too when the cells need triangulating:
+/// triangulating through NaN points is meaningless).
+pqmesh::PolygonCheck CheckCells(
+  vtkPolyData* input, const pqmesh::Points& coordinates, const pqmesh::CompressedRows& polygons)
+{
+  using pqmesh::convert::ToRows;
+  pqmesh::PolygonCheck check = pqmesh::CheckPolygons(coordinates.cols(), polygons,
+    { ToRows(input->GetStrips()), ToRows(input->GetLines()), ToRows(input->GetVerts()) });
+  const bool triangles = check.NumLargePolygons == 0 && input->GetNumberOfStrips() == 0 &&
+                         input->GetNumberOfLines() == 0 && input->GetNumberOfVerts() == 0;
+  if (check.Issue.Count == 0 && !triangles)
+  {
+    check.Issue = pqmesh::CheckCoordinates(coordinates);
+  }
+  return check;
+}
+
+/// The validated surface: the mesh's points and faces, the input's arrays, normals weighted as
+/// asked, the figures (of the input's polygons when it had no strips), and the mesh shared with
+/// the stages that read the output.
+void StoreSurface(const std::shared_ptr<const pqmesh::TriangleMesh>& mesh, vtkPolyData* surface,
+  vtkPolyData* input, int weighting, const pqmesh::CompressedRows* polygons, vtkPolyData* output)
+{
+  output->SetPoints(pqmesh::convert::ToVTKPoints(mesh->GetPoints()));
+  output->SetPolys(pqmesh::convert::ToVTKCells(mesh->GetFaces()));
+  output->GetPointData()->PassData(surface->GetPointData());
+  output->GetCellData()->PassData(surface->GetCellData());
+  output->GetFieldData()->PassData(input->GetFieldData());
+  output->GetPointData()->SetNormals(pqmesh::convert::ToVTKArray(
+    pqmesh::ComputeVertexNormals(*mesh, static_cast<pqmesh::NormalWeighting>(weighting)),
+    names::Normals));
+  StoreFigures(pqmesh::MeasureSurface(*mesh, polygons), output->GetFieldData());
+  pqmesh::convert::ShareTriangleMesh(output, mesh);
+}
+
+/// The TriangleMesh of the triangulated `surface` with `options`, its issues and then
+/// `layerWarnings` added to `found` (the warnings also reported on `validator`); null with
+/// `defect` set for a mesh pqmesh cannot use.
+std::shared_ptr<const pqmesh::TriangleMesh> BuildMesh(vtkPQMeshValidator* validator,
+  const pqmesh::Points& coordinates, vtkPolyData* surface, const pqmesh::MeshOptions& options,
+  const vtkPQMeshValidator::Issues& layerWarnings, vtkPQMeshValidator::Issues& found,
+  std::string& defect)
+{
+  pqmesh::ValidationReport report;
+  std::shared_ptr<const pqmesh::TriangleMesh> mesh;
+  try
+  {
+    mesh = std::make_shared<const pqmesh::TriangleMesh>(
+      coordinates, pqmesh::convert::ToFaces(surface->GetPolys()), options, &report);
+  }
+  catch (const pqmesh::MeshDefectError& error)
+  {
+    defect = error.what();
+  }
+  for (const pqmesh::MeshIssue& issue : report.Issues)
+  {
+    found.Add(issue);
+    if (mesh)
+    {
+      vtkWarningWithObjectMacro(
+        validator, << pqmesh::ToString(issue.Defect) << ": " << issue.Message);
+    }
+  }
+  found.Append(layerWarnings);
+  found.Repairs = report.Repairs;
+  return mesh;
+}
+
+} // namespace
+
 int vtkPQMeshValidator::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -192,42 +275,24 @@ int vtkPQMeshValidator::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   *this->Found = Issues{};
   this->SetErrorCode(vtkErrorCode::NoError);
-  auto reject = [this](const pqmesh::MeshIssue& issue)
-  {
-    this->Found->Add(issue);
-    vtkErrorMacro(<< pqmesh::ToString(issue.Defect) << ": " << issue.Message);
-    this->SetErrorCode(vtkPQErrorCode::BadInputError);
-    return 0;
-  };
   this->UpdateProgress(0.0);
-  // Nothing may read a point through a cell before the ids are known to be valid.
-  if (static_cast<std::size_t>(input->GetNumberOfPoints()) > pqmesh::kMaxElements ||
-      static_cast<std::size_t>(input->GetPolys()->GetNumberOfConnectivityIds() +
-                               input->GetStrips()->GetNumberOfConnectivityIds()) >
-        pqmesh::kMaxElements)
+  if (TooLarge(input))
   {
-    vtkErrorMacro(<< "the mesh is too large for pqmesh (at most " << pqmesh::kMaxElements
-                  << " points and face indices)");
-    this->SetErrorCode(vtkPQErrorCode::BadInputError);
-    return 0;
+    PQMESH_FAIL(vtkPQErrorCode::BadInputError, "the mesh is too large for pqmesh (at most " +
+                                                 std::to_string(pqmesh::kMaxElements) +
+                                                 " points and face indices)");
   }
   const pqmesh::Points coordinates = pqmesh::convert::ToPoints(input->GetPoints());
   const pqmesh::CompressedRows polygons = pqmesh::convert::ToRows(input->GetPolys());
-  pqmesh::PolygonCheck check = pqmesh::CheckPolygons(coordinates.cols(), polygons,
-    { pqmesh::convert::ToRows(input->GetStrips()), pqmesh::convert::ToRows(input->GetLines()),
-      pqmesh::convert::ToRows(input->GetVerts()) });
-  const bool triangles = check.NumLargePolygons == 0 && input->GetNumberOfStrips() == 0 &&
-                         input->GetNumberOfLines() == 0 && input->GetNumberOfVerts() == 0;
-  if (check.Issue.Count == 0 && !triangles)
-  {
-    check.Issue = pqmesh::CheckCoordinates(coordinates); // triangulating NaN points is meaningless
-  }
+  pqmesh::PolygonCheck check = CheckCells(input, coordinates, polygons);
   std::vector<LayerWarning> warnings;
   const vtkSmartPointer<vtkPolyData> surface =
     check.Issue.Count > 0 ? nullptr : Triangulate(input, check, warnings, check.Issue);
   if (!surface)
   {
-    return reject(check.Issue);
+    this->Found->Add(check.Issue);
+    PQMESH_FAIL(vtkPQErrorCode::BadInputError,
+      std::string(pqmesh::ToString(check.Issue.Defect)) + ": " + check.Issue.Message);
   }
   Issues layerWarnings; // reported after the core's issues: errors first
   for (const LayerWarning& warning : warnings)
@@ -238,51 +303,22 @@ int vtkPQMeshValidator::RequestData(
   this->UpdateProgress(0.2);
   if (this->GetAbortExecute())
   {
-    this->SetErrorCode(vtkPQErrorCode::CancelledError);
-    return 0;
+    PQMESH_FAIL(vtkPQErrorCode::CancelledError, "");
   }
   pqmesh::MeshOptions options;
   options.RepairOrientation = this->RepairOrientation;
   options.OrientClosedOutward = this->OrientClosedOutward;
-  pqmesh::ValidationReport report;
-  std::shared_ptr<const pqmesh::TriangleMesh> mesh;
-  try
+  std::string defect;
+  const std::shared_ptr<const pqmesh::TriangleMesh> mesh =
+    BuildMesh(this, coordinates, surface, options, layerWarnings, *this->Found, defect);
+  if (!mesh)
   {
-    mesh = std::make_shared<const pqmesh::TriangleMesh>(
-      coordinates, pqmesh::convert::ToFaces(surface->GetPolys()), options, &report);
+    PQMESH_FAIL(vtkPQErrorCode::BadInputError, defect);
   }
-  catch (const pqmesh::MeshDefectError& error)
-  {
-    for (const pqmesh::MeshIssue& issue : report.Issues)
-    {
-      this->Found->Add(issue);
-    }
-    this->Found->Append(layerWarnings);
-    vtkErrorMacro(<< error.what());
-    this->SetErrorCode(vtkPQErrorCode::BadInputError);
-    return 0;
-  }
-  for (const pqmesh::MeshIssue& issue : report.Issues)
-  {
-    this->Found->Add(issue);
-    vtkWarningMacro(<< pqmesh::ToString(issue.Defect) << ": " << issue.Message);
-  }
-  this->Found->Append(layerWarnings);
-  this->Found->Repairs = report.Repairs;
   this->UpdateProgress(0.6);
-  output->SetPoints(pqmesh::convert::ToVTKPoints(mesh->GetPoints()));
-  output->SetPolys(pqmesh::convert::ToVTKCells(mesh->GetFaces()));
-  output->GetPointData()->PassData(surface->GetPointData());
-  output->GetCellData()->PassData(surface->GetCellData());
-  output->GetFieldData()->PassData(input->GetFieldData());
-  output->GetPointData()->SetNormals(
-    pqmesh::convert::ToVTKArray(pqmesh::ComputeVertexNormals(*mesh,
-                                  static_cast<pqmesh::NormalWeighting>(this->NormalWeighting)),
-      pqmesh::names::Normals));
   const bool polygonEdges = check.NumLargePolygons > 0 && input->GetNumberOfStrips() == 0;
-  StoreFigures(
-    pqmesh::MeasureSurface(*mesh, polygonEdges ? &polygons : nullptr), output->GetFieldData());
-  pqmesh::convert::ShareTriangleMesh(output, mesh);
+  StoreSurface(
+    mesh, surface, input, this->NormalWeighting, polygonEdges ? &polygons : nullptr, output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -31,6 +31,7 @@
 #ifndef vtkPQMeshValidator_h
 #define vtkPQMeshValidator_h
 
+#include "Mesh/MeshOptions.h"    // For the defaults and ranges
 #include "PQMeshFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
@@ -99,15 +100,18 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  bool RepairOrientation = false;
-  bool OrientClosedOutward = true;
+  bool RepairOrientation = pqmesh::MeshOptions().RepairOrientation;
+  bool OrientClosedOutward = pqmesh::MeshOptions().OrientClosedOutward;
   int NormalWeighting = ANGLE_WEIGHTED;
+
+public:
+  /// What validation found (defined in the .cxx; read it through the GetIssue*() methods).
+  struct Issues;
 
 private:
   vtkPQMeshValidator(const vtkPQMeshValidator&) = delete;
   void operator=(const vtkPQMeshValidator&) = delete;
 
-  struct Issues;
   std::unique_ptr<Issues> Found;
 };
 

@@ -1,6 +1,6 @@
 #include "vtkPQMeshWriter.h"
 
-#include "vtkPQCoreConversion.h"
+#include "vtkPQFilterSupport.h"
 #include "vtkPQMessageCollector.h"
 
 #include "Support/AtomicFile.h"

@@ -1,8 +1,8 @@
 #include "vtkPQPlanarizer.h"
 
 #include "vtkPQArrayNames.h"
-#include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
+#include "vtkPQFilterSupport.h"
 
 #include "Planarization/Planarization.h"
 
@@ -233,12 +233,7 @@ int vtkPQPlanarizer::RequestData(
         },
         message))
   {
-    if (!message.empty())
-    {
-      vtkErrorMacro(<< message);
-    }
-    this->SetErrorCode(code);
-    return 0;
+    PQMESH_FAIL(code, message);
   }
   StorePQMesh(result, input, output);
   this->UpdateProgress(1.0);

@@ -34,7 +34,8 @@
 #ifndef vtkPQPlanarizer_h
 #define vtkPQPlanarizer_h
 
-#include "PQMeshFiltersModule.h" // For export macro
+#include "PQMeshFiltersModule.h"                // For export macro
+#include "Planarization/PlanarizationOptions.h" // For the defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string>
@@ -83,13 +84,17 @@ public:
   /// sliding along the surface (relative to each vertex's shortest edge) and of the penalty on
   /// reflex corners (its starting value: raised where a corner stays reflex; it also keeps edges
   /// from collapsing; 0 turns both off). Defaults: 1, 0.1, 0.1, 1e4.
-  vtkSetClampMacro(CloseWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(CloseWeight, double, pqmesh::PlanarizationOptions::CloseWeightRange.Min,
+    pqmesh::PlanarizationOptions::CloseWeightRange.Max);
   vtkGetMacro(CloseWeight, double);
-  vtkSetClampMacro(FairWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(FairWeight, double, pqmesh::PlanarizationOptions::FairWeightRange.Min,
+    pqmesh::PlanarizationOptions::FairWeightRange.Max);
   vtkGetMacro(FairWeight, double);
-  vtkSetClampMacro(AnchorWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(AnchorWeight, double, pqmesh::PlanarizationOptions::AnchorWeightRange.Min,
+    pqmesh::PlanarizationOptions::AnchorWeightRange.Max);
   vtkGetMacro(AnchorWeight, double);
-  vtkSetClampMacro(ConvexityWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(ConvexityWeight, double, pqmesh::PlanarizationOptions::ConvexityWeightRange.Min,
+    pqmesh::PlanarizationOptions::ConvexityWeightRange.Max);
   vtkGetMacro(ConvexityWeight, double);
   ///@}
 
@@ -97,15 +102,19 @@ public:
   /// Stop when the largest Planarity is at most Tolerance and the largest |AngleDefect| of
   /// the faces the input has convex at most ConstraintTolerance (for ANGLE_SUM also every
   /// |Σα − 2π|). Defaults: 1e-3, 5e-4.
-  vtkSetClampMacro(Tolerance, double, 1e-15, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(Tolerance, double, pqmesh::PlanarizationOptions::ToleranceRange.Min,
+    pqmesh::PlanarizationOptions::ToleranceRange.Max);
   vtkGetMacro(Tolerance, double);
-  vtkSetClampMacro(ConstraintTolerance, double, 1e-15, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(ConstraintTolerance, double,
+    pqmesh::PlanarizationOptions::ConstraintToleranceRange.Min,
+    pqmesh::PlanarizationOptions::ConstraintToleranceRange.Max);
   vtkGetMacro(ConstraintTolerance, double);
   ///@}
 
   ///@{
   /// At most this many iterations. Default: 100.
-  vtkSetClampMacro(MaxIterations, int, 0, VTK_INT_MAX);
+  vtkSetClampMacro(MaxIterations, int, pqmesh::PlanarizationOptions::MaxIterationsRange.Min,
+    pqmesh::PlanarizationOptions::MaxIterationsRange.Max);
   vtkGetMacro(MaxIterations, int);
   ///@}
 
@@ -114,7 +123,8 @@ public:
   /// degrees there) or the whole boundary (remark 4.3). Defaults: FIX_NONE, 30.
   vtkSetClampMacro(FixedVertices, int, FIX_NONE, FIX_BOUNDARY);
   vtkGetMacro(FixedVertices, int);
-  vtkSetClampMacro(CornerAngle, double, 0.0, 180.0);
+  vtkSetClampMacro(CornerAngle, double, pqmesh::PlanarizationOptions::CornerAngleRange.Min,
+    pqmesh::PlanarizationOptions::CornerAngleRange.Max);
   vtkGetMacro(CornerAngle, double);
   ///@}
 
@@ -143,17 +153,17 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Solver = SQP;
-  int Constraint = DIAGONAL_DISTANCE;
-  double CloseWeight = 1.0;
-  double FairWeight = 0.1;
-  double AnchorWeight = 0.1;
-  double ConvexityWeight = 1e4;
-  double Tolerance = 1e-3;
-  double ConstraintTolerance = 5e-4;
-  int MaxIterations = 100;
-  int FixedVertices = FIX_NONE;
-  double CornerAngle = 30.0;
+  int Solver = int(pqmesh::PlanarizationOptions().Solver);
+  int Constraint = int(pqmesh::PlanarizationOptions().Constraint);
+  double CloseWeight = pqmesh::PlanarizationOptions().CloseWeight;
+  double FairWeight = pqmesh::PlanarizationOptions().FairWeight;
+  double AnchorWeight = pqmesh::PlanarizationOptions().AnchorWeight;
+  double ConvexityWeight = pqmesh::PlanarizationOptions().ConvexityWeight;
+  double Tolerance = pqmesh::PlanarizationOptions().Tolerance;
+  double ConstraintTolerance = pqmesh::PlanarizationOptions().ConstraintTolerance;
+  int MaxIterations = pqmesh::PlanarizationOptions().MaxIterations;
+  int FixedVertices = int(pqmesh::PlanarizationOptions().Fix);
+  double CornerAngle = pqmesh::PlanarizationOptions().CornerAngle;
   std::string FixedArrayName = "Fixed";
   bool UseLineIds = true;
 

@@ -1,8 +1,8 @@
 #include "vtkPQQuadExtractor.h"
 
 #include "vtkPQArrayNames.h"
-#include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
+#include "vtkPQFilterSupport.h"
 
 #include "Quads/QuadExtraction.h"
 
@@ -167,12 +167,7 @@ int vtkPQQuadExtractor::RequestData(
         },
         message))
   {
-    if (!message.empty())
-    {
-      vtkErrorMacro(<< message);
-    }
-    this->SetErrorCode(code);
-    return 0;
+    PQMESH_FAIL(code, message);
   }
   if (!result.DomainFallback.empty())
   {

@@ -46,7 +46,8 @@
 #ifndef vtkPQQuadExtractor_h
 #define vtkPQQuadExtractor_h
 
-#include "PQMeshFiltersModule.h" // For export macro
+#include "PQMeshFiltersModule.h"         // For export macro
+#include "Quads/QuadExtractionOptions.h" // For the defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
 class PQMESHFILTERS_EXPORT vtkPQQuadExtractor : public vtkPolyDataAlgorithm
@@ -59,14 +60,17 @@ public:
   ///@{
   /// Boundary vertices where the boundary turns by more than this (degrees) become corners.
   /// Default: 30.
-  vtkSetClampMacro(CornerAngle, double, 0.0, 180.0);
+  vtkSetClampMacro(CornerAngle, double, pqmesh::QuadExtractionOptions::CornerAngleRange.Min,
+    pqmesh::QuadExtractionOptions::CornerAngleRange.Max);
   vtkGetMacro(CornerAngle, double);
   ///@}
 
   ///@{
   /// The largest distance of a boundary edge from the surface's boundary, as a fraction of the
   /// network's median edge length. Default: 0.1.
-  vtkSetClampMacro(BoundaryTolerance, double, 1e-6, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(BoundaryTolerance, double,
+    pqmesh::QuadExtractionOptions::BoundaryToleranceRange.Min,
+    pqmesh::QuadExtractionOptions::BoundaryToleranceRange.Max);
   vtkGetMacro(BoundaryTolerance, double);
   ///@}
 
@@ -75,7 +79,8 @@ public:
   /// median edge length end together in the middle of their boundary edge, and a line that
   /// reaches it that close to a corner ends at the corner, where that turns pentagons into
   /// quads (0: never). Default: 0.3.
-  vtkSetClampMacro(BoundarySnap, double, 0.0, 0.5);
+  vtkSetClampMacro(BoundarySnap, double, pqmesh::QuadExtractionOptions::BoundarySnapRange.Min,
+    pqmesh::QuadExtractionOptions::BoundarySnapRange.Max);
   vtkGetMacro(BoundarySnap, double);
   ///@}
 
@@ -116,11 +121,11 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double CornerAngle = 30.0;
-  double BoundaryTolerance = 0.1;
-  double BoundarySnap = 0.3;
-  bool SplitPolygons = false;
-  int Domain = AUTOMATIC;
+  double CornerAngle = pqmesh::QuadExtractionOptions().CornerAngle;
+  double BoundaryTolerance = pqmesh::QuadExtractionOptions().BoundaryTolerance;
+  double BoundarySnap = pqmesh::QuadExtractionOptions().BoundarySnap;
+  bool SplitPolygons = pqmesh::QuadExtractionOptions().SplitPolygons;
+  int Domain = int(pqmesh::QuadExtractionOptions().Domain);
 
 private:
   vtkPQQuadExtractor(const vtkPQQuadExtractor&) = delete;

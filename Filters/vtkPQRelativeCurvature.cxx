@@ -1,8 +1,8 @@
 #include "vtkPQRelativeCurvature.h"
 
 #include "vtkPQArrayNames.h"
-#include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
+#include "vtkPQFilterSupport.h"
 #include "vtkPQRelativeSphere.h"
 
 #include "Relative/RelativeCurvature.h"
@@ -86,18 +86,14 @@ int vtkPQRelativeCurvature::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->SetErrorCode(vtkErrorCode::NoError);
-  pqmesh::convert::FieldArrays arrays{};
-  for (int k = 0; k < pqmesh::convert::kRelativeCurvaturesArray; ++k)
-  {
-    arrays[static_cast<std::size_t>(k)] = this->GetInputArrayToProcess(k, inputVector);
-  }
+  const pqmesh::convert::FieldArrays arrays = pqmesh::convert::FetchFieldArrays([&](int k)
+    { return this->GetInputArrayToProcess(k, inputVector); },
+    pqmesh::convert::kRelativeCurvaturesArray);
   pqmesh::CurvatureField field;
   std::string message;
   if (!pqmesh::convert::ToCurvatureField(input, arrays, field, message))
   {
-    vtkErrorMacro(<< message);
-    this->SetErrorCode(vtkPQErrorCode::BadInputError);
-    return 0;
+    PQMESH_FAIL(vtkPQErrorCode::BadInputError, message);
   }
   pqmesh::RelativeCurvatureField relative;
   pqmesh::RelativeSphereSurvey survey;
@@ -115,12 +111,7 @@ int vtkPQRelativeCurvature::RequestData(
         },
         message))
   {
-    if (!message.empty())
-    {
-      vtkErrorMacro(<< message);
-    }
-    this->SetErrorCode(code);
-    return 0;
+    PQMESH_FAIL(code, message);
   }
   output->ShallowCopy(input);
   StoreRelativeField(relative, survey, description, output);

@@ -3,18 +3,27 @@
 #include "vtkPQArrayNames.h"
 
 #include "Relative/MeshRelativeSphere.h"
+#include "Relative/PrescribedUmbilics.h"
 #include "Relative/RelativeSphere.h"
 #include "Relative/SphericalHarmonics.h"
+#include "Relative/SphericalHarmonicsFile.h"
 #include "Support/Error.h"
-#include "vtkPQCoreConversion.h"
+#include "vtkPQFilterSupport.h"
+#include "vtkPQMeshReader.h"
+#include "vtkPQMeshValidator.h"
+#include "vtkPQMessageCollector.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
+#include <vtkPointSet.h>
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
+#include <vector>
 
 namespace names = pqmesh::names;
 
@@ -208,6 +217,246 @@ std::string vtkPQRelativeSphere::Describe() const
         << this->RotationAngles[2];
   }
   return out.str();
+}
+
+namespace
+{
+
+/// The comma-separated numbers of `text`; false when one is not a number (or one is missing).
+bool ParseNumbers(const std::string& text, std::vector<double>& numbers)
+{
+  numbers.clear();
+  if (text.empty() || text.back() == ',')
+  {
+    return false;
+  }
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+  {
+    std::size_t used = 0;
+    double value = 0;
+    try
+    {
+      value = std::stod(item, &used);
+    }
+    catch (const std::exception&)
+    {
+      return false;
+    }
+    if (used == 0 || used != item.size())
+    {
+      return false;
+    }
+    numbers.push_back(value);
+  }
+  return true;
+}
+
+/// The numbers as a SPEC writes them: shortest round trip.
+std::string Spell(std::initializer_list<double> values)
+{
+  std::ostringstream out;
+  out.precision(std::numeric_limits<double>::max_digits10);
+  bool first = true;
+  for (const double value : values)
+  {
+    std::ostringstream shortest;
+    shortest << value; // 6 significant digits: enough unless it does not read back
+    std::string text = shortest.str();
+    if (std::stod(text) != value)
+    {
+      std::ostringstream exact;
+      exact.precision(std::numeric_limits<double>::max_digits10);
+      exact << value;
+      text = exact.str();
+    }
+    out << (first ? "" : ",") << text;
+    first = false;
+  }
+  return out.str();
+}
+
+} // namespace
+
+int vtkPQRelativeSphere::SetFromSpec(const std::string& spec, bool readFiles)
+{
+  this->ErrorMessage.clear();
+  const std::size_t colon = spec.find(':');
+  const std::string kind = spec.substr(0, colon);
+  const std::string argument = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  const auto malformed = [this, &spec](const std::string& why)
+  {
+    this->ErrorMessage = spec + ": " + why;
+    return MALFORMED_SPEC;
+  };
+  std::vector<double> values;
+  if (kind == "sphere")
+  {
+    if (!argument.empty() && (!ParseNumbers(argument, values) || values.size() != 1))
+    {
+      return malformed("sphere takes one radius");
+    }
+    this->SetRepresentation(SPHERE);
+    this->SetRadius(values.empty() ? 1.0 : values[0]);
+    return SUCCESS;
+  }
+  if (kind == "ellipsoid" || kind == "superellipsoid")
+  {
+    const std::size_t expected = kind == "ellipsoid" ? 3 : 4;
+    if (!ParseNumbers(argument, values) || values.size() != expected)
+    {
+      return malformed(
+        kind + " takes " + std::to_string(expected) + " numbers separated by commas");
+    }
+    this->SetRepresentation(expected == 3 ? ELLIPSOID : SUPERELLIPSOID);
+    this->SetAxes(values[0], values[1], values[2]);
+    if (expected == 4)
+    {
+      this->SetExponent(values[3]);
+    }
+    return SUCCESS;
+  }
+  if ((kind != "mesh" && kind != "sh") || argument.empty())
+  {
+    return malformed("expected sphere[:R], ellipsoid:A,B,C, superellipsoid:A,B,C,L, mesh:FILE or "
+                     "sh:FILE.json");
+  }
+  if (!readFiles)
+  {
+    this->SetRepresentation(kind == "mesh" ? MESH : SPHERICAL_HARMONICS);
+    this->SpecFileName = argument;
+    return SUCCESS;
+  }
+  if (kind == "sh")
+  {
+    pqmesh::SphericalHarmonicCoefficients coefficients;
+    try
+    {
+      coefficients = pqmesh::ReadSphericalHarmonics(argument);
+    }
+    catch (const pqmesh::InputError& error)
+    {
+      this->ErrorMessage = error.what();
+      return BAD_INPUT;
+    }
+    auto array = vtkSmartPointer<vtkDoubleArray>::New();
+    array->SetNumberOfValues(coefficients.Values.size());
+    std::copy(coefficients.Values.data(), coefficients.Values.data() + coefficients.Values.size(),
+      array->GetPointer(0));
+    this->SetCoefficients(array);
+    this->SetRepresentation(SPHERICAL_HARMONICS);
+    this->SpecFileName = argument;
+    return SUCCESS;
+  }
+  // A mesh, read and checked as any input (its messages name the file).
+  auto reader = vtkSmartPointer<vtkPQMeshReader>::New();
+  reader->SetFileName(argument.c_str());
+  auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
+  validator->SetInputConnection(reader->GetOutputPort());
+  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
+  messages->Watch(reader);
+  messages->Watch(validator);
+  validator->Update();
+  if (messages->GetNumberOfErrors() > 0 || reader->GetErrorCode() || validator->GetErrorCode())
+  {
+    std::string text = messages->GetNumberOfErrors() > 0 ? messages->GetError(0) : "cannot be read";
+    if (text.compare(0, argument.size() + 2, argument + ": ") == 0)
+    {
+      text.erase(0, argument.size() + 2); // the reader names the file itself
+    }
+    this->ErrorMessage = argument + ": " + text;
+    return BAD_INPUT;
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->ShallowCopy(validator->GetOutput());
+  this->SetMesh(mesh);
+  this->SetRepresentation(MESH);
+  this->SpecFileName = argument;
+  return SUCCESS;
+}
+
+std::string vtkPQRelativeSphere::GetSpec() const
+{
+  switch (this->Representation)
+  {
+    case SPHERE:
+      return this->Radius == 1.0 ? "sphere" : "sphere:" + Spell({ this->Radius });
+    case ELLIPSOID:
+      return "ellipsoid:" + Spell({ this->Axes[0], this->Axes[1], this->Axes[2] });
+    case SUPERELLIPSOID:
+      return "superellipsoid:" +
+             Spell({ this->Axes[0], this->Axes[1], this->Axes[2], this->Exponent });
+    case SPHERICAL_HARMONICS:
+      return this->SpecFileName.empty() ? "" : "sh:" + this->SpecFileName;
+    default:
+      return this->SpecFileName.empty() ? "" : "mesh:" + this->SpecFileName;
+  }
+}
+
+int vtkPQRelativeSphere::PrescribeUmbilics(vtkPolyData* surface, vtkPointSet* points, int degree)
+{
+  this->ErrorMessage.clear();
+  if (!surface || !points || points->GetNumberOfPoints() == 0)
+  {
+    this->ErrorMessage = "no points to prescribe";
+    return BAD_INPUT;
+  }
+  if (degree < 2 || degree > pqmesh::kMaxPrescribedDegree)
+  {
+    this->ErrorMessage = "the degree of a prescribed R must be 2 to " +
+                         std::to_string(pqmesh::kMaxPrescribedDegree) + " (it is " +
+                         std::to_string(degree) + ")";
+    return BAD_INPUT;
+  }
+  pqmesh::CurvatureField field;
+  if (!pqmesh::convert::ToCurvatureField(
+        surface, pqmesh::convert::DefaultFieldArrays(surface), field, this->ErrorMessage))
+  {
+    return BAD_INPUT;
+  }
+  pqmesh::SurfacePrescription prescription;
+  try
+  {
+    const auto mesh = pqmesh::convert::SharedTriangleMesh(surface);
+    const pqmesh::Points where = pqmesh::convert::ToPoints(points->GetPoints());
+    std::vector<Eigen::Vector3d> targets;
+    for (pqmesh::Index i = 0; i < where.cols(); ++i)
+    {
+      targets.emplace_back(where.col(i));
+    }
+    pqmesh::UmbilicPrescriptionOptions options;
+    options.Degree = degree;
+    prescription = pqmesh::PrescribeUmbilicsAt(*mesh, field, targets, options);
+    const double size = mesh->BoundingBox().diagonal().norm();
+    for (std::size_t i = 0; i < prescription.Distances.size(); ++i)
+    {
+      if (prescription.Distances[i] > 1e-3 * size)
+      {
+        vtkWarningMacro(<< "point " << i << " is " << prescription.Distances[i]
+                        << " from the surface; its projection is used");
+      }
+    }
+  }
+  catch (const pqmesh::NumericalError& error)
+  {
+    this->ErrorMessage = error.what();
+    return NOT_CONVEX;
+  }
+  catch (const pqmesh::InputError& error)
+  {
+    this->ErrorMessage = error.what();
+    return BAD_INPUT;
+  }
+  const Eigen::VectorXd& h = prescription.Result.Coefficients.Values;
+  auto values = vtkSmartPointer<vtkDoubleArray>::New();
+  values->SetNumberOfValues(h.size());
+  std::copy(h.data(), h.data() + h.size(), values->GetPointer(0));
+  this->SetCoefficients(values);
+  this->SetRepresentation(SPHERICAL_HARMONICS);
+  this->SpecFileName.clear();
+  this->PrescriptionSummary = prescription.Summary;
+  return SUCCESS;
 }
 
 void vtkPQRelativeSphere::PrintSelf(ostream& os, vtkIndent indent)

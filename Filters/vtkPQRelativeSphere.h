@@ -21,17 +21,24 @@
  * RotationAngles (degrees) rotate R about the world's x, then y, then z axis. Any change
  * modifies the object, so a vtkPQRelativeCurvature using it updates (and only it: the surface's
  * curvature tensor is not recomputed).
+ *
+ * SetFromSpec reads the command line's SPEC grammar (`pqmesh --sphere`, pqmesh-studio's
+ * editor), GetSpec writes it. PrescribeUmbilics makes R the spherical-harmonic R for which
+ * given points of a surface are relative umbilics (thesis 5.3; Filters/Core/Relative/
+ * PrescribedUmbilics.h).
  */
 #ifndef vtkPQRelativeSphere_h
 #define vtkPQRelativeSphere_h
 
-#include "PQMeshFiltersModule.h" // For export macro
+#include "PQMeshFiltersModule.h"            // For export macro
+#include "Relative/RelativeSphereOptions.h" // For the degree range
 #include "vtkObject.h"
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
 
 class vtkDoubleArray;
+class vtkPointSet;
 class vtkPolyData;
 namespace pqmesh
 {
@@ -99,7 +106,7 @@ public:
 
   ///@{
   /// The degree of the spherical-harmonic fit that replaces R, 0 … 80. Default: 0 (none).
-  vtkSetClampMacro(FitDegree, int, 0, 80);
+  vtkSetClampMacro(FitDegree, int, 0, pqmesh::kMaxSphericalHarmonicDegree);
   vtkGetMacro(FitDegree, int);
   ///@}
 
@@ -111,6 +118,47 @@ public:
 
   /// "ellipsoid 2, 1, 1 rotated 0, 0, 30", for messages and field data.
   std::string Describe() const;
+
+  /// What SetFromSpec and PrescribeUmbilics return.
+  enum Errors
+  {
+    SUCCESS = 0,
+    MALFORMED_SPEC = 1, ///< not the grammar (a usage error)
+    BAD_INPUT = 2,      ///< a file that cannot be read, impossible parameters, no points
+    NOT_CONVEX = 3,     ///< no strictly convex R
+  };
+
+  ///@{
+  /// R from a SPEC: `sphere[:R]` | `ellipsoid:A,B,C` | `superellipsoid:A,B,C,L` | `mesh:FILE`
+  /// (a closed convex triangle mesh, read with vtkPQMeshReader and checked with
+  /// vtkPQMeshValidator) | `sh:FILE.json` (spherical-harmonic coefficients, Documentation/
+  /// relative.md). Sets the representation and its parameters; FitDegree and RotationAngles are
+  /// kept. With `readFiles` off, `mesh:` and `sh:` only set the representation and the file name
+  /// (GetSpecFileName). Returns SUCCESS, or MALFORMED_SPEC or BAD_INPUT with GetErrorMessage()
+  /// saying what (one line, naming the file) and R unchanged.
+  int SetFromSpec(const std::string& spec, bool readFiles = true);
+  /// The SPEC of R as it is ("ellipsoid:3,2,1"; the file of the last SetFromSpec for a mesh or
+  /// coefficients, "" when they were given as data).
+  std::string GetSpec() const;
+  /// The file of the last `mesh:` or `sh:` SPEC.
+  std::string GetSpecFileName() const { return this->SpecFileName; }
+  ///@}
+
+  ///@{
+  /// Makes R the spherical-harmonic R of degree `degree` (2 … 12) with the largest convexity
+  /// margin for which `points` (projected onto `surface`, a surface with stage 1's tensor:
+  /// vtkPQCurvatureTensor's output) are relative umbilics (thesis 5.3). Points farther than
+  /// 1e-3 of the surface's diagonal from it get a warning. Returns SUCCESS (and
+  /// GetPrescriptionSummary() describes R), else BAD_INPUT (no points, no tensor, a degree out
+  /// of range) or NOT_CONVEX with GetErrorMessage() saying why, and R unchanged.
+  int PrescribeUmbilics(vtkPolyData* surface, vtkPointSet* points, int degree = 3);
+  /// "2 prescribed umbilics at degree 3: 5 free directions, smallest principal radius …"
+  std::string GetPrescriptionSummary() const { return this->PrescriptionSummary; }
+  ///@}
+
+  /// The message of the last SetFromSpec or PrescribeUmbilics that failed ("" after one that
+  /// succeeded).
+  std::string GetErrorMessage() const { return this->ErrorMessage; }
 
   /// Fills `output` with a triangle mesh of R for pictures and files: 20 · 4^`subdivisions`
   /// faces (0 … 8), oriented outwards, with the point arrays `Normals` (R's normal) and
@@ -141,6 +189,9 @@ protected:
   vtkDoubleArray* Coefficients = nullptr;
   vtkPolyData* Mesh = nullptr;
   int FitDegree = 0;
+  std::string SpecFileName;
+  std::string PrescriptionSummary;
+  std::string ErrorMessage;
 
 private:
   struct MeshCache;

@@ -1,8 +1,8 @@
 #include "vtkPQUmbilicDetector.h"
 
 #include "vtkPQArrayNames.h"
-#include "vtkPQCoreConversion.h"
 #include "vtkPQErrorCode.h"
+#include "vtkPQFilterSupport.h"
 
 #include "Umbilics/UmbilicDetection.h"
 
@@ -188,19 +188,14 @@ int vtkPQUmbilicDetector::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* regionsOutput = vtkPolyData::GetData(outputVector, 1);
   this->SetErrorCode(vtkErrorCode::NoError);
-  pqmesh::convert::FieldArrays arrays;
-  for (int k = 0; k < pqmesh::convert::kNumberOfFieldArrays; ++k)
-  {
-    arrays[static_cast<std::size_t>(k)] = this->GetInputArrayToProcess(k, inputVector);
-  }
+  const pqmesh::convert::FieldArrays arrays = pqmesh::convert::FetchFieldArrays(
+    [&](int k) { return this->GetInputArrayToProcess(k, inputVector); });
   pqmesh::StageFields fields;
   std::string message;
   if (!pqmesh::convert::ToStageFields(
         input, arrays, static_cast<pqmesh::FieldChoice>(this->Field), fields, message))
   {
-    vtkErrorMacro(<< message);
-    this->SetErrorCode(vtkPQErrorCode::BadInputError);
-    return 0;
+    PQMESH_FAIL(vtkPQErrorCode::BadInputError, message);
   }
   pqmesh::UmbilicOptions options;
   options.Detection = static_cast<pqmesh::UmbilicDetection>(this->Detection);
@@ -231,12 +226,7 @@ int vtkPQUmbilicDetector::RequestData(
         },
         message))
   {
-    if (!message.empty())
-    {
-      vtkErrorMacro(<< message);
-    }
-    this->SetErrorCode(code);
-    return 0;
+    PQMESH_FAIL(code, message);
   }
   StoreUmbilics(result, fields.IsRelative, output);
   StoreRegions(result, input, regionsOutput);

@@ -41,7 +41,8 @@
 #ifndef vtkPQUmbilicDetector_h
 #define vtkPQUmbilicDetector_h
 
-#include "PQMeshFiltersModule.h" // For export macro
+#include "PQMeshFiltersModule.h"     // For export macro
+#include "Umbilics/UmbilicOptions.h" // For the defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
 class PQMESHFILTERS_EXPORT vtkPQUmbilicDetector : public vtkPolyDataAlgorithm
@@ -79,38 +80,46 @@ public:
   ///@{
   /// Largest anisotropy (k1 − k2) / (|k1| + |k2| + κ0) of an isotropic vertex; 0 disables
   /// regions. Default: 0.02.
-  vtkSetClampMacro(RegionThreshold, double, 0.0, 0.999);
+  vtkSetClampMacro(RegionThreshold, double, pqmesh::UmbilicOptions::RegionThresholdRange.Min,
+    pqmesh::UmbilicOptions::RegionThresholdRange.Max);
   vtkGetMacro(RegionThreshold, double);
   ///@}
 
   ///@{
   /// Smallest area of an umbilic region; 0: π (2h)², h the mean edge length. Default: 0.
-  vtkSetClampMacro(MinimumRegionArea, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(MinimumRegionArea, double, pqmesh::UmbilicOptions::MinimumRegionAreaRange.Min,
+    pqmesh::UmbilicOptions::MinimumRegionAreaRange.Max);
   vtkGetMacro(MinimumRegionArea, double);
   ///@}
 
   ///@{
   /// Wedge–trisector pairs closer than this are cancelled; negative: 3 mean edge lengths; 0: no
   /// cancellation. Default: −1.
-  vtkSetClampMacro(CancellationDistance, double, -1.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(CancellationDistance, double,
+    pqmesh::UmbilicOptions::CancellationDistanceRange.Min,
+    pqmesh::UmbilicOptions::CancellationDistanceRange.Max);
   vtkGetMacro(CancellationDistance, double);
   ///@}
 
   ///@{
   /// |δ| below this fraction of its largest value: not generic. Default: 0.001.
-  vtkSetClampMacro(GenericTolerance, double, 0.0, 0.999);
+  vtkSetClampMacro(GenericTolerance, double, pqmesh::UmbilicOptions::GenericToleranceRange.Min,
+    pqmesh::UmbilicOptions::GenericToleranceRange.Max);
   vtkGetMacro(GenericTolerance, double);
   ///@}
 
   ///@{
   /// BARYCENTRIC_SOLVE: how far outside [0, 1] a barycentric coordinate may be. Default: 1e-6.
-  vtkSetClampMacro(BarycentricTolerance, double, 0.0, 1.0);
+  vtkSetClampMacro(BarycentricTolerance, double,
+    pqmesh::UmbilicOptions::BarycentricToleranceRange.Min,
+    pqmesh::UmbilicOptions::BarycentricToleranceRange.Max);
   vtkGetMacro(BarycentricTolerance, double);
   ///@}
 
   ///@{
   /// BARYCENTRIC_SOLVE: largest relative residual of the 3×2 solve. Default: 0.05.
-  vtkSetClampMacro(ResidualTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(ResidualTolerance, double, pqmesh::UmbilicOptions::ResidualToleranceRange.Min,
+    pqmesh::UmbilicOptions::ResidualToleranceRange.Max);
   vtkGetMacro(ResidualTolerance, double);
   ///@}
 
@@ -126,13 +135,13 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Field = AUTOMATIC;
-  int Detection = LINE_FIELD_INDEX;
-  double RegionThreshold = 0.02;
-  double MinimumRegionArea = 0.0;
-  double CancellationDistance = -1.0;
-  double GenericTolerance = 1e-3;
-  double BarycentricTolerance = 1e-6;
-  double ResidualTolerance = 0.05;
+  int Detection = int(pqmesh::UmbilicOptions().Detection);
+  double RegionThreshold = pqmesh::UmbilicOptions().RegionThreshold;
+  double MinimumRegionArea = pqmesh::UmbilicOptions().MinimumRegionArea;
+  double CancellationDistance = pqmesh::UmbilicOptions().CancellationDistance;
+  double GenericTolerance = pqmesh::UmbilicOptions().GenericTolerance;
+  double BarycentricTolerance = pqmesh::UmbilicOptions().BarycentricTolerance;
+  double ResidualTolerance = pqmesh::UmbilicOptions().ResidualTolerance;
 
 private:
   vtkPQUmbilicDetector(const vtkPQUmbilicDetector&) = delete;

@@ -111,7 +111,7 @@ extern "C" void OnInterrupt(int signal)
 }
 
 // Sets AbortExecute on the algorithm it observes once a signal has arrived: the core's progress
-// callback (vtkPQCoreConversion's ToProgressCallback) then stops the computation.
+// callback (the filters' progress callback, vtkPQFilterSupport.h) then stops the computation.
 class AbortOnInterrupt : public vtkCommand
 {
 public:

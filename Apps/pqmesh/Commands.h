@@ -4,10 +4,20 @@
 
 #include "CommandSupport.h"
 
+#include "Curvature/CurvatureOptions.h"
+#include "Fields/LineFieldOptions.h"
+#include "Lines/LineTracingOptions.h"
+#include "Planarization/PlanarizationOptions.h"
+#include "Quads/QuadExtractionOptions.h"
+#include "Umbilics/UmbilicOptions.h"
+
 #include <CLI/CLI.hpp>
+
+#include <limits>
 
 #include <functional>
 #include <memory>
+#include <sstream>
 #include <string>
 
 class vtkPQCurvatureLineTracer;
@@ -26,20 +36,38 @@ struct RelativeSphereSurvey;
 namespace cli
 {
 
+/// CLI11's check for a Core option's range (Support/OptionRange.h, the one place it is
+/// written): NONNEGATIVE or "NUMBER >= min" when it has no upper end, CLI::Range otherwise.
+template<class T>
+CLI::Validator InRange(const OptionRange<T>& range)
+{
+  if (range.Max == std::numeric_limits<T>::max())
+  {
+    if (range.Min == 0)
+    {
+      return CLI::NonNegativeNumber;
+    }
+    std::ostringstream name;
+    name << "NUMBER >= " << range.Min;
+    return CLI::Range(range.Min, range.Max, name.str());
+  }
+  return CLI::Range(range.Min, range.Max);
+}
+
 /// The curvature stage's options, shared by `pqmesh curvature` and `pqmesh run`.
 struct CurvatureOptionsForCli
 {
-  std::string Method = "jet";
-  double Radius = 0;
-  double RadiusFactor = 3;
+  std::string Method = ToString(CurvatureOptions().Method);
+  double Radius = IntegralInvariantOptions().Radius;
+  double RadiusFactor = IntegralInvariantOptions().RadiusFactor;
   std::string Domain = "patch";
-  int PatchDegree = 3;
-  int Scales = 1;
-  double ScaleRatio = 1.4142135623730951;
-  double Confidence = 2;
-  int Degree = 3;
-  int Rings = 2;
-  int Smooth = 0;
+  int PatchDegree = IntegralInvariantOptions().PatchDegree;
+  int Scales = IntegralInvariantOptions().Scales;
+  double ScaleRatio = IntegralInvariantOptions().ScaleRatio;
+  double Confidence = IntegralInvariantOptions().ConfidenceFactor;
+  int Degree = JetFitOptions().Degree;
+  int Rings = JetFitOptions().Rings;
+  int Smooth = CurvatureOptions().SmoothingIterations;
 
   void Register(CLI::App* sub);
   void Apply(vtkPQCurvatureTensor* filter) const;
@@ -108,10 +136,10 @@ vtkSmartPointer<vtkPolyData> SurfaceWithTensor(const std::string& path,
 struct UmbilicOptionsForCli
 {
   std::string Detection = "index";
-  double RegionThreshold = 0.02;
-  double MinimumRegionArea = 0;
-  double CancellationDistance = -1;
-  double GenericTolerance = 1e-3;
+  double RegionThreshold = UmbilicOptions().RegionThreshold;
+  double MinimumRegionArea = UmbilicOptions().MinimumRegionArea;
+  double CancellationDistance = UmbilicOptions().CancellationDistance;
+  double GenericTolerance = UmbilicOptions().GenericTolerance;
 
   void Register(CLI::App* sub);
   void Apply(vtkPQUmbilicDetector* filter) const;
@@ -126,19 +154,19 @@ struct TraceOptionsForCli
 {
   std::string Integration = "rk4";
   std::string Initial = "separatrices";
-  double Epsilon = 0;
-  double FlatCurvature = 0;
-  double Spacing = 0;
-  double StopFactor = 0.5;
-  double FillFactor = 1.2;
-  double MinimumLengthFactor = 2;
-  double MaximumLength = 0;
-  double IsotropyThreshold = 0.01;
-  int Families = 0;
-  int MaximumLines = 0;
+  double Epsilon = LineTracingOptions().Epsilon;
+  double FlatCurvature = LineTracingOptions().FlatCurvature;
+  double Spacing = LineTracingOptions().Spacing;
+  double StopFactor = LineTracingOptions().StopFactor;
+  double FillFactor = LineTracingOptions().FillFactor;
+  double MinimumLengthFactor = LineTracingOptions().MinimumLengthFactor;
+  double MaximumLength = LineTracingOptions().MaximumLength;
+  double IsotropyThreshold = LineTracingOptions().IsotropyThreshold;
+  int Families = LineTracingOptions().Families;
+  int MaximumLines = LineTracingOptions().MaximumLines;
   std::string Field = "tensor";
-  double FieldAlignment = 0.1;
-  bool FieldBoundary = false;
+  double FieldAlignment = ConjugateLineFieldOptions().Smooth.Alignment;
+  bool FieldBoundary = ConjugateLineFieldOptions().Smooth.AlignToBoundary;
   std::string Domain = "surface";
 
   void Register(CLI::App* sub);
@@ -155,9 +183,9 @@ std::string LineSummary(vtkPolyData* lines);
 struct ExtractOptionsForCli
 {
   bool SplitPolygons = false;
-  double CornerAngle = 30;
-  double BoundaryTolerance = 0.1;
-  double BoundarySnap = 0.3;
+  double CornerAngle = QuadExtractionOptions().CornerAngle;
+  double BoundaryTolerance = QuadExtractionOptions().BoundaryTolerance;
+  double BoundarySnap = QuadExtractionOptions().BoundarySnap;
   std::string Domain = "auto";
 
   void Register(CLI::App* sub);
@@ -173,13 +201,13 @@ struct PlanarizeOptionsForCli
 {
   std::string Solver = "sqp";
   std::string Constraint = "diagonal";
-  double Tolerance = 1e-3;
+  double Tolerance = PlanarizationOptions().Tolerance;
   std::string Fix = "none";
-  double CloseWeight = 1.0;
-  double FairWeight = 0.1;
-  double AnchorWeight = 0.1;
-  double ConvexityWeight = 1e4;
-  int MaxIterations = 100;
+  double CloseWeight = PlanarizationOptions().CloseWeight;
+  double FairWeight = PlanarizationOptions().FairWeight;
+  double AnchorWeight = PlanarizationOptions().AnchorWeight;
+  double ConvexityWeight = PlanarizationOptions().ConvexityWeight;
+  int MaxIterations = PlanarizationOptions().MaxIterations;
   void Register(CLI::App* sub);
   void Apply(vtkPQPlanarizer* filter) const;
 };

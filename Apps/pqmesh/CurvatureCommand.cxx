@@ -31,13 +31,13 @@ void CurvatureOptionsForCli::Register(CLI::App* sub)
     ->add_option("--radius", Radius,
       "Integral-invariant radius in model units (0: --radius-factor mean edge lengths)")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(IntegralInvariantOptions::RadiusRange));
   sub
     ->add_option("--radius-factor", RadiusFactor,
       "Integral-invariant radius in mean edge lengths when --radius is 0 (raise it for noisy "
       "input: Documentation/curvature.md)")
     ->capture_default_str()
-    ->check(CLI::Range(0.5, 1000.0));
+    ->check(InRange(IntegralInvariantOptions::RadiusFactorRange));
   sub
     ->add_option("--domain", Domain,
       "Integral-invariant domain: patch (surface patch, robust to noise) or ball (ball "
@@ -48,32 +48,32 @@ void CurvatureOptionsForCli::Register(CLI::App* sub)
     ->add_option("--patch-degree", PatchDegree,
       "Degree of the integral-invariant patch fit, 2 to 4 (4 for large radii on noisy input)")
     ->capture_default_str()
-    ->check(CLI::Range(2, 4));
+    ->check(InRange(IntegralInvariantOptions::PatchDegreeRange));
   sub
     ->add_option("--scales", Scales,
       "Multi-scale integral invariants: radii tried per vertex, from the radius up by "
       "--scale-ratio; each vertex keeps the largest that agrees with the smaller ones (1: off)")
     ->capture_default_str()
-    ->check(CLI::Range(1, 32));
+    ->check(InRange(IntegralInvariantOptions::ScalesRange));
   sub->add_option("--scale-ratio", ScaleRatio, "Ratio of consecutive multi-scale radii")
     ->capture_default_str()
-    ->check(CLI::Range(1.01, 10.0));
+    ->check(InRange(IntegralInvariantOptions::ScaleRatioRange));
   sub
     ->add_option("--confidence", Confidence,
       "Multi-scale agreement, in standard deviations of the estimated noise")
     ->capture_default_str()
-    ->check(CLI::Range(0.1, 100.0));
+    ->check(InRange(IntegralInvariantOptions::ConfidenceFactorRange));
   sub->add_option("--degree", Degree, "Jet degree (2 or 3)")
     ->capture_default_str()
-    ->check(CLI::Range(2, 3));
+    ->check(InRange(JetFitOptions::DegreeRange));
   sub->add_option("--rings", Rings, "Rings of neighbours the jet is fitted to")
     ->capture_default_str()
-    ->check(CLI::Range(1, 20));
+    ->check(InRange(JetFitOptions::RingsRange));
   sub
     ->add_option(
       "--smooth", Smooth, "Iterations of confidence-weighted Laplacian smoothing of the tensors")
     ->capture_default_str()
-    ->check(CLI::Range(0, 10000));
+    ->check(InRange(CurvatureOptions::SmoothingIterationsRange));
 }
 
 void CurvatureOptionsForCli::Apply(vtkPQCurvatureTensor* filter) const

@@ -42,20 +42,20 @@ void ExtractOptionsForCli::Register(CLI::App* sub)
     ->add_option("--corner-angle", CornerAngle,
       "Boundary vertices turning by more than this (degrees) become corners of the quad mesh")
     ->capture_default_str()
-    ->check(CLI::Range(0.0, 180.0));
+    ->check(InRange(QuadExtractionOptions::CornerAngleRange));
   sub
     ->add_option("--boundary-tolerance", BoundaryTolerance,
       "Largest distance of a boundary edge from the surface's boundary, in median edge "
       "lengths of the network")
     ->capture_default_str()
-    ->check(CLI::PositiveNumber);
+    ->check(InRange(QuadExtractionOptions::BoundaryToleranceRange));
   sub
     ->add_option("--boundary-snap", BoundarySnap,
       "Lines of the two families reaching the boundary closer than this (in median edge "
       "lengths) end together, a line that close to a corner ends at it, where that turns "
       "pentagons into quads (0: never)")
     ->capture_default_str()
-    ->check(CLI::Range(0.0, 0.5));
+    ->check(InRange(QuadExtractionOptions::BoundarySnapRange));
   sub
     ->add_option("--quad-domain", Domain,
       "Where the mesh is built: auto (where the lines were traced) | surface | conformal (in "

@@ -5,7 +5,7 @@
 
 #include "Mesh/PolygonQuality.h"
 #include "Support/Error.h"
-#include "vtkPQCoreConversion.h"
+#include "vtkPQConversion.h"
 #include "vtkPQMeshValidator.h"
 
 #include <vtkCellArray.h>

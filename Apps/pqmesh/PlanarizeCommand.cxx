@@ -38,7 +38,7 @@ void PlanarizeOptionsForCli::Register(CLI::App* sub)
     ->add_option("--tolerance", Tolerance,
       "Stop when every face's Planarity is at most this (and every |AngleDefect| at most 5e-4)")
     ->capture_default_str()
-    ->check(CLI::PositiveNumber);
+    ->check(InRange(PlanarizationOptions::ToleranceRange));
   sub
     ->add_option("--fix", Fix,
       "Vertices that stay: none, the boundary's corners (it turns by more than 30°) or the "
@@ -47,24 +47,24 @@ void PlanarizeOptionsForCli::Register(CLI::App* sub)
     ->check(CLI::IsMember({ "none", "corners", "boundary" }));
   sub->add_option("--w-close", CloseWeight, "Weight of closeness to the surface (4.25)")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(PlanarizationOptions::CloseWeightRange));
   sub->add_option("--w-fair", FairWeight, "Weight of fairness along the lines (4.26)")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(PlanarizationOptions::FairWeightRange));
   sub
     ->add_option("--w-anchor", AnchorWeight,
       "Weight of the anchor that keeps vertices from sliding along the surface")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(PlanarizationOptions::AnchorWeightRange));
   sub
     ->add_option("--w-convex", ConvexityWeight,
       "Starting weight of the penalty on corners turning reflex (T-junctions folding into their "
       "faces) and of the guard on edges collapsing; 0: off, stop on planarity alone")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(PlanarizationOptions::ConvexityWeightRange));
   sub->add_option("--max-iterations", MaxIterations, "Stop after this many iterations")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(PlanarizationOptions::MaxIterationsRange));
 }
 
 void PlanarizeOptionsForCli::Apply(vtkPQPlanarizer* filter) const

@@ -11,7 +11,7 @@
 #include "Relative/SphericalHarmonics.h"
 #include "Relative/SphericalHarmonicsFile.h"
 #include "Support/Error.h"
-#include "vtkPQCoreConversion.h"
+#include "vtkPQConversion.h"
 #include "vtkPQCurvatureTensor.h"
 #include "vtkPQMeshValidator.h"
 #include "vtkPQMessageCollector.h"
@@ -101,79 +101,17 @@ void RelativeSphereOptionsForCli::Register(CLI::App* sub, bool positional)
     ->capture_default_str();
 }
 
-vtkSmartPointer<vtkPQRelativeSphere> RelativeSphereOptionsForCli::Build(
-  const GlobalOptions& global) const
+vtkSmartPointer<vtkPQRelativeSphere> RelativeSphereOptionsForCli::Build(const GlobalOptions&) const
 {
   auto sphere = vtkSmartPointer<vtkPQRelativeSphere>::New();
-  const std::size_t colon = Spec.find(':');
-  const std::string kind = Spec.substr(0, colon);
-  const std::string argument = colon == std::string::npos ? "" : Spec.substr(colon + 1);
-  const std::string what = "--sphere " + Spec;
-  if (kind == "sphere")
+  switch (sphere->SetFromSpec(Spec))
   {
-    sphere->SetRepresentationToSphere();
-    if (!argument.empty())
-    {
-      const std::vector<double> radius = ParseNumbers(argument, what);
-      if (radius.size() != 1)
-      {
-        throw CommandError(kUsage, what + ": sphere takes one radius");
-      }
-      sphere->SetRadius(radius[0]);
-    }
-  }
-  else if (kind == "ellipsoid" || kind == "superellipsoid")
-  {
-    const std::vector<double> values = ParseNumbers(argument, what);
-    const std::size_t expected = kind == "ellipsoid" ? 3 : 4;
-    if (values.size() != expected)
-    {
-      throw CommandError(kUsage,
-        what + ": " + kind + " takes " + std::to_string(expected) + " numbers separated by commas");
-    }
-    sphere->SetRepresentation(
-      kind == "ellipsoid" ? vtkPQRelativeSphere::ELLIPSOID : vtkPQRelativeSphere::SUPERELLIPSOID);
-    sphere->SetAxes(values[0], values[1], values[2]);
-    if (expected == 4)
-    {
-      sphere->SetExponent(values[3]);
-    }
-  }
-  else if (kind == "mesh" && !argument.empty())
-  {
-    const ReadResult read = ReadMesh(argument, global);
-    auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
-    validator->SetInputData(read.Mesh);
-    UpdateOrThrow(validator, argument, global);
-    auto mesh = vtkSmartPointer<vtkPolyData>::New();
-    mesh->ShallowCopy(validator->GetOutput());
-    sphere->SetRepresentationToMesh();
-    sphere->SetMesh(mesh);
-  }
-  else if (kind == "sh" && !argument.empty())
-  {
-    SphericalHarmonicCoefficients coefficients;
-    try
-    {
-      coefficients = ReadSphericalHarmonics(argument);
-    }
-    catch (const InputError& error)
-    {
-      throw CommandError(kBadInput, error.what());
-    }
-    auto values = vtkSmartPointer<vtkDoubleArray>::New();
-    values->SetNumberOfValues(coefficients.Values.size());
-    for (Eigen::Index i = 0; i < coefficients.Values.size(); ++i)
-    {
-      values->SetValue(i, coefficients.Values(i));
-    }
-    sphere->SetRepresentationToSphericalHarmonics();
-    sphere->SetCoefficients(values);
-  }
-  else
-  {
-    throw CommandError(kUsage, what + ": expected sphere[:R], ellipsoid:A,B,C, "
-                                      "superellipsoid:A,B,C,L, mesh:FILE or sh:FILE.json");
+    case vtkPQRelativeSphere::SUCCESS:
+      break;
+    case vtkPQRelativeSphere::MALFORMED_SPEC:
+      throw CommandError(kUsage, "--sphere " + sphere->GetErrorMessage());
+    default: // a file: its message names it
+      throw CommandError(kBadInput, sphere->GetErrorMessage());
   }
   sphere->SetFitDegree(FitDegree);
   if (!Rotation.empty())
@@ -323,88 +261,30 @@ struct SphereCommandOptions
 PrescribedSphere PrescribeSphere(vtkPolyData* surface, vtkPolyData* points,
   const std::string& subject, int degree, const GlobalOptions& global)
 {
-  if (points->GetNumberOfPoints() == 0)
-  {
-    throw CommandError(kBadInput, subject + ": no points to prescribe");
-  }
-  const TriangleMesh mesh = convert::ToTriangleMesh(surface);
-  CurvatureField field;
-  std::string defect;
-  if (!convert::ToCurvatureField(surface, convert::DefaultFieldArrays(surface), field, defect))
-  {
-    throw CommandError(kBadInput, subject + ": " + defect);
-  }
-  const PointIndex index(mesh.GetPoints());
-  const double size = mesh.BoundingBox().diagonal().norm();
-  std::vector<UmbilicTarget> targets;
-  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    points->GetPoint(i, p);
-    if (!Eigen::Vector3d(p).allFinite())
-    {
-      throw CommandError(kBadInput,
-        subject + ": point " + std::to_string(i) + " has a coordinate that is not a finite number");
-    }
-    double distance = 0;
-    targets.push_back(UmbilicTargetAt(mesh, field, index, Eigen::Vector3d(p), &distance));
-    if (distance > 1e-3 * size && !global.Quiet)
-    {
-      std::cerr << "pqmesh: warning: " << subject << ": point " << i << " is " << distance
-                << " from the surface; its projection is used\n";
-    }
-  }
-  UmbilicPrescriptionOptions prescription;
-  prescription.Degree = degree > 0 ? degree : 3;
-  if (prescription.Degree < 2 || prescription.Degree > kMaxPrescribedDegree)
+  const int used = degree > 0 ? degree : UmbilicPrescriptionOptions().Degree;
+  if (used < 2 || used > kMaxPrescribedDegree)
   {
     throw CommandError(
       kUsage, subject + ": --sphere-lmax must be 2 to " + std::to_string(kMaxPrescribedDegree));
   }
-  UmbilicPrescriptionResult result;
-  try
-  {
-    result = PrescribeUmbilics(targets, prescription);
-  }
-  catch (const NumericalError& error)
-  {
-    throw CommandError(kNumerical, subject + ": " + error.what());
-  }
-  catch (const InputError& error)
-  {
-    throw CommandError(kBadInput, subject + ": " + error.what());
-  }
-  if (!result.Convex())
-  {
-    const Eigen::Vector3d& n = result.MinimumRadiusNormal;
-    std::ostringstream message;
-    message << subject << ": no strictly convex relative sphere of degree " << prescription.Degree
-            << " was found that makes "
-            << (targets.size() == 1
-                   ? std::string("this point a relative umbilic")
-                   : "these " + std::to_string(targets.size()) + " points relative umbilics")
-            << ": the best has principal radius " << result.MinimumRadius << " at the normal ("
-            << n.x() << ", " << n.y() << ", " << n.z()
-            << "); raise --sphere-lmax, or move the points (a saddle point can never be one)";
-    throw CommandError(kNumerical, message.str());
-  }
   PrescribedSphere prescribed;
-  std::ostringstream summary;
-  summary << targets.size() << " prescribed umbilic" << (targets.size() == 1 ? "" : "s")
-          << " at degree " << prescription.Degree << ": " << result.Kernel.cols()
-          << " free directions, smallest principal radius " << std::setprecision(4)
-          << result.MinimumNormRadius << " (minimum-norm solution) raised to "
-          << result.MinimumRadius << " (mean radius 1), residual " << result.Residual;
-  prescribed.Summary = summary.str();
-  auto values = vtkSmartPointer<vtkDoubleArray>::New();
-  values->SetNumberOfValues(result.Coefficients.Values.size());
-  for (Eigen::Index i = 0; i < result.Coefficients.Values.size(); ++i)
-  {
-    values->SetValue(i, result.Coefficients.Values(i));
-  }
   prescribed.Sphere = vtkSmartPointer<vtkPQRelativeSphere>::New();
-  prescribed.Sphere->SetRepresentationToSphericalHarmonics();
-  prescribed.Sphere->SetCoefficients(values);
+  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
+  messages->Watch(prescribed.Sphere);
+  const int code = prescribed.Sphere->PrescribeUmbilics(surface, points, used);
+  if (!global.Quiet)
+  {
+    for (int i = 0; i < messages->GetNumberOfWarnings(); ++i)
+    {
+      std::cerr << "pqmesh: warning: " << subject << ": " << messages->GetWarning(i) << "\n";
+    }
+  }
+  if (code != vtkPQRelativeSphere::SUCCESS)
+  {
+    throw CommandError(code == vtkPQRelativeSphere::NOT_CONVEX ? kNumerical : kBadInput,
+      subject + ": " + prescribed.Sphere->GetErrorMessage() + " (--sphere-lmax)");
+  }
+  prescribed.Summary = prescribed.Sphere->GetPrescriptionSummary();
   return prescribed;
 }
 

@@ -7,7 +7,7 @@
 
 #include "Pipeline.h"
 #include "RunConfig.h"
-#include "vtkPQCoreConversion.h"
+#include "vtkPQConversion.h"
 
 #include "Support/ProcessMemory.h"
 

@@ -4,7 +4,7 @@
 
 #include "vtkPQArrayNames.h"
 
-#include "vtkPQCoreConversion.h"
+#include "vtkPQConversion.h"
 
 #include "Lines/CurvatureLineTracing.h"
 #include "Relative/RelativeSphere.h"
@@ -46,41 +46,41 @@ void TraceOptionsForCli::Register(CLI::App* sub)
       "Largest deviation of a chord from the surface, sets the spacing (4.23; 0: 1e-3 of the "
       "bounding-box diagonal)")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(LineTracingOptions::EpsilonRange));
   sub
     ->add_option("--flat-curvature", FlatCurvature,
       "c of 4.24, caps the spacing in flat regions (0: 20 / bounding-box diagonal)")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(LineTracingOptions::FlatCurvatureRange));
   sub
     ->add_option("--spacing", Spacing,
       "A constant spacing in model units instead of --epsilon (0: use --epsilon)")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(LineTracingOptions::SpacingRange));
   sub
     ->add_option("--stop-factor", StopFactor,
       "Lines stop closer than this times the spacing to a line of their family")
     ->capture_default_str()
-    ->check(CLI::Range(0.01, 1.0));
+    ->check(InRange(LineTracingOptions::StopFactorRange));
   sub
     ->add_option("--fill-factor", FillFactor,
       "The fill pass seeds where a family's nearest line is farther than this times the "
       "spacing (0: no fill pass)")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(LineTracingOptions::FillFactorRange));
   sub
     ->add_option(
       "--min-length", MinimumLengthFactor, "Lines shorter than this times the spacing are removed")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(LineTracingOptions::MinimumLengthFactorRange));
   sub->add_option("--max-length", MaximumLength, "Longest line (0: 10 bounding-box diagonals)")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(LineTracingOptions::MaximumLengthRange));
   sub
     ->add_option("--isotropy", IsotropyThreshold,
       "Lines stop where the anisotropy (k1-k2)/(|k1|+|k2|+k0) is below this")
     ->capture_default_str()
-    ->check(CLI::Range(0.0, 0.999));
+    ->check(InRange(LineTracingOptions::IsotropyThresholdRange));
   sub
     ->add_option("--initial", Initial,
       "First lines: separatrices (of the umbilics; components without: the most anisotropic "
@@ -89,10 +89,10 @@ void TraceOptionsForCli::Register(CLI::App* sub)
     ->check(CLI::IsMember({ "separatrices", "anisotropic" }));
   sub->add_option("--families", Families, "Families to trace: 1, 2, or 0 for both")
     ->capture_default_str()
-    ->check(CLI::Range(0, 2));
+    ->check(InRange(LineTracingOptions::FamiliesRange));
   sub->add_option("--max-lines", MaximumLines, "At most this many lines (0: no limit)")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(LineTracingOptions::MaximumLinesRange));
   sub
     ->add_option("--field", Field,
       "Line directions: tensor (the field's principal directions) | smooth (the globally "
@@ -104,7 +104,7 @@ void TraceOptionsForCli::Register(CLI::App* sub)
       "--field smooth: the pull towards the principal directions, per (mean edge length)^2 "
       "(smaller: smoother)")
     ->capture_default_str()
-    ->check(CLI::PositiveNumber);
+    ->check(InRange(ConjugateLineFieldOptions::AlignmentRange));
   sub->add_flag("--field-boundary", FieldBoundary,
     "--field smooth: also pull the smooth family towards the boundary's tangent");
   sub

@@ -4,7 +4,7 @@
 
 #include "vtkPQArrayNames.h"
 
-#include "vtkPQCoreConversion.h"
+#include "vtkPQConversion.h"
 
 #include "Relative/RelativeSphere.h"
 #include "vtkPQRelativeSphere.h"
@@ -39,21 +39,22 @@ void UmbilicOptionsForCli::Register(CLI::App* sub)
     ->add_option("--region-threshold", RegionThreshold,
       "Largest anisotropy (k1-k2)/(|k1|+|k2|+k0) of an umbilic region's vertices (0: no regions)")
     ->capture_default_str()
-    ->check(CLI::Range(0.0, 0.999));
+    ->check(InRange(UmbilicOptions::RegionThresholdRange));
   sub
     ->add_option("--region-area", MinimumRegionArea,
       "Smallest area of an umbilic region (0: a disc two mean edge lengths in radius)")
     ->capture_default_str()
-    ->check(CLI::NonNegativeNumber);
+    ->check(InRange(UmbilicOptions::MinimumRegionAreaRange));
   sub
     ->add_option("--cancel-distance", CancellationDistance,
       "Wedge-trisector pairs closer than this cancel (negative: 3 mean edge lengths; 0: none)")
-    ->capture_default_str();
+    ->capture_default_str()
+    ->check(InRange(UmbilicOptions::CancellationDistanceRange));
   sub
     ->add_option("--generic-tolerance", GenericTolerance,
       "|delta| below this fraction of its largest value: not generic (type 0)")
     ->capture_default_str()
-    ->check(CLI::Range(0.0, 0.999));
+    ->check(InRange(UmbilicOptions::GenericToleranceRange));
 }
 
 void UmbilicOptionsForCli::Apply(vtkPQUmbilicDetector* filter) const
@@ -62,7 +63,7 @@ void UmbilicOptionsForCli::Apply(vtkPQUmbilicDetector* filter) const
                                              : vtkPQUmbilicDetector::LINE_FIELD_INDEX);
   filter->SetRegionThreshold(RegionThreshold);
   filter->SetMinimumRegionArea(MinimumRegionArea);
-  filter->SetCancellationDistance(std::max(CancellationDistance, -1.0));
+  filter->SetCancellationDistance(CancellationDistance);
   filter->SetGenericTolerance(GenericTolerance);
 }
 

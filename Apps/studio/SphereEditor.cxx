@@ -1,5 +1,7 @@
 #include "SphereEditor.h"
 
+#include "vtkPQRelativeSphere.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -9,8 +11,9 @@
 #include <QLineEdit>
 #include <QPushButton>
 
-#include <sstream>
-#include <vector>
+#include <vtkNew.h>
+
+#include <string>
 
 namespace pqmesh
 {
@@ -20,8 +23,8 @@ namespace studio
 namespace
 {
 
-// The representations, as SPEC prefixes, with the number of numeric parameters each takes
-// (-1: a file).
+// The representations in vtkPQRelativeSphere's order, as SPEC prefixes, with the number of
+// numeric parameters each takes (-1: a file).
 struct Representation
 {
   const char* Name;
@@ -35,14 +38,9 @@ constexpr Representation kRepresentations[] = {
   { "sh", "spherical harmonics (JSON file)", -1 },
   { "mesh", "convex mesh (file)", -1 },
 };
-
-std::string Number(double value)
-{
-  std::ostringstream out;
-  out.precision(10); // the spin boxes' 6 decimals, at any magnitude
-  out << value;
-  return out.str();
-}
+static_assert(vtkPQRelativeSphere::SUPERELLIPSOID == 2 &&
+                vtkPQRelativeSphere::SPHERICAL_HARMONICS == 3 && vtkPQRelativeSphere::MESH == 4,
+  "kRepresentations follows vtkPQRelativeSphere's order");
 
 } // namespace
 
@@ -113,7 +111,8 @@ void SphereEditor::ShowFields()
   Values[3]->setRange(parameters == 4 ? 1.01 : 1e-4, parameters == 4 ? 100 : 1e4);
   if (parameters == 4 && Values[3]->value() < 1.5)
   {
-    Values[3]->setValue(4); // a box with rounded corners, the thesis' example
+    vtkNew<vtkPQRelativeSphere> defaults; // the thesis' architectural example
+    Values[3]->setValue(defaults->GetExponent());
   }
   File->setEnabled(parameters < 0);
   Browse->setEnabled(parameters < 0);
@@ -121,72 +120,49 @@ void SphereEditor::ShowFields()
 
 std::string SphereEditor::Spec() const
 {
+  // vtkPQRelativeSphere owns the SPEC grammar: the editor's R, spelled by it.
   const auto& representation = kRepresentations[Representation->currentIndex()];
-  std::string spec = representation.Name;
+  vtkNew<vtkPQRelativeSphere> sphere;
   if (representation.Parameters < 0)
   {
-    return spec + ":" + File->text().trimmed().toStdString();
+    const std::string file = File->text().trimmed().toStdString();
+    return sphere->SetFromSpec(std::string(representation.Name) + ":" + file, false) ==
+               vtkPQRelativeSphere::SUCCESS
+             ? sphere->GetSpec()
+             : std::string(representation.Name) + ":";
   }
-  for (int i = 0; i < representation.Parameters; ++i)
-  {
-    spec += (i == 0 ? ":" : ",") + Number(Values[i]->value());
-  }
-  return spec == "sphere:1" ? "sphere" : spec;
+  sphere->SetRepresentation(Representation->currentIndex());
+  sphere->SetRadius(Values[0]->value());
+  sphere->SetAxes(Values[0]->value(), Values[1]->value(), Values[2]->value());
+  sphere->SetExponent(Values[3]->value());
+  return sphere->GetSpec();
 }
 
 bool SphereEditor::SetSpec(const std::string& spec)
 {
-  const std::size_t colon = spec.find(':');
-  const std::string name = spec.substr(0, colon);
-  const std::string rest = colon == std::string::npos ? "" : spec.substr(colon + 1);
-  for (int r = 0; r < static_cast<int>(std::size(kRepresentations)); ++r)
+  vtkNew<vtkPQRelativeSphere> sphere;
+  if (sphere->SetFromSpec(spec, false) != vtkPQRelativeSphere::SUCCESS)
   {
-    const auto& representation = kRepresentations[r];
-    if (name != representation.Name)
-    {
-      continue;
-    }
-    std::vector<double> numbers;
-    if (representation.Parameters > 0)
-    {
-      std::stringstream in(rest);
-      std::string item;
-      while (std::getline(in, item, ','))
-      {
-        try
-        {
-          numbers.push_back(std::stod(item));
-        }
-        catch (const std::exception&)
-        {
-          return false;
-        }
-      }
-      if (name == "sphere" && numbers.empty())
-      {
-        numbers.push_back(1.0);
-      }
-      if (static_cast<int>(numbers.size()) != representation.Parameters)
-      {
-        return false;
-      }
-    }
-    const QSignalBlocker quiet(this);
-    const QSignalBlocker quietList(Representation);
-    Representation->setCurrentIndex(r);
-    ShowFields();
-    for (std::size_t i = 0; i < numbers.size(); ++i)
-    {
-      const QSignalBlocker quietValue(Values[i]);
-      Values[i]->setValue(numbers[i]);
-    }
-    if (representation.Parameters < 0)
-    {
-      File->setText(QString::fromStdString(rest));
-    }
-    return true;
+    return false;
   }
-  return false;
+  const int r = sphere->GetRepresentation();
+  const QSignalBlocker quiet(this);
+  const QSignalBlocker quietList(Representation);
+  Representation->setCurrentIndex(r);
+  ShowFields();
+  const double* axes = sphere->GetAxes();
+  const double numbers[4] = { r == vtkPQRelativeSphere::SPHERE ? sphere->GetRadius() : axes[0],
+    axes[1], axes[2], sphere->GetExponent() };
+  for (int i = 0; i < kRepresentations[r].Parameters; ++i)
+  {
+    const QSignalBlocker quietValue(Values[i]);
+    Values[i]->setValue(numbers[i]);
+  }
+  if (kRepresentations[r].Parameters < 0)
+  {
+    File->setText(QString::fromStdString(sphere->GetSpecFileName()));
+  }
+  return true;
 }
 
 } // namespace studio

@@ -6,6 +6,7 @@ set(sources
   TestRelativeCurvature.cxx
   TestMeshValidator.cxx
   TestNormalsPeer.cxx
+  TestOptionDefaults.cxx
   TestPlanarizer.cxx
   TestQuadExtractor.cxx
   TestSources.cxx

@@ -5,6 +5,7 @@ pqmesh_core_folder(Curvature
   HEADERS
     CurvatureEstimation.h
     CurvatureField.h
+    CurvatureOptions.h
     CurvatureSmoothing.h
     FacePlaneTensors.h
     FaceTensorCurvature.h

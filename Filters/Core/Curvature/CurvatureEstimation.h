@@ -3,6 +3,7 @@
 #pragma once
 
 #include "Curvature/CurvatureField.h"
+#include "Curvature/CurvatureOptions.h"
 #include "Curvature/IntegralInvariantCurvature.h"
 #include "Curvature/JetFitCurvature.h"
 
@@ -10,29 +11,6 @@
 
 namespace pqmesh
 {
-
-enum class CurvatureMethod
-{
-  JetFit,             ///< the default: most accurate on clean meshes (JetFitCurvature.h)
-  FaceTensors,        ///< fastest, least accurate (FaceTensorCurvature.h)
-  IntegralInvariants, ///< for noisy input (IntegralInvariantCurvature.h)
-};
-
-/// "jet", "face", "ii".
-const char* ToString(CurvatureMethod method);
-/// Parses "jet", "face" or "ii"; false for anything else.
-bool ParseCurvatureMethod(const std::string& text, CurvatureMethod& method);
-
-struct CurvatureOptions
-{
-  CurvatureMethod Method = CurvatureMethod::JetFit;
-  JetFitOptions Jet;
-  IntegralInvariantOptions Integral;
-  /// Iterations of confidence-weighted Laplacian smoothing afterwards (CurvatureSmoothing.h).
-  int SmoothingIterations = 0;
-  /// Called from the worker threads, one at a time.
-  ProgressCallback Progress;
-};
 
 /// Components with fewer vertices than this are too small to have a curvature: their vertices
 /// are invalid whatever the method.

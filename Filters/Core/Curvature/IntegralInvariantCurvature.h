@@ -31,52 +31,11 @@
 #pragma once
 
 #include "Curvature/CurvatureField.h"
+#include "Curvature/CurvatureOptions.h"
 #include "Support/Progress.h"
 
 namespace pqmesh
 {
-
-/// Which neighbourhood of the vertex the invariants integrate over.
-enum class IntegralInvariantDomain
-{
-  /// The surface patch B_r(p) ∩ S, clipped exactly: an area-weighted least-squares polynomial
-  /// over it (PatchDegree) gives the normal and the curvatures. Robust to noise
-  /// (the estimator for noisy input), and unbiased on patches the boundary cuts.
-  Patch,
-  /// The ball neighbourhood V (the thesis' choice): curvatures from the covariance eigenvalues
-  /// by the formulas above. Exact and sign-correct, but it recovers κ from eigenvalue differences
-  /// of relative size κ r, which noise swamps; vertices whose ball reaches the boundary use the
-  /// patch estimate (flag kFallback).
-  Ball,
-};
-
-struct IntegralInvariantOptions
-{
-  IntegralInvariantDomain Domain = IntegralInvariantDomain::Patch;
-  /// The ball radius in model units; 0: RadiusFactor times the mesh's mean edge length.
-  double Radius = 0;
-  /// The radius in mean edge lengths when Radius is 0. The default suits clean meshes; larger
-  /// radii average more noise and blur more detail: see Documentation/curvature.md for how to
-  /// choose it for a noise level.
-  double RadiusFactor = 3.0;
-  /// Degree of the Patch domain's least-squares polynomial, 2 to 4. The curvature comes from
-  /// the quadratic terms; higher terms absorb the surface's higher-order shape, which otherwise
-  /// biases them: 3 (the default) removes the third-order bias that tilts cut patches; 4 also
-  /// the fourth-order bias that grows as r^2, so it allows the large radii noisy input needs
-  /// (at a higher variance on small patches).
-  int PatchDegree = 3;
-  /// Multi-scale (Patch domain): the number of radii tried, Radius (or RadiusFactor) times
-  /// ScaleRatio^k for k = 0 .. Scales - 1; each vertex keeps the largest radius whose estimate
-  /// agrees with all smaller radii's within ConfidenceFactor standard deviations of their noise,
-  /// estimated from the fit's residual (the intersection of confidence intervals rule). Adapts
-  /// the scale to noise of unknown level and to the local geometry; costs about twice the
-  /// largest radius's fit where noise drives the selection up. 1: the single radius.
-  int Scales = 1;
-  double ScaleRatio = 1.4142135623730951;
-  double ConfidenceFactor = 2.0;
-  /// Called from the worker threads, one at a time (see ParallelProgress).
-  ProgressCallback Progress;
-};
 
 /// Estimates the curvature tensor of every referenced vertex. Normals: the covariance's normal
 /// eigenvector (Ball) or the fitted polynomial's (Patch), oriented like `vertexNormals`.

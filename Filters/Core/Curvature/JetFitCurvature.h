@@ -5,24 +5,11 @@
 #pragma once
 
 #include "Curvature/CurvatureField.h"
+#include "Curvature/CurvatureOptions.h"
 #include "Support/Progress.h"
 
 namespace pqmesh
 {
-
-struct JetFitOptions
-{
-  /// Degree of the fitted polynomial: 2 (a quadric, 6 coefficients) or 3 (10 coefficients,
-  /// free of the cubic terms' bias). A vertex with too few neighbours for degree 3 falls back
-  /// to degree 2.
-  int Degree = 3;
-  /// The neighbourhood: the vertices within this many edges of the vertex.
-  int Rings = 2;
-  /// A fit whose design matrix has a larger condition number is rejected (CurvatureValid 0).
-  double MaxCondition = 1e6;
-  /// Called from the worker threads, one at a time (see ParallelProgress).
-  ProgressCallback Progress;
-};
 
 /// Fits every referenced vertex of `mesh`. Normals: the fitted surface's, oriented like
 /// `vertexNormals` (used as the fit's first frame). Diagnostic: the condition number of the

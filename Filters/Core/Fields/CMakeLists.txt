@@ -5,6 +5,8 @@ pqmesh_core_folder(Fields
   HEADERS
     ConformalParameterization.h
     ConjugateLineField.h
+    DomainOptions.h
+    LineFieldOptions.h
     SmoothLineField.h
     SpectralSolvers.h
   SOURCES

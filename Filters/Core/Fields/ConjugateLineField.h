@@ -31,6 +31,7 @@
 #pragma once
 
 #include "Curvature/CurvatureField.h"
+#include "Fields/LineFieldOptions.h"
 #include "Fields/SmoothLineField.h"
 #include "Mesh/TriangleMesh.h"
 
@@ -39,21 +40,6 @@ namespace pqmesh
 
 /// τ's share of |S|: below 2τ, |S d1| turns the conjugate towards n × d1 (see above).
 constexpr double kConjugateBlend = 0.1;
-
-struct ConjugateLineFieldOptions
-{
-  /// The smooth family's solve; Alignment > 0 (the guide is the field's principal directions).
-  SmoothLineFieldOptions Smooth = { /*Alignment=*/0.1 };
-  /// c of the flat blend (1 / length); 0: automatic, 1 / (100 bounding-box diagonals).
-  double FlatCurvature = 0;
-  /// Pairs closer than this (degrees) are invalid.
-  double MinimumAngle = 5;
-  /// The field's curvature unit (PrincipalFieldView::CurvatureUnit: 1 classical, R's radius
-  /// relative): the guide's weight is |k1 − k2| / (|k1| + |k2| + CurvatureUnit / diagonal), so
-  /// nearly flat noise is not followed. With no weight anywhere (a plane) and no boundary pull,
-  /// family 1 is the smoothest field.
-  double CurvatureUnit = 1;
-};
 
 struct ConjugateLineFieldResult
 {

@@ -25,27 +25,13 @@
 #pragma once
 
 #include "Curvature/CurvatureField.h"
+#include "Fields/LineFieldOptions.h"
 #include "Mesh/TriangleMesh.h"
 
 #include <vector>
 
 namespace pqmesh
 {
-
-struct SmoothLineFieldOptions
-{
-  /// Weight of the pull towards the guide, in units of 1 / (mean edge length)²; 0: the smoothest
-  /// field (the guide is not used).
-  double Alignment = 0;
-  /// Also pull boundary vertices towards the boundary's tangent, with weight 1 (with Alignment
-  /// > 0; on a closed mesh it does nothing).
-  bool AlignToBoundary = false;
-  /// Spectra's convergence settings for the smoothest field: Lanczos basis size, restarts and
-  /// the relative tolerance of the eigenpair.
-  int KrylovDimension = 20;
-  int MaximumIterations = 1000;
-  double Tolerance = 1e-10;
-};
 
 /// The guide of an aligned field: per vertex a tangent direction (any length; projected onto the
 /// tangent plane) and a weight ≥ 0 (0: no pull there).

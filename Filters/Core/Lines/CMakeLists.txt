@@ -7,6 +7,7 @@ pqmesh_core_folder(Lines
   HEADERS
     CurvatureLineTracing.h
     LineNetwork.h
+    LineTracingOptions.h
     ParameterSpaceTracing.h
   SOURCES
     CurvatureLineTracing.cxx

@@ -96,6 +96,7 @@
 
 #include "Curvature/FacePlaneTensors.h"
 #include "Fields/ConformalParameterization.h"
+#include "Lines/LineTracingOptions.h"
 #include "Mesh/TriangleMesh.h"
 #include "Support/Progress.h"
 #include "Umbilics/UmbilicDetection.h"
@@ -106,18 +107,6 @@
 
 namespace pqmesh
 {
-
-enum class LineIntegration
-{
-  RungeKutta,  ///< 4th-order steps inside faces, exact edge crossings (default)
-  FaceSegments ///< the thesis' one straight segment per face (reference)
-};
-
-enum class InitialSeeds
-{
-  Separatrices, ///< the umbilics' separatrices; components without umbilics: Anisotropic
-  Anisotropic   ///< the most anisotropic vertex of each component
-};
 
 /// Why a line's end stopped (the stage's Termination codes; see Stopping above).
 enum LineTermination : int
@@ -149,47 +138,6 @@ struct UserSeed
   Eigen::Vector3d Position = Eigen::Vector3d::Zero();
   /// 1 or 2; 0 for both.
   int Family = 0;
-};
-
-struct LineTracingOptions
-{
-  LineIntegration Integration = LineIntegration::RungeKutta;
-  /// Where lines are integrated (see Domain above): Surface, Conformal, or Automatic (in the
-  /// plane of the map passed to TraceCurvatureLines, on the surface without one).
-  pqmesh::Domain Domain = pqmesh::Domain::Surface;
-  /// In the conformal plane: the local error per RK5(4) step, in mean parameter edge lengths.
-  double DomainTolerance = 1e-4;
-  InitialSeeds Initial = InitialSeeds::Separatrices;
-  /// ε of 4.23 in model units; 0: automatic, 1e-3 of the bounding-box diagonal.
-  double Epsilon = 0;
-  /// c of 4.24 (1 / length); 0: automatic, 20 / bounding-box diagonal (flat regions get lines
-  /// about 2 sqrt(2 ε / c) = 2% of the diagonal apart with the automatic ε).
-  double FlatCurvature = 0;
-  /// > 0: a constant spacing in model units instead of 4.23 / 4.24.
-  double Spacing = 0;
-  /// A line stops closer than StopFactor × d to another line of its family.
-  double StopFactor = 0.5;
-  /// A queued seed is traced only if its distance to its family's lines is at least this
-  /// times d.
-  double SeedFactor = 0.9;
-  /// The fill pass seeds where the nearest line of a family is farther than FillFactor × d.
-  /// 0 disables the fill pass.
-  double FillFactor = 1.2;
-  /// Lines shorter than this times d (at their seed) are removed.
-  double MinimumLengthFactor = 2;
-  /// 0: automatic, 10 bounding-box diagonals.
-  double MaximumLength = 0;
-  /// Lines stop where the anisotropy (k1 − k2) / (|k1| + |k2| + κ0) is below this (κ0 as in
-  /// UmbilicOptions: CurvatureUnit / bounding-box diagonal).
-  double IsotropyThreshold = 0.01;
-  /// Runge–Kutta step length in mean edge lengths of the face (before the anisotropy scaling).
-  double StepFactor = 0.25;
-  /// Largest angle (degrees) between the Runge–Kutta stage directions of one step.
-  double MaximumTurn = 20;
-  /// Which families to trace: 1, 2, or 0 for both.
-  int Families = 0;
-  /// At most this many lines (0: no limit): a bound on the work for pathological inputs.
-  Index MaximumLines = 0;
 };
 
 /// One traced line. Points and Faces have the same length; Faces[i] is the face that holds the

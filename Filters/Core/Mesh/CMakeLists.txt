@@ -5,6 +5,7 @@ pqmesh_core_folder(Mesh
   HEADERS
     EvenSamples.h
     GrowingPointIndex.h
+    MeshOptions.h
     MeshValidation.h
     PointIndex.h
     PolygonMesh.h

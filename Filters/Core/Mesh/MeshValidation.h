@@ -5,6 +5,7 @@
 // runs the same checks and throws MeshDefectError for the first error.
 #pragma once
 
+#include "Mesh/MeshOptions.h"
 #include "Support/Error.h"
 #include "Support/Types.h"
 
@@ -70,21 +71,6 @@ struct ValidationReport
   const MeshIssue* FirstError() const;
   /// The issue of that kind, or nullptr.
   const MeshIssue* Find(MeshDefect defect) const;
-};
-
-/// Options of validation and of the TriangleMesh constructor.
-struct MeshOptions
-{
-  /// Flip faces so that neighbours agree when the mesh is orientable but not consistently
-  /// oriented (keeping the orientation of the majority of faces in each component). Off: such
-  /// a mesh is an error (DESIGN.md treats inconsistent orientation as bad input).
-  bool RepairOrientation = false;
-  /// Reverse closed components whose faces point inwards, so normals of closed parts point
-  /// outward (DESIGN.md's convention). Not a defect: reported in ValidationReport::Repairs.
-  bool OrientClosedOutward = true;
-  /// A face is degenerate when twice its area is at most this times its longest edge squared
-  /// (the sine of its largest angle, roughly): zero up to rounding.
-  double DegenerateAreaTolerance = 1e-12;
 };
 
 /// Thrown for a mesh pqmesh cannot work on. The message names the defect and where it is.

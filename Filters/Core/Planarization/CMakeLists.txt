@@ -5,6 +5,7 @@ pqmesh_core_folder(Planarization
   DEPENDS Support Mesh
   HEADERS
     Planarization.h
+    PlanarizationOptions.h
   SOURCES
     PlanarityConstraints.cxx
     PlanarityConstraints.h

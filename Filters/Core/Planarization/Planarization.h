@@ -44,6 +44,7 @@
 #include "Mesh/PolygonMesh.h"
 #include "Mesh/PolygonQuality.h"
 #include "Mesh/TriangleMesh.h"
+#include "Planarization/PlanarizationOptions.h"
 #include "Support/Progress.h"
 
 #include <array>
@@ -53,57 +54,7 @@
 namespace pqmesh
 {
 
-enum class PlanarizationSolver
-{
-  SQP,
-  Penalty,
-};
-
-enum class PlanarityConstraint
-{
-  DiagonalDistance,
-  AngleSum,
-};
-
 /// Which vertices stay where they are.
-enum class FixedVertices
-{
-  None,
-  /// Boundary vertices where the boundary turns by more than CornerAngle.
-  Corners,
-  Boundary,
-};
-
-struct PlanarizationOptions
-{
-  PlanarizationSolver Solver = PlanarizationSolver::SQP;
-  PlanarityConstraint Constraint = PlanarityConstraint::DiagonalDistance;
-  /// wclose and wfair of 4.29 (relative to the mean edge length, see above).
-  double CloseWeight = 1.0;
-  double FairWeight = 0.1;
-  /// Weight of ‖v − v_input‖² / L²: closeness and fairness leave vertices free to slide along
-  /// the surface, and a vertex that slides past its neighbour folds its faces.
-  double AnchorWeight = 0.1;
-  /// Stop when the largest Planarity is at most this ...
-  double Tolerance = 1e-3;
-  /// ... and the largest |AngleDefect| at most this (the thesis' 5e-4), over the faces of four
-  /// or more corners none of which the input has reflex (those are left as they come); with
-  /// AngleSum, the largest |c_f| too.
-  double ConstraintTolerance = 5e-4;
-  int MaxIterations = 100;
-  FixedVertices Fix = FixedVertices::None;
-  /// With Fix = Corners.
-  double CornerAngle = 30.0;
-  /// Corners of faces with four or more corners that are convex or straight (within 1°) in
-  /// the input are kept from turning reflex by the penalty ½ w · min(0, sin turn)²: planarity
-  /// alone lets the straight corners of T-junctions fold into their faces. w starts at this
-  /// and is raised a hundredfold (up to 1e12) for a corner still reflex at a planar iterate;
-  /// the same weight keeps those faces' edges above a quarter of their length. 0 turns both
-  /// off, and the stop is then on planarity alone.
-  double ConvexityWeight = 1e4;
-  /// Optional, one entry per vertex: non-zero keeps that vertex fixed (on top of Fix).
-  std::vector<char> FixedMask;
-};
 
 /// One iteration's figures (iteration 0: the input). Planarity over the faces with a free
 /// corner (a face whose corners are all fixed cannot change).

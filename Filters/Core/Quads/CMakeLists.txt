@@ -5,6 +5,7 @@ pqmesh_core_folder(Quads
   DEPENDS Support Mesh Fields Lines
   HEADERS
     QuadExtraction.h
+    QuadExtractionOptions.h
   SOURCES
     PolygonCutting.cxx
     PolygonCutting.h

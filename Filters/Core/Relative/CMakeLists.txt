@@ -8,6 +8,7 @@ pqmesh_core_folder(Relative
     PrescribedUmbilics.h
     RelativeCurvature.h
     RelativeSphere.h
+    RelativeSphereOptions.h
     SphericalHarmonicRotation.h
     SphericalHarmonics.h
     SphericalHarmonicsFile.h

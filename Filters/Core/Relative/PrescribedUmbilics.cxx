@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 namespace pqmesh
@@ -376,6 +378,53 @@ UmbilicPrescriptionResult PrescribeUmbilics(
   result.MinimumRadius = survey.MinimumRadius;
   result.MinimumRadiusNormal = survey.MinimumRadiusNormal;
   return result;
+}
+
+SurfacePrescription PrescribeUmbilicsAt(const TriangleMesh& mesh, const CurvatureField& field,
+  const std::vector<Eigen::Vector3d>& points, const UmbilicPrescriptionOptions& options)
+{
+  if (points.empty())
+  {
+    throw InputError("no points to prescribe");
+  }
+  const PointIndex index(mesh.GetPoints());
+  SurfacePrescription prescription;
+  std::vector<UmbilicTarget> targets;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    if (!points[i].allFinite())
+    {
+      throw InputError(
+        "point " + std::to_string(i) + " has a coordinate that is not a finite number");
+    }
+    double distance = 0;
+    targets.push_back(UmbilicTargetAt(mesh, field, index, points[i], &distance));
+    prescription.Distances.push_back(distance);
+  }
+  prescription.Result = PrescribeUmbilics(targets, options);
+  const UmbilicPrescriptionResult& result = prescription.Result;
+  if (!result.Convex())
+  {
+    const Eigen::Vector3d& n = result.MinimumRadiusNormal;
+    std::ostringstream message;
+    message << "no strictly convex relative sphere of degree " << options.Degree
+            << " was found that makes "
+            << (targets.size() == 1
+                   ? std::string("this point a relative umbilic")
+                   : "these " + std::to_string(targets.size()) + " points relative umbilics")
+            << ": the best has principal radius " << result.MinimumRadius << " at the normal ("
+            << n.x() << ", " << n.y() << ", " << n.z()
+            << "); raise the degree, or move the points (a saddle point can never be one)";
+    throw NumericalError(message.str());
+  }
+  std::ostringstream summary;
+  summary << targets.size() << " prescribed umbilic" << (targets.size() == 1 ? "" : "s")
+          << " at degree " << options.Degree << ": " << result.Kernel.cols()
+          << " free directions, smallest principal radius " << std::setprecision(4)
+          << result.MinimumNormRadius << " (minimum-norm solution) raised to "
+          << result.MinimumRadius << " (mean radius 1), residual " << result.Residual;
+  prescription.Summary = summary.str();
+  return prescription;
 }
 
 } // namespace pqmesh

@@ -22,10 +22,12 @@
 #include "Curvature/CurvatureField.h"
 #include "Mesh/PointIndex.h"
 #include "Mesh/TriangleMesh.h"
+#include "Relative/RelativeSphereOptions.h"
 #include "Relative/SphericalHarmonics.h"
 
 #include <Eigen/Core>
 
+#include <string>
 #include <vector>
 
 namespace pqmesh
@@ -39,10 +41,6 @@ struct UmbilicTarget
   Eigen::Vector3d Direction1 = Eigen::Vector3d::UnitX();
   Eigen::Vector3d Direction2 = Eigen::Vector3d::UnitY();
 };
-
-/// The highest degree of a prescribed R: the optimisation's cost grows about as L⁴ (measured for
-/// two points: degree 3 0.2 s, 6 1.6 s, 10 7.5 s, 12 8.2 s).
-inline constexpr int kMaxPrescribedDegree = 12;
 
 struct UmbilicPrescriptionOptions
 {
@@ -81,5 +79,23 @@ UmbilicTarget UmbilicTargetAt(const TriangleMesh& mesh, const CurvatureField& fi
 /// the points umbilic with a positive mean radius (too many points for L: raise the degree).
 UmbilicPrescriptionResult PrescribeUmbilics(
   const std::vector<UmbilicTarget>& targets, const UmbilicPrescriptionOptions& options = {});
+
+/// What PrescribeUmbilicsAt found: the prescription, each point's distance to the surface (its
+/// projection is used) and a one-line summary.
+struct SurfacePrescription
+{
+  UmbilicPrescriptionResult Result;
+  std::vector<double> Distances;
+  /// "2 prescribed umbilics at degree 3: 5 free directions, smallest principal radius …"
+  std::string Summary;
+};
+
+/// Stage 2's prescription as one entry: `points` of S (on or near `mesh`, whose stage-1 tensor
+/// is `field`) made relative umbilics by PrescribeUmbilics. Throws InputError for no points, a
+/// non-finite one or options out of range, NumericalError when no support function of that
+/// degree has the points as umbilics or the best one found is not strictly convex (the message
+/// says where R's smallest principal radius is, and what to try).
+SurfacePrescription PrescribeUmbilicsAt(const TriangleMesh& mesh, const CurvatureField& field,
+  const std::vector<Eigen::Vector3d>& points, const UmbilicPrescriptionOptions& options = {});
 
 } // namespace pqmesh

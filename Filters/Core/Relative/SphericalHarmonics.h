@@ -12,6 +12,8 @@
 // h_l^m at index l(l + 1) + m.
 #pragma once
 
+#include "Relative/RelativeSphereOptions.h"
+
 #include "Relative/RelativeSphere.h"
 
 #include <Eigen/Core>
@@ -34,7 +36,7 @@ public:
   /// it; the limit is the rotation into the pole frame (SphericalHarmonicRotation.h), whose
   /// round-off grows with the degree: its blocks are orthogonal to 5e-10 at degree 80, 7e-8 at
   /// 100 and 3e-4 at 140.
-  static constexpr int kMaxDegree = 80;
+  static constexpr int kMaxDegree = kMaxSphericalHarmonicDegree;
 
   static std::size_t Count(int degree)
   {

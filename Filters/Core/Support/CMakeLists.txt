@@ -4,7 +4,9 @@ pqmesh_core_folder(Support
   HEADERS
     AtomicFile.h
     Error.h
+    Index.h
     LeakCheckExemption.h
+    OptionRange.h
     Parallel.h
     ProcessMemory.h
     Progress.h

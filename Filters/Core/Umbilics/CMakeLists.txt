@@ -3,6 +3,7 @@ pqmesh_core_folder(Umbilics
   DEPENDS Support Mesh Curvature
   HEADERS
     UmbilicDetection.h
+    UmbilicOptions.h
   SOURCES
     UmbilicDetection.cxx
 )

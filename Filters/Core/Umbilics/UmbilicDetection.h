@@ -60,6 +60,7 @@
 #include "Curvature/FacePlaneTensors.h"
 #include "Mesh/TriangleMesh.h"
 #include "Support/Progress.h"
+#include "Umbilics/UmbilicOptions.h"
 
 #include <cstdint>
 #include <vector>
@@ -67,40 +68,12 @@
 namespace pqmesh
 {
 
-enum class UmbilicDetection
-{
-  LineFieldIndex,  ///< the direction field's index per face (default; see above)
-  BarycentricSolve ///< the thesis' per-face linear solve (6.4), the reference
-};
-
 /// DESIGN.md's UmbilicType values.
 enum UmbilicType : int
 {
   kNotGeneric = 0,
   kWedge = 1,
   kTrisector = 2,
-};
-
-struct UmbilicOptions
-{
-  UmbilicDetection Detection = UmbilicDetection::LineFieldIndex;
-  /// Largest anisotropy of an isotropic vertex (see Regions above). 0 disables regions.
-  double RegionThreshold = 0.02;
-  /// Smallest area of an umbilic region; 0: automatic, π (2h)² with h the mean edge length (a
-  /// disc two edges across: smaller isotropic patches are the neighbourhood of one umbilic).
-  double MinimumRegionArea = 0;
-  /// Wedge–trisector pairs closer than this are cancelled. < 0: automatic, 3 mean edge lengths;
-  /// 0: no cancellation.
-  double CancellationDistance = -1;
-  /// |δ| below this fraction of its largest possible value: not generic (type 0).
-  double GenericTolerance = 1e-3;
-  /// BarycentricSolve: how far outside [0, 1] a barycentric coordinate may be.
-  double BarycentricTolerance = 1e-6;
-  /// BarycentricSolve: the largest accepted residual of the 3×2 least-squares solve, relative to
-  /// the face's largest corner deviator (symmetric fields solve exactly, residual 0).
-  double ResidualTolerance = 0.05;
-  /// κ0's scale (see Regions); 0: CurvatureUnit / bounding-box diagonal.
-  double IsotropyScale = 0;
 };
 
 /// One umbilic point.

@@ -1,4 +1,4 @@
-#include "vtkPQCoreConversion.h"
+#include "vtkPQConversion.h"
 
 #include "Mesh/TriangleGeometry.h"
 #include "Relative/RelativeCurvature.h"
@@ -175,19 +175,6 @@ Eigen::MatrixXd ToMatrix(vtkDataArray* array)
   return values;
 }
 
-ProgressCallback ToProgressCallback(vtkAlgorithm* filter, double offset, double scale)
-{
-  const std::thread::id caller = std::this_thread::get_id();
-  return [filter, caller, offset, scale](double fraction)
-  {
-    if (std::this_thread::get_id() == caller)
-    {
-      filter->UpdateProgress(offset + scale * fraction);
-    }
-    return !filter->GetAbortExecute();
-  };
-}
-
 vtkSmartPointer<vtkDataArray> ToVTKIntArray(
   const std::vector<std::uint8_t>& values, const char* name)
 {
@@ -342,6 +329,11 @@ std::vector<std::uint8_t> ToMask(vtkDataArray* array)
 
 } // namespace
 
+const char* FieldArrayName(FieldArray k)
+{
+  return k >= 0 && k < kNumberOfFieldArrays ? kFieldArrayNames[static_cast<std::size_t>(k)] : "";
+}
+
 FieldArrays DefaultFieldArrays(vtkPolyData* surface)
 {
   FieldArrays arrays{};
@@ -351,15 +343,6 @@ FieldArrays DefaultFieldArrays(vtkPolyData* surface)
       surface->GetPointData()->GetArray(kFieldArrayNames[static_cast<std::size_t>(k)]);
   }
   return arrays;
-}
-
-void SetFieldArrayDefaults(vtkAlgorithm* filter, int count)
-{
-  for (int k = 0; k < count && k < kNumberOfFieldArrays; ++k)
-  {
-    filter->SetInputArrayToProcess(k, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
-      kFieldArrayNames[static_cast<std::size_t>(k)]);
-  }
 }
 
 bool ToCurvatureField(
@@ -788,33 +771,6 @@ void AddPolygonQualityArrays(vtkPolyData* mesh, const PolygonMeshQuality& qualit
   }
   mesh->GetCellData()->AddArray(planarity);
   mesh->GetCellData()->AddArray(defect);
-}
-
-vtkSmartPointer<vtkPolyData> ValidateSurface(
-  vtkAlgorithm* filter, vtkPolyData* input, unsigned long& errorCode)
-{
-  errorCode = vtkErrorCode::NoError;
-  // The same checks as vtkPQMeshValidator, by running one: its errors become the filter's.
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->ShallowCopy(input);
-  auto validator = vtkSmartPointer<vtkPQMeshValidator>::New();
-  auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
-  messages->Watch(validator);
-  validator->SetInputData(copy);
-  validator->Update();
-  for (int i = 0; i < messages->GetNumberOfWarnings(); ++i)
-  {
-    vtkWarningWithObjectMacro(filter, << messages->GetWarning(i));
-  }
-  if (validator->GetErrorCode() != vtkErrorCode::NoError || messages->GetNumberOfErrors() > 0)
-  {
-    vtkErrorWithObjectMacro(filter, << messages->GetErrorText());
-    errorCode = validator->GetErrorCode() != vtkErrorCode::NoError
-                  ? validator->GetErrorCode()
-                  : static_cast<unsigned long>(vtkPQErrorCode::BadInputError);
-    return nullptr;
-  }
-  return validator->GetOutput();
 }
 
 } // namespace convert
