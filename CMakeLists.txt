@@ -121,7 +121,21 @@ if (PQMESH_USE_VTK)
     # The package's __init__.py gathers our wrapped classes under 'pqmesh'.
     configure_file(Filters/Python/__init__.py
       "${CMAKE_BINARY_DIR}/${PQMESH_PYTHON_DESTINATION}/pqmesh/__init__.py" COPYONLY)
-    install(FILES Filters/Python/__init__.py
+    # pqmesh.names: the array names of Filters/vtkPQArrayNames.h for Python (the wrappers do not
+    # export namespace constants), generated from it so that a name is written once.
+    file(STRINGS Filters/vtkPQArrayNames.h pqmesh_name_lines
+      REGEX "^inline constexpr const char\\* [A-Za-z0-9]+ = \"[A-Za-z0-9]+\";")
+    set(pqmesh_names_py "\"\"\"The names of the arrays pqmesh's stages write and read (generated from Filters/vtkPQArrayNames.h).\"\"\"\n")
+    foreach (pqmesh_line IN LISTS pqmesh_name_lines)
+      string(REGEX REPLACE "^inline constexpr const char\\* ([A-Za-z0-9]+) = \"([A-Za-z0-9]+)\";$"
+        "\\1 = \"\\2\"\n" pqmesh_entry "${pqmesh_line}")
+      string(APPEND pqmesh_names_py "${pqmesh_entry}")
+    endforeach ()
+    set(pqmesh_names_file "${CMAKE_BINARY_DIR}/${PQMESH_PYTHON_DESTINATION}/pqmesh/names.py")
+    file(WRITE "${pqmesh_names_file}.new" "${pqmesh_names_py}")
+    configure_file("${pqmesh_names_file}.new" "${pqmesh_names_file}" COPYONLY)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS Filters/vtkPQArrayNames.h)
+    install(FILES Filters/Python/__init__.py "${pqmesh_names_file}"
       DESTINATION "${PQMESH_PYTHON_DESTINATION}/pqmesh" COMPONENT python)
     install(EXPORT PQMeshPython NAMESPACE PQMesh::
       FILE PQMeshPython-targets.cmake DESTINATION "${PQMESH_CMAKE_DESTINATION}")

@@ -28,6 +28,7 @@ import time
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
 from picture_check import CheckError, check_png
+from pqmesh import names
 from pqmesh import (vtkPQCurvatureLineTracer, vtkPQCurvatureTensor, vtkPQDefaultSurfaceSource,
                     vtkPQErrorCode, vtkPQMeshReader, vtkPQMeshValidator, vtkPQMessageCollector,
                     vtkPQRelativeCurvature, vtkPQRelativeSphere, vtkPQScene, vtkPQUmbilicDetector)
@@ -103,7 +104,7 @@ def design_loop(args):
             update(algorithm, messages)
         milliseconds = 1000 * (time.perf_counter() - start)
         umbilics = detector.GetOutput(0)
-        wedges, trisectors = count(umbilics, "NumberOfWedges"), count(umbilics, "NumberOfTrisectors")
+        wedges, trisectors = count(umbilics, names.NumberOfWedges), count(umbilics, names.NumberOfTrisectors)
         figures = f"{angle:5.1f}°: {wedges} wedges, {trisectors} trisectors"
         lines = tracer.GetOutput() if args.lines else None
         if lines is not None:
@@ -133,7 +134,7 @@ def render(steps, args):
         scene.SetViewCamera(view, vtkPQScene.CAMERA_TOP)
         diagonal = step.surface.GetLength()
         if step.lines is None:
-            scene.AddSurface(step.surface, "RelativeAngle", False)
+            scene.AddSurface(step.surface, names.RelativeAngle, False)
         else:
             scene.AddSurface(step.surface, None, False)
             scene.AddCurvatureLines(step.lines, 0.002 * diagonal)

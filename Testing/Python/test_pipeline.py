@@ -14,6 +14,7 @@ from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 
 import pqmesh
+from pqmesh import names
 from pqmesh import (vtkPQCurvatureLineTracer, vtkPQCurvatureTensor, vtkPQDefaultSurfaceSource, vtkPQErrorCode,
                     vtkPQMeshReader, vtkPQMeshValidator, vtkPQMeshWriter, vtkPQMessageCollector,
                     vtkPQPlanarizer, vtkPQQuadExtractor, vtkPQRelativeCurvature, vtkPQRelativeSphere, vtkPQScene,
@@ -44,7 +45,7 @@ class PipelineTest(unittest.TestCase):
         elevation.Update()
         out = elevation.GetOutput()
         points = numpy_support.vtk_to_numpy(out.GetPoints().GetData())
-        normals = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("Normals"))
+        normals = numpy_support.vtk_to_numpy(out.GetPointData().GetArray(names.Normals))
         exact = points / np.array([a * a, b * b, c * c])
         exact /= np.linalg.norm(exact, axis=1)[:, None]
         angle = np.degrees(np.arccos(np.clip((normals * exact).sum(1), -1, 1)))
@@ -52,7 +53,7 @@ class PipelineTest(unittest.TestCase):
         self.assertTrue(np.all((normals * points).sum(1) > 0), "outward normals")
         self.assertIsNotNone(out.GetPointData().GetArray("Elevation"))
         fd = out.GetFieldData()
-        self.assertEqual(fd.GetArray("EulerCharacteristic").GetValue(0), 2)
+        self.assertEqual(fd.GetArray(names.EulerCharacteristic).GetValue(0), 2)
         self.assertEqual(validator.GetNumberOfIssues(), 0)
 
     def test_curvature_of_an_ellipsoid(self):
@@ -65,7 +66,7 @@ class PipelineTest(unittest.TestCase):
             self.assertEqual(curvature.GetErrorCode(), 0)
             out = curvature.GetOutput()
             points = numpy_support.vtk_to_numpy(out.GetPoints().GetData())
-            k = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("PrincipalCurvatures"))
+            k = numpy_support.vtk_to_numpy(out.GetPointData().GetArray(names.PrincipalCurvatures))
             self.assertEqual(k.shape, (out.GetNumberOfPoints(), 2))
             self.assertTrue(np.all(k[:, 0] >= k[:, 1]))
             self.assertTrue(np.all(k[:, 1] > 0), "outward normals: positive curvatures")
@@ -73,9 +74,9 @@ class PipelineTest(unittest.TestCase):
             q = ((points / np.array([a * a, b * b, c * c])) ** 2).sum(1)
             gauss = 1.0 / (a * a * b * b * c * c * q * q)
             errors.append(np.median(np.abs(k[:, 0] * k[:, 1] - gauss) / gauss))
-            method = out.GetFieldData().GetAbstractArray("CurvatureMethod").GetValue(0)
+            method = out.GetFieldData().GetAbstractArray(names.CurvatureMethod).GetValue(0)
             self.assertEqual(method, "jet")
-            self.assertEqual(out.GetPointData().GetArray("CurvatureTensor").GetNumberOfComponents(), 6)
+            self.assertEqual(out.GetPointData().GetArray(names.CurvatureTensor).GetNumberOfComponents(), 6)
         # Measured: 5.8 % and 1.5 % (second order in the edge length).
         self.assertLess(errors[1], 0.02)
         self.assertLess(errors[1], errors[0] / 3)
@@ -94,14 +95,14 @@ class PipelineTest(unittest.TestCase):
         relative.Update()
         self.assertEqual(relative.GetErrorCode(), 0)
         pd = relative.GetOutput().GetPointData()
-        k = numpy_support.vtk_to_numpy(pd.GetArray("RelativeCurvatures"))
+        k = numpy_support.vtk_to_numpy(pd.GetArray(names.RelativeCurvatures))
         self.assertLess(np.median(np.abs(k * 2.0 - 1.0)), 0.02)
         self.assertEqual(sphere.Describe(), "ellipsoid 3, 2, 1")
         runs = curvature.GetOutput().GetMTime()
         sphere.SetRotationAngles(0.0, 0.0, 30.0)
         relative.Update()
         self.assertEqual(curvature.GetOutput().GetMTime(), runs)
-        angles = numpy_support.vtk_to_numpy(relative.GetOutput().GetPointData().GetArray("RelativeAngle"))
+        angles = numpy_support.vtk_to_numpy(relative.GetOutput().GetPointData().GetArray(names.RelativeAngle))
         self.assertLess(angles.min(), 89.0)
 
     def test_umbilics_of_an_ellipsoid_with_a_manual_one(self):
@@ -118,15 +119,15 @@ class PipelineTest(unittest.TestCase):
         detector.Update()
         self.assertEqual(detector.GetErrorCode(), 0)
         out = detector.GetOutput(0)
-        kinds = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("UmbilicType"))
-        by_hand = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("Manual"))
+        kinds = numpy_support.vtk_to_numpy(out.GetPointData().GetArray(names.UmbilicType))
+        by_hand = numpy_support.vtk_to_numpy(out.GetPointData().GetArray(names.Manual))
         self.assertEqual(list(kinds[by_hand == 0]), [1, 1, 1, 1])
         self.assertEqual(int(by_hand.sum()), 1)
         where = numpy_support.vtk_to_numpy(out.GetPoints().GetData())[by_hand == 0]
         # Analytic: (+-3 sqrt(5/8), 0, +-sqrt(3/8)); the mesh is a coarse UV sphere, so loosely.
         self.assertLess(np.abs(np.abs(where[:, 0]) - 3 * np.sqrt(5 / 8)).max(), 0.1)
         self.assertLess(np.abs(np.abs(where[:, 2]) - np.sqrt(3 / 8)).max(), 0.1)
-        self.assertEqual(out.GetFieldData().GetArray("IndexSum").GetValue(0), 2.0)
+        self.assertEqual(out.GetFieldData().GetArray(names.IndexSum).GetValue(0), 2.0)
 
     def test_curvature_lines_of_the_default_surface(self):
         # Both families of lines, started on the umbilics the detector found; numpy views of
@@ -143,15 +144,15 @@ class PipelineTest(unittest.TestCase):
         tracer.Update()
         self.assertEqual(tracer.GetErrorCode(), 0)
         lines = tracer.GetOutput()
-        family = numpy_support.vtk_to_numpy(lines.GetCellData().GetArray("Family"))
+        family = numpy_support.vtk_to_numpy(lines.GetCellData().GetArray(names.Family))
         self.assertGreater((family == 1).sum(), 10)
         self.assertGreater((family == 2).sum(), 10)
-        termination = numpy_support.vtk_to_numpy(lines.GetCellData().GetArray("Termination"))
+        termination = numpy_support.vtk_to_numpy(lines.GetCellData().GetArray(names.Termination))
         self.assertTrue(((termination >= 1) & (termination <= 8)).all())
-        faces = numpy_support.vtk_to_numpy(lines.GetPointData().GetArray("FaceId"))
+        faces = numpy_support.vtk_to_numpy(lines.GetPointData().GetArray(names.FaceId))
         self.assertGreaterEqual(faces.min(), 0)
         self.assertLess(faces.max(), curvature.GetOutput().GetNumberOfPolys())
-        self.assertLess(lines.GetFieldData().GetArray("UncoveredFraction1").GetValue(0), 0.02)
+        self.assertLess(lines.GetFieldData().GetArray(names.UncoveredFraction1).GetValue(0), 0.02)
 
         # Stage 5 on that network: a quad-dominant mesh with the surface's topology.
         extractor = vtkPQQuadExtractor()
@@ -162,12 +163,12 @@ class PipelineTest(unittest.TestCase):
         self.assertEqual(extractor.GetErrorCode(), 0)
         quads = extractor.GetOutput()
         fd = quads.GetFieldData()
-        self.assertEqual(fd.GetArray("TopologyMatches").GetValue(0), 1)
-        self.assertGreater(fd.GetArray("QuadFraction").GetValue(0), 0.8)
-        planarity = numpy_support.vtk_to_numpy(quads.GetCellData().GetArray("Planarity"))
+        self.assertEqual(fd.GetArray(names.TopologyMatches).GetValue(0), 1)
+        self.assertGreater(fd.GetArray(names.QuadFraction).GetValue(0), 0.8)
+        planarity = numpy_support.vtk_to_numpy(quads.GetCellData().GetArray(names.Planarity))
         self.assertEqual(len(planarity), quads.GetNumberOfPolys())
         self.assertTrue(np.isfinite(planarity).all())
-        kinds = numpy_support.vtk_to_numpy(quads.GetPointData().GetArray("VertexKind"))
+        kinds = numpy_support.vtk_to_numpy(quads.GetPointData().GetArray(names.VertexKind))
         self.assertTrue(((kinds >= 1) & (kinds <= 6)).all())
 
         # Stage 6: planar faces near the ellipsoid, the history in field data.
@@ -179,13 +180,13 @@ class PipelineTest(unittest.TestCase):
         self.assertEqual(planarizer.GetErrorCode(), 0)
         pq = planarizer.GetOutput()
         fd = pq.GetFieldData()
-        self.assertEqual(fd.GetArray("Converged").GetValue(0), 1)
-        planarity = numpy_support.vtk_to_numpy(pq.GetCellData().GetArray("Planarity"))
+        self.assertEqual(fd.GetArray(names.Converged).GetValue(0), 1)
+        planarity = numpy_support.vtk_to_numpy(pq.GetCellData().GetArray(names.Planarity))
         self.assertLessEqual(planarity.max(), 1e-3)
-        closeness = numpy_support.vtk_to_numpy(pq.GetPointData().GetArray("Closeness"))
-        self.assertLess(closeness.max(), 5e-3 * fd.GetArray("ReferenceDiagonal").GetValue(0))
-        history = numpy_support.vtk_to_numpy(fd.GetArray("HistoryMaxPlanarity"))
-        self.assertEqual(len(history), fd.GetArray("Iterations").GetValue(0) + 1)
+        closeness = numpy_support.vtk_to_numpy(pq.GetPointData().GetArray(names.Closeness))
+        self.assertLess(closeness.max(), 5e-3 * fd.GetArray(names.ReferenceDiagonal).GetValue(0))
+        history = numpy_support.vtk_to_numpy(fd.GetArray(names.HistoryMaxPlanarity))
+        self.assertEqual(len(history), fd.GetArray(names.Iterations).GetValue(0) + 1)
 
     def test_spherical_harmonic_sphere_from_numpy(self):
         # R as coefficients from numpy: h_0^0 = r sqrt(4 pi) is the sphere of radius r, so the
@@ -202,11 +203,11 @@ class PipelineTest(unittest.TestCase):
         relative.SetRelativeSphere(sphere)
         relative.Update()
         self.assertEqual(relative.GetErrorCode(), 0)
-        k = numpy_support.vtk_to_numpy(relative.GetOutput().GetPointData().GetArray("RelativeCurvatures"))
+        k = numpy_support.vtk_to_numpy(relative.GetOutput().GetPointData().GetArray(names.RelativeCurvatures))
         self.assertLess(np.median(np.abs(k - 1.5)), 0.02)
         self.assertEqual(sphere.Describe(), "spherical harmonics (16 coefficients)")
         fd = relative.GetOutput().GetFieldData()
-        self.assertAlmostEqual(fd.GetArray("MinimumPrincipalRadius").GetValue(0), 3.0, places=9)
+        self.assertAlmostEqual(fd.GetArray(names.MinimumPrincipalRadius).GetValue(0), 3.0, places=9)
 
     def test_default_surface_write_and_read_back(self):
         source = vtkPQDefaultSurfaceSource()
@@ -238,6 +239,32 @@ class PipelineTest(unittest.TestCase):
         self.assertIn("no such file", messages.GetError(0))
         self.assertEqual(reader.GetOutput().GetNumberOfPoints(), 0)
         self.assertTrue(vtkPQErrorCode.IsBadInput(reader.GetErrorCode()))
+
+    def test_sphere_spec_and_prescribed_umbilics(self):
+        # vtkPQRelativeSphere owns the --sphere grammar and thesis 5.3's prescription.
+        sphere = vtkPQRelativeSphere()
+        self.assertEqual(sphere.SetFromSpec("superellipsoid:2,0.7,1.4,2.5"), vtkPQRelativeSphere.SUCCESS)
+        self.assertEqual(sphere.GetRepresentation(), vtkPQRelativeSphere.SUPERELLIPSOID)
+        self.assertEqual(sphere.GetSpec(), "superellipsoid:2,0.7,1.4,2.5")
+        self.assertEqual(sphere.SetFromSpec("cube:1"), vtkPQRelativeSphere.MALFORMED_SPEC)
+        self.assertIn("cube:1", sphere.GetErrorMessage())
+        self.assertEqual(sphere.GetSpec(), "superellipsoid:2,0.7,1.4,2.5", "unchanged by a bad SPEC")
+        self.assertEqual(sphere.SetFromSpec("mesh:/no/such/file.off"), vtkPQRelativeSphere.BAD_INPUT)
+        self.assertIn("/no/such/file.off", sphere.GetErrorMessage())
+        # The pole of an ellipsoid made a relative umbilic: R becomes spherical harmonics.
+        curvature = vtkPQCurvatureTensor()
+        curvature.SetInputData(ellipsoid(3.0, 2.0, 1.0, 40))
+        curvature.Update()
+        points = vtkPolyData()
+        where = vtkPoints()
+        where.InsertNextPoint(0.0, 0.0, 1.0)
+        points.SetPoints(where)
+        self.assertEqual(sphere.PrescribeUmbilics(curvature.GetOutput(), points, 3), vtkPQRelativeSphere.SUCCESS,
+                         sphere.GetErrorMessage())
+        self.assertEqual(sphere.GetRepresentation(), vtkPQRelativeSphere.SPHERICAL_HARMONICS)
+        self.assertEqual(sphere.GetCoefficients().GetNumberOfValues(), 16)
+        self.assertIn("1 prescribed umbilic at degree 3", sphere.GetPrescriptionSummary())
+        self.assertEqual(sphere.PrescribeUmbilics(curvature.GetOutput(), points, 40), vtkPQRelativeSphere.BAD_INPUT)
 
     def test_package_exposes_the_classes(self):
         for name in ("vtkPQMeshReader", "vtkPQMeshWriter", "vtkPQMeshValidator", "vtkPQCurvatureTensor",
