@@ -1,3 +1,4 @@
+add_subdirectory(Common)
 add_subdirectory(pqmesh)
 if (PQMESH_BUILD_STUDIO)
   add_subdirectory(studio)

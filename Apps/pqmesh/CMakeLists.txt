@@ -1,34 +1,24 @@
-# The pqmesh command line program (DESIGN.md's contract). The commands are a static library so
+# The pqmesh command line program (Documentation/cli.md). The commands are a static library so
 # that the command-line fuzzer (Testing/Fuzz/FuzzCommandLine.cxx) parses the same command line.
 add_library(PQMeshCommandLine STATIC
   CommandLine.cxx
   CommandLine.h
   Commands.h
-  CommandSupport.cxx
-  CommandSupport.h
   CurvatureCommand.cxx
   ExtractCommand.cxx
   InfoCommand.cxx
   ParameterizeCommand.cxx
-  Pipeline.cxx
-  Pipeline.h
   PlanarizeCommand.cxx
   RelativeCommand.cxx
   RenderCommand.cxx
   RunCommand.cxx
-  RunConfig.cxx
-  RunConfig.h
   TraceCommand.cxx
   UmbilicsCommand.cxx)
 target_include_directories(PQMeshCommandLine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(PQMeshCommandLine
   PUBLIC
-    CLI11::CLI11
-    PQMesh::Core
-    VTK::CommonCore
-    nlohmann_json::nlohmann_json
+    PQMesh::App
   PRIVATE
-    PQMesh::Filters
     PQMesh::Rendering
     VTK::CommonDataModel
     VTK::CommonExecutionModel)

@@ -1,6 +1,6 @@
-# pqmesh-studio: the Qt 5 inspection and design app. It shares the pipeline and the option
-# parser with the pqmesh program (PQMeshCommandLine), so that a session is a `pqmesh run
-# --config` file.
+# pqmesh-studio: the Qt 5 inspection and design app. It shares the pipeline and the stages'
+# options with the pqmesh program (PQMesh::App, Apps/Common), so that a session is a
+# `pqmesh run --config` file.
 # Qt 5 and VTK::GUISupportQt are found by the top-level CMakeLists.txt.
 
 add_executable(pqmesh-studio
@@ -14,7 +14,7 @@ add_executable(pqmesh-studio
 set_target_properties(pqmesh-studio PROPERTIES AUTOMOC ON)
 target_link_libraries(pqmesh-studio
   PRIVATE
-    PQMeshCommandLine
+    PQMesh::App
     PQMesh::Core
     PQMesh::Filters
     PQMesh::Rendering

@@ -4,7 +4,7 @@
 // the stages its views show after each change (VTK re-executes only what a change affects).
 #pragma once
 
-#include "Commands.h"
+#include "StageOptions.h"
 
 #include <vtkSmartPointer.h>
 

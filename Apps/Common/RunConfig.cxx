@@ -1,7 +1,7 @@
 #include "RunConfig.h"
 
 #include "CommandSupport.h"
-#include "Commands.h"
+#include "StageOptions.h"
 
 #include <algorithm>
 #include <cctype>
