@@ -1,6 +1,7 @@
 #include "vtkPQScene.h"
 
 #include "vtkPQArrayNames.h"
+#include "vtkPQRepresentation.h"
 
 #include "Mesh/EvenSamples.h"
 #include "Support/AtomicFile.h"
@@ -12,14 +13,17 @@
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
 #include <vtkAutoInit.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkMath.h>
 #include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -60,78 +64,51 @@ VTK_MODULE_INIT(vtkInteractionStyle);
 
 vtkStandardNewMacro(vtkPQScene);
 
+static_assert(vtkPQScene::GLYPHS_BY_SIGN == vtkPQRepresentation::GLYPHS_BY_SIGN &&
+                vtkPQScene::GLYPHS_BY_FAMILY == vtkPQRepresentation::GLYPHS_BY_FAMILY,
+  "the scene's glyph colours are the representation's");
+
 namespace
 {
 
-// A diverging map (Moreland's cool to warm) symmetric about 0 for signed values, a
-// perceptually ordered one (viridis stops) otherwise.
-vtkSmartPointer<vtkColorTransferFunction> MakeColorMap(double& lo, double& hi)
+// A view's geometry seen along a camera preset: its projected extent in the view plane.
+struct Projection
 {
-  if (lo < 0 && hi > 0)
-  {
-    const double m = std::max(-lo, hi);
-    lo = -m;
-    hi = m;
-    auto map = vtkSmartPointer<vtkColorTransferFunction>::New();
-    map->SetColorSpaceToDiverging();
-    map->AddRGBPoint(-m, 0.230, 0.299, 0.754);
-    map->AddRGBPoint(0.0, 0.865, 0.865, 0.865);
-    map->AddRGBPoint(m, 0.706, 0.016, 0.150);
-    return map;
-  }
-  static const double stops[][3] = { { 0.267, 0.005, 0.329 }, { 0.230, 0.322, 0.546 },
-    { 0.128, 0.567, 0.551 }, { 0.369, 0.789, 0.383 }, { 0.993, 0.906, 0.144 } };
-  auto map = vtkSmartPointer<vtkColorTransferFunction>::New();
-  if (!(hi > lo))
-  {
-    hi = lo + 1.0;
-  }
-  for (int i = 0; i < 5; ++i)
-  {
-    map->AddRGBPoint(lo + (hi - lo) * i / 4.0, stops[i][0], stops[i][1], stops[i][2]);
-  }
-  return map;
-}
+  Eigen::Vector3d Direction, Up, Right, Center;
+  Eigen::Vector2d Middle, Extent;
+  double Diagonal = 1;
+};
 
-// Family 1 orange, family 2 blue: the lines' tubes and the direction glyphs' arms alike.
-constexpr unsigned char kFamilyColors[2][3] = { { 230, 120, 20 }, { 30, 100, 200 } };
-
-// Parallel projection (axonometric views, as in architectural drawings), fitted to the
-// projected extent of the view's surfaces with a margin, for any viewport aspect ratio (and
-// clear of the scalar bar, if any).
-void FitParallelCamera(vtkRenderer* renderer,
-  const std::vector<vtkSmartPointer<vtkPolyData>>& surfaces, int preset, double aspect,
-  bool scalarBar, double titleBand)
+Projection Project(const std::vector<vtkSmartPointer<vtkPolyData>>& surfaces, int preset)
 {
-  Eigen::Vector3d direction; // from the camera towards the scene
-  Eigen::Vector3d up;
+  Projection p;
   switch (preset)
   {
     case vtkPQScene::CAMERA_TOP:
-      direction = { 0, 0, -1 };
-      up = { 0, 1, 0 };
+      p.Direction = { 0, 0, -1 };
+      p.Up = { 0, 1, 0 };
       break;
     case vtkPQScene::CAMERA_FRONT:
-      direction = { 0, 1, 0 };
-      up = { 0, 0, 1 };
+      p.Direction = { 0, 1, 0 };
+      p.Up = { 0, 0, 1 };
       break;
     default:
-      direction = Eigen::Vector3d(-1, 1.6, -1.1).normalized();
-      up = { 0, 0, 1 };
+      p.Direction = Eigen::Vector3d(-1, 1.6, -1.1).normalized();
+      p.Up = { 0, 0, 1 };
       break;
   }
-  up = (up - up.dot(direction) * direction).normalized();
-  const Eigen::Vector3d right = direction.cross(up);
+  p.Up = (p.Up - p.Up.dot(p.Direction) * p.Direction).normalized();
+  p.Right = p.Direction.cross(p.Up);
   // The extent of the surfaces' points themselves: a bounding box's corners would stick out.
   Eigen::AlignedBox3d box;
   for (const auto& surface : surfaces)
   {
     for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
     {
-      const Eigen::Vector3d p(surface->GetPoint(i));
-      if (p.allFinite())
+      const Eigen::Vector3d q(surface->GetPoint(i));
+      if (q.allFinite())
       {
-        box.extend(p);
+        box.extend(q);
       }
     }
   }
@@ -139,38 +116,59 @@ void FitParallelCamera(vtkRenderer* renderer,
   {
     box = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(1));
   }
-  const Eigen::Vector3d center = box.center();
+  p.Center = box.center();
   Eigen::AlignedBox2d projected(Eigen::Vector2d::Zero());
   for (const auto& surface : surfaces)
   {
     for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
     {
-      const Eigen::Vector3d p(surface->GetPoint(i));
-      if (p.allFinite())
+      const Eigen::Vector3d q(surface->GetPoint(i));
+      if (q.allFinite())
       {
-        projected.extend(Eigen::Vector2d(right.dot(p - center), up.dot(p - center)));
+        projected.extend(Eigen::Vector2d(p.Right.dot(q - p.Center), p.Up.dot(q - p.Center)));
       }
     }
   }
-  const Eigen::Vector2d middle = projected.center();
-  const Eigen::Vector2d extent = projected.sizes().cwiseMax(1e-12);
-  const double diagonal = box.diagonal().norm();
-  // A scalar bar takes the right fifth of the view: fit the surfaces into the rest.
+  p.Middle = projected.center();
+  p.Extent = projected.sizes().cwiseMax(1e-12);
+  p.Diagonal = box.diagonal().norm();
+  return p;
+}
+
+// The parallel scale that fits `p` into a viewport of `aspect` (width over height) with a
+// margin, clear of the scalar bar (the right fifth) and of the title band at the bottom.
+double FitScale(const Projection& p, double aspect, bool scalarBar, double titleBand)
+{
   const double usable = scalarBar ? 0.8 : 1.0;
-  // The title takes a band at the bottom (`titleBand` of the height): fit above it.
   const double tall = 1.0 - titleBand;
-  const double scale = 0.5 * 1.12 * std::max(extent.y() / tall, extent.x() / (aspect * usable));
+  return 0.5 * 1.12 * std::max(p.Extent.y() / tall, p.Extent.x() / (aspect * usable));
+}
+
+// Parallel projection (axonometric views, as in architectural drawings), fitted to the
+// projected extent of the view's surfaces with a margin, for any viewport aspect ratio (and
+// clear of the scalar bar, if any).
+void FitParallelCamera(
+  vtkRenderer* renderer, const Projection& p, double aspect, bool scalarBar, double titleBand)
+{
+  const double usable = scalarBar ? 0.8 : 1.0;
+  const double scale = FitScale(p, aspect, scalarBar, titleBand);
   const double shift = scalarBar ? (1 - usable) * scale * aspect : 0.0;
   const Eigen::Vector3d focal =
-    center + (middle.x() + shift) * right + (middle.y() - titleBand * scale) * up;
+    p.Center + (p.Middle.x() + shift) * p.Right + (p.Middle.y() - titleBand * scale) * p.Up;
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->ParallelProjectionOn();
   camera->SetFocalPoint(focal.data());
-  const Eigen::Vector3d position = focal - 2.0 * std::max(diagonal, 1e-12) * direction;
+  const Eigen::Vector3d position = focal - 2.0 * std::max(p.Diagonal, 1e-12) * p.Direction;
   camera->SetPosition(position.data());
-  camera->SetViewUp(up.data());
+  camera->SetViewUp(p.Up.data());
   camera->SetParallelScale(scale);
   renderer->ResetCameraClippingRange();
+}
+
+// The title band of a titled view `height` pixels tall.
+double TitleBand(bool titled, double height)
+{
+  return titled ? std::min(0.25, 44.0 / height) : 0.0;
 }
 
 } // namespace
@@ -181,20 +179,10 @@ struct vtkPQScene::Internals
   {
     vtkSmartPointer<vtkRenderer> Renderer;
     vtkSmartPointer<vtkTextActor> Title;
-    std::vector<vtkSmartPointer<vtkPolyData>> Surfaces;
-    /// Lines and umbilics: the camera fits them when the view has no surface.
-    std::vector<vtkSmartPointer<vtkPolyData>> Others;
+    /// What the view shows (every Add* appends to it).
+    vtkSmartPointer<vtkPQRepresentation> Content;
     int Camera = CAMERA_ISOMETRIC;
-    bool ScalarBar = false;
     vtkSmartPointer<vtkTextActor> Annotation;
-    /// Triangulated surfaces with reflection lines, shaded once the camera is known.
-    struct Reflection
-    {
-      vtkSmartPointer<vtkPolyData> Triangles;
-      vtkSmartPointer<vtkUnsignedCharArray> Colors;
-      int Stripes;
-    };
-    std::vector<Reflection> Reflections;
     struct
     {
       Eigen::Vector3d Position = Eigen::Vector3d::Zero();
@@ -202,7 +190,14 @@ struct vtkPQScene::Internals
       Eigen::Vector3d ViewUp = Eigen::Vector3d::Zero(); // zero until SetViewUserCamera
       double ParallelScale = 0;
     } User;
+    /// What the camera fits: the surfaces, else the lines and umbilics.
+    const std::vector<vtkSmartPointer<vtkPolyData>>& Fitted() const
+    {
+      return this->Content->GetFitGeometry();
+    }
   };
+  /// Passes the views' representations' errors on as the scene's own.
+  vtkSmartPointer<vtkCallbackCommand> Errors;
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkSmartPointer<vtkRenderer> Backdrop; // the background of grid cells no view takes
   std::vector<View> Views;
@@ -241,6 +236,46 @@ struct vtkPQScene::Internals
 vtkPQScene::vtkPQScene()
   : Scene(new Internals)
 {
+  this->Scene->Errors = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->Scene->Errors->SetClientData(this);
+  this->Scene->Errors->SetCallback(
+    [](vtkObject*, unsigned long event, void* scene, void* message)
+    {
+      auto* self = static_cast<vtkPQScene*>(scene);
+      if (self->HasObserver(event))
+      {
+        self->InvokeEvent(event, message);
+      }
+      else if (event == vtkCommand::ErrorEvent)
+      {
+        vtkOutputWindowDisplayErrorText(static_cast<const char*>(message));
+      }
+      else
+      {
+        vtkOutputWindowDisplayWarningText(static_cast<const char*>(message));
+      }
+    });
+}
+
+vtkPQRepresentation* vtkPQScene::Content()
+{
+  if (this->Scene->Views.empty())
+  {
+    this->AddView("");
+  }
+  vtkPQRepresentation* content = this->Scene->Views.back().Content;
+  content->SetColorRange(this->ColorRange);
+  content->SetColorRangeQuantile(this->ColorRangeQuantile);
+  content->SetLineTubes(this->LineTubes);
+  content->SetLineWidthInPixels(this->LineWidthInPixels);
+  return content;
+}
+
+void vtkPQScene::Show()
+{
+  Internals::View& view = this->Scene->Views.back();
+  view.Content->AddToRenderer(view.Renderer);
+  this->Modified();
 }
 
 vtkPQScene::~vtkPQScene() = default;
@@ -262,6 +297,9 @@ int vtkPQScene::AddView(const char* title)
   view.Annotation->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   view.Annotation->SetPosition(0.015, 0.98);
   view.Renderer->AddViewProp(view.Annotation);
+  view.Content = vtkSmartPointer<vtkPQRepresentation>::New();
+  view.Content->AddObserver(vtkCommand::ErrorEvent, this->Scene->Errors);
+  view.Content->AddObserver(vtkCommand::WarningEvent, this->Scene->Errors);
   this->Scene->Views.push_back(view);
   this->Modified();
   return static_cast<int>(this->Scene->Views.size()) - 1;
@@ -337,581 +375,110 @@ void vtkPQScene::SetViewAnnotation(int view, const char* text)
 void vtkPQScene::AddSurface(
   vtkPolyData* surface, const char* colorArray, bool showEdges, int component)
 {
-  if (!surface)
-  {
-    vtkErrorMacro(<< "AddSurface: no surface");
-    return;
-  }
-  if (this->Scene->Views.empty())
-  {
-    this->AddView("");
-  }
-  vtkRenderer* renderer = this->Scene->Views.back().Renderer;
-  this->Scene->Views.back().Surfaces.emplace_back(surface);
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(surface);
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  vtkDataArray* scalars = colorArray ? surface->GetPointData()->GetArray(colorArray) : nullptr;
-  const bool onCells =
-    !scalars && colorArray && (scalars = surface->GetCellData()->GetArray(colorArray)) != nullptr;
-  if (scalars)
-  {
-    if (component >= scalars->GetNumberOfComponents())
-    {
-      component = -1;
-    }
-    const int used = scalars->GetNumberOfComponents() == 1 ? 0 : component;
-    double range[2];
-    scalars->GetRange(range, used);
-    if (this->ColorRange[0] < this->ColorRange[1])
-    {
-      range[0] = this->ColorRange[0];
-      range[1] = this->ColorRange[1];
-    }
-    else if (this->ColorRangeQuantile > 0 && scalars->GetNumberOfTuples() > 0 &&
-             std::isfinite(range[0]) && std::isfinite(range[1]))
-    {
-      std::vector<double> values;
-      for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
-      {
-        const double value =
-          used >= 0 ? scalars->GetComponent(i, used) : vtkMath::Norm(scalars->GetTuple3(i));
-        if (std::isfinite(value)) // NaN has no place in an order
-        {
-          values.push_back(value);
-        }
-      }
-      const auto at = [&values](double q)
-      {
-        const auto k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1));
-        std::nth_element(
-          values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-        return values[k];
-      };
-      range[0] = at(this->ColorRangeQuantile);
-      range[1] = at(1 - this->ColorRangeQuantile);
-    }
-    if (onCells)
-    {
-      mapper->SetScalarModeToUseCellFieldData();
-    }
-    else
-    {
-      mapper->SetScalarModeToUsePointFieldData();
-    }
-    mapper->SelectColorArray(colorArray);
-    mapper->SetColorModeToMapScalars();
-    auto map = MakeColorMap(range[0], range[1]);
-    if (used >= 0)
-    {
-      map->SetVectorModeToComponent();
-      map->SetVectorComponent(used);
-    }
-    else
-    {
-      map->SetVectorModeToMagnitude();
-    }
-    mapper->SetLookupTable(map);
-    mapper->SetScalarRange(range);
-    mapper->ScalarVisibilityOn();
-    auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
-    bar->SetLookupTable(mapper->GetLookupTable());
-    // One component of a vector: the view's title says which; the array's name alone would mislead.
-    bar->SetTitle(scalars->GetNumberOfComponents() == 1 ? colorArray : "");
-    bar->SetNumberOfLabels(5);
-    bar->UnconstrainedFontSizeOn();
-    bar->GetTitleTextProperty()->SetFontSize(16);
-    bar->GetLabelTextProperty()->SetFontSize(14);
-    bar->GetTitleTextProperty()->ItalicOff();
-    bar->GetLabelTextProperty()->ItalicOff();
-    bar->GetTitleTextProperty()->BoldOff();
-    bar->SetWidth(0.08);
-    bar->SetHeight(0.55);
-    bar->SetPosition(0.83, 0.22);
-    this->Scene->Views.back().ScalarBar = true;
-    bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
-    bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
-    renderer->AddViewProp(bar);
-  }
-  else
-  {
-    mapper->ScalarVisibilityOff();
-    actor->GetProperty()->SetColor(0.92, 0.88, 0.80);
-  }
-  actor->GetProperty()->SetEdgeVisibility(showEdges);
-  actor->GetProperty()->SetEdgeColor(0.45, 0.43, 0.40);
-  actor->GetProperty()->SetLineWidth(1.0);
-  // VTK's headlight with some ambient light: every view direction is lit the same way.
-  actor->GetProperty()->SetAmbient(0.15);
-  actor->GetProperty()->SetDiffuse(0.85);
-  actor->GetProperty()->SetSpecular(0.1);
-  renderer->AddActor(actor);
-  this->Modified();
+  this->Content()->AddSurface(surface, colorArray, showEdges, component);
+  this->Show();
 }
 
 void vtkPQScene::AddReflectionLines(vtkPolyData* surface, int stripes, bool showEdges)
 {
-  if (!surface)
-  {
-    vtkErrorMacro(<< "AddReflectionLines: no surface");
-    return;
-  }
-  if (this->Scene->Views.empty())
-  {
-    this->AddView("");
-  }
-  Internals::View& view = this->Scene->Views.back();
-  view.Surfaces.emplace_back(surface);
-  auto triangles = vtkSmartPointer<vtkTriangleFilter>::New();
-  triangles->SetInputData(surface);
-  triangles->PassVertsOff();
-  triangles->PassLinesOff();
-  triangles->Update();
-  Internals::View::Reflection reflection;
-  reflection.Triangles = vtkSmartPointer<vtkPolyData>::New();
-  reflection.Triangles->ShallowCopy(triangles->GetOutput());
-  reflection.Triangles->GetPointData()->Initialize();
-  reflection.Triangles->GetCellData()->Initialize();
-  reflection.Colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  reflection.Colors->SetName("ReflectionLines");
-  reflection.Colors->SetNumberOfComponents(3);
-  reflection.Colors->SetNumberOfTuples(reflection.Triangles->GetNumberOfCells());
-  reflection.Colors->Fill(128);
-  reflection.Triangles->GetCellData()->SetScalars(reflection.Colors);
-  reflection.Stripes = std::max(1, stripes);
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(reflection.Triangles);
-  mapper->SetScalarModeToUseCellData();
-  mapper->SetColorModeToDirectScalars();
-  mapper->ScalarVisibilityOn();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetLighting(false); // the shade is the reflection alone
-  view.Renderer->AddActor(actor);
-  if (showEdges)
-  {
-    // The polygons' own edges (not the triangles'), drawn over the shading.
-    auto edges = vtkSmartPointer<vtkPolyDataMapper>::New();
-    edges->SetInputData(surface);
-    edges->ScalarVisibilityOff();
-    edges->SetResolveCoincidentTopologyToPolygonOffset();
-    auto wire = vtkSmartPointer<vtkActor>::New();
-    wire->SetMapper(edges);
-    wire->GetProperty()->SetRepresentationToWireframe();
-    wire->GetProperty()->SetColor(0.85, 0.45, 0.1);
-    wire->GetProperty()->SetLighting(false);
-    view.Renderer->AddActor(wire);
-  }
-  view.Reflections.push_back(reflection);
-  this->Modified();
+  this->Content()->AddReflectionLines(surface, stripes, showEdges);
+  this->Show();
 }
 
 void vtkPQScene::AddUmbilics(vtkPolyData* umbilics, vtkPolyData* regions, double radius)
 {
-  if (!umbilics)
-  {
-    vtkErrorMacro(<< "AddUmbilics: no umbilics");
-    return;
-  }
-  if (this->Scene->Views.empty())
-  {
-    this->AddView("");
-  }
-  vtkRenderer* renderer = this->Scene->Views.back().Renderer;
-  this->Scene->Views.back().Others.emplace_back(umbilics);
-  if (regions && regions->GetNumberOfPolys() > 0)
-  {
-    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputData(regions);
-    mapper->ScalarVisibilityOff();
-    // Drawn over the surface it is part of.
-    mapper->SetResolveCoincidentTopologyToPolygonOffset();
-    mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -2);
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(0.62, 0.45, 0.80);
-    actor->GetProperty()->SetAmbient(0.2);
-    renderer->AddActor(actor);
-  }
-  vtkDataArray* type = umbilics->GetPointData()->GetArray(names::UmbilicType);
-  vtkDataArray* manual = umbilics->GetPointData()->GetArray(names::Manual);
-  vtkDataArray* count = umbilics->GetPointData()->GetArray(names::Separatrices);
-  vtkDataArray* directions = umbilics->GetPointData()->GetArray(names::SeparatrixDirections);
-  auto markers = vtkSmartPointer<vtkAppendPolyData>::New();
-  auto ticks = vtkSmartPointer<vtkPolyData>::New();
-  auto tickPoints = vtkSmartPointer<vtkPoints>::New();
-  auto tickLines = vtkSmartPointer<vtkCellArray>::New();
-  for (vtkIdType i = 0; i < umbilics->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    umbilics->GetPoint(i, p);
-    const int kind = type ? static_cast<int>(type->GetComponent(i, 0)) : 0;
-    const bool byHand = manual && manual->GetComponent(i, 0) != 0;
-    const unsigned char color[3][3] = { { 140, 140, 140 }, { 215, 50, 40 }, { 40, 90, 215 } };
-    const unsigned char green[3] = { 40, 170, 70 };
-    const unsigned char* rgb = byHand ? green : color[std::clamp(kind, 0, 2)];
-    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-    sphere->SetCenter(p);
-    sphere->SetRadius(radius);
-    sphere->SetThetaResolution(16);
-    sphere->SetPhiResolution(12);
-    sphere->Update();
-    auto marker = vtkSmartPointer<vtkPolyData>::New();
-    marker->ShallowCopy(sphere->GetOutput());
-    auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    colors->SetName("Colors");
-    colors->SetNumberOfComponents(3);
-    for (vtkIdType k = 0; k < marker->GetNumberOfPoints(); ++k)
-    {
-      colors->InsertNextTypedTuple(rgb);
-    }
-    marker->GetPointData()->SetScalars(colors);
-    markers->AddInputData(marker);
-    const int n = count && directions && directions->GetNumberOfComponents() == 9
-                    ? std::clamp(static_cast<int>(count->GetComponent(i, 0)), 0, 3)
-                    : 0;
-    for (int s = 0; s < n; ++s)
-    {
-      double q[3];
-      for (int c = 0; c < 3; ++c)
-      {
-        q[c] = p[c] + 4 * radius * directions->GetComponent(i, 3 * s + c);
-      }
-      const vtkIdType ids[2] = { tickPoints->InsertNextPoint(p), tickPoints->InsertNextPoint(q) };
-      tickLines->InsertNextCell(2, ids);
-    }
-  }
-  if (umbilics->GetNumberOfPoints() > 0)
-  {
-    markers->Update();
-    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputConnection(markers->GetOutputPort());
-    mapper->SetColorModeToDirectScalars();
-    mapper->ScalarVisibilityOn();
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    renderer->AddActor(actor);
-  }
-  if (tickLines->GetNumberOfCells() > 0)
-  {
-    ticks->SetPoints(tickPoints);
-    ticks->SetLines(tickLines);
-    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputData(ticks);
-    mapper->ScalarVisibilityOff();
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(0.1, 0.1, 0.1);
-    actor->GetProperty()->SetLineWidth(3.0);
-    actor->GetProperty()->SetLighting(false);
-    renderer->AddActor(actor);
-  }
-  this->Modified();
+  this->Content()->AddUmbilics(umbilics, regions, radius);
+  this->Show();
 }
 
 void vtkPQScene::AddCurvatureLines(vtkPolyData* lines, double radius)
 {
-  if (!lines)
-  {
-    vtkErrorMacro(<< "AddCurvatureLines: no lines");
-    return;
-  }
-  if (this->Scene->Views.empty())
-  {
-    this->AddView("");
-  }
-  if (lines->GetNumberOfLines() == 0)
-  {
-    return;
-  }
-  vtkRenderer* renderer = this->Scene->Views.back().Renderer;
-  this->Scene->Views.back().Others.emplace_back(lines);
-  // Colours per cell from Family, as direct scalars (tubes carry the cell data along).
-  vtkDataArray* family = lines->GetCellData()->GetArray(names::Family);
-  if (family && family->GetNumberOfTuples() != lines->GetNumberOfCells())
-  {
-    family = nullptr;
-  }
-  auto coloured = vtkSmartPointer<vtkPolyData>::New();
-  coloured->ShallowCopy(lines);
-  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  colors->SetName("LineColors");
-  colors->SetNumberOfComponents(3);
-  const auto& palette = kFamilyColors;
-  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
-  {
-    const int f = family ? static_cast<int>(family->GetComponent(c, 0)) : 1;
-    colors->InsertNextTypedTuple(palette[f == 2 ? 1 : 0]);
-  }
-  coloured->GetCellData()->SetScalars(colors);
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  if (this->LineTubes)
-  {
-    auto tubes = vtkSmartPointer<vtkTubeFilter>::New();
-    tubes->SetInputData(coloured);
-    tubes->SetRadius(radius);
-    tubes->SetNumberOfSides(8);
-    tubes->CappingOn();
-    mapper->SetInputConnection(tubes->GetOutputPort());
-  }
-  else
-  {
-    mapper->SetInputData(coloured);
-    actor->GetProperty()->SetLineWidth(static_cast<float>(this->LineWidthInPixels));
-    actor->GetProperty()->RenderLinesAsTubesOn();
-  }
-  mapper->SetScalarModeToUseCellData();
-  mapper->SetColorModeToDirectScalars();
-  mapper->ScalarVisibilityOn();
-  actor->SetMapper(mapper);
-  renderer->AddActor(actor);
-  this->Modified();
+  this->Content()->AddCurvatureLines(lines, radius);
+  this->Show();
 }
 
 int vtkPQScene::AddRelativeSphere(vtkPolyData* sphere, vtkPolyData* surface)
 {
-  if (!sphere)
-  {
-    vtkErrorMacro(<< "AddRelativeSphere: no sphere");
-    return 0;
-  }
-  vtkDataArray* radii = sphere->GetPointData()->GetArray(names::PrincipalRadii);
-  if (!radii || radii->GetNumberOfComponents() != 2 ||
-      radii->GetNumberOfTuples() != sphere->GetNumberOfPoints())
-  {
-    vtkErrorMacro(<< "AddRelativeSphere: the sphere has no point array PrincipalRadii (2 "
-                     "components): vtkPQRelativeSphere's mesh has");
-    return 0;
-  }
-  vtkDataArray* image = nullptr;
-  if (surface)
-  {
-    image = surface->GetPointData()->GetArray(names::RelativeGaussImage);
-    if (!image || image->GetNumberOfComponents() != 3 ||
-        image->GetNumberOfTuples() != surface->GetNumberOfPoints())
-    {
-      vtkErrorMacro(<< "AddRelativeSphere: the surface has no point array RelativeGaussImage (3 "
-                       "components): vtkPQRelativeCurvature's output has");
-      return 0;
-    }
-  }
-  auto coloured = vtkSmartPointer<vtkPolyData>::New();
-  coloured->ShallowCopy(sphere);
-  auto ratio = vtkSmartPointer<vtkDoubleArray>::New();
-  ratio->SetName("RadiusRatio");
-  ratio->SetNumberOfTuples(sphere->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < sphere->GetNumberOfPoints(); ++i)
-  {
-    const double a = std::abs(radii->GetComponent(i, 0));
-    const double b = std::abs(radii->GetComponent(i, 1));
-    const double small = std::min(a, b);
-    ratio->SetValue(
-      i, small > 0 ? std::max(a, b) / small : std::numeric_limits<double>::quiet_NaN());
-  }
-  coloured->GetPointData()->AddArray(ratio);
-  // R's ratio has its own scale, whatever range the views' other surfaces share.
-  const double shared[2] = { this->ColorRange[0], this->ColorRange[1] };
-  this->ColorRange[0] = this->ColorRange[1] = 0.0;
-  this->AddSurface(coloured, "RadiusRatio", false);
-  this->ColorRange[0] = shared[0];
-  this->ColorRange[1] = shared[1];
-  if (image)
-  {
-    double bounds[6];
-    sphere->GetBounds(bounds);
-    const Eigen::Vector3d center(
-      0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
-    const double lift = 0.005 * sphere->GetLength();
-    auto dots = vtkSmartPointer<vtkPolyData>::New();
-    auto dotPoints = vtkSmartPointer<vtkPoints>::New();
-    auto dotCells = vtkSmartPointer<vtkCellArray>::New();
-    for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
-    {
-      Eigen::Vector3d q;
-      image->GetTuple(i, q.data());
-      if (!q.allFinite())
-      {
-        continue;
-      }
-      const Eigen::Vector3d out = q - center;
-      if (out.norm() > 0)
-      {
-        q += lift * out.normalized(); // R is convex around its centre: outwards is off it
-      }
-      const vtkIdType id = dotPoints->InsertNextPoint(q.data());
-      dotCells->InsertNextCell(1, &id);
-    }
-    dots->SetPoints(dotPoints);
-    dots->SetVerts(dotCells);
-    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputData(dots);
-    mapper->ScalarVisibilityOff();
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(0.15, 0.15, 0.15);
-    actor->GetProperty()->SetPointSize(2.0);
-    actor->GetProperty()->SetLighting(false);
-    this->Scene->Views.back().Renderer->AddActor(actor);
-  }
-  this->Modified();
-  return 1;
+  const int added = this->Content()->AddRelativeSphere(sphere, surface);
+  this->Show();
+  return added;
 }
 
 int vtkPQScene::AddDirectionGlyphs(
   vtkPolyData* surface, const char* field, double spacing, int colors, bool scaleByCurvature)
 {
-  if (!surface || !field)
+  const int added =
+    this->Content()->AddDirectionGlyphs(surface, field, spacing, colors, scaleByCurvature);
+  this->Show();
+  return added;
+}
+
+void vtkPQScene::FitCamera(vtkRenderer* renderer, vtkPolyData* data, int preset, bool scalarBar)
+{
+  if (!renderer || !data || data->GetNumberOfPoints() == 0)
   {
-    vtkErrorMacro(<< "AddDirectionGlyphs: no surface or no field");
-    return -1;
+    return;
   }
-  if (!(spacing > 0) || !std::isfinite(spacing))
+  const int* size = renderer->GetRenderWindow() ? renderer->GetSize() : nullptr;
+  const double aspect =
+    size && size[0] > 0 && size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 4.0 / 3.0;
+  const std::vector<vtkSmartPointer<vtkPolyData>> fitted{ data };
+  FitParallelCamera(renderer, Project(fitted, preset), aspect, scalarBar, 0.0);
+}
+
+int vtkPQScene::GetGridColumns()
+{
+  const int n = std::max(1, this->GetNumberOfViews());
+  if (this->Columns > 0)
   {
-    vtkErrorMacro(<< "AddDirectionGlyphs: the spacing must be positive (it is " << spacing << ")");
-    return -1;
+    return std::min(this->Columns, n);
   }
-  const std::string name(field);
-  if (name != "Principal" && name != "Relative")
+  if (this->Columns == 0)
   {
-    vtkErrorMacro(<< "AddDirectionGlyphs: the field is \"Principal\" or \"Relative\", not \""
-                  << name << "\"");
-    return -1;
+    return n;
   }
-  const names::TensorArrayNames& arrays =
-    name == "Relative" ? names::RelativeTensor : names::PrincipalTensor;
-  vtkPointData* pd = surface->GetPointData();
-  vtkDataArray* direction[2] = { pd->GetArray(arrays.Direction1), pd->GetArray(arrays.Direction2) };
-  vtkDataArray* curvatures = pd->GetArray(arrays.Curvatures);
-  const vtkIdType n = surface->GetNumberOfPoints();
-  const auto fits = [n](vtkDataArray* a, int components)
-  { return a && a->GetNumberOfComponents() == components && a->GetNumberOfTuples() == n; };
-  if (!fits(direction[0], 3) || !fits(direction[1], 3) || !fits(curvatures, 2))
+  // AUTOMATIC_COLUMNS: the grid that shows the views' content largest. Each view's content
+  // gets the pixels per model unit its fitted camera gives in a cell of that grid; the grid
+  // whose smallest such scale is largest wins (ties: fewer empty cells, then fewer columns).
+  std::vector<Projection> projections;
+  std::vector<const Internals::View*> fitted;
+  for (const Internals::View& view : this->Scene->Views)
   {
-    vtkErrorMacro(<< "AddDirectionGlyphs: the surface has no point arrays " << arrays.Direction1
-                  << ", " << arrays.Direction2 << " (3 components) and " << arrays.Curvatures
-                  << " (2 components)");
-    return -1;
-  }
-  if (this->Scene->Views.empty())
-  {
-    this->AddView("");
-  }
-  vtkDataArray* normals = pd->GetArray(names::Normals);
-  vtkSmartPointer<vtkPolyDataNormals> computed;
-  if (!fits(normals, 3))
-  {
-    computed = vtkSmartPointer<vtkPolyDataNormals>::New();
-    computed->SetInputData(surface);
-    computed->SplittingOff();
-    computed->ConsistencyOff();
-    computed->ComputePointNormalsOn();
-    computed->Update();
-    normals = computed->GetOutput()->GetPointData()->GetNormals();
-    if (!fits(normals, 3))
+    if (view.Camera != CAMERA_USER)
     {
-      normals = nullptr;
+      projections.push_back(Project(view.Fitted(), view.Camera));
+      fitted.push_back(&view);
     }
   }
-  vtkDataArray* valid = pd->GetArray(arrays.Valid);
-  if (valid && (valid->GetNumberOfTuples() != n || valid->GetNumberOfComponents() != 1))
+  int best = n;
+  double bestScore = -1;
+  int bestEmpty = 0;
+  for (int columns = 1; columns <= n; ++columns)
   {
-    valid = nullptr;
-  }
-  pqmesh::Points points(3, n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    surface->GetPoint(i, points.col(i).data());
-    bool usable = !valid || valid->GetComponent(i, 0) != 0;
-    for (int c = 0; c < 3 && usable; ++c)
+    const int rows = (n + columns - 1) / columns;
+    const double width = this->ImageSize[0] / static_cast<double>(columns);
+    const double height = this->ImageSize[1] / static_cast<double>(rows);
+    double score = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < projections.size(); ++k)
     {
-      usable = std::isfinite(direction[0]->GetComponent(i, c)) &&
-               std::isfinite(direction[1]->GetComponent(i, c));
+      const bool titled = fitted[k]->Title->GetInput() && *fitted[k]->Title->GetInput();
+      const double scale = FitScale(projections[k], width / height,
+        fitted[k]->Content->HasScalarBar(), TitleBand(titled, height));
+      score = std::min(score, height / (2 * scale));
     }
-    for (int k = 0; k < 2 && usable; ++k)
+    if (projections.empty())
     {
-      usable = std::isfinite(curvatures->GetComponent(i, k));
+      score = std::min(width, height); // user cameras only: square-ish cells
     }
-    if (!usable)
+    const int empty = rows * columns - n;
+    if (score > bestScore * (1 + 1e-9) || (score >= bestScore * (1 - 1e-9) && empty < bestEmpty))
     {
-      points.col(i).setConstant(std::numeric_limits<double>::quiet_NaN()); // never sampled
-    }
-  }
-  const std::vector<pqmesh::Index> samples = pqmesh::SampleEvenly(points, spacing);
-  // The scale of |k|: its 95th percentile over the samples (a few spikes, at a relative
-  // sphere's flat spots say, would shrink every other arm to nothing); larger ones are capped.
-  std::vector<double> magnitudes;
-  for (const pqmesh::Index i : samples)
-  {
-    magnitudes.push_back(std::abs(curvatures->GetComponent(i, 0)));
-    magnitudes.push_back(std::abs(curvatures->GetComponent(i, 1)));
-  }
-  double largest = 0;
-  if (!magnitudes.empty())
-  {
-    const auto at = magnitudes.begin() +
-                    static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(magnitudes.size() - 1));
-    std::nth_element(magnitudes.begin(), at, magnitudes.end());
-    largest = *at;
-  }
-  const double lift = 0.002 * surface->GetLength();
-  auto glyphs = vtkSmartPointer<vtkPolyData>::New();
-  auto glyphPoints = vtkSmartPointer<vtkPoints>::New();
-  auto glyphLines = vtkSmartPointer<vtkCellArray>::New();
-  auto glyphColors = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  glyphColors->SetName("GlyphColors");
-  glyphColors->SetNumberOfComponents(3);
-  const auto& family = kFamilyColors;
-  const unsigned char sign[3][3] = { { 40, 90, 215 }, { 140, 140, 140 }, { 215, 50, 40 } };
-  for (const pqmesh::Index i : samples)
-  {
-    Eigen::Vector3d center = points.col(i);
-    if (normals)
-    {
-      Eigen::Vector3d normal;
-      normals->GetTuple(i, normal.data());
-      if (normal.norm() > 0 && normal.allFinite())
-      {
-        center += lift * normal.normalized();
-      }
-    }
-    for (int k = 0; k < 2; ++k)
-    {
-      Eigen::Vector3d d;
-      direction[k]->GetTuple(i, d.data());
-      const double kappa = curvatures->GetComponent(i, k);
-      if (d.norm() == 0)
-      {
-        continue;
-      }
-      const double length =
-        0.8 * spacing *
-        (scaleByCurvature ? (largest > 0 ? std::min(1.0, std::abs(kappa) / largest) : 0.0) : 1.0);
-      const Eigen::Vector3d half = 0.5 * length * d.normalized();
-      const Eigen::Vector3d a = center - half, b = center + half;
-      const vtkIdType ids[2] = { glyphPoints->InsertNextPoint(a.data()),
-        glyphPoints->InsertNextPoint(b.data()) };
-      glyphLines->InsertNextCell(2, ids);
-      const int s = std::abs(kappa) <= 1e-6 * largest ? 1 : (kappa > 0 ? 2 : 0);
-      glyphColors->InsertNextTypedTuple(colors == GLYPHS_BY_SIGN ? sign[s] : family[k]);
+      best = columns;
+      bestScore = score;
+      bestEmpty = empty;
     }
   }
-  glyphs->SetPoints(glyphPoints);
-  glyphs->SetLines(glyphLines);
-  glyphs->GetCellData()->SetScalars(glyphColors);
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(glyphs);
-  mapper->SetScalarModeToUseCellData();
-  mapper->SetColorModeToDirectScalars();
-  mapper->ScalarVisibilityOn();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetLineWidth(2.5);
-  actor->GetProperty()->SetLighting(false);
-  this->Scene->Views.back().Renderer->AddActor(actor);
-  this->Modified();
-  return static_cast<int>(samples.size());
+  return best;
 }
 
 vtkRenderWindow* vtkPQScene::GetRenderWindow()
@@ -928,7 +495,7 @@ vtkRenderWindow* vtkPQScene::GetRenderWindow()
   vtkRenderWindow* window = this->Scene->Window;
   window->SetSize(this->ImageSize[0], this->ImageSize[1]);
   const int n = std::max(1, this->GetNumberOfViews());
-  const int columns = this->Columns > 0 ? std::min(this->Columns, n) : n;
+  const int columns = this->GetGridColumns();
   const int rows = (n + columns - 1) / columns;
   const bool dark = this->Background == DARK_BACKGROUND;
   if (dark)
@@ -980,49 +547,10 @@ vtkRenderWindow* vtkPQScene::GetRenderWindow()
     else
     {
       const bool titled = view.Title->GetInput() && *view.Title->GetInput();
-      FitParallelCamera(view.Renderer, view.Surfaces.empty() ? view.Others : view.Surfaces,
-        view.Camera, width / height, view.ScalarBar, titled ? std::min(0.25, 44.0 / height) : 0.0);
+      FitParallelCamera(view.Renderer, Project(view.Fitted(), view.Camera), width / height,
+        view.Content->HasScalarBar(), TitleBand(titled, height));
     }
-    if (!view.Reflections.empty())
-    {
-      vtkCamera* camera = view.Renderer->GetActiveCamera();
-      Eigen::Vector3d position, focal, up;
-      camera->GetPosition(position.data());
-      camera->GetFocalPoint(focal.data());
-      camera->GetViewUp(up.data());
-      const Eigen::Vector3d direction = (focal - position).normalized();
-      up = (up - up.dot(direction) * direction).normalized();
-      for (Internals::View::Reflection& reflection : view.Reflections)
-      {
-        vtkPoints* points = reflection.Triangles->GetPoints();
-        vtkCellArray* cells = reflection.Triangles->GetPolys();
-        vtkIdType c = 0;
-        vtkIdType size = 0;
-        const vtkIdType* ids = nullptr;
-        for (cells->InitTraversal(); cells->GetNextCell(size, ids); ++c)
-        {
-          Eigen::Vector3d p[3] = { Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
-            Eigen::Vector3d::Zero() };
-          for (int k = 0; k < 3 && size == 3; ++k)
-          {
-            points->GetPoint(ids[k], p[k].data());
-          }
-          Eigen::Vector3d normal = (p[1] - p[0]).cross(p[2] - p[0]);
-          double shade = 0.5;
-          if (size == 3 && normal.norm() > 0 && normal.allFinite())
-          {
-            normal.normalize();
-            const Eigen::Vector3d reflected = direction - 2 * direction.dot(normal) * normal;
-            const double elevation = std::asin(std::clamp(reflected.dot(up), -1.0, 1.0));
-            shade = 0.5 + 0.5 * std::sin(reflection.Stripes * 2.0 * elevation);
-          }
-          const auto grey = static_cast<unsigned char>(25 + std::lround(215 * shade));
-          const unsigned char rgb[3] = { grey, grey, grey };
-          reflection.Colors->SetTypedTuple(c, rgb);
-        }
-        reflection.Colors->Modified();
-      }
-    }
+    view.Content->UpdateForCamera(view.Renderer->GetActiveCamera());
     if (!window->HasRenderer(view.Renderer))
     {
       window->AddRenderer(view.Renderer);

@@ -28,6 +28,7 @@
 #include <memory> // For std::unique_ptr
 
 class vtkPolyData;
+class vtkPQRepresentation;
 class vtkRenderWindow;
 class vtkRenderer;
 
@@ -58,11 +59,27 @@ public:
   void SetBackgroundToDark() { this->SetBackground(DARK_BACKGROUND); }
   ///@}
 
+  /// SetColumns' value for a grid chosen from the views' content (GetGridColumns).
+  static constexpr int AUTOMATIC_COLUMNS = -1;
+
   ///@{
-  /// Views per row; more views continue on the next row. Default: 0 (all views in one row).
-  vtkSetClampMacro(Columns, int, 0, 64);
+  /// Views per row; more views continue on the next row. 0: all views in one row;
+  /// AUTOMATIC_COLUMNS: the grid in which the views' content appears largest (each view's
+  /// fitted camera in a cell of the image; e.g. three columns of two rows for six views of
+  /// the default surface in 1200 × 900). Default: 0.
+  vtkSetClampMacro(Columns, int, AUTOMATIC_COLUMNS, 64);
   vtkGetMacro(Columns, int);
+  /// The number of columns the views are laid out in (Columns resolved).
+  int GetGridColumns();
   ///@}
+
+  /// Fits `renderer`'s camera to `data` as the scene fits its views: a parallel projection
+  /// along `preset` (CAMERA_ISOMETRIC, CAMERA_TOP or CAMERA_FRONT), the points' projected
+  /// extent with a margin, for the renderer's aspect ratio (4:3 before it has a size), clear of
+  /// a scalar bar's place with `scalarBar`. For interactive views of the same data
+  /// (pqmesh-studio).
+  static void FitCamera(
+    vtkRenderer* renderer, vtkPolyData* data, int preset = 0, bool scalarBar = false);
 
   /// Cameras use parallel projection (axonometric views) and fit the view's surfaces.
   enum CameraPresets
@@ -217,6 +234,10 @@ protected:
 private:
   vtkPQScene(const vtkPQScene&) = delete;
   void operator=(const vtkPQScene&) = delete;
+  /// The last view's content (a view is made if there is none), with the scene's style.
+  vtkPQRepresentation* Content();
+  /// Puts the last view's content into its renderer.
+  void Show();
 
   struct Internals;
   std::unique_ptr<Internals> Scene;

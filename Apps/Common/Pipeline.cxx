@@ -93,18 +93,6 @@ void RegisterRunOptions(CLI::App* sub, RunOptions& options)
   RequireFiniteNumbers(sub); // pqmesh-studio's parsers too
 }
 
-double UmbilicMarkerRadius(vtkPolyData* surface)
-{
-  const double h = FieldValue(surface, names::MeanEdgeLength);
-  return std::max(0.8 * h, 0.006 * surface->GetLength());
-}
-
-double LineTubeRadius(vtkPolyData* surface)
-{
-  const double h = FieldValue(surface, names::MeanEdgeLength);
-  return std::max(0.15 * h, 0.0012 * surface->GetLength());
-}
-
 const char* Pipeline::StageName(Stage stage)
 {
   static const char* const names[] = { "surface", "curvature", "relative", "umbilics", "lines",

@@ -67,13 +67,6 @@ struct RunOptions
 /// outlive it): the input and output ones first, then one option group per stage.
 void RegisterRunOptions(CLI::App* run, RunOptions& options);
 
-/// The radius of umbilic markers in pictures of `surface` (a stage-1 output with
-/// MeanEdgeLength): a little over a mean edge, and visible on coarse views.
-double UmbilicMarkerRadius(vtkPolyData* surface);
-/// The radius of curvature-line tubes in pictures of `surface`: thin enough for lines a few
-/// edges apart, visible on coarse views.
-double LineTubeRadius(vtkPolyData* surface);
-
 class Pipeline
 {
 public:

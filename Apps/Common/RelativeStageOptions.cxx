@@ -68,7 +68,6 @@ std::vector<double> ParseNumbers(const std::string& text, const std::string& wha
   return numbers;
 }
 
-
 } // namespace
 
 void RelativeSphereOptionsForCli::Register(CLI::App* sub, bool positional)

@@ -16,6 +16,7 @@
 
 #include "vtkPQMessageCollector.h"
 #include "vtkPQRelativeSphere.h"
+#include "vtkPQRepresentation.h"
 #include "vtkPQScene.h"
 
 #include <vtkCommand.h>
@@ -231,8 +232,8 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     // was checked before it: a failure here is ours.
     auto tessellation = vtkSmartPointer<vtkPolyData>::New();
     scene->SetColorRangeQuantile(0.0);
-    const bool glyphs =
-      scene->AddDirectionGlyphs(surface, "Relative", 0.03 * surface->GetLength()) >= 0;
+    const bool glyphs = scene->AddDirectionGlyphs(surface, "Relative",
+                          vtkPQRepresentation::DefaultGlyphSpacing(surface)) >= 0;
     const bool tessellated = sphere->Tessellate(tessellation, 4) == 1;
     scene->AddView(("R (" + sphere->Describe() + ") and the Gauss image of S").c_str());
     if (!glyphs || !tessellated || !scene->AddRelativeSphere(tessellation, surface))
@@ -270,8 +271,8 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     const std::string title = "umbilics: " + UmbilicSummary(pipeline.Umbilics());
     scene->AddView(title.c_str());
     scene->AddSurface(surface, nullptr, false);
-    scene->AddUmbilics(
-      pipeline.Umbilics(), pipeline.UmbilicRegions(), UmbilicMarkerRadius(surface));
+    scene->AddUmbilics(pipeline.Umbilics(), pipeline.UmbilicRegions(),
+      vtkPQRepresentation::DefaultUmbilicRadius(surface));
     WritePicture(scene, options, output("umbilics.png"));
     files.push_back("umbilics.png");
     vtkPolyData* points = pipeline.Umbilics();
@@ -296,8 +297,9 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     const std::string title = "lines: " + LineSummary(lines);
     scene->AddView(title.c_str());
     scene->AddSurface(surface, nullptr, false);
-    scene->AddCurvatureLines(lines, LineTubeRadius(surface));
-    scene->AddUmbilics(pipeline.LineUmbilics(), nullptr, UmbilicMarkerRadius(surface));
+    scene->AddCurvatureLines(lines, vtkPQRepresentation::DefaultLineTubeRadius(surface));
+    scene->AddUmbilics(
+      pipeline.LineUmbilics(), nullptr, vtkPQRepresentation::DefaultUmbilicRadius(surface));
     WritePicture(scene, options, output("lines.png"));
     files.push_back("lines.png");
     nlohmann::ordered_json stage = { { "stage", "lines" },
@@ -408,22 +410,27 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
         { "file", "pq.vtp" } });
   }
 
-  // The overview: every stage's result side by side.
+  // The overview: every stage's result, in the grid that shows them largest.
   {
     auto scene = vtkSmartPointer<vtkPQScene>::New();
+    scene->SetColumns(vtkPQScene::AUTOMATIC_COLUMNS);
     scene->AddView("surface");
     scene->AddSurface(surface, nullptr, true);
     scene->AddView("principal curvature k1");
     scene->AddSurface(surface, names::PrincipalCurvatures, false, 0);
     scene->AddView("umbilics");
     scene->AddSurface(surface, nullptr, false);
-    scene->AddUmbilics(
-      pipeline.Umbilics(), pipeline.UmbilicRegions(), UmbilicMarkerRadius(surface));
+    scene->AddUmbilics(pipeline.Umbilics(), pipeline.UmbilicRegions(),
+      vtkPQRepresentation::DefaultUmbilicRadius(surface));
     scene->AddView("curvature lines");
     scene->AddSurface(surface, nullptr, false);
-    scene->AddCurvatureLines(lines, LineTubeRadius(surface));
+    scene->AddCurvatureLines(lines, vtkPQRepresentation::DefaultLineTubeRadius(surface));
+    scene->AddUmbilics(
+      pipeline.LineUmbilics(), nullptr, vtkPQRepresentation::DefaultUmbilicRadius(surface));
     scene->AddView("quad mesh (planarity)");
+    scene->SetColorRangeQuantile(0.01); // as quads.png: a few skew n-gons would take the range
     scene->AddSurface(quads, names::Planarity, true);
+    scene->SetColorRangeQuantile(0.0);
     scene->AddView("PQ mesh (planarity)");
     scene->AddSurface(pq, names::Planarity, true);
     WritePicture(scene, options, output("overview.png"));

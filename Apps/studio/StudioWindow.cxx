@@ -12,6 +12,7 @@
 #include "Relative/RelativeSphere.h"
 #include "vtkPQMessageCollector.h"
 #include "vtkPQRelativeSphere.h"
+#include "vtkPQRepresentation.h"
 #include "vtkPQScene.h"
 
 #include <QApplication>
@@ -155,8 +156,16 @@ PipelineOutcome UpdatePipeline(Pipeline& engine, const cli::RunOptions& options,
   {
     auto* data = vtkPolyData::SafeDownCast(
       engine.Filter(static_cast<Pipeline::Stage>(s))->GetOutputDataObject(0));
-    outcome.Outputs[static_cast<std::size_t>(s)] =
-      copy(data, cache.Stages[static_cast<std::size_t>(s)]);
+    const std::size_t k = static_cast<std::size_t>(s);
+    OutputCache::Entry& entry = cache.Stages[k];
+    // A stage whose output did not change was not computed again: its last time stands.
+    outcome.Recomputed[k] = !entry.Copy || entry.Time != data->GetMTime();
+    outcome.Outputs[k] = copy(data, entry);
+    if (outcome.Recomputed[k])
+    {
+      entry.Seconds = outcome.Seconds[k];
+    }
+    outcome.ComputeSeconds[k] = entry.Seconds;
   }
   if (outcome.LastStage >= Pipeline::kRelative)
   {
@@ -614,19 +623,29 @@ bool StudioWindow::PickAt(int x, int y, PickMode mode)
   auto picker = vtkSmartPointer<vtkCellPicker>::New();
   picker->SetTolerance(0.0005);
   picker->PickFromListOn();
-  int pickable = 0;
+  // The surface layers, shown for the pick (a mesh layer may cover them; nothing is drawn).
+  std::vector<std::pair<vtkProp*, int>> pickable;
   for (const Layer& layer : Layers)
   {
-    for (vtkProp* prop : layer.Props)
+    if ((layer.Stage == Pipeline::kSurface || layer.Stage == Pipeline::kCurvature) &&
+        layer.Representation && layer.BuiltFrom == Outcome.Outputs[layer.Stage])
     {
-      if ((layer.Name == "surface" || layer.Name == "curvature") && prop->GetVisibility())
+      vtkPropCollection* props = layer.Representation->GetProps();
+      props->InitTraversal();
+      while (vtkProp* prop = props->GetNextProp())
       {
+        pickable.emplace_back(prop, prop->GetVisibility());
+        prop->VisibilityOn();
         picker->AddPickList(prop);
-        ++pickable;
       }
     }
   }
-  if (pickable == 0 || !picker->Pick(x, y, 0, ViewRenderer))
+  const bool picked = !pickable.empty() && picker->Pick(x, y, 0, ViewRenderer);
+  for (const auto& [prop, visible] : pickable)
+  {
+    prop->SetVisibility(visible);
+  }
+  if (!picked)
   {
     return false;
   }
@@ -719,7 +738,7 @@ bool StudioWindow::RebuildPointMarkers()
   // Seeds green, umbilics added by hand magenta, prescribed umbilics gold: a little larger
   // than the umbilics' markers, so that they show around a detected one.
   const double colours[3][3] = { { 0.1, 0.7, 0.2 }, { 0.85, 0.1, 0.75 }, { 0.95, 0.7, 0.05 } };
-  const double radius = 1.3 * cli::UmbilicMarkerRadius(surface);
+  const double radius = 1.3 * vtkPQRepresentation::DefaultUmbilicRadius(surface);
   for (int k = 0; k < 3; ++k)
   {
     vtkSmartPointer<vtkPolyData> points;
@@ -1095,76 +1114,76 @@ void StudioWindow::ShowOutcome()
 void StudioWindow::RebuildLayers()
 {
   vtkPolyData* surface = Outcome.Outputs[Pipeline::kSurface];
-  const bool coloured = Layers[Pipeline::kCurvature].Visible;
+  const auto shows = [this](Pipeline::Stage stage)
+  {
+    const Layer& layer = Layers[static_cast<std::size_t>(stage)];
+    return layer.Visible && Outcome.Outputs[static_cast<std::size_t>(stage)];
+  };
+  // The surface-like layers lie on one another and would z-fight: the PQ mesh hides the quad
+  // mesh, a mesh hides the curvature colours, and those hide the plain surface.
+  const bool pq = shows(Pipeline::kPQ);
+  const bool quads = shows(Pipeline::kQuads) && !pq;
+  const bool coloured = shows(Pipeline::kCurvature) && !pq && !quads;
   for (Layer& layer : Layers)
   {
     vtkPolyData* data = Outcome.Outputs[static_cast<std::size_t>(layer.Stage)];
-    // The plain surface gives way to the coloured one.
-    const bool shown = data && surface && layer.Visible && !(layer.Name == "surface" && coloured);
-    // Props are made again only for new data (an update copies only what changed: dragging R
+    const bool covered = (layer.Stage == Pipeline::kSurface && (coloured || quads || pq)) ||
+                         (layer.Stage == Pipeline::kCurvature && (quads || pq)) ||
+                         (layer.Stage == Pipeline::kQuads && pq);
+    const bool shown = data && surface && layer.Visible && !covered;
+    // A layer is drawn again only for new data (an update copies only what changed: dragging R
     // remakes the glyphs and umbilics, not the surface).
     if (shown && layer.BuiltFrom != data)
     {
-      for (vtkProp* prop : layer.Props)
+      if (layer.Representation)
       {
-        ViewRenderer->RemoveViewProp(prop);
+        layer.Representation->RemoveFromRenderer(ViewRenderer);
       }
-      layer.Props.clear();
+      auto representation = vtkSmartPointer<vtkPQRepresentation>::New();
+      switch (layer.Stage)
+      {
+        case Pipeline::kSurface:
+          representation->AddSurface(data, nullptr, false);
+          break;
+        case Pipeline::kCurvature:
+          representation->SetColorRangeQuantile(0.01);
+          representation->AddSurface(data, names::PrincipalCurvatures, false, 0);
+          break;
+        case Pipeline::kRelative:
+          representation->AddDirectionGlyphs(
+            data, "Relative", vtkPQRepresentation::DefaultGlyphSpacing(data));
+          break;
+        case Pipeline::kUmbilics:
+          representation->AddUmbilics(
+            data, Outcome.UmbilicRegions, vtkPQRepresentation::DefaultUmbilicRadius(surface));
+          break;
+        case Pipeline::kLines:
+          representation->LineTubesOff(); // 3 to 4 times faster: the camera turns at once
+          representation->AddCurvatureLines(
+            data, vtkPQRepresentation::DefaultLineTubeRadius(surface));
+          break;
+        default:
+          representation->SetColorRangeQuantile(0.01); // a few skew n-gons take the range
+          representation->AddSurface(data, names::Planarity, true);
+      }
+      representation->AddToRenderer(ViewRenderer);
+      layer.Representation = representation;
       layer.BuiltFrom = data;
-      auto scene = vtkSmartPointer<vtkPQScene>::New();
-      scene->AddView("");
-      if (layer.Name == "surface")
-      {
-        scene->AddSurface(data, nullptr, false);
-      }
-      else if (layer.Name == "curvature")
-      {
-        scene->SetColorRangeQuantile(0.01);
-        scene->AddSurface(data, names::PrincipalCurvatures, false, 0);
-      }
-      else if (layer.Name == "relative")
-      {
-        scene->AddDirectionGlyphs(data, "Relative", 0.03 * data->GetLength());
-      }
-      else if (layer.Name == "umbilics")
-      {
-        scene->AddUmbilics(data, Outcome.UmbilicRegions, cli::UmbilicMarkerRadius(surface));
-      }
-      else if (layer.Name == "lines")
-      {
-        scene->LineTubesOff(); // drawn 3 to 4 times faster: the camera turns without a wait
-        scene->AddCurvatureLines(data, cli::LineTubeRadius(surface));
-      }
-      else
-      {
-        scene->SetColorRangeQuantile(0.01); // a few skew n-gons would take the whole range
-        scene->AddSurface(data, names::Planarity, true);
-      }
-      vtkPropCollection* props = scene->GetViewRenderer(0)->GetViewProps();
-      props->InitTraversal();
-      while (vtkProp* prop = props->GetNextProp())
-      {
-        if (prop->IsA("vtkProp3D")) // not the scene's titles and scalar bars
-        {
-          layer.Props.emplace_back(prop);
-          ViewRenderer->AddViewProp(prop);
-        }
-      }
     }
-    for (vtkProp* prop : layer.Props)
+    if (layer.Representation)
     {
-      prop->SetVisibility(shown && layer.BuiltFrom == data);
+      layer.Representation->SetVisibility(shown && layer.BuiltFrom == data);
     }
   }
-  if (!CameraFitted && surface)
+  // A new input is fitted once its surface is here (not the surface of an update that was
+  // running when the file was opened).
+  const std::string input = OutcomeSession.value("input", std::string());
+  if (surface && (!CameraFitted || CameraFittedFor != input))
   {
-    vtkCamera* camera = ViewRenderer->GetActiveCamera();
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetPosition(1, -1, 1); // the scene's isometric direction
-    camera->SetViewUp(0, 0, 1);
-    ViewRenderer->ResetCamera(surface->GetBounds());
-    camera->Zoom(1.4); // ResetCamera fits the bounding sphere: the surface fills the view so
+    // As the pictures are, clear of the legend the coloured layers show.
+    vtkPQScene::FitCamera(ViewRenderer, surface, vtkPQScene::CAMERA_ISOMETRIC, true);
     CameraFitted = true;
+    CameraFittedFor = input;
   }
   ViewRenderer->ResetCameraClippingRange();
   ViewWindow->Render(); // paints the widget too
@@ -1181,26 +1200,12 @@ void StudioWindow::RebuildSphereView()
   SphereRenderer->RemoveAllViewProps();
   if (Outcome.SphereShape && surface)
   {
-    auto scene = vtkSmartPointer<vtkPQScene>::New();
-    scene->AddView("");
-    if (scene->AddRelativeSphere(Outcome.SphereShape, surface))
+    auto representation = vtkSmartPointer<vtkPQRepresentation>::New();
+    if (representation->AddRelativeSphere(Outcome.SphereShape, surface))
     {
-      vtkPropCollection* props = scene->GetViewRenderer(0)->GetViewProps();
-      props->InitTraversal();
-      while (vtkProp* prop = props->GetNextProp())
-      {
-        if (prop->IsA("vtkProp3D"))
-        {
-          SphereRenderer->AddViewProp(prop);
-        }
-      }
+      representation->AddToRenderer(SphereRenderer);
     }
-    vtkCamera* camera = SphereRenderer->GetActiveCamera();
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetPosition(1, -1, 1);
-    camera->SetViewUp(0, 0, 1);
-    SphereRenderer->ResetCamera(Outcome.SphereShape->GetBounds());
-    camera->Zoom(1.3);
+    vtkPQScene::FitCamera(SphereRenderer, Outcome.SphereShape, vtkPQScene::CAMERA_ISOMETRIC, true);
   }
   SphereWindow->Render();
 }
@@ -1278,8 +1283,11 @@ void StudioWindow::UpdateStatus()
   std::string text;
   for (int s = 0; s <= Outcome.LastStage; ++s)
   {
+    // The time of the stage's last computation; "(kept)" where this update did not run it.
+    const std::size_t k = static_cast<std::size_t>(s);
     text += (s ? " · " : "") + std::string(Pipeline::StageName(static_cast<Pipeline::Stage>(s))) +
-            " " + Fixed(Outcome.Seconds[static_cast<std::size_t>(s)], 2) + " s";
+            " " + Fixed(Outcome.ComputeSeconds[k], 2) + " s" +
+            (Outcome.Recomputed[k] ? "" : " (kept)");
   }
   const nlohmann::json figures = Figures();
   if (figures.contains("umbilics"))
@@ -1444,10 +1452,10 @@ void StudioWindow::WriteComparisonPng(const std::string& path)
   scene->SetImageSize(1800, 640);
   AddComparisonView(scene, "curvature lines, R " + Outcome.SphereDescription);
   scene->AddSurface(surface, nullptr, false);
-  scene->AddCurvatureLines(lines, cli::LineTubeRadius(surface));
+  scene->AddCurvatureLines(lines, vtkPQRepresentation::DefaultLineTubeRadius(surface));
   if (vtkPolyData* umbilics = Outcome.LineUmbilics)
   {
-    scene->AddUmbilics(umbilics, nullptr, cli::UmbilicMarkerRadius(surface));
+    scene->AddUmbilics(umbilics, nullptr, vtkPQRepresentation::DefaultUmbilicRadius(surface));
   }
   scene->SetColorRangeQuantile(0.01);
   if (vtkPolyData* quads = Outcome.Outputs[Pipeline::kQuads])
@@ -1554,15 +1562,16 @@ void StudioWindow::WriteClassicalComparisonPng(const std::string& path)
   AddComparisonView(scene, "classical principal curvature lines: " +
                              std::to_string(classical->GetNumberOfLines()) + " lines");
   scene->AddSurface(Classical->Surface(), nullptr, false);
-  scene->AddCurvatureLines(classical, cli::LineTubeRadius(surface));
-  scene->AddUmbilics(Classical->LineUmbilics(), nullptr, cli::UmbilicMarkerRadius(surface));
+  scene->AddCurvatureLines(classical, vtkPQRepresentation::DefaultLineTubeRadius(surface));
+  scene->AddUmbilics(
+    Classical->LineUmbilics(), nullptr, vtkPQRepresentation::DefaultUmbilicRadius(surface));
   AddComparisonView(scene, "relative lines, R " + Outcome.SphereDescription + ": " +
                              std::to_string(lines->GetNumberOfLines()) + " lines");
   scene->AddSurface(surface, nullptr, false);
-  scene->AddCurvatureLines(lines, cli::LineTubeRadius(surface));
+  scene->AddCurvatureLines(lines, vtkPQRepresentation::DefaultLineTubeRadius(surface));
   if (vtkPolyData* umbilics = Outcome.LineUmbilics)
   {
-    scene->AddUmbilics(umbilics, nullptr, cli::UmbilicMarkerRadius(surface));
+    scene->AddUmbilics(umbilics, nullptr, vtkPQRepresentation::DefaultUmbilicRadius(surface));
   }
   WriteScene(scene, path);
 }

@@ -33,6 +33,7 @@ class QTreeWidget;
 class QTreeWidgetItem;
 class QVTKOpenGLNativeWidget;
 class vtkGenericOpenGLRenderWindow;
+class vtkPQRepresentation;
 class vtkPolyData;
 class vtkPQRelativeSphere;
 class vtkPQScene;
@@ -56,7 +57,11 @@ struct PipelineOutcome
   int Code = 0; ///< the CommandError's exit code on failure
   std::string Error;
   int LastStage = -1; ///< the last stage brought up to date
+  /// Each stage's update time in this update (near 0 for a stage that was up to date), and
+  /// the time of its last computation (what the status bar shows) with whether it ran now.
   std::array<double, cli::Pipeline::kNumberOfStages> Seconds{};
+  std::array<double, cli::Pipeline::kNumberOfStages> ComputeSeconds{};
+  std::array<bool, cli::Pipeline::kNumberOfStages> Recomputed{};
   std::array<vtkSmartPointer<vtkPolyData>, cli::Pipeline::kNumberOfStages> Outputs;
   vtkSmartPointer<vtkPolyData> UmbilicRegions;
   /// The umbilics the lines started from (Pipeline::LineUmbilics: stage 3's, or with
@@ -75,6 +80,7 @@ struct OutputCache
   {
     unsigned long Time = 0; ///< the output's MTime when copied
     vtkSmartPointer<vtkPolyData> Copy;
+    double Seconds = 0; ///< the update that made it (the stage's last computation)
   };
   std::array<Entry, cli::Pipeline::kNumberOfStages> Stages;
   Entry Regions;
@@ -205,8 +211,8 @@ private:
     int Stage = 0;
     bool Visible = false;
     QTreeWidgetItem* Item = nullptr;
-    std::vector<vtkSmartPointer<vtkProp>> Props;
-    vtkSmartPointer<vtkPolyData> BuiltFrom; ///< the data Props show
+    vtkSmartPointer<vtkPQRepresentation> Representation; ///< how the layer looks (Rendering's)
+    vtkSmartPointer<vtkPolyData> BuiltFrom;              ///< the data Representation shows
   };
   std::vector<Layer> Layers;
 
@@ -249,6 +255,9 @@ private:
   int LastUpdateStage = -1;     ///< the stage it was asked to reach ///< from Start() to Finished()
                                 ///< (the future may not have started yet)
   bool Pending = false;
+  /// The input the 3D view's camera was fitted to: a new input (a file opened, a session or a
+  /// script's "open") is fitted when its surface arrives.
+  std::string CameraFittedFor;
   bool CameraFitted = false;
   bool LastCancelled = false; ///< the latest update was cancelled (the views keep the one before)
 

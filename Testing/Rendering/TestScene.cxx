@@ -12,21 +12,25 @@
 #include "vtkPQQuadExtractor.h"
 #include "vtkPQRelativeCurvature.h"
 #include "vtkPQRelativeSphere.h"
+#include "vtkPQRepresentation.h"
 #include "vtkPQScene.h"
 #include "vtkPQUmbilicDetector.h"
 
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
 #include <vtkCommand.h>
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSphereSource.h>
 
 #include <gtest/gtest.h>
 
@@ -74,6 +78,69 @@ vtkSmartPointer<vtkPQScene> TwoViews(vtkPolyData* surface)
   scene->SetViewCamera(1, vtkPQScene::CAMERA_TOP);
   scene->AddSurface(surface, nullptr, true);
   return scene;
+}
+
+// AUTOMATIC_COLUMNS: the grid in which the views' content appears largest. The roof is wide
+// (its isometric view about 2:1): two columns of three rows in 1200 × 900; a ball is round:
+// three columns of two rows. No rendering is needed to choose.
+TEST(Scene, AutomaticColumnsShowTheContentLargest)
+{
+  const vtkSmartPointer<vtkPolyData> roof = CoarseRoof();
+  vtkNew<vtkSphereSource> ball;
+  ball->Update();
+  for (const auto& [data, columns] :
+    std::vector<std::pair<vtkPolyData*, int>>{ { roof, 2 }, { ball->GetOutput(), 3 } })
+  {
+    vtkNew<vtkPQScene> scene;
+    scene->SetImageSize(1200, 900);
+    for (int v = 0; v < 6; ++v)
+    {
+      scene->AddView("a view");
+      scene->AddSurface(data, nullptr, false);
+    }
+    EXPECT_EQ(scene->GetGridColumns(), 6) << "0: one row";
+    scene->SetColumns(4);
+    EXPECT_EQ(scene->GetGridColumns(), 4);
+    scene->SetColumns(vtkPQScene::AUTOMATIC_COLUMNS);
+    EXPECT_EQ(scene->GetGridColumns(), columns);
+  }
+}
+
+// A representation's props go into any renderer, show and hide together, and leave it again;
+// its sizes follow the surface's mean edge and diagonal.
+TEST(Representation, PropsVisibilityAndSizes)
+{
+  const vtkSmartPointer<vtkPolyData> roof = CoarseRoof();
+  vtkNew<vtkPQRepresentation> representation;
+  representation->AddSurface(roof, nullptr, true);
+  EXPECT_EQ(representation->GetProps()->GetNumberOfItems(), 1);
+  EXPECT_EQ(representation->GetOverlays()->GetNumberOfItems(), 0);
+  EXPECT_FALSE(representation->HasScalarBar());
+  representation->AddSurface(roof, names::Normals, false, 2);
+  EXPECT_EQ(representation->GetProps()->GetNumberOfItems(), 2);
+  EXPECT_EQ(representation->GetOverlays()->GetNumberOfItems(), 1);
+  EXPECT_TRUE(representation->HasScalarBar());
+  EXPECT_EQ(representation->GetFitGeometry().size(), 2u);
+  vtkNew<vtkRenderer> renderer;
+  representation->AddToRenderer(renderer, false);
+  EXPECT_EQ(renderer->GetViewProps()->GetNumberOfItems(), 2) << "no overlays asked for";
+  representation->AddToRenderer(renderer);
+  EXPECT_EQ(renderer->GetViewProps()->GetNumberOfItems(), 3) << "each prop once";
+  representation->SetVisibility(false);
+  vtkPropCollection* props = renderer->GetViewProps();
+  props->InitTraversal();
+  while (vtkProp* prop = props->GetNextProp())
+  {
+    EXPECT_FALSE(prop->GetVisibility());
+  }
+  representation->RemoveFromRenderer(renderer);
+  EXPECT_EQ(renderer->GetViewProps()->GetNumberOfItems(), 0);
+  const double h = roof->GetFieldData()->GetArray(names::MeanEdgeLength)->GetComponent(0, 0);
+  EXPECT_DOUBLE_EQ(
+    vtkPQRepresentation::DefaultUmbilicRadius(roof), std::max(0.8 * h, 0.006 * roof->GetLength()));
+  EXPECT_DOUBLE_EQ(vtkPQRepresentation::DefaultLineTubeRadius(roof),
+    std::max(0.15 * h, 0.0012 * roof->GetLength()));
+  EXPECT_DOUBLE_EQ(vtkPQRepresentation::DefaultGlyphSpacing(roof), 0.03 * roof->GetLength());
 }
 
 TEST(Scene, MatchesTheBaseline)
