@@ -1,6 +1,6 @@
 /**
  * @class   vtkPQConformalParameterization
- * @brief   spectral conformal parameterization of a disc-like surface (issue 12)
+ * @brief   spectral conformal parameterization of a disc-like surface (Documentation/fields.md)
  *
  * Input: a triangle surface of disc topology (one component, one boundary loop, no handles),
  * e.g. vtkPQMeshValidator's output. Mullen, Tong, Alliez and Desbrun 2008

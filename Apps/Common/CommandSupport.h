@@ -15,7 +15,7 @@ namespace pqmesh
 namespace cli
 {
 
-/// DESIGN.md's exit codes.
+/// The exit codes (Documentation/cli.md).
 enum ExitCode : int
 {
   kSuccess = 0,

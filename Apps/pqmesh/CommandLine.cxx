@@ -21,7 +21,7 @@ std::vector<Command> BuildCommandLine(CLI::App& app, ProgramOptions& options)
   app.footer("Exit codes: 0 success, 2 usage error, 3 bad input (the message names the file and\n"
              "the defect), 4 numerical failure, 1 other failures (e.g. no display to render).\n"
              "Per-command help: pqmesh COMMAND --help. Manual: Documentation/cli.md");
-  // DESIGN.md's commands, each registered here once it is implemented.
+  // The commands (Documentation/cli.md), each registered here once it is implemented.
   GlobalOptions& global = options.Global;
   std::vector<Command> commands{
     AddInfoCommand(app, global),

@@ -1,5 +1,5 @@
 // pqmesh parameterize INPUT -o OUT: the spectral conformal map of a disc-like surface into the
-// plane, with its distortion (issue 12; Documentation/fields.md).
+// plane, with its distortion (Documentation/fields.md).
 #include "Commands.h"
 
 #include "vtkPQArrayNames.h"

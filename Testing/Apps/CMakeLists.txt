@@ -21,7 +21,7 @@ if (TARGET pqmesh-studio)
 endif ()
 
 if (PQMESH_HAVE_SHARED)
-  # DESIGN.md's command-line and array contract, checked by the shared script.
+  # the command-line and array contract (Documentation/cli.md, conventions.md), checked by the shared script.
   add_test(NAME contract
     COMMAND "${Python3_EXECUTABLE}" "${PQMESH_SHARED_DIR}/checks/contract.py" "$<TARGET_FILE:pqmesh>")
   set_tests_properties(contract PROPERTIES LABELS apps TIMEOUT 600)

@@ -1,4 +1,4 @@
-// The pqmesh program: DESIGN.md's command line, exit codes and output layout.
+// The pqmesh program: Documentation/cli.md's command line, exit codes and output layout.
 #include "AnalyticSurfaces.h"
 
 #include "CommandRunner.h"

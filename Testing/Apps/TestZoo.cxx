@@ -1,4 +1,4 @@
-// The mesh zoo (issue 11): every fixture through every command of the implemented stages. Each
+// The mesh zoo: every fixture through every command of the implemented stages. Each
 // run either succeeds with complete, finite output or fails with its exit code and a message
 // naming the file; never a crash, a hang (each run has a time limit), a partial output file or
 // a changed input file.

@@ -3,7 +3,7 @@
 // directions (one sparse Cholesky solve) on irregular ellipsoids of 10k to 100k vertices; the
 // mesh and its exact tensor field are made once, outside the timing. Counters: Spectra's
 // restarts and the singularities. And the spectral conformal parameterization
-// (ConformalParameterization.h, the other eigenproblem of issue 12) of the default roof, and
+// (ConformalParameterization.h, the other eigenproblem of Documentation/fields.md) of the default roof, and
 // tracing 100 lines in its parameter domain (ParameterSpaceTracing.h; the map made once).
 //
 //   build/release/bin/PQMeshLineFieldBenchmarks --benchmark_repetitions=3

@@ -11,7 +11,7 @@
 //
 // Sign convention: CGAL's Monge form z = (k1 x^2 + k2 y^2) / 2 + ... is a height along the
 // normal, so a sphere with outward normals has k1 = k2 = -1/r there, the opposite of ours
-// (DESIGN.md: +1/r). After comply_wrt_given_normal() with our vertex normal, our k1 is minus
+// (Documentation/conventions.md: +1/r). After comply_wrt_given_normal() with our vertex normal, our k1 is minus
 // CGAL's minimal curvature, along CGAL's minimal direction. The program checks this on a sphere
 // and a cylinder before measuring anything.
 #include "AnalyticSurfaces.h"

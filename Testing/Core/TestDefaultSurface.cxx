@@ -1,4 +1,4 @@
-// The embedded default surface: size, topology, reproducibility, and the features DESIGN.md
+// The embedded default surface: size, topology, reproducibility, and the features Documentation/index.md
 // asks for (hills, saddles, a near-umbilic region, a curved boundary).
 #include "AnalyticSurfaces.h"
 #include "DefaultSurface.h"

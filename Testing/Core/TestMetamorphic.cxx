@@ -1,4 +1,4 @@
-// Metamorphic tests of stages 1 to 4 (issue 11): the answer known relative to another run.
+// Metamorphic tests of stages 1 to 4: the answer known relative to another run.
 // Scaling S by s scales curvatures by 1/s and leaves directions; a rigid motion of S (and the
 // same rotation of R) rotates directions and leaves curvatures; permuting vertices and faces
 // permutes the results; umbilics move with the surface and keep their faces, barycentric

@@ -1,4 +1,4 @@
-// vtkPQCurvatureLineTracer: DESIGN.md's arrays, closed lines, the umbilics and seeds ports, the
+// vtkPQCurvatureLineTracer: the arrays of Documentation/conventions.md, closed lines, the umbilics and seeds ports, the
 // relative field, errors and cancellation.
 #include "AnalyticSurfaces.h"
 

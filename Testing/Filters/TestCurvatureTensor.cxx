@@ -1,4 +1,4 @@
-// vtkPQCurvatureTensor: the arrays of DESIGN.md with the core's values, the tensor's packing,
+// vtkPQCurvatureTensor: the arrays of Documentation/conventions.md with the core's values, the tensor's packing,
 // field data, errors for bad input, orientation, polygons, threads and progress.
 #include "AnalyticSurfaces.h"
 

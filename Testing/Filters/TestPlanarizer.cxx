@@ -1,4 +1,4 @@
-// vtkPQPlanarizer: the stage-5 pipeline planarized (DESIGN.md's arrays, the summary and the
+// vtkPQPlanarizer: the stage-5 pipeline planarized (the arrays of Documentation/conventions.md, the summary and the
 // history in field data, the user mask of fixed vertices, arrays passed through) and errors.
 #include "AnalyticSurfaces.h"
 

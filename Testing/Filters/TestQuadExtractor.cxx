@@ -1,4 +1,4 @@
-// vtkPQQuadExtractor: DESIGN.md's arrays, the field data summary, the umbilics port, the line
+// vtkPQQuadExtractor: the arrays of Documentation/conventions.md, the field data summary, the umbilics port, the line
 // conversion (closed polylines repeat their first id) and errors.
 #include "AnalyticSurfaces.h"
 

@@ -1,4 +1,4 @@
-// vtkPQRelativeSphere and vtkPQRelativeCurvature: the arrays of DESIGN.md, S = s·R through the
+// vtkPQRelativeSphere and vtkPQRelativeCurvature: the arrays of Documentation/conventions.md, S = s·R through the
 // whole pipeline, the unit sphere giving back stage 1, updates that do not recompute stage 1,
 // and errors for input without a curvature tensor or an impossible sphere.
 #include "AnalyticSurfaces.h"

@@ -1,4 +1,4 @@
-// vtkPQUmbilicDetector: DESIGN.md's arrays, the classical and the relative field, manual
+// vtkPQUmbilicDetector: the arrays of Documentation/conventions.md, the classical and the relative field, manual
 // umbilics on the second port, the regions output, errors and cancellation.
 #include "AnalyticSurfaces.h"
 

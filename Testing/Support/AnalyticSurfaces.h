@@ -1,7 +1,7 @@
 // Analytic surfaces with exact ground truth, and seeded irregular meshes of them.
 //
 // Every surface gives, at any point on it, the unit normal and the principal curvatures and
-// directions in DESIGN.md's convention (eigenvalues of the differential of the Gauss map with
+// directions in the convention of Documentation/conventions.md (eigenvalues of the differential of the Gauss map with
 // the surface's normals: a sphere of radius r with outward normals has k1 = k2 = +1/r; k1 >= k2),
 // and where known its umbilics. Truth comes from an implicit form F(x) = 0 with exact gradient
 // and Hessian: n = grad F / |grad F|, dn = P Hess F P / |grad F| on the tangent plane P.

@@ -26,7 +26,7 @@ enum CurvatureFlag : std::uint8_t
   kScaleTooLarge = 8,
 };
 
-/// Normals, principal curvatures and directions of every vertex, in DESIGN.md's convention:
+/// Normals, principal curvatures and directions of every vertex, in the convention of Documentation/conventions.md:
 /// eigenvalues of the differential of the Gauss map with the normals given (a sphere of radius r
 /// with outward normals has k1 = k2 = +1/r), k1 >= k2 signed, e1, e2, normal orthonormal.
 ///

@@ -1,6 +1,6 @@
 // Spectral conformal parameterization of a disc-like triangle mesh (Mullen, Tong, Alliez and
 // Desbrun 2008, "Spectral conformal parameterization"), for the 2D tracing and extraction of
-// issue 12: most architectural roofs are discs, and lines traced in a parameter domain depend
+// Documentation/fields.md: most architectural roofs are discs, and lines traced in a parameter domain depend
 // less on the triangulation than lines traced across its faces.
 //
 // A piecewise linear map u = (x, y) of the mesh into the plane has the conformal energy

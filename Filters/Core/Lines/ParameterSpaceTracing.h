@@ -1,4 +1,4 @@
-// Curvature lines traced in a disc's conformal parameter domain (issue 12; thesis 4.2.2 and
+// Curvature lines traced in a disc's conformal parameter domain (Documentation/fields.md; thesis 4.2.2 and
 // chapter 8 name the dependence of on-mesh tracing on the triangulation): the (relative)
 // tensor field is carried into the plane of ConformalParameterization.h, made a smooth function
 // of the parameters there, and integrated with an adaptive Runge–Kutta scheme of order 5(4);

@@ -10,10 +10,10 @@ struct MeshOptions
 {
   /// Flip faces so that neighbours agree when the mesh is orientable but not consistently
   /// oriented (keeping the orientation of the majority of faces in each component). Off: such
-  /// a mesh is an error (DESIGN.md treats inconsistent orientation as bad input).
+  /// a mesh is an error (Documentation/conventions.md: inconsistent orientation is bad input).
   bool RepairOrientation = false;
   /// Reverse closed components whose faces point inwards, so normals of closed parts point
-  /// outward (DESIGN.md's convention). Not a defect: reported in ValidationReport::Repairs.
+  /// outward (the convention of Documentation/conventions.md). Not a defect: reported in ValidationReport::Repairs.
   bool OrientClosedOutward = true;
   /// A face is degenerate when twice its area is at most this times its longest edge squared
   /// (the sine of its largest angle, roughly): zero up to rounding.

@@ -142,7 +142,7 @@ public:
   using InputError::InputError;
 };
 
-/// The same construction in a parameter domain of `mesh` (issue 12): `parameters` holds one
+/// The same construction in a parameter domain of `mesh` (Documentation/fields.md): `parameters` holds one
 /// (u, v) per vertex (ConformalParameterizationResult::Coordinates), the lines and umbilics are
 /// carried into the plane through their faces' barycentric coordinates, the mesh is built
 /// there, where crossings and the edges' order around a vertex are those of flat triangles,

@@ -68,7 +68,7 @@
 namespace pqmesh
 {
 
-/// DESIGN.md's UmbilicType values.
+/// The UmbilicType values (Documentation/conventions.md).
 enum UmbilicType : int
 {
   kNotGeneric = 0,
