@@ -9,6 +9,11 @@ add_executable(pqmesh-studio
   OptionPanel.h
   SphereEditor.cxx
   SphereEditor.h
+  StudioLayers.cxx
+  StudioRunner.cxx
+  StudioScript.cxx
+  StudioSupport.cxx
+  StudioSupport.h
   StudioWindow.cxx
   StudioWindow.h)
 set_target_properties(pqmesh-studio PROPERTIES AUTOMOC ON)
