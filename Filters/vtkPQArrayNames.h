@@ -289,6 +289,8 @@ inline constexpr const char* MaxCloseness = "MaxCloseness";
 inline constexpr const char* ReferenceDiagonal = "ReferenceDiagonal";
 /// Field, int.
 inline constexpr const char* NumberOfFixedVertices = "NumberOfFixedVertices";
+/// Field, int: faces with every corner fixed that are not planar (nothing can change them).
+inline constexpr const char* NumberOfFrozenFaces = "NumberOfFrozenFaces";
 /// Field, double per iterate.
 inline constexpr const char* HistoryMaxPlanarity = "HistoryMaxPlanarity";
 /// Field, double per iterate.

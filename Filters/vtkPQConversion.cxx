@@ -1,5 +1,7 @@
 #include "vtkPQConversion.h"
 
+#include "Support/Text.h"
+
 #include "Mesh/TriangleGeometry.h"
 #include "Relative/RelativeCurvature.h"
 #include "vtkPQArrayNames.h"
@@ -287,6 +289,10 @@ vtkDataArray* FindPointArray(vtkPolyData* data, const char* name, int components
 namespace
 {
 
+/// The largest |value| a field array may hold: curvatures of models within the validator's
+/// sizes are far below it, and products of such values stay finite.
+constexpr double kLargestFieldValue = 1e100;
+
 constexpr std::array<const char*, kNumberOfFieldArrays> kFieldArrayNames{ names::Normals,
   names::PrincipalCurvatures, names::PrincipalDirection1, names::PrincipalDirection2,
   names::RelativeCurvatures, names::RelativeDirection1, names::RelativeDirection2 };
@@ -302,6 +308,25 @@ vtkDataArray* FieldArrayOf(
   if (array && array->GetNumberOfComponents() == components &&
       array->GetNumberOfTuples() == surface->GetNumberOfPoints())
   {
+    // A value no stage writes (pqmesh marks invalid points with the Valid arrays, and keeps
+    // their values finite): a defect of the file, not a point to skip.
+    const vtkIdType size = array->GetNumberOfValues();
+    for (vtkIdType i = 0; i < size; ++i)
+    {
+      const double value = array->GetComponent(i / components, static_cast<int>(i % components));
+      if (!(std::abs(value) <= kLargestFieldValue))
+      {
+        if (problem.empty())
+        {
+          problem = "point array " + std::string(array->GetName() ? array->GetName() : "") +
+                    " has " + FormatNumber(value) + " at point " + std::to_string(i / components) +
+                    (std::isfinite(value)
+                        ? " (out of range: |values| up to " + FormatNumber(kLargestFieldValue) + ")"
+                        : " (values must be finite)");
+        }
+        return nullptr;
+      }
+    }
     return array;
   }
   if (problem.empty())
@@ -355,9 +380,10 @@ bool ToCurvatureField(
   vtkDataArray* directions2 = FieldArrayOf(surface, arrays, kDirection2Array, problem);
   if (!normals || !curvatures || !directions1 || !directions2)
   {
-    message = "the input has no curvature tensor (" + problem +
-              "; Normals, PrincipalCurvatures, PrincipalDirection1, PrincipalDirection2): run "
-              "vtkPQCurvatureTensor first";
+    message = "the input has no usable curvature tensor (" + problem +
+              "): stage 1 writes the point arrays Normals, PrincipalDirection1, "
+              "PrincipalDirection2 (3 components) and PrincipalCurvatures (2); run "
+              "vtkPQCurvatureTensor first (pqmesh curvature)";
     return false;
   }
   const Index n = static_cast<Index>(surface->GetNumberOfPoints());
@@ -388,8 +414,11 @@ bool ToStageFields(vtkPolyData* surface, const FieldArrays& arrays, FieldChoice 
   {
     return false;
   }
+  // Automatic: relative when any of the relative arrays is there (then all three must be).
   fields.IsRelative = choice == FieldChoice::Relative ||
-                      (choice == FieldChoice::Automatic && arrays[kRelativeCurvaturesArray]);
+                      (choice == FieldChoice::Automatic &&
+                        (arrays[kRelativeCurvaturesArray] || arrays[kRelativeDirection1Array] ||
+                          arrays[kRelativeDirection2Array]));
   if (!fields.IsRelative)
   {
     return true;
@@ -400,9 +429,11 @@ bool ToStageFields(vtkPolyData* surface, const FieldArrays& arrays, FieldChoice 
   vtkDataArray* d2 = FieldArrayOf(surface, arrays, kRelativeDirection2Array, problem);
   if (!curvatures || !d1 || !d2)
   {
-    message = "the input has no relative curvature tensor (" + problem +
-              "; RelativeCurvatures, RelativeDirection1, RelativeDirection2): run "
-              "vtkPQRelativeCurvature first";
+    message = "the input has no whole relative curvature tensor (" + problem +
+              "): the relative field takes the point arrays RelativeCurvatures (2 components), "
+              "RelativeDirection1 and RelativeDirection2 (3), all of them; run "
+              "vtkPQRelativeCurvature first (pqmesh relative), or remove them all for the "
+              "classical field";
     return false;
   }
   vtkDataArray* valid = FindPointArray(surface, names::RelativeValid, 1);

@@ -139,6 +139,20 @@ int vtkPQCurvatureTensor::RequestData(
   }
   output->ShallowCopy(surface);
   StoreCurvature(field, options.Method, output);
+  const std::size_t valid = field.NumValid();
+  const std::size_t points = static_cast<std::size_t>(surface->GetNumberOfPoints());
+  if (points > 0 && 2 * valid < points)
+  {
+    // Exit 0 with no usable estimate would look like a result: say it loudly.
+    vtkWarningMacro(<< (valid == 0 ? std::string("no vertex has a")
+                                   : std::to_string(points - valid) + " of " +
+                                       std::to_string(points) + " vertices have no")
+                    << " valid curvature estimate (CurvatureValid = 0)"
+                    << (options.Method == pqmesh::CurvatureMethod::IntegralInvariants
+                           ? ": the integral-invariant radius may be larger than the surface "
+                             "(RadiusFactor, Radius)"
+                           : ": too few neighbours (a mesh this small or this coarse?)"));
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

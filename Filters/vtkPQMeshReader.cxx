@@ -4,6 +4,7 @@
 #include "vtkPQFilterSupport.h"
 #include "vtkPQMessageCollector.h"
 
+#include "IO/LegacyVtkCheck.h"
 #include "IO/ObjReader.h"
 #include "IO/OffReader.h"
 #include "IO/PlyReader.h"
@@ -155,7 +156,8 @@ std::string CheckBinaryStlSize(const std::string& name)
   const std::size_t read = static_cast<std::size_t>(in.gcount());
   const std::string head(start, read);
   const bool text =
-    head.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos &&
+    head.compare(0, 5, "solid") == 0 &&
+    (head.find("facet") != std::string::npos || head.find("endsolid") != std::string::npos) &&
     std::all_of(head.begin(), head.end(),
       [](char c) { return c == '\n' || c == '\r' || c == '\t' || (c >= 32 && c < 127); });
   if (text)
@@ -344,6 +346,15 @@ ReadFailure ReadWithVTK(const std::string& name, const std::string& format, bool
   }
   else if (format == "vtk")
   {
+    // VTK 9.1's legacy reader crashes on truncated or inconsistent sections: check them first.
+    try
+    {
+      pqmesh::CheckLegacyVtk(name);
+    }
+    catch (const pqmesh::FileError& error)
+    {
+      return { vtkErrorCode::FileFormatError, error.what(), true }; // names the file
+    }
     auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
     legacy->SetFileName(name.c_str());
     messages->Watch(legacy); // IsFilePolyData reports garbage headers as errors
@@ -367,9 +378,15 @@ ReadFailure ReadWithVTK(const std::string& name, const std::string& format, bool
     reader = stl;
   }
   messages->Watch(reader);
+  try
   {
     const ScopedOutputCapture capture(messages);
     reader->Update();
+  }
+  catch (const std::bad_alloc&)
+  {
+    return { vtkErrorCode::UnknownError,
+      "not enough memory to read the file (it announces more data than it can hold: corrupt?)" };
   }
   if (messages->GetNumberOfErrors() > 0 || reader->GetErrorCode() != vtkErrorCode::NoError)
   {
@@ -405,7 +422,7 @@ int vtkPQMeshReader::RequestData(
   this->Format.clear();
   if (!this->FileName || !*this->FileName)
   {
-    vtkErrorMacro(<< "No file name was set.");
+    vtkErrorMacro(<< (this->FileName ? "the file name is empty" : "No file name was set."));
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return 0;
   }

@@ -157,6 +157,12 @@ void vtkPQMeshWriter::WriteData()
                  ((messages->GetNumberOfErrors() == 0) ? "" : ": " + messages->GetErrorText()));
     return; // the AtomicFile removes the temporary file
   }
+  this->UpdateProgress(1.0); // observers may abort here (a signal arrived during the write)
+  if (this->GetAbortExecute())
+  {
+    fail(vtkErrorCode::UserError, "interrupted: the file was not written");
+    return;
+  }
   try
   {
     file->Commit();

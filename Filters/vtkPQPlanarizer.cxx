@@ -173,6 +173,7 @@ void StorePQMesh(const pqmesh::PlanarizationResult& result, vtkPolyData* input, 
   AddFieldValue(fd, names::MaxCloseness, result.MaxCloseness());
   AddFieldValue(fd, names::ReferenceDiagonal, result.ReferenceDiagonal);
   AddFieldCount(fd, names::NumberOfFixedVertices, result.NumFixed);
+  AddFieldCount(fd, names::NumberOfFrozenFaces, result.NumFrozenFaces);
   AddHistory(
     fd, names::HistoryMaxPlanarity, result.History, &pqmesh::PlanarizationStep::MaxPlanarity);
   AddHistory(
@@ -181,6 +182,15 @@ void StorePQMesh(const pqmesh::PlanarizationResult& result, vtkPolyData* input, 
     fd, names::HistoryMaxAngleDefect, result.History, &pqmesh::PlanarizationStep::MaxAngleDefect);
   AddHistory(fd, names::HistoryCloseness, result.History, &pqmesh::PlanarizationStep::Closeness);
   AddHistory(fd, names::HistoryFairness, result.History, &pqmesh::PlanarizationStep::Fairness);
+}
+
+std::string FrozenFacesWarning(const pqmesh::PlanarizationResult& result)
+{
+  return std::to_string(result.NumFrozenFaces) + " of " +
+         std::to_string(result.Mesh.NumPolygons()) +
+         " faces have every corner fixed and are not planar: nothing can change them" +
+         (result.NumFixed == result.Mesh.NumPoints() ? " (every vertex is fixed: not converged)"
+                                                     : " (Converged speaks of the other faces)");
 }
 
 } // namespace
@@ -236,6 +246,10 @@ int vtkPQPlanarizer::RequestData(
     PQMESH_FAIL(code, message);
   }
   StorePQMesh(result, input, output);
+  if (result.NumFrozenFaces > 0)
+  {
+    vtkWarningMacro(<< FrozenFacesWarning(result));
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

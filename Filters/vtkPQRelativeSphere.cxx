@@ -1,5 +1,7 @@
 #include "vtkPQRelativeSphere.h"
 
+#include "Support/Text.h"
+
 #include "vtkPQArrayNames.h"
 
 #include "Relative/MeshRelativeSphere.h"
@@ -222,37 +224,6 @@ std::string vtkPQRelativeSphere::Describe() const
 namespace
 {
 
-/// The comma-separated numbers of `text`; false when one is not a number (or one is missing).
-bool ParseNumbers(const std::string& text, std::vector<double>& numbers)
-{
-  numbers.clear();
-  if (text.empty() || text.back() == ',')
-  {
-    return false;
-  }
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-  {
-    std::size_t used = 0;
-    double value = 0;
-    try
-    {
-      value = std::stod(item, &used);
-    }
-    catch (const std::exception&)
-    {
-      return false;
-    }
-    if (used == 0 || used != item.size())
-    {
-      return false;
-    }
-    numbers.push_back(value);
-  }
-  return true;
-}
-
 /// The numbers as a SPEC writes them: shortest round trip.
 std::string Spell(std::initializer_list<double> values)
 {
@@ -293,9 +264,11 @@ int vtkPQRelativeSphere::SetFromSpec(const std::string& spec, bool readFiles)
   std::vector<double> values;
   if (kind == "sphere")
   {
-    if (!argument.empty() && (!ParseNumbers(argument, values) || values.size() != 1))
+    std::string problem;
+    if (!argument.empty() &&
+        (!pqmesh::ParseNumberList(argument, values, problem) || values.size() != 1))
     {
-      return malformed("sphere takes one radius");
+      return malformed("sphere takes one radius" + (problem.empty() ? "" : " (" + problem + ")"));
     }
     this->SetRepresentation(SPHERE);
     this->SetRadius(values.empty() ? 1.0 : values[0]);
@@ -304,10 +277,12 @@ int vtkPQRelativeSphere::SetFromSpec(const std::string& spec, bool readFiles)
   if (kind == "ellipsoid" || kind == "superellipsoid")
   {
     const std::size_t expected = kind == "ellipsoid" ? 3 : 4;
-    if (!ParseNumbers(argument, values) || values.size() != expected)
+    std::string problem;
+    if (!pqmesh::ParseNumberList(argument, values, problem) || values.size() != expected)
     {
-      return malformed(
-        kind + " takes " + std::to_string(expected) + " numbers separated by commas");
+      return malformed(kind + " takes " + std::to_string(expected) +
+                       " numbers separated by commas" +
+                       (problem.empty() ? "" : " (" + problem + ")"));
     }
     this->SetRepresentation(expected == 3 ? ELLIPSOID : SUPERELLIPSOID);
     this->SetAxes(values[0], values[1], values[2]);

@@ -64,8 +64,8 @@ VTK_MODULE_INIT(vtkInteractionStyle);
 
 vtkStandardNewMacro(vtkPQScene);
 
-static_assert(vtkPQScene::GLYPHS_BY_SIGN == vtkPQRepresentation::GLYPHS_BY_SIGN &&
-                vtkPQScene::GLYPHS_BY_FAMILY == vtkPQRepresentation::GLYPHS_BY_FAMILY,
+static_assert(int(vtkPQScene::GLYPHS_BY_SIGN) == int(vtkPQRepresentation::GLYPHS_BY_SIGN) &&
+                int(vtkPQScene::GLYPHS_BY_FAMILY) == int(vtkPQRepresentation::GLYPHS_BY_FAMILY),
   "the scene's glyph colours are the representation's");
 
 namespace

@@ -5,6 +5,8 @@
 #include "vtkPQMeshWriter.h"
 #include "vtkPQMessageCollector.h"
 
+#include "Support/Text.h"
+
 #include <vtkAlgorithm.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
@@ -15,6 +17,8 @@
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkPolyData.h>
+
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <csignal>
@@ -131,6 +135,10 @@ void InstallInterruptHandler()
 {
   std::signal(SIGINT, OnInterrupt);
   std::signal(SIGTERM, OnInterrupt);
+  std::signal(SIGHUP, OnInterrupt); // a closed terminal: stop as cleanly as for SIGINT
+  // A closed pipe on stdout (pqmesh run | head -1) is no reason to leave half a file: writes to
+  // it fail instead, and the command goes on.
+  std::signal(SIGPIPE, SIG_IGN);
 }
 
 void ThrowIfInterrupted()
@@ -166,7 +174,8 @@ void UpdateOrThrow(vtkAlgorithm* algorithm, const std::string& subject, const Gl
   {
     for (int i = 0; i < messages->GetNumberOfWarnings(); ++i)
     {
-      std::cerr << "pqmesh: warning: " << subject << ": " << messages->GetWarning(i) << "\n";
+      std::cerr << "pqmesh: warning: "
+                << WithoutControlCharacters(subject + ": " + messages->GetWarning(i)) << "\n";
     }
   }
   const unsigned long code = algorithm->GetErrorCode();
@@ -187,6 +196,10 @@ void UpdateOrThrow(vtkAlgorithm* algorithm, const std::string& subject, const Gl
 
 ReadResult ReadMesh(const std::string& path, const GlobalOptions& global)
 {
+  if (path.empty())
+  {
+    throw CommandError(kUsage, "an input file name is empty ('')");
+  }
   auto reader = vtkSmartPointer<vtkPQMeshReader>::New();
   reader->SetFileName(path.c_str());
   AttachProgressBar(reader, "reading " + std::filesystem::path(path).filename().string(), global);
@@ -212,6 +225,78 @@ void RefuseToOverwrite(const std::string& output, const std::vector<std::string>
   }
 }
 
+bool IsOutputOption(const std::string& longName)
+{
+  return longName == "--output" || longName == "--regions";
+}
+
+std::vector<std::pair<std::string, std::string>> InputFilesOf(const CLI::App& command)
+{
+  namespace fs = std::filesystem;
+  std::vector<std::pair<std::string, std::string>> files;
+  auto add = [&files](const std::string& path, const std::string& option)
+  {
+    std::error_code error;
+    if (!path.empty() && fs::is_regular_file(path, error))
+    {
+      files.emplace_back(path, option);
+    }
+  };
+  for (const CLI::Option* option : command.get_options())
+  {
+    const std::string name = option->get_name();
+    if (IsOutputOption(option->get_lnames().empty() ? "" : "--" + option->get_lnames()[0]))
+    {
+      continue;
+    }
+    for (const std::string& value : option->results())
+    {
+      add(value, name);
+      // KIND:PATH, also as a term of a sum (sum:W1*mesh:A.vtp+W2*sh:B.json).
+      for (std::size_t colon = value.find(':'); colon != std::string::npos;
+           colon = value.find(':', colon + 1))
+      {
+        const std::size_t end = value.find_first_of("+,", colon + 1);
+        add(value.substr(colon + 1, end == std::string::npos ? std::string::npos : end - colon - 1),
+          name);
+      }
+    }
+  }
+  return files;
+}
+
+void RefuseToOverwriteInputs(const CLI::App& command, std::vector<std::string> outputs)
+{
+  namespace fs = std::filesystem;
+  if (outputs.empty())
+  {
+    for (const CLI::Option* option : command.get_options())
+    {
+      if (!option->get_lnames().empty() && IsOutputOption("--" + option->get_lnames()[0]))
+      {
+        outputs.insert(outputs.end(), option->results().begin(), option->results().end());
+      }
+    }
+  }
+  const auto inputs = InputFilesOf(command);
+  for (const std::string& output : outputs)
+  {
+    std::error_code error;
+    if (!fs::exists(output, error))
+    {
+      continue;
+    }
+    for (const auto& [input, option] : inputs)
+    {
+      if (fs::equivalent(input, output, error))
+      {
+        throw CommandError(
+          kUsage, output + ": refusing to overwrite the input file that " + option + " names");
+      }
+    }
+  }
+}
+
 double FieldValue(vtkPolyData* data, const char* name)
 {
   vtkDataArray* array = data->GetFieldData()->GetArray(name);
@@ -220,6 +305,10 @@ double FieldValue(vtkPolyData* data, const char* name)
 
 void CheckOutputPath(const std::string& path, const std::vector<std::string>& inputs)
 {
+  if (path.empty())
+  {
+    throw CommandError(kUsage, "the output file name is empty ('')");
+  }
   RefuseToOverwrite(path, inputs);
   if (vtkPQMeshWriter::GetFormatForFileName(path).empty())
   {
@@ -236,7 +325,12 @@ void WriteMesh(vtkPolyData* mesh, const std::string& path, const std::vector<std
   writer->SetInputData(mesh);
   auto messages = vtkSmartPointer<vtkPQMessageCollector>::New();
   messages->Watch(writer);
-  if (!writer->Write())
+  // A signal during the write: the writer's last progress report aborts it before the file
+  // replaces the target.
+  writer->AddObserver(vtkCommand::ProgressEvent, vtkSmartPointer<AbortOnInterrupt>::New());
+  const int written = writer->Write();
+  ThrowIfInterrupted();
+  if (!written)
   {
     std::string text = messages->GetErrorText();
     if (text.compare(0, path.size() + 2, path + ": ") == 0)

@@ -10,6 +10,11 @@
 class vtkAlgorithm;
 class vtkPolyData;
 
+namespace CLI
+{
+class App;
+}
+
 namespace pqmesh
 {
 namespace cli
@@ -73,6 +78,20 @@ ReadResult ReadMesh(const std::string& path, const GlobalOptions& global);
 
 /// Throws CommandError(kUsage) if `output` is the same file as one of `inputs`.
 void RefuseToOverwrite(const std::string& output, const std::vector<std::string>& inputs);
+
+/// The options that name a command's output files (their values are outputs, not inputs).
+bool IsOutputOption(const std::string& longName);
+
+/// The files the values of `command`'s options and arguments name (the outputs' options left
+/// out): every value that is an existing file, and the PATH of every KIND:PATH in a value
+/// (`mesh:R.vtp`, `sh:R.json`, also inside a sum), each with the option naming it.
+std::vector<std::pair<std::string, std::string>> InputFilesOf(const CLI::App& command);
+
+/// Throws CommandError(kUsage) naming the file and the option if a path of `outputs` is a file
+/// an option of `command` reads (InputFilesOf): checked before any work starts, so that no
+/// command overwrites its input, whichever option names it (Documentation/cli.md). Without
+/// `outputs`, the values of the output options are checked.
+void RefuseToOverwriteInputs(const CLI::App& command, std::vector<std::string> outputs = {});
 
 /// The first value of the field-data array `name` of `data`; 0 when there is none.
 double FieldValue(vtkPolyData* data, const char* name);

@@ -2,6 +2,8 @@
 // register and apply them, and its summary.
 #include "StageOptions.h"
 
+#include "Support/Text.h"
+
 #include "vtkPQArrayNames.h"
 
 #include "Mesh/PointIndex.h"
@@ -41,29 +43,10 @@ namespace
 std::vector<double> ParseNumbers(const std::string& text, const std::string& what)
 {
   std::vector<double> numbers;
-  std::stringstream in(text);
-  std::string item;
-  if (!text.empty() && text.back() == ',')
+  std::string problem;
+  if (!ParseNumberList(text, numbers, problem))
   {
-    throw CommandError(kUsage, what + ": a number is missing after the last comma");
-  }
-  while (std::getline(in, item, ','))
-  {
-    std::size_t used = 0;
-    double value = 0;
-    try
-    {
-      value = std::stod(item, &used);
-    }
-    catch (const std::exception&)
-    {
-      used = 0;
-    }
-    if (used == 0 || used != item.size())
-    {
-      throw CommandError(kUsage, what + ": '" + item + "' is not a number");
-    }
-    numbers.push_back(value);
+    throw CommandError(kUsage, what + ": " + problem);
   }
   return numbers;
 }

@@ -13,6 +13,8 @@
 #include "Quads/QuadExtractionOptions.h"
 #include "Umbilics/UmbilicOptions.h"
 
+#include "Support/Text.h"
+
 #include <CLI/CLI.hpp>
 
 #include <limits>
@@ -43,13 +45,21 @@ CLI::Validator InRange(const OptionRange<T>& range)
 {
   if (range.Max == std::numeric_limits<T>::max())
   {
-    if (range.Min == 0)
-    {
-      return CLI::NonNegativeNumber;
-    }
-    std::ostringstream name;
-    name << "NUMBER >= " << range.Min;
-    return CLI::Range(range.Min, range.Max, name.str());
+    // Not CLI11's NonNegativeNumber or Range: their messages print the largest double in
+    // full (309 digits).
+    const T min = range.Min;
+    return CLI::Validator(
+      [min](std::string& input) -> std::string
+      {
+        T value{};
+        if (!CLI::detail::lexical_cast(input, value))
+        {
+          return "'" + input + "' is not a number";
+        }
+        return value >= min ? std::string()
+                            : "Value " + input + " is below " + FormatNumber(double(min));
+      },
+      min == 0 ? std::string("NONNEGATIVE") : "NUMBER >= " + FormatNumber(double(min)));
   }
   return CLI::Range(range.Min, range.Max);
 }

@@ -60,8 +60,9 @@ int RunCurvature(const CurvatureCommandOptions& options, const GlobalOptions& gl
 Command AddCurvatureCommand(CLI::App& app, const GlobalOptions& global)
 {
   auto options = std::make_shared<CurvatureCommandOptions>();
-  CLI::App* sub = app.add_subcommand("curvature",
-    "Estimate per-vertex normals, principal curvatures and directions (arrays of Documentation/conventions.md)");
+  CLI::App* sub =
+    app.add_subcommand("curvature", "Estimate per-vertex normals, principal curvatures and "
+                                    "directions (arrays of Documentation/conventions.md)");
   sub->add_option("INPUT", options->Input, "Input surface (.vtp .vtk .obj .ply .stl .off)")
     ->required();
   sub

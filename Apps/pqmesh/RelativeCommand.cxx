@@ -162,6 +162,22 @@ int RunSphere(const SphereCommandOptions& options, const GlobalOptions& global)
     {
       throw CommandError(kBadInput, messages->GetErrorText());
     }
+    // What is written must work as --sphere mesh:FILE: checked as that path checks it.
+    auto written = vtkSmartPointer<vtkPQRelativeSphere>::New();
+    written->SetRepresentationToMesh();
+    written->SetMesh(mesh);
+    try
+    {
+      RequireConvex(*written->Build(), "mesh:" + options.Output);
+    }
+    catch (const std::exception& error)
+    {
+      throw CommandError(kNumerical,
+        options.Output + ": not written: the tessellation of R (--subdivisions " +
+          std::to_string(options.Subdivisions) +
+          ") would not be accepted as --sphere mesh:" + options.Output + " (" + error.what() +
+          "); try more --subdivisions, or write the coefficients (R.json)");
+    }
     WriteMesh(mesh, options.Output, {});
   }
   if (!global.Quiet)

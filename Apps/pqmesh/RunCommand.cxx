@@ -28,12 +28,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <unistd.h>
 
 namespace pqmesh
 {
@@ -53,6 +55,93 @@ public:
 
 private:
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+};
+
+/// The files pqmesh run may write into its folder (Documentation/cli.md).
+const std::vector<std::string>& RunFiles()
+{
+  static const std::vector<std::string> files = { "surface.vtp", "surface.png", "curvature.png",
+    "relative.png", "umbilics.vtp", "umbilic-regions.vtp", "umbilics.png", "lines.vtp", "lines.png",
+    "quads.vtp", "quads.png", "pq.vtp", "pq.obj", "pq.png", "overview.png", "summary.json" };
+  return files;
+}
+
+/// Where a run writes before its files replace the folder's: a hidden folder inside it (the
+/// same file system, so that each move is a rename), removed with what it holds unless
+/// committed. An interrupted or failed run thus leaves no file of its own, and never a mix of
+/// its files and an earlier run's.
+class StagingFolder
+{
+public:
+  explicit StagingFolder(const std::filesystem::path& folder)
+    : Folder(folder)
+    , Path(folder / Name())
+  {
+    std::error_code error;
+    std::filesystem::remove_all(Path, error);
+    if (!std::filesystem::create_directory(Path, error))
+    {
+      throw CommandError(
+        kFailure, Path.string() + ": cannot create the folder: " + error.message());
+    }
+  }
+  ~StagingFolder()
+  {
+    std::error_code error;
+    std::filesystem::remove_all(Path, error);
+  }
+  /// The staging folder's name (in the run's folder).
+  static std::string Name() { return ".pqmesh-run-" + std::to_string(::getpid()); }
+  /// `message` with the staging folder's files named as the run's folder's.
+  static std::string Public(std::string message)
+  {
+    const std::string hidden = "/" + Name();
+    for (std::size_t at = message.find(hidden); at != std::string::npos; at = message.find(hidden))
+    {
+      message.erase(at, hidden.size());
+    }
+    return message;
+  }
+  StagingFolder(const StagingFolder&) = delete;
+  StagingFolder& operator=(const StagingFolder&) = delete;
+
+  /// Where to write the run's file `name` (one of RunFiles()).
+  std::string File(const std::string& name) const
+  {
+    if (std::find(RunFiles().begin(), RunFiles().end(), name) == RunFiles().end())
+    {
+      throw CommandError(kFailure, "internal error: " + name + " is not a file of pqmesh run");
+    }
+    return (Path / name).string();
+  }
+
+  /// Moves `files` (in their order: summary.json last) into the folder, after removing the
+  /// files an earlier run wrote there that this one did not.
+  void Commit(const std::vector<std::string>& files) const
+  {
+    namespace fs = std::filesystem;
+    std::error_code error;
+    for (const std::string& name : RunFiles())
+    {
+      if (std::find(files.begin(), files.end(), name) == files.end())
+      {
+        fs::remove(Folder / name, error);
+      }
+    }
+    for (const std::string& name : files)
+    {
+      fs::rename(Path / name, Folder / name, error);
+      if (error)
+      {
+        throw CommandError(
+          kFailure, (Folder / name).string() + ": cannot write the file: " + error.message());
+      }
+    }
+  }
+
+private:
+  std::filesystem::path Folder;
+  std::filesystem::path Path;
 };
 
 void WritePicture(vtkPQScene* scene, const RunOptions& options, const std::string& path)
@@ -121,19 +210,12 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
   {
     throw CommandError(kUsage, "--image-size takes two sizes between 16 and 8192 pixels");
   }
-  std::vector<std::string> inputs = { options.Input };
-  for (const std::vector<std::string>* items :
-    { &options.Prescribe, &options.ManualUmbilics, &options.Seeds })
-  {
-    const std::vector<std::string> files = PointListFiles(*items);
-    inputs.insert(inputs.end(), files.begin(), files.end());
-  }
-  auto output = [&folder, &inputs](const char* name)
-  {
-    const std::string path = (folder / name).string();
-    RefuseToOverwrite(path, inputs);
-    return path;
-  };
+  // The staging folder is new: no input can be among its files (RefuseToOverwriteInputs checked
+  // the folder's own before the run).
+  const std::vector<std::string> inputs;
+  // A failed run leaves no summary.json (Documentation/cli.md): an earlier run's would present
+  // the folder as this run's result.
+  fs::remove(folder / "summary.json", error);
 
   nlohmann::ordered_json summary;
   summary["pqmesh"] = PQMESH_VERSION;
@@ -172,11 +254,10 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
     throw CommandError(
       kFailure, folder.string() + ": cannot create the folder: " + error.message());
   }
+  const StagingFolder staging(folder);
+  auto output = [&staging](const char* name) { return staging.File(name); };
   const std::string surfacePath = output("surface.vtp");
   const Stopwatch writeTime;
-  // From here files change: a summary left by an earlier run would present this run's partial
-  // output as complete.
-  fs::remove(folder / "summary.json", error);
   WriteMesh(surface, surfacePath, inputs);
   const double surfaceSeconds = validationSeconds + writeTime.Seconds();
 
@@ -443,12 +524,16 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
   summary["seconds"] = total.Seconds();
   try
   {
-    WriteFileAtomically(output("summary.json"), summary.dump(2) + "\n");
+    // A file name that is not UTF-8 is written with U+FFFD where its bytes are not.
+    WriteFileAtomically(output("summary.json"),
+      summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   }
   catch (const FileError& failure)
   {
     throw CommandError(kFailure, failure.what());
   }
+  ThrowIfInterrupted();
+  staging.Commit(files);
   if (!global.Quiet)
   {
     std::cout << "pqmesh run: wrote";
@@ -477,7 +562,21 @@ Command AddRunCommand(CLI::App& app, const GlobalOptions& global)
       {
         ApplyRunConfig(sub, ReadRunConfig(options->Config), options->Config);
       }
-      return RunPipeline(*options, global);
+      // Also the files the config names are inputs; every file run may write is an output.
+      std::vector<std::string> outputs;
+      for (const std::string& name : RunFiles())
+      {
+        outputs.push_back((std::filesystem::path(options->OutputFolder) / name).string());
+      }
+      RefuseToOverwriteInputs(*sub, outputs);
+      try
+      {
+        return RunPipeline(*options, global);
+      }
+      catch (const CommandError& error)
+      {
+        throw CommandError(error.Code, StagingFolder::Public(error.what()));
+      }
     } };
 }
 

@@ -1,7 +1,9 @@
 // pqmesh: planar quad meshes from relative principal curvature lines (command line).
 #include "CommandLine.h"
+#include "CommandSupport.h"
 
 #include "Support/Parallel.h"
+#include "Support/Text.h"
 
 #include <iostream>
 #include <new>
@@ -32,6 +34,7 @@ int main(int argc, char** argv)
     {
       if (command.Parser->parsed())
       {
+        RefuseToOverwriteInputs(*command.Parser);
         return command.Run();
       }
     }
@@ -39,7 +42,8 @@ int main(int argc, char** argv)
   }
   catch (const CommandError& error)
   {
-    std::cerr << "pqmesh: " << error.what() << "\n";
+    // Messages quote file names and bytes from files: no control character reaches the terminal.
+    std::cerr << "pqmesh: " << pqmesh::WithoutControlCharacters(error.what()) << "\n";
     return error.Code;
   }
   catch (const std::bad_alloc&)
@@ -49,7 +53,8 @@ int main(int argc, char** argv)
   }
   catch (const std::exception& error)
   {
-    std::cerr << "pqmesh: internal error: " << error.what() << "\n";
+    std::cerr << "pqmesh: internal error: " << pqmesh::WithoutControlCharacters(error.what())
+              << "\n";
     return kFailure;
   }
 }

@@ -1,4 +1,4 @@
-set(sources TestPqmeshCommand.cxx TestZoo.cxx)
+set(sources TestHostileInput.cxx TestPqmeshCommand.cxx TestZoo.cxx)
 if (PQMESH_HAVE_SHARED)
   list(APPEND sources TestPqmeshSharedData.cxx)
 endif ()

@@ -22,6 +22,12 @@ namespace pqmesh
 namespace testing
 {
 
+/// `path` quoted for the shell words RunProgram takes.
+inline std::string Quote(const std::string& path)
+{
+  return "'" + path + "'";
+}
+
 struct CommandResult
 {
   int Code = -1;

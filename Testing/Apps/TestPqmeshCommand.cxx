@@ -31,12 +31,8 @@ namespace
 {
 
 namespace fs = std::filesystem;
+using testing::Quote;
 using testing::RunPqmesh;
-
-std::string Quote(const std::string& path)
-{
-  return "'" + path + "'";
-}
 
 /// The entry of `pqmesh run`'s summary.json for stage `name` (null when there is none).
 nlohmann::json StageOf(const nlohmann::json& summary, const std::string& name)

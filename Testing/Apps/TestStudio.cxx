@@ -33,11 +33,7 @@ namespace
 {
 
 namespace fs = std::filesystem;
-
-std::string Quote(const std::string& path)
-{
-  return "'" + path + "'";
-}
+using testing::Quote;
 
 /// The studio with a time limit: a script that waits forever fails instead of hanging.
 testing::CommandResult RunStudio(const std::string& arguments, const std::string& environment = "")

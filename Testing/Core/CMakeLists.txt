@@ -6,6 +6,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestCurvature.cxx
     TestCurvatureLines.cxx
     TestDefaultSurface.cxx
+    TestLegacyVtkCheck.cxx
     TestMeshValidation.cxx
     TestMetamorphic.cxx
     TestObjReader.cxx

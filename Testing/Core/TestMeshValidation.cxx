@@ -165,7 +165,7 @@ TEST(MeshValidation, NegativeIndicesAreOutOfRange)
 TEST(MeshValidation, NamesAreDistinct)
 {
   std::set<std::string> names;
-  for (int d = 0; d <= static_cast<int>(MeshDefect::UnreferencedVertex); ++d)
+  for (int d = 0; d <= static_cast<int>(MeshDefect::CoordinateScale); ++d)
   {
     EXPECT_TRUE(names.insert(ToString(static_cast<MeshDefect>(d))).second);
   }

@@ -226,6 +226,36 @@ TEST(Planarization, RigidMotionAndRenumberingMoveTheResult)
   EXPECT_LT(largest, 1e-9 * size);
 }
 
+// Site coordinates: the net and its reference 1e7 sizes from the origin give the result moved.
+// The corner guard's face normals summed absolute positions and pointed anywhere there.
+TEST(Planarization, SiteCoordinatesMoveTheResult)
+{
+  const TriangleMesh reference = TranslationalReference();
+  const PolygonMesh net = NoisyNet();
+  const PlanarizationResult r = PlanarizeMesh(net, reference);
+  ASSERT_TRUE(r.Converged);
+  const double size = r.ReferenceDiagonal;
+  for (const double offset : { 1e5, 1e7 })
+  {
+    SCOPED_TRACE("offset " + std::to_string(offset) + " sizes");
+    const Eigen::Vector3d shift = offset * size * Eigen::Vector3d(0.6, -0.3, 0.74);
+    PolygonMesh movedNet = net;
+    movedNet.Coordinates.colwise() += shift;
+    Points movedPoints = reference.GetPoints();
+    movedPoints.colwise() += shift;
+    const TriangleMesh movedReference(movedPoints, reference.GetFaces());
+    const PlanarizationResult moved = PlanarizeMesh(movedNet, movedReference);
+    EXPECT_TRUE(moved.Converged);
+    EXPECT_EQ(moved.Iterations, r.Iterations);
+    Points back = moved.Mesh.Coordinates;
+    back.colwise() -= shift;
+    EXPECT_LT((back - r.Mesh.Coordinates).cwiseAbs().maxCoeff(), 1e-6 * size);
+    EXPECT_NEAR(
+      moved.Quality.MaxPlanarity, r.Quality.MaxPlanarity, 1e-3 * r.Quality.MaxPlanarity + 1e-9);
+    EXPECT_NEAR(moved.Quality.MaxAbsAngleDefect, r.Quality.MaxAbsAngleDefect, 1e-6);
+  }
+}
+
 TEST(Planarization, FacesWithEveryCornerFixedAreLeftAlone)
 {
   // A skew quad whose corners are all masked cannot become planar: it is neither a constraint

@@ -359,6 +359,53 @@ TEST(QuadExtraction, MovesScalesAndReordersWithTheNetwork)
   }
 }
 
+// Site coordinates: a model placed 1e7 model sizes from the origin (a surveyed site in metres)
+// gives the same mesh, moved. Newell normals of absolute positions lost every digit there
+// (38% quads instead of 87%).
+TEST(QuadExtraction, SiteCoordinatesGiveTheSameMesh)
+{
+  const auto surface = MakeDefaultRoof();
+  const GeneratedMesh generated = surface->Mesh(8000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  std::vector<Umbilic> umbilics;
+  const LineTracingResult network = Trace(mesh, EstimateCurvature(mesh), {}, {}, &umbilics);
+  const QuadExtractionResult reference = ExtractQuadMesh(mesh, network.Lines, umbilics);
+  const double size = mesh.BoundingBox().diagonal().norm();
+  for (const double offset : { 1e5, 1e7 })
+  {
+    SCOPED_TRACE("offset " + std::to_string(offset) + " model sizes");
+    const Eigen::Vector3d shift = offset * size * Eigen::Vector3d(0.6, -0.3, 0.74);
+    Points moved = generated.Coordinates;
+    moved.colwise() += shift;
+    const TriangleMesh movedMesh(moved, generated.Faces);
+    std::vector<TracedLine> lines = network.Lines;
+    for (TracedLine& line : lines)
+    {
+      for (Eigen::Vector3d& p : line.Points)
+      {
+        p += shift;
+      }
+    }
+    std::vector<Umbilic> movedUmbilics = umbilics;
+    for (Umbilic& u : movedUmbilics)
+    {
+      u.Position += shift;
+    }
+    const QuadExtractionResult q = ExtractQuadMesh(movedMesh, lines, movedUmbilics);
+    ASSERT_EQ(q.Mesh.Polygons.Values, reference.Mesh.Polygons.Values);
+    EXPECT_EQ(q.Kinds, reference.Kinds);
+    double worst = 0;
+    for (Index v = 0; v < q.Mesh.NumPoints(); ++v)
+    {
+      worst = std::max(
+        worst, (q.Mesh.Coordinates.col(v) - shift - reference.Mesh.Coordinates.col(v)).norm());
+    }
+    // The shifted coordinates themselves are rounded to 1e-16 × the offset.
+    EXPECT_LT(worst, 1e-13 * offset * size);
+    EXPECT_NEAR(q.Quality.QuadFraction, reference.Quality.QuadFraction, 1e-12);
+  }
+}
+
 // Both families started at one boundary point (a user seed on the boundary): the lines share
 // that boundary vertex, and the extraction ends with the surface's topology.
 TEST(QuadExtraction, LinesStartingAtOneBoundaryPoint)

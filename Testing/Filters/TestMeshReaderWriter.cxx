@@ -8,6 +8,9 @@
 #include "vtkPQDefaultSurfaceSource.h"
 #include "vtkPQErrorCode.h"
 #include "vtkPQMeshWriter.h"
+#include "vtkPQMessageCollector.h"
+
+#include <vtkCallbackCommand.h>
 
 #include <vtkErrorCode.h>
 #include <vtkFieldData.h>
@@ -325,6 +328,28 @@ TEST(MeshReaderWriter, WriterFailsCleanly)
   EXPECT_TRUE(Write(roof, target));
   EXPECT_GT(testing::ReadBytes(target).size(), 1000u);
   EXPECT_EQ(FilesIn(folder.Path()), 1u);
+
+  // Aborted during the write (pqmesh does so when a signal arrives): the old file stays and no
+  // temporary file is left, in every format.
+  for (const char* format : { "vtp", "vtk", "obj", "ply" })
+  {
+    const std::string aborted = folder.File(std::string("aborted.") + format);
+    testing::WriteBytes(aborted, "old");
+    vtkNew<vtkPQMeshWriter> writer;
+    writer->SetFileName(aborted.c_str());
+    writer->SetInputData(roof);
+    vtkNew<vtkCallbackCommand> abort;
+    abort->SetCallback([](vtkObject* caller, unsigned long, void*, void*)
+      { static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1); });
+    writer->AddObserver(vtkCommand::ProgressEvent, abort);
+    vtkNew<vtkPQMessageCollector> messages;
+    messages->Watch(writer);
+    EXPECT_EQ(writer->Write(), 0) << format;
+    EXPECT_NE(messages->GetErrorText().find("interrupted"), std::string::npos) << format;
+    EXPECT_EQ(testing::ReadBytes(aborted), "old") << format;
+    EXPECT_EQ(FilesIn(folder.Path()), 2u) << format;
+    fs::remove(aborted);
+  }
 }
 
 } // namespace

@@ -145,6 +145,17 @@ std::vector<BadMesh> MakeBadMeshes()
     AddPoint(mesh, Eigen::Vector3d(9, 9, 9));
     add("unreferenced-vertex", MeshDefect::UnreferencedVertex, mesh, false);
   }
+  {
+    // 1e-8 across: below the sizes pqmesh works at (a blank picture, no valid curvature).
+    GeneratedMesh mesh = MakeGrid();
+    mesh.Coordinates *= 1e-8 / 4;
+    add("coordinate-scale-tiny", MeshDefect::CoordinateScale, mesh);
+  }
+  {
+    GeneratedMesh mesh = MakeGrid();
+    mesh.Coordinates *= 1e80; // curvature was all invalid, the conformal map undefined
+    add("coordinate-scale-huge", MeshDefect::CoordinateScale, mesh);
+  }
   return fixtures;
 }
 

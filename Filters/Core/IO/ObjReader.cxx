@@ -1,5 +1,7 @@
 #include "IO/ObjReader.h"
 
+#include "Support/Text.h"
+
 #include "IO/InputFile.h"
 #include "IO/TokenStream.h"
 #include "Mesh/MeshValidation.h"
@@ -77,7 +79,7 @@ PolygonMesh ReadObj(std::istream& in, const std::string& name)
         }
         if (!ParseDouble(token, value))
         {
-          fail("'" + token.substr(0, 40) + "' is not a number");
+          fail("'" + PrintableText(token) + "' is not a number");
         }
         xyz.push_back(value);
       }
@@ -93,7 +95,7 @@ PolygonMesh ReadObj(std::istream& in, const std::string& name)
         long long id = 0;
         if (!ParseInteger(vertex, id))
         {
-          fail("'" + token.substr(0, 40) + "' is not a vertex index");
+          fail("'" + PrintableText(token) + "' is not a vertex index");
         }
         if (id == 0)
         {

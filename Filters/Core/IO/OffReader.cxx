@@ -1,5 +1,7 @@
 #include "IO/OffReader.h"
 
+#include "Support/Text.h"
+
 #include "IO/InputFile.h"
 #include "IO/TokenStream.h"
 #include "Mesh/MeshValidation.h"
@@ -25,7 +27,7 @@ PolygonMesh ReadOff(std::istream& in, const std::string& name)
   if (keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0)
   {
     tokens.Fail("not an OFF file (it must start with the keyword OFF, found '" +
-                keyword.substr(0, 40) + "')");
+                PrintableText(keyword) + "')");
   }
   const std::string prefix = keyword.substr(0, keyword.size() - 3);
   if (prefix.find('4') != std::string::npos || prefix.find('n') != std::string::npos)
@@ -83,7 +85,7 @@ PolygonMesh ReadOff(std::istream& in, const std::string& name)
       if (!ParseDouble(token, value))
       {
         tokens.Fail(
-          "vertex " + std::to_string(v) + ": '" + token.substr(0, 40) + "' is not a number");
+          "vertex " + std::to_string(v) + ": '" + PrintableText(token) + "' is not a number");
       }
       coordinates.push_back(value);
     }
@@ -107,7 +109,7 @@ PolygonMesh ReadOff(std::istream& in, const std::string& name)
     if (!ParseInteger(token, size))
     {
       tokens.Fail(
-        "face " + std::to_string(f) + ": '" + token.substr(0, 40) + "' is not a vertex count");
+        "face " + std::to_string(f) + ": '" + PrintableText(token) + "' is not a vertex count");
     }
     if (size < 3)
     {
@@ -124,7 +126,7 @@ PolygonMesh ReadOff(std::istream& in, const std::string& name)
       if (!ParseInteger(token, id))
       {
         tokens.Fail(
-          "face " + std::to_string(f) + ": '" + token.substr(0, 40) + "' is not a vertex index");
+          "face " + std::to_string(f) + ": '" + PrintableText(token) + "' is not a vertex index");
       }
       if (polygons.Values.size() >= kMaxElements)
       {
@@ -136,6 +138,13 @@ PolygonMesh ReadOff(std::istream& in, const std::string& name)
     }
     polygons.Offsets.push_back(static_cast<Index>(polygons.Values.size()));
     tokens.SkipRestOfLine(); // an optional colour
+  }
+  // More than the header announces: a file whose counts were not updated (or two meshes in
+  // one), which reading only the announced part would silently cut.
+  if (tokens.Next(token))
+  {
+    tokens.Fail("data after the " + std::to_string(numFaces) + " faces the header announces ('" +
+                PrintableText(token) + "'): the counts do not match the file");
   }
 
   CheckPolygonIndices(static_cast<std::size_t>(numVertices), polygons, faceLines);

@@ -1,5 +1,7 @@
 #include "IO/PlyReader.h"
 
+#include "Support/Text.h"
+
 #include "IO/InputFile.h"
 #include "IO/TokenStream.h"
 #include "Mesh/MeshValidation.h"
@@ -104,6 +106,17 @@ public:
   {
   }
 
+  /// Whether the file has nothing more (whitespace and comments aside, in ASCII).
+  bool AtEnd()
+  {
+    if (Mode == Format::Ascii)
+    {
+      std::string token;
+      return !Tokens.Next(token);
+    }
+    return In.peek() == std::char_traits<char>::eof();
+  }
+
   // Reads one value of `type` in instance `index` of `element` (named in errors only).
   double Read(Type type, const std::string& element, long long index)
   {
@@ -117,7 +130,7 @@ public:
       double value = 0;
       if (!ParseDouble(token, value))
       {
-        Fail(Where(element, index) + ": '" + token.substr(0, 40) + "' is not a number");
+        Fail(Where(element, index) + ": '" + PrintableText(token) + "' is not a number");
       }
       return value;
     }
@@ -167,7 +180,7 @@ public:
 
   static std::string Where(const std::string& element, long long index)
   {
-    return "'" + element + "' " + std::to_string(index);
+    return "'" + PrintableText(element) + "' " + std::to_string(index);
   }
 
   [[noreturn]] void Fail(const std::string& defect) const
@@ -258,7 +271,7 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
       }
       else
       {
-        fail(lineNumber, "unknown PLY format '" + words[1].substr(0, 40) + "'");
+        fail(lineNumber, "unknown PLY format '" + PrintableText(words[1]) + "'");
       }
       haveFormat = true;
     }
@@ -285,7 +298,7 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
         if (!ParseType(words[2], property.CountType) || !ParseType(words[3], property.ValueType) ||
             property.CountType == Type::Float32 || property.CountType == Type::Float64)
         {
-          fail(lineNumber, "unknown or unusable types in '" + line.substr(0, 80) + "'");
+          fail(lineNumber, "unknown or unusable types in '" + PrintableText(line, 80) + "'");
         }
         property.Name = words[4];
       }
@@ -293,7 +306,7 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
       {
         if (!ParseType(words[1], property.ValueType))
         {
-          fail(lineNumber, "unknown property type '" + words[1].substr(0, 40) + "'");
+          fail(lineNumber, "unknown property type '" + PrintableText(words[1]) + "'");
         }
         property.Name = words[2];
       }
@@ -306,7 +319,7 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
     }
     else
     {
-      fail(lineNumber, "unknown header line '" + line.substr(0, 80) + "'");
+      fail(lineNumber, "unknown header line '" + PrintableText(line, 80) + "'");
     }
   }
   if (!haveFormat)
@@ -356,7 +369,7 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
           static_cast<double>(element.Count) * smallest > static_cast<double>(size)))
     {
       fail(lineNumber, "the header announces " + std::to_string(element.Count) + " '" +
-                         element.Name +
+                         PrintableText(element.Name) +
                          "' elements, more than the file can hold (truncated or corrupt)");
     }
   }
@@ -437,6 +450,12 @@ PolygonMesh ReadPly(std::istream& in, const std::string& name, std::size_t size)
         xyz.insert(xyz.end(), point, point + 3);
       }
     }
+  }
+  if (!values.AtEnd())
+  {
+    // More than the header announces: reading only the announced part would cut it silently.
+    values.Fail("data after the last element the header announces: the counts do not match "
+                "the file");
   }
   mesh.Coordinates =
     Eigen::Map<const Points>(xyz.data(), 3, static_cast<Eigen::Index>(xyz.size() / 3));

@@ -87,6 +87,8 @@ LineTracingResult Tracer::Run(
   }
   if (Mesh.NumFaces() > 0)
   {
+    // Ten times the length of a whole network at the median spacing (both families).
+    RejectedLengthBudget = 10 * 2 * Mesh.TotalArea() / std::max(result.MedianSpacing, MeanEdge);
     SetUpDomain(result, parameters);
     SeedInitial(userSeeds);
     RunQueue();
@@ -95,6 +97,10 @@ LineTracingResult Tracer::Run(
   ComputeCoverage(result);
   result.NumRejected = NumRejected;
   result.NumSeedsTried = NumSeedsTried;
+  result.NumSeedsTooShort = NumSeedsTooShort;
+  result.RejectionBudgetExhausted = BudgetExhausted;
+  result.MinimumLengthUnreachable =
+    !spacings.empty() && Options.MinimumLengthFactor * result.MinimumSpacing > MaximumLength;
   for (const TracedLine& line : Lines)
   {
     ++result.NumLines[static_cast<std::size_t>(line.Family - 1)];

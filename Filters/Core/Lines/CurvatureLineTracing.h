@@ -45,7 +45,13 @@
 //   kInvalidField    it enters a face with an invalid corner tensor or with corner normals
 //                    that disagree with the face.
 // A line shorter than MinimumLengthFactor × d is removed; its seed is tried once more with
-// the stopping distance halved (lines squeezed between others), and dropped if still short.
+// the stopping distance halved (lines squeezed between others), and dropped if still short. A
+// short closed line is not retried (it is the same loop at any stopping distance), and seeds
+// within d / 2 of it are not traced; nor is a seed where MinimumLengthFactor × d exceeds
+// MaximumLength (no line is longer): a minimum no line can reach costs no tracing. Once the
+// removed lines add up to ten times the length of a whole network (2 × area / median d), the
+// seeding stops (RejectionBudgetExhausted): a minimum longer than the surface's lines are
+// costs ten networks' tracing, not one per vertex.
 //
 // Spacing (4.23, 4.24). The optimal distance between lines of family a at p is
 //   d = 2 sqrt(ε (2 / (c + |kn|) − ε)),
@@ -169,6 +175,16 @@ struct LineTracingResult
   /// Lines removed for being too short (their retries included).
   Index NumRejected = 0;
   Index NumSeedsTried = 0;
+  /// Seeds not traced because their line could not reach MinimumLengthFactor × d: d that
+  /// large exceeds MaximumLength, or the seed lies on a closed line already removed as short.
+  Index NumSeedsTooShort = 0;
+  /// No line can be long enough anywhere: MinimumLengthFactor × the smallest d exceeds
+  /// MaximumLength (then there are no lines, and no time was spent tracing them).
+  bool MinimumLengthUnreachable = false;
+  /// The removed lines reached ten times the length of a whole network (2 × area / median d)
+  /// and the seeding stopped there: MinimumLengthFactor asks for lines longer than the
+  /// surface's lines are; the network is what was found until then.
+  bool RejectionBudgetExhausted = false;
   /// Per family, the share of the area farther than 1.5 d from that family's lines (see
   /// Coverage above), in [0, 1].
   std::array<double, 2> UncoveredFraction{ 0, 0 };

@@ -1,5 +1,7 @@
 #include "Lines/LineNetwork.h"
 
+#include "Support/Text.h"
+
 #include <algorithm>
 
 namespace pqmesh
@@ -53,6 +55,25 @@ LineNetworkResult ComputeLineNetwork(const TriangleMesh& mesh, const StageFields
   {
     result.Warnings.push_back(
       "Domain CONFORMAL: " + result.Network.DomainFallback + "; the lines are traced on the mesh");
+  }
+  if (result.Network.MinimumLengthUnreachable)
+  {
+    const LineTracingResult& n = result.Network;
+    result.Warnings.push_back(
+      "MinimumLengthFactor " + FormatNumber(options.Tracing.MinimumLengthFactor) +
+      " × the smallest spacing " + FormatNumber(n.MinimumSpacing) +
+      " exceeds the longest a line may be (MaximumLength " + FormatNumber(n.MaximumLength) +
+      "): no line can be kept" + (n.Lines.empty() ? "" : " but where the spacing is smaller"));
+  }
+  if (result.Network.RejectionBudgetExhausted)
+  {
+    const LineTracingResult& n = result.Network;
+    result.Warnings.push_back("MinimumLengthFactor " +
+                              FormatNumber(options.Tracing.MinimumLengthFactor) + ": " +
+                              std::to_string(n.NumRejected) +
+                              " lines were shorter and removed, ten times the length of a whole "
+                              "network; the seeding stopped there, with " +
+                              std::to_string(n.Lines.size()) + " lines");
   }
   return result;
 }

@@ -212,6 +212,13 @@ bool Tracer::TraceSeed(const Seed& seed)
     return false;
   }
   const double d = Spacing(ff, x, local, seed.Family);
+  // No line is longer than MaximumLength; and a seed on a short loop traces that loop again.
+  if (Options.MinimumLengthFactor * d > MaximumLength ||
+      ShortLoops[fi].AnyWithin(seed.Position, 0.5 * d))
+  {
+    ++NumSeedsTooShort;
+    return false;
+  }
   const Eigen::Vector3d start =
     seed.Umbilic >= 0 ? seed.Direction : Eigen::Vector3d(ff.Direction3D(local.Directions[fi]));
   const Index lineId = static_cast<Index>(Lines.size());
@@ -284,7 +291,21 @@ bool Tracer::TraceSeed(const Seed& seed)
       Samples[fi].Remove(static_cast<Index>(s));
     }
     ++NumRejected;
-    if (!seed.Retry)
+    RejectedLength += line.Length;
+    if (RejectedLength > RejectedLengthBudget)
+    {
+      BudgetExhausted = true;
+      Queue = {};
+      return false;
+    }
+    if (line.Closed)
+    {
+      for (const Eigen::Vector3d& p : line.Points)
+      {
+        ShortLoops[fi].Add(p);
+      }
+    }
+    else if (!seed.Retry)
     {
       Seed retry = seed;
       retry.Retry = true;
@@ -357,7 +378,7 @@ void Tracer::AddSeedsAlong(const TracedLine& line)
 
 void Tracer::RunQueue()
 {
-  while (!Queue.empty())
+  while (!Queue.empty() && !BudgetExhausted)
   {
     if (Options.MaximumLines > 0 && static_cast<Index>(Lines.size()) >= Options.MaximumLines)
     {
@@ -412,7 +433,7 @@ void Tracer::FillPass()
   std::stable_sort(order.begin(), order.end(),
     [&](Index a, Index b)
     { return anisotropy[static_cast<std::size_t>(a)] > anisotropy[static_cast<std::size_t>(b)]; });
-  for (std::size_t i = 0; i < order.size(); ++i)
+  for (std::size_t i = 0; i < order.size() && !BudgetExhausted; ++i)
   {
     ProgressFraction = static_cast<double>(i) / static_cast<double>(order.size());
     if (Options.MaximumLines > 0 && static_cast<Index>(Lines.size()) >= Options.MaximumLines)

@@ -285,11 +285,19 @@ private:
 
   std::array<GrowingPointIndex, 2> Samples;
   std::array<std::vector<SampleInfo>, 2> SampleLines;
+  /// Per family, the points of closed lines removed for being too short: any seed on or next to
+  /// one traces the same loop again (its stopping distance plays no part), so none is tried.
+  std::array<GrowingPointIndex, 2> ShortLoops;
   std::priority_queue<Seed, std::vector<Seed>, SeedOrder> Queue;
   std::uint64_t NextOrder = 0;
   std::vector<TracedLine> Lines;
   Index NumRejected = 0;
   Index NumSeedsTried = 0;
+  Index NumSeedsTooShort = 0;
+  /// The length of the removed lines, and the most it may reach before the seeding stops
+  /// (RejectionBudget, CurvatureLineTracing.h).
+  double RejectedLength = 0, RejectedLengthBudget = 0;
+  bool BudgetExhausted = false;
   int MaxLevel = 0;
   double ProgressFraction = 0;
   std::uint64_t Calls = 0;

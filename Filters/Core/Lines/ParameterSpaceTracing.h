@@ -1,8 +1,8 @@
-// Curvature lines traced in a disc's conformal parameter domain (Documentation/fields.md; thesis 4.2.2 and
-// chapter 8 name the dependence of on-mesh tracing on the triangulation): the (relative)
-// tensor field is carried into the plane of ConformalParameterization.h, made a smooth function
-// of the parameters there, and integrated with an adaptive Runge–Kutta scheme of order 5(4);
-// the lines are mapped back onto the mesh.
+// Curvature lines traced in a disc's conformal parameter domain (Documentation/fields.md;
+// thesis 4.2.2 and chapter 8 name the dependence of on-mesh tracing on the triangulation): the
+// (relative) tensor field is carried into the plane of ConformalParameterization.h, made a smooth
+// function of the parameters there, and integrated with an adaptive Runge–Kutta scheme of order
+// 5(4); the lines are mapped back onto the mesh.
 //
 // Field in the plane. At each vertex the map's differential J_v (the 2 × 2 least-squares fit of
 // the parameter differences to the tangent-plane differences over its one-ring) carries the

@@ -31,6 +31,8 @@ const char* ToString(MeshDefect defect)
       return "inconsistent-orientation";
     case MeshDefect::UnreferencedVertex:
       return "unreferenced-vertex";
+    case MeshDefect::CoordinateScale:
+      return "coordinate-scale";
   }
   return "unknown";
 }
@@ -118,6 +120,43 @@ MeshIssue CheckCoordinates(const Points& points)
     out << (issue.Count > issue.Elements.size() ? ", ..." : "");
     issue.Message = out.str();
   }
+  return issue;
+}
+
+MeshIssue CheckCoordinateScale(const Points& points)
+{
+  MeshIssue issue;
+  issue.Defect = MeshDefect::CoordinateScale;
+  issue.Level = Severity::Error;
+  if (points.cols() == 0 || !points.allFinite())
+  {
+    return issue;
+  }
+  const double size = (points.rowwise().maxCoeff() - points.rowwise().minCoeff()).norm();
+  const double largest = points.cwiseAbs().maxCoeff();
+  std::ostringstream out;
+  out.precision(3);
+  if (largest > kLargestCoordinate)
+  {
+    out << "a coordinate is " << largest << ": pqmesh works with coordinates up to "
+        << kLargestCoordinate << " (rescale the model, or move it to the origin)";
+  }
+  else if (size > 0 && size < kSmallestModelSize)
+  {
+    out << "the model is " << size << " across: pqmesh works with models at least "
+        << kSmallestModelSize << " across (rescale it, e.g. to other units)";
+  }
+  else if (size > 0 && size < kSmallestRelativeSize * largest)
+  {
+    out << "the model is " << size << " across at coordinates up to " << largest
+        << ": its shape is below the coordinates' rounding (move it to the origin)";
+  }
+  else
+  {
+    return issue;
+  }
+  issue.Count = 1;
+  issue.Message = out.str();
   return issue;
 }
 

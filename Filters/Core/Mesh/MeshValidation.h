@@ -30,6 +30,8 @@ enum class MeshDefect
   InconsistentOrientation, ///< neighbouring faces disagree on an edge's direction; elements: vertex
                            ///< pairs
   UnreferencedVertex,      ///< a point no face uses (a warning only); elements: vertices
+  CoordinateScale,         ///< the model is too small or too far out for double precision (see
+                           ///< CheckCoordinateScale); no elements
 };
 
 /// A short stable name, e.g. "non-manifold-edge" (used in messages and in JSON).
@@ -94,6 +96,17 @@ ValidationReport ValidateMesh(
 /// Checks that every point is finite. Returns a NonFiniteCoordinate issue, or an issue with
 /// Count == 0 when all coordinates are finite.
 MeshIssue CheckCoordinates(const Points& points);
+
+/// The sizes pqmesh works at: a model at least kSmallestModelSize across (its bounding-box
+/// diagonal), coordinates up to kLargestCoordinate, and a model at least kSmallestRelativeSize
+/// times its largest coordinate (a shape far below the coordinates' rounding has no
+/// curvature). Site coordinates (a model 1e7 sizes from the origin) are well inside.
+constexpr double kSmallestModelSize = 1e-6;
+constexpr double kLargestCoordinate = 1e15;
+constexpr double kSmallestRelativeSize = 1e-11;
+
+/// A CoordinateScale issue (Count 1) when the finite `points` are outside those sizes.
+MeshIssue CheckCoordinateScale(const Points& points);
 
 /// Checks the vertex indices of polygons given in compressed rows against `numPoints`: the one
 /// check that must run before anything reads a point through a face. Returns an

@@ -79,6 +79,18 @@ double PolygonAngleDefect(const Points& points, Span<Index> corners)
   return static_cast<double>(n - 2) * M_PI - sum;
 }
 
+Eigen::Vector3d PolygonNormal(const Points& points, Span<Index> corners)
+{
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  const std::size_t size = corners.size();
+  for (std::size_t i = 1; i + 1 < size; ++i)
+  {
+    n += (points.col(corners[i]) - points.col(corners[0]))
+           .cross(points.col(corners[i + 1]) - points.col(corners[0]));
+  }
+  return n;
+}
+
 double PolygonArea(const Points& points, Span<Index> corners)
 {
   const std::size_t n = corners.size();

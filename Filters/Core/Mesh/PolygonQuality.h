@@ -27,6 +27,11 @@ double PolygonPlanarity(const Points& points, Span<Index> corners);
 /// (n − 2)π − Σ interior angles, in radians.
 double PolygonAngleDefect(const Points& points, Span<Index> corners);
 
+/// Newell's normal of the polygon `corners` of `points`, unnormalised (its length is twice the
+/// area projected along it). Summed over edge vectors from the first corner, not over
+/// positions: a model far from the origin (site coordinates, 1e7) keeps its digits.
+Eigen::Vector3d PolygonNormal(const Points& points, Span<Index> corners);
+
 /// Area of the fan of triangles from the corners' centroid (the area of a planar polygon, a
 /// fair value for a skew one).
 double PolygonArea(const Points& points, Span<Index> corners);

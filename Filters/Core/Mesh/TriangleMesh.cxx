@@ -195,6 +195,10 @@ private:
   void CheckCoordinates()
   {
     MeshIssue issue = pqmesh::CheckCoordinates(Mesh.Coordinates);
+    if (issue.Count == 0)
+    {
+      issue = pqmesh::CheckCoordinateScale(Mesh.Coordinates);
+    }
     if (issue.Count > 0)
     {
       Report.Issues.push_back(std::move(issue));

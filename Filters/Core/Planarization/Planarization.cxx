@@ -77,11 +77,28 @@ PlanarizationResult PlanarizeMesh(const PolygonMesh& mesh, const TriangleMesh& r
     }
     working.Polygons.Offsets.push_back(static_cast<Index>(working.Polygons.Values.size()));
   }
-  Planarizer planarizer(
-    working, reference, planarization::SetUp(working, lineIds, options), options);
+  planarization::Problem problem = planarization::SetUp(working, lineIds, options);
+  const std::vector<char> fixed = problem.Fixed;
+  Planarizer planarizer(working, reference, std::move(problem), options);
   PlanarizationResult result = planarizer.Run(progress);
   result.Mesh.Polygons = mesh.Polygons;
   result.Quality = MeasurePolygonMesh(result.Mesh);
+  // Faces that cannot change (every corner fixed) and are not planar: the convergence test
+  // leaves them out, the result reports them; with no free vertex at all, nothing converged.
+  for (Index f = 0; f < working.NumPolygons(); ++f)
+  {
+    const Span<Index> corners = working.Polygons.Row(f);
+    if (std::all_of(corners.begin(), corners.end(),
+          [&fixed](Index v) { return fixed[static_cast<std::size_t>(v)] != 0; }) &&
+        PolygonPlanarity(result.Mesh.Coordinates, corners) > options.Tolerance)
+    {
+      ++result.NumFrozenFaces;
+    }
+  }
+  if (result.NumFixed == working.NumPoints() && result.NumFrozenFaces > 0)
+  {
+    result.Converged = false;
+  }
   result.ReferenceDiagonal = reference.BoundingBox().diagonal().norm();
   return result;
 }

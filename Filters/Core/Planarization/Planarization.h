@@ -85,6 +85,10 @@ struct PlanarizationResult
   int Iterations = 0;
   bool Converged = false;
   Index NumFixed = 0;
+  /// Faces whose corners are all fixed and whose planarity exceeds Tolerance: nothing can
+  /// make them planar, and Converged speaks of the other faces. When every vertex is fixed
+  /// and such a face exists, Converged is false.
+  Index NumFrozenFaces = 0;
   Index NumConstraints = 0;
   Index NumFairnessTriples = 0;
   /// The reference's bounding-box diagonal (closeness figures are reported against it).

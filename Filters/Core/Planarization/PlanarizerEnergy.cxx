@@ -124,13 +124,8 @@ Planarizer::Planarizer(const PolygonMesh& mesh, const TriangleMesh& reference, P
     EdgeFloors[k] = kShortestEdge * (mesh.Coordinates.col(Setup.Corners[k].Corners[2]) -
                                       mesh.Coordinates.col(Setup.Corners[k].Corners[1]))
                                       .norm();
-    const Span<Index> face = mesh.Polygons.Row(Setup.Corners[k].Face);
-    Vector3 normal = Vector3::Zero();
-    for (std::size_t i = 0; i < face.size(); ++i)
-    {
-      normal +=
-        mesh.Coordinates.col(face[i]).cross(mesh.Coordinates.col(face[(i + 1) % face.size()]));
-    }
+    const Vector3 normal =
+      PolygonNormal(mesh.Coordinates, mesh.Polygons.Row(Setup.Corners[k].Face));
     TurnNormals[k] = normal.norm() > 0 ? Vector3(normal.normalized()) : Vector3::Zero();
     // Only corners that are convex (or straight) in the input are guarded: unfolding a face
     // the input has folded is a repair this stage cannot make, and the penalty of trying

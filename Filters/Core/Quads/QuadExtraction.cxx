@@ -87,10 +87,11 @@ std::array<std::vector<PathPoint>, 2> SplitPath(const std::vector<PathPoint>& pa
 
 Eigen::Vector3d PolygonNormal(const std::vector<Eigen::Vector3d>& corners)
 {
+  // Over edge vectors from the first corner (Mesh/PolygonQuality.h's PolygonNormal).
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < corners.size(); ++i)
+  for (std::size_t i = 1; i + 1 < corners.size(); ++i)
   {
-    n += corners[i].cross(corners[(i + 1) % corners.size()]);
+    n += (corners[i] - corners[0]).cross(corners[i + 1] - corners[0]);
   }
   return n;
 }
@@ -100,11 +101,14 @@ bool ContainsProjected(
 {
   const auto basis = TangentBasis(n);
   std::vector<Eigen::Vector2d> flat(corners.size());
+  const Eigen::Vector3d& origin = corners.front(); // local coordinates keep the digits
   for (std::size_t i = 0; i < corners.size(); ++i)
   {
-    flat[i] = Eigen::Vector2d(corners[i].dot(basis[0]), corners[i].dot(basis[1]));
+    const Eigen::Vector3d c = corners[i] - origin;
+    flat[i] = Eigen::Vector2d(c.dot(basis[0]), c.dot(basis[1]));
   }
-  return Inside2(flat, Eigen::Vector2d(p.dot(basis[0]), p.dot(basis[1])));
+  const Eigen::Vector3d q = p - origin;
+  return Inside2(flat, Eigen::Vector2d(q.dot(basis[0]), q.dot(basis[1])));
 }
 
 std::size_t NumSegments(const TracedLine& line)

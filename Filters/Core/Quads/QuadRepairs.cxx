@@ -236,7 +236,8 @@ void Extractor::CutPolygons(bool allPolygons)
       TangentBasis(normal.norm() > 0 ? normal.normalized() : Eigen::Vector3d::UnitZ());
     for (std::size_t i = 0; i < corners.size(); ++i)
     {
-      uv[i] = Eigen::Vector2d(corners[i].dot(basis[0]), corners[i].dot(basis[1]));
+      const Eigen::Vector3d c = corners[i] - corners[0]; // local: site coordinates keep digits
+      uv[i] = Eigen::Vector2d(c.dot(basis[0]), c.dot(basis[1]));
     }
     const bool keep =
       allPolygons ? polygon.size() == 4 && ConvexMinimumAngle(uv) > 0.0 : NearlyConvex(uv);

@@ -250,8 +250,11 @@ void Extractor::FindCrossings()
     {
       const Index face = segments[s].Face;
       const auto basis = TangentBasis(Mesh.FaceNormal(face));
-      auto flat = [&basis](const Eigen::Vector3d& p)
-      { return Eigen::Vector2d(p.dot(basis[0]), p.dot(basis[1])); };
+      // In coordinates local to the face: far from the origin (site coordinates) the
+      // projections of absolute positions would lose the digits the crossings need.
+      const Eigen::Vector3d origin = Mesh.Point(Mesh.GetFace(face)[0]);
+      auto flat = [&basis, &origin](const Eigen::Vector3d& p)
+      { return Eigen::Vector2d((p - origin).dot(basis[0]), (p - origin).dot(basis[1])); };
       for (const Segment* a : family[0])
       {
         const TracedLine& la = Lines[static_cast<std::size_t>(a->Line)];

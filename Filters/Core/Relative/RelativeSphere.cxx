@@ -19,9 +19,11 @@ namespace pqmesh
 namespace
 {
 
+/// A size R can have: 1e-100 to 1e100 (the relative curvatures, curvatures times R's radii,
+/// and their squares stay normal doubles; R's scale does not matter, only its shape).
 bool PositiveFinite(double value)
 {
-  return value > 0 && std::isfinite(value);
+  return value >= 1e-100 && value <= 1e100;
 }
 
 class SphereR : public RelativeSphere
@@ -186,7 +188,7 @@ std::unique_ptr<RelativeSphere> RelativeSphere::Sphere(double radius)
 {
   if (!PositiveFinite(radius))
   {
-    throw InputError("the relative sphere's radius must be positive and finite");
+    throw InputError("the relative sphere's radius must be positive (between 1e-100 and 1e100)");
   }
   return std::make_unique<SphereR>(radius);
 }
@@ -195,7 +197,7 @@ std::unique_ptr<RelativeSphere> RelativeSphere::Ellipsoid(double a, double b, do
 {
   if (!PositiveFinite(a) || !PositiveFinite(b) || !PositiveFinite(c))
   {
-    throw InputError("the relative ellipsoid's axes must be positive and finite");
+    throw InputError("the relative ellipsoid's axes must be positive (between 1e-100 and 1e100)");
   }
   return std::make_unique<EllipsoidR>(Eigen::Vector3d(a, b, c));
 }
@@ -205,7 +207,8 @@ std::unique_ptr<RelativeSphere> RelativeSphere::Superellipsoid(
 {
   if (!PositiveFinite(a) || !PositiveFinite(b) || !PositiveFinite(c))
   {
-    throw InputError("the relative superellipsoid's axes must be positive and finite");
+    throw InputError(
+      "the relative superellipsoid's axes must be positive (between 1e-100 and 1e100)");
   }
   if (!(l > 1) || !std::isfinite(l))
   {

@@ -1,5 +1,5 @@
 # Support: errors, progress and cancellation, threads, the index types, atomic file writes,
-# memory figures.
+# memory figures, text for messages.
 pqmesh_core_folder(Support
   HEADERS
     AtomicFile.h
@@ -10,9 +10,11 @@ pqmesh_core_folder(Support
     Parallel.h
     ProcessMemory.h
     Progress.h
+    Text.h
     Types.h
   SOURCES
     AtomicFile.cxx
     Parallel.cxx
     ProcessMemory.cxx
+    Text.cxx
 )
