@@ -2,7 +2,11 @@
 #include "CommandSupport.h"
 
 #include "Commands.h"
+
+#include "Mesh/MeshValidation.h"
+
 #include "vtkPQArrayNames.h"
+#include "vtkPQConversion.h"
 
 #include "vtkPQMessageCollector.h"
 #include "vtkPQScene.h"
@@ -291,14 +295,20 @@ int RunRender(const RenderOptions& options, const GlobalOptions& global)
     if (!data.count(file))
     {
       vtkSmartPointer<vtkPolyData> mesh = ReadMesh(file, global).Mesh;
-      for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+      // Drawn as it is, but not at coordinates no picture can show (NaN; a model 1e-8 across
+      // rendered blank): the validator's checks of the coordinates.
+      if (mesh->GetPoints())
       {
-        double p[3];
-        mesh->GetPoint(i, p);
-        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+        const Points points = convert::ToPoints(mesh->GetPoints());
+        MeshIssue issue = CheckCoordinates(points);
+        if (issue.Count == 0)
         {
-          throw CommandError(kBadInput, file + ": non-finite-coordinate: point " +
-                                          std::to_string(i) + " has a NaN or infinite coordinate");
+          issue = CheckCoordinateScale(points);
+        }
+        if (issue.Count > 0)
+        {
+          throw CommandError(
+            kBadInput, file + ": " + ToString(issue.Defect) + ": " + issue.Message);
         }
       }
       // VTK draws whatever the cells say: an index past the points would read past the end,
