@@ -292,6 +292,37 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   EXPECT_EQ(files, summary["files"].size());
 }
 
+// README's figures of the default surface, at the settings it states (run's defaults: edge length
+// 0.2, n-gons split; and with --keep-ngons). The run is deterministic (no seed), so the bars
+// are the stated figures' rounding.
+TEST(PqmeshCommand, ReadmeFiguresOfTheDefaultSurface)
+{
+  const testing::TemporaryFolder folder;
+  for (const bool keep : { false, true })
+  {
+    SCOPED_TRACE(keep ? "--keep-ngons" : "n-gons split");
+    const std::string out = folder.File(keep ? "kept" : "split");
+    const auto result = RunPqmesh(std::string("-q run --image-size 64 48") +
+                                  (keep ? " --keep-ngons" : "") + " -o " + Quote(out));
+    ASSERT_EQ(result.Code, 0) << result.Err;
+    std::ifstream in(out + "/summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    const nlohmann::json quads = StageOf(summary, "quads");
+    const nlohmann::json pq = StageOf(summary, "pq");
+    // "89.5% on pqmesh run's mesh (90.8% with n-gons split, run's default)"
+    EXPECT_NEAR(quads["quadFraction"].get<double>(), keep ? 0.895 : 0.908, 0.0005);
+    if (!keep)
+    {
+      // "the default surface's PQ mesh planar to 5.6e-5 within 0.16% of its diagonal"
+      EXPECT_TRUE(pq["converged"].get<bool>());
+      EXPECT_LT(pq["maxPlanarity"].get<double>(), 5.65e-5);
+      EXPECT_GT(pq["maxPlanarity"].get<double>(), 5.55e-5);
+      EXPECT_LT(pq["maxClosenessOfDiagonal"].get<double>(), 0.00165);
+      EXPECT_GT(pq["maxClosenessOfDiagonal"].get<double>(), 0.00155);
+    }
+  }
+}
+
 TEST(PqmeshCommand, RunOnAnInputFileAndItsFailures)
 {
   const testing::TemporaryFolder folder;
