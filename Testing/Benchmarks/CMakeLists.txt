@@ -76,7 +76,8 @@ if (CGAL_FOUND)
   target_link_libraries(PQMeshUmbilicPeer PRIVATE PQMeshTestSupport CGAL::CGAL
     CGAL::Eigen3_support)
   target_compile_options(PQMeshUmbilicPeer PRIVATE ${PQMESH_WARNINGS})
-  add_test(NAME benchmark-umbilic-peer COMMAND PQMeshUmbilicPeer --vertices 2000)
+  # At the documented size, with umbilics.md's clean-mesh comparison asserted (--check).
+  add_test(NAME benchmark-umbilic-peer COMMAND PQMeshUmbilicPeer --vertices 20000 --check)
   set_tests_properties(benchmark-umbilic-peer PROPERTIES LABELS benchmark)
 else ()
   message(STATUS "CGAL not found: skipping PQMeshCurvaturePeer (the CGAL curvature comparison)")

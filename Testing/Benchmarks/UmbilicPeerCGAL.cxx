@@ -161,10 +161,15 @@ int main(int argc, char** argv)
   using namespace pqmesh;
   int vertices = 20000;
   double patch = 2;
+  bool check = false; // assert what Documentation/umbilics.md says of the clean rows
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    if ((arg == "--vertices" || arg == "--patch") && i + 1 < argc)
+    if (arg == "--check")
+    {
+      check = true;
+    }
+    else if ((arg == "--vertices" || arg == "--patch") && i + 1 < argc)
     {
       const double value = std::atof(argv[++i]);
       if (arg == "--vertices")
@@ -178,7 +183,7 @@ int main(int argc, char** argv)
     }
     else if (arg == "--help" || arg == "-h")
     {
-      std::cout << "usage: " << argv[0] << " [--vertices N] [--patch S]\n";
+      std::cout << "usage: " << argv[0] << " [--vertices N] [--patch S] [--check]\n";
       return 0;
     }
     else
@@ -223,15 +228,29 @@ int main(int argc, char** argv)
     { "noise 0.1 h", "ours, integral invariants (12 h, quartic, 2 smoothing steps)", &noisy,
       [&ii](const TriangleMesh& m) { return EstimateCurvature(m, ii); } },
   };
+  int failures = 0;
   for (const Case& c : cases)
   {
     const TriangleMesh mesh(c.Generated->Coordinates, c.Generated->Faces);
     const double h = mesh.MeanEdgeLength();
     const CurvatureField field = c.Estimate(mesh);
     const Detection ours = Ours(mesh, field);
-    Row(c.Mesh, c.Field, "pqmesh", ours, Measure(ours.Positions, truth, h));
+    const Errors ourErrors = Measure(ours.Positions, truth, h);
+    Row(c.Mesh, c.Field, "pqmesh", ours, ourErrors);
     const Detection cgal = Cgal(mesh, field, patch);
-    Row(c.Mesh, c.Field, "CGAL", cgal, Measure(cgal.Positions, truth, h));
+    const Errors cgalErrors = Measure(cgal.Positions, truth, h);
+    Row(c.Mesh, c.Field, "CGAL", cgal, cgalErrors);
+    // umbilics.md: on a clean mesh both find the four, pqmesh's positions 3.6-6x closer
+    // (measured at 20000 vertices; asserted at 3x).
+    if (check && c.Mesh == "clean" &&
+        (ours.Positions.size() != 4 || cgal.Positions.size() != 4 ||
+          !(3 * ourErrors.Mean <= cgalErrors.Mean)))
+    {
+      std::cerr << "check failed: " << c.Field << ": pqmesh " << ours.Positions.size()
+                << " umbilics, mean error " << ourErrors.Mean << " h; CGAL "
+                << cgal.Positions.size() << ", " << cgalErrors.Mean << " h\n";
+      ++failures;
+    }
   }
-  return 0;
+  return failures == 0 ? 0 : 1;
 }
