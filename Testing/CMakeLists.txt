@@ -8,8 +8,17 @@ if (EXISTS "${PQMESH_SHARED_DIR}/data/SOURCES.md")
 else ()
   set(PQMESH_HAVE_SHARED OFF)
   message(WARNING "No shared data at PQMESH_SHARED_DIR='${PQMESH_SHARED_DIR}': the tests on "
-    "../shared/data and the contract check are not registered")
+    "../shared/data and the contract check are skipped")
 endif ()
+
+# pqmesh_add_skipped_test(<name> <label>): a test that needs ../shared/data, registered as
+# skipped when it is absent (it shows in CTest's summary instead of vanishing).
+function (pqmesh_add_skipped_test name label)
+  add_test(NAME ${name}
+    COMMAND "${CMAKE_COMMAND}" -E echo "skipped: no shared data at ${PQMESH_SHARED_DIR}")
+  set_tests_properties(${name} PROPERTIES LABELS ${label}
+    SKIP_REGULAR_EXPRESSION "skipped: no shared data")
+endfunction ()
 
 # pqmesh_add_gtest(<name> SOURCES ... LIBRARIES ... [LABELS ...]): a GoogleTest program whose
 # tests are registered one by one with CTest.

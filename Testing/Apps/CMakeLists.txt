@@ -1,7 +1,6 @@
 set(sources TestHostileInput.cxx TestPqmeshCommand.cxx TestZoo.cxx)
-if (PQMESH_HAVE_SHARED)
-  list(APPEND sources TestPqmeshSharedData.cxx)
-endif ()
+# Always registered: without ../shared/data its tests show as skipped.
+list(APPEND sources TestPqmeshSharedData.cxx)
 pqmesh_add_gtest(PQMeshAppsTests
   SOURCES ${sources}
   LIBRARIES PQMeshTestSupportVTK PQMesh::Filters nlohmann_json::nlohmann_json VTK::IOImage
@@ -25,4 +24,6 @@ if (PQMESH_HAVE_SHARED)
   add_test(NAME contract
     COMMAND "${Python3_EXECUTABLE}" "${PQMESH_SHARED_DIR}/checks/contract.py" "$<TARGET_FILE:pqmesh>")
   set_tests_properties(contract PROPERTIES LABELS apps TIMEOUT 600)
+else ()
+  pqmesh_add_skipped_test(contract apps)
 endif ()

@@ -16,6 +16,7 @@ namespace
 
 TEST(PqmeshSharedData, InfoMatchesSources)
 {
+  PQMESH_SKIP_WITHOUT_SHARED_DATA();
   for (const testing::SharedDataFile& file : testing::SharedDataFiles())
   {
     SCOPED_TRACE(file.Name);
@@ -46,6 +47,7 @@ TEST(PqmeshSharedData, InfoMatchesSources)
 // umbilics and cross their separatrices there.
 TEST(PqmeshSharedData, RunMeetsTheStageBars)
 {
+  PQMESH_SKIP_WITHOUT_SHARED_DATA();
   for (const char* name : { "inspired_mesh.obj", "aqua-center.off", "lilium.obj" })
   {
     SCOPED_TRACE(name);

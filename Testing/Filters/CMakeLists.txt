@@ -11,9 +11,8 @@ set(sources
   TestQuadExtractor.cxx
   TestSources.cxx
   TestUmbilicDetector.cxx)
-if (PQMESH_HAVE_SHARED)
-  list(APPEND sources TestSharedData.cxx)
-endif ()
+# Always registered: without ../shared/data its tests show as skipped.
+list(APPEND sources TestSharedData.cxx)
 pqmesh_add_gtest(PQMeshFiltersTests
   SOURCES ${sources}
   LIBRARIES PQMeshTestSupportVTK PQMesh::Filters

@@ -25,6 +25,7 @@ class SharedDataTest : public ::testing::TestWithParam<testing::SharedDataFile>
 
 TEST_P(SharedDataTest, ReadsWithTheListedCounts)
 {
+  PQMESH_SKIP_WITHOUT_SHARED_DATA();
   const testing::SharedDataFile& file = GetParam();
   const testing::Outcome outcome = testing::ReadAndValidate(testing::SharedDataPath(file.Name));
   ASSERT_TRUE(outcome.Valid) << outcome.Error;
@@ -53,6 +54,7 @@ class ClosedSharedDataTest : public ::testing::TestWithParam<testing::SharedData
 
 TEST_P(ClosedSharedDataTest, UmbilicIndicesAddUpToTheEulerCharacteristic)
 {
+  PQMESH_SKIP_WITHOUT_SHARED_DATA();
   const testing::SharedDataFile& file = GetParam();
   const testing::Outcome outcome = testing::ReadAndValidate(testing::SharedDataPath(file.Name));
   ASSERT_TRUE(outcome.Valid) << outcome.Error;

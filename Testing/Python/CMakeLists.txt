@@ -18,6 +18,8 @@ if (PQMESH_HAVE_SHARED)
   set_tests_properties(example-pipeline-to-png PROPERTIES
     LABELS python
     ENVIRONMENT "PYTHONPATH=${PQMESH_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1")
+else ()
+  pqmesh_add_skipped_test(example-pipeline-to-png python)
 endif ()
 add_test(NAME example-design-loop
   COMMAND "${Python3_EXECUTABLE}" "${examples}/design_loop.py" --lines

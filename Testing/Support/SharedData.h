@@ -1,6 +1,7 @@
 // The meshes of ../shared/data and what ../shared/data/SOURCES.md says about each.
 #pragma once
 
+#include <fstream>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -25,6 +26,19 @@ inline void PrintTo(const SharedDataFile& file, std::ostream* out)
 {
   *out << file.Name;
 }
+
+/// Whether ../shared/data is there (its SOURCES.md). The tests on it are always registered and
+/// skip themselves without it (PQMESH_SKIP_WITHOUT_SHARED_DATA), so that a missing folder shows
+/// as skipped tests, not as fewer tests.
+inline bool SharedDataAvailable()
+{
+  std::ifstream sources(std::string(PQMESH_SHARED_DIR) + "/data/SOURCES.md");
+  return sources.good();
+}
+
+#define PQMESH_SKIP_WITHOUT_SHARED_DATA()                                                          \
+  if (!::pqmesh::testing::SharedDataAvailable())                                                   \
+  GTEST_SKIP() << "no shared data at " PQMESH_SHARED_DIR "/data"
 
 /// The full path of a shared data file.
 inline std::string SharedDataPath(const std::string& name)
