@@ -393,16 +393,10 @@ bool ToCurvatureField(
   field.Directions1 = ToMatrix(directions1);
   field.Directions2 = ToMatrix(directions2);
   vtkDataArray* valid = FindPointArray(surface, names::CurvatureValid, 1);
+  // Every value is finite (FieldArrayOf refuses the arrays otherwise): validity is the mask's.
   for (Index v = 0; v < n; ++v)
   {
-    const bool finite = field.Normals.col(v).allFinite() && field.Curvatures.col(v).allFinite() &&
-                        field.Directions1.col(v).allFinite() &&
-                        field.Directions2.col(v).allFinite();
-    field.Valid[v] = finite && (!valid || valid->GetComponent(v, 0) != 0) ? 1 : 0;
-    if (!finite)
-    {
-      field.SetInvalid(v, Eigen::Vector3d::UnitZ());
-    }
+    field.Valid[v] = !valid || valid->GetComponent(v, 0) != 0 ? 1 : 0;
   }
   return true;
 }
