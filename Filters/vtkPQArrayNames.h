@@ -58,6 +58,13 @@ inline constexpr const char* CurvatureMethod = "CurvatureMethod";
 inline constexpr const char* CurvatureRange = "CurvatureRange";
 /// Field, int.
 inline constexpr const char* NumberOfInvalidCurvatures = "NumberOfInvalidCurvatures";
+/// Field, double: the input's estimated noise, in mean edge lengths (Curvature/NoiseEstimation.h).
+inline constexpr const char* NoiseLevel = "NoiseLevel";
+/// Field, double: the radius each vertex's curvature estimate depends on, model units
+/// (CurvatureChoice::Scale).
+inline constexpr const char* CurvatureScale = "CurvatureScale";
+/// Field, string: why the method ran (CurvatureChoiceReason: "requested", "clean input", ...).
+inline constexpr const char* CurvatureChoice = "CurvatureChoice";
 
 // Stage 2: relative curvature (vtkPQRelativeCurvature) and R (vtkPQRelativeSphere)
 /// Point, 2: k1R >= k2R.

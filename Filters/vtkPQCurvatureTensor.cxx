@@ -24,6 +24,7 @@ vtkStandardNewMacro(vtkPQCurvatureTensor);
 
 static_assert(
   vtkPQCurvatureTensor::INTEGRAL_INVARIANTS == int(pqmesh::CurvatureMethod::IntegralInvariants) &&
+    vtkPQCurvatureTensor::AUTOMATIC == int(pqmesh::CurvatureMethod::Automatic) &&
     vtkPQCurvatureTensor::BALL == int(pqmesh::IntegralInvariantDomain::Ball),
   "the curvature filter's enums are Core's");
 
@@ -42,6 +43,7 @@ pqmesh::CurvatureOptions CurvatureOptionsOf(vtkPQCurvatureTensor* f)
   options.Integral.Domain =
     static_cast<pqmesh::IntegralInvariantDomain>(f->GetIntegralInvariantDomain());
   options.Integral.PatchDegree = f->GetPatchDegree();
+  options.Integral.FrameDegree = f->GetFrameDegree();
   options.Integral.Scales = f->GetScales();
   options.Integral.ScaleRatio = f->GetScaleRatio();
   options.Integral.ConfidenceFactor = f->GetScaleConfidence();
@@ -51,7 +53,7 @@ pqmesh::CurvatureOptions CurvatureOptionsOf(vtkPQCurvatureTensor* f)
 
 /// Stage 1's arrays and summary on `output` (the validated surface's shallow copy).
 void StoreCurvature(
-  const pqmesh::CurvatureField& field, pqmesh::CurvatureMethod method, vtkPolyData* output)
+  const pqmesh::CurvatureField& field, const pqmesh::CurvatureChoice& choice, vtkPolyData* output)
 {
   using namespace pqmesh::convert;
   vtkPointData* pd = output->GetPointData();
@@ -94,7 +96,10 @@ void StoreCurvature(
     std::fill(range, range + 4, 0.0);
   }
   vtkFieldData* fd = output->GetFieldData();
-  AddFieldString(fd, names::CurvatureMethod, pqmesh::ToString(method));
+  AddFieldString(fd, names::CurvatureMethod, pqmesh::ToString(choice.Options.Method));
+  AddFieldValue(fd, names::NoiseLevel, choice.Noise.Level);
+  AddFieldValue(fd, names::CurvatureScale, choice.Scale);
+  AddFieldString(fd, names::CurvatureChoice, pqmesh::ToString(choice.Reason));
   auto rangeArray = vtkSmartPointer<vtkDoubleArray>::New();
   rangeArray->SetName(names::CurvatureRange);
   for (double value : range)
@@ -128,17 +133,20 @@ int vtkPQCurvatureTensor::RequestData(
   pqmesh::CurvatureOptions options = CurvatureOptionsOf(this);
   options.Progress = pqmesh::convert::ToProgressCallback(this, 0.05, 0.9);
   pqmesh::CurvatureField field;
+  pqmesh::CurvatureChoice choice;
   std::string message;
   if (const unsigned long code = pqmesh::convert::RunCore(
-        [&] {
-          field = pqmesh::EstimateCurvature(*pqmesh::convert::SharedTriangleMesh(surface), options);
+        [&]
+        {
+          field = pqmesh::EstimateCurvature(
+            *pqmesh::convert::SharedTriangleMesh(surface), options, &choice);
         },
         message))
   {
     PQMESH_FAIL(code, message);
   }
   output->ShallowCopy(surface);
-  StoreCurvature(field, options.Method, output);
+  StoreCurvature(field, choice, output);
   const std::size_t valid = field.NumValid();
   const std::size_t points = static_cast<std::size_t>(surface->GetNumberOfPoints());
   if (points > 0 && 2 * valid < points)
@@ -148,7 +156,7 @@ int vtkPQCurvatureTensor::RequestData(
                                    : std::to_string(points - valid) + " of " +
                                        std::to_string(points) + " vertices have no")
                     << " valid curvature estimate (CurvatureValid = 0)"
-                    << (options.Method == pqmesh::CurvatureMethod::IntegralInvariants
+                    << (choice.Options.Method == pqmesh::CurvatureMethod::IntegralInvariants
                            ? ": the integral-invariant radius may be larger than the surface "
                              "(RadiusFactor, Radius)"
                            : ": too few neighbours (a mesh this small or this coarse?)"));
@@ -160,7 +168,7 @@ int vtkPQCurvatureTensor::RequestData(
 void vtkPQCurvatureTensor::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* methods[] = { "JET_FIT", "FACE_TENSORS", "INTEGRAL_INVARIANTS" };
+  static const char* methods[] = { "JET_FIT", "FACE_TENSORS", "INTEGRAL_INVARIANTS", "AUTOMATIC" };
   os << indent << "Method: " << methods[this->Method] << "\n";
   os << indent << "JetDegree: " << this->JetDegree << "\n";
   os << indent << "JetRings: " << this->JetRings << "\n";
@@ -170,6 +178,7 @@ void vtkPQCurvatureTensor::PrintSelf(ostream& os, vtkIndent indent)
      << "IntegralInvariantDomain: " << (this->IntegralInvariantDomain == BALL ? "BALL" : "PATCH")
      << "\n";
   os << indent << "PatchDegree: " << this->PatchDegree << "\n";
+  os << indent << "FrameDegree: " << this->FrameDegree << "\n";
   os << indent << "Scales: " << this->Scales << "\n";
   os << indent << "ScaleRatio: " << this->ScaleRatio << "\n";
   os << indent << "ScaleConfidence: " << this->ScaleConfidence << "\n";

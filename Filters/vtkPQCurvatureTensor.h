@@ -3,10 +3,18 @@
  * @brief   per-vertex curvature tensors of a triangle mesh (pqmesh stage 1)
  *
  * Estimates at every vertex the normal, the principal curvatures k1 >= k2 (signed: a sphere
- * with outward normals has +1/r) and the principal directions, by one of three methods:
+ * with outward normals has +1/r) and the principal directions, by one of three methods, or
+ * AUTOMATIC (the default), which estimates the input's noise level (the median residual of
+ * small cubic fits, in mean edge lengths) and chooses: JET_FIT on clean input (below 0.001),
+ * else INTEGRAL_INVARIANTS with PatchDegree 4, the cubic's frame and a radius that grows with
+ * the noise (13 (level / 0.1)^(1/6) mean edge lengths within [6, 16]) and 2 smoothing
+ * iterations when SmoothingIterations is 0. The radius shrinks (by 0.85, down to 6) until a
+ * quartic over it explains the surface to within 1.25 times the noise; where none does, the
+ * small fits' residual is the surface's own detail, not noise, and JET_FIT runs. The other
+ * options of the chosen method are this filter's:
  *
- * - JET_FIT (the default): a least-squares polynomial of JetDegree (3) over the vertices within
- *   JetRings (2) edges, in the vertex's tangent frame. The most accurate on clean meshes.
+ * - JET_FIT: a least-squares polynomial of JetDegree (3) over the vertices within JetRings (2)
+ *   edges, in the vertex's tangent frame. The most accurate on clean meshes.
  * - FACE_TENSORS: per-face second fundamental forms from the normals' changes along the edges,
  *   averaged at the vertices (Rusinkiewicz 2004). The fastest; noise in the normals goes
  *   straight into the curvatures.
@@ -15,8 +23,9 @@
  *   (PATCH domain, the default, an area-weighted least-squares polynomial of PatchDegree, 3) or
  *   the ball neighbourhood behind the surface (BALL, the thesis' principal component analysis).
  *   The method for noisy input: the radius sets how much noise is averaged out (for noise of
- *   0.1 to 0.3 mean edge lengths, RadiusFactor 12 to 14 with PatchDegree 4), or Scales > 1
- *   chooses it per vertex from the data (see Documentation/curvature.md).
+ *   0.1 to 0.3 mean edge lengths, RadiusFactor 12 to 16 with PatchDegree 4), or Scales > 1
+ *   chooses it per vertex from the data (see Documentation/curvature.md). FrameDegree (0: the
+ *   patch degree) takes the normal and directions from a lower-degree fit over the same patch.
  *
  * SmoothingIterations (0) steps of confidence-weighted Laplacian smoothing can follow (thesis
  * 4.21). The input is validated as vtkPQMeshValidator does (polygons are triangulated, defects
@@ -29,7 +38,12 @@
  * curvature) and `CurvatureDiagnostic` (the jet fit's condition
  * number, the patch's triangle count (multi-scale: the selected radius), or the Voronoi area),
  * and the field data
- * `CurvatureMethod`, `CurvatureRange` (k1 min, k1 max, k2 min, k2 max over valid vertices) and
+ * `CurvatureMethod` (the method that ran: "jet", "face" or "ii"), `NoiseLevel` (the estimated
+ * noise in mean edge lengths, whatever the method), `CurvatureScale` (the radius each estimate
+ * depends on, model units), `CurvatureChoice` (why the method ran: "requested", "clean input",
+ * "noisy input", or "surface detail, not noise": the small fits' residual, which no radius of
+ * 6 mean edge lengths or more explains, is the shape's, and the jet ran),
+ * `CurvatureRange` (k1 min, k1 max, k2 min, k2 max over valid vertices) and
  * `NumberOfInvalidCurvatures`.
  *
  * The work runs in parallel (TBB); the result does not depend on the number of threads.
@@ -53,12 +67,14 @@ public:
     JET_FIT = 0,
     FACE_TENSORS = 1,
     INTEGRAL_INVARIANTS = 2,
+    AUTOMATIC = 3,
   };
 
   ///@{
-  /// The estimator. Default: JET_FIT.
-  vtkSetClampMacro(Method, int, JET_FIT, INTEGRAL_INVARIANTS);
+  /// The estimator. Default: AUTOMATIC (chosen by the estimated noise, see above).
+  vtkSetClampMacro(Method, int, JET_FIT, AUTOMATIC);
   vtkGetMacro(Method, int);
+  void SetMethodToAutomatic() { this->SetMethod(AUTOMATIC); }
   void SetMethodToJetFit() { this->SetMethod(JET_FIT); }
   void SetMethodToFaceTensors() { this->SetMethod(FACE_TENSORS); }
   void SetMethodToIntegralInvariants() { this->SetMethod(INTEGRAL_INVARIANTS); }
@@ -115,6 +131,15 @@ public:
   ///@}
 
   ///@{
+  /// Degree of the fit over the same patch that gives the normal and the principal directions
+  /// (the curvatures stay PatchDegree's), 2 up to PatchDegree; 0: PatchDegree's. 3 with
+  /// PatchDegree 4 halves the direction error on noisy input. Default: 0.
+  vtkSetClampMacro(FrameDegree, int, pqmesh::IntegralInvariantOptions::FrameDegreeRange.Min,
+    pqmesh::IntegralInvariantOptions::FrameDegreeRange.Max);
+  vtkGetMacro(FrameDegree, int);
+  ///@}
+
+  ///@{
   /// Multi-scale integral invariants (PATCH domain): Scales radii, the radius times
   /// ScaleRatio^k; each vertex keeps the largest whose estimate agrees with the smaller ones'
   /// within ScaleConfidence standard deviations of their noise (intersection of confidence
@@ -153,6 +178,7 @@ protected:
   double RadiusFactor = pqmesh::IntegralInvariantOptions().RadiusFactor;
   int IntegralInvariantDomain = int(pqmesh::IntegralInvariantOptions().Domain);
   int PatchDegree = pqmesh::IntegralInvariantOptions().PatchDegree;
+  int FrameDegree = pqmesh::IntegralInvariantOptions().FrameDegree;
   int Scales = pqmesh::IntegralInvariantOptions().Scales;
   double ScaleRatio = pqmesh::IntegralInvariantOptions().ScaleRatio;
   double ScaleConfidence = pqmesh::IntegralInvariantOptions().ConfidenceFactor;

@@ -21,6 +21,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 class vtkPQCurvatureLineTracer;
 class vtkPQPlanarizer;
@@ -72,15 +73,26 @@ struct CurvatureOptionsForCli
   double RadiusFactor = IntegralInvariantOptions().RadiusFactor;
   std::string Domain = "patch";
   int PatchDegree = IntegralInvariantOptions().PatchDegree;
+  int FrameDegree = IntegralInvariantOptions().FrameDegree;
   int Scales = IntegralInvariantOptions().Scales;
   double ScaleRatio = IntegralInvariantOptions().ScaleRatio;
   double Confidence = IntegralInvariantOptions().ConfidenceFactor;
   int Degree = JetFitOptions().Degree;
   int Rings = JetFitOptions().Rings;
   int Smooth = CurvatureOptions().SmoothingIterations;
+  /// Whether an option only the integral invariants (or only the jet) read was given (set
+  /// while parsing, so copies of the struct keep it): with --method auto it chooses its method
+  /// (explicit flags win over the automatic choice).
+  bool IntegralOptionGiven = false, JetOptionGiven = false;
 
   void Register(CLI::App* sub);
+  /// The method the options ask for: Method, except that "auto" with an integral-invariant
+  /// option given is "ii", and with a jet option given "jet".
+  std::string RequestedMethod() const;
   void Apply(vtkPQCurvatureTensor* filter) const;
+  /// What ran, from vtkPQCurvatureTensor's output: "jet, noise 0.0001h" or "auto: ii, noise
+  /// 0.099h, quartic patch 12.9h, cubic frame, 2 smoothing steps".
+  std::string ChoiceSummary(vtkPolyData* surface) const;
 };
 
 /// "k1 in [.., ..], k2 in [.., ..], N of M vertices invalid" from vtkPQCurvatureTensor's output.

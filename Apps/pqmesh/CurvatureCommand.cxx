@@ -48,7 +48,7 @@ int RunCurvature(const CurvatureCommandOptions& options, const GlobalOptions& gl
   {
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << "pqmesh curvature (" << options.Curvature.Method
+    std::cout << "pqmesh curvature (" << options.Curvature.ChoiceSummary(curvature->GetOutput())
               << "): " << CurvatureSummary(curvature->GetOutput()) << "; " << std::fixed
               << std::setprecision(2) << seconds << " s; wrote " << options.Output << "\n";
   }

@@ -69,7 +69,8 @@ int RunRelative(const RelativeCommandOptions& options, const GlobalOptions& glob
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "pqmesh relative (" << sphere->Describe()
-              << (estimated ? ", curvature " + options.Curvature.Method : std::string())
+              << (estimated ? ", curvature " + options.Curvature.ChoiceSummary(surface)
+                            : std::string())
               << "): " << RelativeSummary(relative->GetOutput()) << "; " << std::fixed
               << std::setprecision(2) << seconds << " s; wrote " << options.Output << "\n";
   }

@@ -293,7 +293,11 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
   vtkDataArray* range = surface->GetFieldData()->GetArray(names::CurvatureRange);
   AddStage(stages, global,
     { { "stage", "curvature" }, { "seconds", curvatureSeconds },
-      { "method", options.Curvature.Method },
+      { "method", convert::FieldString(surface->GetFieldData(), names::CurvatureMethod) },
+      { "requestedMethod", options.Curvature.RequestedMethod() },
+      { "choice", convert::FieldString(surface->GetFieldData(), names::CurvatureChoice) },
+      { "noiseLevel", FieldValue(surface, names::NoiseLevel) },
+      { "scale", FieldValue(surface, names::CurvatureScale) },
       { "k1", { range->GetComponent(0, 0), range->GetComponent(1, 0) } },
       { "k2", { range->GetComponent(2, 0), range->GetComponent(3, 0) } },
       { "invalid", static_cast<long long>(FieldValue(surface, names::NumberOfInvalidCurvatures)) },

@@ -98,7 +98,8 @@ int RunTrace(const TraceCommandOptions& options, const GlobalOptions& global)
     vtkPolyData* out = tracer->GetOutput();
     const std::string field = convert::FieldString(out->GetFieldData(), names::LineField);
     std::cout << "pqmesh trace (" << field << (sphere ? ", " + sphere->Describe() : std::string())
-              << (estimated ? ", curvature " + options.Curvature.Method : std::string())
+              << (estimated ? ", curvature " + options.Curvature.ChoiceSummary(surface)
+                            : std::string())
               << "): " << LineSummary(out) << "; " << std::fixed << std::setprecision(2) << seconds
               << " s; wrote " << options.Output << "\n";
   }

@@ -111,7 +111,8 @@ int RunUmbilics(const UmbilicsCommandOptions& options, const GlobalOptions& glob
     const std::string field = convert::FieldString(out->GetFieldData(), names::UmbilicField);
     std::cout << "pqmesh umbilics (" << field
               << (sphere ? ", " + sphere->Describe() : std::string())
-              << (estimated ? ", curvature " + options.Curvature.Method : std::string())
+              << (estimated ? ", curvature " + options.Curvature.ChoiceSummary(surface)
+                            : std::string())
               << "): " << UmbilicSummary(out) << "; " << std::fixed << std::setprecision(2)
               << seconds << " s; wrote";
     for (const std::string& file : written)

@@ -105,6 +105,8 @@ void StudioWindow::Apply()
 
 void StudioWindow::Start(Pipeline::Stage last)
 {
+  const bool startCancelled = StartCancelled;
+  StartCancelled = false;
   cli::RunOptions options;
   CLI::App parser;
   cli::RegisterRunOptions(&parser, options);
@@ -132,7 +134,7 @@ void StudioWindow::Start(Pipeline::Stage last)
   Pipeline* engine = Engine.get();
   const cli::GlobalOptions global = Global;
   Running = true;
-  CancelRequested = false;
+  CancelRequested = startCancelled;
   StartedAt = Now();
   LastUpdateStage = last;
   const std::atomic<bool>* cancel = &CancelRequested;

@@ -280,11 +280,13 @@ void StudioWindow::ScriptStep()
       }
       else if (action == "cancel")
       {
-        // Starts an update and cancels it at once (what the Cancel button does).
+        // Starts an update that is cancelled from its start (what the Cancel button does, without
+        // the race against an update that might end before the button is pressed): the worker
+        // stops at its first progress report.
         ScriptWaiting = true;
         ScriptCancels = true;
+        StartCancelled = true;
         Apply();
-        Cancel();
         return;
       }
       else if (action == "screenshot" || action == "sphere-screenshot" ||

@@ -266,6 +266,8 @@ private:
   bool ScriptWaiting = false;
   std::string ScriptWhere; ///< "script.json: step 3", for the errors of the update it waits for
   bool ScriptCancels = false;
+  /// The next update starts cancelled (the script's "cancel": no race with its end).
+  bool StartCancelled = false;
   bool ScriptAfterDrag =
     false; ///< the step waited for is "drag-r": release after the live update ///< the step waited
            ///< for is "cancel": a cancelled update is its aim

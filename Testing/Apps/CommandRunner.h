@@ -12,6 +12,7 @@
 #include <spawn.h>
 #include <sstream>
 #include <string>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -73,8 +74,36 @@ inline bool CatchesSignal(pid_t pid, int signal)
 struct InterruptResult : CommandResult
 {
   bool Ready = false;       ///< the handler was installed before the signal was sent
-  double SecondsToStop = 0; ///< from the signal to the process' exit
+  double SecondsToStop = 0; ///< from the signal to the process' exit (wall time: load-dependent)
+  /// The processor time (user and system, all threads) the process used from the signal to
+  /// its exit: the work it did after being asked to stop, whatever the machine's load.
+  double CpuSecondsAfterSignal = 0;
 };
+
+/// The processor time (user and system, all threads) process `pid` has used so far, from
+/// /proc; negative if it cannot be read.
+inline double ProcessCpuSeconds(pid_t pid)
+{
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  // The command name (field 2) is in parentheses and may hold spaces: count from after it.
+  const std::size_t close = text.rfind(')');
+  if (close == std::string::npos)
+  {
+    return -1;
+  }
+  std::istringstream fields(text.substr(close + 2));
+  std::string field;
+  double ticks = 0;
+  for (int i = 3; i <= 15 && (fields >> field); ++i)
+  {
+    if (i == 14 || i == 15) // utime, stime
+    {
+      ticks += std::stod(field);
+    }
+  }
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
 
 /// Runs `program` with `arguments` (no shell), waits until it has installed its SIGINT
 /// handler, lets it work `settle` seconds more, sends SIGINT and waits for it to end. A process
@@ -109,12 +138,13 @@ inline InterruptResult InterruptWhenReady(const std::string& program,
     result.Err = "cannot start " + program;
     return result;
   }
-  const auto waitFor = [pid](double seconds, int* status)
+  struct rusage usage = {};
+  const auto waitFor = [pid, &usage](double seconds, int* status)
   {
     const auto end = Clock::now() + std::chrono::duration<double>(seconds);
     while (Clock::now() < end)
     {
-      const pid_t reaped = waitpid(pid, status, WNOHANG);
+      const pid_t reaped = wait4(pid, status, WNOHANG, &usage);
       if (reaped == pid || (reaped < 0 && errno != EINTR)) // reaped, or no such child any more
       {
         return true;
@@ -138,13 +168,18 @@ inline InterruptResult InterruptWhenReady(const std::string& program,
   if (!ended)
   {
     const auto signalled = Clock::now();
+    const double cpuAtSignal = ProcessCpuSeconds(pid);
     kill(pid, result.Ready ? SIGINT : SIGKILL);
     if (!waitFor(stopTimeout, &status))
     {
       kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
+      wait4(pid, &status, 0, &usage);
     }
     result.SecondsToStop = std::chrono::duration<double>(Clock::now() - signalled).count();
+    const double cpuAtExit =
+      static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+      1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+    result.CpuSecondsAfterSignal = cpuAtSignal >= 0 ? cpuAtExit - cpuAtSignal : cpuAtExit;
   }
   result.Code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   result.Out = ReadBytes(out);

@@ -2,6 +2,7 @@
 #include "AnalyticSurfaces.h"
 
 #include "CommandRunner.h"
+#include "Curvature/CurvatureOptions.h"
 #include "vtkPQArrayNames.h"
 
 #include "vtkPQMeshReader.h"
@@ -253,6 +254,9 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
   const auto& curvature = summary["stages"][1];
   EXPECT_EQ(curvature["stage"], "curvature");
   EXPECT_EQ(curvature["method"], "jet");
+  EXPECT_EQ(curvature["requestedMethod"], "auto");
+  EXPECT_LT(curvature["noiseLevel"].get<double>(), 3 * kCleanNoiseLevel) << "an analytic surface";
+  EXPECT_GT(curvature["scale"].get<double>(), 0);
   EXPECT_EQ(curvature["invalid"], 0);
   vtkDataArray* k = written->GetPointData()->GetArray(names::PrincipalCurvatures);
   ASSERT_NE(k, nullptr);
@@ -526,12 +530,20 @@ TEST(PqmeshCommand, CurvatureWritesTheArraysAndRejectsBadInput)
   const std::string out = folder.File("curvature.vtp");
   auto result = RunPqmesh("curvature " + Quote(input) + " -o " + Quote(out));
   ASSERT_EQ(result.Code, 0) << result.Err;
-  EXPECT_NE(result.Out.find("pqmesh curvature (jet): k1 in ["), std::string::npos) << result.Out;
+  // The default estimates the noise, finds the mesh clean and says so.
+  EXPECT_NE(result.Out.find("pqmesh curvature (auto: jet, noise "), std::string::npos)
+    << result.Out;
   EXPECT_NE(result.Out.find("0 of 3"), std::string::npos) << result.Out;
   vtkNew<vtkPQMeshReader> reader;
   reader->SetFileName(out.c_str());
   reader->Update();
   vtkPointData* pd = reader->GetOutput()->GetPointData();
+  vtkFieldData* fd = reader->GetOutput()->GetFieldData();
+  ASSERT_NE(fd->GetArray(names::NoiseLevel), nullptr);
+  EXPECT_LT(fd->GetArray(names::NoiseLevel)->GetTuple1(0), 0.005);
+  ASSERT_NE(fd->GetArray(names::CurvatureScale), nullptr);
+  EXPECT_GT(fd->GetArray(names::CurvatureScale)->GetTuple1(0), 0);
+  EXPECT_NE(fd->GetAbstractArray(names::CurvatureChoice), nullptr);
   for (const char* name : { names::Normals, names::PrincipalCurvatures, names::PrincipalDirection1,
          names::PrincipalDirection2, names::CurvatureTensor, names::CurvatureValid,
          names::CurvatureFlags })
@@ -562,8 +574,34 @@ TEST(PqmeshCommand, CurvatureWritesTheArraysAndRejectsBadInput)
     EXPECT_TRUE(fs::is_regular_file(other)) << options;
   }
 
+  // Noisy input: the default switches to the integral invariants and says what it chose; an
+  // option only one method reads picks that method.
+  GeneratedMesh noisy = testing::MakeEllipsoid(3, 2, 1)->Mesh(3000);
+  testing::AddNormalNoise(noisy, *testing::MakeEllipsoid(3, 2, 1), 0.2, 7);
+  const std::string noisyInput = folder.File("noisy.off");
+  testing::WriteOff(noisyInput, noisy);
+  const std::string noisyOut = folder.File("noisy.vtp");
+  result = RunPqmesh("curvature " + Quote(noisyInput) + " -o " + Quote(noisyOut));
+  ASSERT_EQ(result.Code, 0) << result.Err;
+  EXPECT_NE(result.Out.find("pqmesh curvature (auto: ii, noise 0.2"), std::string::npos)
+    << result.Out;
+  EXPECT_NE(result.Out.find("cubic frame, 2 smoothing steps"), std::string::npos) << result.Out;
+  for (const auto& [options, expected] :
+    std::vector<std::pair<std::string, std::string>>{ { "--radius-factor 5", "(ii, noise 0.2" },
+      { "--rings 3", "(jet, noise 0.2" }, { "--method auto --smooth 4", "4 smoothing steps" },
+      { "--method face", "(face, noise 0.2" } })
+  {
+    result = RunPqmesh("curvature " + Quote(noisyInput) + " -o " + Quote(noisyOut) + " " + options);
+    EXPECT_EQ(result.Code, 0) << options << result.Err;
+    EXPECT_NE(result.Out.find(expected), std::string::npos) << options << ": " << result.Out;
+  }
+
   // Usage errors: exit 2.
   EXPECT_EQ(RunPqmesh("curvature " + Quote(input)).Code, 2) << "-o is required";
+  result = RunPqmesh("curvature " + Quote(input) + " -o x.vtp --patch-degree 3 --frame-degree 4");
+  EXPECT_EQ(result.Code, 2);
+  EXPECT_NE(result.Err.find("--frame-degree cannot exceed --patch-degree"), std::string::npos)
+    << result.Err;
   EXPECT_EQ(RunPqmesh("curvature " + Quote(input) + " -o x.vtp --method foo").Code, 2);
   EXPECT_EQ(RunPqmesh("curvature " + Quote(input) + " -o x.vtp --degree 5").Code, 2);
   EXPECT_EQ(RunPqmesh("curvature " + Quote(input) + " -o x.vtp --patch-degree 5").Code, 2);
@@ -777,7 +815,8 @@ TEST(PqmeshCommand, TraceCommand)
   };
   auto result = RunPqmesh("trace " + Quote(input) + " -o " + Quote(out));
   ASSERT_EQ(result.Code, 0) << result.Err;
-  EXPECT_NE(result.Out.find("pqmesh trace (classical, curvature jet): "), std::string::npos)
+  EXPECT_NE(
+    result.Out.find("pqmesh trace (classical, curvature auto: jet, noise "), std::string::npos)
     << result.Out;
   vtkSmartPointer<vtkPolyData> lines = read(out);
   ASSERT_GT(lines->GetNumberOfLines(), 10);
@@ -1135,7 +1174,11 @@ TEST(PqmeshCommand, InterruptStopsPromptlyWithoutOutput)
   EXPECT_EQ(result.Code, 130) << result.Err;
   EXPECT_EQ(result.Err, "pqmesh: interrupted: nothing more was written\n");
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_LT(result.SecondsToStop, 3.0) << "stops promptly";
+  // Promptly: at the next progress report, a few milliseconds of work, not the rest of the
+  // stage (about 20 processor seconds). Measured in processor time the process used after the
+  // signal, which a loaded machine does not stretch as it stretches wall time.
+  EXPECT_LT(result.CpuSecondsAfterSignal, 2.0)
+    << "stops promptly (" << result.SecondsToStop << " s wall time)";
   for (const auto& entry : fs::directory_iterator(folder.File("")))
   {
     EXPECT_EQ(entry.path().filename(), "ellipsoid.off") << "no temporary file left";

@@ -4,6 +4,7 @@
 #include "AnalyticSurfaces.h"
 #include "Curvature/CurvatureEstimation.h"
 #include "Mesh/TriangleMesh.h"
+#include "Mesh/VertexNormals.h"
 #include "Relative/MeshRelativeSphere.h"
 #include "Relative/NormalMatching.h"
 #include "Relative/RelativeCurvature.h"
@@ -66,9 +67,25 @@ const TriangleMesh& ThesisGrid()
   return grid;
 }
 
-void RunEstimator(benchmark::State& state, const CurvatureOptions& options)
+// The torus with normal noise of 0.1 mean edge lengths (the accuracy tests' noise).
+const TriangleMesh& NoisyTorus(int vertices)
 {
-  const TriangleMesh& mesh = Torus(static_cast<int>(state.range(0)));
+  static std::map<int, std::unique_ptr<TriangleMesh>> cache;
+  auto it = cache.find(vertices);
+  if (it == cache.end())
+  {
+    const auto torus = testing::MakeTorus(2.0, 0.75);
+    GeneratedMesh mesh = torus->Mesh(vertices, 3);
+    testing::AddNormalNoise(mesh, *torus, 0.1, 4);
+    it =
+      cache.emplace(vertices, std::make_unique<TriangleMesh>(mesh.Coordinates, mesh.Faces)).first;
+  }
+  return *it->second;
+}
+
+void RunEstimatorOn(
+  benchmark::State& state, const TriangleMesh& mesh, const CurvatureOptions& options)
+{
   SetThreadCount(static_cast<int>(state.range(1)));
   for (auto _ : state)
   {
@@ -78,6 +95,11 @@ void RunEstimator(benchmark::State& state, const CurvatureOptions& options)
   SetThreadCount(0);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * mesh.NumVertices());
   state.counters["vertices"] = mesh.NumVertices();
+}
+
+void RunEstimator(benchmark::State& state, const CurvatureOptions& options)
+{
+  RunEstimatorOn(state, Torus(static_cast<int>(state.range(0))), options);
 }
 
 CurvatureOptions Method(CurvatureMethod method)
@@ -113,6 +135,43 @@ void BM_IntegralInvariantsForNoise(benchmark::State& state)
   RunEstimator(state, options);
 }
 
+// The default (Automatic) on the clean torus (the jet plus the noise estimate) and on the noisy
+// one (the noise estimate, the radius check and the quartic integral invariants it chooses).
+void BM_AutomaticClean(benchmark::State& state)
+{
+  RunEstimator(state, {});
+}
+
+void BM_AutomaticNoisy(benchmark::State& state)
+{
+  RunEstimatorOn(state, NoisyTorus(static_cast<int>(state.range(0))), {});
+}
+
+// Multi-scale with the cubic frame: 5 radii from 6 mean edge lengths, on the noisy torus.
+void BM_MultiScaleForNoise(benchmark::State& state)
+{
+  CurvatureOptions options = Method(CurvatureMethod::IntegralInvariants);
+  options.Integral.RadiusFactor = 6;
+  options.Integral.PatchDegree = 4;
+  options.Integral.FrameDegree = 3;
+  options.Integral.Scales = 5;
+  RunEstimatorOn(state, NoisyTorus(static_cast<int>(state.range(0))), options);
+}
+
+// The noise estimate alone (2,000 cubic fits).
+void BM_NoiseEstimate(benchmark::State& state)
+{
+  const TriangleMesh& mesh = Torus(static_cast<int>(state.range(0)));
+  const Points normals = ComputeVertexNormals(mesh);
+  SetThreadCount(static_cast<int>(state.range(1)));
+  for (auto _ : state)
+  {
+    benchmark::DoNotOptimize(EstimateNoise(mesh, normals).Sigma);
+  }
+  SetThreadCount(0);
+  state.counters["vertices"] = mesh.NumVertices();
+}
+
 void BM_IntegralInvariantsBall(benchmark::State& state)
 {
   CurvatureOptions options = Method(CurvatureMethod::IntegralInvariants);
@@ -138,6 +197,19 @@ BENCHMARK(BM_JetFit)->Apply(Sizes);
 BENCHMARK(BM_FaceTensors)->Apply(Sizes);
 BENCHMARK(BM_IntegralInvariantsPatch)->Apply(Sizes);
 BENCHMARK(BM_IntegralInvariantsBall)->Apply(Sizes);
+BENCHMARK(BM_NoiseEstimate)->Apply(Sizes);
+BENCHMARK(BM_AutomaticClean)->Apply(Sizes);
+BENCHMARK(BM_AutomaticNoisy)
+  ->Args({ 20000, 0 })
+  ->Args({ 80000, 0 })
+  ->ArgNames({ "vertices", "threads" })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+BENCHMARK(BM_MultiScaleForNoise)
+  ->Args({ 20000, 0 })
+  ->ArgNames({ "vertices", "threads" })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
 BENCHMARK(BM_IntegralInvariantsForNoise)
   ->Args({ 20000, 0 })
   ->Args({ 80000, 0 })

@@ -9,6 +9,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestLegacyVtkCheck.cxx
     TestMeshValidation.cxx
     TestMetamorphic.cxx
+    TestNoiseEstimation.cxx
     TestObjReader.cxx
     TestOffReader.cxx
     TestParameterSpaceTracing.cxx

@@ -39,10 +39,12 @@ std::vector<Surface> Surfaces()
 }
 
 // Meshes are costly to make: one per surface and size for the whole program.
-const TriangleMesh& MeshOf(const Surface& surface, bool fine, double noise = 0)
+const TriangleMesh& MeshOf(
+  const Surface& surface, bool fine, double noise = 0, std::uint64_t noiseSeed = 3)
 {
   static std::map<std::string, std::unique_ptr<TriangleMesh>> cache;
-  const std::string key = surface.Name + (fine ? "-fine" : "") + std::to_string(noise);
+  const std::string key =
+    surface.Name + (fine ? "-fine" : "") + std::to_string(noise) + "-" + std::to_string(noiseSeed);
   auto it = cache.find(key);
   if (it == cache.end())
   {
@@ -53,7 +55,7 @@ const TriangleMesh& MeshOf(const Surface& surface, bool fine, double noise = 0)
     }
     if (noise > 0)
     {
-      testing::AddNormalNoise(generated, *surface.Shape, noise, 3);
+      testing::AddNormalNoise(generated, *surface.Shape, noise, noiseSeed);
     }
     it = cache.emplace(key, std::make_unique<TriangleMesh>(generated.Coordinates, generated.Faces))
            .first;
@@ -153,9 +155,9 @@ TEST(CurvatureNoise, IntegralInvariantsAverageNoiseOut)
     int Smoothing;
     double MedianBar, AngleBar;
   };
-  // The bars are the (5% and 1.5°, 12% and 4°) except the angle at 0.1 for the fixed
-  // radius: measured 1.49°, the test leaves 0.1° for other platforms' rounding.
-  for (const Level& level : { Level{ 0.1, 12, 2, 0.05, 1.6 }, Level{ 0.3, 14, 0, 0.12, 4.0 } })
+  // The bars are the (5% and 1.5°, 12% and 4°); the frame is the cubic's (FrameDegree
+  // 3: the quartic's own frame measured 1.49° and 1.45° at 0.1h, no margin below 1.5°).
+  for (const Level& level : { Level{ 0.1, 12, 2, 0.05, 1.5 }, Level{ 0.3, 14, 0, 0.12, 4.0 } })
   {
     SCOPED_TRACE(level.Sigma);
     const TriangleMesh& mesh = MeshOf(ellipsoid, false, level.Sigma);
@@ -163,6 +165,7 @@ TEST(CurvatureNoise, IntegralInvariantsAverageNoiseOut)
     integral.Method = CurvatureMethod::IntegralInvariants;
     integral.Integral.RadiusFactor = level.Radius;
     integral.Integral.PatchDegree = 4;
+    integral.Integral.FrameDegree = 3;
     integral.SmoothingIterations = level.Smoothing;
     const testing::CurvatureErrorReport report = Measure(ellipsoid, mesh, integral);
     EXPECT_LE(report.Interior.MedianK, level.MedianBar);
@@ -172,14 +175,76 @@ TEST(CurvatureNoise, IntegralInvariantsAverageNoiseOut)
     multiScale.Method = CurvatureMethod::IntegralInvariants;
     multiScale.Integral.RadiusFactor = 6;
     multiScale.Integral.PatchDegree = 4;
+    multiScale.Integral.FrameDegree = 3;
     multiScale.Integral.Scales = 5;
     const testing::CurvatureErrorReport adaptive = Measure(ellipsoid, mesh, multiScale);
     EXPECT_LE(adaptive.Interior.MedianK, level.MedianBar);
-    EXPECT_LE(adaptive.Interior.MedianAngle, level.Sigma < 0.2 ? 1.5 : 4.0);
+    EXPECT_LE(adaptive.Interior.MedianAngle, level.AngleBar);
 
-    const testing::CurvatureErrorReport local = Measure(ellipsoid, mesh, {});
+    CurvatureOptions jet;
+    jet.Method = CurvatureMethod::JetFit;
+    const testing::CurvatureErrorReport local = Measure(ellipsoid, mesh, jet);
     EXPECT_GT(local.Interior.MedianK, 3 * report.Interior.MedianK)
       << "the 2-ring jet is not made for noise";
+  }
+}
+
+// The bars for default options on noisy input (0.1h: median e_k <= 5%, direction <=
+// 1.5°; 0.3h: 12%, 4°), on two noise draws of the ellipsoid and on the torus: the automatic
+// choice estimates the noise and picks the quartic integral invariants with the cubic's frame
+// at a radius for it. Measured (ellipsoid, seeds 3 and 5): 4.46–4.69% / 0.78–0.84° at 0.1h,
+// 7.5–7.7% / 1.5–1.6° at 0.3h; torus 4.3% / 0.23° at 0.1h.
+TEST(CurvatureNoise, DefaultsMeetTheNoiseBars)
+{
+  struct Level
+  {
+    double Sigma, MedianBar, AngleBar;
+  };
+  const std::vector<Surface> surfaces = Surfaces();
+  for (const Level& level : { Level{ 0.1, 0.05, 1.5 }, Level{ 0.3, 0.12, 4.0 } })
+  {
+    for (const std::uint64_t seed : { 3, 5 })
+    {
+      SCOPED_TRACE("sigma " + std::to_string(level.Sigma) + " seed " + std::to_string(seed));
+      const TriangleMesh& mesh = MeshOf(surfaces[0], false, level.Sigma, seed);
+      CurvatureChoice choice;
+      const CurvatureField field = EstimateCurvature(mesh, {}, &choice);
+      EXPECT_EQ(choice.Options.Method, CurvatureMethod::IntegralInvariants);
+      EXPECT_NEAR(choice.Noise.Level / level.Sigma, 1.0, 0.1);
+      const testing::CurvatureErrorReport report =
+        testing::MeasureCurvatureErrors(mesh, field, *surfaces[0].Shape);
+      std::cout << "default options, noise " << level.Sigma << ", seed " << seed << ": interior "
+                << report.Interior << "\n";
+      EXPECT_LE(report.Interior.MedianK, level.MedianBar);
+      EXPECT_LE(report.Interior.MedianAngle, level.AngleBar);
+    }
+  }
+  const testing::CurvatureErrorReport torus =
+    Measure(surfaces[1], MeshOf(surfaces[1], false, 0.1), {});
+  EXPECT_LE(torus.Interior.MedianK, 0.05);
+  EXPECT_LE(torus.Interior.MedianAngle, 1.5);
+}
+
+// The frame of the cubic fit over the same patch (FrameDegree 3) with the quartic's curvatures:
+// the same curvatures, half the direction error or less (measured 0.52× on the ellipsoid,
+// 0.51× torus, 0.67× height field, 0.32× saddle at 0.1h and 13h).
+TEST(CurvatureNoise, CubicFrameHalvesTheDirectionError)
+{
+  for (const Surface& surface : Surfaces())
+  {
+    SCOPED_TRACE(surface.Name);
+    const TriangleMesh& mesh = MeshOf(surface, false, 0.1);
+    CurvatureOptions quartic;
+    quartic.Method = CurvatureMethod::IntegralInvariants;
+    quartic.Integral.PatchDegree = 4;
+    quartic.Integral.RadiusFactor = 13;
+    quartic.SmoothingIterations = 2;
+    CurvatureOptions framed = quartic;
+    framed.Integral.FrameDegree = 3;
+    const testing::CurvatureErrorReport plain = Measure(surface, mesh, quartic);
+    const testing::CurvatureErrorReport cubicFrame = Measure(surface, mesh, framed);
+    EXPECT_LT(cubicFrame.Interior.MedianAngle, 0.75 * plain.Interior.MedianAngle);
+    EXPECT_NEAR(cubicFrame.Interior.MedianK, plain.Interior.MedianK, 0.05 * plain.Interior.MedianK);
   }
 }
 

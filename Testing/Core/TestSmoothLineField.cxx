@@ -162,12 +162,15 @@ TEST(SmoothLineField, EllipsoidFollowsThePrincipalDirections)
   {
     localAngles.push_back(LineAngle(local.Directions1.col(v), truth.Directions1.col(v)));
   }
-  // With noise (normal displacements of 0.05 mean edge lengths) and estimated curvature: the
-  // raw estimate, 4.21's smoothing of it and the aligned field, against the exact directions.
+  // With noise (normal displacements of 0.05 mean edge lengths) and curvature estimated by the
+  // 2-ring jet (the default would choose the noise estimators: CurvatureNoise tests): the raw
+  // estimate, 4.21's smoothing of it and the aligned field, against the exact directions.
   GeneratedMesh noisy = generated;
   testing::AddNormalNoise(noisy, *ellipsoid, 0.05, 11);
   const TriangleMesh noisyMesh(noisy.Coordinates, noisy.Faces);
-  const CurvatureField estimated = EstimateCurvature(noisyMesh);
+  CurvatureOptions jet;
+  jet.Method = CurvatureMethod::JetFit;
+  const CurvatureField estimated = EstimateCurvature(noisyMesh, jet);
   CurvatureField smoothed = estimated;
   SmoothCurvatureField(noisyMesh, smoothed, 10);
   // A light pull: the smoothness averages the noise out (alignment 10 would follow it: 762

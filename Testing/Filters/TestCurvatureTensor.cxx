@@ -1,5 +1,5 @@
-// vtkPQCurvatureTensor: the arrays of Documentation/conventions.md with the core's values, the tensor's packing,
-// field data, errors for bad input, orientation, polygons, threads and progress.
+// vtkPQCurvatureTensor: the arrays of Documentation/conventions.md with the core's values, the
+// tensor's packing, field data, errors for bad input, orientation, polygons, threads and progress.
 #include "AnalyticSurfaces.h"
 
 #include "BadMeshes.h"
@@ -257,6 +257,7 @@ TEST(vtkPQCurvatureTensor, AbortIsACancelledErrorWithoutOutput)
 TEST(vtkPQCurvatureTensor, PrintSelfListsTheOptions)
 {
   vtkNew<vtkPQCurvatureTensor> filter;
+  EXPECT_EQ(filter->GetMethod(), vtkPQCurvatureTensor::AUTOMATIC) << "the default";
   filter->SetMethodToIntegralInvariants();
   filter->SetIntegralInvariantDomainToBall();
   filter->SetRadius(0.25);
@@ -264,7 +265,7 @@ TEST(vtkPQCurvatureTensor, PrintSelfListsTheOptions)
   filter->Print(out);
   for (const char* text : { "Method: INTEGRAL_INVARIANTS", "JetDegree: 3", "JetRings: 2",
          "Radius: 0.25", "RadiusFactor: 3", "IntegralInvariantDomain: BALL", "PatchDegree: 3",
-         "Scales: 1", "ScaleConfidence: 2", "SmoothingIterations: 0" })
+         "FrameDegree: 0", "Scales: 1", "ScaleConfidence: 2", "SmoothingIterations: 0" })
   {
     EXPECT_NE(out.str().find(text), std::string::npos) << text;
   }
@@ -272,7 +273,9 @@ TEST(vtkPQCurvatureTensor, PrintSelfListsTheOptions)
   filter->SetJetDegree(7);
   EXPECT_EQ(filter->GetJetDegree(), 3);
   filter->SetMethod(42);
-  EXPECT_EQ(filter->GetMethod(), vtkPQCurvatureTensor::INTEGRAL_INVARIANTS);
+  EXPECT_EQ(filter->GetMethod(), vtkPQCurvatureTensor::AUTOMATIC);
+  filter->SetFrameDegree(7);
+  EXPECT_EQ(filter->GetFrameDegree(), 4);
   filter->SetPatchDegree(9);
   EXPECT_EQ(filter->GetPatchDegree(), 4);
 }

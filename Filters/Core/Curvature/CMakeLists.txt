@@ -11,6 +11,7 @@ pqmesh_core_folder(Curvature
     FaceTensorCurvature.h
     IntegralInvariantCurvature.h
     JetFitCurvature.h
+    NoiseEstimation.h
   SOURCES
     CurvatureEstimation.cxx
     CurvatureField.cxx
@@ -19,4 +20,5 @@ pqmesh_core_folder(Curvature
     FaceTensorCurvature.cxx
     IntegralInvariantCurvature.cxx
     JetFitCurvature.cxx
+    NoiseEstimation.cxx
 )

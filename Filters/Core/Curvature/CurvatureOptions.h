@@ -12,14 +12,18 @@ namespace pqmesh
 
 enum class CurvatureMethod
 {
-  JetFit,             ///< the default: most accurate on clean meshes (JetFitCurvature.h)
+  JetFit,             ///< most accurate on clean meshes (JetFitCurvature.h)
   FaceTensors,        ///< fastest, least accurate (FaceTensorCurvature.h)
   IntegralInvariants, ///< for noisy input (IntegralInvariantCurvature.h)
+  /// The default: the surface's noise level is estimated (NoiseEstimation.h) and chooses: the
+  /// jet on clean input, the quartic integral invariants at a radius that grows with the noise
+  /// on noisy input (ChooseCurvatureOptions in CurvatureEstimation.h).
+  Automatic,
 };
 
-/// "jet", "face", "ii".
+/// "jet", "face", "ii", "auto".
 const char* ToString(CurvatureMethod method);
-/// Parses "jet", "face" or "ii"; false for anything else.
+/// Parses "jet", "face", "ii" or "auto"; false for anything else.
 bool ParseCurvatureMethod(const std::string& text, CurvatureMethod& method);
 
 struct JetFitOptions
@@ -70,6 +74,14 @@ struct IntegralInvariantOptions
   /// (at a higher variance on small patches).
   int PatchDegree = 3;
   static constexpr OptionRange<int> PatchDegreeRange{ 2, 4 };
+  /// Degree of the fit the frame (normal and principal directions) comes from, over the same
+  /// patch (its normal equations are the leading block of the patch fit's: one small solve);
+  /// 0: PatchDegree's. The curvatures stay PatchDegree's. A lower degree has a much smaller
+  /// variance in the directions and a bias (from the surface's fourth-order terms) mostly in
+  /// the curvatures' size: on noisy input the cubic frame with quartic curvatures has the
+  /// quartic's curvatures and better directions than either alone (Documentation/curvature.md).
+  int FrameDegree = 0;
+  static constexpr OptionRange<int> FrameDegreeRange{ 0, 4 };
   /// Multi-scale (Patch domain): the number of radii tried, Radius (or RadiusFactor) times
   /// ScaleRatio^k for k = 0 .. Scales - 1; each vertex keeps the largest radius whose estimate
   /// agrees with all smaller radii's within ConfidenceFactor standard deviations of their noise,
@@ -90,14 +102,44 @@ struct IntegralInvariantOptions
 
 struct CurvatureOptions
 {
-  CurvatureMethod Method = CurvatureMethod::JetFit;
+  CurvatureMethod Method = CurvatureMethod::Automatic;
   JetFitOptions Jet;
   IntegralInvariantOptions Integral;
   /// Iterations of confidence-weighted Laplacian smoothing afterwards (CurvatureSmoothing.h).
+  /// Automatic on noisy input: 2 when this is 0.
   int SmoothingIterations = 0;
   static constexpr OptionRange<int> SmoothingIterationsRange{ 0, 10000 };
   /// Called from the worker threads, one at a time.
   ProgressCallback Progress;
 };
+
+/// Below this noise level (in mean edge lengths) the input counts as clean: the 2-ring jet is
+/// the most accurate estimator there (at 0.002h noise it is already 5× worse than the quartic
+/// integral invariants, Documentation/curvature.md); clean meshes measure below 2e-4.
+inline constexpr double kCleanNoiseLevel = 1e-3;
+
+/// The integral-invariant radius, in mean edge lengths, Automatic uses at noise level `level`
+/// (> kCleanNoiseLevel): 13 (level / 0.1)^(1/6), within [6, 16]. The noise's share of a
+/// quartic fit's error falls as σh/r³ and the fit's bias grows as r³ (Documentation/curvature.md):
+/// their balance moves as σ^(1/6); 13h is the measured best at 0.1h. (EstimateCurvature then
+/// shrinks it where the surface needs a smaller one, see kResolvedResidualRatio.)
+double AutomaticRadiusFactor(double level);
+
+/// Automatic's smallest integral-invariant radius, in mean edge lengths.
+inline constexpr double kMinAutomaticRadiusFactor = 6;
+/// Automatic checks its radius on this many vertices: the quartic fitted over the ball must
+/// leave a median residual of at most kResolvedResidualRatio times the estimated noise (noise
+/// alone leaves 1.0–1.1 times it on the test surfaces; a surface the quartic cannot follow at
+/// that radius leaves more); else the radius shrinks by 0.85 down to
+/// kMinAutomaticRadiusFactor, and below it the jet runs (CurvatureChoiceReason::Unresolved).
+inline constexpr int kResolutionSamples = 500;
+inline constexpr double kResolvedResidualRatio = 1.25;
+
+/// The options Automatic starts from at noise level `level` (in mean edge lengths): `requested`
+/// with Method JetFit on clean input (level < kCleanNoiseLevel), else Method
+/// IntegralInvariants on the patch domain, PatchDegree 4 with the cubic's frame (FrameDegree
+/// 3), RadiusFactor AutomaticRadiusFactor(level), one scale, and 2 smoothing iterations unless
+/// `requested` asks for some. `requested` with another method comes back unchanged.
+CurvatureOptions ChooseCurvatureOptions(const CurvatureOptions& requested, double level);
 
 } // namespace pqmesh

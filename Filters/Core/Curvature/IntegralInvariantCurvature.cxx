@@ -788,6 +788,9 @@ struct PatchFit
 {
   double Hu = 0, Hv = 0, Huu = 0, Huv = 0, Hvv = 0;
   Eigen::Vector3d Deviation = Eigen::Vector3d::Zero(); // of (Huu, Huv, Hvv)
+  /// The same derivatives from the fit of the frame's degree (FrameDegree; equal to the above
+  /// when it is the patch's degree).
+  double FrameHu = 0, FrameHv = 0, FrameHuu = 0, FrameHuv = 0, FrameHvv = 0;
 };
 
 // The least-squares polynomial of degree D over the quadrature points (sizes fixed at compile
@@ -796,8 +799,8 @@ struct PatchFit
 // sum w h u^i v^j (i + j <= D), accumulated as dot products over blocks of points that stay in
 // the L1 cache (vectorised, no allocation).
 template<int D>
-bool SolvePatchFit(
-  const PatchQuadrature& quadrature, double r, double vertexArea, bool deviations, PatchFit& fit)
+bool SolvePatchFit(const PatchQuadrature& quadrature, double r, double vertexArea, bool deviations,
+  int frameDegree, PatchFit& fit)
 {
   constexpr int kPowers = 2 * D + 1;
   constexpr int kTerms = (D + 1) * (D + 2) / 2;
@@ -860,6 +863,29 @@ bool SolvePatchFit(
   fit.Huu = 2 * c(3) / r;
   fit.Huv = c(4) / r;
   fit.Hvv = 2 * c(5) / r;
+  fit.FrameHu = fit.Hu;
+  fit.FrameHv = fit.Hv;
+  fit.FrameHuu = fit.Huu;
+  fit.FrameHuv = fit.Huv;
+  fit.FrameHvv = fit.Hvv;
+  if (frameDegree >= 2 && frameDegree < D)
+  {
+    // The lower degree's normal equations are the leading block of these (the monomials are
+    // ordered by degree): its fit costs one small solve.
+    const int terms = (frameDegree + 1) * (frameDegree + 2) / 2;
+    const Eigen::MatrixXd lower = gram.topLeftCorner(terms, terms);
+    const Eigen::LDLT<Eigen::MatrixXd> lowerFactorization(lower);
+    const Eigen::VectorXd d = lowerFactorization.solve(rhs.head(terms));
+    if (lowerFactorization.info() != Eigen::Success || !d.allFinite())
+    {
+      return false;
+    }
+    fit.FrameHu = d(1);
+    fit.FrameHv = d(2);
+    fit.FrameHuu = 2 * d(3) / r;
+    fit.FrameHuv = d(4) / r;
+    fit.FrameHvv = 2 * d(5) / r;
+  }
   if (!deviations)
   {
     return std::isfinite(fit.Huu) && std::isfinite(fit.Huv) && std::isfinite(fit.Hvv) &&
@@ -886,8 +912,8 @@ bool SolvePatchFit(
 // normal equations' matrix, ā the mean vertex area), and the residual's mean square is σ²/2.
 // Computed only when `deviations` is set (three more solves).
 bool FitPatch(const TriangleMesh& mesh, const Points& faceNormals, Index v,
-  const Eigen::Vector3d& vertexNormal, double r, int degree, double vertexArea, bool deviations,
-  const PatchScratch& scratch, PatchQuadrature& quadrature, PatchFit& fit)
+  const Eigen::Vector3d& vertexNormal, double r, int degree, int frameDegree, double vertexArea,
+  bool deviations, const PatchScratch& scratch, PatchQuadrature& quadrature, PatchFit& fit)
 {
   const Eigen::Vector3d p = mesh.Point(v);
   quadrature.Clear();
@@ -910,11 +936,11 @@ bool FitPatch(const TriangleMesh& mesh, const Points& faceNormals, Index v,
   switch (std::clamp(degree, 2, 4))
   {
     case 2:
-      return SolvePatchFit<2>(quadrature, r, vertexArea, deviations, fit);
+      return SolvePatchFit<2>(quadrature, r, vertexArea, deviations, frameDegree, fit);
     case 3:
-      return SolvePatchFit<3>(quadrature, r, vertexArea, deviations, fit);
+      return SolvePatchFit<3>(quadrature, r, vertexArea, deviations, frameDegree, fit);
     default:
-      return SolvePatchFit<4>(quadrature, r, vertexArea, deviations, fit);
+      return SolvePatchFit<4>(quadrature, r, vertexArea, deviations, frameDegree, fit);
   }
 }
 
@@ -943,8 +969,8 @@ double EstimateFromPatches(const TriangleMesh& mesh, const Points& faceNormals, 
   {
     const bool patchClosed = CollectPatch(mesh, v, radius, scratch);
     PatchFit fit;
-    if (!FitPatch(mesh, faceNormals, v, vertexNormal, radius, options.PatchDegree, vertexArea,
-          scales > 1, scratch, quadrature, fit))
+    if (!FitPatch(mesh, faceNormals, v, vertexNormal, radius, options.PatchDegree,
+          options.FrameDegree, vertexArea, scales > 1, scratch, quadrature, fit))
     {
       continue;
     }
@@ -969,6 +995,19 @@ double EstimateFromPatches(const TriangleMesh& mesh, const Points& faceNormals, 
   TangentFrame(vertexNormal, t1, t2);
   SetFromGraphDerivatives(
     field, v, t1, t2, vertexNormal, best.Hu, best.Hv, best.Huu, best.Huv, best.Hvv);
+  if (field.Valid[v] && options.FrameDegree >= 2 && options.FrameDegree < options.PatchDegree)
+  {
+    // The curvatures of the patch's degree in the frame (normal, e1, e2) of the lower degree.
+    const double k1 = field.Curvatures(0, v), k2 = field.Curvatures(1, v);
+    SetFromGraphDerivatives(field, v, t1, t2, vertexNormal, best.FrameHu, best.FrameHv,
+      best.FrameHuu, best.FrameHuv, best.FrameHvv);
+    if (field.Valid[v])
+    {
+      const Eigen::Vector3d e1 = field.Directions1.col(v), e2 = field.Directions2.col(v);
+      field.SetFromShapeOperator(
+        v, field.Normals.col(v), k1 * e1 * e1.transpose() + k2 * e2 * e2.transpose());
+    }
+  }
   field.Diagnostic[v] = scales > 1 ? bestRadius : static_cast<double>(bestFaces);
   return field.Valid[v] ? bestRadius : 0;
 }
@@ -1002,6 +1041,12 @@ CurvatureField EstimateCurvatureByIntegralInvariants(
   if (options.PatchDegree < 2 || options.PatchDegree > 4)
   {
     throw InputError("the integral-invariant patch degree must be 2, 3 or 4");
+  }
+  if (options.FrameDegree != 0 &&
+      (options.FrameDegree < 2 || options.FrameDegree > options.PatchDegree))
+  {
+    throw InputError("the integral-invariant frame degree must be 0 (the patch degree's) or 2 "
+                     "up to the patch degree");
   }
   if (options.Scales > 1 && options.Domain != IntegralInvariantDomain::Patch)
   {
