@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 #include <tuple>
 #include <vector>
@@ -1174,10 +1175,19 @@ TEST(PqmeshCommand, InterruptStopsPromptlyWithoutOutput)
   EXPECT_EQ(result.Code, 130) << result.Err;
   EXPECT_EQ(result.Err, "pqmesh: interrupted: nothing more was written\n");
   EXPECT_FALSE(fs::exists(out));
-  // Promptly: at the next progress report, a few milliseconds of work, not the rest of the
-  // stage (about 20 processor seconds). Measured in processor time the process used after the
-  // signal, which a loaded machine does not stretch as it stretches wall time.
-  EXPECT_LT(result.CpuSecondsAfterSignal, 2.0)
+  // Promptly: at the next progress report and the exit, not the rest of the stage (about 20
+  // processor seconds, 3-5 times that with AddressSanitizer, whose leak check at exit also
+  // costs seconds: measured 0.07 and 4.4 s after the signal). Measured in processor time the
+  // process used after the signal, which a loaded machine does not stretch as it stretches
+  // wall time.
+#if defined(__SANITIZE_ADDRESS__)
+  const double bound = 15.0;
+#else
+  const double bound = 2.0;
+#endif
+  std::cout << "after the signal: " << result.CpuSecondsAfterSignal << " processor seconds, "
+            << result.SecondsToStop << " s wall time\n";
+  EXPECT_LT(result.CpuSecondsAfterSignal, bound)
     << "stops promptly (" << result.SecondsToStop << " s wall time)";
   for (const auto& entry : fs::directory_iterator(folder.File("")))
   {

@@ -36,9 +36,21 @@ namespace fs = std::filesystem;
 using testing::Quote;
 
 /// The studio with a time limit: a script that waits forever fails instead of hanging.
+// Under AddressSanitizer the studio runs without strict_string_checks (the asan test preset
+// sets it for everything else): libxkbcommon-x11, as Qt connects to the X server
+// (xkb_x11_keymap_new_from_device), strndup()s a keymap name that is not NUL-terminated, a read
+// bounded by its length that the strict check reports as a heap overflow in the library.
+#if defined(__SANITIZE_ADDRESS__)
+const char* const kStudioSanitizerOptions =
+  "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=0 ";
+#else
+const char* const kStudioSanitizerOptions = "";
+#endif
+
 testing::CommandResult RunStudio(const std::string& arguments, const std::string& environment = "")
 {
-  return testing::RunProgram(PQMESH_STUDIO_EXECUTABLE, arguments, environment + " timeout 300");
+  return testing::RunProgram(
+    PQMESH_STUDIO_EXECUTABLE, arguments, kStudioSanitizerOptions + environment + " timeout 300");
 }
 
 std::string WriteText(
