@@ -45,6 +45,23 @@ TEST(PqmeshSharedData, InfoMatchesSources)
 // summary.json (stage 6's: planarity 1e-3, angle defect 5e-4, closeness 0.1% / 0.5% of the
 // diagonal; stage 5's topology and area). On lilium.obj lines pass within half an edge of
 // umbilics and cross their separatrices there.
+// Stage 1's automatic choice keeps the jet on every real mesh (curvature.md, Automatic): the
+// small fits' residual (measured 0.0004h to 0.021h) is clean or the surfaces' own detail, so
+// the figures documented on these meshes are the jet's.
+TEST(PqmeshSharedData, AutomaticCurvatureKeepsTheJet)
+{
+  PQMESH_SKIP_WITHOUT_SHARED_DATA();
+  const testing::TemporaryFolder folder;
+  for (const testing::SharedDataFile& file : testing::SharedDataFiles())
+  {
+    SCOPED_TRACE(file.Name);
+    const auto result = testing::RunPqmesh("curvature '" + testing::SharedDataPath(file.Name) +
+                                           "' -o '" + folder.File("curvature.vtp") + "'");
+    ASSERT_EQ(result.Code, 0) << result.Err;
+    EXPECT_NE(result.Out.find("(auto: jet, noise "), std::string::npos) << result.Out;
+  }
+}
+
 TEST(PqmeshSharedData, RunMeetsTheStageBars)
 {
   PQMESH_SKIP_WITHOUT_SHARED_DATA();

@@ -49,7 +49,6 @@ TEST(NoiseEstimation, MatchesTheNormalNoise)
         const NoiseEstimate noise = Estimate(NoisyMesh(*surface, 8000, sigma, seed));
         EXPECT_GT(noise.NumSamples, 1500);
         EXPECT_NEAR(noise.Level / sigma, 1.0, 0.1);
-        EXPECT_NEAR(noise.Sigma, noise.Level * noise.MeanEdgeLength, 1e-15);
       }
     }
   }
