@@ -4,17 +4,19 @@
 #   ./build.sh run    install what is missing, build (release), run `pqmesh run` on the
 #                     embedded default surface into ./pqmesh-out (surface, pictures, summary)
 #   ./build.sh test   install what is missing, build (release), run the whole test suite under
-#                     xvfb-run, then build Filters/Core alone with VTK off and with
-#                     AddressSanitizer + UBSan (preset "core-asan") and run its tests, then the
-#                     libFuzzer targets (preset "fuzz", clang-14) for a bounded time each
-#   ./build.sh asan   the whole suite built with AddressSanitizer + UBSan (preset "asan")
+#                     xvfb-run, then build it with AddressSanitizer + UBSan (preset "asan") and
+#                     run it again (the accuracy tests excepted), then the libFuzzer targets
+#                     (preset "fuzz", clang-14) for a bounded time each
+#   ./build.sh asan   only the sanitizer build and its suite (preset "asan")
 #
 # Idempotent: a second run installs nothing and rebuilds only what changed. The Debian packages
 # are listed in debian-packages.txt, the only place they are named.
 set -euo pipefail
 cd "$(dirname "$0")"
 
-XVFB=(xvfb-run -a -s "-screen 0 1280x1024x24")
+# -noreset: Xvfb resets when its last client disconnects, and a test connecting during the
+# reset fails ("bad X server connection"), seen with parallel tests under the sanitizers.
+XVFB=(xvfb-run -a -s "-screen 0 1280x1024x24 -noreset")
 
 install_packages() {
   local missing=()
@@ -55,8 +57,8 @@ case "${1:-}" in
     install_packages
     build release
     "${XVFB[@]}" ctest --preset release
-    build core-asan
-    ctest --preset core-asan
+    build asan
+    "${XVFB[@]}" ctest --preset asan
     build fuzz
     ctest --preset fuzz
     ;;

@@ -5,6 +5,7 @@
 //
 // Documentation/studio.md describes the window, the session file and the script steps.
 #include "StudioWindow.h"
+#include "Support/LeakCheckExemption.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -27,6 +28,11 @@ int main(int argc, char** argv)
                  "for scripts)\n";
     return pqmesh::cli::kFailure;
   }
+  // In sanitizer builds the GUI thread's allocations are not leak-checked: Qt's D-Bus client
+  // (at start-up) and Mesa (with the first paint's GL context) leak there, in libraries built
+  // without frame pointers or unloaded before the report, which no suppression can name. The
+  // pipeline runs on worker threads (StudioRunner), which stay checked.
+  [[maybe_unused]] const pqmesh::IgnoreLeaksInScope guiThreadLeaks;
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setApplicationName("pqmesh-studio");

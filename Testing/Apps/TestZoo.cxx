@@ -19,7 +19,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <chrono>
+#include <functional>
 #include <iostream>
 
 #include <cmath>
@@ -33,14 +35,17 @@ namespace
 
 namespace fs = std::filesystem;
 
-struct Fixture
+struct ZooEntry
 {
   std::string Name;
-  std::string Path;
+  /// Writes the fixture to the path given (null for the files of ../shared/data).
+  std::function<void(const std::string&)> Write;
   bool Good = true; ///< a mesh every stage must accept (exit 0)
   /// `pqmesh sphere mesh:FIXTURE`: 0 for a closed convex mesh, 4 for a closed one that is not
   /// convex, 3 for one that is not a single closed surface.
   int AsRelativeSphere = 3;
+  std::string Extension;  ///< appended to the name for the file written (".off" or none)
+  std::string SharedPath; ///< where the shared file is, for those of ../shared/data
 };
 
 GeneratedMesh SingleTriangle()
@@ -153,37 +158,44 @@ GeneratedMesh Noisy()
   return mesh;
 }
 
-std::vector<Fixture> MakeZoo(const testing::TemporaryFolder& folder)
+/// The zoo's fixtures in a fixed order, each written on demand: the tests are registered one
+/// per fixture, so that each has its own time limit and CTest runs them side by side.
+std::vector<ZooEntry> MakeZoo()
 {
-  std::vector<Fixture> zoo;
-  auto add = [&](const std::string& name, const GeneratedMesh& mesh, bool good = true,
+  std::vector<ZooEntry> zoo;
+  auto add = [&](const std::string& name, std::function<GeneratedMesh()> make, bool good = true,
                int asRelativeSphere = 3)
   {
-    const std::string path = folder.File(name + ".off");
-    testing::WriteOff(path, mesh);
-    zoo.push_back({ name, path, good, asRelativeSphere });
+    zoo.push_back({ name, [make](const std::string& path) { testing::WriteOff(path, make()); },
+      good, asRelativeSphere, ".off" });
   };
-  add("single-triangle", SingleTriangle());
-  add("flat-disc", FlatDisc(12, 40));
-  add("sphere", testing::MakeSphere(1)->Mesh(2000, 6), true, 0);
-  add("cylinder", testing::MakeCylinder(1, 3)->Mesh(2000, 7));
-  add("skinny-strip", SkinnyStrip(300));
-  add("fan-valence-200", FlatDisc(1, 200));
-  add("two-components", TwoComponents());
-  add("hole", WithHole());
-  add("around-1e6", Transformed(testing::MakeSphere(1)->Mesh(1500, 8), 1, 1e6), true, 0);
-  add("around-1e-6", Transformed(testing::MakeSphere(1)->Mesh(1500, 9), 1e-6, 0), true, 0);
-  add("noisy", Noisy(), true, 4); // noise of 1% of the radius dents it
+  add("single-triangle", SingleTriangle);
+  add("flat-disc", [] { return FlatDisc(12, 40); });
+  add(
+    "sphere", [] { return testing::MakeSphere(1)->Mesh(2000, 6); }, true, 0);
+  add("cylinder", [] { return testing::MakeCylinder(1, 3)->Mesh(2000, 7); });
+  add("skinny-strip", [] { return SkinnyStrip(300); });
+  add("fan-valence-200", [] { return FlatDisc(1, 200); });
+  add("two-components", TwoComponents);
+  add("hole", WithHole);
+  add(
+    "around-1e6", [] { return Transformed(testing::MakeSphere(1)->Mesh(1500, 8), 1, 1e6); }, true,
+    0);
+  add(
+    "around-1e-6", [] { return Transformed(testing::MakeSphere(1)->Mesh(1500, 9), 1e-6, 0); }, true,
+    0);
+  add("noisy", Noisy, true, 4); // noise of 1% of the radius dents it
   for (const testing::BadMesh& bad : testing::MakeBadMeshes())
   {
     // Some fixtures are only warnings (an unreferenced vertex): those must be accepted.
-    add(bad.Name, bad.Mesh, !bad.IsError);
+    const std::string name = bad.Name;
+    add(
+      name, [name] { return testing::FindBadMesh(name).Mesh; }, !bad.IsError);
   }
   auto addBytes = [&](const std::string& name, const std::string& bytes)
   {
-    const std::string path = folder.File(name);
-    testing::WriteBytes(path, bytes);
-    zoo.push_back({ name, path, false, 3 });
+    zoo.push_back({ name, [bytes](const std::string& path) { testing::WriteBytes(path, bytes); },
+      false, 3, "" });
   };
   std::mt19937 random(11);
   std::string garbage(4096, '\0');
@@ -206,14 +218,12 @@ std::vector<Fixture> MakeZoo(const testing::TemporaryFolder& folder)
                             "float x\nproperty float y\nproperty float z\nelement face 10\n"
                             "property list uchar int vertex_indices\nend_header\n" +
                               std::string(300, '\2'));
-  if (fs::exists(testing::SharedDataPath("SOURCES.md")))
+  // Registered whether or not ../shared/data is there (skipped without it). The closed ones
+  // (torus, spot, bumpy torus) are not convex.
+  for (const testing::SharedDataFile& file : testing::SharedDataFiles())
   {
-    for (const testing::SharedDataFile& file : testing::SharedDataFiles())
-    {
-      // The closed ones (torus, spot, bumpy torus) are not convex.
-      zoo.push_back(
-        { file.Name, testing::SharedDataPath(file.Name), true, file.BoundaryLoops == 0 ? 4 : 3 });
-    }
+    zoo.push_back({ file.Name, nullptr, true, file.BoundaryLoops == 0 ? 4 : 3, "",
+      testing::SharedDataPath(file.Name) });
   }
   return zoo;
 }
@@ -274,10 +284,24 @@ std::string Replace(std::string text, const std::string& from, const std::string
   return text;
 }
 
-TEST(Zoo, EveryFixtureThroughEveryCommand)
+class Zoo : public ::testing::TestWithParam<std::size_t>
 {
+};
+
+TEST_P(Zoo, EveryCommand)
+{
+  const ZooEntry entry = MakeZoo().at(GetParam());
   const testing::TemporaryFolder folder;
-  const std::vector<Fixture> zoo = MakeZoo(folder);
+  std::string path = entry.SharedPath;
+  if (entry.Write)
+  {
+    path = folder.File(entry.Name + entry.Extension);
+    entry.Write(path);
+  }
+  else if (!fs::exists(path))
+  {
+    GTEST_SKIP() << path << " is absent (../shared/data)";
+  }
   const std::vector<const char*> curvatureArrays = { names::Normals, names::PrincipalCurvatures,
     names::PrincipalDirection1, names::PrincipalDirection2, names::CurvatureValid };
   std::vector<const char*> relativeArrays = curvatureArrays;
@@ -316,17 +340,15 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
     // Drawing needs no valid mesh: a defective one is drawn as it is, or refused (3).
     { "render", "render INPUT -o OUTPUT --image-size 160 120", "r.png", {} },
   };
-  for (const Fixture& fixture : zoo)
   {
-    const std::string before = testing::ReadBytes(fixture.Path);
+    const std::string before = testing::ReadBytes(path);
     for (const Command& command : commands)
     {
-      SCOPED_TRACE(fixture.Name + " / " + command.Name);
+      SCOPED_TRACE(entry.Name + " / " + command.Name);
       const testing::TemporaryFolder work("pqmesh-zoo");
       const std::string output = command.Output.empty() ? "" : work.File(command.Output);
-      const std::string arguments =
-        Replace(Replace(command.Arguments, "INPUT", "'" + fixture.Path + "'"), "OUTPUT",
-          "'" + output + "'");
+      const std::string arguments = Replace(
+        Replace(command.Arguments, "INPUT", "'" + path + "'"), "OUTPUT", "'" + output + "'");
       const auto start = std::chrono::steady_clock::now();
       const testing::CommandResult result =
         testing::RunPqmesh("--quiet " + arguments, "timeout 300");
@@ -334,14 +356,14 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (seconds > 3)
       {
-        std::cout << fixture.Name << " / " << command.Name << ": " << seconds << " s\n";
+        std::cout << entry.Name << " / " << command.Name << ": " << seconds << " s\n";
       }
       ASSERT_NE(result.Code, 124) << "timed out";
       ASSERT_LT(result.Code, 5) << "crashed: " << result.Err;
-      const int expected = !fixture.Good                   ? 3
-                           : command.Name == "sphere-mesh" ? fixture.AsRelativeSphere
+      const int expected = !entry.Good                     ? 3
+                           : command.Name == "sphere-mesh" ? entry.AsRelativeSphere
                                                            : 0;
-      if (command.Name == "render" && !fixture.Good && result.Code == 0)
+      if (command.Name == "render" && !entry.Good && result.Code == 0)
       {
         EXPECT_TRUE(fs::is_regular_file(output)); // drawn as it is
       }
@@ -388,9 +410,26 @@ TEST(Zoo, EveryFixtureThroughEveryCommand)
         }
       }
     }
-    EXPECT_EQ(testing::ReadBytes(fixture.Path), before) << fixture.Name << " was changed";
+    EXPECT_EQ(testing::ReadBytes(path), before) << entry.Name << " was changed";
   }
 }
+
+/// The test's name: the fixture's, in the characters GoogleTest allows.
+std::string ZooTestName(const ::testing::TestParamInfo<std::size_t>& info)
+{
+  std::string name = MakeZoo().at(info.param).Name;
+  for (char& c : name)
+  {
+    if (!std::isalnum(static_cast<unsigned char>(c)))
+    {
+      c = '_';
+    }
+  }
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+  Fixtures, Zoo, ::testing::Range<std::size_t>(0, MakeZoo().size()), ZooTestName);
 
 } // namespace
 } // namespace pqmesh

@@ -1,5 +1,6 @@
 // vtkPQScene: the pictures match their baselines; PNG output is atomic; no display, no crash.
 #include "BadMeshes.h"
+#include "Support/LeakCheckExemption.h"
 
 #include "ImageRegression.h"
 #include "vtkPQArrayNames.h"
@@ -306,7 +307,10 @@ TEST(Scene, LinesAreTubesOrShadedLines)
     scene->SetLineTubes(tubes);
     scene->AddView("");
     scene->AddCurvatureLines(lines->GetOutput(), 0.002 * roof->GetLength());
-    scene->GetRenderWindow()->Render();
+    {
+      [[maybe_unused]] const IgnoreLeaksInScope driverLeaks; // Mesa's, see LeakCheckExemption.h
+      scene->GetRenderWindow()->Render();
+    }
     vtkActor* actor = scene->GetViewRenderer(0)->GetActors()->GetLastActor();
     ASSERT_NE(actor, nullptr);
     auto* drawn = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
