@@ -83,6 +83,22 @@ const TriangleMesh& NoisyTorus(int vertices)
   return *it->second;
 }
 
+// The ellipsoid 3, 2, 1 with normal noise of 0.1 mean edge lengths (issue 30's surface).
+const TriangleMesh& NoisyEllipsoid(int vertices)
+{
+  static std::map<int, std::unique_ptr<TriangleMesh>> cache;
+  auto it = cache.find(vertices);
+  if (it == cache.end())
+  {
+    const auto ellipsoid = testing::MakeEllipsoid(3, 2, 1);
+    GeneratedMesh mesh = ellipsoid->Mesh(vertices, 7);
+    testing::AddNormalNoise(mesh, *ellipsoid, 0.1, 3);
+    it =
+      cache.emplace(vertices, std::make_unique<TriangleMesh>(mesh.Coordinates, mesh.Faces)).first;
+  }
+  return *it->second;
+}
+
 void RunEstimatorOn(
   benchmark::State& state, const TriangleMesh& mesh, const CurvatureOptions& options)
 {
@@ -158,6 +174,17 @@ void BM_MultiScaleForNoise(benchmark::State& state)
   RunEstimatorOn(state, NoisyTorus(static_cast<int>(state.range(0))), options);
 }
 
+// The same on the noisy ellipsoid, whose radii of curvature (1/3 to 4.5) stop fewer radii.
+void BM_MultiScaleForNoiseEllipsoid(benchmark::State& state)
+{
+  CurvatureOptions options = Method(CurvatureMethod::IntegralInvariants);
+  options.Integral.RadiusFactor = 6;
+  options.Integral.PatchDegree = 4;
+  options.Integral.FrameDegree = 3;
+  options.Integral.Scales = 5;
+  RunEstimatorOn(state, NoisyEllipsoid(static_cast<int>(state.range(0))), options);
+}
+
 // The noise estimate alone (2,000 cubic fits).
 void BM_NoiseEstimate(benchmark::State& state)
 {
@@ -206,6 +233,11 @@ BENCHMARK(BM_AutomaticNoisy)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 BENCHMARK(BM_MultiScaleForNoise)
+  ->Args({ 20000, 0 })
+  ->ArgNames({ "vertices", "threads" })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+BENCHMARK(BM_MultiScaleForNoiseEllipsoid)
   ->Args({ 20000, 0 })
   ->ArgNames({ "vertices", "threads" })
   ->Unit(benchmark::kMillisecond)

@@ -11,9 +11,9 @@
 //
 // Sign convention: CGAL's Monge form z = (k1 x^2 + k2 y^2) / 2 + ... is a height along the
 // normal, so a sphere with outward normals has k1 = k2 = -1/r there, the opposite of ours
-// (Documentation/conventions.md: +1/r). After comply_wrt_given_normal() with our vertex normal, our k1 is minus
-// CGAL's minimal curvature, along CGAL's minimal direction. The program checks this on a sphere
-// and a cylinder before measuring anything.
+// (Documentation/conventions.md: +1/r). After comply_wrt_given_normal() with our vertex normal, our
+// k1 is minus CGAL's minimal curvature, along CGAL's minimal direction. The program checks this on
+// a sphere and a cylinder before measuring anything.
 #include "AnalyticSurfaces.h"
 #include "Curvature/CurvatureEstimation.h"
 #include "Curvature/CurvatureField.h"
@@ -47,6 +47,10 @@ struct Settings
   int Vertices = 25000;
   int Threads = 1;
   int Repeat = 3;
+  /// Only the multi-scale settings on the ellipsoid, at noise 0 to 0.3h (curvature.md's table).
+  bool NoiseSweep = false;
+  /// Only the estimators whose name contains this (all when empty).
+  std::string Only;
 };
 
 [[noreturn]] void Fail(const std::string& message)
@@ -88,9 +92,18 @@ Settings ParseArguments(int argc, char** argv)
     {
       settings.Repeat = value();
     }
+    else if (arg == "--noise-sweep")
+    {
+      settings.NoiseSweep = true;
+    }
+    else if (arg == "--only" && i + 1 < argc)
+    {
+      settings.Only = argv[++i];
+    }
     else if (arg == "--help" || arg == "-h")
     {
-      std::cout << "usage: " << argv[0] << " [--vertices N] [--threads N] [--repeat N]\n";
+      std::cout << "usage: " << argv[0]
+                << " [--vertices N] [--threads N] [--repeat N] [--noise-sweep] [--only TEXT]\n";
       std::exit(0);
     }
     else
@@ -184,12 +197,14 @@ CurvatureOptions FaceTensors()
   return options;
 }
 
-CurvatureOptions Integral(double radiusFactor, int degree = 3, int smoothing = 0, int scales = 1)
+CurvatureOptions Integral(
+  double radiusFactor, int degree = 3, int smoothing = 0, int scales = 1, int frameDegree = 0)
 {
   CurvatureOptions options;
   options.Method = CurvatureMethod::IntegralInvariants;
   options.Integral.RadiusFactor = radiusFactor;
   options.Integral.PatchDegree = degree;
+  options.Integral.FrameDegree = frameDegree;
   options.Integral.Scales = scales;
   options.SmoothingIterations = smoothing;
   return options;
@@ -225,7 +240,7 @@ void RunCase(const Case& c, const Settings& settings)
             << Fixed(mesh.MeanEdgeLength(), 4);
   if (c.Sigma > 0)
   {
-    std::cout << ", normal noise sigma " << Fixed(c.Sigma, 1) << " mean edge lengths";
+    std::cout << ", normal noise sigma " << Fixed(c.Sigma, 2) << " mean edge lengths";
   }
   std::cout << ".";
   std::size_t interiorCount = 0;
@@ -240,6 +255,10 @@ void RunCase(const Case& c, const Settings& settings)
   std::vector<Row> rows;
   for (const Estimator& estimator : c.Estimators)
   {
+    if (estimator.Name.find(settings.Only) == std::string::npos)
+    {
+      continue;
+    }
     double best = 1e300;
     CurvatureField field;
     for (int r = 0; r < settings.Repeat; ++r)
@@ -337,14 +356,33 @@ int Main(int argc, char** argv)
   };
 
   const std::shared_ptr<testing::AnalyticSurface> ellipsoid = testing::MakeEllipsoid(3, 2, 1);
-  const std::vector<Case> cases = {
-    { "ellipsoid 3, 2, 1", ellipsoid, 0, clean },
-    { "torus R = 2, r = 0.75", testing::MakeTorus(2.0, 0.75), 0, clean },
-    { "saddle R = 1, extent 1", testing::MakeSaddle(1.0, 1.0), 0, clean },
-    { "height field (two Gaussian bumps)", testing::MakeTwoBumps(), 0, clean },
-    { "ellipsoid 3, 2, 1, noise sigma 0.1", ellipsoid, 0.1, noisy(12, 2) },
-    { "ellipsoid 3, 2, 1, noise sigma 0.3", ellipsoid, 0.3, noisy(14, 0) },
-  };
+  std::vector<Case> cases;
+  if (settings.NoiseSweep)
+  {
+    const std::vector<Estimator> multiScale = {
+      Ours(
+        "ours integral invariants, multi-scale (quartic, 5 radii from 6h)", Integral(6, 4, 0, 5)),
+      Ours("ours integral invariants, multi-scale (quartic, cubic frame, 5 radii from 6h)",
+        Integral(6, 4, 0, 5, 3)),
+      Ours("ours integral invariants, multi-scale (cubic, 6 radii from 3h)", Integral(3, 3, 0, 6)),
+    };
+    for (const double sigma : { 0.0, 0.05, 0.1, 0.2, 0.3 })
+    {
+      cases.push_back(
+        { "ellipsoid 3, 2, 1, noise sigma " + Fixed(sigma, 2), ellipsoid, sigma, multiScale });
+    }
+  }
+  else
+  {
+    cases = {
+      { "ellipsoid 3, 2, 1", ellipsoid, 0, clean },
+      { "torus R = 2, r = 0.75", testing::MakeTorus(2.0, 0.75), 0, clean },
+      { "saddle R = 1, extent 1", testing::MakeSaddle(1.0, 1.0), 0, clean },
+      { "height field (two Gaussian bumps)", testing::MakeTwoBumps(), 0, clean },
+      { "ellipsoid 3, 2, 1, noise sigma 0.1", ellipsoid, 0.1, noisy(12, 2) },
+      { "ellipsoid 3, 2, 1, noise sigma 0.3", ellipsoid, 0.3, noisy(14, 0) },
+    };
+  }
   const auto start = std::chrono::steady_clock::now();
   for (const Case& c : cases)
   {

@@ -227,6 +227,30 @@ TEST(Curvature, BallMomentsAreExact)
   EXPECT_NEAR(middle.Volume, 2 * M_PI / 3 * 1.5 * 1.5 * 1.5, 1e-12) << "a half ball";
 }
 
+// Multi-scale radii stop growing where the surface surely bends away within the next radius
+// (r max|k| > 1 beyond the fit's noise): no graph over the tangent disc represents it there. On
+// a noisy torus of tube radius 0.75 (|k| = 1.33 across the tube) with radii 0.3, 0.42, 0.6,
+// 0.85 and 1.2, no vertex keeps 1.2 (r |k| = 1.6); without the stop 3,377 of the 6,000 did.
+TEST(Curvature, MultiScaleRadiiStopWhereTheSurfaceBendsAway)
+{
+  const auto torus = testing::MakeTorus(2.0, 0.75);
+  GeneratedMesh generated = torus->Mesh(6000, 4);
+  testing::AddNormalNoise(generated, *torus, 0.1, 2);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  CurvatureOptions options = Options(CurvatureMethod::IntegralInvariants);
+  options.Integral.Radius = 0.3;
+  options.Integral.Scales = 5;
+  options.Integral.PatchDegree = 4;
+  const CurvatureField field = EstimateCurvature(mesh, options);
+  int largest = 0;
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    ASSERT_TRUE(field.Valid[v]);
+    largest += field.Diagnostic[v] > 1.0 ? 1 : 0; // the selected radius
+  }
+  EXPECT_EQ(largest, 0);
+}
+
 TEST(Curvature, ResultsDoNotDependOnThreads)
 {
   const auto torus = testing::MakeTorus(2.0, 0.75);

@@ -145,7 +145,7 @@ INSTANTIATE_TEST_SUITE_P(Surfaces, AccuracyTest, ::testing::ValuesIn(Surfaces())
 // Noise along the normal of 0.1 and 0.3 mean edge lengths on the ellipsoid: the integral
 // invariants stay accurate where a small fit breaks down, at a fixed radius suited to the noise
 // (Documentation/curvature.md's table) and with the multi-scale selection, one setting that
-// needs no noise level.
+// needs no noise level (measured: 4.16% / 0.95° at 0.1h, 8.64% / 1.62° at 0.3h).
 TEST(CurvatureNoise, IntegralInvariantsAverageNoiseOut)
 {
   const Surface ellipsoid = Surfaces()[0];
@@ -178,6 +178,7 @@ TEST(CurvatureNoise, IntegralInvariantsAverageNoiseOut)
     multiScale.Integral.FrameDegree = 3;
     multiScale.Integral.Scales = 5;
     const testing::CurvatureErrorReport adaptive = Measure(ellipsoid, mesh, multiScale);
+    std::cout << "multi-scale, noise " << level.Sigma << ": interior " << adaptive.Interior << "\n";
     EXPECT_LE(adaptive.Interior.MedianK, level.MedianBar);
     EXPECT_LE(adaptive.Interior.MedianAngle, level.AngleBar);
 

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <tuple>
+#include <utility>
 
 namespace pqmesh
 {
@@ -171,6 +172,12 @@ struct PatchScratch
 {
   std::vector<Index> Faces;
   std::vector<std::uint8_t> Visited;
+  /// GrowPatch's state: the neighbours of the patch it rejected, the nearest boundary edge.
+  std::vector<Index> Rejected, Retest;
+  double BoundaryDistance2 = 0;
+  /// The patch estimate's faces wholly inside a smaller radius (sized by the caller).
+  std::vector<std::uint8_t> Inside;
+  std::vector<Index> InsideFaces, NewlyInside;
 };
 
 // A face of the patch clipped against the ball: in its plane (foot point d n, in-plane basis
@@ -402,19 +409,59 @@ BallMoments ComputeBallMomentsWith(
   return moments;
 }
 
-// Collects the patch into scratch.Faces; returns whether the ball stays clear of the boundary.
-bool CollectPatch(const TriangleMesh& mesh, Index v, double r, PatchScratch& scratch)
+// Grows scratch.Faces to the patch of radius r: the faces meeting the ball, connected to the
+// vertex through faces meeting it. A patch of a smaller radius that scratch still holds (its
+// faces marked in Visited) is the start: its faces are in the larger patch too, and only the
+// neighbours it rejected are tested again. Returns whether the ball stays clear of the boundary.
+bool GrowPatch(const TriangleMesh& mesh, Index v, double r, PatchScratch& scratch)
 {
   const Eigen::Vector3d p = mesh.Point(v);
-  // The patch: faces meeting the ball, connected to the vertex through faces meeting it.
-  scratch.Faces.clear();
-  for (Index f : mesh.VertexFaces(v))
+  auto meets = [&mesh, &p, r](Index g)
   {
-    scratch.Faces.push_back(f);
-    scratch.Visited[f] = 1;
+    const Face& u = mesh.GetFace(g);
+    const Eigen::Vector3d a = mesh.Point(u[0]) - p, b = mesh.Point(u[1]) - p,
+                          c = mesh.Point(u[2]) - p;
+    // Most faces have a corner inside: the exact distance only for the others.
+    return a.squaredNorm() < r * r || b.squaredNorm() < r * r || c.squaredNorm() < r * r ||
+           SquaredDistanceToTriangle(a, b, c) < r * r;
+  };
+  std::size_t head = scratch.Faces.size();
+  if (head == 0)
+  {
+    scratch.Rejected.clear();
+    for (Index f : mesh.VertexFaces(v))
+    {
+      scratch.Faces.push_back(f);
+      scratch.Visited[f] = 1;
+    }
+    scratch.BoundaryDistance2 =
+      mesh.IsBoundaryVertex(v) ? 0.0 : std::numeric_limits<double>::infinity();
   }
-  bool closed = !mesh.IsBoundaryVertex(v);
-  for (std::size_t head = 0; head < scratch.Faces.size(); ++head)
+  else
+  {
+    std::vector<Index>& rejected = scratch.Retest;
+    rejected.swap(scratch.Rejected);
+    scratch.Rejected.clear();
+    std::sort(rejected.begin(), rejected.end());
+    rejected.erase(std::unique(rejected.begin(), rejected.end()), rejected.end());
+    for (Index g : rejected)
+    {
+      if (scratch.Visited[g])
+      {
+        continue;
+      }
+      if (meets(g))
+      {
+        scratch.Visited[g] = 1;
+        scratch.Faces.push_back(g);
+      }
+      else
+      {
+        scratch.Rejected.push_back(g);
+      }
+    }
+  }
+  for (; head < scratch.Faces.size(); ++head)
   {
     const Index f = scratch.Faces[head];
     const Face& t = mesh.GetFace(f);
@@ -423,32 +470,44 @@ bool CollectPatch(const TriangleMesh& mesh, Index v, double r, PatchScratch& scr
       const Index g = mesh.FaceNeighbor(f, i);
       if (g == kInvalidIndex)
       {
-        if (SquaredDistanceToSegment(mesh.Point(t[i]) - p, mesh.Point(t[(i + 1) % 3]) - p) < r * r)
-        {
-          closed = false; // the ball reaches the boundary
-        }
+        scratch.BoundaryDistance2 = std::min(scratch.BoundaryDistance2,
+          SquaredDistanceToSegment(mesh.Point(t[i]) - p, mesh.Point(t[(i + 1) % 3]) - p));
         continue;
       }
       if (scratch.Visited[g])
       {
         continue;
       }
-      const Face& u = mesh.GetFace(g);
-      const Eigen::Vector3d a = mesh.Point(u[0]) - p, b = mesh.Point(u[1]) - p,
-                            c = mesh.Point(u[2]) - p;
-      // Most faces have a corner inside: the exact distance only for the others.
-      if (a.squaredNorm() < r * r || b.squaredNorm() < r * r || c.squaredNorm() < r * r ||
-          SquaredDistanceToTriangle(a, b, c) < r * r)
+      if (meets(g))
       {
         scratch.Visited[g] = 1;
         scratch.Faces.push_back(g);
       }
+      else
+      {
+        scratch.Rejected.push_back(g);
+      }
     }
   }
+  return !(scratch.BoundaryDistance2 < r * r);
+}
+
+// Clears the marks of the patch scratch holds (its faces stay listed).
+void ReleasePatch(PatchScratch& scratch)
+{
   for (Index f : scratch.Faces)
   {
     scratch.Visited[f] = 0;
   }
+}
+
+// Collects the patch of radius r into scratch.Faces; returns whether the ball stays clear of
+// the boundary.
+bool CollectPatch(const TriangleMesh& mesh, Index v, double r, PatchScratch& scratch)
+{
+  scratch.Faces.clear();
+  const bool closed = GrowPatch(mesh, v, r, scratch);
+  ReleasePatch(scratch);
   return closed;
 }
 
@@ -793,48 +852,147 @@ struct PatchFit
   double FrameHu = 0, FrameHv = 0, FrameHuu = 0, FrameHuv = 0, FrameHvv = 0;
 };
 
-// The least-squares polynomial of degree D over the quadrature points (sizes fixed at compile
-// time: the loops unroll and the normal equations stay on the stack). The normal equations have
-// Hankel structure: their entries are the moments sum w u^i v^j (i + j <= 2D) and
-// sum w h u^i v^j (i + j <= D), accumulated as dot products over blocks of points that stay in
-// the L1 cache (vectorised, no allocation).
+// The moments of a patch's quadrature points that the least-squares polynomial of degree D
+// needs: its normal equations have Hankel structure, their entries are the moments
+// sum w u^i v^j (i + j <= 2D) and sum w h u^i v^j (i + j <= D). Accumulated as dot products
+// over blocks of points that stay in the L1 cache (vectorised, no allocation); moments of points
+// in other units follow by scaling (Scaled), so that the faces wholly inside a radius are
+// summed once for all the larger radii of the multi-scale estimate. (Eigen's matrix product
+// over the blocks, which fills the unused entries too, measured twice as slow.)
 template<int D>
-bool SolvePatchFit(const PatchQuadrature& quadrature, double r, double vertexArea, bool deviations,
-  int frameDegree, PatchFit& fit)
+struct PatchMoments
 {
-  constexpr int kPowers = 2 * D + 1;
-  constexpr int kTerms = (D + 1) * (D + 2) / 2;
-  const Eigen::Index count = static_cast<Eigen::Index>(quadrature.W.size());
-  constexpr Eigen::Index kBlock = 128;
-  Eigen::Array<double, kBlock, kPowers> weightedU; // w u^i
-  Eigen::Array<double, kBlock, kPowers> powersV;   // v^j
-  double plane[kPowers][kPowers] = {}, height[D + 1][D + 1] = {}, squares = 0;
-  for (Eigen::Index start = 0; start < count; start += kBlock)
+  static constexpr int kPowers = 2 * D + 1;
+  Eigen::Matrix<double, kPowers, kPowers> Plane = Eigen::Matrix<double, kPowers, kPowers>::Zero();
+  Eigen::Matrix<double, D + 1, kPowers> Height = Eigen::Matrix<double, D + 1, kPowers>::Zero();
+  double Squares = 0; // sum w h^2
+
+  void Add(const PatchQuadrature& quadrature)
   {
-    const Eigen::Index m = std::min(kBlock, count - start);
-    const Eigen::Map<const Eigen::ArrayXd> pointU(quadrature.U.data() + start, m);
-    const Eigen::Map<const Eigen::ArrayXd> pointV(quadrature.V.data() + start, m);
-    const Eigen::Map<const Eigen::ArrayXd> pointH(quadrature.H.data() + start, m);
-    weightedU.col(0).head(m) = Eigen::Map<const Eigen::ArrayXd>(quadrature.W.data() + start, m);
-    powersV.col(0).head(m).setOnes();
-    squares += (weightedU.col(0).head(m) * pointH.square()).sum();
-    for (int k = 1; k < kPowers; ++k)
+    Block block;
+    const Eigen::Index count = static_cast<Eigen::Index>(quadrature.W.size());
+    for (Eigen::Index start = 0; start < count; start += kBlock)
     {
-      weightedU.col(k).head(m) = weightedU.col(k - 1).head(m) * pointU;
-      powersV.col(k).head(m) = powersV.col(k - 1).head(m) * pointV;
+      const Eigen::Index m = std::min(kBlock, count - start);
+      // Padded to whole packets with a point of weight 0.
+      const Eigen::Index padded = (m + 1) / 2 * 2;
+      block.WeightedU.col(0).head(m) =
+        Eigen::Map<const Eigen::ArrayXd>(quadrature.W.data() + start, m);
+      block.PowersV.col(1).head(m) =
+        Eigen::Map<const Eigen::ArrayXd>(quadrature.V.data() + start, m);
+      block.U.head(m) = Eigen::Map<const Eigen::ArrayXd>(quadrature.U.data() + start, m);
+      block.H.head(m) = Eigen::Map<const Eigen::ArrayXd>(quadrature.H.data() + start, m);
+      if (padded > m)
+      {
+        block.WeightedU(m, 0) = block.PowersV(m, 1) = block.U(m) = block.H(m) = 0;
+      }
+      const auto all = Eigen::seqN(0, padded);
+      block.PowersV.col(0).head(padded).setOnes();
+      Squares += (block.WeightedU(all, 0) * block.H(all).square()).sum();
+      for (int k = 1; k < kPowers; ++k)
+      {
+        block.WeightedU(all, k) = block.WeightedU(all, k - 1) * block.U(all);
+        if (k > 1)
+        {
+          block.PowersV(all, k) = block.PowersV(all, k - 1) * block.PowersV(all, 1);
+        }
+      }
+      AddRows(block, padded, std::make_integer_sequence<int, kPowers>());
     }
+  }
+
+  /// The moments of the same points with all three coordinates multiplied by `factor`.
+  PatchMoments Scaled(double factor) const
+  {
+    double powers[kPowers + 1];
+    powers[0] = 1;
+    for (int k = 1; k <= kPowers; ++k)
+    {
+      powers[k] = powers[k - 1] * factor;
+    }
+    PatchMoments scaled;
     for (int i = 0; i < kPowers; ++i)
     {
       for (int j = 0; i + j < kPowers; ++j)
       {
-        plane[i][j] += (weightedU.col(i).head(m) * powersV.col(j).head(m)).sum();
-        if (i + j <= D)
+        scaled.Plane(i, j) = Plane(i, j) * powers[i + j];
+        if (i <= D && i + j <= D)
         {
-          height[i][j] += (weightedU.col(i).head(m) * powersV.col(j).head(m) * pointH).sum();
+          scaled.Height(i, j) = Height(i, j) * powers[i + j + 1];
         }
       }
     }
+    scaled.Squares = Squares * powers[2];
+    return scaled;
   }
+
+private:
+  static constexpr Eigen::Index kBlock = 128;
+  using Packet = Eigen::Array2d;
+
+  // A block of points that stays in the L1 cache (one more row for the padding).
+  struct Block
+  {
+    Eigen::Array<double, kBlock + 1, kPowers> WeightedU; // w u^i
+    Eigen::Array<double, kBlock + 1, kPowers> PowersV;   // v^j
+    Eigen::Array<double, kBlock + 1, 1> U, H;
+  };
+
+  // Row I of the moments, register-blocked: one pass over the block's points with the
+  // accumulators of all j in packets (per packet of points: one load of w u^I, one of each v^j,
+  // shared by the height moments), rather than a pass per (I, j).
+  template<int I>
+  void AddRow(const Block& block, Eigen::Index padded)
+  {
+    constexpr int kPlane = kPowers - I;             // j < kPlane
+    constexpr int kHeight = I <= D ? D - I + 1 : 0; // j < kHeight
+    Packet plane[kPlane], height[kHeight > 0 ? kHeight : 1];
+    for (Packet& p : plane)
+    {
+      p.setZero();
+    }
+    for (Packet& p : height)
+    {
+      p.setZero();
+    }
+    for (Eigen::Index k = 0; k < padded; k += 2)
+    {
+      const Packet u = block.WeightedU.col(I).template segment<2>(k);
+      const Packet uh = u * block.H.template segment<2>(k);
+      for (int j = 0; j < kPlane; ++j)
+      {
+        const Packet v = block.PowersV.col(j).template segment<2>(k);
+        plane[j] += u * v;
+        if (j < kHeight)
+        {
+          height[j] += uh * v;
+        }
+      }
+    }
+    for (int j = 0; j < kPlane; ++j)
+    {
+      Plane(I, j) += plane[j].sum();
+      if (j < kHeight)
+      {
+        Height(I, j) += height[j].sum();
+      }
+    }
+  }
+
+  template<int... I>
+  void AddRows(const Block& block, Eigen::Index padded, std::integer_sequence<int, I...>)
+  {
+    (AddRow<I>(block, padded), ...);
+  }
+};
+
+// The least-squares polynomial of degree D from the patch's moments (sizes fixed at compile
+// time: the normal equations stay on the stack).
+template<int D>
+bool SolvePatchFit(const PatchMoments<D>& moments, double r, double vertexArea, bool deviations,
+  int frameDegree, PatchFit& fit)
+{
+  constexpr int kTerms = (D + 1) * (D + 2) / 2;
   // The monomials u^i v^j by degree, as exponents (i, j).
   static const int kExponents[15][2] = { { 0, 0 }, { 1, 0 }, { 0, 1 }, { 2, 0 }, { 1, 1 }, { 0, 2 },
     { 3, 0 }, { 2, 1 }, { 1, 2 }, { 0, 3 }, { 4, 0 }, { 3, 1 }, { 2, 2 }, { 1, 3 }, { 0, 4 } };
@@ -844,9 +1002,10 @@ bool SolvePatchFit(const PatchQuadrature& quadrature, double r, double vertexAre
   {
     for (int b = 0; b < kTerms; ++b)
     {
-      gram(a, b) = plane[kExponents[a][0] + kExponents[b][0]][kExponents[a][1] + kExponents[b][1]];
+      gram(a, b) =
+        moments.Plane(kExponents[a][0] + kExponents[b][0], kExponents[a][1] + kExponents[b][1]);
     }
-    rhs(a) = height[kExponents[a][0]][kExponents[a][1]];
+    rhs(a) = moments.Height(kExponents[a][0], kExponents[a][1]);
   }
   // Too few points or points on a curve (a sliver patch): the fit is not determined. The
   // pivots of the diagonally pivoted factorization show it (their spread bounds the matrix's
@@ -891,8 +1050,8 @@ bool SolvePatchFit(const PatchQuadrature& quadrature, double r, double vertexAre
     return std::isfinite(fit.Huu) && std::isfinite(fit.Huv) && std::isfinite(fit.Hvv) &&
            std::isfinite(fit.Hu) && std::isfinite(fit.Hv);
   }
-  const double area = plane[0][0];
-  const double meanSquare = std::max(0.0, squares - c.dot(rhs)) / area; // in units of r²
+  const double area = moments.Plane(0, 0);
+  const double meanSquare = std::max(0.0, moments.Squares - c.dot(rhs)) / area; // in units of r²
   for (int k = 0; k < 3; ++k)
   {
     const Eigen::Matrix<double, kTerms, 1> unit = Eigen::Matrix<double, kTerms, 1>::Unit(3 + k);
@@ -903,26 +1062,57 @@ bool SolvePatchFit(const PatchQuadrature& quadrature, double r, double vertexAre
          std::isfinite(fit.Hu) && std::isfinite(fit.Hv) && fit.Deviation.allFinite();
 }
 
-// The surface-patch estimate: an area-weighted least-squares polynomial h = q(u, v) of the given
-// degree (2 to 4) over the exactly clipped patch, in the frame of the vertex normal (the fit's
-// linear terms tilt it to the surface's). Returns false for a degenerate patch.
+// The quadrature of a vertex's patch in the frame of its normal, in units of the smallest
+// radius: the faces found wholly inside the current radius and those the sphere cuts.
+struct PatchQuadratures
+{
+  PatchQuadrature Inside, Cut;
+
+  void SetFrame(const Eigen::Vector3d& normal, double unit)
+  {
+    for (PatchQuadrature* q : { &Inside, &Cut })
+    {
+      q->N = normal;
+      TangentFrame(normal, q->T1, q->T2);
+      q->Scale = 1 / unit;
+    }
+  }
+};
+
+// The largest absolute eigenvalue of the fit's Hessian: the largest |k| up to its slope.
+double MaxAbsCurvature(const PatchFit& fit)
+{
+  return 0.5 * std::abs(fit.Huu + fit.Hvv) + std::hypot(0.5 * (fit.Huu - fit.Hvv), fit.Huv);
+}
+
+// The surface-patch estimate at radius r: an area-weighted least-squares polynomial h = q(u, v)
+// of degree D over the exactly clipped patch (scratch.Faces), in the frame of the vertex normal
+// (the fit's linear terms tilt it to the surface's). Returns false for a degenerate patch.
+//
+// Radii grow from `unit` (the quadratures' unit): a face wholly inside one radius is inside
+// every larger one, so its moments are added once to `inside` (and the face marked in
+// scratch.Inside); only the faces the sphere cuts are clipped again at each radius.
 //
 // The deviations model the residual as vertex noise interpolated over the faces: for i.i.d.
 // vertex offsets of variance σ² the fitted coefficients have the covariance σ² ā G⁻¹ (G the
 // normal equations' matrix, ā the mean vertex area), and the residual's mean square is σ²/2.
 // Computed only when `deviations` is set (three more solves).
-bool FitPatch(const TriangleMesh& mesh, const Points& faceNormals, Index v,
-  const Eigen::Vector3d& vertexNormal, double r, int degree, int frameDegree, double vertexArea,
-  bool deviations, const PatchScratch& scratch, PatchQuadrature& quadrature, PatchFit& fit)
+template<int D>
+bool FitPatch(const TriangleMesh& mesh, const Points& faceNormals, Index v, double unit, double r,
+  int frameDegree, double vertexArea, bool deviations, PatchScratch& scratch,
+  PatchQuadratures& quadratures, PatchMoments<D>& inside, PatchFit& fit)
 {
   const Eigen::Vector3d p = mesh.Point(v);
-  quadrature.Clear();
-  quadrature.N = vertexNormal;
-  TangentFrame(vertexNormal, quadrature.T1, quadrature.T2);
-  quadrature.Scale = 1 / r;
+  quadratures.Inside.Clear();
+  quadratures.Cut.Clear();
+  scratch.NewlyInside.clear();
   ClippedFace clip;
   for (Index f : scratch.Faces)
   {
+    if (scratch.Inside[f])
+    {
+      continue;
+    }
     const Face& t = mesh.GetFace(f);
     const Eigen::Vector3d corners[3] = { mesh.Point(t[0]) - p, mesh.Point(t[1]) - p,
       mesh.Point(t[2]) - p };
@@ -931,17 +1121,26 @@ bool FitPatch(const TriangleMesh& mesh, const Points& faceNormals, Index v,
     {
       return false;
     }
-    AddPatchFace(corners, clip, quadrature);
+    if (clip.AllInside)
+    {
+      AddPatchFace(corners, clip, quadratures.Inside);
+      scratch.NewlyInside.push_back(f);
+    }
+    else
+    {
+      AddPatchFace(corners, clip, quadratures.Cut);
+    }
   }
-  switch (std::clamp(degree, 2, 4))
+  for (Index f : scratch.NewlyInside)
   {
-    case 2:
-      return SolvePatchFit<2>(quadrature, r, vertexArea, deviations, frameDegree, fit);
-    case 3:
-      return SolvePatchFit<3>(quadrature, r, vertexArea, deviations, frameDegree, fit);
-    default:
-      return SolvePatchFit<4>(quadrature, r, vertexArea, deviations, frameDegree, fit);
+    scratch.Inside[f] = 1;
+    scratch.InsideFaces.push_back(f);
   }
+  inside.Add(quadratures.Inside);
+  PatchMoments<D> moments = inside;
+  moments.Add(quadratures.Cut);
+  return SolvePatchFit<D>(
+    r == unit ? moments : moments.Scaled(unit / r), r, vertexArea, deviations, frameDegree, fit);
 }
 
 // The patch estimate at one radius, or, with several, at the radius the intersection of
@@ -952,9 +1151,10 @@ bool FitPatch(const TriangleMesh& mesh, const Points& faceNormals, Index v,
 // dominates the change between scales. Sets vertex v of `field` (Diagnostic: the number of faces
 // of the patch, or with several radii the selected radius) and returns the selected radius, 0 if
 // no fit succeeded.
-double EstimateFromPatches(const TriangleMesh& mesh, const Points& faceNormals, Index v,
+template<int D>
+double EstimateFromPatchesOf(const TriangleMesh& mesh, const Points& faceNormals, Index v,
   const Eigen::Vector3d& vertexNormal, double r, const IntegralInvariantOptions& options,
-  double vertexArea, PatchScratch& scratch, PatchQuadrature& quadrature, CurvatureField& field,
+  double vertexArea, PatchScratch& scratch, PatchQuadratures& quadratures, CurvatureField& field,
   bool& closed)
 {
   const int scales = std::max(1, options.Scales);
@@ -965,12 +1165,24 @@ double EstimateFromPatches(const TriangleMesh& mesh, const Points& faceNormals, 
   Index bestFaces = 0;
   bool bestClosed = true;
   double radius = r;
+  quadratures.SetFrame(vertexNormal, r);
+  PatchMoments<D> inside;
+  scratch.Faces.clear(); // each radius's patch grows from the last one's
   for (int k = 0; k < scales; ++k, radius *= options.ScaleRatio)
   {
-    const bool patchClosed = CollectPatch(mesh, v, radius, scratch);
+    if (bestRadius > 0 &&
+        radius * (MaxAbsCurvature(best) - options.ConfidenceFactor * best.Deviation.maxCoeff()) > 1)
+    {
+      // The surface surely turns away from the tangent plane within the radius (its curvature
+      // is above 1 / radius by more than the fit's noise): no graph over the disc represents
+      // it, and a larger radius only adds bias, and the cost of a patch that wraps around a
+      // tube or a tip.
+      break;
+    }
+    const bool patchClosed = GrowPatch(mesh, v, radius, scratch);
     PatchFit fit;
-    if (!FitPatch(mesh, faceNormals, v, vertexNormal, radius, options.PatchDegree,
-          options.FrameDegree, vertexArea, scales > 1, scratch, quadrature, fit))
+    if (!FitPatch<D>(mesh, faceNormals, v, r, radius, options.FrameDegree, vertexArea, scales > 1,
+          scratch, quadratures, inside, fit))
     {
       continue;
     }
@@ -986,6 +1198,12 @@ double EstimateFromPatches(const TriangleMesh& mesh, const Points& faceNormals, 
     bestFaces = static_cast<Index>(scratch.Faces.size());
     bestClosed = patchClosed;
   }
+  ReleasePatch(scratch);
+  for (Index f : scratch.InsideFaces)
+  {
+    scratch.Inside[f] = 0;
+  }
+  scratch.InsideFaces.clear();
   closed = bestClosed;
   if (bestRadius == 0)
   {
@@ -1010,6 +1228,25 @@ double EstimateFromPatches(const TriangleMesh& mesh, const Points& faceNormals, 
   }
   field.Diagnostic[v] = scales > 1 ? bestRadius : static_cast<double>(bestFaces);
   return field.Valid[v] ? bestRadius : 0;
+}
+
+double EstimateFromPatches(const TriangleMesh& mesh, const Points& faceNormals, Index v,
+  const Eigen::Vector3d& vertexNormal, double r, const IntegralInvariantOptions& options,
+  double vertexArea, PatchScratch& scratch, PatchQuadratures& quadratures, CurvatureField& field,
+  bool& closed)
+{
+  switch (std::clamp(options.PatchDegree, 2, 4))
+  {
+    case 2:
+      return EstimateFromPatchesOf<2>(mesh, faceNormals, v, vertexNormal, r, options, vertexArea,
+        scratch, quadratures, field, closed);
+    case 3:
+      return EstimateFromPatchesOf<3>(mesh, faceNormals, v, vertexNormal, r, options, vertexArea,
+        scratch, quadratures, field, closed);
+    default:
+      return EstimateFromPatchesOf<4>(mesh, faceNormals, v, vertexNormal, r, options, vertexArea,
+        scratch, quadratures, field, closed);
+  }
 }
 
 } // namespace
@@ -1057,7 +1294,7 @@ CurvatureField EstimateCurvatureByIntegralInvariants(
   struct Scratch
   {
     PatchScratch Patch;
-    PatchQuadrature Quadrature;
+    PatchQuadratures Quadratures;
   };
   const Index numFaces = mesh.NumFaces();
   // Every face is clipped for each of the ~(r/h)^2 vertices whose ball it meets.
@@ -1075,6 +1312,7 @@ CurvatureField EstimateCurvatureByIntegralInvariants(
     {
       Scratch s;
       s.Patch.Visited.assign(numFaces, 0);
+      s.Patch.Inside.assign(numFaces, 0);
       return s;
     });
   ParallelProgress progress(options.Progress, static_cast<std::size_t>(n));
@@ -1107,7 +1345,7 @@ CurvatureField EstimateCurvatureByIntegralInvariants(
           // (The ball domain has one scale: several are rejected above.)
           bool closed = true;
           selected[v] = EstimateFromPatches(mesh, faceNormals, v, normal, r, options, vertexArea,
-            s.Patch, s.Quadrature, field, closed);
+            s.Patch, s.Quadratures, field, closed);
           if (selected[v] == 0)
           {
             field.SetInvalid(v, normal);
