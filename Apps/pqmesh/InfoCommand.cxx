@@ -132,8 +132,15 @@ int RunInfo(const InfoOptions& options, const GlobalOptions& global)
         valence[std::to_string(k)] = quality.ValenceCounts[k];
       }
     }
+    // A ratio that is infinite (an edge or a face of size 0) is null in JSON.
+    auto finite = [](double value)
+    { return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(); };
     info["polygonMesh"] = { { "quadFraction", quality.QuadFraction },
-      { "interiorValences", valence }, { "maxPlanarity", quality.MaxPlanarity },
+      { "interiorValences", valence }, { "irregularVertices", quality.NumIrregularVertices },
+      { "minCornerAngle", quality.MinCornerAngle * 180 / M_PI },
+      { "cornerAngleP1", quality.CornerAngleP1 * 180 / M_PI },
+      { "maxEdgeRatio", finite(quality.MaxEdgeRatio) },
+      { "areaSpread", finite(quality.AreaSpread) }, { "maxPlanarity", quality.MaxPlanarity },
       { "meanPlanarity", quality.MeanPlanarity },
       { "maxAbsAngleDefect", quality.MaxAbsAngleDefect }, { "area", quality.Area },
       { "eulerCharacteristic", quality.EulerCharacteristic },
@@ -247,6 +254,14 @@ int RunInfo(const InfoOptions& options, const GlobalOptions& global)
         }
       }
       out << "\n";
+      row("irregular vertices") << quality.NumIrregularVertices
+                                << " (interior, valence other than 4)\n";
+      row("corner angles") << "min " << quality.MinCornerAngle * 180 / M_PI
+                           << " deg, 1st percentile " << quality.CornerAngleP1 * 180 / M_PI
+                           << " deg\n";
+      row("edge ratio") << "max " << quality.MaxEdgeRatio
+                        << " (longest over shortest edge of a face)\n";
+      row("face area spread") << quality.AreaSpread << " (95th over 5th percentile)\n";
       row("planarity") << "max " << quality.MaxPlanarity << ", mean " << quality.MeanPlanarity
                        << " (diagonal distance / mean diagonal)\n";
       row("angle defect") << "max |" << quality.MaxAbsAngleDefect << "| rad\n";

@@ -41,6 +41,38 @@ TEST(PqmeshSharedData, InfoMatchesSources)
     << text.Out;
 }
 
+// What a fabricator sees, for the three quad meshes other pipelines made: `pqmesh info`
+// reproduces issue 28's table of them (corner angles of every face corner, the longest over
+// the shortest edge of a face, face area p95/p5, interior vertices of valence other than 4).
+TEST(PqmeshSharedData, InfoReportsWhatAFabricatorSees)
+{
+  PQMESH_SKIP_WITHOUT_SHARED_DATA();
+  struct Row
+  {
+    const char* Name;
+    double AngleP1, AngleMin, EdgeRatio, AreaSpread;
+    int Irregular;
+  };
+  for (const Row& row : { Row{ "inspired_mesh_quads_Conjugate.off", 52, 40, 1.6, 1.6, 0 },
+         Row{ "botanic-garden-bubble-0.obj", 57, 45, 5.2, 10.8, 4 },
+         Row{ "M2_eq_quad2.obj", 68, 48, 4.1, 3.1, 2 } })
+  {
+    SCOPED_TRACE(row.Name);
+    const auto result =
+      testing::RunPqmesh("info --json '" + testing::SharedDataPath(row.Name) + "'");
+    ASSERT_EQ(result.Code, 0) << result.Err;
+    const nlohmann::json polygons = nlohmann::json::parse(result.Out)["polygonMesh"];
+    EXPECT_EQ(polygons["quadFraction"], 1.0);
+    // To the table's digits, within its rounding and the choice of percentile (nearest rank
+    // here; measured 51.8 / 40.3, 1.57, 1.63; 56.5 / 45.0, 5.15, 10.72; 67.8 / 48.5, 4.07, 3.07).
+    EXPECT_NEAR(polygons["cornerAngleP1"].get<double>(), row.AngleP1, 1.0);
+    EXPECT_NEAR(polygons["minCornerAngle"].get<double>(), row.AngleMin, 1.0);
+    EXPECT_NEAR(polygons["maxEdgeRatio"].get<double>(), row.EdgeRatio, 0.1);
+    EXPECT_NEAR(polygons["areaSpread"].get<double>(), row.AreaSpread, 0.1);
+    EXPECT_EQ(polygons["irregularVertices"], row.Irregular);
+  }
+}
+
 // The end-to-end job on three real meshes: every output, and the stage issues' bars in
 // summary.json (stage 6's: planarity 1e-3, angle defect 5e-4, closeness 0.1% / 0.5% of the
 // diagonal; stage 5's topology and area). On lilium.obj lines pass within half an edge of

@@ -16,6 +16,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestPlanarization.cxx
     TestPlyReader.cxx
     TestPointIndex.cxx
+    TestPolygonQuality.cxx
     TestQuadExtraction.cxx
     TestRelativeSphere.cxx
     TestSmoothLineField.cxx

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -29,6 +30,19 @@ double QuadPlanarity(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const E
     return 0.0;
   }
   return std::abs((b - a).dot(n)) / nn / mean;
+}
+
+// The q-quantile (0 <= q <= 1) of `values` by the nearest rank (reorders them); 0 if empty.
+double Quantile(std::vector<double>& values, double q)
+{
+  if (values.empty())
+  {
+    return 0;
+  }
+  const std::size_t k = std::min(values.size() - 1,
+    static_cast<std::size_t>(std::floor(q * static_cast<double>(values.size() - 1) + 0.5)));
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
 }
 
 Index Find(std::vector<Index>& parent, Index i)
@@ -177,6 +191,49 @@ PolygonMeshQuality MeasurePolygonMesh(const PolygonMesh& mesh)
     q.MeanAbsAngleDefect = defectSum / static_cast<double>(polygonsWithFour);
   }
   q.QuadFraction = nf > 0 ? static_cast<double>(quads) / static_cast<double>(nf) : 0.0;
+
+  // Corner angles, edge ratios and the spread of the face areas.
+  q.MinimumCornerAngle.assign(static_cast<std::size_t>(nf), 0.0);
+  q.EdgeRatio.assign(static_cast<std::size_t>(nf), 0.0);
+  std::vector<double> angles, areas;
+  angles.reserve(mesh.Polygons.Values.size());
+  areas.reserve(static_cast<std::size_t>(nf));
+  for (Index f = 0; f < nf; ++f)
+  {
+    const Span<Index> corners = mesh.Polygons.Row(f);
+    const std::size_t n = corners.size();
+    double smallest = M_PI, shortest = std::numeric_limits<double>::infinity(), longest = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const Eigen::Vector3d c = mesh.Coordinates.col(corners[i]);
+      const Eigen::Vector3d toPrevious = mesh.Coordinates.col(corners[(i + n - 1) % n]) - c;
+      const Eigen::Vector3d toNext = mesh.Coordinates.col(corners[(i + 1) % n]) - c;
+      const double length = toNext.norm();
+      shortest = std::min(shortest, length);
+      longest = std::max(longest, length);
+      const double angle = toPrevious.norm() > 0 && length > 0
+                             ? std::atan2(toPrevious.cross(toNext).norm(), toPrevious.dot(toNext))
+                             : 0.0;
+      angles.push_back(angle);
+      smallest = std::min(smallest, angle);
+    }
+    q.MinimumCornerAngle[static_cast<std::size_t>(f)] = n > 0 ? smallest : 0.0;
+    q.EdgeRatio[static_cast<std::size_t>(f)] =
+      shortest > 0 ? longest / shortest : std::numeric_limits<double>::infinity();
+    q.MaxEdgeRatio = std::max(q.MaxEdgeRatio, q.EdgeRatio[static_cast<std::size_t>(f)]);
+    areas.push_back(PolygonArea(mesh.Coordinates, corners));
+  }
+  if (!angles.empty())
+  {
+    q.MinCornerAngle = *std::min_element(angles.begin(), angles.end());
+    q.CornerAngleP1 = Quantile(angles, 0.01);
+  }
+  if (!areas.empty())
+  {
+    const double p5 = Quantile(areas, 0.05);
+    const double p95 = Quantile(areas, 0.95);
+    q.AreaSpread = p5 > 0 ? p95 / p5 : std::numeric_limits<double>::infinity();
+  }
   q.NumVertices = static_cast<Index>(std::count(referenced.begin(), referenced.end(), 1));
 
   // Edge uses: (smaller, larger, forward?) sorted, so that each edge's uses are adjacent.
@@ -250,6 +307,10 @@ PolygonMeshQuality MeasurePolygonMesh(const PolygonMesh& mesh)
       }
       ++q.ValenceCounts[k];
     }
+  }
+  for (std::size_t k = 0; k < q.ValenceCounts.size(); ++k)
+  {
+    q.NumIrregularVertices += k == 4 ? 0 : q.ValenceCounts[k];
   }
   q.EulerCharacteristic = static_cast<int>(q.NumVertices - q.NumEdges + q.NumFaces);
 

@@ -64,6 +64,21 @@ struct PolygonMeshQuality
   std::vector<double> Planarity;
   std::vector<double> AngleDefect;
 
+  /// What a fabricator sees. Corner angles are the angles between a corner's two edges (radians,
+  /// in [0, π]) over every corner of every face; a corner with an edge of length 0 counts 0.
+  std::vector<double> MinimumCornerAngle; ///< per face
+  double MinCornerAngle = 0;              ///< over all corners (0 without faces)
+  double CornerAngleP1 = 0;               ///< the 1st percentile of all corners' angles
+  /// Per face the longest over the shortest edge (+inf with an edge of length 0), and the
+  /// largest over the faces (0 without faces).
+  std::vector<double> EdgeRatio;
+  double MaxEdgeRatio = 0;
+  /// The 95th over the 5th percentile of the face areas (+inf when the 5th is 0; 0 without
+  /// faces): the spread of panel sizes.
+  double AreaSpread = 0;
+  /// Interior vertices whose valence is not 4: the special nodes of a quad mesh.
+  Index NumIrregularVertices = 0;
+
   bool IsManifold() const { return NumNonManifoldEdges == 0 && NumNonManifoldVertices == 0; }
   bool IsOriented() const { return NumMisorientedEdges == 0; }
 };
