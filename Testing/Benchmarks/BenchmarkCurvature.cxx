@@ -67,36 +67,34 @@ const TriangleMesh& ThesisGrid()
   return grid;
 }
 
-// The torus with normal noise of 0.1 mean edge lengths (the accuracy tests' noise).
-const TriangleMesh& NoisyTorus(int vertices)
+// `surface` with normal noise of 0.1 mean edge lengths (the accuracy tests' noise), made once
+// per size.
+const TriangleMesh& Noisy(const testing::AnalyticSurface& surface, int vertices,
+  std::uint64_t meshSeed, std::uint64_t noiseSeed,
+  std::map<int, std::unique_ptr<TriangleMesh>>& cache)
 {
-  static std::map<int, std::unique_ptr<TriangleMesh>> cache;
   auto it = cache.find(vertices);
   if (it == cache.end())
   {
-    const auto torus = testing::MakeTorus(2.0, 0.75);
-    GeneratedMesh mesh = torus->Mesh(vertices, 3);
-    testing::AddNormalNoise(mesh, *torus, 0.1, 4);
+    GeneratedMesh mesh = surface.Mesh(vertices, meshSeed);
+    testing::AddNormalNoise(mesh, surface, 0.1, noiseSeed);
     it =
       cache.emplace(vertices, std::make_unique<TriangleMesh>(mesh.Coordinates, mesh.Faces)).first;
   }
   return *it->second;
 }
 
-// The ellipsoid 3, 2, 1 with normal noise of 0.1 mean edge lengths (issue 30's surface).
+const TriangleMesh& NoisyTorus(int vertices)
+{
+  static std::map<int, std::unique_ptr<TriangleMesh>> cache;
+  return Noisy(*testing::MakeTorus(2.0, 0.75), vertices, 3, 4, cache);
+}
+
+// The ellipsoid 3, 2, 1 (issue 30's surface).
 const TriangleMesh& NoisyEllipsoid(int vertices)
 {
   static std::map<int, std::unique_ptr<TriangleMesh>> cache;
-  auto it = cache.find(vertices);
-  if (it == cache.end())
-  {
-    const auto ellipsoid = testing::MakeEllipsoid(3, 2, 1);
-    GeneratedMesh mesh = ellipsoid->Mesh(vertices, 7);
-    testing::AddNormalNoise(mesh, *ellipsoid, 0.1, 3);
-    it =
-      cache.emplace(vertices, std::make_unique<TriangleMesh>(mesh.Coordinates, mesh.Faces)).first;
-  }
-  return *it->second;
+  return Noisy(*testing::MakeEllipsoid(3, 2, 1), vertices, 7, 3, cache);
 }
 
 void RunEstimatorOn(
@@ -163,26 +161,27 @@ void BM_AutomaticNoisy(benchmark::State& state)
   RunEstimatorOn(state, NoisyTorus(static_cast<int>(state.range(0))), {});
 }
 
-// Multi-scale with the cubic frame: 5 radii from 6 mean edge lengths, on the noisy torus.
-void BM_MultiScaleForNoise(benchmark::State& state)
+// Multi-scale with the cubic frame: 5 radii from 6 mean edge lengths.
+CurvatureOptions MultiScale()
 {
   CurvatureOptions options = Method(CurvatureMethod::IntegralInvariants);
   options.Integral.RadiusFactor = 6;
   options.Integral.PatchDegree = 4;
   options.Integral.FrameDegree = 3;
   options.Integral.Scales = 5;
-  RunEstimatorOn(state, NoisyTorus(static_cast<int>(state.range(0))), options);
+  return options;
 }
 
-// The same on the noisy ellipsoid, whose radii of curvature (1/3 to 4.5) stop fewer radii.
+// On the noisy torus.
+void BM_MultiScaleForNoise(benchmark::State& state)
+{
+  RunEstimatorOn(state, NoisyTorus(static_cast<int>(state.range(0))), MultiScale());
+}
+
+// On the noisy ellipsoid, whose radii of curvature (1/3 to 4.5) stop fewer radii.
 void BM_MultiScaleForNoiseEllipsoid(benchmark::State& state)
 {
-  CurvatureOptions options = Method(CurvatureMethod::IntegralInvariants);
-  options.Integral.RadiusFactor = 6;
-  options.Integral.PatchDegree = 4;
-  options.Integral.FrameDegree = 3;
-  options.Integral.Scales = 5;
-  RunEstimatorOn(state, NoisyEllipsoid(static_cast<int>(state.range(0))), options);
+  RunEstimatorOn(state, NoisyEllipsoid(static_cast<int>(state.range(0))), MultiScale());
 }
 
 // The noise estimate alone (2,000 cubic fits).

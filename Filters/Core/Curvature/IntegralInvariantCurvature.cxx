@@ -425,6 +425,23 @@ bool GrowPatch(const TriangleMesh& mesh, Index v, double r, PatchScratch& scratc
     return a.squaredNorm() < r * r || b.squaredNorm() < r * r || c.squaredNorm() < r * r ||
            SquaredDistanceToTriangle(a, b, c) < r * r;
   };
+  // A neighbour not in the patch joins it if it meets the ball, else waits for a larger one.
+  auto consider = [&scratch, &meets](Index g)
+  {
+    if (scratch.Visited[g])
+    {
+      return;
+    }
+    if (meets(g))
+    {
+      scratch.Visited[g] = 1;
+      scratch.Faces.push_back(g);
+    }
+    else
+    {
+      scratch.Rejected.push_back(g);
+    }
+  };
   std::size_t head = scratch.Faces.size();
   if (head == 0)
   {
@@ -446,19 +463,7 @@ bool GrowPatch(const TriangleMesh& mesh, Index v, double r, PatchScratch& scratc
     rejected.erase(std::unique(rejected.begin(), rejected.end()), rejected.end());
     for (Index g : rejected)
     {
-      if (scratch.Visited[g])
-      {
-        continue;
-      }
-      if (meets(g))
-      {
-        scratch.Visited[g] = 1;
-        scratch.Faces.push_back(g);
-      }
-      else
-      {
-        scratch.Rejected.push_back(g);
-      }
+      consider(g);
     }
   }
   for (; head < scratch.Faces.size(); ++head)
@@ -474,19 +479,7 @@ bool GrowPatch(const TriangleMesh& mesh, Index v, double r, PatchScratch& scratc
           SquaredDistanceToSegment(mesh.Point(t[i]) - p, mesh.Point(t[(i + 1) % 3]) - p));
         continue;
       }
-      if (scratch.Visited[g])
-      {
-        continue;
-      }
-      if (meets(g))
-      {
-        scratch.Visited[g] = 1;
-        scratch.Faces.push_back(g);
-      }
-      else
-      {
-        scratch.Rejected.push_back(g);
-      }
+      consider(g);
     }
   }
   return !(scratch.BoundaryDistance2 < r * r);
