@@ -254,6 +254,17 @@ inline constexpr const char* MaxPlanarity = "MaxPlanarity";
 inline constexpr const char* MeanPlanarity = "MeanPlanarity";
 /// Field, double (also stage 6).
 inline constexpr const char* MaxAbsAngleDefect = "MaxAbsAngleDefect";
+/// Field, double, degrees: the smallest corner angle of any face (also stage 6).
+inline constexpr const char* MinCornerAngle = "MinCornerAngle";
+/// Field, double, degrees: the 1st percentile of all faces' corner angles (also stage 6).
+inline constexpr const char* CornerAngleP1 = "CornerAngleP1";
+/// Field, double: the largest longest-over-shortest edge of a face; +inf with an edge of
+/// length 0 (also stage 6).
+inline constexpr const char* MaxEdgeRatio = "MaxEdgeRatio";
+/// Field, double: face area p95 / p5 (also stage 6).
+inline constexpr const char* AreaSpread = "AreaSpread";
+/// Field, int: interior vertices of valence other than 4 (also stage 6).
+inline constexpr const char* NumberOfIrregularVertices = "NumberOfIrregularVertices";
 /// Field, double.
 inline constexpr const char* MinimumCrossingAngle = "MinimumCrossingAngle";
 /// Field, double.

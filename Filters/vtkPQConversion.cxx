@@ -798,5 +798,14 @@ void AddPolygonQualityArrays(vtkPolyData* mesh, const PolygonMeshQuality& qualit
   mesh->GetCellData()->AddArray(defect);
 }
 
+void AddFabricationFigures(vtkFieldData* data, const PolygonMeshQuality& quality)
+{
+  AddFieldValue(data, names::MinCornerAngle, quality.MinCornerAngle * 180 / M_PI);
+  AddFieldValue(data, names::CornerAngleP1, quality.CornerAngleP1 * 180 / M_PI);
+  AddFieldValue(data, names::MaxEdgeRatio, quality.MaxEdgeRatio);
+  AddFieldValue(data, names::AreaSpread, quality.AreaSpread);
+  AddFieldCount(data, names::NumberOfIrregularVertices, quality.NumIrregularVertices);
+}
+
 } // namespace convert
 } // namespace pqmesh

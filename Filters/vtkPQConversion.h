@@ -169,6 +169,11 @@ PQMESHFILTERS_EXPORT std::string FieldString(vtkFieldData* data, const char* nam
 PQMESHFILTERS_EXPORT void AddPolygonQualityArrays(
   vtkPolyData* mesh, const PolygonMeshQuality& quality);
 
+/// What a fabricator sees of `quality` as field data: `MinCornerAngle` and `CornerAngleP1`
+/// (degrees), `MaxEdgeRatio`, `AreaSpread` and `NumberOfIrregularVertices`.
+PQMESHFILTERS_EXPORT void AddFabricationFigures(
+  vtkFieldData* data, const PolygonMeshQuality& quality);
+
 } // namespace convert
 } // namespace pqmesh
 

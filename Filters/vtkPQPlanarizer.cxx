@@ -169,6 +169,7 @@ void StorePQMesh(const pqmesh::PlanarizationResult& result, vtkPolyData* input, 
   AddFieldValue(fd, names::MaxPlanarity, q.MaxPlanarity);
   AddFieldValue(fd, names::MeanPlanarity, q.MeanPlanarity);
   AddFieldValue(fd, names::MaxAbsAngleDefect, q.MaxAbsAngleDefect);
+  AddFabricationFigures(fd, q);
   AddFieldValue(fd, names::MeanCloseness, result.MeanCloseness());
   AddFieldValue(fd, names::MaxCloseness, result.MaxCloseness());
   AddFieldValue(fd, names::ReferenceDiagonal, result.ReferenceDiagonal);

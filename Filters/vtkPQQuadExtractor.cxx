@@ -115,6 +115,7 @@ void StoreQuadMesh(const pqmesh::QuadExtractionResult& result, vtkPolyData* outp
   AddFieldValue(fd, names::MaxPlanarity, q.MaxPlanarity);
   AddFieldValue(fd, names::MeanPlanarity, q.MeanPlanarity);
   AddFieldValue(fd, names::MaxAbsAngleDefect, q.MaxAbsAngleDefect);
+  AddFabricationFigures(fd, q);
   AddFieldValue(fd, names::MinimumCrossingAngle, result.MinimumCrossingAngle);
   AddFieldValue(fd, names::MedianCrossingAngle, result.MedianCrossingAngle);
   AddFieldValue(fd, names::AreaRatio, result.AreaRatio());

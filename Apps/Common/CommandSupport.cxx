@@ -1,5 +1,6 @@
 #include "CommandSupport.h"
 
+#include "vtkPQArrayNames.h"
 #include "vtkPQErrorCode.h"
 #include "vtkPQMeshReader.h"
 #include "vtkPQMeshWriter.h"
@@ -24,7 +25,9 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <unistd.h>
 
 namespace pqmesh
@@ -301,6 +304,18 @@ double FieldValue(vtkPolyData* data, const char* name)
 {
   vtkDataArray* array = data->GetFieldData()->GetArray(name);
   return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : 0.0;
+}
+
+std::string FabricationSummary(vtkPolyData* mesh)
+{
+  std::ostringstream out;
+  out << std::setprecision(3) << ", irregular vertices "
+      << static_cast<long long>(FieldValue(mesh, names::NumberOfIrregularVertices))
+      << ", corner angles min " << FieldValue(mesh, names::MinCornerAngle) << "° (p1 "
+      << FieldValue(mesh, names::CornerAngleP1) << "°), edge ratio max "
+      << FieldValue(mesh, names::MaxEdgeRatio) << ", area p95/p5 "
+      << FieldValue(mesh, names::AreaSpread);
+  return out.str();
 }
 
 void CheckOutputPath(const std::string& path, const std::vector<std::string>& inputs)

@@ -96,6 +96,10 @@ void RefuseToOverwriteInputs(const CLI::App& command, std::vector<std::string> o
 /// The first value of the field-data array `name` of `data`; 0 when there is none.
 double FieldValue(vtkPolyData* data, const char* name);
 
+/// ", irregular vertices N, corner angles min A° (p1 B°), edge ratio max R, area p95/p5 S":
+/// what a fabricator sees of a stage-5 or stage-6 mesh, from its field data.
+std::string FabricationSummary(vtkPolyData* mesh);
+
 /// Throws CommandError(kUsage) if `path` is one of `inputs` or has no output format: checked
 /// before the work, when a command writes several files.
 void CheckOutputPath(const std::string& path, const std::vector<std::string>& inputs);

@@ -92,7 +92,8 @@ std::string PlanarizeSummary(vtkPolyData* pq)
       << FieldValue(pq, names::MeanPlanarity) << ", |angle defect| max "
       << FieldValue(pq, names::MaxAbsAngleDefect) << ", closeness mean " << std::fixed
       << std::setprecision(3) << 100 * FieldValue(pq, names::MeanCloseness) / diagonal << "% max "
-      << 100 * FieldValue(pq, names::MaxCloseness) / diagonal << "% of the diagonal";
+      << 100 * FieldValue(pq, names::MaxCloseness) / diagonal << "% of the diagonal"
+      << FabricationSummary(pq);
   return out.str();
 }
 

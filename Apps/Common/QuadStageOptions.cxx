@@ -101,7 +101,8 @@ std::string QuadSummary(vtkPolyData* quads)
       << FieldValue(quads, names::AreaRatio) << ", Euler characteristic "
       << static_cast<int>(FieldValue(quads, names::EulerCharacteristic))
       << (FieldValue(quads, names::TopologyMatches) == 1 ? " (as the surface)"
-                                                         : " (NOT as the surface)");
+                                                         : " (NOT as the surface)")
+      << FabricationSummary(quads);
   return out.str();
 }
 

@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -157,6 +158,20 @@ void WritePicture(vtkPQScene* scene, const RunOptions& options, const std::strin
   {
     throw CommandError(kFailure, messages->GetErrorText());
   }
+}
+
+/// What a fabricator sees of a stage-5 or stage-6 mesh (summary.json's `fabrication`; degrees;
+/// a ratio that is infinite, from an edge or a face of size 0, is null).
+nlohmann::ordered_json FabricationFigures(vtkPolyData* mesh)
+{
+  auto finite = [](double value)
+  { return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(); };
+  return { { "irregularVertices",
+             static_cast<long long>(FieldValue(mesh, names::NumberOfIrregularVertices)) },
+    { "minCornerAngle", FieldValue(mesh, names::MinCornerAngle) },
+    { "cornerAngleP1", FieldValue(mesh, names::CornerAngleP1) },
+    { "maxEdgeRatio", finite(FieldValue(mesh, names::MaxEdgeRatio)) },
+    { "areaSpread", finite(FieldValue(mesh, names::AreaSpread)) } };
 }
 
 /// Appends a stage's summary and prints one line for it as it finishes ("pqmesh run: lines
@@ -454,6 +469,7 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
         { "maxPlanarity", FieldValue(quads, names::MaxPlanarity) },
         { "meanPlanarity", FieldValue(quads, names::MeanPlanarity) },
         { "minimumCrossingAngle", FieldValue(quads, names::MinimumCrossingAngle) },
+        { "fabrication", FabricationFigures(quads) },
         { "areaRatio", FieldValue(quads, names::AreaRatio) },
         { "eulerCharacteristic", static_cast<int>(FieldValue(quads, names::EulerCharacteristic)) },
         { "topologyMatches", FieldValue(quads, names::TopologyMatches) == 1 },
@@ -488,6 +504,7 @@ int RunPipeline(const RunOptions& options, const GlobalOptions& global)
         { "maxPlanarity", FieldValue(pq, names::MaxPlanarity) },
         { "meanPlanarity", FieldValue(pq, names::MeanPlanarity) },
         { "maxAbsAngleDefect", FieldValue(pq, names::MaxAbsAngleDefect) },
+        { "fabrication", FabricationFigures(pq) },
         { "meanCloseness", FieldValue(pq, names::MeanCloseness) },
         { "maxCloseness", FieldValue(pq, names::MaxCloseness) },
         { "meanClosenessOfDiagonal", FieldValue(pq, names::MeanCloseness) / diagonal },

@@ -201,6 +201,23 @@ TEST(PqmeshCommand, RunWritesTheOutputFolder)
     EXPECT_NE(pq->GetOutput()->GetPointData()->GetArray(names::Closeness), nullptr);
     EXPECT_LE(pq->GetOutput()->GetCellData()->GetArray(names::Planarity)->GetRange()[1], 1e-3);
   }
+  // What a fabricator sees: the same figures in summary.json as `pqmesh info` measures on the
+  // file written (field data of both stages).
+  {
+    const auto info = testing::RunPqmesh("info --json " + Quote(out + "/pq.vtp"));
+    ASSERT_EQ(info.Code, 0) << info.Err;
+    const nlohmann::json measured = nlohmann::json::parse(info.Out)["polygonMesh"];
+    const nlohmann::json& fabrication = pqStage["fabrication"];
+    EXPECT_EQ(fabrication["irregularVertices"], measured["irregularVertices"]);
+    EXPECT_GT(fabrication["irregularVertices"].get<int>(), 0); // the line network's T-junctions
+    for (const char* key : { "minCornerAngle", "cornerAngleP1", "maxEdgeRatio", "areaSpread" })
+    {
+      EXPECT_NEAR(fabrication[key].get<double>(), measured[key].get<double>(),
+        1e-6 * std::abs(measured[key].get<double>()))
+        << key;
+    }
+    EXPECT_TRUE(summary["stages"][5]["fabrication"].contains("cornerAngleP1"));
+  }
   const auto& quadStage = summary["stages"][5];
   EXPECT_EQ(quadStage["stage"], "quads");
   EXPECT_EQ(quadStage["file"], "quads.vtp");

@@ -167,7 +167,7 @@ std::vector<ZooEntry> MakeZoo()
                int asRelativeSphere = 3)
   {
     zoo.push_back({ name, [make](const std::string& path) { testing::WriteOff(path, make()); },
-      good, asRelativeSphere, ".off" });
+      good, asRelativeSphere, ".off", "" });
   };
   add("single-triangle", SingleTriangle);
   add("flat-disc", [] { return FlatDisc(12, 40); });
@@ -195,7 +195,7 @@ std::vector<ZooEntry> MakeZoo()
   auto addBytes = [&](const std::string& name, const std::string& bytes)
   {
     zoo.push_back({ name, [bytes](const std::string& path) { testing::WriteBytes(path, bytes); },
-      false, 3, "" });
+      false, 3, "", "" });
   };
   std::mt19937 random(11);
   std::string garbage(4096, '\0');
