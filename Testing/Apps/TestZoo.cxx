@@ -228,6 +228,13 @@ std::vector<ZooEntry> MakeZoo()
   return zoo;
 }
 
+/// The zoo, made once for the registration, the names and the tests.
+const std::vector<ZooEntry>& TheZoo()
+{
+  static const std::vector<ZooEntry> zoo = MakeZoo();
+  return zoo;
+}
+
 /// Every point and cell array of `path` is complete and finite; the named arrays exist.
 void ExpectCompleteAndFinite(const std::string& path, const std::vector<const char*>& required)
 {
@@ -290,7 +297,7 @@ class Zoo : public ::testing::TestWithParam<std::size_t>
 
 TEST_P(Zoo, EveryCommand)
 {
-  const ZooEntry entry = MakeZoo().at(GetParam());
+  const ZooEntry& entry = TheZoo().at(GetParam());
   const testing::TemporaryFolder folder;
   std::string path = entry.SharedPath;
   if (entry.Write)
@@ -417,7 +424,7 @@ TEST_P(Zoo, EveryCommand)
 /// The test's name: the fixture's, in the characters GoogleTest allows.
 std::string ZooTestName(const ::testing::TestParamInfo<std::size_t>& info)
 {
-  std::string name = MakeZoo().at(info.param).Name;
+  std::string name = TheZoo().at(info.param).Name;
   for (char& c : name)
   {
     if (!std::isalnum(static_cast<unsigned char>(c)))
@@ -429,7 +436,7 @@ std::string ZooTestName(const ::testing::TestParamInfo<std::size_t>& info)
 }
 
 INSTANTIATE_TEST_SUITE_P(
-  Fixtures, Zoo, ::testing::Range<std::size_t>(0, MakeZoo().size()), ZooTestName);
+  Fixtures, Zoo, ::testing::Range<std::size_t>(0, TheZoo().size()), ZooTestName);
 
 } // namespace
 } // namespace pqmesh

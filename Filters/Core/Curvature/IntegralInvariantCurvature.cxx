@@ -847,9 +847,9 @@ struct PatchFit
 
 // The moments of a patch's quadrature points that the least-squares polynomial of degree D
 // needs: its normal equations have Hankel structure, their entries are the moments
-// sum w u^i v^j (i + j <= 2D) and sum w h u^i v^j (i + j <= D). Accumulated as dot products
-// over blocks of points that stay in the L1 cache (vectorised, no allocation); moments of points
-// in other units follow by scaling (Scaled), so that the faces wholly inside a radius are
+// sum w u^i v^j (i + j <= 2D) and sum w h u^i v^j (i + j <= D). Accumulated over blocks of
+// points that stay in the L1 cache, a row of moments per pass (AddRow; no allocation); moments of
+// points in other units follow by scaling (Scaled), so that the faces wholly inside a radius are
 // summed once for all the larger radii of the multi-scale estimate. (Eigen's matrix product
 // over the blocks, which fills the unused entries too, measured twice as slow.)
 template<int D>
