@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <tuple>
 #include <utility>
@@ -845,13 +846,164 @@ struct PatchFit
   double FrameHu = 0, FrameHv = 0, FrameHuu = 0, FrameHuv = 0, FrameHvv = 0;
 };
 
+// Runtime dispatch of the moment sums to AVX2 where the CPU has it (Debian builds for baseline
+// x86-64). Both paths run the same lane-wise arithmetic on GCC vector types of four doubles (split
+// into SSE2 halves without AVX2, and never contracted to FMA under -std=c++17), so results are
+// bit-identical on every CPU.
+#if defined(__GNUC__) && defined(__x86_64__)
+#define PQMESH_MOMENTS_DISPATCH 1
+#define PQMESH_TARGET_AVX2 __attribute__((target("avx2")))
+#define PQMESH_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define PQMESH_MOMENTS_DISPATCH 0
+#define PQMESH_ALWAYS_INLINE inline
+#endif
+
+bool CpuHasAvx2()
+{
+#if PQMESH_MOMENTS_DISPATCH
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+#else
+  return false;
+#endif
+}
+
+// The moment sums of one block of at most kBlock quadrature points, the L1-resident working set
+// of PatchMoments::Add: powers w u^i and v^j, then the moments row by row, register-blocked (per
+// packet of four points: one load of w u^I, one of each v^j, shared by the height moments; the
+// accumulators of a row stay in registers), rather than a pass per moment.
+template<int D>
+struct MomentBlock
+{
+  static constexpr int kPowers = 2 * D + 1;
+  static constexpr int kBlock = 128;
+  using Lanes = double __attribute__((vector_size(4 * sizeof(double))));
+
+  alignas(32) double WeightedU[kPowers][kBlock]; // w u^i
+  alignas(32) double PowersV[kPowers][kBlock];   // v^j
+  alignas(32) double U[kBlock], H[kBlock];
+  int Padded = 0; // the points, padded with zero weights to whole packets
+
+  // The block's sums, in a fixed order of addition.
+  double Plane[kPowers][kPowers];
+  double Height[D + 1][kPowers];
+  double Squares;
+
+  /// Sums the block with AVX2 if the CPU has it (same results either way).
+  void Sum()
+  {
+#if PQMESH_MOMENTS_DISPATCH
+    if (CpuHasAvx2())
+    {
+      SumAvx2();
+      return;
+    }
+#endif
+    SumBody();
+  }
+
+private:
+#if PQMESH_MOMENTS_DISPATCH
+  PQMESH_TARGET_AVX2 void SumAvx2()
+  {
+    SumBody();
+  }
+#endif
+
+  // (Vectors pass by reference: by value their ABI would differ between the two targets.)
+  static PQMESH_ALWAYS_INLINE void Load(const double* x, Lanes& l)
+  {
+    std::memcpy(&l, x, sizeof(Lanes));
+  }
+  static PQMESH_ALWAYS_INLINE void Store(double* x, const Lanes& l)
+  {
+    std::memcpy(x, &l, sizeof(Lanes));
+  }
+  static PQMESH_ALWAYS_INLINE double Total(const Lanes& l)
+  {
+    return (l[0] + l[1]) + (l[2] + l[3]);
+  }
+
+  PQMESH_ALWAYS_INLINE void SumBody()
+  {
+    Lanes squares = {};
+    for (int k = 0; k < Padded; k += 4)
+    {
+      Lanes h, u, v, wu;
+      Load(H + k, h);
+      Load(U + k, u);
+      Load(PowersV[1] + k, v);
+      Load(WeightedU[0] + k, wu);
+      squares += wu * h * h;
+      Lanes vj = v;
+      const Lanes ones = { 1, 1, 1, 1 };
+      Store(PowersV[0] + k, ones);
+      for (int i = 1; i < kPowers; ++i)
+      {
+        wu *= u;
+        Store(WeightedU[i] + k, wu);
+        if (i > 1)
+        {
+          vj *= v;
+          Store(PowersV[i] + k, vj);
+        }
+      }
+    }
+    Squares = Total(squares);
+    SumRows(std::make_integer_sequence<int, kPowers>());
+  }
+
+  template<int I>
+  PQMESH_ALWAYS_INLINE void SumRow()
+  {
+    constexpr int kPlane = kPowers - I;             // j < kPlane
+    constexpr int kHeight = I <= D ? D - I + 1 : 0; // j < kHeight
+    Lanes plane[kPlane] = {}, height[kHeight > 0 ? kHeight : 1] = {};
+    for (int k = 0; k < Padded; k += 4)
+    {
+      Lanes u, h;
+      Load(WeightedU[I] + k, u);
+      Load(H + k, h);
+      const Lanes uh = u * h;
+      for (int j = 0; j < kPlane; ++j)
+      {
+        Lanes v;
+        Load(PowersV[j] + k, v);
+        plane[j] += u * v;
+        if (j < kHeight)
+        {
+          height[j] += uh * v;
+        }
+      }
+    }
+    for (int j = 0; j < kPlane; ++j)
+    {
+      Plane[I][j] = Total(plane[j]);
+    }
+    if constexpr (I <= D)
+    {
+      for (int j = 0; j < kHeight; ++j)
+      {
+        Height[I][j] = Total(height[j]);
+      }
+    }
+  }
+
+  template<int... I>
+  PQMESH_ALWAYS_INLINE void SumRows(std::integer_sequence<int, I...>)
+  {
+    (SumRow<I>(), ...);
+  }
+};
+
 // The moments of a patch's quadrature points that the least-squares polynomial of degree D
 // needs: its normal equations have Hankel structure, their entries are the moments
 // sum w u^i v^j (i + j <= 2D) and sum w h u^i v^j (i + j <= D). Accumulated over blocks of
-// points that stay in the L1 cache, a row of moments per pass (AddRow; no allocation); moments of
-// points in other units follow by scaling (Scaled), so that the faces wholly inside a radius are
-// summed once for all the larger radii of the multi-scale estimate. (Eigen's matrix product
-// over the blocks, which fills the unused entries too, measured twice as slow.)
+// points that stay in the L1 cache (MomentBlock; no allocation); moments of points in other
+// units follow by scaling (Scaled), so that the faces wholly inside a radius are summed once for
+// all the larger radii of the multi-scale estimate. (Eigen's matrix product over the blocks,
+// which fills the unused entries too, measured twice as slow.)
 template<int D>
 struct PatchMoments
 {
@@ -862,35 +1014,34 @@ struct PatchMoments
 
   void Add(const PatchQuadrature& quadrature)
   {
+    using Block = MomentBlock<D>;
     Block block;
-    const Eigen::Index count = static_cast<Eigen::Index>(quadrature.W.size());
-    for (Eigen::Index start = 0; start < count; start += kBlock)
+    const int count = static_cast<int>(quadrature.W.size());
+    for (int start = 0; start < count; start += Block::kBlock)
     {
-      const Eigen::Index m = std::min(kBlock, count - start);
-      // Padded to whole packets with a point of weight 0.
-      const Eigen::Index padded = (m + 1) / 2 * 2;
-      block.WeightedU.col(0).head(m) =
-        Eigen::Map<const Eigen::ArrayXd>(quadrature.W.data() + start, m);
-      block.PowersV.col(1).head(m) =
-        Eigen::Map<const Eigen::ArrayXd>(quadrature.V.data() + start, m);
-      block.U.head(m) = Eigen::Map<const Eigen::ArrayXd>(quadrature.U.data() + start, m);
-      block.H.head(m) = Eigen::Map<const Eigen::ArrayXd>(quadrature.H.data() + start, m);
-      if (padded > m)
+      const int m = std::min(Block::kBlock, count - start);
+      std::copy_n(quadrature.W.data() + start, m, block.WeightedU[0]);
+      std::copy_n(quadrature.V.data() + start, m, block.PowersV[1]);
+      std::copy_n(quadrature.U.data() + start, m, block.U);
+      std::copy_n(quadrature.H.data() + start, m, block.H);
+      block.Padded = (m + 3) / 4 * 4;
+      for (int k = m; k < block.Padded; ++k)
       {
-        block.WeightedU(m, 0) = block.PowersV(m, 1) = block.U(m) = block.H(m) = 0;
+        block.WeightedU[0][k] = block.PowersV[1][k] = block.U[k] = block.H[k] = 0;
       }
-      const auto all = Eigen::seqN(0, padded);
-      block.PowersV.col(0).head(padded).setOnes();
-      Squares += (block.WeightedU(all, 0) * block.H(all).square()).sum();
-      for (int k = 1; k < kPowers; ++k)
+      block.Sum();
+      for (int i = 0; i < kPowers; ++i)
       {
-        block.WeightedU(all, k) = block.WeightedU(all, k - 1) * block.U(all);
-        if (k > 1)
+        for (int j = 0; i + j < kPowers; ++j)
         {
-          block.PowersV(all, k) = block.PowersV(all, k - 1) * block.PowersV(all, 1);
+          Plane(i, j) += block.Plane[i][j];
+          if (i <= D && i + j <= D)
+          {
+            Height(i, j) += block.Height[i][j];
+          }
         }
       }
-      AddRows(block, padded, std::make_integer_sequence<int, kPowers>());
+      Squares += block.Squares;
     }
   }
 
@@ -917,65 +1068,6 @@ struct PatchMoments
     }
     scaled.Squares = Squares * powers[2];
     return scaled;
-  }
-
-private:
-  static constexpr Eigen::Index kBlock = 128;
-  using Packet = Eigen::Array2d;
-
-  // A block of points that stays in the L1 cache (one more row for the padding).
-  struct Block
-  {
-    Eigen::Array<double, kBlock + 1, kPowers> WeightedU; // w u^i
-    Eigen::Array<double, kBlock + 1, kPowers> PowersV;   // v^j
-    Eigen::Array<double, kBlock + 1, 1> U, H;
-  };
-
-  // Row I of the moments, register-blocked: one pass over the block's points with the
-  // accumulators of all j in packets (per packet of points: one load of w u^I, one of each v^j,
-  // shared by the height moments), rather than a pass per (I, j).
-  template<int I>
-  void AddRow(const Block& block, Eigen::Index padded)
-  {
-    constexpr int kPlane = kPowers - I;             // j < kPlane
-    constexpr int kHeight = I <= D ? D - I + 1 : 0; // j < kHeight
-    Packet plane[kPlane], height[kHeight > 0 ? kHeight : 1];
-    for (Packet& p : plane)
-    {
-      p.setZero();
-    }
-    for (Packet& p : height)
-    {
-      p.setZero();
-    }
-    for (Eigen::Index k = 0; k < padded; k += 2)
-    {
-      const Packet u = block.WeightedU.col(I).template segment<2>(k);
-      const Packet uh = u * block.H.template segment<2>(k);
-      for (int j = 0; j < kPlane; ++j)
-      {
-        const Packet v = block.PowersV.col(j).template segment<2>(k);
-        plane[j] += u * v;
-        if (j < kHeight)
-        {
-          height[j] += uh * v;
-        }
-      }
-    }
-    for (int j = 0; j < kPlane; ++j)
-    {
-      Plane(I, j) += plane[j].sum();
-      if (j < kHeight)
-      {
-        Height(I, j) += height[j].sum();
-      }
-    }
-  }
-
-  template<int... I>
-  void AddRows(const Block& block, Eigen::Index padded, std::integer_sequence<int, I...>)
-  {
-    (AddRow<I>(block, padded), ...);
   }
 };
 

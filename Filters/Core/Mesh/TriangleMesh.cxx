@@ -188,6 +188,7 @@ public:
     BuildVertexAdjacency();
     BuildBoundaryLoops();
     BuildComponentInfo();
+    BuildFaceNeighbors();
     return true;
   }
 
@@ -805,6 +806,20 @@ private:
     }
   }
 
+  // The face across each face edge, stored: the patch walks of stage 1 ask for it per face.
+  void BuildFaceNeighbors()
+  {
+    Mesh.FaceNeighborList.resize(Mesh.FaceEdgeList.size());
+    for (std::size_t k = 0; k < Mesh.FaceEdgeList.size(); ++k)
+    {
+      const Index e = Mesh.FaceEdgeList[k];
+      const Index f = static_cast<Index>(k / 3);
+      Mesh.FaceNeighborList[k] = e == kInvalidIndex            ? kInvalidIndex
+                                 : Mesh.Edges[e].Faces[0] == f ? Mesh.Edges[e].Faces[1]
+                                                               : Mesh.Edges[e].Faces[0];
+    }
+  }
+
   void BuildComponentInfo()
   {
     Mesh.Components.assign(NumComponents, ComponentInfo{});
@@ -878,12 +893,6 @@ ValidationReport ValidateMesh(
     // The report has it all.
   }
   return report;
-}
-
-Index TriangleMesh::FaceNeighbor(Index f, int i) const
-{
-  const EdgeRecord& edge = Edges[FaceEdgeList[3 * f + i]];
-  return edge.Faces[0] == f ? edge.Faces[1] : edge.Faces[0];
 }
 
 Index TriangleMesh::FindEdge(Index a, Index b) const

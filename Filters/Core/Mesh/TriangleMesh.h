@@ -77,7 +77,7 @@ public:
     return { FaceEdgeList[3 * f], FaceEdgeList[3 * f + 1], FaceEdgeList[3 * f + 2] };
   }
   /// The face across edge i of face f, or kInvalidIndex on the boundary.
-  Index FaceNeighbor(Index f, int i) const;
+  Index FaceNeighbor(Index f, int i) const { return FaceNeighborList[3 * f + i]; }
   /// The edge between two vertices, or kInvalidIndex if they are not adjacent.
   Index FindEdge(Index a, Index b) const;
   bool IsBoundaryVertex(Index v) const { return BoundaryVertex[v] != 0; }
@@ -113,7 +113,8 @@ private:
   Points Coordinates;
   std::vector<Face> FaceList;
   std::vector<EdgeRecord> Edges;
-  std::vector<Index> FaceEdgeList; // 3 per face
+  std::vector<Index> FaceEdgeList;     // 3 per face
+  std::vector<Index> FaceNeighborList; // 3 per face, across FaceEdgeList's edges (patch walks)
   CompressedRows VertexFaceRows;
   CompressedRows VertexNeighborRows;
   std::vector<char> BoundaryVertex;
