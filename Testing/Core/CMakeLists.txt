@@ -5,7 +5,9 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestConformalParameterization.cxx
     TestCurvature.cxx
     TestCurvatureLines.cxx
+    TestCutGraph.cxx
     TestDefaultSurface.cxx
+    TestFrameFieldTopology.cxx
     TestLegacyVtkCheck.cxx
     TestMeshValidation.cxx
     TestMetamorphic.cxx
@@ -19,6 +21,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestPolygonQuality.cxx
     TestQuadExtraction.cxx
     TestRelativeSphere.cxx
+    TestSeamlessParameterization.cxx
     TestSmoothLineField.cxx
     TestSphericalHarmonics.cxx
     TestTriangleMesh.cxx

@@ -106,7 +106,7 @@ CurvatureField EstimateCurvatureByFaceTensors(
         for (Index f : mesh.VertexFaces(vertex))
         {
           const Face& t = mesh.GetFace(f);
-          const int corner = t[0] == vertex ? 0 : (t[1] == vertex ? 1 : 2);
+          const int corner = CornerOf(t, vertex);
           const double w = areas[f][corner];
           // Rotate the face frame so that its normal becomes the vertex normal, then express the
           // face's tensor in the vertex frame.

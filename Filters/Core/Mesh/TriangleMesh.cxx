@@ -80,11 +80,6 @@ std::string Plural(std::size_t n, const char* one, const char* many)
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-int LocalIndex(const Face& face, Index v)
-{
-  return face[0] == v ? 0 : (face[1] == v ? 1 : 2);
-}
-
 // Union-find with path halving, for grouping face corners into fans.
 struct DisjointSets
 {
@@ -417,7 +412,7 @@ private:
       const Face& g = Mesh.FaceList[edge.Faces[1]];
       for (int i = 0; i < 3; ++i)
       {
-        const int j = LocalIndex(g, f[i]);
+        const int j = CornerOf(g, f[i]);
         if (g[j] == f[i])
         {
           corners.Unite(3 * edge.Faces[0] + i, 3 * edge.Faces[1] + j);
@@ -736,7 +731,7 @@ private:
         for (Index f : around)
         {
           // The first face has no face before it: its edge leaving v is on the boundary.
-          if (OtherFace(Mesh.FaceEdgeList[3 * f + LocalIndex(Mesh.FaceList[f], v)], f) ==
+          if (OtherFace(Mesh.FaceEdgeList[3 * f + CornerOf(Mesh.FaceList[f], v)], f) ==
               kInvalidIndex)
           {
             start = f;
@@ -750,12 +745,12 @@ private:
       Index f = start;
       {
         const Face& t = Mesh.FaceList[f];
-        outNeighbors[0] = t[(LocalIndex(t, v) + 1) % 3];
+        outNeighbors[0] = t[(CornerOf(t, v) + 1) % 3];
       }
       while (true)
       {
         const Face& t = Mesh.FaceList[f];
-        const int i = LocalIndex(t, v);
+        const int i = CornerOf(t, v);
         outFaces[count] = f;
         if (count + 1 < around.size() || Mesh.BoundaryVertex[v])
         {

@@ -16,6 +16,12 @@ namespace pqmesh
 /// A triangle as three vertex indices, counter-clockwise seen from the side its normal points to.
 using Face = std::array<Index, 3>;
 
+/// The corner (0, 1 or 2) of `face` at vertex v; 2 when v is not one of its first two corners.
+inline int CornerOf(const Face& face, Index v)
+{
+  return face[0] == v ? 0 : (face[1] == v ? 1 : 2);
+}
+
 /// Points as the columns of a 3×N matrix: x, y, z of one point are contiguous.
 using Points = Eigen::Matrix3Xd;
 

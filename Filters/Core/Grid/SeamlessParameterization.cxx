@@ -1,0 +1,441 @@
+#include "Grid/SeamlessParameterization.h"
+
+#include "Fields/SpectralSolvers.h"
+#include "Grid/MixedIntegerRounding.h"
+#include "Support/Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+namespace pqmesh
+{
+
+namespace
+{
+
+using Term = std::pair<Index, double>; // unknown, coefficient
+using Expression = std::vector<Term>;
+
+// Sums the coefficients of equal unknowns and drops the zeros.
+void Combine(Expression& terms)
+{
+  std::sort(
+    terms.begin(), terms.end(), [](const Term& a, const Term& b) { return a.first < b.first; });
+  Expression combined;
+  for (const Term& t : terms)
+  {
+    if (!combined.empty() && combined.back().first == t.first)
+    {
+      combined.back().second += t.second;
+    }
+    else
+    {
+      combined.push_back(t);
+    }
+  }
+  combined.erase(std::remove_if(combined.begin(), combined.end(),
+                   [](const Term& t) { return std::abs(t.second) < 1e-12; }),
+    combined.end());
+  terms = std::move(combined);
+}
+
+// Homogeneous linear constraints on the unknowns, eliminated one unknown per constraint by
+// substitution: x = P y over the unknowns left free.
+class ConstraintEliminator
+{
+public:
+  ConstraintEliminator(Index numUnknowns, Index firstTranslation)
+    : Eliminated(numUnknowns, 0)
+    , Expressions(numUnknowns)
+    , FirstTranslation(firstTranslation)
+  {
+  }
+
+  /// Fixes an unknown at 0.
+  void Fix(Index unknown)
+  {
+    if (!Eliminated[unknown])
+    {
+      Eliminated[unknown] = 1;
+      Expressions[unknown].clear();
+    }
+  }
+
+  /// Σ terms = 0; `preferred` is eliminated if it is still free with coefficient ±1.
+  void Add(const Expression& terms, Index preferred)
+  {
+    Expression resolved;
+    for (const Term& t : terms)
+    {
+      Accumulate(t.first, t.second, resolved);
+    }
+    Combine(resolved);
+    if (resolved.empty())
+    {
+      return; // implied by the constraints before
+    }
+    auto unit = [](const Term& t) { return std::abs(std::abs(t.second) - 1) < 1e-12; };
+    const Term* chosen = nullptr;
+    for (const Term& t : resolved)
+    {
+      if (t.first == preferred && unit(t))
+      {
+        chosen = &t;
+      }
+    }
+    // Else a vertex unknown, then a translation, of coefficient ±1 (the last, for a fixed
+    // order); else the largest coefficient.
+    for (int pass = 0; pass < 2 && !chosen; ++pass)
+    {
+      for (const Term& t : resolved)
+      {
+        if (unit(t) && ((t.first < FirstTranslation) == (pass == 0)))
+        {
+          chosen = &t;
+        }
+      }
+    }
+    if (!chosen)
+    {
+      chosen = &*std::max_element(resolved.begin(), resolved.end(),
+        [](const Term& a, const Term& b) { return std::abs(a.second) < std::abs(b.second); });
+    }
+    const Index unknown = chosen->first;
+    const double c = chosen->second;
+    Expression expression;
+    for (const Term& t : resolved)
+    {
+      if (t.first != unknown)
+      {
+        expression.emplace_back(t.first, -t.second / c);
+      }
+    }
+    Eliminated[unknown] = 1;
+    Expressions[unknown] = std::move(expression);
+  }
+
+  /// The unknown in terms of the free ones (after all constraints are added).
+  Expression Resolve(Index unknown) const
+  {
+    Expression out;
+    Accumulate(unknown, 1, out);
+    Combine(out);
+    return out;
+  }
+
+  bool IsFree(Index unknown) const { return !Eliminated[unknown]; }
+
+private:
+  void Accumulate(Index unknown, double coefficient, Expression& out) const
+  {
+    if (!Eliminated[unknown])
+    {
+      out.emplace_back(unknown, coefficient);
+      return;
+    }
+    for (const Term& t : Expressions[unknown])
+    {
+      Accumulate(t.first, coefficient * t.second, out);
+    }
+  }
+
+  std::vector<char> Eliminated;
+  std::vector<Expression> Expressions;
+  Index FirstTranslation;
+};
+
+// Rot^r as a 2 × 2 matrix.
+Eigen::Matrix2d QuarterTurns(int r)
+{
+  switch (((r % 4) + 4) % 4)
+  {
+    case 0:
+      return Eigen::Matrix2d::Identity();
+    case 1:
+      return (Eigen::Matrix2d() << 0, -1, 1, 0).finished();
+    case 2:
+      return -Eigen::Matrix2d::Identity();
+    default:
+      return (Eigen::Matrix2d() << 0, 1, -1, 0).finished();
+  }
+}
+
+// The hat functions' gradients along U and V in face f, times h.
+void FrameGradients(const TriangleMesh& mesh, const FrameFieldTopology& topology, Index f, double h,
+  Eigen::Vector3d& gu, Eigen::Vector3d& gv, double& area)
+{
+  const Face& face = mesh.GetFace(f);
+  const Eigen::Vector3d p[3] = { mesh.Point(face[0]), mesh.Point(face[1]), mesh.Point(face[2]) };
+  const Eigen::Vector3d cross = (p[1] - p[0]).cross(p[2] - p[0]);
+  area = 0.5 * cross.norm();
+  const Eigen::Vector3d n = cross.normalized();
+  for (int i = 0; i < 3; ++i)
+  {
+    const Eigen::Vector3d gradient = n.cross(p[(i + 2) % 3] - p[(i + 1) % 3]) / (2 * area);
+    gu(i) = h * gradient.dot(topology.Frames.U.col(f));
+    gv(i) = h * gradient.dot(topology.Frames.V.col(f));
+  }
+}
+
+struct SeamEnd
+{
+  Index Left, Right; // cut vertices
+  Index Arc;
+  int Matching;
+};
+
+// Both ends of every seam edge, as (left copy, right copy, arc, matching).
+std::vector<SeamEnd> SeamEnds(const TriangleMesh& mesh, const CutGraph& cut)
+{
+  std::vector<SeamEnd> ends;
+  for (std::size_t a = 0; a < cut.Arcs.size(); ++a)
+  {
+    const CutArc& arc = cut.Arcs[a];
+    for (std::size_t i = 0; i < arc.Edges.size(); ++i)
+    {
+      const EdgeRecord& edge = mesh.GetEdge(arc.Edges[i]);
+      const Index from = arc.Vertices[i], to = arc.Vertices[i + 1];
+      const Face& f0 = mesh.GetFace(edge.Faces[0]);
+      const bool forward = f0[(CornerOf(f0, from) + 1) % 3] == to;
+      const Index left = forward ? edge.Faces[0] : edge.Faces[1];
+      const Index right = forward ? edge.Faces[1] : edge.Faces[0];
+      for (Index p : { from, to })
+      {
+        ends.push_back({ cut.CornerVertices[3 * left + CornerOf(mesh.GetFace(left), p)],
+          cut.CornerVertices[3 * right + CornerOf(mesh.GetFace(right), p)], static_cast<Index>(a),
+          arc.Matching });
+      }
+    }
+  }
+  return ends;
+}
+
+void CheckInput(const TriangleMesh& mesh, const FrameFieldTopology& topology, const CutGraph& cut,
+  const SeamlessParameterizationOptions& options)
+{
+  if (!(options.Spacing > 0) || !std::isfinite(options.Spacing))
+  {
+    throw InputError("seamless parameterization: the spacing must be positive, not " +
+                     std::to_string(options.Spacing));
+  }
+  if (!(options.BatchDistance >= 0 && options.BatchDistance < 0.5))
+  {
+    throw InputError("seamless parameterization: the batch distance must be in [0, 0.5)");
+  }
+  if (topology.Frames.U.cols() != mesh.NumFaces() ||
+      cut.CornerVertices.size() != 3 * static_cast<std::size_t>(mesh.NumFaces()) || !cut.CutMesh)
+  {
+    throw InputError(
+      "seamless parameterization: the frames or the cut graph do not match the mesh");
+  }
+}
+
+} // namespace
+
+Eigen::Vector2d RotateQuarters(const Eigen::Vector2d& x, int r)
+{
+  return QuarterTurns(r) * x;
+}
+
+SeamlessParameterization ComputeSeamlessParameterization(const TriangleMesh& mesh,
+  const FrameFieldTopology& topology, const CutGraph& cut,
+  const SeamlessParameterizationOptions& options)
+{
+  CheckInput(mesh, topology, cut, options);
+  const Index nc = cut.NumCutVertices();
+  const Index na = static_cast<Index>(cut.Arcs.size());
+  const Index n = 2 * nc + 2 * na;
+  const Index firstTranslation = 2 * nc;
+  auto translation = [&](Index a, int k) { return firstTranslation + 2 * a + k; };
+
+  // Constraints: the gauge, then x_R − Rot^r x_L − t = 0 at every seam end.
+  ConstraintEliminator eliminator(n, firstTranslation);
+  const TriangleMesh& cutMesh = *cut.CutMesh;
+  for (Index component = 0; component < cutMesh.NumComponents(); ++component)
+  {
+    Index gauge = kInvalidIndex;
+    for (Index c = 0; c < nc; ++c)
+    {
+      if (cutMesh.VertexComponent(c) != component)
+      {
+        continue;
+      }
+      if (gauge == kInvalidIndex)
+      {
+        gauge = c;
+      }
+      if (topology.QuarterIndices[cut.Sources[c]] != 0)
+      {
+        gauge = c;
+        break;
+      }
+    }
+    eliminator.Fix(2 * gauge);
+    eliminator.Fix(2 * gauge + 1);
+  }
+  const std::vector<SeamEnd> ends = SeamEnds(mesh, cut);
+  for (const SeamEnd& end : ends)
+  {
+    const Eigen::Matrix2d rot = QuarterTurns(end.Matching);
+    for (int k = 0; k < 2; ++k)
+    {
+      Expression terms = { { 2 * end.Right + k, 1.0 }, { translation(end.Arc, k), -1.0 } };
+      for (int j = 0; j < 2; ++j)
+      {
+        if (rot(k, j) != 0)
+        {
+          terms.emplace_back(2 * end.Left + j, -rot(k, j));
+        }
+      }
+      eliminator.Add(terms, 2 * end.Right + k);
+    }
+  }
+
+  // x = P y.
+  std::vector<Index> column(n, -1);
+  Index m = 0;
+  for (Index i = 0; i < n; ++i)
+  {
+    if (eliminator.IsFree(i))
+    {
+      column[i] = m++;
+    }
+  }
+  std::vector<Expression> rows(n);
+  std::vector<Eigen::Triplet<double>> pTriplets;
+  for (Index i = 0; i < n; ++i)
+  {
+    rows[i] = eliminator.Resolve(i);
+    for (const Term& t : rows[i])
+    {
+      pTriplets.emplace_back(i, column[t.first], t.second);
+    }
+  }
+  SparseMatrix p(n, m);
+  p.setFromTriplets(pTriplets.begin(), pTriplets.end());
+  // The integer unknowns: what the cones' coordinates and the translations depend on.
+  std::vector<char> integer(m, 0);
+  auto requireInteger = [&](Index unknown)
+  {
+    for (const Term& t : rows[unknown])
+    {
+      integer[column[t.first]] = 1;
+    }
+  };
+  for (Index c = 0; c < nc; ++c)
+  {
+    if (topology.QuarterIndices[cut.Sources[c]] != 0)
+    {
+      requireInteger(2 * c);
+      requireInteger(2 * c + 1);
+    }
+  }
+  for (Index i = firstTranslation; i < n; ++i)
+  {
+    requireInteger(i);
+  }
+  std::vector<Index> integers;
+  for (Index j = 0; j < m; ++j)
+  {
+    if (integer[j])
+    {
+      integers.push_back(j);
+    }
+  }
+
+  // E = xᵀ H x − 2 bᵀ x + 2 Σ A over the faces, u and v alike.
+  std::vector<Eigen::Triplet<double>> hTriplets;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+  double totalArea = 0;
+  for (Index f = 0; f < mesh.NumFaces(); ++f)
+  {
+    Eigen::Vector3d gu, gv;
+    double area = 0;
+    FrameGradients(mesh, topology, f, options.Spacing, gu, gv, area);
+    totalArea += area;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Index ci = cut.CornerVertices[3 * f + i];
+      b(2 * ci) += area * gu(i);
+      b(2 * ci + 1) += area * gv(i);
+      for (int j = 0; j < 3; ++j)
+      {
+        const Index cj = cut.CornerVertices[3 * f + j];
+        const double value = area * (gu(i) * gu(j) + gv(i) * gv(j));
+        hTriplets.emplace_back(2 * ci, 2 * cj, value);
+        hTriplets.emplace_back(2 * ci + 1, 2 * cj + 1, value);
+      }
+    }
+  }
+  SparseMatrix h(n, n);
+  h.setFromTriplets(hTriplets.begin(), hTriplets.end());
+  const SparseMatrix k = SparseMatrix(p.transpose() * h * p);
+  const Eigen::VectorXd rhs = p.transpose() * b;
+
+  MixedIntegerOptions rounding;
+  rounding.Round = options.Integer;
+  rounding.BatchDistance = options.BatchDistance;
+  const MixedIntegerResult solution = SolveMixedInteger(k, rhs, integers, rounding);
+  const Eigen::VectorXd x = p * solution.Solution;
+
+  SeamlessParameterization result;
+  result.NumUnknowns = m;
+  result.NumIntegerUnknowns = static_cast<Index>(integers.size());
+  result.RoundingSteps = solution.Steps;
+  result.ContinuousEnergy = (2 * solution.ContinuousEnergy + 2 * totalArea) / totalArea;
+  result.Energy = (2 * solution.Energy + 2 * totalArea) / totalArea;
+  result.Coordinates.resize(2, nc);
+  for (Index c = 0; c < nc; ++c)
+  {
+    result.Coordinates.col(c) = Eigen::Vector2d(x(2 * c), x(2 * c + 1));
+  }
+  for (Index a = 0; a < na; ++a)
+  {
+    result.Translations.emplace_back(x(translation(a, 0)), x(translation(a, 1)));
+  }
+  for (const SeamEnd& end : ends)
+  {
+    const Eigen::Vector2d residual =
+      result.Coordinates.col(end.Right) -
+      RotateQuarters(result.Coordinates.col(end.Left), end.Matching) - result.Translations[end.Arc];
+    result.MaxSeamResidual = std::max(result.MaxSeamResidual, residual.cwiseAbs().maxCoeff());
+  }
+  auto integerResidual = [&](double value)
+  {
+    result.MaxIntegerResidual =
+      std::max(result.MaxIntegerResidual, std::abs(value - std::round(value)));
+  };
+  for (Index c = 0; c < nc; ++c)
+  {
+    if (topology.QuarterIndices[cut.Sources[c]] != 0)
+    {
+      integerResidual(x(2 * c));
+      integerResidual(x(2 * c + 1));
+    }
+  }
+  for (Index i = firstTranslation; i < n; ++i)
+  {
+    integerResidual(x(i));
+  }
+  result.Determinants.resize(mesh.NumFaces());
+  for (Index f = 0; f < mesh.NumFaces(); ++f)
+  {
+    Eigen::Vector3d gu, gv;
+    double area = 0;
+    FrameGradients(mesh, topology, f, options.Spacing, gu, gv, area);
+    Eigen::Vector3d u, v;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Index c = cut.CornerVertices[3 * f + i];
+      u(i) = x(2 * c);
+      v(i) = x(2 * c + 1);
+    }
+    result.Determinants[f] = gu.dot(u) * gv.dot(v) - gv.dot(u) * gu.dot(v);
+    result.NumFlippedFaces += !(result.Determinants[f] > 0);
+  }
+  return result;
+}
+
+} // namespace pqmesh
