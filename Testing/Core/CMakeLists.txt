@@ -8,6 +8,7 @@ pqmesh_add_gtest(PQMeshCoreTests
     TestCutGraph.cxx
     TestDefaultSurface.cxx
     TestFrameFieldTopology.cxx
+    TestIntegerGridExtraction.cxx
     TestLegacyVtkCheck.cxx
     TestMeshValidation.cxx
     TestMetamorphic.cxx

@@ -4,10 +4,12 @@ pqmesh_core_folder(Grid
   DEPENDS Support Mesh Curvature Fields
   HEADERS
     CutGraph.h
+    IntegerGridExtraction.h
     MixedIntegerRounding.h
     SeamlessParameterization.h
   SOURCES
     CutGraph.cxx
+    IntegerGridExtraction.cxx
     MixedIntegerRounding.cxx
     SeamlessParameterization.cxx
 )

@@ -144,6 +144,7 @@ CutArc WalkArc(const TriangleMesh& mesh, const FrameFieldTopology& topology,
                            std::to_string(matching) + ")");
     }
     graph.EdgeArcs[e] = arcIndex;
+    graph.SeamLeftFaces[e] = left;
     arc.Edges.push_back(e);
     arc.Vertices.push_back(next);
     if (isNode[next])
@@ -183,6 +184,7 @@ void BuildArcs(const TriangleMesh& mesh, const FrameFieldTopology& topology,
     }
   }
   graph.EdgeArcs.assign(mesh.NumEdges(), kInvalidIndex);
+  graph.SeamLeftFaces.assign(mesh.NumEdges(), kInvalidIndex);
   auto walkFrom = [&](Index node)
   {
     for (Index e : ringEdges[node])

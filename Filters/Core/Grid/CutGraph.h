@@ -55,6 +55,10 @@ struct CutGraph
   std::vector<CutArc> Arcs;
   /// Per edge, the arc it belongs to (kInvalidIndex for edges that are not seams).
   std::vector<Index> EdgeArcs;
+  /// Per edge, the face on its arc's left (kInvalidIndex for edges that are not seams): across
+  /// the seam, coordinates on the right are Rot^r x + t of those on the left (r the arc's
+  /// Matching, t its translation).
+  std::vector<Index> SeamLeftFaces;
   /// Mesh vertices where arcs end: cones, vertices of cut degree other than 2, and one vertex
   /// of each closed loop.
   std::vector<Index> Nodes;

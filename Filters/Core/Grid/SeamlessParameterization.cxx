@@ -197,10 +197,8 @@ std::vector<SeamEnd> SeamEnds(const TriangleMesh& mesh, const CutGraph& cut)
     {
       const EdgeRecord& edge = mesh.GetEdge(arc.Edges[i]);
       const Index from = arc.Vertices[i], to = arc.Vertices[i + 1];
-      const Face& f0 = mesh.GetFace(edge.Faces[0]);
-      const bool forward = f0[(CornerOf(f0, from) + 1) % 3] == to;
-      const Index left = forward ? edge.Faces[0] : edge.Faces[1];
-      const Index right = forward ? edge.Faces[1] : edge.Faces[0];
+      const Index left = cut.SeamLeftFaces[arc.Edges[i]];
+      const Index right = left == edge.Faces[0] ? edge.Faces[1] : edge.Faces[0];
       for (Index p : { from, to })
       {
         ends.push_back({ cut.CornerVertices[3 * left + CornerOf(mesh.GetFace(left), p)],

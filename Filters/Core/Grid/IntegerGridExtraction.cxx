@@ -1,0 +1,471 @@
+#include "Grid/IntegerGridExtraction.h"
+
+#include "Support/Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+namespace pqmesh
+{
+
+namespace
+{
+
+constexpr int kSlotX[4] = { 0, 1, 1, 0 };
+constexpr int kSlotY[4] = { 0, 0, 1, 1 };
+
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+{
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+// The area of triangle (a, b, c) inside the open cell [i, i + 1] × [j, j + 1] (Sutherland–Hodgman).
+double OverlapArea(const Eigen::Vector2d corners[3], int i, int j)
+{
+  std::vector<Eigen::Vector2d> polygon(corners, corners + 3), next;
+  const double bounds[4] = { static_cast<double>(i), static_cast<double>(i + 1),
+    static_cast<double>(j), static_cast<double>(j + 1) };
+  for (int side = 0; side < 4 && !polygon.empty(); ++side)
+  {
+    const int axis = side / 2;
+    const double sign = side % 2 == 0 ? 1 : -1; // keep sign * (x - bound) >= 0
+    auto inside = [&](const Eigen::Vector2d& p) { return sign * (p(axis) - bounds[side]) >= 0; };
+    next.clear();
+    for (std::size_t k = 0; k < polygon.size(); ++k)
+    {
+      const Eigen::Vector2d& a = polygon[k];
+      const Eigen::Vector2d& b = polygon[(k + 1) % polygon.size()];
+      if (inside(a))
+      {
+        next.push_back(a);
+      }
+      if (inside(a) != inside(b))
+      {
+        const double t = (bounds[side] - a(axis)) / (b(axis) - a(axis));
+        next.push_back(a + t * (b - a));
+      }
+    }
+    polygon.swap(next);
+  }
+  double area = 0;
+  for (std::size_t k = 0; k + 2 < polygon.size(); ++k)
+  {
+    area += 0.5 * Cross(polygon[k + 1] - polygon[0], polygon[k + 2] - polygon[0]);
+  }
+  return area;
+}
+
+// The length of segment p → q inside the open cell [i, i + 1] × [j, j + 1] (Liang–Barsky).
+double OverlapLength(const Eigen::Vector2d& p, const Eigen::Vector2d& q, int i, int j)
+{
+  double t0 = 0, t1 = 1;
+  const Eigen::Vector2d d = q - p;
+  const double lower[2] = { static_cast<double>(i), static_cast<double>(j) };
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    if (d(axis) == 0)
+    {
+      if (!(p(axis) > lower[axis] && p(axis) < lower[axis] + 1))
+      {
+        return 0;
+      }
+      continue;
+    }
+    double a = (lower[axis] - p(axis)) / d(axis), b = (lower[axis] + 1 - p(axis)) / d(axis);
+    if (a > b)
+    {
+      std::swap(a, b);
+    }
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  return t1 > t0 ? (t1 - t0) * d.norm() : 0;
+}
+
+// Union-find over the pieces, each link carrying the rotation of the cell's corner slots:
+// slot s of a piece is slot (s + Offset) of its parent.
+struct RotatingSets
+{
+  std::vector<Index> Parent;
+  std::vector<int> Offset;
+
+  Index Add()
+  {
+    Parent.push_back(static_cast<Index>(Parent.size()));
+    Offset.push_back(0);
+    return Parent.back();
+  }
+
+  std::pair<Index, int> Find(Index p)
+  {
+    int offset = 0;
+    Index root = p;
+    while (Parent[root] != root)
+    {
+      offset += Offset[root];
+      root = Parent[root];
+    }
+    // Path compression, keeping each node's offset to the root.
+    int remaining = offset;
+    while (Parent[p] != root && Parent[p] != p)
+    {
+      const Index next = Parent[p];
+      const int step = Offset[p];
+      Parent[p] = root;
+      Offset[p] = ((remaining % 4) + 4) % 4;
+      remaining -= step;
+      p = next;
+    }
+    return { root, ((offset % 4) + 4) % 4 };
+  }
+
+  /// Slot s of p is slot s + offset of q; returns false when they are joined already with
+  /// another rotation.
+  bool Unite(Index p, Index q, int offset)
+  {
+    const auto [rp, op] = Find(p);
+    const auto [rq, oq] = Find(q);
+    const int link = (((offset + oq - op) % 4) + 4) % 4;
+    if (rp == rq)
+    {
+      return link == 0;
+    }
+    // Lower index becomes the root, for a fixed output order.
+    if (rp < rq)
+    {
+      Parent[rq] = rp;
+      Offset[rq] = (4 - link) % 4;
+    }
+    else
+    {
+      Parent[rp] = rq;
+      Offset[rp] = link;
+    }
+    return true;
+  }
+};
+
+class Extractor
+{
+public:
+  Extractor(const TriangleMesh& mesh, const CutGraph& cut, const SeamlessParameterization& map,
+    const IntegerGridExtractionOptions& options)
+    : Mesh(mesh)
+    , Cut(cut)
+    , Map(map)
+    , Tolerance(options.Tolerance)
+    , FacePieces(mesh.NumFaces())
+    , VertexPoints(mesh.NumVertices(), kInvalidIndex)
+    , EdgePoints(mesh.NumEdges())
+    , FacePoints(mesh.NumFaces())
+  {
+  }
+
+  IntegerGridQuads Run()
+  {
+    for (Index f = 0; f < Mesh.NumFaces(); ++f)
+    {
+      AddFacePieces(f);
+    }
+    for (Index e = 0; e < Mesh.NumEdges(); ++e)
+    {
+      if (!Mesh.GetEdge(e).IsBoundary())
+      {
+        LinkAcross(e);
+      }
+    }
+    CollectCorners();
+    return std::move(Result);
+  }
+
+private:
+  struct Piece
+  {
+    int I, J;
+    Index Id;
+  };
+
+  void Corners(Index f, Eigen::Vector2d uv[3]) const
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      uv[k] = Map.Coordinates.col(Cut.CornerVertices[3 * static_cast<std::size_t>(f) + k]);
+    }
+  }
+
+  bool Usable(Index f) const { return Map.Determinants[f] > 0; }
+
+  Index PieceOf(Index f, int i, int j)
+  {
+    for (const Piece& p : FacePieces[f])
+    {
+      if (p.I == i && p.J == j)
+      {
+        return p.Id;
+      }
+    }
+    const Index id = Sets.Add();
+    FacePieces[f].push_back({ i, j, id });
+    PieceFaces.push_back(f);
+    return id;
+  }
+
+  void AddFacePieces(Index f)
+  {
+    if (!Usable(f))
+    {
+      return;
+    }
+    Eigen::Vector2d uv[3];
+    Corners(f, uv);
+    const Eigen::Vector2d lo = uv[0].cwiseMin(uv[1]).cwiseMin(uv[2]);
+    const Eigen::Vector2d hi = uv[0].cwiseMax(uv[1]).cwiseMax(uv[2]);
+    for (int i = static_cast<int>(std::floor(lo.x())); i < std::ceil(hi.x()); ++i)
+    {
+      for (int j = static_cast<int>(std::floor(lo.y())); j < std::ceil(hi.y()); ++j)
+      {
+        if (OverlapArea(uv, i, j) > 1e-12)
+        {
+          PieceOf(f, i, j);
+        }
+      }
+    }
+  }
+
+  // The map from f's chart to g's across edge e, and the slot rotation.
+  Eigen::Vector2d Transition(Index e, Index f, const Eigen::Vector2d& x, int& offset) const
+  {
+    const Index arc = Cut.EdgeArcs[e];
+    if (arc == kInvalidIndex)
+    {
+      offset = 0;
+      return x;
+    }
+    const int r = Cut.Arcs[arc].Matching;
+    const Eigen::Vector2d& t = Map.Translations[arc];
+    if (f == Cut.SeamLeftFaces[e])
+    {
+      offset = r;
+      return RotateQuarters(x, r) + t;
+    }
+    offset = (4 - r) % 4;
+    return RotateQuarters(x - t, -r);
+  }
+
+  void LinkAcross(Index e)
+  {
+    const EdgeRecord& edge = Mesh.GetEdge(e);
+    const Index f = edge.Faces[0], g = edge.Faces[1];
+    if (!Usable(f) || !Usable(g))
+    {
+      return;
+    }
+    const Face& face = Mesh.GetFace(f);
+    const Eigen::Vector2d p =
+      Map.Coordinates.col(Cut.CornerVertices[3 * f + CornerOf(face, edge.Vertices[0])]);
+    const Eigen::Vector2d q =
+      Map.Coordinates.col(Cut.CornerVertices[3 * f + CornerOf(face, edge.Vertices[1])]);
+    const Eigen::Vector2d lo = p.cwiseMin(q), hi = p.cwiseMax(q);
+    for (int i = static_cast<int>(std::floor(lo.x())); i <= static_cast<int>(std::floor(hi.x()));
+         ++i)
+    {
+      for (int j = static_cast<int>(std::floor(lo.y())); j <= static_cast<int>(std::floor(hi.y()));
+           ++j)
+      {
+        if (!(OverlapLength(p, q, i, j) > Tolerance))
+        {
+          continue;
+        }
+        int offset = 0;
+        Eigen::Vector2d image = Transition(e, f, Eigen::Vector2d(i, j), offset);
+        for (int s = 1; s < 4; ++s)
+        {
+          image =
+            image.cwiseMin(Transition(e, f, Eigen::Vector2d(i + kSlotX[s], j + kSlotY[s]), offset));
+        }
+        Transition(e, f, Eigen::Vector2d(i, j), offset);
+        const Index a = PieceOf(f, i, j);
+        const Index b = PieceOf(
+          g, static_cast<int>(std::lround(image.x())), static_cast<int>(std::lround(image.y())));
+        if (!Sets.Unite(a, b, offset))
+        {
+          ++Result.NumInconsistentLinks;
+        }
+      }
+    }
+  }
+
+  // The grid point at integer point (x, y) of face f's chart, if the face's closed triangle
+  // holds it.
+  Index GridPoint(Index f, int x, int y)
+  {
+    Eigen::Vector2d uv[3];
+    Corners(f, uv);
+    const Eigen::Vector2d point(x, y);
+    const double area = Cross(uv[1] - uv[0], uv[2] - uv[0]);
+    double lambda[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      lambda[k] = Cross(uv[(k + 1) % 3] - point, uv[(k + 2) % 3] - point) / area;
+    }
+    if (std::min({ lambda[0], lambda[1], lambda[2] }) < -Tolerance)
+    {
+      return kInvalidIndex;
+    }
+    const Face& face = Mesh.GetFace(f);
+    for (int k = 0; k < 3; ++k)
+    {
+      if (lambda[k] > 1 - Tolerance)
+      {
+        Index& id = VertexPoints[face[k]];
+        if (id == kInvalidIndex)
+        {
+          id = NewPoint(Mesh.Point(face[k]), GridPointLocation::Vertex, face[k]);
+        }
+        return id;
+      }
+    }
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    double sum = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      lambda[k] = std::max(0.0, lambda[k]);
+      sum += lambda[k];
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      position += lambda[k] / sum * Mesh.Point(face[k]);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      if (lambda[k] < Tolerance)
+      {
+        // On the edge opposite corner k, from corner k + 1 to k + 2: by its position along it.
+        const Index e = Mesh.FaceEdges(f)[(k + 1) % 3];
+        const double along = lambda[(k + 2) % 3] / (lambda[(k + 1) % 3] + lambda[(k + 2) % 3]);
+        const double t = Mesh.GetEdge(e).Vertices[0] == face[(k + 1) % 3] ? along : 1 - along;
+        for (const auto& [existing, id] : EdgePoints[e])
+        {
+          if (std::abs(existing - t) < 1e3 * Tolerance)
+          {
+            return id;
+          }
+        }
+        const Index id = NewPoint(position, GridPointLocation::Edge, e);
+        EdgePoints[e].emplace_back(t, id);
+        return id;
+      }
+    }
+    for (const auto& [key, id] : FacePoints[f])
+    {
+      if (key == std::make_pair(x, y))
+      {
+        return id;
+      }
+    }
+    const Index id = NewPoint(position, GridPointLocation::Face, f);
+    FacePoints[f].emplace_back(std::make_pair(x, y), id);
+    return id;
+  }
+
+  Index NewPoint(const Eigen::Vector3d& position, GridPointLocation location, Index element)
+  {
+    Positions.push_back(position);
+    Result.Locations.push_back(location);
+    Result.Elements.push_back(element);
+    return static_cast<Index>(Positions.size() - 1);
+  }
+
+  void CollectCorners()
+  {
+    const Index numPieces = static_cast<Index>(PieceFaces.size());
+    std::vector<std::array<Index, 4>> corners(
+      numPieces, { kInvalidIndex, kInvalidIndex, kInvalidIndex, kInvalidIndex });
+    std::vector<char> broken(numPieces, 0);
+    for (Index f = 0; f < Mesh.NumFaces(); ++f)
+    {
+      for (const Piece& piece : FacePieces[f])
+      {
+        const auto [root, offset] = Sets.Find(piece.Id);
+        for (int s = 0; s < 4; ++s)
+        {
+          const Index id = GridPoint(f, piece.I + kSlotX[s], piece.J + kSlotY[s]);
+          if (id == kInvalidIndex)
+          {
+            continue;
+          }
+          Index& slot = corners[root][(s + offset) % 4];
+          if (slot != kInvalidIndex && slot != id)
+          {
+            broken[root] = 1;
+          }
+          slot = id;
+        }
+      }
+    }
+    for (Index p = 0; p < numPieces; ++p)
+    {
+      if (Sets.Find(p).first != p)
+      {
+        continue;
+      }
+      std::array<Index, 4> quad = corners[p];
+      std::array<Index, 4> sorted = quad;
+      std::sort(sorted.begin(), sorted.end());
+      if (broken[p] || sorted[0] == kInvalidIndex ||
+          std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      {
+        ++Result.NumIncompleteCells;
+        continue;
+      }
+      Result.Quads.push_back(quad);
+    }
+    Result.Coordinates.resize(3, static_cast<Index>(Positions.size()));
+    for (std::size_t k = 0; k < Positions.size(); ++k)
+    {
+      Result.Coordinates.col(static_cast<Index>(k)) = Positions[k];
+    }
+  }
+
+  const TriangleMesh& Mesh;
+  const CutGraph& Cut;
+  const SeamlessParameterization& Map;
+  const double Tolerance;
+  RotatingSets Sets;
+  std::vector<std::vector<Piece>> FacePieces;
+  std::vector<Index> PieceFaces;
+  std::vector<Index> VertexPoints;
+  std::vector<std::vector<std::pair<double, Index>>> EdgePoints;
+  std::vector<std::vector<std::pair<std::pair<int, int>, Index>>> FacePoints;
+  std::vector<Eigen::Vector3d> Positions;
+  IntegerGridQuads Result;
+};
+
+} // namespace
+
+IntegerGridQuads ExtractIntegerGrid(const TriangleMesh& mesh, const CutGraph& cut,
+  const SeamlessParameterization& map, const IntegerGridExtractionOptions& options)
+{
+  if (cut.CornerVertices.size() != 3 * static_cast<std::size_t>(mesh.NumFaces()) ||
+      map.Coordinates.cols() != cut.NumCutVertices() ||
+      static_cast<Index>(map.Determinants.size()) != mesh.NumFaces() ||
+      map.Translations.size() != cut.Arcs.size() ||
+      static_cast<Index>(cut.SeamLeftFaces.size()) != mesh.NumEdges())
+  {
+    throw InputError("integer-grid extraction: the cut graph or the map does not match the mesh");
+  }
+  if (!(map.MaxIntegerResidual < 1e-6))
+  {
+    throw InputError("integer-grid extraction: the map's cones and translations are not integers "
+                     "(a continuous map; set SeamlessParameterizationOptions::Integer)");
+  }
+  if (!(options.Tolerance > 0 && options.Tolerance < 1e-3))
+  {
+    throw InputError("integer-grid extraction: the tolerance must be in (0, 1e-3)");
+  }
+  return Extractor(mesh, cut, map, options).Run();
+}
+
+} // namespace pqmesh
