@@ -2,7 +2,9 @@
 // frames to quads on a torus (no cones: every vertex of valence 4) and an ellipsoid (cones at
 // the umbilics: the only irregular vertices), judged as a fabricator would.
 #include "AnalyticSurfaces.h"
+#include "Curvature/CurvatureEstimation.h"
 #include "CurvatureErrors.h"
+#include "Fields/ConjugateLineField.h"
 #include "Fields/FrameFieldTopology.h"
 #include "Grid/CutGraph.h"
 #include "Grid/IntegerGridExtraction.h"
@@ -13,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -28,33 +31,27 @@ struct GridRun
   FrameFieldTopology Topology;
   CutGraph Cut;
   SeamlessParameterization Map;
-  IntegerGridQuads Quads;
+  IntegerGridMesh Grid;
   PolygonMeshQuality Quality;
 };
 
-GridRun Quadrangulate(const TriangleMesh& mesh, const CurvatureField& field, double spacing)
+GridRun Quadrangulate(const TriangleMesh& mesh, const FaceFrameField& frames, double spacing)
 {
   GridRun run;
-  run.Topology = ComputeFrameFieldTopology(mesh, FaceFramesFromField(mesh, field));
+  run.Topology = ComputeFrameFieldTopology(mesh, frames);
   run.Cut = ComputeCutGraph(mesh, run.Topology);
   SeamlessParameterizationOptions options;
   options.Spacing = spacing;
   run.Map = ComputeSeamlessParameterization(mesh, run.Topology, run.Cut, options);
-  run.Quads = ExtractIntegerGrid(mesh, run.Cut, run.Map);
-  PolygonMesh polygons;
-  polygons.Coordinates = run.Quads.Coordinates;
-  for (const std::array<Index, 4>& quad : run.Quads.Quads)
-  {
-    polygons.Polygons.Values.insert(polygons.Polygons.Values.end(), quad.begin(), quad.end());
-    polygons.Polygons.Offsets.push_back(static_cast<Index>(polygons.Polygons.Values.size()));
-  }
-  run.Quality = MeasurePolygonMesh(polygons);
+  run.Grid = ExtractIntegerGrid(mesh, run.Cut, run.Map);
+  run.Quality = MeasurePolygonMesh(run.Grid.Mesh);
   return run;
 }
 
 void RecordQuality(const GridRun& run)
 {
-  ::testing::Test::RecordProperty("quads", static_cast<int>(run.Quads.Quads.size()));
+  ::testing::Test::RecordProperty("quads", static_cast<int>(run.Grid.NumQuads));
+  ::testing::Test::RecordProperty("trimmed", static_cast<int>(run.Grid.NumTrimmed));
   ::testing::Test::RecordProperty("irregular", static_cast<int>(run.Quality.NumIrregularVertices));
   ::testing::Test::RecordProperty(
     "corner_p1_deg", std::to_string(run.Quality.CornerAngleP1 * kDegrees));
@@ -73,12 +70,14 @@ TEST(IntegerGridExtraction, TorusIsAllQuadsOfValenceFour)
   {
     const GeneratedMesh generated = torus->Mesh(5000, seed);
     const TriangleMesh mesh(generated.Coordinates, generated.Faces);
-    const GridRun run = Quadrangulate(mesh, testing::TruthField(*torus, mesh), 0.25);
+    const GridRun run =
+      Quadrangulate(mesh, FaceFramesFromField(mesh, testing::TruthField(*torus, mesh)), 0.25);
     SCOPED_TRACE("seed " + std::to_string(seed));
     RecordQuality(run);
-    EXPECT_EQ(run.Quads.NumIncompleteCells, 0);
-    EXPECT_EQ(run.Quads.NumInconsistentLinks, 0);
-    ASSERT_GT(run.Quads.Quads.size(), 500u);
+    EXPECT_EQ(run.Grid.NumIncompleteCells, 0);
+    EXPECT_EQ(run.Grid.NumInconsistentLinks, 0);
+    ASSERT_GT(run.Grid.NumQuads, 500);
+    EXPECT_EQ(run.Grid.NumTrimmed, 0);
     EXPECT_TRUE(run.Quality.IsManifold());
     EXPECT_TRUE(run.Quality.IsOriented());
     EXPECT_EQ(run.Quality.NumBoundaryLoops, 0);
@@ -104,16 +103,108 @@ TEST(IntegerGridExtraction, EllipsoidIrregularVerticesAreItsCones)
   {
     const GeneratedMesh generated = ellipsoid->Mesh(8000, seed);
     const TriangleMesh mesh(generated.Coordinates, generated.Faces);
-    const GridRun run = Quadrangulate(mesh, testing::TruthField(*ellipsoid, mesh), 0.15);
+    const GridRun run =
+      Quadrangulate(mesh, FaceFramesFromField(mesh, testing::TruthField(*ellipsoid, mesh)), 0.15);
     SCOPED_TRACE("seed " + std::to_string(seed));
     RecordQuality(run);
-    EXPECT_EQ(run.Quads.NumIncompleteCells, 0);
-    EXPECT_EQ(run.Quads.NumInconsistentLinks, 0);
+    EXPECT_EQ(run.Grid.NumIncompleteCells, 0);
+    EXPECT_EQ(run.Grid.NumInconsistentLinks, 0);
     EXPECT_TRUE(run.Quality.IsManifold());
     EXPECT_EQ(run.Quality.NumBoundaryLoops, 0);
     EXPECT_EQ(run.Quality.EulerCharacteristic, 2);
     EXPECT_LE(run.Quality.NumIrregularVertices, static_cast<Index>(run.Topology.Cones.size()));
     EXPECT_GE(run.Quality.NumIrregularVertices, 4);
+  }
+}
+
+// A flat disc with constant frames at 60°: one chart, no cones. Inside, whole cells of valence
+// 4; at the boundary, cells trimmed to the polygons of their inside corners and boundary
+// crossings. Together they tile the disc: the areas add up to the disc's less the chords'
+// segments, no cell is lost, the mesh is a manifold disc.
+TEST(IntegerGridExtraction, DiscCellsAreTrimmedByTheBoundary)
+{
+  const auto disc = testing::MakeHeightField(
+    "plane", [](double, double) { return HeightSample(); }, StarDomain());
+  const GeneratedMesh generated = disc->Mesh(3000, 2);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  FaceFrameField frames;
+  frames.U = Eigen::Vector3d(1, 0, 0).replicate(1, mesh.NumFaces());
+  frames.V = Eigen::Vector3d(0.5, std::sqrt(0.75), 0).replicate(1, mesh.NumFaces());
+  const GridRun run = Quadrangulate(mesh, frames, 0.1);
+  RecordQuality(run);
+  EXPECT_EQ(run.Grid.NumIncompleteCells, 0);
+  EXPECT_GT(run.Grid.NumQuads, 200);
+  EXPECT_GT(run.Grid.NumTrimmed, 20);
+  EXPECT_TRUE(run.Quality.IsManifold());
+  EXPECT_TRUE(run.Quality.IsOriented());
+  EXPECT_EQ(run.Quality.NumBoundaryLoops, 1);
+  EXPECT_EQ(run.Quality.EulerCharacteristic, 1);
+  EXPECT_EQ(run.Quality.NumIrregularVertices, 0);
+  // The mesh's disc is a polygon of about 3000^(1/2) boundary edges inscribed in the unit circle.
+  const double area = mesh.TotalArea();
+  EXPECT_LT(run.Quality.Area, area);
+  EXPECT_GT(run.Quality.Area, 0.99 * area);
+  // Whole cells are exact rhombi of side 0.1 at 60°.
+  const PolygonMesh& quads = run.Grid.Mesh;
+  Index rhombi = 0;
+  for (Index f = 0; f < quads.NumPolygons(); ++f)
+  {
+    const Span<Index> corners = quads.Polygons.Row(f);
+    if (corners.size() != 4 || std::any_of(corners.begin(), corners.end(),
+                                 [&](Index p) { return run.Grid.OnBoundary[p]; }))
+    {
+      continue;
+    }
+    ++rhombi;
+    for (int k = 0; k < 4; ++k)
+    {
+      const Eigen::Vector3d a = quads.Coordinates.col(corners[k]);
+      const Eigen::Vector3d b = quads.Coordinates.col(corners[(k + 1) % 4]);
+      const Eigen::Vector3d c = quads.Coordinates.col(corners[(k + 2) % 4]);
+      ASSERT_NEAR((b - a).norm(), 0.1, 1e-9);
+      const double angle = std::acos((a - b).normalized().dot((c - b).normalized())) * kDegrees;
+      ASSERT_NEAR(std::min(angle, 180 - angle), 60, 1e-6);
+    }
+  }
+  EXPECT_GE(rhombi, run.Grid.NumQuads);
+}
+
+// The default surface of `pqmesh run` from its estimated curvature (stage 1's defaults) and the
+// smooth conjugate pair of stage 4 (ConjugateLineField), at h 0.3 on a 10k-vertex mesh: what the
+// grid method gives before its own field (plan commit 8) and the aligned boundary (commit 9).
+// Measured on 4 seeds: 96.7–96.8% of the cells whole quads, 12 irregular interior vertices
+// (lines method: 323), corner angles p1 48.6–49.6° (lines: 3.1°), 21–31 cells lost to the
+// 49–59 faces the map flips near the field's half-index cones.
+TEST(IntegerGridExtraction, DefaultRoofFromItsEstimatedCurvature)
+{
+  const auto roof = testing::MakeDefaultRoof();
+  for (std::uint64_t seed : { 1, 2 })
+  {
+    const GeneratedMesh generated = roof->Mesh(10000, seed);
+    const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+    const CurvatureField field = EstimateCurvature(mesh);
+    const ConjugateLineFieldResult pair = ComputeConjugateLineField(mesh, field, field);
+    const GridRun run = Quadrangulate(mesh, FaceFramesFromField(mesh, pair.Field), 0.3);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    RecordQuality(run);
+    const Index cells = run.Grid.NumQuads + run.Grid.NumTrimmed + run.Grid.NumIncompleteCells;
+    EXPECT_GT(static_cast<double>(run.Grid.NumQuads) / static_cast<double>(cells), 0.95);
+    EXPECT_LT(static_cast<double>(run.Grid.NumIncompleteCells) / static_cast<double>(cells), 0.01);
+    EXPECT_EQ(run.Grid.NumInconsistentLinks, 0);
+    EXPECT_TRUE(run.Quality.IsManifold());
+    EXPECT_TRUE(run.Quality.IsOriented());
+    EXPECT_LE(run.Quality.NumIrregularVertices, 16);
+    EXPECT_GT(run.Quality.CornerAngleP1 * kDegrees, 44);
+    EXPECT_LT(run.Map.NumFlippedFaces, mesh.NumFaces() / 200);
+    // Stiffening (off by default) halves the flips, at the price of a map that shrinks where the
+    // stiffened faces pull (seed 1: 59 flips and 5434 quads; after 2 rounds 34 and 4500).
+    SeamlessParameterizationOptions stiff;
+    stiff.Spacing = 0.3;
+    stiff.StiffeningIterations = 2;
+    const SeamlessParameterization stiffened =
+      ComputeSeamlessParameterization(mesh, run.Topology, run.Cut, stiff);
+    EXPECT_EQ(stiffened.StiffeningRounds, 2);
+    EXPECT_LT(stiffened.NumFlippedFaces, 0.75 * run.Map.NumFlippedFaces);
   }
 }
 

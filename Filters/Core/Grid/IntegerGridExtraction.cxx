@@ -163,7 +163,7 @@ public:
   {
   }
 
-  IntegerGridQuads Run()
+  IntegerGridMesh Run()
   {
     for (Index f = 0; f < Mesh.NumFaces(); ++f)
     {
@@ -195,7 +195,20 @@ private:
     }
   }
 
-  bool Usable(Index f) const { return Map.Determinants[f] > 0; }
+  // Flipped and collapsed faces have no cells: theirs are counted as incomplete.
+  bool Usable(Index f) const { return Map.Determinants[f] > kCollapsedDeterminant; }
+
+  Index FindPiece(Index f, int i, int j) const
+  {
+    for (const Piece& p : FacePieces[f])
+    {
+      if (p.I == i && p.J == j)
+      {
+        return p.Id;
+      }
+    }
+    return kInvalidIndex;
+  }
 
   Index PieceOf(Index f, int i, int j)
   {
@@ -346,16 +359,7 @@ private:
         const Index e = Mesh.FaceEdges(f)[(k + 1) % 3];
         const double along = lambda[(k + 2) % 3] / (lambda[(k + 1) % 3] + lambda[(k + 2) % 3]);
         const double t = Mesh.GetEdge(e).Vertices[0] == face[(k + 1) % 3] ? along : 1 - along;
-        for (const auto& [existing, id] : EdgePoints[e])
-        {
-          if (std::abs(existing - t) < 1e3 * Tolerance)
-          {
-            return id;
-          }
-        }
-        const Index id = NewPoint(position, GridPointLocation::Edge, e);
-        EdgePoints[e].emplace_back(t, id);
-        return id;
+        return EdgePoint(e, t, position, false);
       }
     }
     for (const auto& [key, id] : FacePoints[f])
@@ -370,20 +374,124 @@ private:
     return id;
   }
 
-  Index NewPoint(const Eigen::Vector3d& position, GridPointLocation location, Index element)
+  Index NewPoint(const Eigen::Vector3d& position, GridPointLocation location, Index element,
+    bool onBoundary = false)
   {
     Positions.push_back(position);
     Result.Locations.push_back(location);
     Result.Elements.push_back(element);
+    Result.OnBoundary.push_back(onBoundary);
     return static_cast<Index>(Positions.size() - 1);
+  }
+
+  // The point at parameter t along edge e (from Vertices[0]), shared by the edge's crossings.
+  Index EdgePoint(Index e, double t, const Eigen::Vector3d& position, bool onBoundary)
+  {
+    for (const auto& [existing, id] : EdgePoints[e])
+    {
+      if (std::abs(existing - t) < 1e3 * Tolerance)
+      {
+        return id;
+      }
+    }
+    const Index id = NewPoint(position, GridPointLocation::Edge, e, onBoundary);
+    EdgePoints[e].emplace_back(t, id);
+    return id;
+  }
+
+  // A point's position along the perimeter of cell (i, j), counter-clockwise from its corner
+  // (i, j): side k runs from corner slot k to slot k + 1.
+  double PerimeterPosition(const Eigen::Vector2d& x, int i, int j) const
+  {
+    const double a = x.x() - i, b = x.y() - j;
+    const double tolerance = 1e3 * Tolerance;
+    if (std::abs(b) < tolerance)
+    {
+      return std::clamp(a, 0.0, 1.0);
+    }
+    if (std::abs(a - 1) < tolerance)
+    {
+      return 1 + std::clamp(b, 0.0, 1.0);
+    }
+    if (std::abs(b - 1) < tolerance)
+    {
+      return 2 + std::clamp(1 - a, 0.0, 1.0);
+    }
+    return 3 + std::clamp(1 - b, 0.0, 1.0);
+  }
+
+  // Where the boundary edge e crosses the iso-lines: a point of the cells on both sides.
+  void AddBoundaryCrossings(Index e, std::vector<std::vector<std::pair<double, Index>>>& perimeter)
+  {
+    const EdgeRecord& edge = Mesh.GetEdge(e);
+    const Index f = edge.Faces[0];
+    if (!Usable(f))
+    {
+      return;
+    }
+    const Face& face = Mesh.GetFace(f);
+    const Eigen::Vector2d p =
+      Map.Coordinates.col(Cut.CornerVertices[3 * f + CornerOf(face, edge.Vertices[0])]);
+    const Eigen::Vector2d q =
+      Map.Coordinates.col(Cut.CornerVertices[3 * f + CornerOf(face, edge.Vertices[1])]);
+    for (int axis = 0; axis < 2; ++axis)
+    {
+      const double lo = std::min(p(axis), q(axis)), hi = std::max(p(axis), q(axis));
+      for (int line = static_cast<int>(std::ceil(lo)); line <= static_cast<int>(std::floor(hi));
+           ++line)
+      {
+        if (hi - lo < Tolerance)
+        {
+          break; // the edge runs along the iso-line: its grid points are corners
+        }
+        const double t = (line - p(axis)) / (q(axis) - p(axis));
+        const Eigen::Vector2d x = p + t * (q - p);
+        const double other = x(1 - axis);
+        if (std::abs(other - std::round(other)) < 1e3 * Tolerance)
+        {
+          continue; // a grid point: a corner of its cells
+        }
+        Index id;
+        if (t < 1e3 * Tolerance || t > 1 - 1e3 * Tolerance)
+        {
+          const Index v = edge.Vertices[t < 0.5 ? 0 : 1];
+          Index& point = VertexPoints[v];
+          if (point == kInvalidIndex)
+          {
+            point = NewPoint(Mesh.Point(v), GridPointLocation::Vertex, v, true);
+          }
+          id = point;
+        }
+        else
+        {
+          id = EdgePoint(
+            e, t, (1 - t) * Mesh.Point(edge.Vertices[0]) + t * Mesh.Point(edge.Vertices[1]), true);
+        }
+        const int across = static_cast<int>(std::floor(other));
+        for (int side = -1; side <= 0; ++side)
+        {
+          const int i = axis == 0 ? line + side : across;
+          const int j = axis == 0 ? across : line + side;
+          const Index piece = FindPiece(f, i, j);
+          if (piece == kInvalidIndex)
+          {
+            continue;
+          }
+          const auto [root, offset] = Sets.Find(piece);
+          perimeter[root].emplace_back(std::fmod(PerimeterPosition(x, i, j) + offset, 4.0), id);
+        }
+      }
+    }
   }
 
   void CollectCorners()
   {
     const Index numPieces = static_cast<Index>(PieceFaces.size());
+    // Per root: its points with their positions along its perimeter (corner slot s at s).
+    std::vector<std::vector<std::pair<double, Index>>> perimeter(numPieces);
+    std::vector<char> broken(numPieces, 0);
     std::vector<std::array<Index, 4>> corners(
       numPieces, { kInvalidIndex, kInvalidIndex, kInvalidIndex, kInvalidIndex });
-    std::vector<char> broken(numPieces, 0);
     for (Index f = 0; f < Mesh.NumFaces(); ++f)
     {
       for (const Piece& piece : FacePieces[f])
@@ -407,25 +515,54 @@ private:
     }
     for (Index p = 0; p < numPieces; ++p)
     {
+      for (int s = 0; s < 4; ++s)
+      {
+        if (corners[p][s] != kInvalidIndex)
+        {
+          perimeter[p].emplace_back(static_cast<double>(s), corners[p][s]);
+        }
+      }
+    }
+    for (Index e = 0; e < Mesh.NumEdges(); ++e)
+    {
+      if (Mesh.GetEdge(e).IsBoundary())
+      {
+        AddBoundaryCrossings(e, perimeter);
+      }
+    }
+    CompressedRows& polygons = Result.Mesh.Polygons;
+    for (Index p = 0; p < numPieces; ++p)
+    {
       if (Sets.Find(p).first != p)
       {
         continue;
       }
-      std::array<Index, 4> quad = corners[p];
-      std::array<Index, 4> sorted = quad;
-      std::sort(sorted.begin(), sorted.end());
-      if (broken[p] || sorted[0] == kInvalidIndex ||
-          std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      std::vector<std::pair<double, Index>>& points = perimeter[p];
+      std::sort(points.begin(), points.end());
+      std::vector<Index> polygon;
+      for (const auto& point : points)
+      {
+        if (std::find(polygon.begin(), polygon.end(), point.second) == polygon.end())
+        {
+          polygon.push_back(point.second);
+        }
+      }
+      const bool whole = std::all_of(corners[p].begin(), corners[p].end(),
+                           [](Index id) { return id != kInvalidIndex; }) &&
+                         polygon.size() == 4;
+      if (broken[p] || polygon.size() < 3)
       {
         ++Result.NumIncompleteCells;
         continue;
       }
-      Result.Quads.push_back(quad);
+      (whole ? Result.NumQuads : Result.NumTrimmed) += 1;
+      polygons.Values.insert(polygons.Values.end(), polygon.begin(), polygon.end());
+      polygons.Offsets.push_back(static_cast<Index>(polygons.Values.size()));
     }
-    Result.Coordinates.resize(3, static_cast<Index>(Positions.size()));
+    Result.Mesh.Coordinates.resize(3, static_cast<Index>(Positions.size()));
     for (std::size_t k = 0; k < Positions.size(); ++k)
     {
-      Result.Coordinates.col(static_cast<Index>(k)) = Positions[k];
+      Result.Mesh.Coordinates.col(static_cast<Index>(k)) = Positions[k];
     }
   }
 
@@ -440,12 +577,12 @@ private:
   std::vector<std::vector<std::pair<double, Index>>> EdgePoints;
   std::vector<std::vector<std::pair<std::pair<int, int>, Index>>> FacePoints;
   std::vector<Eigen::Vector3d> Positions;
-  IntegerGridQuads Result;
+  IntegerGridMesh Result;
 };
 
 } // namespace
 
-IntegerGridQuads ExtractIntegerGrid(const TriangleMesh& mesh, const CutGraph& cut,
+IntegerGridMesh ExtractIntegerGrid(const TriangleMesh& mesh, const CutGraph& cut,
   const SeamlessParameterization& map, const IntegerGridExtractionOptions& options)
 {
   if (cut.CornerVertices.size() != 3 * static_cast<std::size_t>(mesh.NumFaces()) ||

@@ -12,8 +12,12 @@
 //   3. per piece, the cell corners inside the face's closed triangle are grid points, identified
 //      by where they lie: at a mesh vertex, on an edge (by its position along it) or inside a
 //      face;
-//   4. a cell whose four corners are four distinct grid points is a quad, its corners
-//      counter-clockwise; the others (cells the boundary trims, cells broken by flipped faces)
+//   4. where an iso-line crosses a boundary edge, the crossing is a point of the two cells on
+//      either side of it, at its position along their perimeters;
+//   5. a cell's points in the order of their positions along its perimeter (counter-clockwise)
+//      are its polygon: four grid points inside, a trimmed polygon at the boundary, where the
+//      boundary's arc between two crossings becomes their chord (the "trimmed" boundary of the
+//      plan; boundary corners inside a cell are not kept yet). Cells broken by flipped faces
 //      are counted, not output.
 // A cone of the map is a mesh vertex at integer coordinates: 4 − 4 I cells meet there (3 at a
 // cone of +1/4), so the quad mesh's irregular vertices are the cones.
@@ -21,6 +25,7 @@
 
 #include "Grid/CutGraph.h"
 #include "Grid/SeamlessParameterization.h"
+#include "Mesh/PolygonMesh.h"
 #include "Mesh/TriangleMesh.h"
 
 #include <array>
@@ -43,15 +48,21 @@ enum class GridPointLocation
   Face,   ///< inside a mesh face
 };
 
-struct IntegerGridQuads
+struct IntegerGridMesh
 {
-  /// The quad mesh: grid points (3 × N) and cells as counter-clockwise corner quadruples.
-  Points Coordinates = Points(3, 0);
-  std::vector<std::array<Index, 4>> Quads;
-  /// Per grid point: where it lies, and the mesh vertex, edge or face it lies at or in.
+  /// The polygon mesh: grid points and boundary crossings, and the cells as counter-clockwise
+  /// polygons (quads inside, trimmed cells at the boundary).
+  PolygonMesh Mesh;
+  /// Per point: where it lies, and the mesh vertex, edge or face it lies at or in.
   std::vector<GridPointLocation> Locations;
   std::vector<Index> Elements;
-  /// Cells seen on the surface that are not quads: trimmed by the boundary, or whose pieces do
+  /// Per point, whether it is where an iso-line crosses the surface's boundary (else a grid
+  /// point, both coordinates integers).
+  std::vector<char> OnBoundary;
+  Index NumQuads = 0; ///< whole cells
+  Index NumTrimmed =
+    0; ///< cells the boundary trims, output as polygons of their inside corners and crossings
+  /// Cells seen on the surface that are not output: fewer than three points, or pieces that do
   /// not fit together (flipped faces).
   Index NumIncompleteCells = 0;
   /// Links between pieces that disagree on the cell's rotation (0 for a valid map).
@@ -60,7 +71,7 @@ struct IntegerGridQuads
 
 /// The quads of the integer-grid map `map` of `mesh` cut by `cut`. Throws InputError when the
 /// inputs do not match the mesh.
-IntegerGridQuads ExtractIntegerGrid(const TriangleMesh& mesh, const CutGraph& cut,
+IntegerGridMesh ExtractIntegerGrid(const TriangleMesh& mesh, const CutGraph& cut,
   const SeamlessParameterization& map, const IntegerGridExtractionOptions& options = {});
 
 } // namespace pqmesh

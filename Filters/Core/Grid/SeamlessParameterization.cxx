@@ -218,6 +218,11 @@ void CheckInput(const TriangleMesh& mesh, const FrameFieldTopology& topology, co
     throw InputError("seamless parameterization: the spacing must be positive, not " +
                      std::to_string(options.Spacing));
   }
+  if (options.StiffeningIterations < 0 || !(options.StiffeningFactor >= 0))
+  {
+    throw InputError(
+      "seamless parameterization: stiffening needs iterations >= 0 and a factor >= 0");
+  }
   if (!(options.BatchDistance >= 0 && options.BatchDistance < 0.5))
   {
     throw InputError("seamless parameterization: the batch distance must be in [0, 0.5)");
@@ -343,47 +348,99 @@ SeamlessParameterization ComputeSeamlessParameterization(const TriangleMesh& mes
     }
   }
 
-  // E = xᵀ H x − 2 bᵀ x + 2 Σ A over the faces, u and v alike.
-  std::vector<Eigen::Triplet<double>> hTriplets;
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+  // E = xᵀ H x − 2 bᵀ x + 2 Σ A over the faces, u and v alike, each face weighted.
+  std::vector<Eigen::Vector3d> gu(mesh.NumFaces()), gv(mesh.NumFaces());
+  std::vector<double> areas(mesh.NumFaces());
   double totalArea = 0;
   for (Index f = 0; f < mesh.NumFaces(); ++f)
   {
-    Eigen::Vector3d gu, gv;
-    double area = 0;
-    FrameGradients(mesh, topology, f, options.Spacing, gu, gv, area);
-    totalArea += area;
-    for (int i = 0; i < 3; ++i)
+    FrameGradients(mesh, topology, f, options.Spacing, gu[f], gv[f], areas[f]);
+    totalArea += areas[f];
+  }
+  auto solve = [&](const std::vector<double>& weights)
+  {
+    std::vector<Eigen::Triplet<double>> hTriplets;
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+    for (Index f = 0; f < mesh.NumFaces(); ++f)
     {
-      const Index ci = cut.CornerVertices[3 * f + i];
-      b(2 * ci) += area * gu(i);
-      b(2 * ci + 1) += area * gv(i);
-      for (int j = 0; j < 3; ++j)
+      const double w = weights[f] * areas[f];
+      for (int i = 0; i < 3; ++i)
       {
-        const Index cj = cut.CornerVertices[3 * f + j];
-        const double value = area * (gu(i) * gu(j) + gv(i) * gv(j));
-        hTriplets.emplace_back(2 * ci, 2 * cj, value);
-        hTriplets.emplace_back(2 * ci + 1, 2 * cj + 1, value);
+        const Index ci = cut.CornerVertices[3 * f + i];
+        b(2 * ci) += w * gu[f](i);
+        b(2 * ci + 1) += w * gv[f](i);
+        for (int j = 0; j < 3; ++j)
+        {
+          const Index cj = cut.CornerVertices[3 * f + j];
+          const double value = w * (gu[f](i) * gu[f](j) + gv[f](i) * gv[f](j));
+          hTriplets.emplace_back(2 * ci, 2 * cj, value);
+          hTriplets.emplace_back(2 * ci + 1, 2 * cj + 1, value);
+        }
       }
     }
+    SparseMatrix h(n, n);
+    h.setFromTriplets(hTriplets.begin(), hTriplets.end());
+    const SparseMatrix k = SparseMatrix(p.transpose() * h * p);
+    MixedIntegerOptions rounding;
+    rounding.Round = options.Integer;
+    rounding.BatchDistance = options.BatchDistance;
+    return SolveMixedInteger(k, p.transpose() * b, integers, rounding);
+  };
+  // The Jacobian in the frame's basis, [∂_U u ∂_V u; ∂_U v ∂_V v] h, of face f under x.
+  auto jacobian = [&](const Eigen::VectorXd& x, Index f)
+  {
+    Eigen::Vector3d u, v;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Index c = cut.CornerVertices[3 * f + i];
+      u(i) = x(2 * c);
+      v(i) = x(2 * c + 1);
+    }
+    return (Eigen::Matrix2d() << gu[f].dot(u), gv[f].dot(u), gu[f].dot(v), gv[f].dot(v)).finished();
+  };
+  // Stiffening (as MIQ): while faces flip, the distorted faces weigh more, by up to their weight
+  // again per round, and the map is solved again.
+  std::vector<double> weights(mesh.NumFaces(), 1.0);
+  MixedIntegerResult solution = solve(weights);
+  Eigen::VectorXd x = p * solution.Solution;
+  int stiffening = 0;
+  for (; stiffening < options.StiffeningIterations; ++stiffening)
+  {
+    bool flipped = false;
+    for (Index f = 0; f < mesh.NumFaces() && !flipped; ++f)
+    {
+      flipped = !(jacobian(x, f).determinant() > kCollapsedDeterminant);
+    }
+    if (!flipped)
+    {
+      break;
+    }
+    for (Index f = 0; f < mesh.NumFaces(); ++f)
+    {
+      const double distortion = (jacobian(x, f) - Eigen::Matrix2d::Identity()).squaredNorm();
+      weights[f] += std::min(options.StiffeningFactor * distortion, weights[f]);
+    }
+    solution = solve(weights);
+    x = p * solution.Solution;
   }
-  SparseMatrix h(n, n);
-  h.setFromTriplets(hTriplets.begin(), hTriplets.end());
-  const SparseMatrix k = SparseMatrix(p.transpose() * h * p);
-  const Eigen::VectorXd rhs = p.transpose() * b;
-
-  MixedIntegerOptions rounding;
-  rounding.Round = options.Integer;
-  rounding.BatchDistance = options.BatchDistance;
-  const MixedIntegerResult solution = SolveMixedInteger(k, rhs, integers, rounding);
-  const Eigen::VectorXd x = p * solution.Solution;
+  // The energy unweighted.
+  auto energy = [&](const Eigen::VectorXd& y)
+  {
+    double sum = 0;
+    for (Index f = 0; f < mesh.NumFaces(); ++f)
+    {
+      sum += areas[f] * (jacobian(y, f) - Eigen::Matrix2d::Identity()).squaredNorm();
+    }
+    return sum / totalArea;
+  };
 
   SeamlessParameterization result;
   result.NumUnknowns = m;
   result.NumIntegerUnknowns = static_cast<Index>(integers.size());
   result.RoundingSteps = solution.Steps;
-  result.ContinuousEnergy = (2 * solution.ContinuousEnergy + 2 * totalArea) / totalArea;
-  result.Energy = (2 * solution.Energy + 2 * totalArea) / totalArea;
+  result.StiffeningRounds = stiffening;
+  result.ContinuousEnergy = energy(p * solution.Continuous);
+  result.Energy = energy(x);
   result.Coordinates.resize(2, nc);
   for (Index c = 0; c < nc; ++c)
   {
@@ -420,18 +477,8 @@ SeamlessParameterization ComputeSeamlessParameterization(const TriangleMesh& mes
   result.Determinants.resize(mesh.NumFaces());
   for (Index f = 0; f < mesh.NumFaces(); ++f)
   {
-    Eigen::Vector3d gu, gv;
-    double area = 0;
-    FrameGradients(mesh, topology, f, options.Spacing, gu, gv, area);
-    Eigen::Vector3d u, v;
-    for (int i = 0; i < 3; ++i)
-    {
-      const Index c = cut.CornerVertices[3 * f + i];
-      u(i) = x(2 * c);
-      v(i) = x(2 * c + 1);
-    }
-    result.Determinants[f] = gu.dot(u) * gv.dot(v) - gv.dot(u) * gu.dot(v);
-    result.NumFlippedFaces += !(result.Determinants[f] > 0);
+    result.Determinants[f] = jacobian(x, f).determinant();
+    result.NumFlippedFaces += !(result.Determinants[f] > kCollapsedDeterminant);
   }
   return result;
 }

@@ -31,6 +31,10 @@
 namespace pqmesh
 {
 
+/// A face whose map's determinant (SeamlessParameterization::Determinants) is at most this is
+/// flipped or collapsed.
+constexpr double kCollapsedDeterminant = 1e-6;
+
 struct SeamlessParameterizationOptions
 {
   /// The grid's spacing in model units: the edge length of the quads (> 0).
@@ -39,6 +43,10 @@ struct SeamlessParameterizationOptions
   bool Integer = true;
   /// MixedIntegerOptions::BatchDistance.
   double BatchDistance = 0.05;
+  /// Stiffening rounds while faces flip: each face's weight grows by StiffeningFactor times its
+  /// distortion |J − I|² (J the Jacobian in the frame's basis), at most doubling per round.
+  int StiffeningIterations = 0;
+  double StiffeningFactor = 1;
 };
 
 struct SeamlessParameterization
@@ -50,18 +58,22 @@ struct SeamlessParameterization
   /// Per face, det of the map's Jacobian in the frame's basis, h² det [∂_U ∂_V](u, v): 1 where
   /// the map follows the frame, ≤ 0 where the face is flipped.
   std::vector<double> Determinants;
+  /// Faces whose determinant is at most kCollapsedDeterminant: flipped, or collapsed to (nearly)
+  /// a point or a segment of the plane.
   Index NumFlippedFaces = 0;
   /// The largest |x_R − (Rot^r x_L + t)| over the seams' ends.
   double MaxSeamResidual = 0;
   /// The largest distance of a cone's coordinate or a translation from an integer (0 when
   /// rounded, up to rounding).
   double MaxIntegerResidual = 0;
-  /// The energy E at the continuous and the returned map.
+  /// The energy E over the total area (unweighted; 0 for a map that follows the frames
+  /// exactly) at the continuous and the returned map of the last solve.
   double ContinuousEnergy = 0;
   double Energy = 0;
   Index NumUnknowns = 0;        ///< after elimination
   Index NumIntegerUnknowns = 0; ///< of those
-  int RoundingSteps = 0;
+  int RoundingSteps = 0;        ///< of the last solve
+  int StiffeningRounds = 0;     ///< solves after the first
 };
 
 /// The seamless map of `topology`'s combed frames on `mesh`, cut by `cut` (both computed on
