@@ -172,6 +172,32 @@ TEST(FrameFieldTopology, FramesFromAFieldWithInvalidVertices)
   ExpectCombedFrames(mesh, topology);
 }
 
+// Cross arms at every vertex, each turned by a random number of quarter turns: the frames are
+// the same crosses, so the torus's principal crosses still have no cone.
+TEST(FrameFieldTopology, FramesFromACrossFieldIgnoreQuarterTurns)
+{
+  const auto torus = testing::MakeTorus(4, 1);
+  const GeneratedMesh generated = torus->Mesh(3000, 6);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const CurvatureField field = testing::TruthField(*torus, mesh);
+  Points arms(3, mesh.NumVertices());
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    const Eigen::Vector3d d1 = field.Directions1.col(v), d2 = field.Normals.col(v).cross(d1);
+    const Eigen::Vector3d turns[4] = { d1, d2, -d1, -d2 };
+    arms.col(v) = turns[(v * 7 + v / 3) % 4];
+  }
+  const FaceFrameField frames = FaceFramesFromCrossField(mesh, field.Normals, arms);
+  const FrameFieldTopology topology = ComputeFrameFieldTopology(mesh, frames);
+  EXPECT_TRUE(topology.Cones.empty());
+  ExpectCombedFrames(mesh, topology);
+  for (Index f = 0; f < mesh.NumFaces(); ++f)
+  {
+    ASSERT_NEAR(frames.U.col(f).dot(frames.V.col(f)), 0, 1e-12);
+  }
+  EXPECT_THROW(FaceFramesFromCrossField(mesh, field.Normals, Points(3, 2)), InputError);
+}
+
 TEST(FrameFieldTopology, BadInputIsAnError)
 {
   const auto torus = testing::MakeTorus(4, 1);

@@ -6,6 +6,7 @@
 #include "CurvatureErrors.h"
 #include "Fields/ConjugateLineField.h"
 #include "Fields/FrameFieldTopology.h"
+#include "Fields/SmoothLineField.h"
 #include "Grid/CutGraph.h"
 #include "Grid/IntegerGridExtraction.h"
 #include "Grid/SeamlessParameterization.h"
@@ -169,12 +170,13 @@ TEST(IntegerGridExtraction, DiscCellsAreTrimmedByTheBoundary)
   EXPECT_GE(rhombi, run.Grid.NumQuads);
 }
 
-// The default surface of `pqmesh run` from its estimated curvature (stage 1's defaults) and the
-// smooth conjugate pair of stage 4 (ConjugateLineField), at h 0.3 on a 10k-vertex mesh: what the
-// grid method gives before its own field (plan commit 8) and the aligned boundary (commit 9).
-// Measured on 4 seeds: 96.7–96.8% of the cells whole quads, 12 irregular interior vertices
-// (lines method: 323), corner angles p1 48.6–49.6° (lines: 3.1°), 21–31 cells lost to the
-// 49–59 faces the map flips near the field's half-index cones.
+// The default surface of `pqmesh run` from its estimated curvature (stage 1's defaults), at
+// h 0.3 on a 10k-vertex mesh, with a smooth cross field pulled towards the principal directions
+// (SmoothLineField, Symmetry 4, alignment 0.1 as stage 4's pair): the grid method before its own
+// conjugate field (plan commit 8) and the aligned boundary (commit 9). Measured on 4 seeds: no
+// flipped face, no hole (a disc), 14 cones and 14 irregular interior vertices (the lines method:
+// 323), 97.5% of the cells whole quads, corner angles p1 53.2–53.9° (lines: 3.1°), edge ratio
+// 8.4–17.1, area spread 4.3–4.6.
 TEST(IntegerGridExtraction, DefaultRoofFromItsEstimatedCurvature)
 {
   const auto roof = testing::MakeDefaultRoof();
@@ -183,29 +185,56 @@ TEST(IntegerGridExtraction, DefaultRoofFromItsEstimatedCurvature)
     const GeneratedMesh generated = roof->Mesh(10000, seed);
     const TriangleMesh mesh(generated.Coordinates, generated.Faces);
     const CurvatureField field = EstimateCurvature(mesh);
-    const ConjugateLineFieldResult pair = ComputeConjugateLineField(mesh, field, field);
-    const GridRun run = Quadrangulate(mesh, FaceFramesFromField(mesh, pair.Field), 0.3);
+    SmoothLineFieldOptions crossOptions;
+    crossOptions.Alignment = 0.1;
+    crossOptions.Symmetry = 4;
+    const SmoothLineFieldResult cross = ComputeSmoothLineField(mesh, field.Normals,
+      PrincipalDirectionGuide(field, 1 / mesh.BoundingBox().diagonal().norm()), crossOptions);
+    const GridRun run =
+      Quadrangulate(mesh, FaceFramesFromCrossField(mesh, field.Normals, cross.Directions), 0.3);
     SCOPED_TRACE("seed " + std::to_string(seed));
     RecordQuality(run);
-    const Index cells = run.Grid.NumQuads + run.Grid.NumTrimmed + run.Grid.NumIncompleteCells;
-    EXPECT_GT(static_cast<double>(run.Grid.NumQuads) / static_cast<double>(cells), 0.95);
-    EXPECT_LT(static_cast<double>(run.Grid.NumIncompleteCells) / static_cast<double>(cells), 0.01);
+    const Index cells = run.Grid.NumQuads + run.Grid.NumTrimmed;
+    EXPECT_GT(static_cast<double>(run.Grid.NumQuads) / static_cast<double>(cells), 0.96);
+    EXPECT_EQ(run.Map.NumFlippedFaces, 0);
+    EXPECT_EQ(run.Grid.NumIncompleteCells, 0);
     EXPECT_EQ(run.Grid.NumInconsistentLinks, 0);
     EXPECT_TRUE(run.Quality.IsManifold());
     EXPECT_TRUE(run.Quality.IsOriented());
+    EXPECT_EQ(run.Quality.EulerCharacteristic, 1);
+    EXPECT_EQ(run.Quality.NumBoundaryLoops, 1);
     EXPECT_LE(run.Quality.NumIrregularVertices, 16);
-    EXPECT_GT(run.Quality.CornerAngleP1 * kDegrees, 44);
-    EXPECT_LT(run.Map.NumFlippedFaces, mesh.NumFaces() / 200);
-    // Stiffening (off by default) halves the flips, at the price of a map that shrinks where the
-    // stiffened faces pull (seed 1: 59 flips and 5434 quads; after 2 rounds 34 and 4500).
-    SeamlessParameterizationOptions stiff;
-    stiff.Spacing = 0.3;
-    stiff.StiffeningIterations = 2;
-    const SeamlessParameterization stiffened =
-      ComputeSeamlessParameterization(mesh, run.Topology, run.Cut, stiff);
-    EXPECT_EQ(stiffened.StiffeningRounds, 2);
-    EXPECT_LT(stiffened.NumFlippedFaces, 0.75 * run.Map.NumFlippedFaces);
+    EXPECT_GT(run.Quality.CornerAngleP1 * kDegrees, 50);
+    EXPECT_LT(run.Quality.MaxEdgeRatio, 25);
+    EXPECT_LT(run.Quality.AreaSpread, 5.5);
   }
+}
+
+// Stage 4's smooth conjugate pair as the frames works too, with more cones (18–20 on 4 seeds)
+// and flips near them, which the local stiffening removes or nearly (0–7 left; 59 without it on
+// seed 1, where every cell came out but 22 lost to the flips).
+TEST(IntegerGridExtraction, DefaultRoofFromTheConjugatePair)
+{
+  const auto roof = testing::MakeDefaultRoof();
+  const GeneratedMesh generated = roof->Mesh(10000, 1);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const CurvatureField field = EstimateCurvature(mesh);
+  const ConjugateLineFieldResult pair = ComputeConjugateLineField(mesh, field, field);
+  const GridRun run = Quadrangulate(mesh, FaceFramesFromField(mesh, pair.Field), 0.3);
+  RecordQuality(run);
+  const Index cells = run.Grid.NumQuads + run.Grid.NumTrimmed + run.Grid.NumIncompleteCells;
+  EXPECT_GT(static_cast<double>(run.Grid.NumQuads) / static_cast<double>(cells), 0.95);
+  EXPECT_LT(static_cast<double>(run.Grid.NumIncompleteCells) / static_cast<double>(cells), 0.005);
+  EXPECT_TRUE(run.Quality.IsManifold());
+  EXPECT_LE(run.Quality.NumIrregularVertices, static_cast<Index>(run.Topology.Cones.size()));
+  EXPECT_GT(run.Quality.CornerAngleP1 * kDegrees, 44);
+  SeamlessParameterizationOptions unstiffened;
+  unstiffened.Spacing = 0.3;
+  unstiffened.StiffeningIterations = 0;
+  const SeamlessParameterization plain =
+    ComputeSeamlessParameterization(mesh, run.Topology, run.Cut, unstiffened);
+  EXPECT_EQ(plain.StiffeningRounds, 0);
+  EXPECT_GT(plain.NumFlippedFaces, 4 * run.Map.NumFlippedFaces);
 }
 
 TEST(IntegerGridExtraction, ContinuousMapIsAnError)

@@ -335,6 +335,52 @@ TEST(SmoothLineField, BadInputIsAnError)
   nothing.Directions = Points::Zero(3, mesh.NumVertices());
   nothing.Weights.assign(static_cast<std::size_t>(mesh.NumVertices()), 0.0);
   EXPECT_THROW(ComputeSmoothLineField(mesh, normals, nothing, options), NumericalError);
+  SmoothLineFieldOptions three;
+  three.Symmetry = 3;
+  EXPECT_THROW(ComputeSmoothLineField(mesh, normals, {}, three), InputError);
+}
+
+// A cross field (Symmetry 4) on the flat disc: the smoothest is one cross everywhere; pulled
+// towards crosses turned by quarter turns at random it still is, as a line field it is not.
+TEST(SmoothLineField, CrossFieldIgnoresQuarterTurns)
+{
+  const auto disc = testing::MakeHeightField(
+    "plane", [](double, double) { return HeightSample(); }, StarDomain());
+  const GeneratedMesh generated = disc->Mesh(2000, 3);
+  const TriangleMesh mesh(generated.Coordinates, generated.Faces);
+  const Points normals = TruthNormals(*disc, mesh);
+  LineFieldGuide guide;
+  guide.Directions.resize(3, mesh.NumVertices());
+  guide.Weights.assign(static_cast<std::size_t>(mesh.NumVertices()), 1.0);
+  const double angle = 0.4;
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    const double turned = angle + (v % 4) * 3.14159265358979323846 / 2;
+    guide.Directions.col(v) = Eigen::Vector3d(std::cos(turned), std::sin(turned), 0);
+  }
+  SmoothLineFieldOptions options;
+  options.Alignment = 1;
+  options.Symmetry = 4;
+  const SmoothLineFieldResult cross = ComputeSmoothLineField(mesh, normals, guide, options);
+  EXPECT_TRUE(cross.SingularFaces.empty());
+  double worst = 0;
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    // The angle of the cross arm to the guide's, modulo a quarter turn.
+    const Eigen::Vector3d d = cross.Directions.col(v);
+    const double a = std::atan2(d.y(), d.x()) - angle;
+    const double quarter = 3.14159265358979323846 / 2;
+    worst = std::max(worst, std::abs(std::remainder(a, quarter)) * kDegrees);
+  }
+  EXPECT_LT(worst, 1e-6);
+  options.Symmetry = 2;
+  const SmoothLineFieldResult lines = ComputeSmoothLineField(mesh, normals, guide, options);
+  double spread = 0;
+  for (Index v = 0; v < mesh.NumVertices(); ++v)
+  {
+    spread = std::max(spread, LineAngle(lines.Directions.col(v), lines.Directions.col(0)));
+  }
+  EXPECT_GT(spread, 1) << "as lines, the quarter turns disagree";
 }
 
 /// II(a, b) / |S| at vertex v of a classical field: 0 for a conjugate pair.

@@ -235,6 +235,66 @@ FaceFrameField FaceFramesFromField(const TriangleMesh& mesh, const CurvatureFiel
   return frames;
 }
 
+FaceFrameField FaceFramesFromCrossField(
+  const TriangleMesh& mesh, const Points& normals, const Points& arms)
+{
+  const Index nv = mesh.NumVertices(), nf = mesh.NumFaces();
+  if (normals.cols() != nv || arms.cols() != nv)
+  {
+    throw InputError("frame field: " + std::to_string(arms.cols()) + " cross arms and " +
+                     std::to_string(normals.cols()) + " normals for " + std::to_string(nv) +
+                     " vertices");
+  }
+  const Points faceNormals = FaceNormals(mesh);
+  FaceFrameField frames;
+  frames.U.resize(3, nf);
+  frames.V.resize(3, nf);
+  for (Index f = 0; f < nf; ++f)
+  {
+    const Face& face = mesh.GetFace(f);
+    const Eigen::Vector3d n = faceNormals.col(f);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero(), reference = Eigen::Vector3d::Zero();
+    for (int c = 0; c < 3; ++c)
+    {
+      const Eigen::Vector3d arm = arms.col(face[c]);
+      const Eigen::Vector3d normal = normals.col(face[c]);
+      if (!arm.allFinite() || !normal.allFinite())
+      {
+        throw InputError("frame field: the cross arm or normal of vertex " +
+                         std::to_string(face[c]) + " is not finite");
+      }
+      // The corner's four arms, carried into the face's plane.
+      const Eigen::Vector3d a = TransportTangent(arm, normal.normalized(), n);
+      const Eigen::Vector3d b = n.cross(a);
+      if (c == 0)
+      {
+        reference = a;
+        sum = a;
+        continue;
+      }
+      const Eigen::Vector3d candidates[4] = { a, b, -a, -b };
+      const Eigen::Vector3d* best = &candidates[0];
+      for (const Eigen::Vector3d& candidate : candidates)
+      {
+        if (candidate.dot(reference) > best->dot(reference))
+        {
+          best = &candidate;
+        }
+      }
+      sum += *best;
+    }
+    sum -= n * n.dot(sum);
+    if (!(sum.norm() > 1e-12))
+    {
+      const Eigen::Vector3d e = mesh.Point(face[1]) - mesh.Point(face[0]);
+      sum = e;
+    }
+    frames.U.col(f) = sum.normalized();
+    frames.V.col(f) = n.cross(frames.U.col(f));
+  }
+  return frames;
+}
+
 FrameFieldTopology ComputeFrameFieldTopology(const TriangleMesh& mesh, const FaceFrameField& frames)
 {
   CheckFrames(mesh, frames);

@@ -48,6 +48,14 @@ struct FaceFrameField
 /// the field's size does not match the mesh or no face has a valid corner.
 FaceFrameField FaceFramesFromField(const TriangleMesh& mesh, const CurvatureField& field);
 
+/// The orthogonal frames of a vertex cross field (`arms`: one arm per vertex, in the tangent
+/// plane of `normals`, such as SmoothLineField's Directions with Symmetry 4): per face the
+/// corners' arms turned by the quarter turn nearest the first corner's arm, summed and projected
+/// onto the face's plane as U, and V = n_f × U. Throws InputError when the sizes do not match or
+/// an arm or normal is not finite.
+FaceFrameField FaceFramesFromCrossField(
+  const TriangleMesh& mesh, const Points& normals, const Points& arms);
+
 struct FrameFieldTopology
 {
   /// The combed frames: the input's relabelled by quarter shifts, matching 0 across TreeEdges.

@@ -16,6 +16,10 @@ struct SmoothLineFieldOptions
   /// Also pull boundary vertices towards the boundary's tangent, with weight 1 (with Alignment
   /// > 0; on a closed mesh it does nothing).
   bool AlignToBoundary = false;
+  /// 2: a line field (z = e^{2iφ}); 4: a cross field (z = e^{4iφ}), whose directions are the
+  /// same up to quarter turns: the field an integer-grid map follows (Fields/FrameFieldTopology.h;
+  /// its singularities are found there, the Result's are left empty).
+  int Symmetry = 2;
   /// Spectra's convergence settings for the smoothest field: Lanczos basis size, restarts and
   /// the relative tolerance of the eigenpair.
   int KrylovDimension = 20;

@@ -49,7 +49,7 @@ struct LineFieldSystem
   SparseMatrix A, M;
 };
 
-LineFieldSystem BuildLineFieldSystem(const TriangleMesh& mesh, const Points& normals)
+LineFieldSystem BuildLineFieldSystem(const TriangleMesh& mesh, const Points& normals, int symmetry)
 {
   const Index n = mesh.NumVertices();
   if (normals.cols() != n)
@@ -124,7 +124,7 @@ LineFieldSystem BuildLineFieldSystem(const TriangleMesh& mesh, const Points& nor
     const Eigen::Vector3d direction = mesh.Point(j) - mesh.Point(i);
     const double turn =
       AngleIn(direction, t1.col(j), t2.col(j)) - AngleIn(direction, t1.col(i), t2.col(i));
-    const Complex r = std::polar(1.0, 2 * turn); // i's line carried to j
+    const Complex r = std::polar(1.0, symmetry * turn); // i's line carried to j
     const Index a = unknown[static_cast<std::size_t>(i)];
     const Index b = unknown[static_cast<std::size_t>(j)];
     AddComplex(energy, a, a, w);
@@ -176,6 +176,11 @@ SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Poi
   {
     throw InputError("smooth line field: the alignment weight must be a number >= 0");
   }
+  if (options.Symmetry != 2 && options.Symmetry != 4)
+  {
+    throw InputError("smooth line field: the symmetry must be 2 (lines) or 4 (crosses), not " +
+                     std::to_string(options.Symmetry));
+  }
   if (options.KrylovDimension < 4 || options.MaximumIterations < 1 || !(options.Tolerance > 0))
   {
     throw InputError("smooth line field: Krylov dimension >= 4, iterations >= 1, tolerance > 0");
@@ -187,7 +192,7 @@ SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Poi
   {
     throw InputError("smooth line field: the guide must have a direction and a weight per vertex");
   }
-  const LineFieldSystem system = BuildLineFieldSystem(mesh, normals);
+  const LineFieldSystem system = BuildLineFieldSystem(mesh, normals, options.Symmetry);
   const Index m = system.NumUnknowns;
   const std::vector<Index>& unknown = system.Unknown;
   const Points& t1 = system.T1;
@@ -241,7 +246,7 @@ SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Poi
       {
         return; // along the normal: no direction in the tangent plane
       }
-      const Complex c = std::polar(1.0, 2 * angle);
+      const Complex c = std::polar(1.0, options.Symmetry * angle);
       weight(k) = w;
       q(2 * k) = c.real();
       q(2 * k + 1) = c.imag();
@@ -293,11 +298,15 @@ SmoothLineFieldResult ComputeSmoothLineField(const TriangleMesh& mesh, const Poi
   {
     const Index k = unknown[static_cast<std::size_t>(v)];
     const Complex c = k == kInvalidIndex ? Complex(0, 0) : Complex(z(2 * k), z(2 * k + 1));
-    const double phi = 0.5 * std::arg(c);
+    const double phi = std::arg(c) / options.Symmetry;
     result.Directions.col(v) = std::cos(phi) * t1.col(v) + std::sin(phi) * t2.col(v);
     result.Magnitudes[static_cast<std::size_t>(v)] = rms > 0 ? std::abs(c) / rms : 0.0;
   }
 
+  if (options.Symmetry != 2)
+  {
+    return result; // a cross field's singularities: FrameFieldTopology.h
+  }
   // Singularities: stage 3's line-field index of a field that is anisotropic everywhere.
   Eigen::Matrix2Xd curvatures(2, n);
   curvatures.row(0).setOnes();
@@ -334,7 +343,7 @@ double LineFieldEnergy(const TriangleMesh& mesh, const Points& normals, const Po
     throw InputError("line field energy: " + std::to_string(directions.cols()) +
                      " directions for " + std::to_string(mesh.NumVertices()) + " vertices");
   }
-  const LineFieldSystem system = BuildLineFieldSystem(mesh, normals);
+  const LineFieldSystem system = BuildLineFieldSystem(mesh, normals, 2);
   Eigen::VectorXd z = Eigen::VectorXd::Zero(2 * system.NumUnknowns);
   for (Index v = 0; v < mesh.NumVertices(); ++v)
   {

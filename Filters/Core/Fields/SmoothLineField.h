@@ -22,6 +22,10 @@
 //     factorisation.
 // The result's lines are z's angles; |z| is small where the field turns fast (singularities).
 // Vertices of no face are left out (direction t1, magnitude 0).
+//
+// With Symmetry 4 the same solve gives a cross field: z_i = e^{4iφ_i}, r_ij = e^{4i(β_j − β_i)},
+// the guide's directions taken up to quarter turns (the field an integer-grid map follows; its
+// singularities, ±1/4, are found by Fields/FrameFieldTopology.h, not here).
 #pragma once
 
 #include "Curvature/CurvatureField.h"

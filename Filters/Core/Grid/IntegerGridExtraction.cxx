@@ -156,6 +156,7 @@ public:
     , Cut(cut)
     , Map(map)
     , Tolerance(options.Tolerance)
+    , Snap(options.BoundarySnap)
     , FacePieces(mesh.NumFaces())
     , VertexPoints(mesh.NumVertices(), kInvalidIndex)
     , EdgePoints(mesh.NumEdges())
@@ -421,7 +422,8 @@ private:
   }
 
   // Where the boundary edge e crosses the iso-lines: a point of the cells on both sides.
-  void AddBoundaryCrossings(Index e, std::vector<std::vector<std::pair<double, Index>>>& perimeter)
+  void AddBoundaryCrossings(Index e, const std::vector<std::array<Index, 4>>& corners,
+    std::vector<std::vector<std::pair<double, Index>>>& perimeter)
   {
     const EdgeRecord& edge = Mesh.GetEdge(e);
     const Index f = edge.Faces[0];
@@ -478,7 +480,14 @@ private:
             continue;
           }
           const auto [root, offset] = Sets.Find(piece);
-          perimeter[root].emplace_back(std::fmod(PerimeterPosition(x, i, j) + offset, 4.0), id);
+          const double position = PerimeterPosition(x, i, j);
+          const double nearest = std::round(position);
+          if (std::abs(position - nearest) < Snap &&
+              corners[root][(static_cast<int>(nearest) + offset) % 4] != kInvalidIndex)
+          {
+            continue; // snapped to the corner
+          }
+          perimeter[root].emplace_back(std::fmod(position + offset, 4.0), id);
         }
       }
     }
@@ -527,10 +536,11 @@ private:
     {
       if (Mesh.GetEdge(e).IsBoundary())
       {
-        AddBoundaryCrossings(e, perimeter);
+        AddBoundaryCrossings(e, corners, perimeter);
       }
     }
-    CompressedRows& polygons = Result.Mesh.Polygons;
+    std::vector<std::vector<Index>> cells;
+    std::vector<double> wholeEdges;
     for (Index p = 0; p < numPieces; ++p)
     {
       if (Sets.Find(p).first != p)
@@ -547,29 +557,136 @@ private:
           polygon.push_back(point.second);
         }
       }
-      const bool whole = std::all_of(corners[p].begin(), corners[p].end(),
-                           [](Index id) { return id != kInvalidIndex; }) &&
-                         polygon.size() == 4;
-      if (broken[p] || polygon.size() < 3)
+      if (broken[p])
       {
         ++Result.NumIncompleteCells;
         continue;
       }
-      (whole ? Result.NumQuads : Result.NumTrimmed) += 1;
-      polygons.Values.insert(polygons.Values.end(), polygon.begin(), polygon.end());
-      polygons.Offsets.push_back(static_cast<Index>(polygons.Values.size()));
+      if (polygon.size() < 3)
+      {
+        ++Result.NumDroppedCells;
+        continue;
+      }
+      const bool whole = std::all_of(corners[p].begin(), corners[p].end(),
+                           [](Index id) { return id != kInvalidIndex; }) &&
+                         polygon.size() == 4;
+      for (std::size_t k = 0; whole && k < 4; ++k)
+      {
+        wholeEdges.push_back((Positions[polygon[k]] - Positions[polygon[(k + 1) % 4]]).norm());
+      }
+      cells.push_back(std::move(polygon));
     }
-    Result.Mesh.Coordinates.resize(3, static_cast<Index>(Positions.size()));
-    for (std::size_t k = 0; k < Positions.size(); ++k)
+    MergeCloseCrossings(cells, wholeEdges);
+    Emit(cells);
+  }
+
+  // Consecutive boundary crossings of a cell closer than Snap times the median edge of the whole
+  // cells become one point (the boundary's chord between them would be a sliver's edge).
+  void MergeCloseCrossings(std::vector<std::vector<Index>>& cells, std::vector<double>& wholeEdges)
+  {
+    if (wholeEdges.empty() || !(Snap > 0))
     {
-      Result.Mesh.Coordinates.col(static_cast<Index>(k)) = Positions[k];
+      return;
     }
+    std::nth_element(
+      wholeEdges.begin(), wholeEdges.begin() + wholeEdges.size() / 2, wholeEdges.end());
+    const double limit = Snap * wholeEdges[wholeEdges.size() / 2];
+    std::vector<Index> parent(Positions.size());
+    for (std::size_t k = 0; k < parent.size(); ++k)
+    {
+      parent[k] = static_cast<Index>(k);
+    }
+    auto find = [&parent](Index a)
+    {
+      while (parent[a] != a)
+      {
+        a = parent[a] = parent[parent[a]];
+      }
+      return a;
+    };
+    for (const std::vector<Index>& polygon : cells)
+    {
+      for (std::size_t k = 0; k < polygon.size(); ++k)
+      {
+        const Index a = polygon[k], b = polygon[(k + 1) % polygon.size()];
+        if (Result.OnBoundary[a] && Result.OnBoundary[b] &&
+            (Positions[a] - Positions[b]).norm() < limit)
+        {
+          const Index ra = find(a), rb = find(b);
+          parent[std::max(ra, rb)] = std::min(ra, rb);
+        }
+      }
+    }
+    std::vector<std::vector<Index>> merged;
+    for (std::vector<Index>& polygon : cells)
+    {
+      std::vector<Index> out;
+      for (Index a : polygon)
+      {
+        const Index r = find(a);
+        if (out.empty() || out.back() != r)
+        {
+          out.push_back(r);
+        }
+      }
+      while (out.size() > 1 && out.front() == out.back())
+      {
+        out.pop_back();
+      }
+      if (out.size() < 3)
+      {
+        ++Result.NumDroppedCells;
+        continue;
+      }
+      merged.push_back(std::move(out));
+    }
+    cells.swap(merged);
+  }
+
+  // The polygons on the points they use, renumbered in order of first use.
+  void Emit(const std::vector<std::vector<Index>>& cells)
+  {
+    std::vector<Index> renumber(Positions.size(), kInvalidIndex);
+    std::vector<Index> used;
+    CompressedRows& polygons = Result.Mesh.Polygons;
+    for (const std::vector<Index>& polygon : cells)
+    {
+      for (Index a : polygon)
+      {
+        if (renumber[a] == kInvalidIndex)
+        {
+          renumber[a] = static_cast<Index>(used.size());
+          used.push_back(a);
+        }
+        polygons.Values.push_back(renumber[a]);
+      }
+      polygons.Offsets.push_back(static_cast<Index>(polygons.Values.size()));
+      (polygon.size() == 4 && std::none_of(polygon.begin(), polygon.end(),
+                                [this](Index a) { return Result.OnBoundary[a] != 0; })
+          ? Result.NumQuads
+          : Result.NumTrimmed) += 1;
+    }
+    Result.Mesh.Coordinates.resize(3, static_cast<Index>(used.size()));
+    std::vector<GridPointLocation> locations;
+    std::vector<Index> elements;
+    std::vector<char> onBoundary;
+    for (std::size_t k = 0; k < used.size(); ++k)
+    {
+      Result.Mesh.Coordinates.col(static_cast<Index>(k)) = Positions[used[k]];
+      locations.push_back(Result.Locations[used[k]]);
+      elements.push_back(Result.Elements[used[k]]);
+      onBoundary.push_back(Result.OnBoundary[used[k]]);
+    }
+    Result.Locations.swap(locations);
+    Result.Elements.swap(elements);
+    Result.OnBoundary.swap(onBoundary);
   }
 
   const TriangleMesh& Mesh;
   const CutGraph& Cut;
   const SeamlessParameterization& Map;
   const double Tolerance;
+  const double Snap;
   RotatingSets Sets;
   std::vector<std::vector<Piece>> FacePieces;
   std::vector<Index> PieceFaces;
@@ -597,6 +714,10 @@ IntegerGridMesh ExtractIntegerGrid(const TriangleMesh& mesh, const CutGraph& cut
   {
     throw InputError("integer-grid extraction: the map's cones and translations are not integers "
                      "(a continuous map; set SeamlessParameterizationOptions::Integer)");
+  }
+  if (!(options.BoundarySnap >= 0 && options.BoundarySnap < 0.5))
+  {
+    throw InputError("integer-grid extraction: the boundary snap must be in [0, 0.5)");
   }
   if (!(options.Tolerance > 0 && options.Tolerance < 1e-3))
   {

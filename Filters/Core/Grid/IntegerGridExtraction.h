@@ -17,7 +17,9 @@
 //   5. a cell's points in the order of their positions along its perimeter (counter-clockwise)
 //      are its polygon: four grid points inside, a trimmed polygon at the boundary, where the
 //      boundary's arc between two crossings becomes their chord (the "trimmed" boundary of the
-//      plan; boundary corners inside a cell are not kept yet). Cells broken by flipped faces
+//      plan; boundary corners inside a cell are not kept yet). A crossing near a corner on the
+//      surface is snapped to it (BoundarySnap), which removes the slivers of crossings that fall
+//      next to a grid point. Cells broken by flipped faces
 //      are counted, not output.
 // A cone of the map is a mesh vertex at integer coordinates: 4 − 4 I cells meet there (3 at a
 // cone of +1/4), so the quad mesh's irregular vertices are the cones.
@@ -38,6 +40,12 @@ struct IntegerGridExtractionOptions
 {
   /// Barycentric tolerance for a grid point on an edge or at a vertex of a face.
   double Tolerance = 1e-9;
+  /// A boundary crossing within this distance (in cells) of a cell corner that lies on the
+  /// surface is dropped from that cell: the cell's polygon runs through the corner instead; and
+  /// consecutive crossings of a cell closer than this times the median edge become one point.
+  /// So the boundary makes no edge much shorter than this share of the spacing (0: every
+  /// crossing is kept as it is).
+  double BoundarySnap = 0.25;
 };
 
 /// Where a grid point lies on the surface.
@@ -62,8 +70,9 @@ struct IntegerGridMesh
   Index NumQuads = 0; ///< whole cells
   Index NumTrimmed =
     0; ///< cells the boundary trims, output as polygons of their inside corners and crossings
-  /// Cells seen on the surface that are not output: fewer than three points, or pieces that do
-  /// not fit together (flipped faces).
+  /// Cells at the boundary left with fewer than three points (snapped away: slivers).
+  Index NumDroppedCells = 0;
+  /// Cells whose pieces do not fit together (around flipped faces): not output, a hole.
   Index NumIncompleteCells = 0;
   /// Links between pieces that disagree on the cell's rotation (0 for a valid map).
   Index NumInconsistentLinks = 0;

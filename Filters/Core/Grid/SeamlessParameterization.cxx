@@ -398,8 +398,9 @@ SeamlessParameterization ComputeSeamlessParameterization(const TriangleMesh& mes
     }
     return (Eigen::Matrix2d() << gu[f].dot(u), gv[f].dot(u), gu[f].dot(v), gv[f].dot(v)).finished();
   };
-  // Stiffening (as MIQ): while faces flip, the distorted faces weigh more, by up to their weight
-  // again per round, and the map is solved again.
+  // Stiffening (after MIQ, but local): while faces flip, the faces around them weigh more, and
+  // the map is solved again. (Stiffening every distorted face, as MIQ does, shrank the map on the
+  // default surface: 5434 quads became 4500 in two rounds.)
   std::vector<double> weights(mesh.NumFaces(), 1.0);
   MixedIntegerResult solution = solve(weights);
   Eigen::VectorXd x = p * solution.Solution;
@@ -415,10 +416,35 @@ SeamlessParameterization ComputeSeamlessParameterization(const TriangleMesh& mes
     {
       break;
     }
+    // The flipped faces and the faces within two rings of them.
+    std::vector<char> near(mesh.NumFaces(), 0);
     for (Index f = 0; f < mesh.NumFaces(); ++f)
     {
-      const double distortion = (jacobian(x, f) - Eigen::Matrix2d::Identity()).squaredNorm();
-      weights[f] += std::min(options.StiffeningFactor * distortion, weights[f]);
+      near[f] = !(jacobian(x, f).determinant() > kCollapsedDeterminant);
+    }
+    for (int ring = 0; ring < 2; ++ring)
+    {
+      std::vector<char> grown = near;
+      for (Index f = 0; f < mesh.NumFaces(); ++f)
+      {
+        for (int i = 0; i < 3 && near[f]; ++i)
+        {
+          const Index g = mesh.FaceNeighbor(f, i);
+          if (g != kInvalidIndex)
+          {
+            grown[g] = 1;
+          }
+        }
+      }
+      near.swap(grown);
+    }
+    for (Index f = 0; f < mesh.NumFaces(); ++f)
+    {
+      if (near[f])
+      {
+        const double distortion = (jacobian(x, f) - Eigen::Matrix2d::Identity()).squaredNorm();
+        weights[f] += std::min(options.StiffeningFactor * distortion, 4 * weights[f]);
+      }
     }
     solution = solve(weights);
     x = p * solution.Solution;

@@ -43,9 +43,10 @@ struct SeamlessParameterizationOptions
   bool Integer = true;
   /// MixedIntegerOptions::BatchDistance.
   double BatchDistance = 0.05;
-  /// Stiffening rounds while faces flip: each face's weight grows by StiffeningFactor times its
-  /// distortion |J − I|² (J the Jacobian in the frame's basis), at most doubling per round.
-  int StiffeningIterations = 0;
+  /// Stiffening rounds while faces flip: the flipped faces and those within two rings of them
+  /// weigh more, each by StiffeningFactor times its distortion |J − I|² (J the Jacobian in the
+  /// frame's basis), at most 5 times its weight per round, and the map is solved again.
+  int StiffeningIterations = 5;
   double StiffeningFactor = 1;
 };
 
