@@ -38,6 +38,13 @@ add_test(NAME benchmark-line-fields
   COMMAND PQMeshLineFieldBenchmarks --benchmark_min_time=0.01 "--benchmark_filter=vertices:10000$")
 set_tests_properties(benchmark-line-fields PROPERTIES LABELS benchmark)
 
+add_executable(PQMeshGridBenchmarks BenchmarkGrid.cxx)
+target_link_libraries(PQMeshGridBenchmarks PRIVATE PQMeshTestSupport benchmark::benchmark_main)
+target_compile_options(PQMeshGridBenchmarks PRIVATE ${PQMESH_WARNINGS})
+add_test(NAME benchmark-grid
+  COMMAND PQMeshGridBenchmarks --benchmark_min_time=0.01 "--benchmark_filter=edge_cm:40")
+set_tests_properties(benchmark-grid PROPERTIES LABELS benchmark)
+
 add_executable(PQMeshPlanarizationBenchmarks BenchmarkPlanarization.cxx)
 target_link_libraries(PQMeshPlanarizationBenchmarks PRIVATE PQMeshTestSupport
   benchmark::benchmark_main)
