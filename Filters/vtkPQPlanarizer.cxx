@@ -226,6 +226,7 @@ int vtkPQPlanarizer::RequestData(
   options.FairWeight = this->FairWeight;
   options.AnchorWeight = this->AnchorWeight;
   options.ConvexityWeight = this->ConvexityWeight;
+  options.MinimumCornerAngle = this->MinimumCornerAngle;
   options.Tolerance = this->Tolerance;
   options.ConstraintTolerance = this->ConstraintTolerance;
   options.MaxIterations = this->MaxIterations;
@@ -265,6 +266,7 @@ void vtkPQPlanarizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FairWeight: " << this->FairWeight << "\n";
   os << indent << "AnchorWeight: " << this->AnchorWeight << "\n";
   os << indent << "ConvexityWeight: " << this->ConvexityWeight << "\n";
+  os << indent << "MinimumCornerAngle: " << this->MinimumCornerAngle << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "ConstraintTolerance: " << this->ConstraintTolerance << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";

@@ -99,6 +99,17 @@ public:
   ///@}
 
   ///@{
+  /// Corners of faces with four or more corners are kept from closing below this angle
+  /// (degrees; a corner the input has sharper, from closing further), with the convexity
+  /// weight, raised where a planar iterate still has such a corner: planarity is not bought
+  /// with slivers. 0 turns it off. Default 25.
+  vtkSetClampMacro(MinimumCornerAngle, double,
+    pqmesh::PlanarizationOptions::MinimumCornerAngleRange.Min,
+    pqmesh::PlanarizationOptions::MinimumCornerAngleRange.Max);
+  vtkGetMacro(MinimumCornerAngle, double);
+  ///@}
+
+  ///@{
   /// Stop when the largest Planarity is at most Tolerance and the largest |AngleDefect| of
   /// the faces the input has convex at most ConstraintTolerance (for ANGLE_SUM also every
   /// |Σα − 2π|). Defaults: 1e-3, 5e-4.
@@ -159,6 +170,7 @@ protected:
   double FairWeight = pqmesh::PlanarizationOptions().FairWeight;
   double AnchorWeight = pqmesh::PlanarizationOptions().AnchorWeight;
   double ConvexityWeight = pqmesh::PlanarizationOptions().ConvexityWeight;
+  double MinimumCornerAngle = pqmesh::PlanarizationOptions().MinimumCornerAngle;
   double Tolerance = pqmesh::PlanarizationOptions().Tolerance;
   double ConstraintTolerance = pqmesh::PlanarizationOptions().ConstraintTolerance;
   int MaxIterations = pqmesh::PlanarizationOptions().MaxIterations;

@@ -61,6 +61,12 @@ void PlanarizeOptionsForCli::Register(CLI::App* sub)
       "faces) and of the guard on edges collapsing; 0: off, stop on planarity alone")
     ->capture_default_str()
     ->check(InRange(PlanarizationOptions::ConvexityWeightRange));
+  sub
+    ->add_option("--min-corner-angle", MinimumCornerAngle,
+      "Keep face corners from closing below this angle (degrees; a corner sharper in the input "
+      "from closing further): planarity is not bought with slivers; 0: off")
+    ->capture_default_str()
+    ->check(InRange(PlanarizationOptions::MinimumCornerAngleRange));
   sub->add_option("--max-iterations", MaxIterations, "Stop after this many iterations")
     ->capture_default_str()
     ->check(InRange(PlanarizationOptions::MaxIterationsRange));
@@ -79,6 +85,7 @@ void PlanarizeOptionsForCli::Apply(vtkPQPlanarizer* filter) const
   filter->SetFairWeight(FairWeight);
   filter->SetAnchorWeight(AnchorWeight);
   filter->SetConvexityWeight(ConvexityWeight);
+  filter->SetMinimumCornerAngle(MinimumCornerAngle);
   filter->SetMaxIterations(MaxIterations);
 }
 

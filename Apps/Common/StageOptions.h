@@ -229,6 +229,7 @@ struct PlanarizeOptionsForCli
   double FairWeight = PlanarizationOptions().FairWeight;
   double AnchorWeight = PlanarizationOptions().AnchorWeight;
   double ConvexityWeight = PlanarizationOptions().ConvexityWeight;
+  double MinimumCornerAngle = PlanarizationOptions().MinimumCornerAngle;
   int MaxIterations = PlanarizationOptions().MaxIterations;
   void Register(CLI::App* sub);
   void Apply(vtkPQPlanarizer* filter) const;

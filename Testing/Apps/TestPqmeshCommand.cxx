@@ -335,10 +335,10 @@ TEST(PqmeshCommand, ReadmeFiguresOfTheDefaultSurface)
     EXPECT_NEAR(quads["quadFraction"].get<double>(), keep ? 0.895 : 0.908, 0.0005);
     if (!keep)
     {
-      // "the default surface's PQ mesh planar to 5.6e-5 within 0.16% of its diagonal"
+      // "the default surface's PQ mesh planar to 1.1e-4 within 0.16% of its diagonal"
       EXPECT_TRUE(pq["converged"].get<bool>());
-      EXPECT_LT(pq["maxPlanarity"].get<double>(), 5.65e-5);
-      EXPECT_GT(pq["maxPlanarity"].get<double>(), 5.55e-5);
+      EXPECT_LT(pq["maxPlanarity"].get<double>(), 1.15e-4);
+      EXPECT_GT(pq["maxPlanarity"].get<double>(), 1.05e-4);
       EXPECT_LT(pq["maxClosenessOfDiagonal"].get<double>(), 0.00165);
       EXPECT_GT(pq["maxClosenessOfDiagonal"].get<double>(), 0.00155);
     }

@@ -4,9 +4,11 @@
 #include "AnalyticSurfaces.h"
 #include "Curvature/CurvatureEstimation.h"
 #include "CurvatureErrors.h"
+#include "IO/ObjReader.h"
 #include "LineReport.h"
 #include "Planarization/Planarization.h"
 #include "Quads/QuadExtraction.h"
+#include "SharedData.h"
 #include "Support/Error.h"
 #include "Support/Parallel.h"
 #include "Support/ProcessMemory.h"
@@ -346,8 +348,47 @@ TEST(Planarization, RetainingFreedMemoryChangesNothingButSpeed)
   EXPECT_EQ((before.Mesh.Coordinates - after.Mesh.Coordinates).cwiseAbs().maxCoeff(), 0.0);
 }
 
+// Two quad meshes of ../shared/data that do not follow a conjugate net (botanic-garden-bubble-0,
+// M2_eq_quad2), planarized near themselves: without the corner-angle guard planarity is met by
+// shearing a few quads into slivers (corners of 1.2° and 0.04°, and the angle defect stays);
+// with it (the default, 25°) both converge with every corner at the bound or above.
+TEST(Planarization, UserMeshesAreNotShearedIntoSlivers)
+{
+  PQMESH_SKIP_WITHOUT_SHARED_DATA();
+  for (const char* name : { "botanic-garden-bubble-0.obj", "M2_eq_quad2.obj" })
+  {
+    SCOPED_TRACE(name);
+    const PolygonMesh quads = ReadObj(std::string(PQMESH_SHARED_DIR) + "/data/" + name);
+    std::vector<Face> triangles;
+    for (Index f = 0; f < quads.NumPolygons(); ++f)
+    {
+      const Span<Index> c = quads.Polygons.Row(f);
+      for (std::size_t k = 1; k + 1 < c.size(); ++k)
+      {
+        triangles.push_back({ c[0], c[k], c[k + 1] });
+      }
+    }
+    const TriangleMesh reference(quads.Coordinates, triangles);
+    const PlanarizationResult guarded = PlanarizeMesh(quads, reference);
+    EXPECT_TRUE(guarded.Converged);
+    EXPECT_LE(guarded.Quality.MaxPlanarity, 1e-3);
+    EXPECT_LE(guarded.Quality.MaxAbsAngleDefect, 5e-4);
+    EXPECT_GT(guarded.Quality.MinCornerAngle * 180 / M_PI, 24.5);
+    EXPECT_LT(guarded.MeanCloseness() / guarded.ReferenceDiagonal, 0.003);
+    PlanarizationOptions off;
+    off.MinimumCornerAngle = 0;
+    const PlanarizationResult sheared = PlanarizeMesh(quads, reference, {}, off);
+    EXPECT_LT(sheared.Quality.MinCornerAngle * 180 / M_PI, 5);
+  }
+}
+
 TEST(Planarization, BadInputIsAnInputError)
 {
+  {
+    PlanarizationOptions sharp;
+    sharp.MinimumCornerAngle = 90;
+    EXPECT_THROW(PlanarizeMesh(NoisyNet(), TranslationalReference(), {}, sharp), InputError);
+  }
   const TriangleMesh reference = TranslationalReference();
   const PolygonMesh net = TranslationalNet(4, 4, 1);
   {

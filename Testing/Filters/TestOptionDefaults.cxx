@@ -112,6 +112,8 @@ TEST(OptionDefaults, QuadExtractorPlanarizerValidatorConformalMap)
   PQMESH_EXPECT_CORE_OPTION(p, FairWeight, po, FairWeight, P::FairWeightRange);
   PQMESH_EXPECT_CORE_OPTION(p, AnchorWeight, po, AnchorWeight, P::AnchorWeightRange);
   PQMESH_EXPECT_CORE_OPTION(p, ConvexityWeight, po, ConvexityWeight, P::ConvexityWeightRange);
+  PQMESH_EXPECT_CORE_OPTION(
+    p, MinimumCornerAngle, po, MinimumCornerAngle, P::MinimumCornerAngleRange);
   PQMESH_EXPECT_CORE_OPTION(p, Tolerance, po, Tolerance, P::ToleranceRange);
   PQMESH_EXPECT_CORE_OPTION(
     p, ConstraintTolerance, po, ConstraintTolerance, P::ConstraintToleranceRange);

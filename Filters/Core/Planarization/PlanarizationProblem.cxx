@@ -86,6 +86,11 @@ void CheckInput(const PolygonMesh& mesh, const TriangleMesh& reference,
   {
     throw InputError("the convexity weight must be finite and non-negative");
   }
+  if (!(options.MinimumCornerAngle >= PlanarizationOptions::MinimumCornerAngleRange.Min &&
+        options.MinimumCornerAngle <= PlanarizationOptions::MinimumCornerAngleRange.Max))
+  {
+    throw InputError("the minimum corner angle must be in [0, 89] degrees");
+  }
   if (!(options.CornerAngle >= 0 && options.CornerAngle <= 180))
   {
     throw InputError("the corner angle must be in [0, 180] degrees");

@@ -79,6 +79,10 @@ private:
   /// the edges of guarded faces are kept from shrinking to nothing.
   double Shortfall(const Points& x, std::size_t k, std::array<Vector3, 3>* gradient) const;
 
+  /// cos θ − cos θ_min of corner k (θ its angle, θ_min its limit, see MinimumCornerAngle):
+  /// positive when the corner is sharper than its limit; −1 for an unguarded corner.
+  double AngleExcess(const Points& x, std::size_t k, std::array<Vector3, 3>* gradient) const;
+
   /// Adds weight · ∇r ∇rᵀ of a guard r over the corner's vertices (Gauss–Newton).
   void AddGuardOuter(std::size_t k, double weight, const std::array<Vector3, 3>& dr);
 
@@ -117,6 +121,11 @@ private:
   /// where it is needed and nowhere else. False when nothing was raised.
   bool StiffenReflexCorners(const Points& x);
 
+  /// The same for the corner-angle guard: at a planar iterate, the weight of every corner still
+  /// sharper than its limit (by more than 1e-3 in cosine) is raised a hundredfold (up to
+  /// kMaxTurnWeight). False when nothing was raised.
+  bool StiffenSharpCorners(const Points& x);
+
   PlanarizationStep Measure(const Points& x);
 
   const PlanarizationOptions& Options;
@@ -135,6 +144,8 @@ private:
   std::vector<Vector3> TurnNormals; ///< the guarded corners' frozen face normals (0: unguarded)
   std::vector<double> EdgeFloors;   ///< kShortestEdge of the input length of each corner's edge
   std::vector<double> TurnWeights;  ///< their convexity weights (see StiffenReflexCorners)
+  std::vector<double> CosineLimits; ///< cos θ_min per corner (above 1: unguarded)
+  std::vector<double> AngleWeights; ///< the corner-angle guard's weights (StiffenSharpCorners)
   std::vector<ReferenceProjector::Foot> Feet;
   double InvLength2 = 1;
   std::vector<double> AnchorScale; ///< 1 / (shortest edge)² per free vertex

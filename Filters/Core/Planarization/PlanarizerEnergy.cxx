@@ -117,6 +117,8 @@ Planarizer::Planarizer(const PolygonMesh& mesh, const TriangleMesh& reference, P
   // would flip with a face that folds over, and its corners would look convex again.
   TurnNormals.resize(Setup.Corners.size(), Vector3::Zero());
   TurnWeights.assign(Setup.Corners.size(), Options.ConvexityWeight);
+  CosineLimits.assign(Setup.Corners.size(), 2.0);
+  AngleWeights.assign(Setup.Corners.size(), Options.ConvexityWeight);
   ConvexInInput.assign(static_cast<std::size_t>(mesh.NumPolygons()), 1);
   EdgeFloors.resize(Setup.Corners.size());
   for (std::size_t k = 0; k < Setup.Corners.size(); ++k)
@@ -145,6 +147,15 @@ Planarizer::Planarizer(const PolygonMesh& mesh, const TriangleMesh& reference, P
     if (reflex || !movable)
     {
       TurnNormals[k].setZero();
+    }
+    if (movable && Options.MinimumCornerAngle > 0 && Options.ConvexityWeight > 0 && u.norm() > 0 &&
+        w.norm() > 0)
+    {
+      // The angle between the corner's edges back to its neighbours; a corner the input has
+      // sharper than the limit keeps its own.
+      const double input = -u.dot(w) / (u.norm() * w.norm());
+      CosineLimits[k] =
+        std::max(std::cos(Options.MinimumCornerAngle * M_PI / 180), std::min(1.0, input));
     }
     if (reflex || (!movable && cross < 0) || !(normal.norm() > 0))
     {
@@ -226,7 +237,8 @@ std::array<double, 2> Planarizer::Objective(const Points& x) const
   for (std::size_t k = 0; k < Setup.Corners.size(); ++k)
   {
     reflex += TurnWeights[k] * std::pow(std::min(0.0, Turn(x, k, nullptr)), 2) +
-              Options.ConvexityWeight * std::pow(std::min(0.0, Shortfall(x, k, nullptr)), 2);
+              Options.ConvexityWeight * std::pow(std::min(0.0, Shortfall(x, k, nullptr)), 2) +
+              AngleWeights[k] * std::pow(std::max(0.0, AngleExcess(x, k, nullptr)), 2);
   }
   return { 0.5 * Options.CloseWeight * close * InvLength2,
     0.5 * Options.FairWeight * fair * InvLength2 + 0.5 * Options.AnchorWeight * anchor +
@@ -245,6 +257,31 @@ double Planarizer::Turn(const Points& x, std::size_t k, std::array<Vector3, 3>* 
   }
   const auto& c = Setup.Corners[k].Corners;
   return CornerTurn(x.col(c[0]), x.col(c[1]), x.col(c[2]), TurnNormals[k], gradient);
+}
+
+double Planarizer::AngleExcess(
+  const Points& x, std::size_t k, std::array<Vector3, 3>* gradient) const
+{
+  const auto& c = Setup.Corners[k].Corners;
+  const Vector3 a = x.col(c[0]) - x.col(c[1]);
+  const Vector3 b = x.col(c[2]) - x.col(c[1]);
+  const double la = a.norm(), lb = b.norm();
+  if (CosineLimits[k] > 1 || !(la > 0) || !(lb > 0))
+  {
+    if (gradient)
+    {
+      gradient->fill(Vector3::Zero());
+    }
+    return -1.0;
+  }
+  const double cosine = a.dot(b) / (la * lb);
+  if (gradient)
+  {
+    (*gradient)[0] = b / (la * lb) - cosine * a / (la * la);
+    (*gradient)[2] = a / (la * lb) - cosine * b / (lb * lb);
+    (*gradient)[1] = -(*gradient)[0] - (*gradient)[2];
+  }
+  return cosine - CosineLimits[k];
 }
 
 double Planarizer::Shortfall(const Points& x, std::size_t k, std::array<Vector3, 3>* gradient) const
@@ -310,6 +347,15 @@ Eigen::VectorXd Planarizer::ObjectiveGradient(const Points& x) const
         g.segment<3>(3 * j) += Options.ConvexityWeight * shortfall * dt[a];
       }
     }
+    const double excess = AngleExcess(x, k, &dt);
+    for (int a = 0; a < 3 && excess > 0; ++a)
+    {
+      const Index j = FreeIndex[static_cast<std::size_t>(Setup.Corners[k].Corners[a])];
+      if (j >= 0)
+      {
+        g.segment<3>(3 * j) += AngleWeights[k] * excess * dt[a];
+      }
+    }
   }
   const double wf = Options.FairWeight * InvLength2;
   constexpr double kCoefficient[3] = { 1, -2, 1 };
@@ -345,6 +391,10 @@ void Planarizer::AssembleObjectiveHessian(const Points& x)
     if (Shortfall(x, k, &dt) <= 0.05)
     {
       AddGuardOuter(k, Options.ConvexityWeight, dt);
+    }
+    if (AngleExcess(x, k, &dt) >= -0.05)
+    {
+      AddGuardOuter(k, AngleWeights[k], dt);
     }
   }
   const double wc = Options.CloseWeight * InvLength2;

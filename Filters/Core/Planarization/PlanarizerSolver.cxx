@@ -55,12 +55,16 @@ PlanarizationResult Planarizer::Run(const ProgressCallback& progress)
     {
       // Without the convexity penalty nothing keeps a T-junction's corner from folding: the
       // stop is on planarity alone then, as the thesis' is.
-      if (step.MaxAngleDefect <= Options.ConstraintTolerance || Options.ConvexityWeight == 0)
+      // Corners sharper than the guard allows are stiffened first: planarity is not to be
+      // bought with slivers.
+      const bool sharpened = StiffenSharpCorners(x);
+      if (!sharpened &&
+          (step.MaxAngleDefect <= Options.ConstraintTolerance || Options.ConvexityWeight == 0))
       {
         result.Converged = true;
         break;
       }
-      if (StiffenReflexCorners(x))
+      if (sharpened || StiffenReflexCorners(x))
       {
         stalled = 0;
       }
@@ -286,6 +290,21 @@ bool Planarizer::StiffenReflexCorners(const Points& x)
     if (defects[face] > Options.ConstraintTolerance)
     {
       TurnWeights[k] = std::min(100.0 * TurnWeights[k], kMaxTurnWeight);
+      raised = true;
+    }
+  }
+  return raised;
+}
+
+bool Planarizer::StiffenSharpCorners(const Points& x)
+{
+  bool raised = false;
+  for (std::size_t k = 0; k < Setup.Corners.size(); ++k)
+  {
+    if (AngleWeights[k] > 0 && AngleWeights[k] < kMaxTurnWeight &&
+        AngleExcess(x, k, nullptr) > 1e-3)
+    {
+      AngleWeights[k] = std::min(100.0 * AngleWeights[k], kMaxTurnWeight);
       raised = true;
     }
   }
