@@ -242,6 +242,8 @@ inline constexpr const char* LineIds = "LineIds";
 inline constexpr const char* Planarity = "Planarity";
 /// Cell, double (also stage 6).
 inline constexpr const char* AngleDefect = "AngleDefect";
+/// Cell, double: the face's smallest corner angle, degrees (also stage 6).
+inline constexpr const char* MinimumCornerAngle = "MinimumCornerAngle";
 /// Field, double (also stage 6).
 inline constexpr const char* QuadFraction = "QuadFraction";
 /// Field, int per size.

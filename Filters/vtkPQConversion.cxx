@@ -789,13 +789,17 @@ void AddPolygonQualityArrays(vtkPolyData* mesh, const PolygonMeshQuality& qualit
   const vtkIdType faces = static_cast<vtkIdType>(quality.Planarity.size());
   auto planarity = NewDoubleArray(names::Planarity, 1, faces);
   auto defect = NewDoubleArray(names::AngleDefect, 1, faces);
+  auto corner = NewDoubleArray(names::MinimumCornerAngle, 1, faces);
   for (vtkIdType f = 0; f < faces; ++f)
   {
-    planarity->SetValue(f, quality.Planarity[static_cast<std::size_t>(f)]);
-    defect->SetValue(f, quality.AngleDefect[static_cast<std::size_t>(f)]);
+    const std::size_t i = static_cast<std::size_t>(f);
+    planarity->SetValue(f, quality.Planarity[i]);
+    defect->SetValue(f, quality.AngleDefect[i]);
+    corner->SetValue(f, quality.MinimumCornerAngle[i] * 180 / M_PI);
   }
   mesh->GetCellData()->AddArray(planarity);
   mesh->GetCellData()->AddArray(defect);
+  mesh->GetCellData()->AddArray(corner);
 }
 
 void AddFabricationFigures(vtkFieldData* data, const PolygonMeshQuality& quality)

@@ -1,5 +1,6 @@
-// vtkPQPlanarizer: the stage-5 pipeline planarized (the arrays of Documentation/conventions.md, the summary and the
-// history in field data, the user mask of fixed vertices, arrays passed through) and errors.
+// vtkPQPlanarizer: the stage-5 pipeline planarized (the arrays of Documentation/conventions.md, the
+// summary and the history in field data, the user mask of fixed vertices, arrays passed through)
+// and errors.
 #include "AnalyticSurfaces.h"
 
 #include "FilterTestSupport.h"
@@ -69,6 +70,9 @@ TEST(vtkPQPlanarizer, TorusQuadsBecomePlanarNearTheSurface)
     ASSERT_NE(planarity, nullptr);
     EXPECT_LE(planarity->GetRange()[1], 1e-3);
     ASSERT_NE(out->GetCellData()->GetArray(names::AngleDefect), nullptr);
+    vtkDataArray* corners = out->GetCellData()->GetArray(names::MinimumCornerAngle);
+    ASSERT_NE(corners, nullptr);
+    EXPECT_DOUBLE_EQ(corners->GetRange()[0], FieldValue(out, names::MinCornerAngle));
     for (const char* name : { names::Displacement, names::Closeness })
     {
       vtkDataArray* array = out->GetPointData()->GetArray(name);

@@ -1,5 +1,5 @@
-// vtkPQQuadExtractor: the arrays of Documentation/conventions.md, the field data summary, the umbilics port, the line
-// conversion (closed polylines repeat their first id) and errors.
+// vtkPQQuadExtractor: the arrays of Documentation/conventions.md, the field data summary, the
+// umbilics port, the line conversion (closed polylines repeat their first id) and errors.
 #include "AnalyticSurfaces.h"
 
 #include "FilterTestSupport.h"
@@ -55,12 +55,15 @@ TEST(vtkPQQuadExtractor, TorusArraysAndSummary)
   ASSERT_NE(valences, nullptr);
   EXPECT_EQ(valences->GetNumberOfTuples(), 5);
   EXPECT_EQ(valences->GetComponent(4, 0), out->GetNumberOfPoints());
-  for (const char* name : { names::Planarity, names::AngleDefect })
+  for (const char* name : { names::Planarity, names::AngleDefect, names::MinimumCornerAngle })
   {
     vtkDataArray* array = out->GetCellData()->GetArray(name);
     ASSERT_NE(array, nullptr) << name;
     EXPECT_EQ(array->GetNumberOfTuples(), faces);
   }
+  // The faces' smallest corners (degrees), whose minimum is the field value.
+  EXPECT_DOUBLE_EQ(out->GetCellData()->GetArray(names::MinimumCornerAngle)->GetRange()[0],
+    FieldValue(out, names::MinCornerAngle));
   EXPECT_LT(out->GetCellData()->GetArray(names::Planarity)->GetRange()[1], 0.01);
   vtkDataArray* kind = out->GetPointData()->GetArray(names::VertexKind);
   vtkDataArray* lines = out->GetPointData()->GetArray(names::LineIds);
