@@ -12,6 +12,7 @@
 #include "Grid/SeamlessParameterization.h"
 #include "Mesh/PolygonMesh.h"
 #include "Mesh/PolygonQuality.h"
+#include "Planarization/Planarization.h"
 #include "Support/Error.h"
 
 #include <gtest/gtest.h>
@@ -172,11 +173,14 @@ TEST(IntegerGridExtraction, DiscCellsAreTrimmedByTheBoundary)
 
 // The default surface of `pqmesh run` from its estimated curvature (stage 1's defaults), at
 // h 0.3 on a 10k-vertex mesh, with a smooth cross field pulled towards the principal directions
-// (SmoothLineField, Symmetry 4, alignment 0.1 as stage 4's pair): the grid method before its own
-// conjugate field (plan commit 8) and the aligned boundary (commit 9). Measured on 4 seeds: no
-// flipped face, no hole (a disc), 14 cones and 14 irregular interior vertices (the lines method:
-// 323), 97.5% of the cells whole quads, corner angles p1 53.2–53.9° (lines: 3.1°), edge ratio
-// 8.4–17.1, area spread 4.3–4.6.
+// (SmoothLineField, Symmetry 4, alignment 0.1 as stage 4's pair), then stage 6 on the result:
+// the grid method before its own conjugate field (plan commit 8) and the aligned boundary
+// (commit 9). Measured on 4 seeds (the map's default ScaleWeight 0.1): no flipped face, no hole
+// (a disc), 14 cones and 14 irregular interior vertices (the lines method: 323), 97.5–97.6% of
+// the cells whole quads, corner angles p1 73.6–74.2° (lines: 3.1°), edge ratio 10.1–14.1, area
+// spread 7.3–8.5. After stage 6 (defaults): converged in 6–13 iterations, max planarity
+// 2.4e-4–6.2e-4, mean closeness 0.033–0.037% of the diagonal, corner p1 62.7–64.1°, edge ratio
+// 8.7–12.4, area spread 7.6–8.8; the smallest corners (4.5–6.8°) are in trimmed boundary cells.
 TEST(IntegerGridExtraction, DefaultRoofFromItsEstimatedCurvature)
 {
   const auto roof = testing::MakeDefaultRoof();
@@ -204,15 +208,25 @@ TEST(IntegerGridExtraction, DefaultRoofFromItsEstimatedCurvature)
     EXPECT_EQ(run.Quality.EulerCharacteristic, 1);
     EXPECT_EQ(run.Quality.NumBoundaryLoops, 1);
     EXPECT_LE(run.Quality.NumIrregularVertices, 16);
-    EXPECT_GT(run.Quality.CornerAngleP1 * kDegrees, 50);
+    EXPECT_GT(run.Quality.CornerAngleP1 * kDegrees, 68);
     EXPECT_LT(run.Quality.MaxEdgeRatio, 25);
-    EXPECT_LT(run.Quality.AreaSpread, 5.5);
+    EXPECT_LT(run.Quality.AreaSpread, 11);
+    if (seed == 1)
+    {
+      const PlanarizationResult pq = PlanarizeMesh(run.Grid.Mesh, mesh);
+      EXPECT_TRUE(pq.Converged);
+      EXPECT_LE(pq.Quality.MaxPlanarity, 1e-3);
+      EXPECT_LE(pq.MeanCloseness(), 1e-3 * pq.ReferenceDiagonal);
+      EXPECT_GT(pq.Quality.CornerAngleP1 * kDegrees, 55);
+      EXPECT_LT(pq.Quality.AreaSpread, 11);
+      EXPECT_EQ(pq.Quality.NumIrregularVertices, run.Quality.NumIrregularVertices);
+    }
   }
 }
 
 // Stage 4's smooth conjugate pair as the frames works too, with more cones (18–20 on 4 seeds)
-// and flips near them, which the local stiffening removes or nearly (0–7 left; 59 without it on
-// seed 1, where every cell came out but 22 lost to the flips).
+// and flips near them, which the local stiffening mostly removes (4–10 left, 4–8 cells lost
+// around them; 59 flips without it on seed 1).
 TEST(IntegerGridExtraction, DefaultRoofFromTheConjugatePair)
 {
   const auto roof = testing::MakeDefaultRoof();

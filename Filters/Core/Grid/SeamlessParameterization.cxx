@@ -218,6 +218,10 @@ void CheckInput(const TriangleMesh& mesh, const FrameFieldTopology& topology, co
     throw InputError("seamless parameterization: the spacing must be positive, not " +
                      std::to_string(options.Spacing));
   }
+  if (!(options.ScaleWeight >= 1e-3 && options.ScaleWeight <= 1))
+  {
+    throw InputError("seamless parameterization: the scale weight must be in [1e-3, 1]");
+  }
   if (options.StiffeningIterations < 0 || !(options.StiffeningFactor >= 0))
   {
     throw InputError(
@@ -363,18 +367,21 @@ SeamlessParameterization ComputeSeamlessParameterization(const TriangleMesh& mes
     Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
     for (Index f = 0; f < mesh.NumFaces(); ++f)
     {
+      // The scale terms (h ∂_U u − 1)², (h ∂_V v − 1)² weigh ScaleWeight, the alignment terms
+      // (h ∂_V u)², (h ∂_U v)² one.
       const double w = weights[f] * areas[f];
+      const double s = options.ScaleWeight;
       for (int i = 0; i < 3; ++i)
       {
         const Index ci = cut.CornerVertices[3 * f + i];
-        b(2 * ci) += w * gu[f](i);
-        b(2 * ci + 1) += w * gv[f](i);
+        b(2 * ci) += w * s * gu[f](i);
+        b(2 * ci + 1) += w * s * gv[f](i);
         for (int j = 0; j < 3; ++j)
         {
           const Index cj = cut.CornerVertices[3 * f + j];
-          const double value = w * (gu[f](i) * gu[f](j) + gv[f](i) * gv[f](j));
-          hTriplets.emplace_back(2 * ci, 2 * cj, value);
-          hTriplets.emplace_back(2 * ci + 1, 2 * cj + 1, value);
+          const double uu = gu[f](i) * gu[f](j), vv = gv[f](i) * gv[f](j);
+          hTriplets.emplace_back(2 * ci, 2 * cj, w * (s * uu + vv));
+          hTriplets.emplace_back(2 * ci + 1, 2 * cj + 1, w * (uu + s * vv));
         }
       }
     }
