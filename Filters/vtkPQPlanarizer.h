@@ -99,7 +99,7 @@ public:
   ///@}
 
   ///@{
-  /// Corners of faces with four or more corners are kept from closing below this angle
+  /// The corners of every face (triangles too) are kept from closing below this angle
   /// (degrees; a corner the input has sharper, from closing further), with the convexity
   /// weight, raised where a planar iterate still has such a corner: planarity is not bought
   /// with slivers. 0 turns it off. Default 25.

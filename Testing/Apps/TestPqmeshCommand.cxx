@@ -335,12 +335,12 @@ TEST(PqmeshCommand, ReadmeFiguresOfTheDefaultSurface)
     EXPECT_NEAR(quads["quadFraction"].get<double>(), keep ? 0.895 : 0.908, 0.0005);
     if (!keep)
     {
-      // "the default surface's PQ mesh planar to 1.1e-4 within 0.16% of its diagonal"
+      // "the default surface's PQ mesh planar to 3.1e-5 within 0.18% of its diagonal"
       EXPECT_TRUE(pq["converged"].get<bool>());
-      EXPECT_LT(pq["maxPlanarity"].get<double>(), 1.15e-4);
-      EXPECT_GT(pq["maxPlanarity"].get<double>(), 1.05e-4);
-      EXPECT_LT(pq["maxClosenessOfDiagonal"].get<double>(), 0.00165);
-      EXPECT_GT(pq["maxClosenessOfDiagonal"].get<double>(), 0.00155);
+      EXPECT_LT(pq["maxPlanarity"].get<double>(), 3.15e-5);
+      EXPECT_GT(pq["maxPlanarity"].get<double>(), 3.05e-5);
+      EXPECT_LT(pq["maxClosenessOfDiagonal"].get<double>(), 0.00185);
+      EXPECT_GT(pq["maxClosenessOfDiagonal"].get<double>(), 0.00175);
     }
   }
 }

@@ -178,9 +178,10 @@ TEST(IntegerGridExtraction, DiscCellsAreTrimmedByTheBoundary)
 // (commit 9). Measured on 4 seeds (the map's default ScaleWeight 0.1): no flipped face, no hole
 // (a disc), 14 cones and 14 irregular interior vertices (the lines method: 323), 97.5–97.6% of
 // the cells whole quads, corner angles p1 73.6–74.2° (lines: 3.1°), edge ratio 10.1–14.1, area
-// spread 7.3–8.5. After stage 6 (defaults): converged in 6–13 iterations, max planarity
-// 2.4e-4–6.2e-4, mean closeness 0.033–0.037% of the diagonal, corner p1 62.7–64.1°, edge ratio
-// 8.7–12.4, area spread 7.6–8.8; the smallest corners (4.5–6.8°) are in trimmed boundary cells.
+// spread 7.3–8.5. After stage 6 (defaults): converged in 6–11 iterations, max planarity
+// 1.6e-4–6.4e-4, mean closeness 0.033–0.037% of the diagonal, corner p1 62.6–63.9°, edge ratio
+// 10.0–12.4, area spread 7.6–8.9; the smallest corners (4.7–6.0°) are the trimmed boundary
+// cells' own.
 TEST(IntegerGridExtraction, DefaultRoofFromItsEstimatedCurvature)
 {
   const auto roof = testing::MakeDefaultRoof();

@@ -64,7 +64,7 @@ struct PlanarizationOptions
   /// off, and the stop is then on planarity alone.
   double ConvexityWeight = 1e4;
   static constexpr OptionRange<double> ConvexityWeightRange{ 0, kNoUpperBound };
-  /// Planarity must not be bought with slivers: corners of faces with four or more corners are
+  /// Planarity must not be bought with slivers: the corners of every face (triangles too) are
   /// kept from closing below this angle (degrees) by the penalty ½ w · max(0, cos θ − cos θ_min)²,
   /// w the ConvexityWeight; a corner the input has sharper is kept from closing further. 0
   /// turns it off.

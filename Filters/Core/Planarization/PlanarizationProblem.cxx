@@ -131,12 +131,13 @@ Problem SetUp(const PolygonMesh& mesh, const std::vector<std::array<Index, 2>>& 
     }
   }
   // Every corner of a polygon is a candidate for the convexity guard (the planarizer leaves out
-  // those reflex in the input): planarity alone lets T-junctions fold into their faces.
+  // those reflex in the input): planarity alone lets T-junctions fold into their faces. A
+  // triangle's corners are guarded by the corner-angle guard only.
   for (Index f = 0; f < mesh.NumPolygons(); ++f)
   {
     const Span<Index> c = mesh.Polygons.Row(f);
     const std::size_t n = c.size();
-    for (std::size_t i = 0; i < n && n >= 4; ++i)
+    for (std::size_t i = 0; i < n && n >= 3; ++i)
     {
       const std::array<Index, 3> corner = { c[(i + n - 1) % n], c[i], c[(i + 1) % n] };
       if (corner[0] != corner[2])

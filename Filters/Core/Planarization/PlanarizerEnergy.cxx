@@ -144,9 +144,14 @@ Planarizer::Planarizer(const PolygonMesh& mesh, const TriangleMesh& reference, P
     // Straight means nearly going on: a corner that turns back on itself is no T-junction.
     const bool reflex =
       cross < -kStraightCornerSine * u.norm() * w.norm() || (cross < 0 && !(u.dot(w) > 0));
-    if (reflex || !movable)
+    const bool triangle = mesh.Polygons.Row(Setup.Corners[k].Face).size() == 3;
+    if (reflex || !movable || triangle)
     {
       TurnNormals[k].setZero();
+    }
+    if (triangle)
+    {
+      EdgeFloors[k] = 0; // planar whatever it does: only its angles are guarded
     }
     if (movable && Options.MinimumCornerAngle > 0 && Options.ConvexityWeight > 0 && u.norm() > 0 &&
         w.norm() > 0)
