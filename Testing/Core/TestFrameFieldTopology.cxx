@@ -208,6 +208,11 @@ TEST(FrameFieldTopology, BadInputIsAnError)
   FaceFrameField short_ = frames;
   short_.U.conservativeResize(3, mesh.NumFaces() - 1);
   EXPECT_THROW(ComputeFrameFieldTopology(mesh, short_), InputError);
+  FaceFrameField reversed = frames;
+  reversed.V.col(5) = -reversed.V.col(5);
+  EXPECT_THROW(ComputeFrameFieldTopology(mesh, reversed), InputError) << "negatively ordered";
+  reversed.V.col(5) = reversed.U.col(5);
+  EXPECT_THROW(ComputeFrameFieldTopology(mesh, reversed), InputError) << "parallel";
   frames.V(0, 3) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(ComputeFrameFieldTopology(mesh, frames), InputError);
   std::fill(field.Valid.begin(), field.Valid.end(), 0);

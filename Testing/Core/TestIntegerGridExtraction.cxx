@@ -169,6 +169,30 @@ TEST(IntegerGridExtraction, DiscCellsAreTrimmedByTheBoundary)
     }
   }
   EXPECT_GE(rhombi, run.Grid.NumQuads);
+
+  // A face the map flipped (marked so by hand, in the middle): the cells it meets are left out
+  // and counted, a hole, not output misshapen.
+  SeamlessParameterization flipped = run.Map;
+  Index middle = 0;
+  for (Index f = 0; f < mesh.NumFaces(); ++f)
+  {
+    const Face& face = mesh.GetFace(f);
+    if ((mesh.Point(face[0]) + mesh.Point(face[1]) + mesh.Point(face[2])).norm() <
+        (mesh.Point(mesh.GetFace(middle)[0]) + mesh.Point(mesh.GetFace(middle)[1]) +
+          mesh.Point(mesh.GetFace(middle)[2]))
+          .norm())
+    {
+      middle = f;
+    }
+  }
+  flipped.Determinants[middle] = -1;
+  const IntegerGridMesh holed = ExtractIntegerGrid(mesh, run.Cut, flipped);
+  EXPECT_GE(holed.NumIncompleteCells, 1);
+  EXPECT_EQ(holed.NumQuads + holed.NumIncompleteCells, run.Grid.NumQuads);
+  EXPECT_EQ(holed.NumTrimmed, run.Grid.NumTrimmed);
+  const PolygonMeshQuality holedQuality = MeasurePolygonMesh(holed.Mesh);
+  EXPECT_EQ(holedQuality.NumBoundaryLoops, 2);
+  EXPECT_TRUE(holedQuality.IsManifold());
 }
 
 // The default surface of `pqmesh run` from its estimated curvature (stage 1's defaults), at

@@ -237,6 +237,9 @@ TEST(SeamlessParameterization, BadInputIsAnError)
   const CutGraph cut = ComputeCutGraph(mesh, topology);
   SeamlessParameterizationOptions options;
   EXPECT_THROW(ComputeSeamlessParameterization(mesh, topology, cut, options), InputError);
+  options.Spacing = 1e-6;
+  EXPECT_THROW(ComputeSeamlessParameterization(mesh, topology, cut, options), InputError)
+    << "a spacing that makes more than 1e8 cells";
   options.Spacing = 0.2;
   options.BatchDistance = 0.7;
   EXPECT_THROW(ComputeSeamlessParameterization(mesh, topology, cut, options), InputError);

@@ -117,6 +117,16 @@ void CheckFrames(const TriangleMesh& mesh, const FaceFrameField& frames)
   {
     throw InputError("frame field: a frame direction is not finite");
   }
+  for (Index f = 0; f < mesh.NumFaces(); ++f)
+  {
+    const double order = frames.U.col(f).cross(frames.V.col(f)).dot(mesh.FaceNormal(f));
+    if (!(order > 1e-6 * frames.U.col(f).norm() * frames.V.col(f).norm()))
+    {
+      throw InputError("frame field: the frame of face " + std::to_string(f) +
+                       " is not positively ordered in its plane (U × V along the normal), or "
+                       "its directions are parallel");
+    }
+  }
 }
 
 } // namespace
@@ -257,14 +267,19 @@ FaceFrameField FaceFramesFromCrossField(
     for (int c = 0; c < 3; ++c)
     {
       const Eigen::Vector3d arm = arms.col(face[c]);
-      const Eigen::Vector3d normal = normals.col(face[c]);
-      if (!arm.allFinite() || !normal.allFinite())
+      Eigen::Vector3d normal = normals.col(face[c]);
+      if (!arm.allFinite() || !normal.allFinite() || !(arm.norm() > 0) || !(normal.norm() > 0))
       {
         throw InputError("frame field: the cross arm or normal of vertex " +
-                         std::to_string(face[c]) + " is not finite");
+                         std::to_string(face[c]) + " is zero or not finite");
+      }
+      normal.normalize();
+      if (normal.dot(n) < 0)
+      {
+        normal = -normal; // an inward vertex normal: the transport is along the face's side
       }
       // The corner's four arms, carried into the face's plane.
-      const Eigen::Vector3d a = TransportTangent(arm, normal.normalized(), n);
+      const Eigen::Vector3d a = TransportTangent(arm.normalized(), normal, n).normalized();
       const Eigen::Vector3d b = n.cross(a);
       if (c == 0)
       {

@@ -223,6 +223,7 @@ private:
     const Index id = Sets.Add();
     FacePieces[f].push_back({ i, j, id });
     PieceFaces.push_back(f);
+    Broken.push_back(0);
     return id;
   }
 
@@ -271,10 +272,17 @@ private:
   void LinkAcross(Index e)
   {
     const EdgeRecord& edge = Mesh.GetEdge(e);
-    const Index f = edge.Faces[0], g = edge.Faces[1];
-    if (!Usable(f) || !Usable(g))
+    Index f = edge.Faces[0], g = edge.Faces[1];
+    if (!Usable(f) && !Usable(g))
     {
       return;
+    }
+    // Next to a flipped or collapsed face the cells the edge passes through are broken: they are
+    // missing that face's part (counted as incomplete, not output misshapen).
+    const bool broken = !Usable(f) || !Usable(g);
+    if (!Usable(f))
+    {
+      std::swap(f, g);
     }
     const Face& face = Mesh.GetFace(f);
     const Eigen::Vector2d p =
@@ -290,6 +298,11 @@ private:
       {
         if (!(OverlapLength(p, q, i, j) > Tolerance))
         {
+          continue;
+        }
+        if (broken)
+        {
+          Broken[PieceOf(f, i, j)] = 1;
           continue;
         }
         int offset = 0;
@@ -331,7 +344,8 @@ private:
     const Face& face = Mesh.GetFace(f);
     for (int k = 0; k < 3; ++k)
     {
-      if (lambda[k] > 1 - Tolerance)
+      // At a corner by its distance in the map, which every face around it sees alike.
+      if ((uv[k] - point).cwiseAbs().maxCoeff() < Tolerance)
       {
         Index& id = VertexPoints[face[k]];
         if (id == kInvalidIndex)
@@ -499,6 +513,10 @@ private:
     // Per root: its points with their positions along its perimeter (corner slot s at s).
     std::vector<std::vector<std::pair<double, Index>>> perimeter(numPieces);
     std::vector<char> broken(numPieces, 0);
+    for (Index p = 0; p < numPieces; ++p)
+    {
+      broken[Sets.Find(p).first] |= Broken[p];
+    }
     std::vector<std::array<Index, 4>> corners(
       numPieces, { kInvalidIndex, kInvalidIndex, kInvalidIndex, kInvalidIndex });
     for (Index f = 0; f < Mesh.NumFaces(); ++f)
@@ -690,6 +708,7 @@ private:
   RotatingSets Sets;
   std::vector<std::vector<Piece>> FacePieces;
   std::vector<Index> PieceFaces;
+  std::vector<char> Broken; ///< per piece: next to a flipped or collapsed face
   std::vector<Index> VertexPoints;
   std::vector<std::vector<std::pair<double, Index>>> EdgePoints;
   std::vector<std::vector<std::pair<std::pair<int, int>, Index>>> FacePoints;
@@ -714,6 +733,14 @@ IntegerGridMesh ExtractIntegerGrid(const TriangleMesh& mesh, const CutGraph& cut
   {
     throw InputError("integer-grid extraction: the map's cones and translations are not integers "
                      "(a continuous map; set SeamlessParameterizationOptions::Integer)");
+  }
+  if (!(map.Coordinates.cwiseAbs().maxCoeff() < 1 << 30))
+  {
+    throw InputError("integer-grid extraction: the map's coordinates exceed 2^30 cells");
+  }
+  if (static_cast<Index>(cut.EdgeArcs.size()) != mesh.NumEdges())
+  {
+    throw InputError("integer-grid extraction: the cut graph does not match the mesh");
   }
   if (!(options.BoundarySnap >= 0 && options.BoundarySnap < 0.5))
   {

@@ -227,12 +227,23 @@ void CheckInput(const TriangleMesh& mesh, const FrameFieldTopology& topology, co
     throw InputError(
       "seamless parameterization: stiffening needs iterations >= 0 and a factor >= 0");
   }
+  // About one unknown per cell at least: a spacing that would make more than 1e8 cells is a
+  // mistake of units, not a mesh.
+  if (mesh.TotalArea() / (options.Spacing * options.Spacing) > 1e8)
+  {
+    throw InputError("seamless parameterization: a spacing of " + std::to_string(options.Spacing) +
+                     " makes more than 1e8 cells of the surface");
+  }
   if (!(options.BatchDistance >= 0 && options.BatchDistance < 0.5))
   {
     throw InputError("seamless parameterization: the batch distance must be in [0, 0.5)");
   }
-  if (topology.Frames.U.cols() != mesh.NumFaces() ||
-      cut.CornerVertices.size() != 3 * static_cast<std::size_t>(mesh.NumFaces()) || !cut.CutMesh)
+  if (topology.Frames.U.cols() != mesh.NumFaces() || topology.Frames.V.cols() != mesh.NumFaces() ||
+      static_cast<Index>(topology.QuarterIndices.size()) != mesh.NumVertices() ||
+      cut.CornerVertices.size() != 3 * static_cast<std::size_t>(mesh.NumFaces()) || !cut.CutMesh ||
+      cut.CutMesh->NumVertices() != cut.NumCutVertices() ||
+      static_cast<Index>(cut.EdgeArcs.size()) != mesh.NumEdges() ||
+      static_cast<Index>(cut.SeamLeftFaces.size()) != mesh.NumEdges())
   {
     throw InputError(
       "seamless parameterization: the frames or the cut graph do not match the mesh");
@@ -260,25 +271,25 @@ SeamlessParameterization ComputeSeamlessParameterization(const TriangleMesh& mes
   // Constraints: the gauge, then x_R − Rot^r x_L − t = 0 at every seam end.
   ConstraintEliminator eliminator(n, firstTranslation);
   const TriangleMesh& cutMesh = *cut.CutMesh;
-  for (Index component = 0; component < cutMesh.NumComponents(); ++component)
+  // Per component of the cut mesh its first cone's copy, else its first cut vertex (one pass).
+  std::vector<Index> gauges(cutMesh.NumComponents(), kInvalidIndex);
+  std::vector<char> onCone(cutMesh.NumComponents(), 0);
+  for (Index c = 0; c < nc; ++c)
   {
-    Index gauge = kInvalidIndex;
-    for (Index c = 0; c < nc; ++c)
+    const Index component = cutMesh.VertexComponent(c);
+    if (component == kInvalidIndex || onCone[component])
     {
-      if (cutMesh.VertexComponent(c) != component)
-      {
-        continue;
-      }
-      if (gauge == kInvalidIndex)
-      {
-        gauge = c;
-      }
-      if (topology.QuarterIndices[cut.Sources[c]] != 0)
-      {
-        gauge = c;
-        break;
-      }
+      continue;
     }
+    const bool cone = topology.QuarterIndices[cut.Sources[c]] != 0;
+    if (gauges[component] == kInvalidIndex || cone)
+    {
+      gauges[component] = c;
+      onCone[component] = cone;
+    }
+  }
+  for (Index gauge : gauges)
+  {
     eliminator.Fix(2 * gauge);
     eliminator.Fix(2 * gauge + 1);
   }
