@@ -734,7 +734,7 @@ IntegerGridMesh ExtractIntegerGrid(const TriangleMesh& mesh, const CutGraph& cut
     throw InputError("integer-grid extraction: the map's cones and translations are not integers "
                      "(a continuous map; set SeamlessParameterizationOptions::Integer)");
   }
-  if (!(map.Coordinates.cwiseAbs().maxCoeff() < 1 << 30))
+  if (map.Coordinates.size() > 0 && !(map.Coordinates.cwiseAbs().maxCoeff() < 1 << 30))
   {
     throw InputError("integer-grid extraction: the map's coordinates exceed 2^30 cells");
   }
