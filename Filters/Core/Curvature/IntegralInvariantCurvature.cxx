@@ -1,6 +1,7 @@
 #include "Curvature/IntegralInvariantCurvature.h"
 
 #include "Curvature/JetFitCurvature.h"
+#include "Mesh/VertexNormals.h"
 #include "Support/Parallel.h"
 
 #include <Eigen/Eigenvalues>
@@ -1383,15 +1384,7 @@ CurvatureField EstimateCurvatureByIntegralInvariants(
   };
   const Index numFaces = mesh.NumFaces();
   // Every face is clipped for each of the ~(r/h)^2 vertices whose ball it meets.
-  Points faceNormals(3, numFaces);
-  ParallelFor(numFaces,
-    [&](Index begin, Index end)
-    {
-      for (Index f = begin; f < end; ++f)
-      {
-        faceNormals.col(f) = mesh.FaceNormal(f);
-      }
-    });
+  const Points faceNormals = ComputeFaceNormals(mesh);
   tbb::enumerable_thread_specific<Scratch> scratch(
     [numFaces]
     {

@@ -1,5 +1,6 @@
 #include "Fields/FrameFieldTopology.h"
 
+#include "Mesh/VertexNormals.h"
 #include "Support/Error.h"
 
 #include <array>
@@ -42,16 +43,6 @@ Eigen::Vector3d EdgeDirection(const TriangleMesh& mesh, Index e)
 {
   const EdgeRecord& edge = mesh.GetEdge(e);
   return (mesh.Point(edge.Vertices[1]) - mesh.Point(edge.Vertices[0])).normalized();
-}
-
-Points FaceNormals(const TriangleMesh& mesh)
-{
-  Points normals(3, mesh.NumFaces());
-  for (Index f = 0; f < mesh.NumFaces(); ++f)
-  {
-    normals.col(f) = mesh.FaceNormal(f);
-  }
-  return normals;
 }
 
 // The principal matching and mean rotation across interior edge e, from Faces[0] to Faces[1].
@@ -105,7 +96,7 @@ double AngleDefect(const TriangleMesh& mesh, Index v)
   return 2 * kPi - sum;
 }
 
-void CheckFrames(const TriangleMesh& mesh, const FaceFrameField& frames)
+void CheckFrames(const TriangleMesh& mesh, const FaceFrameField& frames, const Points& normals)
 {
   if (frames.U.cols() != mesh.NumFaces() || frames.V.cols() != mesh.NumFaces())
   {
@@ -119,7 +110,7 @@ void CheckFrames(const TriangleMesh& mesh, const FaceFrameField& frames)
   }
   for (Index f = 0; f < mesh.NumFaces(); ++f)
   {
-    const double order = frames.U.col(f).cross(frames.V.col(f)).dot(mesh.FaceNormal(f));
+    const double order = frames.U.col(f).cross(frames.V.col(f)).dot(normals.col(f));
     if (!(order > 1e-6 * frames.U.col(f).norm() * frames.V.col(f).norm()))
     {
       throw InputError("frame field: the frame of face " + std::to_string(f) +
@@ -155,7 +146,7 @@ FaceFrameField FaceFramesFromField(const TriangleMesh& mesh, const CurvatureFiel
     throw InputError("frame field: the line field has " + std::to_string(field.Directions1.cols()) +
                      " vertices, the mesh " + std::to_string(nv));
   }
-  const Points normals = FaceNormals(mesh);
+  const Points normals = ComputeFaceNormals(mesh);
   FaceFrameField frames;
   frames.U.setZero(3, nf);
   frames.V.setZero(3, nf);
@@ -255,7 +246,7 @@ FaceFrameField FaceFramesFromCrossField(
                      std::to_string(normals.cols()) + " normals for " + std::to_string(nv) +
                      " vertices");
   }
-  const Points faceNormals = FaceNormals(mesh);
+  const Points faceNormals = ComputeFaceNormals(mesh);
   FaceFrameField frames;
   frames.U.resize(3, nf);
   frames.V.resize(3, nf);
@@ -312,9 +303,9 @@ FaceFrameField FaceFramesFromCrossField(
 
 FrameFieldTopology ComputeFrameFieldTopology(const TriangleMesh& mesh, const FaceFrameField& frames)
 {
-  CheckFrames(mesh, frames);
   const Index nf = mesh.NumFaces(), ne = mesh.NumEdges(), nv = mesh.NumVertices();
-  const Points normals = FaceNormals(mesh);
+  const Points normals = ComputeFaceNormals(mesh);
+  CheckFrames(mesh, frames, normals);
   FrameFieldTopology result;
   result.Matchings.assign(ne, 0);
   result.Rotations.assign(ne, 0.0);

@@ -213,12 +213,10 @@ private:
 
   Index PieceOf(Index f, int i, int j)
   {
-    for (const Piece& p : FacePieces[f])
+    const Index found = FindPiece(f, i, j);
+    if (found != kInvalidIndex)
     {
-      if (p.I == i && p.J == j)
-      {
-        return p.Id;
-      }
+      return found;
     }
     const Index id = Sets.Add();
     FacePieces[f].push_back({ i, j, id });
@@ -305,17 +303,13 @@ private:
           Broken[PieceOf(f, i, j)] = 1;
           continue;
         }
+        // The cell on the other side: the one holding the image of this cell's centre (the
+        // transitions are quarter turns and integer translations, so it is exact).
         int offset = 0;
-        Eigen::Vector2d image = Transition(e, f, Eigen::Vector2d(i, j), offset);
-        for (int s = 1; s < 4; ++s)
-        {
-          image =
-            image.cwiseMin(Transition(e, f, Eigen::Vector2d(i + kSlotX[s], j + kSlotY[s]), offset));
-        }
-        Transition(e, f, Eigen::Vector2d(i, j), offset);
+        const Eigen::Vector2d centre = Transition(e, f, Eigen::Vector2d(i + 0.5, j + 0.5), offset);
         const Index a = PieceOf(f, i, j);
         const Index b = PieceOf(
-          g, static_cast<int>(std::lround(image.x())), static_cast<int>(std::lround(image.y())));
+          g, static_cast<int>(std::floor(centre.x())), static_cast<int>(std::floor(centre.y())));
         if (!Sets.Unite(a, b, offset))
         {
           ++Result.NumInconsistentLinks;
@@ -585,10 +579,7 @@ private:
         ++Result.NumDroppedCells;
         continue;
       }
-      const bool whole = std::all_of(corners[p].begin(), corners[p].end(),
-                           [](Index id) { return id != kInvalidIndex; }) &&
-                         polygon.size() == 4;
-      for (std::size_t k = 0; whole && k < 4; ++k)
+      for (std::size_t k = 0; IsWhole(polygon) && k < 4; ++k)
       {
         wholeEdges.push_back((Positions[polygon[k]] - Positions[polygon[(k + 1) % 4]]).norm());
       }
@@ -596,6 +587,13 @@ private:
     }
     MergeCloseCrossings(cells, wholeEdges);
     Emit(cells);
+  }
+
+  // A whole cell: four corners, all grid points (no boundary crossing).
+  bool IsWhole(const std::vector<Index>& polygon) const
+  {
+    return polygon.size() == 4 && std::none_of(polygon.begin(), polygon.end(),
+                                    [this](Index a) { return Result.OnBoundary[a] != 0; });
   }
 
   // Consecutive boundary crossings of a cell closer than Snap times the median edge of the whole
@@ -679,10 +677,7 @@ private:
         polygons.Values.push_back(renumber[a]);
       }
       polygons.Offsets.push_back(static_cast<Index>(polygons.Values.size()));
-      (polygon.size() == 4 && std::none_of(polygon.begin(), polygon.end(),
-                                [this](Index a) { return Result.OnBoundary[a] != 0; })
-          ? Result.NumQuads
-          : Result.NumTrimmed) += 1;
+      (IsWhole(polygon) ? Result.NumQuads : Result.NumTrimmed) += 1;
     }
     Result.Mesh.Coordinates.resize(3, static_cast<Index>(used.size()));
     std::vector<GridPointLocation> locations;
@@ -725,7 +720,8 @@ IntegerGridMesh ExtractIntegerGrid(const TriangleMesh& mesh, const CutGraph& cut
       map.Coordinates.cols() != cut.NumCutVertices() ||
       static_cast<Index>(map.Determinants.size()) != mesh.NumFaces() ||
       map.Translations.size() != cut.Arcs.size() ||
-      static_cast<Index>(cut.SeamLeftFaces.size()) != mesh.NumEdges())
+      static_cast<Index>(cut.SeamLeftFaces.size()) != mesh.NumEdges() ||
+      static_cast<Index>(cut.EdgeArcs.size()) != mesh.NumEdges())
   {
     throw InputError("integer-grid extraction: the cut graph or the map does not match the mesh");
   }
@@ -737,10 +733,6 @@ IntegerGridMesh ExtractIntegerGrid(const TriangleMesh& mesh, const CutGraph& cut
   if (map.Coordinates.size() > 0 && !(map.Coordinates.cwiseAbs().maxCoeff() < 1 << 30))
   {
     throw InputError("integer-grid extraction: the map's coordinates exceed 2^30 cells");
-  }
-  if (static_cast<Index>(cut.EdgeArcs.size()) != mesh.NumEdges())
-  {
-    throw InputError("integer-grid extraction: the cut graph does not match the mesh");
   }
   if (!(options.BoundarySnap >= 0 && options.BoundarySnap < 0.5))
   {

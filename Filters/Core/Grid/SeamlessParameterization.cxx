@@ -425,20 +425,17 @@ SeamlessParameterization ComputeSeamlessParameterization(const TriangleMesh& mes
   int stiffening = 0;
   for (; stiffening < options.StiffeningIterations; ++stiffening)
   {
+    // The flipped faces and the faces within two rings of them.
+    std::vector<char> near(mesh.NumFaces(), 0);
     bool flipped = false;
-    for (Index f = 0; f < mesh.NumFaces() && !flipped; ++f)
+    for (Index f = 0; f < mesh.NumFaces(); ++f)
     {
-      flipped = !(jacobian(x, f).determinant() > kCollapsedDeterminant);
+      near[f] = !(jacobian(x, f).determinant() > kCollapsedDeterminant);
+      flipped = flipped || near[f];
     }
     if (!flipped)
     {
       break;
-    }
-    // The flipped faces and the faces within two rings of them.
-    std::vector<char> near(mesh.NumFaces(), 0);
-    for (Index f = 0; f < mesh.NumFaces(); ++f)
-    {
-      near[f] = !(jacobian(x, f).determinant() > kCollapsedDeterminant);
     }
     for (int ring = 0; ring < 2; ++ring)
     {

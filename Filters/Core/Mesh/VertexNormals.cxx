@@ -1,5 +1,7 @@
 #include "Mesh/VertexNormals.h"
 
+#include "Support/Parallel.h"
+
 #include <cmath>
 
 namespace pqmesh
@@ -39,6 +41,20 @@ Points ComputeVertexNormals(const TriangleMesh& mesh, NormalWeighting weighting)
       normals.col(v) /= length;
     }
   }
+  return normals;
+}
+
+Points ComputeFaceNormals(const TriangleMesh& mesh)
+{
+  Points normals(3, mesh.NumFaces());
+  ParallelFor(mesh.NumFaces(),
+    [&](Index begin, Index end)
+    {
+      for (Index f = begin; f < end; ++f)
+      {
+        normals.col(f) = mesh.FaceNormal(f);
+      }
+    });
   return normals;
 }
 

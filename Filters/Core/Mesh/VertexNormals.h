@@ -1,4 +1,4 @@
-// Per-vertex unit normals of a triangle mesh.
+// Per-vertex and per-face unit normals of a triangle mesh.
 #pragma once
 
 #include "Mesh/MeshOptions.h"
@@ -11,5 +11,8 @@ namespace pqmesh
 /// components). An unreferenced vertex gets (0, 0, 0). O(F).
 Points ComputeVertexNormals(
   const TriangleMesh& mesh, NormalWeighting weighting = NormalWeighting::Angle);
+
+/// TriangleMesh::FaceNormal of every face, as 3 × F (on all threads). O(F).
+Points ComputeFaceNormals(const TriangleMesh& mesh);
 
 } // namespace pqmesh
