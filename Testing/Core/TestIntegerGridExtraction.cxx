@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace pqmesh
 {
@@ -50,17 +51,57 @@ GridRun Quadrangulate(const TriangleMesh& mesh, const FaceFrameField& frames, do
   return run;
 }
 
-void RecordQuality(const GridRun& run)
+// What a fabricator sees, as test properties named <prefix>_<figure> (the figures of quads.md:
+// `PQMeshCoreTests --gtest_filter='IntegerGridExtraction.*' --gtest_output=xml:grid.xml`).
+void RecordFabrication(const std::string& prefix, const PolygonMeshQuality& q)
 {
-  ::testing::Test::RecordProperty("quads", static_cast<int>(run.Grid.NumQuads));
-  ::testing::Test::RecordProperty("trimmed", static_cast<int>(run.Grid.NumTrimmed));
-  ::testing::Test::RecordProperty("irregular", static_cast<int>(run.Quality.NumIrregularVertices));
-  ::testing::Test::RecordProperty(
-    "corner_p1_deg", std::to_string(run.Quality.CornerAngleP1 * kDegrees));
-  ::testing::Test::RecordProperty(
-    "corner_min_deg", std::to_string(run.Quality.MinCornerAngle * kDegrees));
-  ::testing::Test::RecordProperty("edge_ratio", std::to_string(run.Quality.MaxEdgeRatio));
-  ::testing::Test::RecordProperty("area_spread", std::to_string(run.Quality.AreaSpread));
+  auto record = [&prefix](const char* name, double value)
+  { ::testing::Test::RecordProperty(prefix + "_" + name, std::to_string(value)); };
+  record("quad_fraction", q.QuadFraction);
+  record("irregular", static_cast<double>(q.NumIrregularVertices));
+  record("corner_p1_deg", q.CornerAngleP1 * kDegrees);
+  record("corner_min_deg", q.MinCornerAngle * kDegrees);
+  record("edge_ratio", q.MaxEdgeRatio);
+  record("area_spread", q.AreaSpread);
+  record("max_planarity", q.MaxPlanarity);
+}
+
+void RecordQuality(const GridRun& run, const std::string& prefix)
+{
+  ::testing::Test::RecordProperty(prefix + "_quads", static_cast<int>(run.Grid.NumQuads));
+  ::testing::Test::RecordProperty(prefix + "_trimmed", static_cast<int>(run.Grid.NumTrimmed));
+  ::testing::Test::RecordProperty(prefix + "_cones", static_cast<int>(run.Topology.Cones.size()));
+  ::testing::Test::RecordProperty(prefix + "_flipped", static_cast<int>(run.Map.NumFlippedFaces));
+  RecordFabrication(prefix, run.Quality);
+}
+
+// Stage 6 on a grid mesh, its figures recorded under <prefix>.
+PlanarizationResult Planarized(
+  const GridRun& run, const TriangleMesh& mesh, const std::string& prefix, double fairness = -1)
+{
+  PlanarizationOptions options;
+  if (fairness >= 0)
+  {
+    options.FairWeight = fairness;
+  }
+  const PlanarizationResult pq = PlanarizeMesh(run.Grid.Mesh, mesh, {}, options);
+  RecordFabrication(prefix, pq.Quality);
+  ::testing::Test::RecordProperty(prefix + "_iterations", pq.Iterations);
+  ::testing::Test::RecordProperty(prefix + "_mean_closeness_of_diagonal",
+    std::to_string(pq.MeanCloseness() / pq.ReferenceDiagonal));
+  return pq;
+}
+
+// No cell lost, no link that disagrees, and the mesh a manifold, oriented, of the surface's
+// topology.
+void ExpectWatertight(const GridRun& run, int eulerCharacteristic, Index boundaryLoops)
+{
+  EXPECT_EQ(run.Grid.NumIncompleteCells, 0);
+  EXPECT_EQ(run.Grid.NumInconsistentLinks, 0);
+  EXPECT_TRUE(run.Quality.IsManifold());
+  EXPECT_TRUE(run.Quality.IsOriented());
+  EXPECT_EQ(run.Quality.EulerCharacteristic, eulerCharacteristic);
+  EXPECT_EQ(run.Quality.NumBoundaryLoops, boundaryLoops);
 }
 
 // The milestone of the plan: on a torus, a closed quad mesh, every vertex of valence 4, no cell
@@ -75,15 +116,10 @@ TEST(IntegerGridExtraction, TorusIsAllQuadsOfValenceFour)
     const GridRun run =
       Quadrangulate(mesh, FaceFramesFromField(mesh, testing::TruthField(*torus, mesh)), 0.25);
     SCOPED_TRACE("seed " + std::to_string(seed));
-    RecordQuality(run);
-    EXPECT_EQ(run.Grid.NumIncompleteCells, 0);
-    EXPECT_EQ(run.Grid.NumInconsistentLinks, 0);
+    RecordQuality(run, "seed" + std::to_string(seed));
+    ExpectWatertight(run, 0, 0);
     ASSERT_GT(run.Grid.NumQuads, 500);
     EXPECT_EQ(run.Grid.NumTrimmed, 0);
-    EXPECT_TRUE(run.Quality.IsManifold());
-    EXPECT_TRUE(run.Quality.IsOriented());
-    EXPECT_EQ(run.Quality.NumBoundaryLoops, 0);
-    EXPECT_EQ(run.Quality.EulerCharacteristic, 0);
     EXPECT_EQ(run.Quality.NumIrregularVertices, 0);
     // Area: the torus's, 4π² R r, less the chords' shortfall.
     const double area = 4 * 3.14159265358979323846 * 3.14159265358979323846 * 4;
@@ -101,20 +137,17 @@ TEST(IntegerGridExtraction, TorusIsAllQuadsOfValenceFour)
 TEST(IntegerGridExtraction, EllipsoidIrregularVerticesAreItsCones)
 {
   const auto ellipsoid = testing::MakeEllipsoid(3, 2, 1);
-  for (std::uint64_t seed : { 1, 2 })
+  for (std::uint64_t seed : { 1, 2, 3 })
   {
     const GeneratedMesh generated = ellipsoid->Mesh(8000, seed);
     const TriangleMesh mesh(generated.Coordinates, generated.Faces);
     const GridRun run =
       Quadrangulate(mesh, FaceFramesFromField(mesh, testing::TruthField(*ellipsoid, mesh)), 0.15);
     SCOPED_TRACE("seed " + std::to_string(seed));
-    RecordQuality(run);
-    EXPECT_EQ(run.Grid.NumIncompleteCells, 0);
-    EXPECT_EQ(run.Grid.NumInconsistentLinks, 0);
-    EXPECT_TRUE(run.Quality.IsManifold());
-    EXPECT_EQ(run.Quality.NumBoundaryLoops, 0);
-    EXPECT_EQ(run.Quality.EulerCharacteristic, 2);
-    EXPECT_LE(run.Quality.NumIrregularVertices, static_cast<Index>(run.Topology.Cones.size()));
+    RecordQuality(run, "seed" + std::to_string(seed));
+    ExpectWatertight(run, 2, 0);
+    // Every cone, and nothing else (8 cones of +1/4 on every seed measured).
+    EXPECT_EQ(run.Quality.NumIrregularVertices, static_cast<Index>(run.Topology.Cones.size()));
     EXPECT_GE(run.Quality.NumIrregularVertices, 4);
   }
 }
@@ -133,14 +166,10 @@ TEST(IntegerGridExtraction, DiscCellsAreTrimmedByTheBoundary)
   frames.U = Eigen::Vector3d(1, 0, 0).replicate(1, mesh.NumFaces());
   frames.V = Eigen::Vector3d(0.5, std::sqrt(0.75), 0).replicate(1, mesh.NumFaces());
   const GridRun run = Quadrangulate(mesh, frames, 0.1);
-  RecordQuality(run);
-  EXPECT_EQ(run.Grid.NumIncompleteCells, 0);
+  RecordQuality(run, "disc");
+  ExpectWatertight(run, 1, 1);
   EXPECT_GT(run.Grid.NumQuads, 200);
   EXPECT_GT(run.Grid.NumTrimmed, 20);
-  EXPECT_TRUE(run.Quality.IsManifold());
-  EXPECT_TRUE(run.Quality.IsOriented());
-  EXPECT_EQ(run.Quality.NumBoundaryLoops, 1);
-  EXPECT_EQ(run.Quality.EulerCharacteristic, 1);
   EXPECT_EQ(run.Quality.NumIrregularVertices, 0);
   // The mesh's disc is a polygon of about 3000^(1/2) boundary edges inscribed in the unit circle.
   const double area = mesh.TotalArea();
@@ -168,7 +197,7 @@ TEST(IntegerGridExtraction, DiscCellsAreTrimmedByTheBoundary)
       ASSERT_NEAR(std::min(angle, 180 - angle), 60, 1e-6);
     }
   }
-  EXPECT_GE(rhombi, run.Grid.NumQuads);
+  EXPECT_EQ(rhombi, run.Grid.NumQuads);
 
   // A face the map flipped (marked so by hand, in the middle): the cells it meets are left out
   // and counted, a hole, not output misshapen.
@@ -209,7 +238,7 @@ TEST(IntegerGridExtraction, DiscCellsAreTrimmedByTheBoundary)
 TEST(IntegerGridExtraction, DefaultRoofFromItsEstimatedCurvature)
 {
   const auto roof = testing::MakeDefaultRoof();
-  for (std::uint64_t seed : { 1, 2 })
+  for (std::uint64_t seed : { 1, 2, 3, 4 })
   {
     const GeneratedMesh generated = roof->Mesh(10000, seed);
     const TriangleMesh mesh(generated.Coordinates, generated.Faces);
@@ -222,29 +251,36 @@ TEST(IntegerGridExtraction, DefaultRoofFromItsEstimatedCurvature)
     const GridRun run =
       Quadrangulate(mesh, FaceFramesFromCrossField(mesh, field.Normals, cross.Directions), 0.3);
     SCOPED_TRACE("seed " + std::to_string(seed));
-    RecordQuality(run);
+    RecordQuality(run, "seed" + std::to_string(seed));
     const Index cells = run.Grid.NumQuads + run.Grid.NumTrimmed;
     EXPECT_GT(static_cast<double>(run.Grid.NumQuads) / static_cast<double>(cells), 0.96);
     EXPECT_EQ(run.Map.NumFlippedFaces, 0);
-    EXPECT_EQ(run.Grid.NumIncompleteCells, 0);
-    EXPECT_EQ(run.Grid.NumInconsistentLinks, 0);
-    EXPECT_TRUE(run.Quality.IsManifold());
-    EXPECT_TRUE(run.Quality.IsOriented());
-    EXPECT_EQ(run.Quality.EulerCharacteristic, 1);
-    EXPECT_EQ(run.Quality.NumBoundaryLoops, 1);
+    ExpectWatertight(run, 1, 1);
     EXPECT_LE(run.Quality.NumIrregularVertices, 16);
     EXPECT_GT(run.Quality.CornerAngleP1 * kDegrees, 68);
     EXPECT_LT(run.Quality.MaxEdgeRatio, 25);
     EXPECT_LT(run.Quality.AreaSpread, 11);
+    const std::string prefix = "seed" + std::to_string(seed);
+    const PlanarizationResult pq = Planarized(run, mesh, prefix + "_pq");
+    EXPECT_TRUE(pq.Converged);
+    EXPECT_LE(pq.Quality.MaxPlanarity, 1e-3);
+    EXPECT_LE(pq.MeanCloseness(), 1e-3 * pq.ReferenceDiagonal);
+    EXPECT_GT(pq.Quality.CornerAngleP1 * kDegrees, 55);
+    EXPECT_LT(pq.Quality.AreaSpread, 11);
+    EXPECT_EQ(pq.Quality.NumIrregularVertices, run.Quality.NumIrregularVertices);
+    // Stage 6 does not sharpen corners: the smallest stays the trimmed cells' own, about.
+    EXPECT_GT(pq.Quality.MinCornerAngle, 0.9 * run.Quality.MinCornerAngle);
     if (seed == 1)
     {
-      const PlanarizationResult pq = PlanarizeMesh(run.Grid.Mesh, mesh);
-      EXPECT_TRUE(pq.Converged);
-      EXPECT_LE(pq.Quality.MaxPlanarity, 1e-3);
-      EXPECT_LE(pq.MeanCloseness(), 1e-3 * pq.ReferenceDiagonal);
-      EXPECT_GT(pq.Quality.CornerAngleP1 * kDegrees, 55);
-      EXPECT_LT(pq.Quality.AreaSpread, 11);
-      EXPECT_EQ(pq.Quality.NumIrregularVertices, run.Quality.NumIrregularVertices);
+      // With fairness 1 the rows stay smooth across the left bump (quads.md), and the edge
+      // ratio and area spread meet the 8 (measured 7.7 and 7.9).
+      const PlanarizationResult fair = Planarized(run, mesh, prefix + "_pq_fair1", 1);
+      EXPECT_TRUE(fair.Converged);
+      EXPECT_LE(fair.Quality.MaxPlanarity, 1e-3);
+      EXPECT_LE(fair.MeanCloseness(), 1e-3 * fair.ReferenceDiagonal);
+      EXPECT_GT(fair.Quality.CornerAngleP1 * kDegrees, 62);
+      EXPECT_LT(fair.Quality.MaxEdgeRatio, 9);
+      EXPECT_LT(fair.Quality.AreaSpread, 9);
     }
   }
 }
@@ -260,7 +296,7 @@ TEST(IntegerGridExtraction, DefaultRoofFromTheConjugatePair)
   const CurvatureField field = EstimateCurvature(mesh);
   const ConjugateLineFieldResult pair = ComputeConjugateLineField(mesh, field, field);
   const GridRun run = Quadrangulate(mesh, FaceFramesFromField(mesh, pair.Field), 0.3);
-  RecordQuality(run);
+  RecordQuality(run, "seed1");
   const Index cells = run.Grid.NumQuads + run.Grid.NumTrimmed + run.Grid.NumIncompleteCells;
   EXPECT_GT(static_cast<double>(run.Grid.NumQuads) / static_cast<double>(cells), 0.95);
   EXPECT_LT(static_cast<double>(run.Grid.NumIncompleteCells) / static_cast<double>(cells), 0.005);
